@@ -1,0 +1,9 @@
+set(classes
+  vtkComputeEENEQuality)
+
+vtk_module_add_module(LocalRemesh::Filters
+  FORCE_STATIC
+  CLASSES ${classes}
+  SOURCES vtkLocalRemeshConversion.cxx
+  PRIVATE_HEADERS vtkLocalRemeshConversion.h)
+vtk_module_link(LocalRemesh::Filters PRIVATE LocalRemeshCore)

@@ -1,0 +1,34 @@
+// The Type I-IV classification of flat tetrahedra (§2.3, Table 1, thresholds of §3.2).
+#pragma once
+
+#include "TetQuality.h"
+
+namespace localremesh
+{
+enum DegenerateType : int
+{
+  NotATet = -1,
+  Fine = 0,
+  TypeI = 1,   ///< crossing diagonals, quadrilateral footprint: small EE
+  TypeII = 2,  ///< a node near an edge: small NE
+  TypeIII = 3, ///< a node over the opposite face, triangular footprint: low EAS, NF real
+  TypeIV = 4,  ///< a short edge: small SE
+  Inverted = 5 ///< V <= 0, decided by the exact orientation predicate
+};
+
+/// Defaults are the optimised thresholds of §3.2, as fractions of the mean edge.
+struct ClassificationThresholds
+{
+  double SE = 0.2;
+  double NE = 0.21;
+  double EAS = 0.2;
+  double EE = 0.18;
+};
+
+/// Priority IV, II, III, I (§2.3). `orientation` is Orient3D of the tet's nodes.
+DegenerateType Classify(
+  const TetQuality& q, int orientation, const ClassificationThresholds& thresholds);
+
+/// Display name of a type ("Fine", "Type I", ..., "Inverted", "Not a tet").
+const char* DegenerateTypeName(int type);
+} // namespace localremesh

@@ -1,0 +1,24 @@
+// The per-tetrahedron quantities every quality measure is built from, computed
+// once: edge vectors and lengths, signed volume, face area vectors.
+#pragma once
+
+#include "TetTopology.h"
+#include "Vec3.h"
+
+namespace localremesh
+{
+struct TetGeometry
+{
+  Vec3 P[4];
+  Vec3 Edge[6];      ///< P[b] - P[a] for edge (a, b)
+  double Length2[6]; ///< squared edge lengths
+  double Length[6];
+  double SumLength2; ///< sum of squared edge lengths (Eqs. 1, 3)
+  double MeanEdge;   ///< mean edge length: the unit of EE, NE, SE, NF
+  double Det;        ///< det[P1-P0, P2-P0, P3-P0] = 6 V, signed
+  Vec3 FaceNormal[4]; ///< outward area vector of face f, |.| = 2 * area
+
+  explicit TetGeometry(const Vec3 (&p)[4]);
+  double Volume() const { return Det / 6.0; }
+};
+} // namespace localremesh

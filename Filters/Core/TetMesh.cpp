@@ -1,0 +1,476 @@
+#include "TetMesh.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace localremesh
+{
+namespace
+{
+int LocalIndex(const Tet& t, Index v)
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    if (t[i] == v)
+    {
+      return i;
+    }
+  }
+  return -1;
+}
+
+struct FaceKeyHash
+{
+  std::size_t operator()(const std::array<Index, 3>& k) const
+  {
+    std::size_t h = static_cast<std::size_t>(k[0]) * 0x9E3779B97F4A7C15ULL;
+    h ^= static_cast<std::size_t>(k[1]) + 0x7F4A7C159E3779B9ULL + (h << 6) + (h >> 2);
+    h ^= static_cast<std::size_t>(k[2]) + 0x94D049BB133111EBULL + (h << 6) + (h >> 2);
+    return h;
+  }
+};
+} // namespace
+
+std::array<Index, 3> FaceKey(const Tet& t, int f)
+{
+  std::array<Index, 3> k;
+  int n = 0;
+  for (int i = 0; i < 4; ++i)
+  {
+    if (i != f)
+    {
+      k[n++] = t[i];
+    }
+  }
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+TetMesh::TetMesh(std::vector<Vec3> points, std::vector<Tet> tets)
+  : Points(std::move(points))
+  , Tets(std::move(tets))
+{
+  this->Alive.assign(this->Tets.size(), 1);
+}
+
+void TetMesh::GetTetPoints(Index t, Vec3 (&p)[4]) const
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    p[i] = this->Points[this->Tets[t][i]];
+  }
+}
+
+std::string TetMesh::BuildAdjacency()
+{
+  const Index np = this->NumberOfPoints();
+  const Index nt = this->NumberOfSlots();
+  this->Neighbors.assign(4 * nt, kNoIndex);
+  this->VertexTet.assign(np, kNoIndex);
+  this->FreeSlots.clear();
+
+  // Counting sort of the faces by their smallest node, then matching inside
+  // each (small) bucket: O(n) overall.
+  std::vector<Index> offsets(np + 1, 0);
+  for (Index t = 0; t < nt; ++t)
+  {
+    if (!this->Alive[t])
+    {
+      this->FreeSlots.push_back(t);
+      continue;
+    }
+    const Tet& nodes = this->Tets[t];
+    for (int i = 0; i < 4; ++i)
+    {
+      if (nodes[i] < 0 || nodes[i] >= np)
+      {
+        return "tet " + std::to_string(t) + " refers to node " + std::to_string(nodes[i]) +
+          ", outside the " + std::to_string(np) + " nodes";
+      }
+      for (int j = i + 1; j < 4; ++j)
+      {
+        if (nodes[i] == nodes[j])
+        {
+          return "tet " + std::to_string(t) + " repeats node " + std::to_string(nodes[i]);
+        }
+      }
+      this->VertexTet[nodes[i]] = t;
+    }
+    for (int f = 0; f < 4; ++f)
+    {
+      ++offsets[FaceKey(nodes, f)[0] + 1];
+    }
+  }
+  for (Index v = 0; v < np; ++v)
+  {
+    offsets[v + 1] += offsets[v];
+  }
+  struct Entry
+  {
+    Index B, C, TetFace;
+  };
+  std::vector<Entry> entries(offsets[np]);
+  std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
+  for (Index t = 0; t < nt; ++t)
+  {
+    if (!this->Alive[t])
+    {
+      continue;
+    }
+    for (int f = 0; f < 4; ++f)
+    {
+      const auto k = FaceKey(this->Tets[t], f);
+      entries[fill[k[0]]++] = { k[1], k[2], 4 * t + f };
+    }
+  }
+  for (Index v = 0; v < np; ++v)
+  {
+    auto first = entries.begin() + offsets[v];
+    auto last = entries.begin() + offsets[v + 1];
+    std::sort(first, last, [](const Entry& x, const Entry& y) {
+      return x.B != y.B ? x.B < y.B : (x.C != y.C ? x.C < y.C : x.TetFace < y.TetFace);
+    });
+    for (auto it = first; it != last;)
+    {
+      auto next = it + 1;
+      while (next != last && next->B == it->B && next->C == it->C)
+      {
+        ++next;
+      }
+      const auto count = next - it;
+      if (count > 2)
+      {
+        return "face (" + std::to_string(v) + ", " + std::to_string(it->B) + ", " +
+          std::to_string(it->C) + ") is shared by " + std::to_string(count) +
+          " tets (non-manifold or duplicate tets)";
+      }
+      if (count == 2)
+      {
+        this->Neighbors[it->TetFace] = (it + 1)->TetFace / 4;
+        this->Neighbors[(it + 1)->TetFace] = it->TetFace / 4;
+      }
+      it = next;
+    }
+  }
+  for (Index t = 0; t < nt; ++t)
+  {
+    for (int f = 0; f < 4 && this->Alive[t]; ++f)
+    {
+      for (int g = f + 1; g < 4; ++g)
+      {
+        const Index n = this->Neighbors[4 * t + f];
+        if (n != kNoIndex && n == this->Neighbors[4 * t + g])
+        {
+          return "tets " + std::to_string(t) + " and " + std::to_string(n) +
+            " have the same four nodes (duplicate tets)";
+        }
+      }
+    }
+  }
+  return {};
+}
+
+std::vector<Index> TetMesh::VertexStar(Index v) const
+{
+  std::vector<Index> star;
+  const Index start = this->VertexTet[v];
+  if (start == kNoIndex)
+  {
+    return star;
+  }
+  star.push_back(start);
+  for (std::size_t i = 0; i < star.size(); ++i)
+  {
+    const Index t = star[i];
+    const int lv = LocalIndex(this->Tets[t], v);
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index n = this->Neighbors[4 * t + f];
+      if (f != lv && n != kNoIndex && std::find(star.begin(), star.end(), n) == star.end())
+      {
+        star.push_back(n);
+      }
+    }
+  }
+  return star;
+}
+
+bool TetMesh::GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const
+{
+  ring = EdgeRing();
+  const Tet& s = this->Tets[seed];
+  const int la = LocalIndex(s, a), lb = LocalIndex(s, b);
+  if (!this->Alive[seed] || la < 0 || lb < 0)
+  {
+    return false;
+  }
+  int others[2], n = 0;
+  for (int i = 0; i < 4; ++i)
+  {
+    if (i != la && i != lb)
+    {
+      others[n++] = i;
+    }
+  }
+  // Order the link so that (a, b, Link[i], Link[i+1]) has the orientation of
+  // the tets: an even permutation of the seed's local order keeps its sign.
+  const int order[4] = { la, lb, others[0], others[1] };
+  int inversions = 0;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i + 1; j < 4; ++j)
+    {
+      inversions += order[i] > order[j];
+    }
+  }
+  Index c = s[others[0]], d = s[others[1]];
+  if (inversions % 2)
+  {
+    std::swap(c, d);
+  }
+
+  // Walk across the face opposite `back` to the next tet and its new link node.
+  auto step = [this](Index t, Index back, Index& next, Index& newNode) {
+    next = this->Neighbors[4 * t + LocalIndex(this->Tets[t], back)];
+    if (next == kNoIndex)
+    {
+      return;
+    }
+    for (Index v : this->Tets[next])
+    {
+      if (v != this->Tets[t][0] && v != this->Tets[t][1] && v != this->Tets[t][2] &&
+        v != this->Tets[t][3])
+      {
+        newNode = v;
+      }
+    }
+  };
+
+  ring.Ring.push_back(seed);
+  ring.Link = { c, d };
+  Index t = seed, back = c;
+  while (true)
+  {
+    Index next, newNode = kNoIndex;
+    step(t, back, next, newNode);
+    if (next == kNoIndex)
+    {
+      break;
+    }
+    if (next == seed)
+    {
+      ring.Closed = true;
+      ring.Link.pop_back(); // the last new node is Link[0] again
+      return true;
+    }
+    ring.Ring.push_back(next);
+    ring.Link.push_back(newNode);
+    back = ring.Link[ring.Link.size() - 2];
+    t = next;
+  }
+  // Open ring: walk the other way from the seed, prepending.
+  t = seed;
+  back = d;
+  while (true)
+  {
+    Index next, newNode = kNoIndex;
+    step(t, back, next, newNode);
+    if (next == kNoIndex)
+    {
+      break;
+    }
+    ring.Ring.insert(ring.Ring.begin(), next);
+    ring.Link.insert(ring.Link.begin(), newNode);
+    back = ring.Link[1];
+    t = next;
+  }
+  return true;
+}
+
+Index TetMesh::AddPoint(const Vec3& p)
+{
+  this->Points.push_back(p);
+  this->VertexTet.push_back(kNoIndex);
+  return this->NumberOfPoints() - 1;
+}
+
+Index TetMesh::AddTet(const Tet& nodes)
+{
+  Index t;
+  if (!this->FreeSlots.empty())
+  {
+    t = this->FreeSlots.back();
+    this->FreeSlots.pop_back();
+    this->Tets[t] = nodes;
+    this->Alive[t] = 1;
+  }
+  else
+  {
+    t = this->NumberOfSlots();
+    this->Tets.push_back(nodes);
+    this->Alive.push_back(1);
+    this->Neighbors.insert(this->Neighbors.end(), 4, kNoIndex);
+  }
+  std::fill_n(this->Neighbors.begin() + 4 * t, 4, kNoIndex);
+  return t;
+}
+
+void TetMesh::RemoveTet(Index t)
+{
+  this->Alive[t] = 0;
+  std::fill_n(this->Neighbors.begin() + 4 * t, 4, kNoIndex);
+  this->FreeSlots.push_back(t);
+}
+
+std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added)
+{
+  // The cavity's outer faces and who is behind each (kNoIndex: mesh boundary).
+  struct Outer
+  {
+    Index Tet;
+    bool Used;
+  };
+  std::unordered_map<std::array<Index, 3>, Outer, FaceKeyHash> outer;
+  auto inCavity = [&cavity](Index t) {
+    return std::find(cavity.begin(), cavity.end(), t) != cavity.end();
+  };
+  std::vector<Index> cavityNodes;
+  for (Index t : cavity)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index n = this->Neighbors[4 * t + f];
+      if (n == kNoIndex || !inCavity(n))
+      {
+        outer[FaceKey(this->Tets[t], f)] = { n, false };
+      }
+    }
+    cavityNodes.insert(cavityNodes.end(), this->Tets[t].begin(), this->Tets[t].end());
+  }
+  for (Index t : cavity)
+  {
+    this->RemoveTet(t);
+  }
+
+  std::vector<Index> slots;
+  std::unordered_map<std::array<Index, 3>, Index, FaceKeyHash> inner; // face -> 4*t+f
+  for (const Tet& nodes : added)
+  {
+    const Index t = this->AddTet(nodes);
+    slots.push_back(t);
+    for (Index v : nodes)
+    {
+      this->VertexTet[v] = t;
+    }
+  }
+  for (Index t : slots)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      const auto key = FaceKey(this->Tets[t], f);
+      auto o = outer.find(key);
+      if (o != outer.end())
+      {
+        if (o->second.Used)
+        {
+          throw std::logic_error("ReplaceTets: an outer face is covered twice");
+        }
+        o->second.Used = true;
+        const Index n = o->second.Tet;
+        this->Neighbors[4 * t + f] = n;
+        if (n != kNoIndex)
+        {
+          const Tet& nn = this->Tets[n];
+          for (int g = 0; g < 4; ++g)
+          {
+            if (FaceKey(nn, g) == key)
+            {
+              this->Neighbors[4 * n + g] = t;
+            }
+          }
+        }
+        continue;
+      }
+      auto [it, inserted] = inner.emplace(key, 4 * t + f);
+      if (!inserted)
+      {
+        const Index other = it->second;
+        if (other == kNoIndex)
+        {
+          throw std::logic_error("ReplaceTets: an inner face is shared by three new tets");
+        }
+        this->Neighbors[4 * t + f] = other / 4;
+        this->Neighbors[other] = t;
+        it->second = kNoIndex;
+      }
+    }
+  }
+  for (const auto& [key, value] : inner)
+  {
+    if (value != kNoIndex)
+    {
+      throw std::logic_error("ReplaceTets: the new tets leave an unmatched face");
+    }
+  }
+  for (const auto& [key, o] : outer)
+  {
+    if (!o.Used)
+    {
+      throw std::logic_error("ReplaceTets: the new tets do not cover the cavity boundary");
+    }
+  }
+  for (Index v : cavityNodes)
+  {
+    const Index t = this->VertexTet[v];
+    if (t != kNoIndex && (!this->Alive[t] || LocalIndex(this->Tets[t], v) < 0))
+    {
+      this->VertexTet[v] = kNoIndex; // no tet uses v any more
+    }
+  }
+  return slots;
+}
+
+std::string TetMesh::CheckAdjacency() const
+{
+  for (Index t = 0; t < this->NumberOfSlots(); ++t)
+  {
+    if (!this->Alive[t])
+    {
+      continue;
+    }
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index n = this->Neighbors[4 * t + f];
+      if (n == kNoIndex)
+      {
+        continue;
+      }
+      if (!this->Alive[n])
+      {
+        return "tet " + std::to_string(t) + " points to removed tet " + std::to_string(n);
+      }
+      const auto key = FaceKey(this->Tets[t], f);
+      bool back = false;
+      for (int g = 0; g < 4; ++g)
+      {
+        back |= FaceKey(this->Tets[n], g) == key && this->Neighbors[4 * n + g] == t;
+      }
+      if (!back)
+      {
+        return "tets " + std::to_string(t) + " and " + std::to_string(n) +
+          " are not mutual neighbours across a shared face";
+      }
+    }
+    for (Index v : this->Tets[t])
+    {
+      const Index vt = this->VertexTet[v];
+      if (vt == kNoIndex || !this->Alive[vt] || LocalIndex(this->Tets[vt], v) < 0)
+      {
+        return "node " + std::to_string(v) + " has no valid incident tet";
+      }
+    }
+  }
+  return {};
+}
+} // namespace localremesh

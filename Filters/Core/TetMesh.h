@@ -1,0 +1,88 @@
+// The tetrahedral mesh every stage works on: flat arrays plus the adjacency
+// the local operations need (tet-to-tet across faces, one tet per vertex for
+// stars, edge rings), built in O(n). Tets live in slots; removed slots go to a
+// free list and are reused, so local edits never renumber the mesh.
+#pragma once
+
+#include "Vec3.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace localremesh
+{
+using Index = std::int64_t;
+constexpr Index kNoIndex = -1;
+using Tet = std::array<Index, 4>;
+
+class TetMesh
+{
+public:
+  TetMesh() = default;
+  /// Takes the nodes and tets; call BuildAdjacency() before any query.
+  TetMesh(std::vector<Vec3> points, std::vector<Tet> tets);
+
+  /// Builds tet-to-tet adjacency in O(n) (faces bucketed by their smallest
+  /// vertex). Returns an empty string, or what is wrong with the input
+  /// (a face shared by three or more tets, an index out of range, a tet with
+  /// a repeated vertex).
+  std::string BuildAdjacency();
+
+  Index NumberOfPoints() const { return static_cast<Index>(this->Points.size()); }
+  /// Slots, including free ones; iterate these and test IsAlive().
+  Index NumberOfSlots() const { return static_cast<Index>(this->Tets.size()); }
+  Index NumberOfTets() const { return this->NumberOfSlots() - static_cast<Index>(this->FreeSlots.size()); }
+  bool IsAlive(Index t) const { return this->Alive[t] != 0; }
+
+  const Vec3& Point(Index v) const { return this->Points[v]; }
+  const std::vector<Vec3>& GetPoints() const { return this->Points; }
+  const Tet& Nodes(Index t) const { return this->Tets[t]; }
+  void GetTetPoints(Index t, Vec3 (&p)[4]) const;
+
+  /// The tet across face f (the face opposite local vertex f), or kNoIndex.
+  Index Neighbor(Index t, int f) const { return this->Neighbors[4 * t + f]; }
+  /// Some live tet that has v as a node, or kNoIndex for an unused node.
+  Index IncidentTet(Index v) const { return this->VertexTet[v]; }
+  /// All live tets that have v as a node (walk across faces around v).
+  std::vector<Index> VertexStar(Index v) const;
+
+  /// The tets around edge (a, b), in order around the edge, and the link: the
+  /// ring of nodes opposite the edge (Link[i] and Link[i+1] are the other two
+  /// nodes of Ring[i]). Closed rings have Link.size() == Ring.size(); a ring
+  /// that reaches the mesh boundary is open and has one node more.
+  struct EdgeRing
+  {
+    std::vector<Index> Ring;
+    std::vector<Index> Link;
+    bool Closed = false;
+  };
+  /// `seed` is any live tet with both a and b; returns false when it has not.
+  bool GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const;
+
+  /// The local edit every later stage is made of: removes the cavity tets,
+  /// adds the new ones and glues them to each other and to the cavity's outer
+  /// neighbours. Returns the slots of the new tets.
+  std::vector<Index> ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added);
+  Index AddPoint(const Vec3& p);
+
+  /// Consistency check of the adjacency (for tests and debug builds): empty or
+  /// the first problem found.
+  std::string CheckAdjacency() const;
+
+private:
+  Index AddTet(const Tet& nodes);
+  void RemoveTet(Index t);
+
+  std::vector<Vec3> Points;
+  std::vector<Tet> Tets;
+  std::vector<char> Alive;
+  std::vector<Index> Neighbors; ///< 4 per slot
+  std::vector<Index> VertexTet;
+  std::vector<Index> FreeSlots;
+};
+
+/// Sorted node triple of face f of tet nodes t: a key for matching faces.
+std::array<Index, 3> FaceKey(const Tet& t, int f);
+} // namespace localremesh

@@ -1,0 +1,38 @@
+#include "TetQuality.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace localremesh
+{
+TetQuality ComputeTetQuality(const Vec3 (&p)[4])
+{
+  const TetGeometry g(p);
+  TetQuality q;
+  q.SF = ShapeFactor(g);
+  q.NSR = NormalizedShapeRatio(g);
+  q.QS = QS(g);
+  q.QSNormalized = QSNormalized(g);
+
+  double angles[6];
+  DihedralAngles(g, angles);
+  const auto [minAngle, maxAngle] = std::minmax_element(angles, angles + 6);
+  q.EAS = EquiangleSkew(*minAngle, *maxAngle);
+  const double toDegrees = 180.0 / std::acos(-1.0);
+  q.MinDihedral = *minAngle * toDegrees;
+  q.MaxDihedral = *maxAngle * toDegrees;
+
+  q.EEDetail = MinEdgeEdgeDistance(g);
+  q.NEDetail = MinNodeEdgeDistance(g);
+  q.NFDetail = MinNodeFaceDistance(g);
+  const double shortest = ShortestEdge(g, &q.ShortestEdgeIndex);
+  if (g.MeanEdge > 0.0)
+  {
+    q.EE = q.EEDetail.Distance / g.MeanEdge;
+    q.NE = q.NEDetail.Distance / g.MeanEdge;
+    q.SE = shortest / g.MeanEdge;
+    q.NF = q.NFDetail.Distance / g.MeanEdge;
+  }
+  return q;
+}
+} // namespace localremesh

@@ -1,0 +1,217 @@
+#include "vtkComputeEENEQuality.h"
+
+#include "vtkLocalRemeshConversion.h"
+
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkSMPThreadLocalObject.h"
+#include "vtkSMPTools.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include "DegenerateClassification.h"
+#include "Predicates.h"
+#include "RunningStatistics.h"
+#include "TetQuality.h"
+
+#include <algorithm>
+#include <string>
+
+namespace
+{
+using localremesh::TetQuality;
+
+// The cell arrays written, in order, and where each comes from.
+struct MeasureColumn
+{
+  const char* Name;
+  double TetQuality::*Field;
+};
+constexpr MeasureColumn kMeasures[] = {
+  { "SF", &TetQuality::SF },
+  { "NSR", &TetQuality::NSR },
+  { "QS", &TetQuality::QS },
+  { "QSNormalized", &TetQuality::QSNormalized },
+  { "EAS", &TetQuality::EAS },
+  { "MinDihedralAngle", &TetQuality::MinDihedral },
+  { "MaxDihedralAngle", &TetQuality::MaxDihedral },
+  { "EE", &TetQuality::EE },
+  { "NE", &TetQuality::NE },
+  { "SE", &TetQuality::SE },
+  { "NF", &TetQuality::NF },
+};
+constexpr int kNumberOfMeasures = sizeof(kMeasures) / sizeof(kMeasures[0]);
+constexpr int kNumberOfTypes = 7; // -1 .. 5
+}
+
+vtkStandardNewMacro(vtkComputeEENEQuality);
+
+vtkComputeEENEQuality::vtkComputeEENEQuality() = default;
+
+int vtkComputeEENEQuality::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  output->ShallowCopy(input);
+  const vtkIdType numberOfCells = input->GetNumberOfCells();
+  if (numberOfCells == 0)
+  {
+    return 1;
+  }
+
+  std::vector<localremesh::Vec3> points;
+  std::string error;
+  if (!vtkLocalRemeshConversion::CopyPoints(input, points, error))
+  {
+    vtkErrorMacro(<< error);
+    output->Initialize();
+    return 0;
+  }
+
+  vtkNew<vtkDoubleArray> measures[kNumberOfMeasures];
+  for (int m = 0; m < kNumberOfMeasures; ++m)
+  {
+    measures[m]->SetName(kMeasures[m].Name);
+    measures[m]->SetNumberOfValues(numberOfCells);
+  }
+  vtkNew<vtkIntArray> types;
+  types->SetName("DegenerateType");
+  types->SetNumberOfValues(numberOfCells);
+  vtkNew<vtkUnsignedCharArray> nfReal;
+  nfReal->SetName("NFReal");
+  nfReal->SetNumberOfValues(numberOfCells);
+
+  const localremesh::ClassificationThresholds thresholds = { this->SEThreshold,
+    this->NEThreshold, this->EASThreshold, this->EEThreshold };
+  vtkSMPThreadLocalObject<vtkIdList> cellPoints;
+  auto computeRange = [&](vtkIdType begin, vtkIdType end) {
+    vtkIdList* ids = cellPoints.Local();
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      input->GetCellPoints(c, npts, pts, ids);
+      if (input->GetCellType(c) != VTK_TETRA || npts != 4)
+      {
+        for (auto& array : measures)
+        {
+          array->SetValue(c, 0.0);
+        }
+        types->SetValue(c, localremesh::NotATet);
+        nfReal->SetValue(c, 0);
+        continue;
+      }
+      localremesh::Vec3 p[4];
+      for (int i = 0; i < 4; ++i)
+      {
+        p[i] = points[pts[i]];
+      }
+      const TetQuality q = localremesh::ComputeTetQuality(p);
+      for (int m = 0; m < kNumberOfMeasures; ++m)
+      {
+        measures[m]->SetValue(c, q.*kMeasures[m].Field);
+      }
+      const int orientation = localremesh::Orient3D(p[0], p[1], p[2], p[3]);
+      types->SetValue(c, localremesh::Classify(q, orientation, thresholds));
+      nfReal->SetValue(c, q.NFDetail.ProjectsInside ? 1 : 0);
+    }
+  };
+
+  // Blocks, so that progress is reported and an abort is honoured.
+  const vtkIdType blocks = std::min<vtkIdType>(20, numberOfCells);
+  for (vtkIdType b = 0; b < blocks && !this->GetAbortExecute(); ++b)
+  {
+    vtkSMPTools::For(numberOfCells * b / blocks, numberOfCells * (b + 1) / blocks, computeRange);
+    this->UpdateProgress(0.95 * (b + 1) / blocks);
+  }
+  if (this->GetAbortExecute())
+  {
+    output->Initialize();
+    return 1;
+  }
+
+  // Statistics over the tetrahedra (non-tet cells are left out).
+  localremesh::RunningStatistics statistics[kNumberOfMeasures];
+  vtkIdType counts[kNumberOfTypes] = {};
+  for (vtkIdType c = 0; c < numberOfCells; ++c)
+  {
+    const int type = types->GetValue(c);
+    ++counts[type + 1];
+    if (type == localremesh::NotATet)
+    {
+      continue;
+    }
+    for (int m = 0; m < kNumberOfMeasures; ++m)
+    {
+      statistics[m].Add(measures[m]->GetValue(c));
+    }
+  }
+
+  vtkCellData* cd = output->GetCellData();
+  for (auto& array : measures)
+  {
+    cd->AddArray(array);
+  }
+  cd->AddArray(nfReal);
+  cd->SetScalars(types);
+
+  vtkFieldData* fd = output->GetFieldData();
+  vtkNew<vtkIdTypeArray> countArray;
+  countArray->SetName("DegenerateTypeCounts");
+  countArray->SetNumberOfComponents(kNumberOfTypes);
+  const char* countNames[kNumberOfTypes] = { "NotATet", "Fine", "TypeI", "TypeII", "TypeIII",
+    "TypeIV", "Inverted" };
+  for (int i = 0; i < kNumberOfTypes; ++i)
+  {
+    countArray->SetComponentName(i, countNames[i]);
+  }
+  countArray->InsertNextTypedTuple(counts);
+  fd->AddArray(countArray);
+
+  for (int m = 0; m < kNumberOfMeasures; ++m)
+  {
+    vtkNew<vtkDoubleArray> s;
+    s->SetName((std::string(kMeasures[m].Name) + "Statistics").c_str());
+    s->SetNumberOfComponents(4);
+    s->SetComponentName(0, "Minimum");
+    s->SetComponentName(1, "Mean");
+    s->SetComponentName(2, "Maximum");
+    s->SetComponentName(3, "Count");
+    const auto& st = statistics[m];
+    const bool any = st.Count > 0;
+    s->InsertNextTuple4(any ? st.Min : 0.0, st.Mean(), any ? st.Max : 0.0,
+      static_cast<double>(st.Count));
+    fd->AddArray(s);
+  }
+
+  vtkNew<vtkDoubleArray> used;
+  used->SetName("ClassificationThresholds");
+  used->SetNumberOfComponents(4);
+  used->SetComponentName(0, "SE");
+  used->SetComponentName(1, "NE");
+  used->SetComponentName(2, "EAS");
+  used->SetComponentName(3, "EE");
+  used->InsertNextTuple4(this->SEThreshold, this->NEThreshold, this->EASThreshold, this->EEThreshold);
+  fd->AddArray(used);
+
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkComputeEENEQuality::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SEThreshold: " << this->SEThreshold << "\n";
+  os << indent << "NEThreshold: " << this->NEThreshold << "\n";
+  os << indent << "EASThreshold: " << this->EASThreshold << "\n";
+  os << indent << "EEThreshold: " << this->EEThreshold << "\n";
+}

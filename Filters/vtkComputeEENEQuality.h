@@ -1,0 +1,55 @@
+/**
+ * @class vtkComputeEENEQuality
+ * @brief Quality measures and Type I-IV classification of tetrahedra (Moyle & Ventikos §2.1, §2.3).
+ *
+ * Writes, per cell, the paper's shape measures SF, NSR, QS (Eqs. 1-3; also
+ * QSNormalized, V/l_rms^3 scaled to 1 for the regular tet), EAS (Eq. 4, with
+ * dihedral angles), the min/max dihedral angles in degrees, the new length
+ * measures EE and NE (Eqs. 5-6), SE and NF, all four divided by the tet's
+ * mean edge length, NFReal, and DegenerateType (0 fine, 1-4 Type I-IV,
+ * 5 inverted, -1 not a tetrahedron), which becomes the active scalars.
+ * Field data holds the count of each type and min/mean/max/count per measure.
+ * Non-tet cells pass through with DegenerateType -1 and zero measures.
+ */
+#ifndef vtkComputeEENEQuality_h
+#define vtkComputeEENEQuality_h
+
+#include "LocalRemeshFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class LOCALREMESHFILTERS_EXPORT vtkComputeEENEQuality : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkComputeEENEQuality* New();
+  vtkTypeMacro(vtkComputeEENEQuality, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Classification thresholds, as fractions of the mean edge length (EAS is
+  /// dimensionless). Defaults: the optimised values of §3.2.
+  vtkSetClampMacro(SEThreshold, double, 0.0, 10.0);
+  vtkGetMacro(SEThreshold, double);
+  vtkSetClampMacro(NEThreshold, double, 0.0, 10.0);
+  vtkGetMacro(NEThreshold, double);
+  vtkSetClampMacro(EASThreshold, double, 0.0, 1.0);
+  vtkGetMacro(EASThreshold, double);
+  vtkSetClampMacro(EEThreshold, double, 0.0, 10.0);
+  vtkGetMacro(EEThreshold, double);
+  ///@}
+
+protected:
+  vtkComputeEENEQuality();
+  ~vtkComputeEENEQuality() override = default;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double SEThreshold = 0.2;
+  double NEThreshold = 0.21;
+  double EASThreshold = 0.2;
+  double EEThreshold = 0.18;
+
+private:
+  vtkComputeEENEQuality(const vtkComputeEENEQuality&) = delete;
+  void operator=(const vtkComputeEENEQuality&) = delete;
+};
+
+#endif

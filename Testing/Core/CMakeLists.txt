@@ -1,0 +1,9 @@
+add_executable(LocalRemeshCoreTests
+  TestDegenerateClassification.cpp
+  TestDistanceMeasures.cpp
+  TestLockedSurface.cpp
+  TestPredicates.cpp
+  TestShapeMeasures.cpp
+  TestTetMesh.cpp)
+target_link_libraries(LocalRemeshCoreTests PRIVATE LocalRemeshCore GTest::gtest GTest::gtest_main)
+gtest_discover_tests(LocalRemeshCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
