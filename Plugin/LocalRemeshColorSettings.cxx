@@ -1,6 +1,8 @@
 // Makes ParaView show the DegenerateType array as named categories with fixed
 // colours, with no colour-map editing by the user. ParaView applies the
-// settings under "array_lookup_tables.<array name>" to the lookup table it
+// settings under "array_lookup_tables.<array name>" (keys are the XML names of
+// the PVLookupTable properties: IndexedLookup is the Python InterpretValuesAsCategories)
+// to the lookup table it
 // creates for an array of that name; the plugin adds them, at a priority
 // below site and user settings (so a user's own choice wins), when its
 // library is loaded - in the GUI, pvpython and pvbatch alike.
@@ -13,7 +15,7 @@ const char* const kDegenerateTypeColors = R"json(
   "array_lookup_tables": {
     "DegenerateType": {
       "PVLookupTable": {
-        "InterpretValuesAsCategories": 1,
+        "IndexedLookup": 1,
         "AnnotationsInitialized": 1,
         "Annotations": [
           "-1", "Not a tet", "0", "Fine", "1", "Type I", "2", "Type II",

@@ -1,0 +1,11 @@
+find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
+
+foreach (name IN ITEMS compute_quality)
+  add_test(NAME Python.${name}
+    COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py" -v)
+  # ParaView's harness counts a deprecation warning as a failure; so do we.
+  set_tests_properties(Python.${name} PROPERTIES
+    ENVIRONMENT "${LOCALREMESH_TEST_ENV}"
+    FAIL_REGULAR_EXPRESSION "[Dd]eprecat"
+    TIMEOUT 900)
+endforeach ()

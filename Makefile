@@ -1,0 +1,31 @@
+# LocalRemesh: the two commands are `make demo` and `make test`.
+# Both install the Debian packages they need (skipped when present), configure,
+# build, then run. `make build` only builds, into build/.
+BUILD_DIR ?= build
+JOBS ?= $(shell nproc)
+
+.PHONY: deps configure build test demo bench clean
+
+deps:
+	bash scripts/install-deps.sh
+
+$(BUILD_DIR)/build.ninja:
+	$(MAKE) deps
+	cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON -DBUILD_TESTING=ON
+
+configure: $(BUILD_DIR)/build.ninja
+
+build: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+test: deps build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j 2
+
+demo: deps build
+	pvpython Examples/demo_quality.py --plugin $(BUILD_DIR)/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output $(BUILD_DIR)/demo
+
+bench: deps build
+	pvpython bench/bench_quality.py --plugin $(BUILD_DIR)/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output $(BUILD_DIR)/bench
+
+clean:
+	rm -rf $(BUILD_DIR)

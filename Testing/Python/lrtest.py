@@ -1,0 +1,60 @@
+"""Shared helpers of the pvpython tests: load the built plugin, make meshes,
+read arrays as numpy."""
+import os
+import subprocess
+import sys
+
+SOURCE_DIR = os.environ["LOCALREMESH_SOURCE_DIR"]
+PLUGIN = os.environ["LOCALREMESH_PLUGIN"]
+OUTPUT = os.environ.get("LOCALREMESH_TEST_OUTPUT", "/tmp/localremesh-tests")
+os.makedirs(OUTPUT, exist_ok=True)
+sys.path.insert(0, os.path.join(SOURCE_DIR, "Examples"))
+
+import meshes  # noqa: E402
+import numpy as np  # noqa: E402
+from paraview import servermanager  # noqa: E402
+from paraview import simple  # noqa: E402
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+
+simple.LoadPlugin(PLUGIN, remote=False, ns=vars(simple))
+
+
+def cube_source(size, deformation):
+    """A TrivialProducer proxy holding the deformed gmsh cube."""
+    points, tets = meshes.cube_mesh(size, deformation, OUTPUT)
+    return producer(meshes.to_unstructured_grid(points, tets))
+
+
+def producer(grid):
+    source = simple.TrivialProducer()
+    source.GetClientSideObject().SetOutput(grid)
+    source.UpdatePipeline()
+    return source
+
+
+def fetch(proxy):
+    proxy.UpdatePipeline()
+    return servermanager.Fetch(proxy)
+
+
+def cell_array(data, name):
+    array = data.GetCellData().GetArray(name)
+    assert array is not None, "no cell array " + name
+    return vtk_to_numpy(array)
+
+
+def field_tuple(data, name):
+    array = data.GetFieldData().GetArray(name)
+    assert array is not None, "no field array " + name
+    return np.array(array.GetTuple(0))
+
+
+def run_pvpython(code, env=None):
+    """Runs code in a child pvpython (with this module importable); returns
+    (exit code, stdout + stderr). A crash shows as a negative exit code."""
+    full_env = dict(os.environ)
+    full_env.update(env or {})
+    full_env["PYTHONPATH"] = os.path.dirname(os.path.abspath(__file__))
+    result = subprocess.run(["pvpython", "-c", code],
+                            capture_output=True, text=True, env=full_env, timeout=600)
+    return result.returncode, result.stdout + result.stderr
