@@ -12,6 +12,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
@@ -92,9 +93,17 @@ int vtkComputeEENEQuality::RequestData(
 
   const localremesh::ClassificationThresholds thresholds = { this->SEThreshold,
     this->NEThreshold, this->EASThreshold, this->EEThreshold };
+  // Statistics over the tetrahedra (non-tet cells are left out), per thread.
+  struct Summary
+  {
+    localremesh::RunningStatistics Measures[kNumberOfMeasures];
+    vtkIdType Counts[kNumberOfTypes] = {};
+  };
+  vtkSMPThreadLocal<Summary> summaries;
   vtkSMPThreadLocalObject<vtkIdList> cellPoints;
   auto computeRange = [&](vtkIdType begin, vtkIdType end) {
     vtkIdList* ids = cellPoints.Local();
+    Summary& summary = summaries.Local();
     for (vtkIdType c = begin; c < end; ++c)
     {
       vtkIdType npts;
@@ -108,6 +117,7 @@ int vtkComputeEENEQuality::RequestData(
         }
         types->SetValue(c, localremesh::NotATet);
         nfReal->SetValue(c, 0);
+        ++summary.Counts[0];
         continue;
       }
       localremesh::Vec3 p[4];
@@ -119,9 +129,12 @@ int vtkComputeEENEQuality::RequestData(
       for (int m = 0; m < kNumberOfMeasures; ++m)
       {
         measures[m]->SetValue(c, q.*kMeasures[m].Field);
+        summary.Measures[m].Add(q.*kMeasures[m].Field);
       }
       const int orientation = localremesh::Orient3D(p[0], p[1], p[2], p[3]);
-      types->SetValue(c, localremesh::Classify(q, orientation, thresholds));
+      const int type = localremesh::Classify(q, orientation, thresholds);
+      types->SetValue(c, type);
+      ++summary.Counts[type + 1];
       nfReal->SetValue(c, q.NFDetail.ProjectsInside ? 1 : 0);
     }
   };
@@ -139,20 +152,17 @@ int vtkComputeEENEQuality::RequestData(
     return 1;
   }
 
-  // Statistics over the tetrahedra (non-tet cells are left out).
   localremesh::RunningStatistics statistics[kNumberOfMeasures];
   vtkIdType counts[kNumberOfTypes] = {};
-  for (vtkIdType c = 0; c < numberOfCells; ++c)
+  for (const Summary& summary : summaries)
   {
-    const int type = types->GetValue(c);
-    ++counts[type + 1];
-    if (type == localremesh::NotATet)
-    {
-      continue;
-    }
     for (int m = 0; m < kNumberOfMeasures; ++m)
     {
-      statistics[m].Add(measures[m]->GetValue(c));
+      statistics[m].Merge(summary.Measures[m]);
+    }
+    for (int i = 0; i < kNumberOfTypes; ++i)
+    {
+      counts[i] += summary.Counts[i];
     }
   }
 

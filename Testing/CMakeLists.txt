@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 add_subdirectory(Core)
+add_subdirectory(Cxx)
 
 # pvpython and GUI tests run the built plugin in the real ParaView.
 set(LOCALREMESH_PLUGIN "$<TARGET_FILE:LocalRemesh>")
@@ -11,3 +12,23 @@ set(LOCALREMESH_TEST_ENV
   "LOCALREMESH_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/output")
 add_subdirectory(Python)
 add_subdirectory(XML)
+
+# The README's demo and the Fig. 1 example, end to end, as a person runs them.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
+add_test(NAME Examples.Demo
+  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24" "${PVPYTHON_EXECUTABLE}"
+    "${PROJECT_SOURCE_DIR}/Examples/demo_quality.py" --plugin "$<TARGET_FILE:LocalRemesh>"
+    --output "${CMAKE_CURRENT_BINARY_DIR}/output/demo")
+add_test(NAME Examples.Fig1
+  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24" "${PVPYTHON_EXECUTABLE}"
+    "${PROJECT_SOURCE_DIR}/Examples/fig1_isosurfaces.py" --plugin "$<TARGET_FILE:LocalRemesh>"
+    --resolution 24 --output "${CMAKE_CURRENT_BINARY_DIR}/output/fig1")
+set_tests_properties(Examples.Demo PROPERTIES
+  PASS_REGULAR_EXPRESSION "wrote .*quality\\.png"
+  FAIL_REGULAR_EXPRESSION "[Dd]eprecat;ERROR"
+  TIMEOUT 300)
+set_tests_properties(Examples.Fig1 PROPERTIES
+  PASS_REGULAR_EXPRESSION "fig1_isosurfaces.png"
+  FAIL_REGULAR_EXPRESSION "[Dd]eprecat;ERROR"
+  TIMEOUT 300)

@@ -1,14 +1,15 @@
 """Benchmark: Compute EE/NE Quality (all 11 measures + classification) against
 ParaView's own Mesh Quality computing one tet measure, same input, same
 pvpython process, for each vtkSMPTools backend. Peak memory of each filter is
-measured in a child process of its own (ru_maxrss cannot be reset).
+measured in a fresh child process (so that no filter reuses memory another
+freed): the rise of its peak RSS (VmHWM, reset through /proc/self/clear_refs
+once the mesh is loaded) over its resident size before the run, output included.
 
     pvpython bench/bench_quality.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so
 """
 import argparse
 import json
 import os
-import resource
 import subprocess
 import sys
 import time
@@ -34,23 +35,32 @@ def source_for(args):
     return src, len(points), len(tets)
 
 
-def best_time(proxy, repeat):
-    times = []
-    for _ in range(repeat):
-        proxy.GetClientSideObject().Modified()
-        start = time.perf_counter()
-        proxy.UpdatePipeline()
-        times.append(time.perf_counter() - start)
-    return min(times)
+def status_kib(field):
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith(field + ":"):
+                return int(line.split()[1])
+    raise RuntimeError(field)
 
 
-def peak_memory_child(args):
-    """In a child: the filter's peak RSS above the loaded mesh, in MiB."""
+def seconds_once(make, src):
+    proxy = make(src)
+    start = time.perf_counter()
+    proxy.UpdatePipeline()
+    seconds = time.perf_counter() - start
+    simple.Delete(proxy)
+    return seconds
+
+
+def peak_extra_mib(args):
+    """In a child process: one filter's peak RSS above the loaded mesh."""
     src, _, _ = source_for(args)
-    base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    with open("/proc/self/clear_refs", "w") as f:
+        f.write("5")  # resets VmHWM to the current RSS
+    before = status_kib("VmRSS")
     PEERS[args.child](src).UpdatePipeline()
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    print(json.dumps({"mesh_mib": base / 1024.0, "extra_mib": (peak - base) / 1024.0}))
+    print(json.dumps({"extra_mib": (status_kib("VmHWM") - before) / 1024.0,
+                      "mesh_mib": before / 1024.0}))
 
 
 def main():
@@ -59,29 +69,35 @@ def main():
     parser.add_argument("--output", default="bench-output")
     parser.add_argument("--size", type=float, default=0.0165, help="gmsh edge length (0.0165: ~1M tets)")
     parser.add_argument("--deform", default="compress")
-    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--child", help=argparse.SUPPRESS)
     args = parser.parse_args()
     os.makedirs(args.output, exist_ok=True)
     simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
     if args.child:
-        return peak_memory_child(args)
-
+        return peak_extra_mib(args)
     src, npoints, ntets = source_for(args)
-    results = {"points": npoints, "tets": ntets, "deformation": args.deform, "seconds": {}}
+    results = {"points": npoints, "tets": ntets, "deformation": args.deform,
+               "seconds": {}, "memory_mib": {}}
     for backend in ["Sequential", "STDThread"]:
         vtkSMPTools.SetBackend(backend)
-        for name, make in PEERS.items():
-            proxy = make(src)
-            results["seconds"]["%s/%s" % (name, backend)] = best_time(proxy, args.repeat)
-            simple.Delete(proxy)
-    memory = {}
+        # rounds interleave the filters, so that a noisy neighbour on the
+        # machine slows all of them alike; the best round of each is kept
+        times = {name: [] for name in PEERS}
+        for _ in range(args.repeat):
+            for name, make in PEERS.items():
+                times[name].append(seconds_once(make, src))
+        for name in PEERS:
+            results["seconds"]["%s/%s" % (name, backend)] = min(times[name])
     for name in PEERS:
         out = subprocess.run(["pvpython", os.path.abspath(__file__), "--plugin", args.plugin,
-                              "--output", args.output, "--size", str(args.size), "--deform", args.deform,
-                              "--child", name], capture_output=True, text=True, check=True).stdout
-        memory[name] = json.loads(out.strip().splitlines()[-1])
-    results["memory_mib"] = memory
+                              "--output", args.output, "--size", str(args.size),
+                              "--deform", args.deform, "--child", name],
+                             capture_output=True, text=True, check=True,
+                             # fixed mmap threshold: big arrays get fresh pages, not
+                             # memory that loading the mesh freed
+                             env=dict(os.environ, MALLOC_MMAP_THRESHOLD_="65536")).stdout
+        results["memory_mib"][name] = json.loads(out.strip().splitlines()[-1])
 
     s = results["seconds"]
     lines = ["# Compute EE/NE Quality vs Mesh Quality: %d tets, %d points (gmsh cube, %s)" %
@@ -91,10 +107,11 @@ def main():
         ours = s["ours/" + backend]
         for name in PEERS:
             t = s["%s/%s" % (name, backend)]
-            lines.append("| %s | %s | %.3f | %.2f | %.0f |" % (name, backend, t, ours / t,
-                                                              memory[name]["extra_mib"]))
-    lines += ["", "mesh alone: %.0f MiB resident; threads: %d (STDThread)" %
-              (memory["ours"]["mesh_mib"], os.cpu_count())]
+            lines.append("| %s | %s | %.3f | %.2f | %.0f |" % (
+                name, backend, t, ours / t, results["memory_mib"][name]["extra_mib"]))
+    lines += ["", "resident with the mesh loaded: %.0f MiB; cores: %d; best of %d runs;"
+              " peak memory measured with the default (Sequential) backend" %
+              (results["memory_mib"]["ours"]["mesh_mib"], os.cpu_count(), args.repeat)]
     text = "\n".join(lines) + "\n"
     print(text)
     with open(os.path.join(args.output, "bench_quality.md"), "w") as f:

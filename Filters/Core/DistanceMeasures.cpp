@@ -10,7 +10,7 @@ namespace
 {
 struct SegmentPair
 {
-  double Distance;
+  double Distance2; ///< squared
   bool Crossing;
 };
 
@@ -57,31 +57,34 @@ SegmentPair SegmentDistance(const Vec3& p, const Vec3& d1, const Vec3& q, const 
     }
   }
   const Vec3 gap = (p + s * d1) - (q + t * d2);
-  return { Norm(gap), crossing };
+  return { Norm2(gap), crossing };
 }
 } // namespace
 
 EdgeEdgeDistance MinEdgeEdgeDistance(const TetGeometry& g)
 {
   EdgeEdgeDistance best;
-  best.Distance = std::numeric_limits<double>::infinity();
+  double best2 = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 3; ++i)
   {
     const int j = 5 - i;
     const SegmentPair pair =
       SegmentDistance(g.P[kTetEdges[i][0]], g.Edge[i], g.P[kTetEdges[j][0]], g.Edge[j]);
-    double distance = pair.Distance;
+    double distance2 = pair.Distance2;
     if (pair.Crossing)
     {
-      // Eq. 5 literally: the exact line distance, more accurate than the
-      // difference of two nearly equal points.
-      distance = std::abs(g.Det) / Norm(Cross(g.Edge[i], g.Edge[j]));
+      // Eq. 5 literally: the line distance Det / |e1 x e2|, more accurate than
+      // the difference of two nearly equal points.
+      distance2 = g.Det * g.Det / Norm2(Cross(g.Edge[i], g.Edge[j]));
     }
-    if (distance < best.Distance)
+    if (distance2 < best2)
     {
-      best = { distance, i, pair.Crossing };
+      best2 = distance2;
+      best.Edge = i;
+      best.Crossing = pair.Crossing;
     }
   }
+  best.Distance = std::sqrt(best2);
   return best;
 }
 
@@ -105,7 +108,7 @@ NodeEdgeDistance MinNodeEdgeDistance(const TetGeometry& g)
         node = v[k];
       }
     }
-    const double altitude = longest > 0.0 ? Norm(g.FaceNormal[f]) / longest : 0.0;
+    const double altitude = longest > 0.0 ? g.FaceNormalLength[f] / longest : 0.0;
     if (altitude < best.Distance)
     {
       best = { altitude, node, longestEdge };
@@ -128,23 +131,16 @@ NodeFaceDistance MinNodeFaceDistance(const TetGeometry& g)
 {
   // The distance of node k to its opposite face is |Det| / |FaceNormal[k]|,
   // smallest for the face of largest area.
-  int node = 0;
-  for (int k = 1; k < 4; ++k)
-  {
-    if (Norm2(g.FaceNormal[k]) > Norm2(g.FaceNormal[node]))
-    {
-      node = k;
-    }
-  }
+  const int node = static_cast<int>(
+    std::max_element(g.FaceNormalLength, g.FaceNormalLength + 4) - g.FaceNormalLength);
   NodeFaceDistance result;
   result.Node = node;
   const Vec3& n = g.FaceNormal[node];
-  const double n2 = Norm2(n);
-  if (n2 <= 0.0)
+  if (g.FaceNormalLength[node] <= 0.0)
   {
     return result; // every face degenerate: all points on a line
   }
-  result.Distance = std::abs(g.Det) / std::sqrt(n2);
+  result.Distance = std::abs(g.Det) / g.FaceNormalLength[node];
   // Barycentric coordinates of the projection: the components along n of the
   // sub-triangle area vectors, which the out-of-plane offset does not change.
   const Vec3& x = g.P[node];

@@ -28,9 +28,9 @@ double NormalizedShapeRatio(const TetGeometry& g)
   const Vec3& c = g.Edge[2];
   const Vec3 n = g.Length2[0] * Cross(b, c) + g.Length2[1] * Cross(c, a) + g.Length2[2] * Cross(a, b);
   double area = 0.0;
-  for (const Vec3& fn : g.FaceNormal)
+  for (double length : g.FaceNormalLength)
   {
-    area += 0.5 * Norm(fn);
+    area += 0.5 * length;
   }
   const double denominator = area * Norm(n);
   if (denominator <= 0.0)
@@ -55,24 +55,52 @@ double QSNormalized(const TetGeometry& g)
   return 6.0 * std::sqrt(2.0) * g.Volume() / (lrms * lrms * lrms);
 }
 
+namespace
+{
+// Angle between the two faces on edge i = (a, b): the angle between u = c - a and
+// w = d - a projected normal to e. Scaled by |e|^2, its sine is |Det| |e| and its
+// cosine (u.w)|e|^2 - (u.e)(w.e); atan2 of the two keeps it accurate near 0 and pi.
+void DihedralSineCosine(const TetGeometry& g, int i, double& sine, double& cosine)
+{
+  const Vec3& e = g.Edge[i];
+  const int a = kTetEdges[i][0];
+  const Vec3 u = g.P[kTetEdges[5 - i][0]] - g.P[a];
+  const Vec3 w = g.P[kTetEdges[5 - i][1]] - g.P[a];
+  sine = std::abs(g.Det) * g.Length[i];
+  cosine = Dot(u, w) * g.Length2[i] - Dot(u, e) * Dot(w, e);
+}
+
+double Angle(double sine, double cosine)
+{
+  return (sine == 0.0 && cosine == 0.0) ? 0.0 : std::atan2(sine, cosine);
+}
+}
+
 void DihedralAngles(const TetGeometry& g, double angles[6])
 {
-  const double absDet = std::abs(g.Det);
   for (int i = 0; i < 6; ++i)
   {
-    // Angle between the two faces on edge e = (a, b): the angle between u = c - a and
-    // w = d - a projected normal to e. Scaled by |e|^2, its sine is |Det| |e| and its
-    // cosine (u.w)|e|^2 - (u.e)(w.e); atan2 keeps it accurate near 0 and pi.
-    const Vec3& e = g.Edge[i];
-    const int a = kTetEdges[i][0];
-    const int c = kTetEdges[5 - i][0];
-    const int d = kTetEdges[5 - i][1];
-    const Vec3 u = g.P[c] - g.P[a];
-    const Vec3 w = g.P[d] - g.P[a];
-    const double sine = absDet * g.Length[i];
-    const double cosine = Dot(u, w) * g.Length2[i] - Dot(u, e) * Dot(w, e);
-    angles[i] = (sine == 0.0 && cosine == 0.0) ? 0.0 : std::atan2(sine, cosine);
+    double sine, cosine;
+    DihedralSineCosine(g, i, sine, cosine);
+    angles[i] = Angle(sine, cosine);
   }
+}
+
+void DihedralAngleRange(const TetGeometry& g, double& minAngle, double& maxAngle)
+{
+  double sines[6], cosines[6], normalised[6];
+  for (int i = 0; i < 6; ++i)
+  {
+    DihedralSineCosine(g, i, sines[i], cosines[i]);
+    const double length = std::sqrt(sines[i] * sines[i] + cosines[i] * cosines[i]);
+    normalised[i] = length > 0.0 ? cosines[i] / length : 1.0; // degenerate: angle 0
+  }
+  // the largest cosine is the smallest angle
+  const auto [low, high] = std::minmax_element(normalised, normalised + 6);
+  const int smallest = static_cast<int>(high - normalised);
+  const int largest = static_cast<int>(low - normalised);
+  minAngle = Angle(sines[smallest], cosines[smallest]);
+  maxAngle = Angle(sines[largest], cosines[largest]);
 }
 
 double EquiangleSkew(double minDihedral, double maxDihedral)

@@ -21,6 +21,9 @@ double QSNormalized(const TetGeometry& g);
 /// Interior dihedral angle at each edge (kTetEdges order), radians in [0, pi].
 /// Computed from |V| so that an inverted tet gets the angles of its mirror image.
 void DihedralAngles(const TetGeometry& g, double angles[6]);
+/// The smallest and largest of DihedralAngles(), evaluating two arctangents
+/// instead of six (the angle is monotone in its normalised cosine).
+void DihedralAngleRange(const TetGeometry& g, double& minAngle, double& maxAngle);
 /// Eq. 4 with dihedral angles: 1 for the regular tet, 0 when flat.
 double EquiangleSkew(double minDihedral, double maxDihedral);
 } // namespace localremesh

@@ -24,6 +24,7 @@ TetGeometry::TetGeometry(const Vec3 (&p)[4])
   {
     const Vec3& a = p[kTetFaces[f][0]];
     this->FaceNormal[f] = Cross(p[kTetFaces[f][1]] - a, p[kTetFaces[f][2]] - a);
+    this->FaceNormalLength[f] = Norm(this->FaceNormal[f]);
   }
 }
 } // namespace localremesh

@@ -17,6 +17,7 @@ struct TetGeometry
   double MeanEdge;   ///< mean edge length: the unit of EE, NE, SE, NF
   double Det;        ///< det[P1-P0, P2-P0, P3-P0] = 6 V, signed
   Vec3 FaceNormal[4]; ///< outward area vector of face f, |.| = 2 * area
+  double FaceNormalLength[4]; ///< |FaceNormal[f]|
 
   explicit TetGeometry(const Vec3 (&p)[4]);
   double Volume() const { return Det / 6.0; }

@@ -14,13 +14,12 @@ TetQuality ComputeTetQuality(const Vec3 (&p)[4])
   q.QS = QS(g);
   q.QSNormalized = QSNormalized(g);
 
-  double angles[6];
-  DihedralAngles(g, angles);
-  const auto [minAngle, maxAngle] = std::minmax_element(angles, angles + 6);
-  q.EAS = EquiangleSkew(*minAngle, *maxAngle);
-  const double toDegrees = 180.0 / std::acos(-1.0);
-  q.MinDihedral = *minAngle * toDegrees;
-  q.MaxDihedral = *maxAngle * toDegrees;
+  double minAngle, maxAngle;
+  DihedralAngleRange(g, minAngle, maxAngle);
+  q.EAS = EquiangleSkew(minAngle, maxAngle);
+  const double toDegrees = 180.0 / M_PI;
+  q.MinDihedral = minAngle * toDegrees;
+  q.MaxDihedral = maxAngle * toDegrees;
 
   q.EEDetail = MinEdgeEdgeDistance(g);
   q.NEDetail = MinNodeEdgeDistance(g);
