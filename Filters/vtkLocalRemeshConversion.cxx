@@ -19,7 +19,10 @@ bool CopyPoints(vtkPointSet* input, std::vector<localremesh::Vec3>& points, std:
     if (!std::isfinite(points[i][0]) || !std::isfinite(points[i][1]) ||
       !std::isfinite(points[i][2]))
     {
-      firstBad = bad++ ? firstBad : i;
+      if (bad++ == 0)
+      {
+        firstBad = i;
+      }
     }
   }
   if (bad)

@@ -1,11 +1,10 @@
 // Makes ParaView show the DegenerateType array as named categories with fixed
 // colours, with no colour-map editing by the user. ParaView applies the
-// settings under "array_lookup_tables.<array name>" (keys are the XML names of
-// the PVLookupTable properties: IndexedLookup is the Python InterpretValuesAsCategories)
-// to the lookup table it
-// creates for an array of that name; the plugin adds them, at a priority
-// below site and user settings (so a user's own choice wins), when its
-// library is loaded - in the GUI, pvpython and pvbatch alike.
+// settings under "array_lookup_tables.<array name>" to the lookup table it
+// creates for an array of that name (keys are the XML names of PVLookupTable's
+// properties: IndexedLookup is Python's InterpretValuesAsCategories). The
+// plugin adds them when its library is loaded, in the GUI, pvpython and pvbatch
+// alike, at a priority below site and user settings so a user's choice wins.
 #include "vtkSMSettings.h"
 
 namespace
