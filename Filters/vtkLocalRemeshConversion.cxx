@@ -1,8 +1,16 @@
 #include "vtkLocalRemeshConversion.h"
 
+#include "vtkCell.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
 #include "vtkDataArray.h"
+#include "vtkGenericCell.h"
+#include "vtkNew.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
 
 #include <cmath>
 
@@ -29,6 +37,80 @@ bool CopyPoints(vtkPointSet* input, std::vector<localremesh::Vec3>& points, std:
   {
     error = std::to_string(bad) + " point(s) have NaN or infinite coordinates (the first is point " +
       std::to_string(firstBad) + "); fix the input mesh before computing its quality";
+    return false;
+  }
+  return true;
+}
+
+bool ToTetMesh(
+  vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput& out, std::string& error)
+{
+  std::vector<localremesh::Vec3> points;
+  if (!CopyPoints(input, points, error))
+  {
+    return false;
+  }
+  vtkDataArray* regions = nullptr;
+  if (regionArray && *regionArray)
+  {
+    regions = input->GetCellData()->GetArray(regionArray);
+    if (!regions || regions->GetNumberOfComponents() != 1)
+    {
+      error = std::string("the region array '") + regionArray +
+        "' is not a one-component cell array of the input";
+      return false;
+    }
+  }
+
+  std::vector<localremesh::Tet> tets;
+  out = TetMeshInput();
+  vtkNew<vtkGenericCell> cell;
+  const vtkIdType numberOfCells = input->GetNumberOfCells();
+  for (vtkIdType c = 0; c < numberOfCells; ++c)
+  {
+    const int type = input->GetCellType(c);
+    if (type == VTK_TETRA)
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      input->GetCellPoints(c, npts, pts);
+      tets.push_back({ pts[0], pts[1], pts[2], pts[3] });
+      out.CellOfTet.push_back(c);
+      if (regions)
+      {
+        out.Regions.push_back(std::llround(regions->GetComponent(c, 0)));
+      }
+      continue;
+    }
+    // Every triangle of another cell (its own faces, or itself when it is a
+    // triangle) locks the tet face it touches.
+    input->GetCell(c, cell);
+    auto addTriangle = [&out](vtkIdList* ids) {
+      if (ids->GetNumberOfIds() == 3)
+      {
+        std::array<localremesh::Index, 3> key = { ids->GetId(0), ids->GetId(1), ids->GetId(2) };
+        std::sort(key.begin(), key.end());
+        out.NonTetFaces.insert(key);
+      }
+    };
+    if (cell->GetCellDimension() == 3)
+    {
+      for (int f = 0; f < cell->GetNumberOfFaces(); ++f)
+      {
+        addTriangle(cell->GetFace(f)->GetPointIds());
+      }
+    }
+    else if (cell->GetCellDimension() == 2)
+    {
+      addTriangle(cell->GetPointIds());
+    }
+  }
+  out.Mesh = localremesh::TetMesh(std::move(points), std::move(tets));
+  const std::string problem = out.Mesh.BuildAdjacency(
+    [&out](localremesh::Index t) { return "cell " + std::to_string(out.CellOfTet[t]); });
+  if (!problem.empty())
+  {
+    error = "the tetrahedra do not form a valid mesh: " + problem;
     return false;
   }
   return true;

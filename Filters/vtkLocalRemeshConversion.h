@@ -2,18 +2,39 @@
 #ifndef vtkLocalRemeshConversion_h
 #define vtkLocalRemeshConversion_h
 
+#include "MeshLocks.h"
+#include "TetMesh.h"
 #include "Vec3.h"
+
+#include "vtkType.h"
 
 #include <string>
 #include <vector>
 
 class vtkPointSet;
+class vtkUnstructuredGrid;
 
 namespace vtkLocalRemeshConversion
 {
 /// Copies the points as doubles. Returns false and describes the problem in
 /// `error` when a coordinate is NaN or infinite.
 bool CopyPoints(vtkPointSet* input, std::vector<localremesh::Vec3>& points, std::string& error);
+
+/// The tetrahedra of a grid as a core mesh, with what the locks need.
+struct TetMeshInput
+{
+  localremesh::TetMesh Mesh;
+  std::vector<vtkIdType> CellOfTet;        ///< input cell id of each tet slot
+  std::vector<std::int64_t> Regions;       ///< per tet slot; empty without a region array
+  localremesh::FaceSet NonTetFaces;        ///< triangles of the non-tet cells
+};
+
+/// Builds the mesh and its adjacency. `regionArray` (may be null or empty) names
+/// a one-component cell array whose value changes across region interfaces.
+/// Returns false with a user-facing `error` for unusable input (NaN points, a
+/// missing region array, non-manifold or duplicate tets).
+bool ToTetMesh(
+  vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput& out, std::string& error);
 }
 
 #endif

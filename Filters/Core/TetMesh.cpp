@@ -62,8 +62,9 @@ void TetMesh::GetTetPoints(Index t, Vec3 (&p)[4]) const
   }
 }
 
-std::string TetMesh::BuildAdjacency()
+std::string TetMesh::BuildAdjacency(const std::function<std::string(Index)>& tetName)
 {
+  auto name = [&tetName](Index t) { return tetName ? tetName(t) : "tet " + std::to_string(t); };
   const Index np = this->NumberOfPoints();
   const Index nt = this->NumberOfSlots();
   this->Neighbors.assign(4 * nt, kNoIndex);
@@ -85,14 +86,14 @@ std::string TetMesh::BuildAdjacency()
     {
       if (nodes[i] < 0 || nodes[i] >= np)
       {
-        return "tet " + std::to_string(t) + " refers to node " + std::to_string(nodes[i]) +
+        return name(t) + " refers to node " + std::to_string(nodes[i]) +
           ", outside the " + std::to_string(np) + " nodes";
       }
       for (int j = i + 1; j < 4; ++j)
       {
         if (nodes[i] == nodes[j])
         {
-          return "tet " + std::to_string(t) + " repeats node " + std::to_string(nodes[i]);
+          return name(t) + " repeats node " + std::to_string(nodes[i]);
         }
       }
       this->VertexTet[nodes[i]] = t;
@@ -142,8 +143,8 @@ std::string TetMesh::BuildAdjacency()
       if (count > 2)
       {
         return "face (" + std::to_string(v) + ", " + std::to_string(it->B) + ", " +
-          std::to_string(it->C) + ") is shared by " + std::to_string(count) +
-          " tets (non-manifold or duplicate tets)";
+          std::to_string(it->C) + ") of " + name(it->TetFace / 4) + " is shared by " +
+          std::to_string(count) + " tets (non-manifold or duplicate tets)";
       }
       if (count == 2)
       {
@@ -162,8 +163,7 @@ std::string TetMesh::BuildAdjacency()
         const Index n = this->Neighbors[4 * t + f];
         if (n != kNoIndex && n == this->Neighbors[4 * t + g])
         {
-          return "tets " + std::to_string(t) + " and " + std::to_string(n) +
-            " have the same four nodes (duplicate tets)";
+          return name(t) + " and " + name(n) + " have the same four nodes (duplicate tets)";
         }
       }
     }

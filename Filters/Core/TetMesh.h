@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,8 +28,9 @@ public:
   /// Builds tet-to-tet adjacency in O(n) (faces bucketed by their smallest
   /// vertex). Returns an empty string, or what is wrong with the input
   /// (a face shared by three or more tets, an index out of range, a tet with
-  /// a repeated vertex).
-  std::string BuildAdjacency();
+  /// a repeated vertex, duplicate tets). `tetName` names a tet slot in that
+  /// message (default "tet <slot>"), so callers can speak of their own cells.
+  std::string BuildAdjacency(const std::function<std::string(Index)>& tetName = {});
 
   Index NumberOfPoints() const { return static_cast<Index>(this->Points.size()); }
   /// Slots, including free ones; iterate these and test IsAlive().

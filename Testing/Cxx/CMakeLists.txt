@@ -1,3 +1,6 @@
-add_executable(LocalRemeshFilterTests TestComputeEENEQuality.cxx)
+add_executable(LocalRemeshFilterTests TestComputeEENEQuality.cxx TestLocalRemeshConversion.cxx)
 target_link_libraries(LocalRemeshFilterTests PRIVATE LocalRemesh::Filters GTest::gtest GTest::gtest_main)
 gtest_discover_tests(LocalRemeshFilterTests TEST_PREFIX "Cxx." DISCOVERY_TIMEOUT 60)
+# the conversion header is private to the module and includes the core
+target_include_directories(LocalRemeshFilterTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+target_link_libraries(LocalRemeshFilterTests PRIVATE LocalRemeshCore)
