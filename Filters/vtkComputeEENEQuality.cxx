@@ -71,7 +71,8 @@ int vtkComputeEENEQuality::RequestData(
 
   std::vector<localremesh::Vec3> points;
   std::string error;
-  if (!vtkLocalRemeshConversion::CopyPoints(input, points, error))
+  if (!vtkLocalRemeshConversion::CopyPoints(input, points, error) ||
+    !vtkLocalRemeshConversion::CheckConnectivity(input, error))
   {
     vtkErrorMacro(<< error);
     output->Initialize();
@@ -109,7 +110,7 @@ int vtkComputeEENEQuality::RequestData(
       vtkIdType npts;
       const vtkIdType* pts;
       input->GetCellPoints(c, npts, pts, ids);
-      if (input->GetCellType(c) != VTK_TETRA || npts != 4)
+      if (input->GetCellType(c) != VTK_TETRA)
       {
         for (auto& array : measures)
         {

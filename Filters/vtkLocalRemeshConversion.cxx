@@ -1,6 +1,7 @@
 #include "vtkLocalRemeshConversion.h"
 
 #include "vtkCell.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
@@ -36,7 +37,26 @@ bool CopyPoints(vtkPointSet* input, std::vector<localremesh::Vec3>& points, std:
   if (bad)
   {
     error = std::to_string(bad) + " point(s) have NaN or infinite coordinates (the first is point " +
-      std::to_string(firstBad) + "); fix the input mesh before computing its quality";
+      std::to_string(firstBad) + "); fix the input mesh first";
+    return false;
+  }
+  return true;
+}
+
+bool CheckConnectivity(vtkUnstructuredGrid* input, std::string& error)
+{
+  vtkCellArray* cells = input->GetCells();
+  if (!cells || cells->GetNumberOfConnectivityIds() == 0)
+  {
+    return true;
+  }
+  double range[2];
+  cells->GetConnectivityArray()->GetRange(range, 0);
+  if (range[0] < 0 || range[1] >= input->GetNumberOfPoints())
+  {
+    error = "the cells refer to point ids from " + std::to_string(vtkIdType(range[0])) + " to " +
+      std::to_string(vtkIdType(range[1])) + " but the grid has " +
+      std::to_string(input->GetNumberOfPoints()) + " points";
     return false;
   }
   return true;
@@ -46,7 +66,7 @@ bool ToTetMesh(
   vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput& out, std::string& error)
 {
   std::vector<localremesh::Vec3> points;
-  if (!CopyPoints(input, points, error))
+  if (!CopyPoints(input, points, error) || !CheckConnectivity(input, error))
   {
     return false;
   }

@@ -20,6 +20,10 @@ namespace vtkLocalRemeshConversion
 /// `error` when a coordinate is NaN or infinite.
 bool CopyPoints(vtkPointSet* input, std::vector<localremesh::Vec3>& points, std::string& error);
 
+/// Every cell's point ids are ids of the grid's points; otherwise false with
+/// a description in `error` (so that no filter reads outside the points).
+bool CheckConnectivity(vtkUnstructuredGrid* input, std::string& error);
+
 /// The tetrahedra of a grid as a core mesh, with what the locks need.
 struct TetMeshInput
 {

@@ -107,6 +107,22 @@ TEST(vtkComputeEENEQuality, NonFiniteCoordinatesAreAnError)
   EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
 }
 
+TEST(vtkComputeEENEQuality, PointIdsOutOfRangeAreAnError)
+{
+  auto grid = Column(4);
+  const vtkIdType bad[4] = { 0, 1, 2, 99 };
+  grid->InsertNextCell(VTK_TETRA, 4, bad);
+  vtkNew<vtkComputeEENEQuality> filter;
+  Events events;
+  Observe(filter, events);
+  filter->SetInputData(grid);
+  filter->Update();
+  EXPECT_NE(events.Errors.find("refer to point ids from 0 to 99 but the grid has 7 points"),
+    std::string::npos)
+    << events.Errors;
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
+}
+
 TEST(vtkComputeEENEQuality, ThresholdsAreClamped)
 {
   vtkNew<vtkComputeEENEQuality> filter;
