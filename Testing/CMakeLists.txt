@@ -24,6 +24,8 @@ add_test(NAME Examples.Fig1
   COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24" "${PVPYTHON_EXECUTABLE}"
     "${PROJECT_SOURCE_DIR}/Examples/fig1_isosurfaces.py" --plugin "$<TARGET_FILE:LocalRemesh>"
     --resolution 24 --output "${CMAKE_CURRENT_BINARY_DIR}/output/fig1")
+# xvfb-run -a picks a free display racily: tests that start X take turns.
+set_tests_properties(Examples.Demo Examples.Fig1 PROPERTIES RESOURCE_LOCK xvfb)
 set_tests_properties(Examples.Demo PROPERTIES
   PASS_REGULAR_EXPRESSION "wrote .*quality\\.png"
   FAIL_REGULAR_EXPRESSION "[Dd]eprecat;ERROR"

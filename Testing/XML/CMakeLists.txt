@@ -24,5 +24,6 @@ foreach (name IN ITEMS ComputeEENEQuality)
       --exit)
   set_tests_properties(XML.${name} PROPERTIES
     FIXTURES_REQUIRED gui_mesh
+    RESOURCE_LOCK xvfb
     TIMEOUT 300)
 endforeach ()
