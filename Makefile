@@ -22,7 +22,7 @@ test: deps build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j 2
 
 demo: deps build
-	pvpython Examples/demo_quality.py --plugin $(BUILD_DIR)/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output $(BUILD_DIR)/demo
+	xvfb-run -a -n 90 -s "-screen 0 1280x1024x24" pvpython Examples/demo_quality.py --plugin $(BUILD_DIR)/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output $(BUILD_DIR)/demo
 
 bench: deps build
 	pvpython bench/bench_quality.py --plugin $(BUILD_DIR)/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output $(BUILD_DIR)/bench

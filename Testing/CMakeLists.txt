@@ -14,18 +14,19 @@ add_subdirectory(Python)
 add_subdirectory(XML)
 
 # The README's demo and the Fig. 1 example, end to end, as a person runs them.
+# Each test that starts an X server asks for its own display number (-n):
+# with -a alone, a test could pick the number of a server that is still
+# shutting down after the previous test and fail to connect.
 find_program(XVFB_RUN xvfb-run REQUIRED)
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
 add_test(NAME Examples.Demo
-  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24" "${PVPYTHON_EXECUTABLE}"
+  COMMAND "${XVFB_RUN}" -a -n 91 -s "-screen 0 1280x1024x24" "${PVPYTHON_EXECUTABLE}"
     "${PROJECT_SOURCE_DIR}/Examples/demo_quality.py" --plugin "$<TARGET_FILE:LocalRemesh>"
     --output "${CMAKE_CURRENT_BINARY_DIR}/output/demo")
 add_test(NAME Examples.Fig1
-  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24" "${PVPYTHON_EXECUTABLE}"
+  COMMAND "${XVFB_RUN}" -a -n 92 -s "-screen 0 1280x1024x24" "${PVPYTHON_EXECUTABLE}"
     "${PROJECT_SOURCE_DIR}/Examples/fig1_isosurfaces.py" --plugin "$<TARGET_FILE:LocalRemesh>"
     --resolution 24 --output "${CMAKE_CURRENT_BINARY_DIR}/output/fig1")
-# xvfb-run -a picks a free display racily: tests that start X take turns.
-set_tests_properties(Examples.Demo Examples.Fig1 PROPERTIES RESOURCE_LOCK xvfb)
 set_tests_properties(Examples.Demo PROPERTIES
   PASS_REGULAR_EXPRESSION "wrote .*quality\\.png"
   FAIL_REGULAR_EXPRESSION "[Dd]eprecat;ERROR"

@@ -15,7 +15,7 @@ set_tests_properties(XML.MakeMesh PROPERTIES FIXTURES_SETUP gui_mesh)
 foreach (name IN ITEMS ComputeEENEQuality)
   configure_file("${name}.xml.in" "${CMAKE_CURRENT_BINARY_DIR}/${name}.xml" @ONLY)
   add_test(NAME XML.${name}
-    COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+    COMMAND "${XVFB_RUN}" -a -n 93 -s "-screen 0 1280x1024x24"
       "${PARAVIEW_EXECUTABLE}" --dr
       "--plugin-search-paths=$<TARGET_FILE_DIR:LocalRemesh>" --plugins=LocalRemesh
       "--test-script=${CMAKE_CURRENT_BINARY_DIR}/${name}.xml"
@@ -24,6 +24,5 @@ foreach (name IN ITEMS ComputeEENEQuality)
       --exit)
   set_tests_properties(XML.${name} PROPERTIES
     FIXTURES_REQUIRED gui_mesh
-    RESOURCE_LOCK xvfb
     TIMEOUT 300)
 endforeach ()
