@@ -3,7 +3,12 @@
 add_library(LocalRemeshCore STATIC
   DegenerateClassification.cpp
   DistanceMeasures.cpp
+  EdgeRemoval.cpp
+  FaceRemoval.cpp
+  QualityObjective.cpp
+  Reconnection.cpp
   LockedSurface.cpp
+  MeshInvariants.cpp
   MeshLocks.cpp
   Predicates.cpp
   ShapeMeasures.cpp

@@ -103,6 +103,19 @@ void DihedralAngleRange(const TetGeometry& g, double& minAngle, double& maxAngle
   maxAngle = Angle(sines[largest], cosines[largest]);
 }
 
+double MinDihedralSine(const TetGeometry& g)
+{
+  double smallest = 1.0;
+  for (int i = 0; i < 6; ++i)
+  {
+    double sine, cosine;
+    DihedralSineCosine(g, i, sine, cosine);
+    const double length = std::sqrt(sine * sine + cosine * cosine);
+    smallest = std::min(smallest, length > 0.0 ? sine / length : 0.0);
+  }
+  return smallest;
+}
+
 double EquiangleSkew(double minDihedral, double maxDihedral)
 {
   const double pi = std::acos(-1.0);

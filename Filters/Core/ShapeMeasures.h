@@ -24,6 +24,9 @@ void DihedralAngles(const TetGeometry& g, double angles[6]);
 /// The smallest and largest of DihedralAngles(), evaluating two arctangents
 /// instead of six (the angle is monotone in its normalised cosine).
 void DihedralAngleRange(const TetGeometry& g, double& minAngle, double& maxAngle);
+/// Smallest sine of the six dihedral angles: 0 when flat (either way), 0.943
+/// for the regular tet. The usual objective of topological improvement.
+double MinDihedralSine(const TetGeometry& g);
 /// Eq. 4 with dihedral angles: 1 for the regular tet, 0 when flat.
 double EquiangleSkew(double minDihedral, double maxDihedral);
 } // namespace localremesh

@@ -20,16 +20,6 @@ int LocalIndex(const Tet& t, Index v)
   return -1;
 }
 
-struct FaceKeyHash
-{
-  std::size_t operator()(const std::array<Index, 3>& k) const
-  {
-    std::size_t h = static_cast<std::size_t>(k[0]) * 0x9E3779B97F4A7C15ULL;
-    h ^= static_cast<std::size_t>(k[1]) + 0x7F4A7C159E3779B9ULL + (h << 6) + (h >> 2);
-    h ^= static_cast<std::size_t>(k[2]) + 0x94D049BB133111EBULL + (h << 6) + (h >> 2);
-    return h;
-  }
-};
 } // namespace
 
 std::array<Index, 3> FaceKey(const Tet& t, int f)
@@ -325,17 +315,12 @@ void TetMesh::RemoveTet(Index t)
 
 std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added)
 {
-  // The cavity's outer faces and who is behind each (kNoIndex: mesh boundary).
-  struct Outer
-  {
-    Index Tet;
-    bool Used;
-  };
-  std::unordered_map<std::array<Index, 3>, Outer, FaceKeyHash> outer;
+  using Key = std::array<Index, 3>;
+  // The cavity's outer faces and the tet behind each (kNoIndex: mesh boundary).
+  std::unordered_map<Key, Index, FaceKeyHash> outer;
   auto inCavity = [&cavity](Index t) {
     return std::find(cavity.begin(), cavity.end(), t) != cavity.end();
   };
-  std::vector<Index> cavityNodes;
   for (Index t : cavity)
   {
     for (int f = 0; f < 4; ++f)
@@ -343,18 +328,42 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
       const Index n = this->Neighbors[4 * t + f];
       if (n == kNoIndex || !inCavity(n))
       {
-        outer[FaceKey(this->Tets[t], f)] = { n, false };
+        outer[FaceKey(this->Tets[t], f)] = n;
       }
     }
-    cavityNodes.insert(cavityNodes.end(), this->Tets[t].begin(), this->Tets[t].end());
   }
-  for (Index t : cavity)
+  // Check before changing anything: every face of a new tet is an outer face
+  // (once) or shared by exactly two new tets, and every outer face is covered.
+  std::unordered_map<Key, int, FaceKeyHash> uses;
+  for (const Tet& nodes : added)
   {
-    this->RemoveTet(t);
+    for (int f = 0; f < 4; ++f)
+    {
+      ++uses[FaceKey(nodes, f)];
+    }
+  }
+  for (const auto& [key, count] : uses)
+  {
+    if (count != (outer.count(key) ? 1 : 2))
+    {
+      throw std::logic_error("ReplaceTets: the new tets do not fill the cavity conformingly");
+    }
+  }
+  for (const auto& entry : outer)
+  {
+    if (!uses.count(entry.first))
+    {
+      throw std::logic_error("ReplaceTets: the new tets do not cover the cavity boundary");
+    }
   }
 
+  std::vector<Index> cavityNodes;
+  for (Index t : cavity)
+  {
+    cavityNodes.insert(cavityNodes.end(), this->Tets[t].begin(), this->Tets[t].end());
+    this->RemoveTet(t);
+  }
   std::vector<Index> slots;
-  std::unordered_map<std::array<Index, 3>, Index, FaceKeyHash> inner; // face -> 4*t+f
   for (const Tet& nodes : added)
   {
     const Index t = this->AddTet(nodes);
@@ -364,60 +373,33 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
       this->VertexTet[v] = t;
     }
   }
+  std::unordered_map<Key, Index, FaceKeyHash> inner; // face -> 4 t + f of its first new tet
   for (Index t : slots)
   {
     for (int f = 0; f < 4; ++f)
     {
-      const auto key = FaceKey(this->Tets[t], f);
+      const Key key = FaceKey(this->Tets[t], f);
       auto o = outer.find(key);
       if (o != outer.end())
       {
-        if (o->second.Used)
-        {
-          throw std::logic_error("ReplaceTets: an outer face is covered twice");
-        }
-        o->second.Used = true;
-        const Index n = o->second.Tet;
+        const Index n = o->second;
         this->Neighbors[4 * t + f] = n;
         if (n != kNoIndex)
         {
-          const Tet& nn = this->Tets[n];
           for (int g = 0; g < 4; ++g)
           {
-            if (FaceKey(nn, g) == key)
+            if (FaceKey(this->Tets[n], g) == key)
             {
               this->Neighbors[4 * n + g] = t;
             }
           }
         }
-        continue;
       }
-      auto [it, inserted] = inner.emplace(key, 4 * t + f);
-      if (!inserted)
+      else if (auto [it, first] = inner.emplace(key, 4 * t + f); !first)
       {
-        const Index other = it->second;
-        if (other == kNoIndex)
-        {
-          throw std::logic_error("ReplaceTets: an inner face is shared by three new tets");
-        }
-        this->Neighbors[4 * t + f] = other / 4;
-        this->Neighbors[other] = t;
-        it->second = kNoIndex;
+        this->Neighbors[4 * t + f] = it->second / 4;
+        this->Neighbors[it->second] = t;
       }
-    }
-  }
-  for (const auto& [key, value] : inner)
-  {
-    if (value != kNoIndex)
-    {
-      throw std::logic_error("ReplaceTets: the new tets leave an unmatched face");
-    }
-  }
-  for (const auto& [key, o] : outer)
-  {
-    if (!o.Used)
-    {
-      throw std::logic_error("ReplaceTets: the new tets do not cover the cavity boundary");
     }
   }
   for (Index v : cavityNodes)

@@ -65,7 +65,9 @@ public:
 
   /// The local edit every later stage is made of: removes the cavity tets,
   /// adds the new ones and glues them to each other and to the cavity's outer
-  /// neighbours. Returns the slots of the new tets.
+  /// neighbours. Returns the slots of the new tets. Throws std::logic_error,
+  /// leaving the mesh as it was, when the new tets do not fill the cavity
+  /// conformingly (topology only: orientation is the caller's to check).
   std::vector<Index> ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added);
   Index AddPoint(const Vec3& p);
 
@@ -87,4 +89,15 @@ private:
 
 /// Sorted node triple of face f of tet nodes t: a key for matching faces.
 std::array<Index, 3> FaceKey(const Tet& t, int f);
+using FaceKeyType = std::array<Index, 3>;
+struct FaceKeyHash
+{
+  std::size_t operator()(const FaceKeyType& k) const
+  {
+    std::size_t h = static_cast<std::size_t>(k[0]) * 0x9E3779B97F4A7C15ULL;
+    h ^= static_cast<std::size_t>(k[1]) + 0x7F4A7C159E3779B9ULL + (h << 6) + (h >> 2);
+    h ^= static_cast<std::size_t>(k[2]) + 0x94D049BB133111EBULL + (h << 6) + (h >> 2);
+    return h;
+  }
+};
 } // namespace localremesh

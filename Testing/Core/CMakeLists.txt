@@ -1,6 +1,9 @@
 add_executable(LocalRemeshCoreTests
   TestDegenerateClassification.cpp
   TestDistanceMeasures.cpp
+  TestEdgeRemoval.cpp
+  TestFaceRemoval.cpp
+  TestReconnection.cpp
   TestLockedSurface.cpp
   TestPredicates.cpp
   TestShapeMeasures.cpp

@@ -47,3 +47,48 @@ inline TetMesh KuhnCube(int n)
   return mesh;
 }
 } // namespace localremesh::fixtures
+
+#include <random>
+
+namespace localremesh::fixtures
+{
+/// KuhnCube(n) with interior nodes jittered (by up to `jitter` cell widths,
+/// keeping every tet positive) and then squashed to z' = z / 3: a mesh full of
+/// flat tets, like the paper's compressed cube.
+inline TetMesh DeformedKuhnCube(int n, double jitter, unsigned seed)
+{
+  TetMesh cube = KuhnCube(n);
+  std::vector<Vec3> points = cube.GetPoints();
+  std::vector<Tet> tets;
+  for (Index t = 0; t < cube.NumberOfSlots(); ++t)
+    tets.push_back(cube.Nodes(t));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-jitter / n, jitter / n);
+  for (Index v = 0; v < cube.NumberOfPoints(); ++v)
+  {
+    Vec3& p = points[v];
+    const bool boundary = p[0] == 0 || p[0] == 1 || p[1] == 0 || p[1] == 1 || p[2] == 0 || p[2] == 1;
+    if (boundary)
+      continue;
+    const Vec3 old = p;
+    for (int attempt = 0; attempt < 20; ++attempt)
+    {
+      p = { old[0] + u(rng), old[1] + u(rng), old[2] + u(rng) };
+      bool valid = true;
+      for (Index t : cube.VertexStar(v))
+      {
+        const Tet& k = tets[t];
+        valid = valid && Orient3D(points[k[0]], points[k[1]], points[k[2]], points[k[3]]) > 0;
+      }
+      if (valid)
+        break;
+      p = old;
+    }
+  }
+  for (Vec3& p : points)
+    p[2] /= 3.0;
+  TetMesh mesh(points, tets);
+  mesh.BuildAdjacency();
+  return mesh;
+}
+} // namespace localremesh::fixtures

@@ -1,0 +1,78 @@
+#include "EdgeRemoval.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace localremesh
+{
+double EdgeRemovalTriangleQuality(const Vec3& a, const Vec3& b, const Vec3& li, const Vec3& lj,
+  const Vec3& lk, Objective objective)
+{
+  return std::min(
+    TetObjective(objective, li, lk, lj, a), TetObjective(objective, li, lj, lk, b));
+}
+
+EdgeRemoval BestEdgeRemoval(
+  const Vec3& a, const Vec3& b, const std::vector<Vec3>& link, Objective objective)
+{
+  const int m = static_cast<int>(link.size());
+  EdgeRemoval result;
+  if (m < 3)
+  {
+    return result;
+  }
+  // best[i][k]: the best worst-quality of triangulating the sub-polygon
+  // link[i..k] closed by the segment (i, k); split[i][k] the apex j chosen.
+  const double none = std::numeric_limits<double>::infinity();
+  std::vector<double> best(m * m, none);
+  std::vector<int> split(m * m, -1);
+  for (int gap = 2; gap < m; ++gap)
+  {
+    for (int i = 0; i + gap < m; ++i)
+    {
+      const int k = i + gap;
+      double bestValue = -none;
+      for (int j = i + 1; j < k; ++j)
+      {
+        const double value = std::min({ best[i * m + j], best[j * m + k],
+          EdgeRemovalTriangleQuality(a, b, link[i], link[j], link[k], objective) });
+        if (value > bestValue)
+        {
+          bestValue = value;
+          split[i * m + k] = j;
+        }
+      }
+      best[i * m + k] = bestValue;
+    }
+  }
+  result.Quality = best[m - 1];
+  std::vector<std::array<int, 2>> stack = { { 0, m - 1 } };
+  while (!stack.empty())
+  {
+    const auto [i, k] = stack.back();
+    stack.pop_back();
+    if (k - i < 2)
+    {
+      continue;
+    }
+    const int j = split[i * m + k];
+    result.Triangles.push_back({ i, j, k });
+    stack.push_back({ i, j });
+    stack.push_back({ j, k });
+  }
+  return result;
+}
+
+std::vector<Tet> EdgeRemovalTets(
+  Index a, Index b, const std::vector<Index>& link, const EdgeRemoval& removal)
+{
+  std::vector<Tet> tets;
+  for (const auto& t : removal.Triangles)
+  {
+    const Index li = link[t[0]], lj = link[t[1]], lk = link[t[2]];
+    tets.push_back({ li, lk, lj, a });
+    tets.push_back({ li, lj, lk, b });
+  }
+  return tets;
+}
+} // namespace localremesh

@@ -1,0 +1,35 @@
+#include "QualityObjective.h"
+
+#include "Predicates.h"
+#include "ShapeMeasures.h"
+
+#include <algorithm>
+
+namespace localremesh
+{
+double TetObjective(Objective objective, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  if (Orient3D(a, b, c, d) <= 0)
+  {
+    return kInvalidTetQuality;
+  }
+  const Vec3 p[4] = { a, b, c, d };
+  const TetGeometry g(p);
+  switch (objective)
+  {
+    case Objective::SF:
+      return ShapeFactor(g);
+    case Objective::NSR:
+      return NormalizedShapeRatio(g);
+    case Objective::MinSine:
+      return MinDihedralSine(g);
+    case Objective::EAS:
+    default:
+    {
+      double low, high;
+      DihedralAngleRange(g, low, high);
+      return EquiangleSkew(low, high);
+    }
+  }
+}
+} // namespace localremesh

@@ -1,0 +1,362 @@
+#include "Reconnection.h"
+
+#include "EdgeRemoval.h"
+#include "FaceRemoval.h"
+#include "TetGeometry.h"
+
+#include <algorithm>
+#include <numeric>
+#include <unordered_set>
+
+namespace localremesh
+{
+namespace
+{
+struct EdgeKeyHash
+{
+  std::size_t operator()(const std::array<Index, 2>& k) const
+  {
+    return static_cast<std::size_t>(k[0]) * 0x9E3779B97F4A7C15ULL ^ static_cast<std::size_t>(k[1]);
+  }
+};
+
+// One candidate change: remove Cavity, add NewTets; Quality its new minimum.
+struct Change
+{
+  double Quality = kInvalidTetQuality;
+  double OldQuality = kInvalidTetQuality;
+  std::vector<Index> Cavity;
+  std::vector<Tet> NewTets;
+  int EdgeRing = 0; ///< ring size for an edge removal, 0 otherwise
+  int Faces = 0;    ///< faces for a multi-face removal
+};
+
+class Reconnector
+{
+public:
+  Reconnector(TetMesh& mesh, const MeshLocks& locks, std::vector<std::int64_t>& region,
+    std::vector<Index>& origin, const ReconnectionOptions& options)
+    : Mesh(mesh)
+    , Region(region)
+    , Origin(origin)
+    , Options(options)
+  {
+    for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+    {
+      for (int f = 0; f < 4 && mesh.IsAlive(t); ++f)
+      {
+        if (locks.IsLocked(t, f))
+        {
+          const auto key = FaceKey(mesh.Nodes(t), f);
+          this->LockedFaces.insert(key);
+          this->LockedEdges.insert({ key[0], key[1] });
+          this->LockedEdges.insert({ key[0], key[2] });
+          this->LockedEdges.insert({ key[1], key[2] });
+        }
+      }
+    }
+    this->Quality.resize(mesh.NumberOfSlots());
+    for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+    {
+      this->Quality[t] = mesh.IsAlive(t) ? this->TetQuality(mesh.Nodes(t)) : 0.0;
+    }
+  }
+
+  ReconnectionReport Run()
+  {
+    ReconnectionReport report;
+    report.EdgeRemovals.assign(this->Options.MaxRingSize + 1, 0);
+    report.FaceRemovals.assign(this->Options.MaxFaces + 1, 0);
+    this->Summarise(report.MinBefore, report.MeanBefore, report.InvertedBefore, report.BelowBefore);
+    const auto& sweep = this->Options.ThresholdSweep;
+    for (std::size_t level = 0; level < sweep.size() && !report.Aborted; ++level)
+    {
+      for (int pass = 0; pass < this->Options.MaxPassesPerThreshold; ++pass)
+      {
+        std::vector<Index> bad;
+        for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
+        {
+          if (this->Mesh.IsAlive(t) && this->Quality[t] < sweep[level])
+          {
+            bad.push_back(t);
+          }
+        }
+        std::sort(bad.begin(), bad.end(),
+          [this](Index x, Index y) { return this->Quality[x] < this->Quality[y]; });
+        std::int64_t changes = 0;
+        for (std::size_t i = 0; i < bad.size(); ++i)
+        {
+          const Index t = bad[i];
+          if (i % 256 == 0 && this->Options.Progress &&
+            !this->Options.Progress((level + double(i) / bad.size()) / sweep.size()))
+          {
+            report.Aborted = true;
+            break;
+          }
+          if (!this->Mesh.IsAlive(t) || this->Quality[t] >= sweep[level])
+          {
+            continue;
+          }
+          const Change change = this->BestChange(t);
+          if (!change.Cavity.empty())
+          {
+            this->Apply(change);
+            ++changes;
+            if (change.EdgeRing)
+            {
+              ++report.EdgeRemovals[change.EdgeRing];
+            }
+            else
+            {
+              ++report.FaceRemovals[change.Faces];
+            }
+          }
+        }
+        if (changes == 0 || report.Aborted)
+        {
+          break;
+        }
+      }
+    }
+    this->Summarise(report.MinAfter, report.MeanAfter, report.InvertedAfter, report.BelowAfter);
+    return report;
+  }
+
+private:
+  double TetQuality(const Tet& t) const
+  {
+    return TetObjective(this->Options.Quality, this->Mesh.Point(t[0]), this->Mesh.Point(t[1]),
+      this->Mesh.Point(t[2]), this->Mesh.Point(t[3]));
+  }
+
+  bool IsLockedFace(const Tet& t, int f) const { return this->LockedFaces.count(FaceKey(t, f)) > 0; }
+
+  double MinQuality(const std::vector<Index>& tets) const
+  {
+    double q = 2.0;
+    for (Index t : tets)
+    {
+      q = std::min(q, this->Quality[t]);
+    }
+    return q;
+  }
+
+  // A candidate counts when it raises its cavity's minimum by more than the
+  // minimum improvement; among those, the highest new minimum wins.
+  bool Better(double quality, double old, const Change& best) const
+  {
+    return quality > old + this->Options.MinimumImprovement && quality > best.Quality;
+  }
+
+  // The best change around tet t (Quality stays invalid when there is none).
+  Change BestChange(Index t)
+  {
+    Change best;
+    const Tet nodes = this->Mesh.Nodes(t);
+    for (const auto& e : kTetEdges)
+    {
+      Index a = nodes[e[0]], b = nodes[e[1]];
+      if (this->LockedEdges.count({ std::min(a, b), std::max(a, b) }))
+      {
+        continue; // on a locked face: boundary and interface edges stay
+      }
+      TetMesh::EdgeRing ring;
+      this->Mesh.GetEdgeRing(a, b, t, ring);
+      const int m = static_cast<int>(ring.Ring.size());
+      if (!ring.Closed || m < 3 || m > this->Options.MaxRingSize)
+      {
+        continue;
+      }
+      bool free = true;
+      for (Index r : ring.Ring)
+      {
+        free = free && this->Region[r] == this->Region[t];
+      }
+      if (!free)
+      {
+        continue;
+      }
+      std::vector<Vec3> link;
+      for (Index v : ring.Link)
+      {
+        link.push_back(this->Mesh.Point(v));
+      }
+      const EdgeRemoval removal =
+        BestEdgeRemoval(this->Mesh.Point(a), this->Mesh.Point(b), link, this->Options.Quality);
+      const double old = this->MinQuality(ring.Ring);
+      if (this->Better(removal.Quality, old, best))
+      {
+        best.Quality = removal.Quality;
+        best.OldQuality = old;
+        best.Cavity = ring.Ring;
+        best.NewTets = EdgeRemovalTets(a, b, ring.Link, removal);
+        best.EdgeRing = m;
+        best.Faces = 0;
+      }
+    }
+    if (this->Options.MultiFaceRemoval)
+    {
+      const auto removable = [this](Index s, int f) {
+        const Index n = this->Mesh.Neighbor(s, f);
+        return n != kNoIndex && this->Region[n] == this->Region[s] &&
+          !this->IsLockedFace(this->Mesh.Nodes(s), f);
+      };
+      for (int f = 0; f < 4; ++f)
+      {
+        for (Index side : { t, this->Mesh.Neighbor(t, f) })
+        {
+          // the face seen from both of its tets: u above it, or below
+          if (side == kNoIndex)
+          {
+            continue;
+          }
+          int local = f;
+          if (side != t)
+          {
+            const auto key = FaceKey(nodes, f);
+            for (int g = 0; g < 4; ++g)
+            {
+              if (FaceKey(this->Mesh.Nodes(side), g) == key)
+              {
+                local = g;
+              }
+            }
+          }
+          FaceRemoval removal = BestMultiFaceRemoval(
+            this->Mesh, side, local, this->Options.Quality, this->Options.MaxFaces, removable);
+          if (removal.Quality == kInvalidTetQuality)
+          {
+            continue;
+          }
+          const double old = this->MinQuality(removal.Cavity);
+          if (this->Better(removal.Quality, old, best))
+          {
+            best.Quality = removal.Quality;
+            best.OldQuality = old;
+            best.Cavity = std::move(removal.Cavity);
+            best.NewTets = std::move(removal.NewTets);
+            best.EdgeRing = 0;
+            best.Faces = removal.Faces;
+          }
+        }
+      }
+    }
+    return best;
+  }
+
+  void Apply(const Change& change)
+  {
+    // the old tets, to hand their data on
+    std::vector<Tet> oldTets;
+    std::vector<Index> oldOrigin;
+    for (Index t : change.Cavity)
+    {
+      oldTets.push_back(this->Mesh.Nodes(t));
+      oldOrigin.push_back(this->Origin[t]);
+    }
+    const std::int64_t region = this->Region[change.Cavity.front()];
+    const auto slots = this->Mesh.ReplaceTets(change.Cavity, change.NewTets);
+    const Index n = this->Mesh.NumberOfSlots();
+    this->Region.resize(n);
+    this->Origin.resize(n);
+    this->Quality.resize(n);
+    for (Index s : slots)
+    {
+      this->Region[s] = region;
+      this->Quality[s] = this->TetQuality(this->Mesh.Nodes(s));
+      this->Origin[s] = oldOrigin[this->Containing(oldTets, this->Centroid(this->Mesh.Nodes(s)))];
+    }
+  }
+
+  Vec3 Centroid(const Tet& t) const
+  {
+    Vec3 c = { 0, 0, 0 };
+    for (Index v : t)
+    {
+      c = c + 0.25 * this->Mesh.Point(v);
+    }
+    return c;
+  }
+
+  // The old tet that contains x: the one whose smallest barycentric coordinate
+  // of x is largest (exactly the container when there is one).
+  std::size_t Containing(const std::vector<Tet>& tets, const Vec3& x) const
+  {
+    std::size_t best = 0;
+    double bestValue = -1e300;
+    for (std::size_t i = 0; i < tets.size(); ++i)
+    {
+      Vec3 p[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        p[k] = this->Mesh.Point(tets[i][k]);
+      }
+      const TetGeometry g(p);
+      if (g.Det == 0.0)
+      {
+        continue;
+      }
+      double smallest = 1e300;
+      for (int f = 0; f < 4; ++f)
+      {
+        // barycentric coordinate of x for vertex f: its height over face f, signed
+        const Vec3& a = p[kTetFaces[f][0]];
+        smallest = std::min(smallest, -Dot(g.FaceNormal[f], x - a) / g.Det);
+      }
+      if (smallest > bestValue)
+      {
+        bestValue = smallest;
+        best = i;
+      }
+    }
+    return best;
+  }
+
+  void Summarise(double& minimum, double& mean, std::int64_t& inverted, std::vector<std::int64_t>& below) const
+  {
+    below.assign(this->Options.ThresholdSweep.size(), 0);
+    minimum = 2.0;
+    double sum = 0.0;
+    std::int64_t count = 0;
+    inverted = 0;
+    for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
+    {
+      if (!this->Mesh.IsAlive(t))
+      {
+        continue;
+      }
+      const double q = this->Quality[t];
+      minimum = std::min(minimum, q);
+      sum += q;
+      ++count;
+      inverted += q == kInvalidTetQuality;
+      for (std::size_t i = 0; i < below.size(); ++i)
+      {
+        below[i] += q < this->Options.ThresholdSweep[i];
+      }
+    }
+    mean = count ? sum / count : 0.0;
+    minimum = count ? minimum : 0.0;
+  }
+
+  TetMesh& Mesh;
+  std::vector<std::int64_t>& Region;
+  std::vector<Index>& Origin;
+  const ReconnectionOptions& Options;
+  std::vector<double> Quality;
+  std::unordered_set<FaceKeyType, FaceKeyHash> LockedFaces;
+  std::unordered_set<std::array<Index, 2>, EdgeKeyHash> LockedEdges;
+};
+} // namespace
+
+ReconnectionReport Reconnect(TetMesh& mesh, const MeshLocks& locks, std::vector<std::int64_t>& region,
+  std::vector<Index>& origin, const ReconnectionOptions& options)
+{
+  if (region.empty())
+  {
+    region.assign(mesh.NumberOfSlots(), 0);
+  }
+  Reconnector reconnector(mesh, locks, region, origin, options);
+  return reconnector.Run();
+}
+} // namespace localremesh

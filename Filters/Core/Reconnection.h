@@ -1,0 +1,46 @@
+// The reconnection stage (§2.2, §3.1): sweeps the tets whose quality is below
+// a rising threshold and replaces their neighbourhoods by better connectivity
+// (edge removal, multi-face removal), never moving or adding a node, and only
+// where the local minimum quality rises.
+#pragma once
+
+#include "MeshLocks.h"
+#include "QualityObjective.h"
+#include "TetMesh.h"
+
+#include <functional>
+#include <vector>
+
+namespace localremesh
+{
+struct ReconnectionOptions
+{
+  Objective Quality = Objective::EAS;
+  int MaxRingSize = 8;           ///< largest edge ring tried by edge removal (paper: up to 8)
+  bool MultiFaceRemoval = true;  ///< also remove sandwiched faces (2-3 flips and beyond)
+  int MaxFaces = 12;             ///< largest set of faces one multi-face removal considers
+  std::vector<double> ThresholdSweep = { 0.1, 0.2, 0.3, 0.4 }; ///< §3.1
+  double MinimumImprovement = 0.0; ///< a change must raise the local minimum by more than this
+  int MaxPassesPerThreshold = 20;
+  /// Called now and then with the fraction done; returning false aborts (the
+  /// mesh stays valid, with the changes made so far).
+  std::function<bool(double)> Progress;
+};
+
+struct ReconnectionReport
+{
+  std::vector<std::int64_t> EdgeRemovals;  ///< by ring size m (index m); m = 3 is the 3-2 flip
+  std::vector<std::int64_t> FaceRemovals;  ///< by number of faces k (index k); k = 1 is the 2-3 flip
+  std::vector<std::int64_t> BelowBefore;   ///< tets below each sweep threshold before
+  std::vector<std::int64_t> BelowAfter;    ///< ... and after
+  double MinBefore = 0, MeanBefore = 0, MinAfter = 0, MeanAfter = 0; ///< objective
+  std::int64_t InvertedBefore = 0, InvertedAfter = 0;
+  bool Aborted = false;
+};
+
+/// Tet slots of `mesh` carry `region` (may be empty) and `origin` (the input
+/// cell each tet inherits its data from); both are updated for new tets: a new
+/// tet inherits from the old tet of its cavity that contains its centroid.
+ReconnectionReport Reconnect(TetMesh& mesh, const MeshLocks& locks, std::vector<std::int64_t>& region,
+  std::vector<Index>& origin, const ReconnectionOptions& options);
+} // namespace localremesh

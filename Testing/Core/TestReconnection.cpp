@@ -1,0 +1,137 @@
+#include "MeshInvariants.h"
+#include "Reconnection.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+using namespace localremesh;
+
+namespace
+{
+struct ReconnectRun
+{
+  TetMesh Before, After;
+  ReconnectionReport Report;
+  std::vector<Index> Origin;
+};
+
+ReconnectRun Reconnected(const ReconnectionOptions& options, std::vector<std::int64_t> regions = {})
+{
+  ReconnectRun run{ fixtures::DeformedKuhnCube(6, 0.35, 5), {}, {}, {} };
+  run.After = run.Before;
+  run.Origin.resize(run.After.NumberOfSlots());
+  for (Index t = 0; t < run.After.NumberOfSlots(); ++t)
+    run.Origin[t] = t;
+  const MeshLocks locks = ComputeLocks(run.After, regions, {});
+  run.Report = Reconnect(run.After, locks, regions, run.Origin, options);
+  return run;
+}
+
+std::vector<std::int64_t> HalfRegions(const TetMesh& mesh)
+{
+  std::vector<std::int64_t> regions(mesh.NumberOfSlots());
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    double x = 0;
+    for (Index v : mesh.Nodes(t))
+      x += mesh.Point(v)[0] / 4;
+    regions[t] = x < 0.5;
+  }
+  return regions;
+}
+}
+
+TEST(Reconnection, ImprovesADeformedCubeAndKeepsEveryInvariant)
+{
+  ReconnectionOptions options;
+  const ReconnectRun run = Reconnected(options);
+  const InvariantReport check = CheckInvariants({ &run.Before, {}, {} }, { &run.After, {}, {} }, {}, false);
+  for (const auto& v : check.Violations)
+    ADD_FAILURE() << v;
+  EXPECT_EQ(check.PointsMoved, 0);
+  EXPECT_EQ(check.PointsCreated, 0);
+  EXPECT_GT(run.Report.MinAfter, run.Report.MinBefore);
+  EXPECT_GT(run.Report.MeanAfter, run.Report.MeanBefore);
+  std::int64_t flips = 0;
+  for (auto n : run.Report.EdgeRemovals)
+    flips += n;
+  for (auto n : run.Report.FaceRemovals)
+    flips += n;
+  EXPECT_GT(flips, 0);
+  EXPECT_GT(run.Report.EdgeRemovals[3], 0); // 3-2 flips
+  EXPECT_GT(run.Report.FaceRemovals[1], 0); // 2-3 flips
+  for (std::size_t i = 0; i < run.Report.BelowBefore.size(); ++i)
+    EXPECT_LE(run.Report.BelowAfter[i], run.Report.BelowBefore[i]);
+  // every tet inherits from a tet of the input
+  for (Index t = 0; t < run.After.NumberOfSlots(); ++t)
+    if (run.After.IsAlive(t))
+      EXPECT_TRUE(run.Origin[t] >= 0 && run.Origin[t] < run.Before.NumberOfSlots());
+}
+
+TEST(Reconnection, InterfacesStay)
+{
+  TetMesh probe = fixtures::DeformedKuhnCube(6, 0.35, 5);
+  const auto regions = HalfRegions(probe);
+  ReconnectionOptions options;
+  const ReconnectRun run = Reconnected(options, regions);
+  // regions of the output: the origin's region
+  std::vector<std::int64_t> after(run.After.NumberOfSlots());
+  for (Index t = 0; t < run.After.NumberOfSlots(); ++t)
+    after[t] = run.After.IsAlive(t) ? regions[run.Origin[t]] : 0;
+  const InvariantReport check =
+    CheckInvariants({ &run.Before, regions, {} }, { &run.After, after, {} }, {}, false);
+  for (const auto& v : check.Violations)
+    ADD_FAILURE() << v;
+}
+
+TEST(Reconnection, SecondRunOnlyImproves)
+{
+  ReconnectionOptions options;
+  ReconnectRun run = Reconnected(options);
+  std::vector<std::int64_t> regions;
+  const ReconnectionReport again =
+    Reconnect(run.After, ComputeLocks(run.After, {}, {}), regions, run.Origin, options);
+  EXPECT_GE(again.MinAfter, again.MinBefore);
+  EXPECT_DOUBLE_EQ(again.MinBefore, run.Report.MinAfter);
+  EXPECT_EQ(run.After.CheckAdjacency(), "");
+}
+
+TEST(Reconnection, EdgeRemovalOnlyAndRingLimit)
+{
+  ReconnectionOptions options;
+  options.MultiFaceRemoval = false;
+  options.MaxRingSize = 4;
+  const ReconnectRun run = Reconnected(options);
+  for (auto n : run.Report.FaceRemovals)
+    EXPECT_EQ(n, 0);
+  for (std::size_t m = 5; m < run.Report.EdgeRemovals.size(); ++m)
+    EXPECT_EQ(run.Report.EdgeRemovals[m], 0);
+  EXPECT_GT(run.Report.EdgeRemovals[3] + run.Report.EdgeRemovals[4], 0);
+}
+
+TEST(Reconnection, MinimumImprovementMeansFewerChanges)
+{
+  ReconnectionOptions options;
+  const ReconnectRun all = Reconnected(options);
+  options.MinimumImprovement = 0.2;
+  const ReconnectRun fewer = Reconnected(options);
+  auto total = [](const ReconnectionReport& r) {
+    std::int64_t n = 0;
+    for (auto x : r.EdgeRemovals)
+      n += x;
+    for (auto x : r.FaceRemovals)
+      n += x;
+    return n;
+  };
+  EXPECT_LT(total(fewer.Report), total(all.Report));
+}
+
+TEST(Reconnection, AbortLeavesAValidMesh)
+{
+  ReconnectionOptions options;
+  int calls = 0;
+  options.Progress = [&calls](double) { return ++calls < 2; };
+  const ReconnectRun run = Reconnected(options);
+  EXPECT_TRUE(run.Report.Aborted);
+  EXPECT_EQ(run.After.CheckAdjacency(), "");
+}
