@@ -1,5 +1,6 @@
 set(classes
-  vtkComputeEENEQuality)
+  vtkComputeEENEQuality
+  vtkReconnectDPFlips)
 
 vtk_module_add_module(LocalRemesh::Filters
   FORCE_STATIC

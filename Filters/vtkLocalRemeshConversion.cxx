@@ -6,6 +6,7 @@
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkGenericCell.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
@@ -134,5 +135,51 @@ bool ToTetMesh(
     return false;
   }
   return true;
+}
+
+void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
+  const std::vector<localremesh::Index>& origin, vtkUnstructuredGrid* output)
+{
+  const localremesh::TetMesh& mesh = in.Mesh;
+  std::vector<localremesh::Index> slotOfCell(input->GetNumberOfCells(), localremesh::kNoIndex);
+  for (std::size_t s = 0; s < in.CellOfTet.size(); ++s)
+  {
+    slotOfCell[in.CellOfTet[s]] = static_cast<localremesh::Index>(s);
+  }
+  std::vector<char> written(mesh.NumberOfSlots(), 0);
+  vtkCellData* inCD = input->GetCellData();
+  vtkCellData* outCD = output->GetCellData();
+  outCD->CopyAllocate(inCD, mesh.NumberOfTets() + input->GetNumberOfCells() - in.CellOfTet.size());
+  output->Allocate(input->GetNumberOfCells());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    const localremesh::Index s = slotOfCell[c];
+    if (s == localremesh::kNoIndex)
+    {
+      input->GetCellPoints(c, ids);
+      outCD->CopyData(inCD, c, output->InsertNextCell(input->GetCellType(c), ids));
+      continue;
+    }
+    vtkIdType npts;
+    const vtkIdType* pts;
+    input->GetCellPoints(c, npts, pts);
+    const localremesh::Tet& nodes = mesh.Nodes(s);
+    if (mesh.IsAlive(s) && std::equal(nodes.begin(), nodes.end(), pts))
+    {
+      outCD->CopyData(inCD, c, output->InsertNextCell(VTK_TETRA, 4, pts));
+      written[s] = 1;
+    }
+  }
+  for (localremesh::Index s = 0; s < mesh.NumberOfSlots(); ++s)
+  {
+    if (mesh.IsAlive(s) && !written[s])
+    {
+      const localremesh::Tet& nodes = mesh.Nodes(s);
+      const vtkIdType pts[4] = { nodes[0], nodes[1], nodes[2], nodes[3] };
+      outCD->CopyData(inCD, in.CellOfTet[origin[s]], output->InsertNextCell(VTK_TETRA, 4, pts));
+    }
+  }
+  outCD->Squeeze();
 }
 }

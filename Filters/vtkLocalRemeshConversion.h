@@ -39,6 +39,13 @@ struct TetMeshInput
 /// missing region array, non-manifold or duplicate tets).
 bool ToTetMesh(
   vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput& out, std::string& error);
+
+/// Writes the cells of `output` from the edited mesh: every non-tet cell and
+/// every tet the edit left as it was, in input order, then the new tets, which
+/// take the cell data of input cell CellOfTet[origin[slot]]. Points and point
+/// data are the caller's.
+void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
+  const std::vector<localremesh::Index>& origin, vtkUnstructuredGrid* output);
 }
 
 #endif

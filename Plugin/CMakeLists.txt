@@ -4,6 +4,7 @@ paraview_add_plugin(LocalRemesh
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
   SERVER_MANAGER_XML
     ComputeEENEQuality.xml
+    ReconnectDPFlips.xml
   UI_RESOURCES "${CMAKE_CURRENT_SOURCE_DIR}/../Icons/LocalRemeshIcons.qrc"
   SOURCES
     LocalRemeshColorSettings.cxx)

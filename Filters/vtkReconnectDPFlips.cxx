@@ -1,0 +1,157 @@
+#include "vtkReconnectDPFlips.h"
+
+#include "vtkLocalRemeshConversion.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include "Reconnection.h"
+
+#include <chrono>
+#include <numeric>
+
+vtkStandardNewMacro(vtkReconnectDPFlips);
+
+namespace
+{
+void AddCounts(vtkFieldData* fd, const char* name, const std::vector<std::int64_t>& values)
+{
+  vtkNew<vtkIdTypeArray> array;
+  array->SetName(name);
+  for (auto v : values)
+  {
+    array->InsertNextValue(v);
+  }
+  fd->AddArray(array);
+}
+
+void AddValues(vtkFieldData* fd, const char* name, std::initializer_list<const char*> components,
+  std::initializer_list<double> values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(static_cast<int>(components.size()));
+  int i = 0;
+  for (const char* c : components)
+  {
+    array->SetComponentName(i++, c);
+  }
+  array->InsertNextTuple(std::vector<double>(values).data());
+  fd->AddArray(array);
+}
+}
+
+vtkReconnectDPFlips::vtkReconnectDPFlips() = default;
+
+void vtkReconnectDPFlips::AddSweepThreshold(double value)
+{
+  this->Sweep.push_back(value);
+  this->Modified();
+}
+
+void vtkReconnectDPFlips::ClearSweepThresholds()
+{
+  if (!this->Sweep.empty())
+  {
+    this->Sweep.clear();
+    this->Modified();
+  }
+}
+
+int vtkReconnectDPFlips::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  const auto start = std::chrono::steady_clock::now();
+  if (input->GetNumberOfCells() == 0)
+  {
+    output->ShallowCopy(input);
+    return 1;
+  }
+  const bool noRegion = this->RegionArray.empty() || this->RegionArray == "(none)";
+  vtkLocalRemeshConversion::TetMeshInput in;
+  std::string error;
+  if (!vtkLocalRemeshConversion::ToTetMesh(
+        input, noRegion ? nullptr : this->RegionArray.c_str(), in, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  const localremesh::MeshLocks locks = localremesh::ComputeLocks(in.Mesh, in.Regions, in.NonTetFaces);
+  std::vector<localremesh::Index> origin(in.Mesh.NumberOfSlots());
+  std::iota(origin.begin(), origin.end(), 0);
+
+  localremesh::ReconnectionOptions options;
+  options.Quality = static_cast<localremesh::Objective>(this->Objective);
+  options.MaxRingSize = this->MaxRingSize;
+  options.MultiFaceRemoval = this->MultiFaceRemoval;
+  options.ThresholdSweep = this->Sweep;
+  options.MinimumImprovement = this->MinimumImprovement;
+  options.Progress = [this](double fraction) {
+    this->UpdateProgress(0.95 * fraction);
+    return !this->GetAbortExecute();
+  };
+  std::vector<std::int64_t> regions = in.Regions;
+  const localremesh::ReconnectionReport report =
+    localremesh::Reconnect(in.Mesh, locks, regions, origin, options);
+
+  // Same points, same point data: not one node moves.
+  output->SetPoints(input->GetPoints());
+  output->GetPointData()->ShallowCopy(input->GetPointData());
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  vtkLocalRemeshConversion::WriteCells(input, in, origin, output);
+
+  vtkFieldData* fd = output->GetFieldData();
+  AddCounts(fd, "EdgeRemovalsByRingSize", report.EdgeRemovals);
+  AddCounts(fd, "FaceRemovalsByFaceCount", report.FaceRemovals);
+  AddCounts(fd, "TetsBelowThresholdBefore", report.BelowBefore);
+  AddCounts(fd, "TetsBelowThresholdAfter", report.BelowAfter);
+  vtkNew<vtkDoubleArray> sweep, removed;
+  sweep->SetName("SweepThresholds");
+  removed->SetName("PercentRemovedBelowThreshold");
+  for (std::size_t i = 0; i < this->Sweep.size(); ++i)
+  {
+    sweep->InsertNextValue(this->Sweep[i]);
+    const auto before = report.BelowBefore[i];
+    removed->InsertNextValue(
+      before ? 100.0 * double(before - report.BelowAfter[i]) / double(before) : 0.0);
+  }
+  fd->AddArray(sweep);
+  fd->AddArray(removed);
+  AddValues(fd, "ObjectiveBefore", { "Minimum", "Mean" }, { report.MinBefore, report.MeanBefore });
+  AddValues(fd, "ObjectiveAfter", { "Minimum", "Mean" }, { report.MinAfter, report.MeanAfter });
+  AddValues(fd, "InvertedTets", { "Before", "After" },
+    { double(report.InvertedBefore), double(report.InvertedAfter) });
+  AddValues(fd, "NodeChanges", { "Moved", "Created", "Deleted" }, { 0.0, 0.0, 0.0 });
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  AddValues(fd, "ReconnectSeconds", { "Seconds" }, { seconds });
+  if (report.Aborted)
+  {
+    vtkWarningMacro("Reconnection aborted; the output has the changes made until then.");
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkReconnectDPFlips::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Objective: " << this->Objective << "\n";
+  os << indent << "MaxRingSize: " << this->MaxRingSize << "\n";
+  os << indent << "MultiFaceRemoval: " << this->MultiFaceRemoval << "\n";
+  os << indent << "SweepThresholds:";
+  for (double t : this->Sweep)
+  {
+    os << " " << t;
+  }
+  os << "\n" << indent << "MinimumImprovement: " << this->MinimumImprovement << "\n";
+  os << indent << "RegionArray: " << this->RegionArray << "\n";
+}

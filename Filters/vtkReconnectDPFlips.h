@@ -1,0 +1,82 @@
+/**
+ * @class vtkReconnectDPFlips
+ * @brief Topological improvement without moving a node (Moyle & Ventikos §2.2, §3.1).
+ *
+ * Sweeps the tets whose quality (the Objective) is below each threshold of
+ * ThresholdSweep in turn and replaces their neighbourhoods by better
+ * connectivity: Shewchuk's edge removal (dynamic programming over the
+ * triangulations of an edge's link, rings up to MaxRingSize tets) and, with
+ * MultiFaceRemoval, his multi-face removal (2-3 flips and beyond). A change is
+ * made only where the local minimum quality rises (by more than
+ * MinimumImprovement). Boundary faces, faces between regions of RegionArray
+ * and faces next to non-tet cells never change. The points are the input's,
+ * same order, bit-identical; new tets take the cell data of the old tet that
+ * contains their centroid. Field data reports the flips by kind and size and
+ * the tets below each threshold before and after.
+ */
+#ifndef vtkReconnectDPFlips_h
+#define vtkReconnectDPFlips_h
+
+#include "LocalRemeshFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+#include <string>
+#include <vector>
+
+class LOCALREMESHFILTERS_EXPORT vtkReconnectDPFlips : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkReconnectDPFlips* New();
+  vtkTypeMacro(vtkReconnectDPFlips, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ObjectiveType
+  {
+    EAS = 0,
+    SF = 1,
+    NSR = 2,
+    MIN_SINE = 3
+  };
+  vtkSetClampMacro(Objective, int, EAS, MIN_SINE);
+  vtkGetMacro(Objective, int);
+
+  vtkSetClampMacro(MaxRingSize, int, 3, 64);
+  vtkGetMacro(MaxRingSize, int);
+
+  vtkSetMacro(MultiFaceRemoval, bool);
+  vtkGetMacro(MultiFaceRemoval, bool);
+  vtkBooleanMacro(MultiFaceRemoval, bool);
+
+  ///@{
+  /// The rising thresholds of the sweep (§3.1); default 0.1 0.2 0.3 0.4.
+  void AddSweepThreshold(double value);
+  void ClearSweepThresholds();
+  int GetNumberOfSweepThresholds() const { return static_cast<int>(this->Sweep.size()); }
+  ///@}
+
+  vtkSetClampMacro(MinimumImprovement, double, 0.0, 1.0);
+  vtkGetMacro(MinimumImprovement, double);
+
+  /// Cell array whose value changes across region interfaces; empty or
+  /// "(none)" for none.
+  vtkSetStdStringFromCharMacro(RegionArray);
+  vtkGetCharFromStdStringMacro(RegionArray);
+
+protected:
+  vtkReconnectDPFlips();
+  ~vtkReconnectDPFlips() override = default;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Objective = EAS;
+  int MaxRingSize = 8;
+  bool MultiFaceRemoval = true;
+  std::vector<double> Sweep = { 0.1, 0.2, 0.3, 0.4 };
+  double MinimumImprovement = 0.0;
+  std::string RegionArray;
+
+private:
+  vtkReconnectDPFlips(const vtkReconnectDPFlips&) = delete;
+  void operator=(const vtkReconnectDPFlips&) = delete;
+};
+
+#endif
