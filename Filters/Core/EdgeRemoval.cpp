@@ -12,8 +12,8 @@ double EdgeRemovalTriangleQuality(const Vec3& a, const Vec3& b, const Vec3& li, 
     TetObjective(objective, li, lk, lj, a), TetObjective(objective, li, lj, lk, b));
 }
 
-EdgeRemoval BestEdgeRemoval(
-  const Vec3& a, const Vec3& b, const std::vector<Vec3>& link, Objective objective)
+EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3>& link,
+  Objective objective, double floor)
 {
   const int m = static_cast<int>(link.size());
   EdgeRemoval result;
@@ -34,8 +34,20 @@ EdgeRemoval BestEdgeRemoval(
       double bestValue = -none;
       for (int j = i + 1; j < k; ++j)
       {
-        const double value = std::min({ best[i * m + j], best[j * m + k],
-          EdgeRemovalTriangleQuality(a, b, link[i], link[j], link[k], objective) });
+        // the two tets over (i, j, k) are only worth evaluating when the two
+        // sub-polygons can still beat both the best split so far and the floor
+        const double sides = std::min(best[i * m + j], best[j * m + k]);
+        if (sides <= bestValue || sides <= floor)
+        {
+          if (split[i * m + k] < 0)
+          {
+            bestValue = std::max(bestValue, std::min(sides, floor));
+            split[i * m + k] = j;
+          }
+          continue;
+        }
+        const double value = std::min(
+          sides, EdgeRemovalTriangleQuality(a, b, link[i], link[j], link[k], objective));
         if (value > bestValue)
         {
           bestValue = value;

@@ -20,8 +20,11 @@ struct EdgeRemoval
 
 /// `link` is the ring of nodes around ab, ordered so that the ring tets are
 /// (a, b, link[i], link[i+1]) positively oriented (TetMesh::GetEdgeRing's order).
-EdgeRemoval BestEdgeRemoval(
-  const Vec3& a, const Vec3& b, const std::vector<Vec3>& link, Objective objective);
+/// Only results above `floor` matter to the caller: triangles that cannot lift
+/// a sub-polygon above it are not evaluated, and a Quality <= floor is only
+/// known to be <= floor. The default floor makes the result exact.
+EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3>& link,
+  Objective objective, double floor = -2.0);
 
 /// The tets replacing the ring: for triangle (i, j, k), (L_i, L_k, L_j, a) and
 /// (L_i, L_j, L_k, b).

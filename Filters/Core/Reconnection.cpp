@@ -56,9 +56,12 @@ public:
       }
     }
     this->Quality.resize(mesh.NumberOfSlots());
+    this->Clean.assign(mesh.NumberOfSlots(), 0);
+    this->LockBits.resize(mesh.NumberOfSlots());
     for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
     {
       this->Quality[t] = mesh.IsAlive(t) ? this->TetQuality(mesh.Nodes(t)) : 0.0;
+      this->LockBits[t] = mesh.IsAlive(t) ? this->ComputeLockBits(mesh.Nodes(t)) : 0;
     }
   }
 
@@ -76,7 +79,7 @@ public:
         std::vector<Index> bad;
         for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
         {
-          if (this->Mesh.IsAlive(t) && this->Quality[t] < sweep[level])
+          if (this->Mesh.IsAlive(t) && !this->Clean[t] && this->Quality[t] < sweep[level])
           {
             bad.push_back(t);
           }
@@ -93,12 +96,18 @@ public:
             report.Aborted = true;
             break;
           }
-          if (!this->Mesh.IsAlive(t) || this->Quality[t] >= sweep[level])
+          if (!this->Mesh.IsAlive(t) || this->Quality[t] >= sweep[level] || this->Clean[t])
           {
             continue;
           }
           const Change change = this->BestChange(t);
-          if (!change.Cavity.empty())
+          if (change.Cavity.empty())
+          {
+            // Whether a change helps does not depend on the threshold: t need
+            // not be looked at again until something near it changes.
+            this->Clean[t] = 1;
+          }
+          else
           {
             this->Apply(change);
             ++changes;
@@ -129,7 +138,21 @@ private:
       this->Mesh.Point(t[2]), this->Mesh.Point(t[3]));
   }
 
-  bool IsLockedFace(const Tet& t, int f) const { return this->LockedFaces.count(FaceKey(t, f)) > 0; }
+  // Bit f: face f is locked; bit 4 + e: edge e lies on a locked face.
+  std::uint16_t ComputeLockBits(const Tet& t) const
+  {
+    std::uint16_t bits = 0;
+    for (int f = 0; f < 4; ++f)
+    {
+      bits |= this->LockedFaces.count(FaceKey(t, f)) ? 1 << f : 0;
+    }
+    for (int e = 0; e < 6; ++e)
+    {
+      const Index a = t[kTetEdges[e][0]], b = t[kTetEdges[e][1]];
+      bits |= this->LockedEdges.count({ std::min(a, b), std::max(a, b) }) ? 1 << (4 + e) : 0;
+    }
+    return bits;
+  }
 
   double MinQuality(const std::vector<Index>& tets) const
   {
@@ -153,12 +176,13 @@ private:
   {
     Change best;
     const Tet nodes = this->Mesh.Nodes(t);
-    for (const auto& e : kTetEdges)
+    for (int e = 0; e < 6; ++e)
     {
-      Index a = nodes[e[0]], b = nodes[e[1]];
-      if (this->LockedEdges.count({ std::min(a, b), std::max(a, b) }))
+      const Index a = nodes[kTetEdges[e][0]], b = nodes[kTetEdges[e][1]];
+      const std::array<Index, 2> edge = { std::min(a, b), std::max(a, b) };
+      if ((this->LockBits[t] >> (4 + e) & 1) || this->NoGainEdges.count(edge))
       {
-        continue; // on a locked face: boundary and interface edges stay
+        continue; // on a locked face (boundary and interface edges stay), or known not to help
       }
       TetMesh::EdgeRing ring;
       this->Mesh.GetEdgeRing(a, b, t, ring);
@@ -181,9 +205,14 @@ private:
       {
         link.push_back(this->Mesh.Point(v));
       }
-      const EdgeRemoval removal =
-        BestEdgeRemoval(this->Mesh.Point(a), this->Mesh.Point(b), link, this->Options.Quality);
       const double old = this->MinQuality(ring.Ring);
+      const double floor = std::max(old + this->Options.MinimumImprovement, best.Quality);
+      const EdgeRemoval removal = BestEdgeRemoval(
+        this->Mesh.Point(a), this->Mesh.Point(b), link, this->Options.Quality, floor);
+      if (removal.Quality <= old + this->Options.MinimumImprovement)
+      {
+        this->NoGainEdges.insert(edge);
+      }
       if (this->Better(removal.Quality, old, best))
       {
         best.Quality = removal.Quality;
@@ -198,46 +227,28 @@ private:
     {
       const auto removable = [this](Index s, int f) {
         const Index n = this->Mesh.Neighbor(s, f);
-        return n != kNoIndex && this->Region[n] == this->Region[s] &&
-          !this->IsLockedFace(this->Mesh.Nodes(s), f);
+        return n != kNoIndex && this->Region[n] == this->Region[s] && !(this->LockBits[s] >> f & 1);
       };
+      // Each face of t once: seen from its other side, the same faces are
+      // sandwiched between the same two nodes.
       for (int f = 0; f < 4; ++f)
       {
-        for (Index side : { t, this->Mesh.Neighbor(t, f) })
+        FaceRemoval removal = BestMultiFaceRemoval(
+          this->Mesh, t, f, this->Options.Quality, this->Options.MaxFaces, removable);
+        const double old =
+          removal.Quality == kInvalidTetQuality ? 2.0 : this->MinQuality(removal.Cavity);
+        if (removal.Quality <= old + this->Options.MinimumImprovement)
         {
-          // the face seen from both of its tets: u above it, or below
-          if (side == kNoIndex)
-          {
-            continue;
-          }
-          int local = f;
-          if (side != t)
-          {
-            const auto key = FaceKey(nodes, f);
-            for (int g = 0; g < 4; ++g)
-            {
-              if (FaceKey(this->Mesh.Nodes(side), g) == key)
-              {
-                local = g;
-              }
-            }
-          }
-          FaceRemoval removal = BestMultiFaceRemoval(
-            this->Mesh, side, local, this->Options.Quality, this->Options.MaxFaces, removable);
-          if (removal.Quality == kInvalidTetQuality)
-          {
-            continue;
-          }
-          const double old = this->MinQuality(removal.Cavity);
-          if (this->Better(removal.Quality, old, best))
-          {
-            best.Quality = removal.Quality;
-            best.OldQuality = old;
-            best.Cavity = std::move(removal.Cavity);
-            best.NewTets = std::move(removal.NewTets);
-            best.EdgeRing = 0;
-            best.Faces = removal.Faces;
-          }
+          continue;
+        }
+        if (this->Better(removal.Quality, old, best))
+        {
+          best.Quality = removal.Quality;
+          best.OldQuality = old;
+          best.Cavity = std::move(removal.Cavity);
+          best.NewTets = std::move(removal.NewTets);
+          best.EdgeRing = 0;
+          best.Faces = removal.Faces;
         }
       }
     }
@@ -255,15 +266,43 @@ private:
       oldOrigin.push_back(this->Origin[t]);
     }
     const std::int64_t region = this->Region[change.Cavity.front()];
+    // The rings of the cavity's edges change: forget what was known of them.
+    for (const Tet& old : oldTets)
+    {
+      for (const auto& e : kTetEdges)
+      {
+        this->NoGainEdges.erase({ std::min(old[e[0]], old[e[1]]), std::max(old[e[0]], old[e[1]]) });
+      }
+    }
     const auto slots = this->Mesh.ReplaceTets(change.Cavity, change.NewTets);
     const Index n = this->Mesh.NumberOfSlots();
     this->Region.resize(n);
     this->Origin.resize(n);
     this->Quality.resize(n);
+    this->Clean.resize(n);
+    this->LockBits.resize(n);
+    // what is near the change may now have a change of its own
+    std::vector<Index> nodes;
+    for (Index s : slots)
+    {
+      nodes.insert(nodes.end(), this->Mesh.Nodes(s).begin(), this->Mesh.Nodes(s).end());
+    }
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    this->Mark.resize(n, 0);
+    for (Index v : nodes)
+    {
+      this->Mesh.VertexStar(v, this->Star, this->Mark);
+      for (Index near : this->Star)
+      {
+        this->Clean[near] = 0;
+      }
+    }
     for (Index s : slots)
     {
       this->Region[s] = region;
       this->Quality[s] = this->TetQuality(this->Mesh.Nodes(s));
+      this->LockBits[s] = this->ComputeLockBits(this->Mesh.Nodes(s));
       this->Origin[s] = oldOrigin[this->Containing(oldTets, this->Centroid(this->Mesh.Nodes(s)))];
     }
   }
@@ -344,8 +383,14 @@ private:
   std::vector<Index>& Origin;
   const ReconnectionOptions& Options;
   std::vector<double> Quality;
+  std::vector<std::uint16_t> LockBits; ///< per slot, see ComputeLockBits
+  std::vector<char> Clean; ///< looked at, nothing to gain, nothing near it changed since
+  std::vector<Index> Star; ///< scratch space of VertexStar
+  std::vector<char> Mark;
   std::unordered_set<FaceKeyType, FaceKeyHash> LockedFaces;
   std::unordered_set<std::array<Index, 2>, EdgeKeyHash> LockedEdges;
+  /// Edges whose removal was found not to help, until their ring changes.
+  std::unordered_set<std::array<Index, 2>, EdgeKeyHash> NoGainEdges;
 };
 } // namespace
 

@@ -57,22 +57,33 @@ double QSNormalized(const TetGeometry& g)
 
 namespace
 {
-// Angle between the two faces on edge i = (a, b): the angle between u = c - a and
-// w = d - a projected normal to e. Scaled by |e|^2, its sine is |Det| |e| and its
-// cosine (u.w)|e|^2 - (u.e)(w.e); atan2 of the two keeps it accurate near 0 and pi.
-void DihedralSineCosine(const TetGeometry& g, int i, double& sine, double& cosine)
+// The dihedral angle at edge i is between the faces opposite the two nodes of
+// edge 5 - i; with their outward area vectors n1, n2, cos = -n1.n2 / (|n1||n2|)
+// and sin = |Det| |e| / (|n1||n2|). Scaled by |n1||n2|, atan2 of the two is
+// accurate near 0 and pi, where flat tets live.
+double DihedralAngle(const TetGeometry& g, int i)
 {
-  const Vec3& e = g.Edge[i];
-  const int a = kTetEdges[i][0];
-  const Vec3 u = g.P[kTetEdges[5 - i][0]] - g.P[a];
-  const Vec3 w = g.P[kTetEdges[5 - i][1]] - g.P[a];
-  sine = std::abs(g.Det) * g.Length[i];
-  cosine = Dot(u, w) * g.Length2[i] - Dot(u, e) * Dot(w, e);
+  const Vec3& n1 = g.FaceNormal[kTetEdges[5 - i][0]];
+  const Vec3& n2 = g.FaceNormal[kTetEdges[5 - i][1]];
+  const double sine = std::abs(g.Det) * std::sqrt(g.Length2[i]);
+  const double cosine = -Dot(n1, n2);
+  return (sine == 0.0 && cosine == 0.0) ? 0.0 : std::atan2(sine, cosine);
 }
 
-double Angle(double sine, double cosine)
+// The edges of the smallest and of the largest dihedral angle, picked by their
+// cosines (a face without area counts as angle 0).
+void ExtremeDihedralEdges(const TetGeometry& g, int& smallest, int& largest)
 {
-  return (sine == 0.0 && cosine == 0.0) ? 0.0 : std::atan2(sine, cosine);
+  double cosines[6];
+  for (int i = 0; i < 6; ++i)
+  {
+    const int k = kTetEdges[5 - i][0], l = kTetEdges[5 - i][1];
+    const double scale = g.FaceNormalLength[k] * g.FaceNormalLength[l];
+    cosines[i] = scale > 0.0 ? -Dot(g.FaceNormal[k], g.FaceNormal[l]) / scale : 1.0;
+  }
+  const auto [low, high] = std::minmax_element(cosines, cosines + 6);
+  smallest = static_cast<int>(high - cosines);
+  largest = static_cast<int>(low - cosines);
 }
 }
 
@@ -80,40 +91,24 @@ void DihedralAngles(const TetGeometry& g, double angles[6])
 {
   for (int i = 0; i < 6; ++i)
   {
-    double sine, cosine;
-    DihedralSineCosine(g, i, sine, cosine);
-    angles[i] = Angle(sine, cosine);
+    angles[i] = DihedralAngle(g, i);
   }
 }
 
 void DihedralAngleRange(const TetGeometry& g, double& minAngle, double& maxAngle)
 {
-  double sines[6], cosines[6], normalised[6];
-  for (int i = 0; i < 6; ++i)
-  {
-    DihedralSineCosine(g, i, sines[i], cosines[i]);
-    const double length = std::sqrt(sines[i] * sines[i] + cosines[i] * cosines[i]);
-    normalised[i] = length > 0.0 ? cosines[i] / length : 1.0; // degenerate: angle 0
-  }
-  // the largest cosine is the smallest angle
-  const auto [low, high] = std::minmax_element(normalised, normalised + 6);
-  const int smallest = static_cast<int>(high - normalised);
-  const int largest = static_cast<int>(low - normalised);
-  minAngle = Angle(sines[smallest], cosines[smallest]);
-  maxAngle = Angle(sines[largest], cosines[largest]);
+  int smallest, largest;
+  ExtremeDihedralEdges(g, smallest, largest);
+  minAngle = DihedralAngle(g, smallest);
+  maxAngle = DihedralAngle(g, largest);
 }
 
 double MinDihedralSine(const TetGeometry& g)
 {
-  double smallest = 1.0;
-  for (int i = 0; i < 6; ++i)
-  {
-    double sine, cosine;
-    DihedralSineCosine(g, i, sine, cosine);
-    const double length = std::sqrt(sine * sine + cosine * cosine);
-    smallest = std::min(smallest, length > 0.0 ? sine / length : 0.0);
-  }
-  return smallest;
+  // the sine is smallest at the angle farthest from 90 degrees: an extreme one
+  int smallest, largest;
+  ExtremeDihedralEdges(g, smallest, largest);
+  return std::min(std::sin(DihedralAngle(g, smallest)), std::sin(DihedralAngle(g, largest)));
 }
 
 double EquiangleSkew(double minDihedral, double maxDihedral)

@@ -2,7 +2,7 @@
 
 namespace localremesh
 {
-TetGeometry::TetGeometry(const Vec3 (&p)[4])
+TetGeometry::TetGeometry(const Vec3 (&p)[4], bool edgeLengths)
 {
   for (int i = 0; i < 4; ++i)
   {
@@ -14,7 +14,7 @@ TetGeometry::TetGeometry(const Vec3 (&p)[4])
   {
     this->Edge[i] = p[kTetEdges[i][1]] - p[kTetEdges[i][0]];
     this->Length2[i] = Norm2(this->Edge[i]);
-    this->Length[i] = std::sqrt(this->Length2[i]);
+    this->Length[i] = edgeLengths ? std::sqrt(this->Length2[i]) : 0.0;
     this->SumLength2 += this->Length2[i];
     sumLength += this->Length[i];
   }

@@ -12,14 +12,16 @@ struct TetGeometry
   Vec3 P[4];
   Vec3 Edge[6];      ///< P[b] - P[a] for edge (a, b)
   double Length2[6]; ///< squared edge lengths
-  double Length[6];
+  double Length[6];  ///< edge lengths (only when constructed with edge lengths)
   double SumLength2; ///< sum of squared edge lengths (Eqs. 1, 3)
-  double MeanEdge;   ///< mean edge length: the unit of EE, NE, SE, NF
+  double MeanEdge;   ///< mean edge length: the unit of EE, NE, SE, NF (idem)
   double Det;        ///< det[P1-P0, P2-P0, P3-P0] = 6 V, signed
   Vec3 FaceNormal[4]; ///< outward area vector of face f, |.| = 2 * area
   double FaceNormalLength[4]; ///< |FaceNormal[f]|
 
-  explicit TetGeometry(const Vec3 (&p)[4]);
+  /// The six square roots of the edge lengths are skipped when
+  /// `edgeLengths` is false (the shape measures do not need them).
+  explicit TetGeometry(const Vec3 (&p)[4], bool edgeLengths = true);
   double Volume() const { return Det / 6.0; }
 };
 } // namespace localremesh

@@ -161,6 +161,36 @@ std::string TetMesh::BuildAdjacency(const std::function<std::string(Index)>& tet
   return {};
 }
 
+void TetMesh::VertexStar(Index v, std::vector<Index>& star, std::vector<char>& mark) const
+{
+  star.clear();
+  const Index start = this->VertexTet[v];
+  if (start == kNoIndex)
+  {
+    return;
+  }
+  star.push_back(start);
+  mark[start] = 1;
+  for (std::size_t i = 0; i < star.size(); ++i)
+  {
+    const Index t = star[i];
+    const int lv = LocalIndex(this->Tets[t], v);
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index n = this->Neighbors[4 * t + f];
+      if (f != lv && n != kNoIndex && !mark[n])
+      {
+        mark[n] = 1;
+        star.push_back(n);
+      }
+    }
+  }
+  for (Index t : star)
+  {
+    mark[t] = 0;
+  }
+}
+
 std::vector<Index> TetMesh::VertexStar(Index v) const
 {
   std::vector<Index> star;

@@ -49,6 +49,9 @@ public:
   Index IncidentTet(Index v) const { return this->VertexTet[v]; }
   /// All live tets that have v as a node (walk across faces around v).
   std::vector<Index> VertexStar(Index v) const;
+  /// The same into `star`, in time linear in its size: `mark` (one entry per
+  /// slot, all 0) is the caller's scratch space and is all 0 again on return.
+  void VertexStar(Index v, std::vector<Index>& star, std::vector<char>& mark) const;
 
   /// The tets around edge (a, b), in order around the edge, and the link: the
   /// ring of nodes opposite the edge (Link[i] and Link[i+1] are the other two
