@@ -94,8 +94,14 @@ int vtkReconnectDPFlips::RequestData(
   options.MultiFaceRemoval = this->MultiFaceRemoval;
   options.ThresholdSweep = this->Sweep;
   options.MinimumImprovement = this->MinimumImprovement;
-  options.Progress = [this](double fraction) {
-    this->UpdateProgress(0.95 * fraction);
+  // ParaView's progress handling is not free: report whole percents only.
+  double reported = -1.0;
+  options.Progress = [this, &reported](double fraction) {
+    if (fraction - reported >= 0.01)
+    {
+      reported = fraction;
+      this->UpdateProgress(0.95 * fraction);
+    }
     return !this->GetAbortExecute();
   };
   std::vector<std::int64_t> regions = in.Regions;

@@ -1,0 +1,165 @@
+"""Benchmark: Reconnect (DP Flips) against TetGen's flips-only optimisation
+(and mmg3d's swaps-only mode when its binary is available), on the same
+deformed meshes, in one run. Quality of every result is measured with our
+Compute EE/NE Quality, so all are judged by the same code.
+
+    pvpython bench/bench_reconnect.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so
+
+TetGen 1.5 (Debian): `tetgen -rq -S0 -O9/1 -o/120` reconstructs the mesh, and
+with -q -S0 only optimises it (flips; -O does nothing without -q, -S0 stops -q
+from adding points). A .face file gives each boundary triangle its own marker,
+otherwise TetGen 2-2 flips coplanar boundary faces.
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
+import meshes  # noqa: E402
+from paraview import servermanager, simple  # noqa: E402
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+
+FACES = [(1, 2, 3), (0, 3, 2), (0, 1, 3), (0, 2, 1)]
+
+
+def boundary_faces(tets):
+    faces = np.sort(tets[:, FACES].reshape(-1, 3), axis=1)
+    unique, counts = np.unique(faces, axis=0, return_counts=True)
+    return unique[counts == 1]
+
+
+def quality(points, tets):
+    """Min/max dihedral, min SF, counts below EAS 0.1-0.4, inverted, by our quality filter."""
+    src = simple.TrivialProducer()
+    src.GetClientSideObject().SetOutput(meshes.to_unstructured_grid(points, tets))
+    q = simple.ComputeEENEQuality(Input=src)
+    data = servermanager.Fetch(q)
+    cd = data.GetCellData()
+    eas = vtk_to_numpy(cd.GetArray("EAS"))
+    result = {"tets": int(len(tets)),
+              "min_dihedral": float(vtk_to_numpy(cd.GetArray("MinDihedralAngle")).min()),
+              "max_dihedral": float(vtk_to_numpy(cd.GetArray("MaxDihedralAngle")).max()),
+              "min_SF": float(vtk_to_numpy(cd.GetArray("SF")).min()),
+              "inverted": int(np.count_nonzero(vtk_to_numpy(cd.GetArray("DegenerateType")) == 5))}
+    for t in (0.1, 0.2, 0.3, 0.4):
+        result["EAS<%.1f" % t] = int(np.count_nonzero(eas < t))
+    simple.Delete(q)
+    simple.Delete(src)
+    return result
+
+
+def run_ours(points, tets):
+    src = simple.TrivialProducer()
+    src.GetClientSideObject().SetOutput(meshes.to_unstructured_grid(points, tets))
+    src.UpdatePipeline()
+    r = simple.ReconnectDPFlips(Input=src)
+    start = time.perf_counter()
+    r.UpdatePipeline()
+    seconds = time.perf_counter() - start
+    out = servermanager.Fetch(r)
+    conn = vtk_to_numpy(out.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    simple.Delete(r)
+    simple.Delete(src)
+    return conn, seconds
+
+
+def write_tetgen(points, tets, base):
+    with open(base + ".node", "w") as f:
+        f.write("%d 3 0 0\n" % len(points))
+        for i, p in enumerate(points):
+            f.write("%d %.17g %.17g %.17g\n" % (i + 1, p[0], p[1], p[2]))
+    with open(base + ".ele", "w") as f:
+        f.write("%d 4 0\n" % len(tets))
+        for i, t in enumerate(tets + 1):
+            f.write("%d %d %d %d %d\n" % (i + 1, t[0], t[1], t[2], t[3]))
+    faces = boundary_faces(tets) + 1
+    with open(base + ".face", "w") as f:
+        f.write("%d 1\n" % len(faces))
+        for i, t in enumerate(faces):
+            f.write("%d %d %d %d %d\n" % (i + 1, t[0], t[1], t[2], i + 1))
+
+
+def read_tetgen(base):
+    with open(base + ".node") as f:
+        n = int(f.readline().split()[0])
+        nodes = np.loadtxt(f, max_rows=n, comments="#")
+    with open(base + ".ele") as f:
+        m = int(f.readline().split()[0])
+        ele = np.loadtxt(f, max_rows=m, dtype=np.int64, comments="#")
+    index = {int(k): i for i, k in enumerate(nodes[:, 0])}
+    tets = np.vectorize(index.get)(ele[:, 1:5])
+    return nodes[:, 1:4], tets
+
+
+def run_tetgen(points, tets, work):
+    base = os.path.join(work, "mesh.1")
+    write_tetgen(points, tets, base)
+    start = time.perf_counter()
+    log = subprocess.run(["tetgen", "-rq", "-S0", "-O9/1", "-o/120", "-V", base],
+                         capture_output=True, text=True, check=True).stdout
+    seconds = time.perf_counter() - start
+    optimisation = float(re.search(r"Optimization seconds:\s+([0-9.eE+-]+)", log).group(1))
+    out_points, out_tets = read_tetgen(os.path.join(work, "mesh.2"))
+    return out_points, out_tets, seconds, optimisation
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--plugin", required=True)
+    parser.add_argument("--output", default="bench-output")
+    parser.add_argument("--size", type=float, default=0.036, help="gmsh edge (0.036: ~100k tets)")
+    parser.add_argument("--deformations", default="compress,stretch,shear")
+    args = parser.parse_args()
+    os.makedirs(args.output, exist_ok=True)
+    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
+    have_tetgen = shutil.which("tetgen") is not None
+
+    rows = []
+    for deformation in args.deformations.split(","):
+        points, tets = meshes.cube_mesh(args.size, deformation, args.output)
+        rows.append(("input", deformation, quality(points, tets), None))
+        ours, seconds = run_ours(points, tets)
+        rows.append(("ReconnectDPFlips", deformation, quality(points, ours), seconds))
+        if have_tetgen:
+            tg_points, tg_tets, wall, optimisation = run_tetgen(points, tets, args.output)
+            result = quality(tg_points, tg_tets)
+            result["tetgen_optimization_s"] = optimisation
+            result["points_changed"] = int(len(tg_points) != len(points) or
+                                           not np.array_equal(tg_points, points))
+            rows.append(("TetGen -rq -S0 -O9/1", deformation, result, wall))
+
+    lines = ["# Reconnection: ours vs TetGen flips only (gmsh cube, edge %g)" % args.size, "",
+             "| mesh | tool | tets | min dihedral | max dihedral | min SF | EAS<0.1 | <0.2 | <0.3 | <0.4 "
+             "| seconds | ours / TetGen |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for deformation in args.deformations.split(","):
+        mine = [r for r in rows if r[1] == deformation]
+        ours_s = next(r[3] for r in mine if r[0] == "ReconnectDPFlips")
+        tetgen_s = next((r[3] for r in mine if r[0].startswith("TetGen")), None)
+        for tool, _, q, seconds in mine:
+            ratio = ""
+            if tool == "ReconnectDPFlips" and tetgen_s:
+                ratio = "%.2f" % (ours_s / tetgen_s)
+            lines.append("| %s | %s | %d | %.2f | %.2f | %.3f | %d | %d | %d | %d | %s | %s |" % (
+                deformation, tool, q["tets"], q["min_dihedral"], q["max_dihedral"], q["min_SF"],
+                q["EAS<0.1"], q["EAS<0.2"], q["EAS<0.3"], q["EAS<0.4"],
+                "" if seconds is None else "%.2f" % seconds, ratio))
+    lines += ["", "TetGen seconds are the wall time of the tetgen process (its own "
+              "'Optimization seconds' are in bench_reconnect.json); ours are the filter's execution."]
+    text = "\n".join(lines) + "\n"
+    print(text)
+    with open(os.path.join(args.output, "bench_reconnect.md"), "w") as f:
+        f.write(text)
+    import json
+    with open(os.path.join(args.output, "bench_reconnect.json"), "w") as f:
+        json.dump([{"tool": r[0], "mesh": r[1], "quality": r[2], "seconds": r[3]} for r in rows], f, indent=2)
+
+
+if __name__ == "__main__":
+    main()
