@@ -21,10 +21,24 @@ Physical Volume(1) = {{v[1]}};
 """
 
 
-def gmsh_cube(size, msh_path):
-    """Unit cube tet mesh with target edge `size`; deterministic (one thread)."""
+DUCT_GEO = """
+SetFactory("OpenCASCADE");
+Box(1) = {{0, 0, 0, 4, 2, 2}};
+Sphere(2) = {{1.5, 1, 1, 0.3}};
+BooleanDifference(3) = {{ Volume{{1}}; Delete; }}{{ Volume{{2}}; Delete; }};
+Mesh.CharacteristicLengthMax = {size};
+Mesh.CharacteristicLengthMin = {size};
+Physical Volume(1) = {{3}};
+"""
+
+SPHERE_CENTRE = np.array([1.5, 1.0, 1.0])
+SPHERE_RADIUS = 0.3
+
+
+def gmsh_mesh(geo_text, msh_path):
+    """Runs gmsh (3D, one thread: deterministic) on a .geo text."""
     with tempfile.NamedTemporaryFile("w", suffix=".geo", delete=False) as geo:
-        geo.write(CUBE_GEO.format(size=size))
+        geo.write(geo_text)
     try:
         subprocess.run(["gmsh", "-3", "-nt", "1", "-format", "msh2", "-v", "1",
                         "-o", msh_path, geo.name], check=True, stdout=subprocess.DEVNULL)
@@ -97,25 +111,50 @@ def write_vtu(grid, path):
     writer.Write()
 
 
-def cube_mesh(size, deformation="none", cache_dir=None):
-    """(points, tets) of the deformed unit cube, cached as .msh in cache_dir."""
+def cached_msh(name, geo_text, cache_dir):
     cache_dir = cache_dir or tempfile.gettempdir()
     os.makedirs(cache_dir, exist_ok=True)
-    msh = os.path.join(cache_dir, "cube_%g.msh" % size)
+    msh = os.path.join(cache_dir, name)
     if not os.path.exists(msh):
-        gmsh_cube(size, msh + ".part")
+        gmsh_mesh(geo_text, msh + ".part")
         os.replace(msh + ".part", msh)
-    points, tets = read_msh2_tets(msh)
+    return read_msh2_tets(msh)
+
+
+def cube_mesh(size, deformation="none", cache_dir=None):
+    """(points, tets) of the deformed unit cube, cached as .msh in cache_dir."""
+    points, tets = cached_msh("cube_%g.msh" % size, CUBE_GEO.format(size=size), cache_dir)
     return deform(points, deformation), tets
+
+
+def sphere_in_duct(size, shift, cache_dir=None):
+    """A 4 x 2 x 2 duct around a sphere of radius 0.3 at (1.5, 1, 1), the sphere
+    moved by `shift` along the duct (the paper's Fig. 11 case). Nodes within
+    0.3 of the sphere move with it rigidly; the motion fades out (smoothly,
+    as (1 - s)^2) over the next 0.6, so the duct walls stay where they are and
+    the tets between sphere and walls are squeezed and stretched."""
+    points, tets = cached_msh("duct_%g.msh" % size, DUCT_GEO.format(size=size), cache_dir)
+    distance = np.linalg.norm(points - SPHERE_CENTRE, axis=1)
+    s = np.clip((distance - SPHERE_RADIUS - 0.3) / 0.6, 0.0, 1.0)
+    moved = points.copy()
+    moved[:, 0] += shift * (1.0 - s) ** 2
+    return moved, tets
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--size", type=float, default=0.1, help="target edge length")
-    parser.add_argument("--deform", default="none", choices=["none", "stretch", "compress", "shear"])
+    parser.add_argument("--deform", default="none",
+                        choices=["none", "stretch", "compress", "shear", "sphere"],
+                        help="a deformation of the unit cube, or 'sphere': the sphere in a duct, moved")
+    parser.add_argument("--shift", type=float, default=0.25, help="sphere motion (with --deform sphere)")
     parser.add_argument("-o", "--output", required=True, help=".vtu file to write")
     args = parser.parse_args()
-    points, tets = cube_mesh(args.size, args.deform, os.path.dirname(os.path.abspath(args.output)))
+    folder = os.path.dirname(os.path.abspath(args.output))
+    if args.deform == "sphere":
+        points, tets = sphere_in_duct(args.size, args.shift, folder)
+    else:
+        points, tets = cube_mesh(args.size, args.deform, folder)
     write_vtu(to_unstructured_grid(points, tets), args.output)
     print("%s: %d nodes, %d tets" % (args.output, len(points), len(tets)))
 

@@ -1,5 +1,6 @@
 set(classes
   vtkComputeEENEQuality
+  vtkCheckMeshInvariants
   vtkReconnectDPFlips)
 
 vtk_module_add_module(LocalRemesh::Filters

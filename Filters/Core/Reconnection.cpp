@@ -401,7 +401,24 @@ ReconnectionReport Reconnect(TetMesh& mesh, const MeshLocks& locks, std::vector<
   {
     region.assign(mesh.NumberOfSlots(), 0);
   }
+  const TetMesh input = mesh; // nodes never move: the same domain, for locating
   Reconnector reconnector(mesh, locks, region, origin, options);
-  return reconnector.Run();
+  const ReconnectionReport report = reconnector.Run();
+  // A chain of changes hands data on tet by tet; make each new tet's origin
+  // the input tet under its centroid.
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    if (!mesh.IsAlive(t) || (t < input.NumberOfSlots() && mesh.Nodes(t) == input.Nodes(t)))
+    {
+      continue;
+    }
+    Vec3 centroid = { 0, 0, 0 };
+    for (Index v : mesh.Nodes(t))
+    {
+      centroid = centroid + 0.25 * mesh.Point(v);
+    }
+    origin[t] = input.Locate(centroid, origin[t]);
+  }
+  return report;
 }
 } // namespace localremesh

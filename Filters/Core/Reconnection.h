@@ -39,8 +39,9 @@ struct ReconnectionReport
 };
 
 /// Tet slots of `mesh` carry `region` (may be empty) and `origin` (the input
-/// cell each tet inherits its data from); both are updated for new tets: a new
-/// tet inherits from the old tet of its cavity that contains its centroid.
+/// tet slot each tet inherits its data from); both are updated for new tets: a
+/// new tet inherits from the input tet that contains its centroid (located at
+/// the end by a walk in the input mesh, from the cavity tet that contained it).
 ReconnectionReport Reconnect(TetMesh& mesh, const MeshLocks& locks, std::vector<std::int64_t>& region,
   std::vector<Index>& origin, const ReconnectionOptions& options);
 } // namespace localremesh

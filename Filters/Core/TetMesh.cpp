@@ -308,6 +308,36 @@ bool TetMesh::GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const
   return true;
 }
 
+Index TetMesh::Locate(const Vec3& x, Index start) const
+{
+  Index t = start;
+  for (int step = 0; step < 10000; ++step)
+  {
+    const Tet& n = this->Tets[t];
+    const Vec3& p0 = this->Points[n[0]];
+    const Vec3 e1 = this->Points[n[1]] - p0, e2 = this->Points[n[2]] - p0, e3 = this->Points[n[3]] - p0;
+    const double det = Dot(e1, Cross(e2, e3));
+    if (det == 0.0)
+    {
+      return t;
+    }
+    // barycentric coordinates of x; leave through the face of the most negative
+    const Vec3 d = x - p0;
+    const double l1 = Dot(d, Cross(e2, e3)) / det;
+    const double l2 = Dot(e1, Cross(d, e3)) / det;
+    const double l3 = Dot(e1, Cross(e2, d)) / det;
+    const double lambda[4] = { 1.0 - l1 - l2 - l3, l1, l2, l3 };
+    const int f = static_cast<int>(std::min_element(lambda, lambda + 4) - lambda);
+    const Index next = this->Neighbors[4 * t + f];
+    if (lambda[f] >= -1e-12 || next == kNoIndex)
+    {
+      return t;
+    }
+    t = next;
+  }
+  return t;
+}
+
 Index TetMesh::AddPoint(const Vec3& p)
 {
   this->Points.push_back(p);

@@ -66,6 +66,12 @@ public:
   /// `seed` is any live tet with both a and b; returns false when it has not.
   bool GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const;
 
+  /// The live tet containing x, walking across faces from `start` towards x
+  /// (floating-point barycentric coordinates; the walk stops at the mesh
+  /// boundary, or after a bounded number of steps where inverted tets make it
+  /// cycle, at the tet it reached).
+  Index Locate(const Vec3& x, Index start) const;
+
   /// The local edit every later stage is made of: removes the cavity tets,
   /// adds the new ones and glues them to each other and to the cavity's outer
   /// neighbours. Returns the slots of the new tets. Throws std::logic_error,

@@ -32,6 +32,13 @@ def producer(grid):
     return source
 
 
+def meshes_boundary_faces(tets):
+    """Faces (node triples) that belong to one tet only."""
+    faces = np.sort(tets[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
+    unique, count = np.unique(faces, axis=0, return_counts=True)
+    return unique[count == 1]
+
+
 def fetch(proxy):
     proxy.UpdatePipeline()
     return servermanager.Fetch(proxy)

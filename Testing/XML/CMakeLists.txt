@@ -12,10 +12,11 @@ add_test(NAME XML.MakeMesh
     --size 0.1 --deform compress -o "${GUI_MESH}")
 set_tests_properties(XML.MakeMesh PROPERTIES FIXTURES_SETUP gui_mesh)
 
-foreach (name IN ITEMS ComputeEENEQuality)
+set(display 93)
+foreach (name IN ITEMS ComputeEENEQuality ReconnectDPFlips)
   configure_file("${name}.xml.in" "${CMAKE_CURRENT_BINARY_DIR}/${name}.xml" @ONLY)
   add_test(NAME XML.${name}
-    COMMAND "${XVFB_RUN}" -a -n 93 -s "-screen 0 1280x1024x24"
+    COMMAND "${XVFB_RUN}" -a -n ${display} -s "-screen 0 1280x1024x24"
       "${PARAVIEW_EXECUTABLE}" --dr
       "--plugin-search-paths=$<TARGET_FILE_DIR:LocalRemesh>" --plugins=LocalRemesh
       "--test-script=${CMAKE_CURRENT_BINARY_DIR}/${name}.xml"
@@ -25,4 +26,5 @@ foreach (name IN ITEMS ComputeEENEQuality)
   set_tests_properties(XML.${name} PROPERTIES
     FIXTURES_REQUIRED gui_mesh
     TIMEOUT 300)
+  math(EXPR display "${display} + 1")
 endforeach ()

@@ -1,0 +1,146 @@
+#include "vtkCheckMeshInvariants.h"
+
+#include "vtkLocalRemeshConversion.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include "MeshInvariants.h"
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkCheckMeshInvariants);
+
+vtkCheckMeshInvariants::vtkCheckMeshInvariants()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+namespace
+{
+// Arrays of `from` (point or cell data) that `to` lacks.
+void MissingArrays(vtkFieldData* from, vtkFieldData* to, const char* where, std::vector<std::string>& out)
+{
+  for (int i = 0; i < from->GetNumberOfArrays(); ++i)
+  {
+    const char* name = from->GetAbstractArray(i)->GetName();
+    if (name && !to->GetAbstractArray(name))
+    {
+      out.push_back(std::string(where) + " array '" + name + "' is missing");
+    }
+  }
+}
+}
+
+int vtkCheckMeshInvariants::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* before = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* after = vtkUnstructuredGrid::GetData(inputVector[1]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  if (!before || !after)
+  {
+    vtkErrorMacro("Check Mesh Invariants needs the stage's input and its output.");
+    return 0;
+  }
+  output->ShallowCopy(after);
+
+  const char* region = this->RegionArray.empty() || this->RegionArray == "(none)"
+    ? nullptr
+    : this->RegionArray.c_str();
+  vtkLocalRemeshConversion::TetMeshInput in, out;
+  std::string error;
+  std::vector<std::string> violations;
+  if (!vtkLocalRemeshConversion::ToTetMesh(before, region, in, error))
+  {
+    vtkErrorMacro("The original mesh cannot be checked: " << error);
+    return 0;
+  }
+  localremesh::InvariantReport report;
+  if (!vtkLocalRemeshConversion::ToTetMesh(after, region, out, error))
+  {
+    violations.push_back("result: " + error);
+  }
+  else
+  {
+    std::vector<localremesh::Index> original;
+    vtkDataArray* ids = this->OriginalPointIdArray.empty()
+      ? nullptr
+      : after->GetPointData()->GetArray(this->OriginalPointIdArray.c_str());
+    if (ids)
+    {
+      original.resize(after->GetNumberOfPoints());
+      for (vtkIdType i = 0; i < after->GetNumberOfPoints(); ++i)
+      {
+        original[i] = static_cast<localremesh::Index>(ids->GetComponent(i, 0));
+      }
+    }
+    report = localremesh::CheckInvariants({ &in.Mesh, in.Regions, in.NonTetFaces },
+      { &out.Mesh, out.Regions, out.NonTetFaces }, original, this->AllowMovedNodes,
+      this->VolumeTolerance);
+    violations.insert(violations.end(), report.Violations.begin(), report.Violations.end());
+  }
+  MissingArrays(before->GetPointData(), after->GetPointData(), "point", violations);
+  MissingArrays(before->GetCellData(), after->GetCellData(), "cell", violations);
+
+  vtkFieldData* fd = output->GetFieldData();
+  vtkNew<vtkIntArray> passed;
+  passed->SetName("InvariantsPassed");
+  passed->InsertNextValue(violations.empty() ? 1 : 0);
+  fd->AddArray(passed);
+  vtkNew<vtkStringArray> text;
+  text->SetName("InvariantViolations");
+  for (const auto& v : violations)
+  {
+    text->InsertNextValue(v);
+  }
+  fd->AddArray(text);
+  auto add = [fd](const char* name, std::initializer_list<const char*> components,
+               std::initializer_list<double> values) {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name);
+    array->SetNumberOfComponents(static_cast<int>(components.size()));
+    int i = 0;
+    for (const char* c : components)
+    {
+      array->SetComponentName(i++, c);
+    }
+    array->InsertNextTuple(std::vector<double>(values).data());
+    fd->AddArray(array);
+  };
+  add("NodeChanges", { "Kept", "Moved", "Created", "Deleted" },
+    { double(report.PointsKept), double(report.PointsMoved), double(report.PointsCreated),
+      double(report.PointsDeleted) });
+  add("Volume", { "Before", "After" }, { report.VolumeBefore, report.VolumeAfter });
+  add("InvertedTets", { "Before", "After" },
+    { double(report.InvertedBefore), double(report.InvertedAfter) });
+  if (!violations.empty())
+  {
+    std::ostringstream message;
+    message << violations.size() << " invariant(s) violated:";
+    for (const auto& v : violations)
+    {
+      message << "\n  " << v;
+    }
+    vtkWarningMacro(<< message.str());
+  }
+  return 1;
+}
+
+void vtkCheckMeshInvariants::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RegionArray: " << this->RegionArray << "\n";
+  os << indent << "OriginalPointIdArray: " << this->OriginalPointIdArray << "\n";
+  os << indent << "AllowMovedNodes: " << this->AllowMovedNodes << "\n";
+  os << indent << "VolumeTolerance: " << this->VolumeTolerance << "\n";
+}
