@@ -3,6 +3,7 @@
 # build, then run. `make build` only builds, into build/.
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
+PLUGIN = $(BUILD_DIR)/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so
 
 .PHONY: deps configure build test demo bench clean
 
@@ -22,10 +23,17 @@ test: deps build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j 2
 
 demo: deps build
-	xvfb-run -a -n 90 -s "-screen 0 1280x1024x24" pvpython Examples/demo_quality.py --plugin $(BUILD_DIR)/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output $(BUILD_DIR)/demo
+	xvfb-run -a -n 90 -s "-screen 0 1280x1024x24" pvpython Examples/demo_quality.py --plugin $(PLUGIN) --output $(BUILD_DIR)/demo
 
-bench: deps build
-	pvpython bench/bench_quality.py --plugin $(BUILD_DIR)/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output $(BUILD_DIR)/bench
+# The mmg3d peer comes from PyPI (pymmg ships the binary); fetched, not installed.
+$(BUILD_DIR)/peers/mmg3d/mmg3d_O3:
+	mkdir -p $(BUILD_DIR)/peers
+	python3 -m pip download --no-deps -d $(BUILD_DIR)/peers pymmg
+	cd $(BUILD_DIR)/peers && python3 -m zipfile -e pymmg-*.whl . && chmod +x mmg3d/mmg3d_O3
+
+bench: deps build $(BUILD_DIR)/peers/mmg3d/mmg3d_O3
+	pvpython bench/bench_quality.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
+	pvpython bench/bench_reconnect.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -9,6 +9,7 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkSMPTools.h"
 #include "vtkUnstructuredGrid.h"
 
 #include "Reconnection.h"
@@ -103,6 +104,14 @@ int vtkReconnectDPFlips::RequestData(
       this->UpdateProgress(0.95 * fraction);
     }
     return !this->GetAbortExecute();
+  };
+  // Candidate changes are searched for in parallel with the SMP backend the
+  // user chose; the result is the same for any backend.
+  options.ParallelFor = [](std::int64_t n,
+                          const std::function<void(std::int64_t, std::int64_t)>& body) {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&body](vtkIdType begin, vtkIdType end) {
+      body(begin, end);
+    });
   };
   std::vector<std::int64_t> regions = in.Regions;
   const localremesh::ReconnectionReport report =

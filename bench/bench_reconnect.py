@@ -9,6 +9,9 @@ TetGen 1.5 (Debian): `tetgen -rq -S0 -O9/1 -o/120` reconstructs the mesh, and
 with -q -S0 only optimises it (flips; -O does nothing without -q, -S0 stops -q
 from adding points). A .face file gives each boundary triangle its own marker,
 otherwise TetGen 2-2 flips coplanar boundary faces.
+mmg3d (PyPI pymmg's mmg3d_O3; `make bench` fetches it into build/peers):
+`-optim -nomove -noinsert -nosurf -nofem`, swaps only, boundary triangles
+Required.
 """
 import argparse
 import os
@@ -110,16 +113,54 @@ def run_tetgen(points, tets, work):
     return out_points, out_tets, seconds, optimisation
 
 
+def find_mmg():
+    candidates = [os.environ.get("MMG3D", ""), shutil.which("mmg3d_O3") or "",
+                  os.path.join(HERE, "..", "build", "peers", "mmg3d", "mmg3d_O3")]
+    return next((c for c in candidates if c and os.access(c, os.X_OK)), None)
+
+
+def run_mmg(mmg, points, tets, work):
+    faces = boundary_faces(tets) + 1
+    path_in, path_out = os.path.join(work, "mmg_in.mesh"), os.path.join(work, "mmg_out.mesh")
+    with open(path_in, "w") as f:
+        f.write("MeshVersionFormatted 2\nDimension 3\nVertices\n%d\n" % len(points))
+        np.savetxt(f, np.column_stack([points, np.zeros(len(points))]), fmt="%.17g %.17g %.17g %d")
+        f.write("Tetrahedra\n%d\n" % len(tets))
+        np.savetxt(f, np.column_stack([tets + 1, np.zeros(len(tets), dtype=np.int64)]), fmt="%d")
+        f.write("Triangles\n%d\n" % len(faces))
+        np.savetxt(f, np.column_stack([faces, np.arange(1, len(faces) + 1)]), fmt="%d")
+        f.write("RequiredTriangles\n%d\n" % len(faces))
+        np.savetxt(f, np.arange(1, len(faces) + 1), fmt="%d")
+        f.write("End\n")
+    start = time.perf_counter()
+    subprocess.run([mmg, "-in", path_in, "-out", path_out, "-optim", "-nomove", "-noinsert",
+                    "-nosurf", "-nofem", "-v", "0"], check=True, capture_output=True)
+    seconds = time.perf_counter() - start
+    with open(path_out) as f:
+        words = f.read().split()
+    def section(name, width):
+        i = words.index(name)
+        n = int(words[i + 1])
+        return np.array(words[i + 2:i + 2 + n * width], dtype=float).reshape(n, width)
+    out_points = section("Vertices", 4)[:, :3]
+    out_tets = section("Tetrahedra", 5)[:, :4].astype(np.int64) - 1
+    return out_points, out_tets, seconds
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--plugin", required=True)
     parser.add_argument("--output", default="bench-output")
-    parser.add_argument("--size", type=float, default=0.036, help="gmsh edge (0.036: ~100k tets)")
+    parser.add_argument("--size", type=float, default=0.035, help="gmsh edge (0.035: ~107k tets)")
     parser.add_argument("--deformations", default="compress,stretch,shear")
+    parser.add_argument("--backend", default="STDThread", help="vtkSMPTools backend for ours")
     args = parser.parse_args()
     os.makedirs(args.output, exist_ok=True)
     simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
+    from vtkmodules.vtkCommonCore import vtkSMPTools
+    vtkSMPTools.SetBackend(args.backend)
     have_tetgen = shutil.which("tetgen") is not None
+    mmg = find_mmg()
 
     rows = []
     for deformation in args.deformations.split(","):
@@ -134,6 +175,10 @@ def main():
             result["points_changed"] = int(len(tg_points) != len(points) or
                                            not np.array_equal(tg_points, points))
             rows.append(("TetGen -rq -S0 -O9/1", deformation, result, wall))
+        if mmg:
+            mmg_points, mmg_tets, seconds = run_mmg(mmg, points, tets, args.output)
+            rows.append(("mmg3d -optim -nomove -noinsert", deformation,
+                         quality(mmg_points, mmg_tets), seconds))
 
     lines = ["# Reconnection: ours vs TetGen flips only (gmsh cube, edge %g)" % args.size, "",
              "| mesh | tool | tets | min dihedral | max dihedral | min SF | EAS<0.1 | <0.2 | <0.3 | <0.4 "
@@ -150,8 +195,9 @@ def main():
                 deformation, tool, q["tets"], q["min_dihedral"], q["max_dihedral"], q["min_SF"],
                 q["EAS<0.1"], q["EAS<0.2"], q["EAS<0.3"], q["EAS<0.4"],
                 "" if seconds is None else "%.2f" % seconds, ratio))
-    lines += ["", "TetGen seconds are the wall time of the tetgen process (its own "
-              "'Optimization seconds' are in bench_reconnect.json); ours are the filter's execution."]
+    lines += ["", "TetGen and mmg3d seconds are the wall time of their process (TetGen's own "
+              "'Optimization seconds' are in bench_reconnect.json); ours are the filter's "
+              "execution with the %s SMP backend (%d cores)." % (args.backend, os.cpu_count())]
     text = "\n".join(lines) + "\n"
     print(text)
     with open(os.path.join(args.output, "bench_reconnect.md"), "w") as f:

@@ -12,6 +12,8 @@ namespace localremesh
 {
 namespace
 {
+constexpr std::size_t kBatch = 256; ///< tets looked at together (in parallel)
+
 struct EdgeKeyHash
 {
   std::size_t operator()(const std::array<Index, 2>& k) const
@@ -29,6 +31,8 @@ struct Change
   std::vector<Tet> NewTets;
   int EdgeRing = 0; ///< ring size for an edge removal, 0 otherwise
   int Faces = 0;    ///< faces for a multi-face removal
+  std::vector<Tet> CavityNodes; ///< the cavity as it was when the change was found
+  std::vector<std::array<Index, 2>> NoGain; ///< edges whose removal was found not to help
 };
 
 class Reconnector
@@ -86,39 +90,62 @@ public:
         }
         std::sort(bad.begin(), bad.end(),
           [this](Index x, Index y) { return this->Quality[x] < this->Quality[y]; });
+        // Batches: the best change around each tet of a batch is found in
+        // parallel on the unchanged mesh, then the changes are made in order,
+        // each only if an earlier one did not touch its cavity (the tet is then
+        // looked at again in the next pass). Batches make the result the same
+        // for every number of threads.
         std::int64_t changes = 0;
-        for (std::size_t i = 0; i < bad.size(); ++i)
+        std::vector<Index> todo;
+        std::vector<Change> found;
+        for (std::size_t first = 0; first < bad.size() && !report.Aborted; first += kBatch)
         {
-          const Index t = bad[i];
-          if (i % 256 == 0 && this->Options.Progress &&
-            !this->Options.Progress((level + double(i) / bad.size()) / sweep.size()))
+          if (this->Options.Progress &&
+            !this->Options.Progress((level + double(first) / bad.size()) / sweep.size()))
           {
             report.Aborted = true;
             break;
           }
-          if (!this->Mesh.IsAlive(t) || this->Quality[t] >= sweep[level] || this->Clean[t])
+          todo.clear();
+          for (std::size_t i = first; i < std::min(bad.size(), first + kBatch); ++i)
           {
-            continue;
+            const Index t = bad[i];
+            if (this->Mesh.IsAlive(t) && this->Quality[t] < sweep[level] && !this->Clean[t])
+            {
+              todo.push_back(t);
+            }
           }
-          const Change change = this->BestChange(t);
-          if (change.Cavity.empty())
+          found.assign(todo.size(), Change());
+          const auto evaluate = [&](std::int64_t begin, std::int64_t end) {
+            for (std::int64_t k = begin; k < end; ++k)
+            {
+              found[k] = this->BestChange(todo[k]);
+            }
+          };
+          if (this->Options.ParallelFor)
           {
-            // Whether a change helps does not depend on the threshold: t need
-            // not be looked at again until something near it changes.
-            this->Clean[t] = 1;
+            this->Options.ParallelFor(static_cast<std::int64_t>(todo.size()), evaluate);
           }
           else
           {
+            evaluate(0, static_cast<std::int64_t>(todo.size()));
+          }
+          for (std::size_t k = 0; k < todo.size(); ++k)
+          {
+            this->NoGainEdges.insert(found[k].NoGain.begin(), found[k].NoGain.end());
+            // Whether a change helps does not depend on the threshold: a tet
+            // need not be looked at again until something near it changes.
+            this->Clean[todo[k]] = found[k].Cavity.empty();
+          }
+          for (const Change& change : found)
+          {
+            if (change.Cavity.empty() || !this->Intact(change))
+            {
+              continue;
+            }
             this->Apply(change);
             ++changes;
-            if (change.EdgeRing)
-            {
-              ++report.EdgeRemovals[change.EdgeRing];
-            }
-            else
-            {
-              ++report.FaceRemovals[change.Faces];
-            }
+            ++(change.EdgeRing ? report.EdgeRemovals[change.EdgeRing] : report.FaceRemovals[change.Faces]);
           }
         }
         if (changes == 0 || report.Aborted)
@@ -171,8 +198,23 @@ private:
     return quality > old + this->Options.MinimumImprovement && quality > best.Quality;
   }
 
-  // The best change around tet t (Quality stays invalid when there is none).
-  Change BestChange(Index t)
+  // The cavity of a change found earlier is still as it was.
+  bool Intact(const Change& change) const
+  {
+    for (std::size_t i = 0; i < change.Cavity.size(); ++i)
+    {
+      const Index t = change.Cavity[i];
+      if (!this->Mesh.IsAlive(t) || this->Mesh.Nodes(t) != change.CavityNodes[i])
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // The best change around tet t (no Cavity when there is none). Reads the
+  // mesh only, so that tets can be looked at in parallel.
+  Change BestChange(Index t) const
   {
     Change best;
     const Tet nodes = this->Mesh.Nodes(t);
@@ -211,7 +253,7 @@ private:
         this->Mesh.Point(a), this->Mesh.Point(b), link, this->Options.Quality, floor);
       if (removal.Quality <= old + this->Options.MinimumImprovement)
       {
-        this->NoGainEdges.insert(edge);
+        best.NoGain.push_back(edge);
       }
       if (this->Better(removal.Quality, old, best))
       {
@@ -251,6 +293,10 @@ private:
           best.Faces = removal.Faces;
         }
       }
+    }
+    for (Index c : best.Cavity)
+    {
+      best.CavityNodes.push_back(this->Mesh.Nodes(c));
     }
     return best;
   }

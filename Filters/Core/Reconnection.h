@@ -25,6 +25,10 @@ struct ReconnectionOptions
   /// Called now and then with the fraction done; returning false aborts (the
   /// mesh stays valid, with the changes made so far).
   std::function<bool(double)> Progress;
+  /// Runs body(begin, end) over [0, n), possibly in parallel (the VTK filter
+  /// passes vtkSMPTools::For); unset: one call. The result does not depend on it.
+  std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>
+    ParallelFor;
 };
 
 struct ReconnectionReport

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 using namespace localremesh;
 
 namespace
@@ -134,4 +136,26 @@ TEST(Reconnection, AbortLeavesAValidMesh)
   const ReconnectRun run = Reconnected(options);
   EXPECT_TRUE(run.Report.Aborted);
   EXPECT_EQ(run.After.CheckAdjacency(), "");
+}
+
+TEST(Reconnection, ParallelSearchGivesTheSequentialResult)
+{
+  ReconnectionOptions options;
+  const ReconnectRun sequential = Reconnected(options);
+  // two threads, each a half of every batch
+  options.ParallelFor = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
+    std::thread other(body, n / 2, n);
+    body(0, n / 2);
+    other.join();
+  };
+  const ReconnectRun parallel = Reconnected(options);
+  ASSERT_EQ(parallel.After.NumberOfSlots(), sequential.After.NumberOfSlots());
+  for (Index t = 0; t < parallel.After.NumberOfSlots(); ++t)
+  {
+    ASSERT_EQ(parallel.After.IsAlive(t), sequential.After.IsAlive(t));
+    if (parallel.After.IsAlive(t))
+      ASSERT_EQ(parallel.After.Nodes(t), sequential.After.Nodes(t));
+  }
+  EXPECT_EQ(parallel.Report.EdgeRemovals, sequential.Report.EdgeRemovals);
+  EXPECT_EQ(parallel.Report.FaceRemovals, sequential.Report.FaceRemovals);
 }
