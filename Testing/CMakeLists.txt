@@ -21,14 +21,14 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
 add_test(NAME Examples.Demo
   COMMAND "${XVFB_RUN}" -a -n 91 -s "-screen 0 1280x1024x24" "${PVPYTHON_EXECUTABLE}"
-    "${PROJECT_SOURCE_DIR}/Examples/demo_quality.py" --plugin "$<TARGET_FILE:LocalRemesh>"
+    "${PROJECT_SOURCE_DIR}/Examples/demo.py" --plugin "$<TARGET_FILE:LocalRemesh>"
     --output "${CMAKE_CURRENT_BINARY_DIR}/output/demo")
 add_test(NAME Examples.Fig1
   COMMAND "${XVFB_RUN}" -a -n 92 -s "-screen 0 1280x1024x24" "${PVPYTHON_EXECUTABLE}"
     "${PROJECT_SOURCE_DIR}/Examples/fig1_isosurfaces.py" --plugin "$<TARGET_FILE:LocalRemesh>"
     --resolution 24 --output "${CMAKE_CURRENT_BINARY_DIR}/output/fig1")
 set_tests_properties(Examples.Demo PROPERTIES
-  PASS_REGULAR_EXPRESSION "wrote .*quality\\.png"
+  PASS_REGULAR_EXPRESSION "invariants: all kept.*wrote .*quality_after\\.png"
   FAIL_REGULAR_EXPRESSION "[Dd]eprecat;ERROR"
   TIMEOUT 300)
 set_tests_properties(Examples.Fig1 PROPERTIES
