@@ -1,6 +1,7 @@
 #include "vtkCheckMeshInvariants.h"
 
 #include "vtkLocalRemeshConversion.h"
+#include "vtkLocalRemeshFieldData.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -104,24 +105,11 @@ int vtkCheckMeshInvariants::RequestData(
     text->InsertNextValue(v);
   }
   fd->AddArray(text);
-  auto add = [fd](const char* name, std::initializer_list<const char*> components,
-               std::initializer_list<double> values) {
-    vtkNew<vtkDoubleArray> array;
-    array->SetName(name);
-    array->SetNumberOfComponents(static_cast<int>(components.size()));
-    int i = 0;
-    for (const char* c : components)
-    {
-      array->SetComponentName(i++, c);
-    }
-    array->InsertNextTuple(std::vector<double>(values).data());
-    fd->AddArray(array);
-  };
-  add("NodeChanges", { "Kept", "Moved", "Created", "Deleted" },
+  vtkLocalRemeshFieldData::AddTuple(fd, "NodeChanges", { "Kept", "Moved", "Created", "Deleted" },
     { double(report.PointsKept), double(report.PointsMoved), double(report.PointsCreated),
       double(report.PointsDeleted) });
-  add("Volume", { "Before", "After" }, { report.VolumeBefore, report.VolumeAfter });
-  add("InvertedTets", { "Before", "After" },
+  vtkLocalRemeshFieldData::AddTuple(fd, "Volume", { "Before", "After" }, { report.VolumeBefore, report.VolumeAfter });
+  vtkLocalRemeshFieldData::AddTuple(fd, "InvertedTets", { "Before", "After" },
     { double(report.InvertedBefore), double(report.InvertedAfter) });
   if (!violations.empty())
   {

@@ -1,6 +1,7 @@
 #include "vtkComputeEENEQuality.h"
 
 #include "vtkLocalRemeshConversion.h"
+#include "vtkLocalRemeshFieldData.h"
 
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -190,29 +191,14 @@ int vtkComputeEENEQuality::RequestData(
 
   for (int m = 0; m < kNumberOfMeasures; ++m)
   {
-    vtkNew<vtkDoubleArray> s;
-    s->SetName((std::string(kMeasures[m].Name) + "Statistics").c_str());
-    s->SetNumberOfComponents(4);
-    s->SetComponentName(0, "Minimum");
-    s->SetComponentName(1, "Mean");
-    s->SetComponentName(2, "Maximum");
-    s->SetComponentName(3, "Count");
     const auto& st = statistics[m];
     const bool any = st.Count > 0;
-    s->InsertNextTuple4(any ? st.Min : 0.0, st.Mean(), any ? st.Max : 0.0,
-      static_cast<double>(st.Count));
-    fd->AddArray(s);
+    vtkLocalRemeshFieldData::AddTuple(fd, (std::string(kMeasures[m].Name) + "Statistics").c_str(),
+      { "Minimum", "Mean", "Maximum", "Count" },
+      { any ? st.Min : 0.0, st.Mean(), any ? st.Max : 0.0, static_cast<double>(st.Count) });
   }
-
-  vtkNew<vtkDoubleArray> used;
-  used->SetName("ClassificationThresholds");
-  used->SetNumberOfComponents(4);
-  used->SetComponentName(0, "SE");
-  used->SetComponentName(1, "NE");
-  used->SetComponentName(2, "EAS");
-  used->SetComponentName(3, "EE");
-  used->InsertNextTuple4(this->SEThreshold, this->NEThreshold, this->EASThreshold, this->EEThreshold);
-  fd->AddArray(used);
+  vtkLocalRemeshFieldData::AddTuple(fd, "ClassificationThresholds", { "SE", "NE", "EAS", "EE" },
+    { this->SEThreshold, this->NEThreshold, this->EASThreshold, this->EEThreshold });
 
   this->UpdateProgress(1.0);
   return 1;

@@ -1,6 +1,7 @@
 #include "vtkReconnectDPFlips.h"
 
 #include "vtkLocalRemeshConversion.h"
+#include "vtkLocalRemeshFieldData.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -19,34 +20,8 @@
 
 vtkStandardNewMacro(vtkReconnectDPFlips);
 
-namespace
-{
-void AddCounts(vtkFieldData* fd, const char* name, const std::vector<std::int64_t>& values)
-{
-  vtkNew<vtkIdTypeArray> array;
-  array->SetName(name);
-  for (auto v : values)
-  {
-    array->InsertNextValue(v);
-  }
-  fd->AddArray(array);
-}
-
-void AddValues(vtkFieldData* fd, const char* name, std::initializer_list<const char*> components,
-  std::initializer_list<double> values)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfComponents(static_cast<int>(components.size()));
-  int i = 0;
-  for (const char* c : components)
-  {
-    array->SetComponentName(i++, c);
-  }
-  array->InsertNextTuple(std::vector<double>(values).data());
-  fd->AddArray(array);
-}
-}
+using vtkLocalRemeshFieldData::AddCounts;
+using vtkLocalRemeshFieldData::AddTuple;
 
 vtkReconnectDPFlips::vtkReconnectDPFlips() = default;
 
@@ -140,14 +115,14 @@ int vtkReconnectDPFlips::RequestData(
   }
   fd->AddArray(sweep);
   fd->AddArray(removed);
-  AddValues(fd, "ObjectiveBefore", { "Minimum", "Mean" }, { report.MinBefore, report.MeanBefore });
-  AddValues(fd, "ObjectiveAfter", { "Minimum", "Mean" }, { report.MinAfter, report.MeanAfter });
-  AddValues(fd, "InvertedTets", { "Before", "After" },
+  AddTuple(fd, "ObjectiveBefore", { "Minimum", "Mean" }, { report.MinBefore, report.MeanBefore });
+  AddTuple(fd, "ObjectiveAfter", { "Minimum", "Mean" }, { report.MinAfter, report.MeanAfter });
+  AddTuple(fd, "InvertedTets", { "Before", "After" },
     { double(report.InvertedBefore), double(report.InvertedAfter) });
-  AddValues(fd, "NodeChanges", { "Moved", "Created", "Deleted" }, { 0.0, 0.0, 0.0 });
+  AddTuple(fd, "NodeChanges", { "Moved", "Created", "Deleted" }, { 0.0, 0.0, 0.0 });
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  AddValues(fd, "ReconnectSeconds", { "Seconds" }, { seconds });
+  AddTuple(fd, "ReconnectSeconds", { "Seconds" }, { seconds });
   if (report.Aborted)
   {
     vtkWarningMacro("Reconnection aborted; the output has the changes made until then.");

@@ -7,28 +7,12 @@
 
 using namespace localremesh;
 
-namespace
-{
-// Region 0 for x < 1/2, region 1 beyond: an interface plane through the cube.
-std::vector<std::int64_t> HalfRegions(const TetMesh& mesh)
-{
-  std::vector<std::int64_t> regions(mesh.NumberOfSlots());
-  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
-  {
-    double x = 0.0;
-    for (Index v : mesh.Nodes(t))
-      x += mesh.Point(v)[0] / 4.0;
-    regions[t] = x < 0.5 ? 0 : 1;
-  }
-  return regions;
-}
-}
 
 TEST(MeshLocks, BoundaryInterfaceAndNonTetFaces)
 {
   const int n = 4;
   TetMesh mesh = fixtures::KuhnCube(n);
-  const auto regions = HalfRegions(mesh);
+  const auto regions = fixtures::HalfRegions(mesh);
   // pretend a non-tet cell sits on one boundary face of tet 0
   FaceSet nonTet;
   for (int f = 0; f < 4; ++f)
@@ -59,7 +43,7 @@ TEST(LockedSurface, HoldsEveryLockedFaceWithItsRegions)
 {
   const int n = 4;
   TetMesh mesh = fixtures::KuhnCube(n);
-  const auto regions = HalfRegions(mesh);
+  const auto regions = fixtures::HalfRegions(mesh);
   const MeshLocks locks = ComputeLocks(mesh, regions, {});
   LockedSurface surface;
   BuildLockedSurface(mesh, locks, regions, surface);
@@ -98,7 +82,7 @@ TEST(LockedSurface, HoldsEveryLockedFaceWithItsRegions)
 TEST(LockedSurface, ComparisonSeesEveryChangeAndOnlyThose)
 {
   TetMesh mesh = fixtures::KuhnCube(3);
-  auto regions = HalfRegions(mesh);
+  auto regions = fixtures::HalfRegions(mesh);
   LockedSurface before;
   BuildLockedSurface(mesh, ComputeLocks(mesh, regions, {}), regions, before);
 

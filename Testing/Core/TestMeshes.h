@@ -92,3 +92,20 @@ inline TetMesh DeformedKuhnCube(int n, double jitter, unsigned seed)
   return mesh;
 }
 } // namespace localremesh::fixtures
+
+namespace localremesh::fixtures
+{
+/// Region 0 for tets with centroid x < 1/2, region 1 beyond: an interface plane.
+inline std::vector<std::int64_t> HalfRegions(const TetMesh& mesh)
+{
+  std::vector<std::int64_t> regions(mesh.NumberOfSlots());
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    double x = 0.0;
+    for (Index v : mesh.Nodes(t))
+      x += mesh.Point(v)[0] / 4.0;
+    regions[t] = x < 0.5 ? 0 : 1;
+  }
+  return regions;
+}
+} // namespace localremesh::fixtures

@@ -29,18 +29,6 @@ ReconnectRun Reconnected(const ReconnectionOptions& options, std::vector<std::in
   return run;
 }
 
-std::vector<std::int64_t> HalfRegions(const TetMesh& mesh)
-{
-  std::vector<std::int64_t> regions(mesh.NumberOfSlots());
-  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
-  {
-    double x = 0;
-    for (Index v : mesh.Nodes(t))
-      x += mesh.Point(v)[0] / 4;
-    regions[t] = x < 0.5;
-  }
-  return regions;
-}
 }
 
 TEST(Reconnection, ImprovesADeformedCubeAndKeepsEveryInvariant)
@@ -73,7 +61,7 @@ TEST(Reconnection, ImprovesADeformedCubeAndKeepsEveryInvariant)
 TEST(Reconnection, InterfacesStay)
 {
   TetMesh probe = fixtures::DeformedKuhnCube(6, 0.35, 5);
-  const auto regions = HalfRegions(probe);
+  const auto regions = fixtures::HalfRegions(probe);
   ReconnectionOptions options;
   const ReconnectRun run = Reconnected(options, regions);
   // regions of the output: the origin's region
