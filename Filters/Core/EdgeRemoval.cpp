@@ -24,8 +24,10 @@ EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3
   // best[i][k]: the best worst-quality of triangulating the sub-polygon
   // link[i..k] closed by the segment (i, k); split[i][k] the apex j chosen.
   const double none = std::numeric_limits<double>::infinity();
-  std::vector<double> best(m * m, none);
-  std::vector<int> split(m * m, -1);
+  thread_local std::vector<double> best; // scratch, reused: this runs millions of times
+  thread_local std::vector<int> split;
+  best.assign(m * m, none);
+  split.assign(m * m, -1);
   for (int gap = 2; gap < m; ++gap)
   {
     for (int i = 0; i + gap < m; ++i)
@@ -58,7 +60,8 @@ EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3
     }
   }
   result.Quality = best[m - 1];
-  std::vector<std::array<int, 2>> stack = { { 0, m - 1 } };
+  thread_local std::vector<std::array<int, 2>> stack;
+  stack.assign(1, { 0, m - 1 });
   while (!stack.empty())
   {
     const auto [i, k] = stack.back();

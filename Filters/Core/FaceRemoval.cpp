@@ -3,8 +3,6 @@
 #include "TetTopology.h"
 
 #include <algorithm>
-#include <map>
-#include <set>
 
 namespace localremesh
 {
@@ -58,12 +56,21 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
   first.TW = tw;
   const Index w = ApexOpposite(mesh, tw, first.V);
   std::vector<Node> nodes = { first };
-  std::set<std::array<Index, 3>> seen;
+  // few faces: a linear search beats a set
+  std::vector<std::array<Index, 3>> seen;
   auto key = [](std::array<Index, 3> v) {
     std::sort(v.begin(), v.end());
     return v;
   };
-  seen.insert(key(first.V));
+  auto firstVisit = [&seen](const std::array<Index, 3>& k) {
+    if (std::find(seen.begin(), seen.end(), k) != seen.end())
+    {
+      return false;
+    }
+    seen.push_back(k);
+    return true;
+  };
+  firstVisit(key(first.V));
 
   // Grow the tree of sandwiched faces breadth first.
   for (std::size_t n = 0; n < nodes.size() && static_cast<int>(nodes.size()) < maxFaces; ++n)
@@ -90,7 +97,7 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
       next.TW = tw2;
       const int uIn2 = LocalIndex(mesh.Nodes(tu2), u);
       if (mesh.Neighbor(tu2, uIn2) != tw2 || ApexOpposite(mesh, tw2, next.V) != w ||
-        !removable(tu2, uIn2) || !seen.insert(key(next.V)).second)
+        !removable(tu2, uIn2) || !firstVisit(key(next.V)))
       {
         continue; // not sandwiched between u and w, or already in the tree
       }
@@ -142,20 +149,23 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
       }
     }
   }
-  std::set<std::pair<Index, Index>> directed;
-  std::set<Index> vertices;
+  std::vector<std::pair<Index, Index>> directed;
+  std::vector<Index> vertices;
   for (int n : chosen)
   {
     for (int i = 0; i < 3; ++i)
     {
-      directed.insert({ nodes[n].V[i], nodes[n].V[(i + 1) % 3] });
-      vertices.insert(nodes[n].V[i]);
+      directed.push_back({ nodes[n].V[i], nodes[n].V[(i + 1) % 3] });
+      vertices.push_back(nodes[n].V[i]);
     }
   }
+  std::sort(directed.begin(), directed.end());
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
   std::vector<Tet> newTets;
   for (const auto& [x, y] : directed)
   {
-    if (!directed.count({ y, x }))
+    if (!std::binary_search(directed.begin(), directed.end(), std::make_pair(y, x)))
     {
       newTets.push_back({ w, u, x, y });
     }

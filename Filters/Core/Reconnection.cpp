@@ -12,7 +12,9 @@ namespace localremesh
 {
 namespace
 {
-constexpr std::size_t kBatch = 256; ///< tets looked at together (in parallel)
+constexpr std::size_t kBatch = 1024; ///< tets looked at together (in parallel)
+/// Fewer tets than this to look at are not worth waking threads for.
+constexpr std::size_t kParallelMinimum = 32;
 
 struct EdgeKeyHash
 {
@@ -122,7 +124,7 @@ public:
               found[k] = this->BestChange(todo[k]);
             }
           };
-          if (this->Options.ParallelFor)
+          if (this->Options.ParallelFor && todo.size() >= kParallelMinimum)
           {
             this->Options.ParallelFor(static_cast<std::int64_t>(todo.size()), evaluate);
           }
@@ -218,6 +220,8 @@ private:
   {
     Change best;
     const Tet nodes = this->Mesh.Nodes(t);
+    TetMesh::EdgeRing ring;
+    std::vector<Vec3> link;
     for (int e = 0; e < 6; ++e)
     {
       const Index a = nodes[kTetEdges[e][0]], b = nodes[kTetEdges[e][1]];
@@ -226,7 +230,6 @@ private:
       {
         continue; // on a locked face (boundary and interface edges stay), or known not to help
       }
-      TetMesh::EdgeRing ring;
       this->Mesh.GetEdgeRing(a, b, t, ring);
       const int m = static_cast<int>(ring.Ring.size());
       if (!ring.Closed || m < 3 || m > this->Options.MaxRingSize)
@@ -242,7 +245,7 @@ private:
       {
         continue;
       }
-      std::vector<Vec3> link;
+      link.clear();
       for (Index v : ring.Link)
       {
         link.push_back(this->Mesh.Point(v));

@@ -218,7 +218,9 @@ std::vector<Index> TetMesh::VertexStar(Index v) const
 
 bool TetMesh::GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const
 {
-  ring = EdgeRing();
+  ring.Ring.clear(); // keep the capacity: rings are asked for in hot loops
+  ring.Link.clear();
+  ring.Closed = false;
   const Tet& s = this->Tets[seed];
   const int la = LocalIndex(s, a), lb = LocalIndex(s, b);
   if (!this->Alive[seed] || la < 0 || lb < 0)
