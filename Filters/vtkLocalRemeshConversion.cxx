@@ -10,7 +10,9 @@
 #include "vtkNew.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkDataSetAttributes.h"
 
 #include <algorithm>
 
@@ -86,11 +88,15 @@ bool ToTetMesh(
   std::vector<localremesh::Tet> tets;
   out = TetMeshInput();
   vtkNew<vtkGenericCell> cell;
+  // Ghost cells belong to another piece (pvbatch on several ranks): they pass
+  // through like non-tet cells, so the faces they share with this piece lock.
+  vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
   const vtkIdType numberOfCells = input->GetNumberOfCells();
   for (vtkIdType c = 0; c < numberOfCells; ++c)
   {
     const int type = input->GetCellType(c);
-    if (type == VTK_TETRA)
+    const bool ghost = ghosts && (ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL);
+    if (type == VTK_TETRA && !ghost)
     {
       vtkIdType npts;
       const vtkIdType* pts;

@@ -33,7 +33,9 @@ struct TetMeshInput
   localremesh::FaceSet NonTetFaces;        ///< triangles of the non-tet cells
 };
 
-/// Builds the mesh and its adjacency. `regionArray` (may be null or empty) names
+/// Builds the mesh and its adjacency from the tets that are not ghost cells;
+/// ghost cells and non-tet cells lock the faces they share with it.
+/// `regionArray` (may be null or empty) names
 /// a one-component cell array whose value changes across region interfaces.
 /// Returns false with a user-facing `error` for unusable input (NaN points, a
 /// missing region array, non-manifold or duplicate tets).

@@ -3,6 +3,8 @@
 #include "vtkLocalRemeshConversion.h"
 
 #include "vtkCellData.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -65,6 +67,27 @@ TEST(vtkLocalRemeshConversion, TetsRegionsAndLocks)
   EXPECT_EQ(ComputeLocks(in.Mesh, in.Regions, in.NonTetFaces)
               .NumberOfLockedFaces[int(FaceKind::RegionInterface)],
     0);
+}
+
+TEST(vtkLocalRemeshConversion, GhostTetsLockTheirFaces)
+{
+  auto grid = MixedGrid();
+  // tet B belongs to another piece
+  vtkNew<vtkUnsignedCharArray> ghosts;
+  ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  for (int value : { 0, 0, 0, static_cast<int>(vtkDataSetAttributes::DUPLICATECELL), 0 })
+  {
+    ghosts->InsertNextValue(value);
+  }
+  grid->GetCellData()->AddArray(ghosts);
+  vtkLocalRemeshConversion::TetMeshInput in;
+  std::string error;
+  ASSERT_TRUE(vtkLocalRemeshConversion::ToTetMesh(grid, nullptr, in, error)) << error;
+  EXPECT_EQ(in.Mesh.NumberOfTets(), 1);
+  EXPECT_EQ(in.CellOfTet, (std::vector<vtkIdType>{ 1 }));
+  const MeshLocks locks = ComputeLocks(in.Mesh, in.Regions, in.NonTetFaces);
+  // tet A's face against the ghost tet is locked like the one against the wedge
+  EXPECT_EQ(locks.NumberOfLockedFaces[int(FaceKind::NonTetInterface)], 2);
 }
 
 TEST(vtkLocalRemeshConversion, BadInputIsNamed)
