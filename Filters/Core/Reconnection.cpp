@@ -5,7 +5,6 @@
 #include "TetGeometry.h"
 
 #include <algorithm>
-#include <numeric>
 #include <unordered_set>
 
 namespace localremesh
