@@ -15,6 +15,7 @@
 #include "vtkDataSetAttributes.h"
 
 #include <algorithm>
+#include <limits>
 
 #include <cmath>
 
@@ -68,6 +69,13 @@ bool CheckConnectivity(vtkUnstructuredGrid* input, std::string& error)
 bool ToTetMesh(
   vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput& out, std::string& error)
 {
+  constexpr vtkIdType largest = std::numeric_limits<localremesh::Index>::max() / 4;
+  if (input->GetNumberOfPoints() > largest || input->GetNumberOfCells() > largest)
+  {
+    error = "the mesh has more than " + std::to_string(largest) + " points or cells, the most the " +
+      "remeshing core handles";
+    return false;
+  }
   std::vector<localremesh::Vec3> points;
   if (!CopyPoints(input, points, error) || !CheckConnectivity(input, error))
   {
@@ -101,7 +109,8 @@ bool ToTetMesh(
       vtkIdType npts;
       const vtkIdType* pts;
       input->GetCellPoints(c, npts, pts);
-      tets.push_back({ pts[0], pts[1], pts[2], pts[3] });
+      tets.push_back({ static_cast<localremesh::Index>(pts[0]), static_cast<localremesh::Index>(pts[1]),
+        static_cast<localremesh::Index>(pts[2]), static_cast<localremesh::Index>(pts[3]) });
       out.CellOfTet.push_back(c);
       if (regions)
       {
@@ -115,7 +124,8 @@ bool ToTetMesh(
     auto addTriangle = [&out](vtkIdList* ids) {
       if (ids->GetNumberOfIds() == 3)
       {
-        std::array<localremesh::Index, 3> key = { ids->GetId(0), ids->GetId(1), ids->GetId(2) };
+        std::array<localremesh::Index, 3> key = { static_cast<localremesh::Index>(ids->GetId(0)),
+          static_cast<localremesh::Index>(ids->GetId(1)), static_cast<localremesh::Index>(ids->GetId(2)) };
         std::sort(key.begin(), key.end());
         out.NonTetFaces.insert(key);
       }

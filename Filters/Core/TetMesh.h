@@ -14,7 +14,9 @@
 
 namespace localremesh
 {
-using Index = std::int64_t;
+/// 32-bit ids: half the memory and cache traffic of vtkIdType; 2^31 tets would need
+/// far more memory than any machine this runs on.
+using Index = std::int32_t;
 constexpr Index kNoIndex = -1;
 using Tet = std::array<Index, 4>;
 
