@@ -9,7 +9,7 @@ PKGS=(
   libhdf5-dev libnetcdf-dev libgdal-dev libavcodec-dev libavformat-dev libavutil-dev
   libswscale-dev libtheora-dev libgl2ps-dev libglew-dev liblz4-dev liblzma-dev
   libexpat1-dev libfreetype-dev libjpeg-dev libpng-dev libtiff-dev libutfcpp-dev
-  libxml2-dev libopenmpi-dev libdouble-conversion-dev xvfb xauth cmake ninja-build g++ make
+  libxml2-dev libopenmpi-dev openmpi-bin libdouble-conversion-dev xvfb xauth cmake ninja-build g++ make
   python3 python3-numpy gmsh tetgen libcgal-dev
 )
 
