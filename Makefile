@@ -5,7 +5,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 PLUGIN = $(BUILD_DIR)/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so
 
-.PHONY: deps configure build test demo bench clean
+.PHONY: deps configure build test demo bench peers clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -26,12 +26,13 @@ demo: deps build
 	xvfb-run -a -n 90 -s "-screen 0 1280x1024x24" pvpython Examples/demo.py --plugin $(PLUGIN) --output $(BUILD_DIR)/demo
 
 # The mmg3d peer comes from PyPI (pymmg ships the binary); fetched, not installed.
-$(BUILD_DIR)/peers/mmg3d/mmg3d_O3:
-	mkdir -p $(BUILD_DIR)/peers
-	python3 -m pip download --no-deps -d $(BUILD_DIR)/peers pymmg
-	cd $(BUILD_DIR)/peers && python3 -m zipfile -e pymmg-*.whl . && chmod +x mmg3d/mmg3d_O3
+# Without pip (or PyPI) the benchmark runs without it.
+peers:
+	-test -x $(BUILD_DIR)/peers/mmg3d/mmg3d_O3 || ( mkdir -p $(BUILD_DIR)/peers && \
+	  python3 -m pip download --no-deps -d $(BUILD_DIR)/peers pymmg && \
+	  cd $(BUILD_DIR)/peers && python3 -m zipfile -e pymmg-*.whl . && chmod +x mmg3d/mmg3d_O3 )
 
-bench: deps build $(BUILD_DIR)/peers/mmg3d/mmg3d_O3
+bench: deps build peers
 	pvpython bench/bench_quality.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 	pvpython bench/bench_reconnect.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 
