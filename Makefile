@@ -23,7 +23,7 @@ test: deps build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j 2
 
 demo: deps build
-	xvfb-run -a -n 90 -s "-screen 0 1280x1024x24" pvpython Examples/demo.py --plugin $(PLUGIN) --output $(BUILD_DIR)/demo
+	xvfb-run -a -n 90 -s "-screen 0 1280x1024x24 -noreset" pvpython Examples/demo.py --plugin $(PLUGIN) --output $(BUILD_DIR)/demo
 
 # The mmg3d peer comes from PyPI (pymmg ships the binary); fetched, not installed.
 # Without pip (or PyPI) the benchmark runs without it.

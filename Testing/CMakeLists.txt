@@ -16,15 +16,17 @@ add_subdirectory(XML)
 # The README's demo and the Fig. 1 example, end to end, as a person runs them.
 # Each test that starts an X server asks for its own display number (-n):
 # with -a alone, a test could pick the number of a server that is still
-# shutting down after the previous test and fail to connect.
+# shutting down after the previous test and fail to connect. -noreset: pvpython
+# probes the display, disconnects, and connects again; a server resetting after
+# its last client left refuses that second connection now and then.
 find_program(XVFB_RUN xvfb-run REQUIRED)
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
 add_test(NAME Examples.Demo
-  COMMAND "${XVFB_RUN}" -a -n 91 -s "-screen 0 1280x1024x24" "${PVPYTHON_EXECUTABLE}"
+  COMMAND "${XVFB_RUN}" -a -n 91 -s "-screen 0 1280x1024x24 -noreset" "${PVPYTHON_EXECUTABLE}"
     "${PROJECT_SOURCE_DIR}/Examples/demo.py" --plugin "$<TARGET_FILE:LocalRemesh>"
     --output "${CMAKE_CURRENT_BINARY_DIR}/output/demo")
 add_test(NAME Examples.Fig1
-  COMMAND "${XVFB_RUN}" -a -n 92 -s "-screen 0 1280x1024x24" "${PVPYTHON_EXECUTABLE}"
+  COMMAND "${XVFB_RUN}" -a -n 92 -s "-screen 0 1280x1024x24 -noreset" "${PVPYTHON_EXECUTABLE}"
     "${PROJECT_SOURCE_DIR}/Examples/fig1_isosurfaces.py" --plugin "$<TARGET_FILE:LocalRemesh>"
     --resolution 24 --output "${CMAKE_CURRENT_BINARY_DIR}/output/fig1")
 set_tests_properties(Examples.Demo PROPERTIES

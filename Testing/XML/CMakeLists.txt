@@ -16,7 +16,7 @@ set(display 93)
 foreach (name IN ITEMS ComputeEENEQuality ReconnectDPFlips)
   configure_file("${name}.xml.in" "${CMAKE_CURRENT_BINARY_DIR}/${name}.xml" @ONLY)
   add_test(NAME XML.${name}
-    COMMAND "${XVFB_RUN}" -a -n ${display} -s "-screen 0 1280x1024x24"
+    COMMAND "${XVFB_RUN}" -a -n ${display} -s "-screen 0 1280x1024x24 -noreset"
       "${PARAVIEW_EXECUTABLE}" --dr
       "--plugin-search-paths=$<TARGET_FILE_DIR:LocalRemesh>" --plugins=LocalRemesh
       "--test-script=${CMAKE_CURRENT_BINARY_DIR}/${name}.xml"
