@@ -450,6 +450,7 @@ ReconnectionReport Reconnect(TetMesh& mesh, const MeshLocks& locks, std::vector<
     region.assign(mesh.NumberOfSlots(), 0);
   }
   const TetMesh input = mesh; // nodes never move: the same domain, for locating
+  const std::vector<std::int64_t> inputRegion = region;
   Reconnector reconnector(mesh, locks, region, origin, options);
   const ReconnectionReport report = reconnector.Run();
   // A chain of changes hands data on tet by tet; make each new tet's origin
@@ -465,7 +466,12 @@ ReconnectionReport Reconnect(TetMesh& mesh, const MeshLocks& locks, std::vector<
     {
       centroid = centroid + 0.25 * mesh.Point(v);
     }
-    origin[t] = input.Locate(centroid, origin[t]);
+    // (a walk stopped short by inverted input tets must not cross an interface)
+    const Index located = input.Locate(centroid, origin[t]);
+    if (inputRegion[located] == region[t])
+    {
+      origin[t] = located;
+    }
   }
   return report;
 }
