@@ -5,6 +5,7 @@
 #include "TetGeometry.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <unordered_set>
 
 namespace localremesh
@@ -138,13 +139,18 @@ public:
             // need not be looked at again until something near it changes.
             this->Clean[todo[k]] = found[k].Cavity.empty();
           }
-          for (const Change& change : found)
+          for (std::size_t k = 0; k < found.size(); ++k)
           {
+            const Change& change = found[k];
             if (change.Cavity.empty() || !this->Intact(change))
             {
               continue;
             }
-            this->Apply(change);
+            if (!this->Apply(change))
+            {
+              this->Clean[todo[k]] = 1; // refused: do not propose it again and again
+              continue;
+            }
             ++changes;
             ++(change.EdgeRing ? report.EdgeRemovals[change.EdgeRing] : report.FaceRemovals[change.Faces]);
           }
@@ -229,9 +235,9 @@ private:
       {
         continue; // on a locked face (boundary and interface edges stay), or known not to help
       }
-      this->Mesh.GetEdgeRing(a, b, t, ring);
+      const bool proper = this->Mesh.GetEdgeRing(a, b, t, ring);
       const int m = static_cast<int>(ring.Ring.size());
-      if (!ring.Closed || m < 3 || m > this->Options.MaxRingSize)
+      if (!proper || !ring.Closed || m < 3 || m > this->Options.MaxRingSize)
       {
         continue;
       }
@@ -303,8 +309,54 @@ private:
     return best;
   }
 
-  void Apply(const Change& change)
+  // An edge the change creates that the mesh already has elsewhere would make
+  // that edge non-manifold. It cannot happen where the mesh is untangled (the
+  // new tets fill exactly the cavity), but tangled input can lead there.
+  bool CreatesExistingEdge(const Change& change) const
   {
+    std::vector<std::array<Index, 2>> cavityEdges, newEdges;
+    auto edgesOf = [](const Tet& t, std::vector<std::array<Index, 2>>& out) {
+      for (const auto& e : kTetEdges)
+      {
+        out.push_back({ std::min(t[e[0]], t[e[1]]), std::max(t[e[0]], t[e[1]]) });
+      }
+    };
+    for (Index t : change.Cavity)
+    {
+      edgesOf(this->Mesh.Nodes(t), cavityEdges);
+    }
+    for (const Tet& t : change.NewTets)
+    {
+      edgesOf(t, newEdges);
+    }
+    std::sort(cavityEdges.begin(), cavityEdges.end());
+    std::sort(newEdges.begin(), newEdges.end());
+    newEdges.erase(std::unique(newEdges.begin(), newEdges.end()), newEdges.end());
+    for (const auto& [p, q] : newEdges)
+    {
+      if (std::binary_search(cavityEdges.begin(), cavityEdges.end(), std::array<Index, 2>{ p, q }))
+      {
+        continue;
+      }
+      for (Index t : this->Mesh.VertexStar(p))
+      {
+        const Tet& n = this->Mesh.Nodes(t);
+        if (std::find(n.begin(), n.end(), q) != n.end())
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // Makes the change; false (nothing changed) when it would break the mesh.
+  bool Apply(const Change& change)
+  {
+    if (this->CreatesExistingEdge(change))
+    {
+      return false;
+    }
     // the old tets, to hand their data on
     std::vector<Tet> oldTets;
     std::vector<Index> oldOrigin;
@@ -322,7 +374,15 @@ private:
         this->NoGainEdges.erase({ std::min(old[e[0]], old[e[1]]), std::max(old[e[0]], old[e[1]]) });
       }
     }
-    const auto slots = this->Mesh.ReplaceTets(change.Cavity, change.NewTets);
+    std::vector<Index> slots;
+    try
+    {
+      slots = this->Mesh.ReplaceTets(change.Cavity, change.NewTets);
+    }
+    catch (const std::logic_error&)
+    {
+      return false; // not conforming: ReplaceTets left the mesh as it was
+    }
     const Index n = this->Mesh.NumberOfSlots();
     this->Region.resize(n);
     this->Origin.resize(n);
@@ -353,6 +413,7 @@ private:
       this->LockBits[s] = this->ComputeLockBits(this->Mesh.Nodes(s));
       this->Origin[s] = oldOrigin[this->Containing(oldTets, this->Centroid(this->Mesh.Nodes(s)))];
     }
+    return true;
   }
 
   Vec3 Centroid(const Tet& t) const

@@ -272,6 +272,9 @@ bool TetMesh::GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const
   ring.Ring.push_back(seed);
   ring.Link = { c, d };
   Index t = seed, back = c;
+  // Around an edge of a valid mesh the walk closes or ends at the boundary; the
+  // bound and the new-node check keep a damaged mesh from looping forever.
+  const std::size_t limit = static_cast<std::size_t>(this->NumberOfSlots()) + 1;
   while (true)
   {
     Index next, newNode = kNoIndex;
@@ -279,6 +282,10 @@ bool TetMesh::GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const
     if (next == kNoIndex)
     {
       break;
+    }
+    if (newNode == kNoIndex || ring.Ring.size() > limit)
+    {
+      return false;
     }
     if (next == seed)
     {
@@ -301,6 +308,10 @@ bool TetMesh::GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const
     if (next == kNoIndex)
     {
       break;
+    }
+    if (newNode == kNoIndex || next == seed || ring.Ring.size() > limit)
+    {
+      return false;
     }
     ring.Ring.insert(ring.Ring.begin(), next);
     ring.Link.insert(ring.Link.begin(), newNode);
@@ -417,6 +428,33 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
     {
       throw std::logic_error("ReplaceTets: the new tets do not cover the cavity boundary");
     }
+  }
+  // Faces can match while whole tets repeat (only in tangled meshes): no new
+  // tet may have the nodes of another new tet or of a tet next to the cavity.
+  std::vector<Tet> sorted;
+  for (const Tet& nodes : added)
+  {
+    Tet k = nodes;
+    std::sort(k.begin(), k.end());
+    sorted.push_back(k);
+    for (int f = 0; f < 4; ++f)
+    {
+      auto o = outer.find(FaceKey(nodes, f));
+      if (o != outer.end() && o->second != kNoIndex)
+      {
+        Tet m = this->Tets[o->second];
+        std::sort(m.begin(), m.end());
+        if (m == k)
+        {
+          throw std::logic_error("ReplaceTets: a new tet repeats a neighbouring tet");
+        }
+      }
+    }
+  }
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+  {
+    throw std::logic_error("ReplaceTets: two new tets have the same nodes");
   }
 
   std::vector<Index> cavityNodes;

@@ -65,7 +65,8 @@ public:
     std::vector<Index> Link;
     bool Closed = false;
   };
-  /// `seed` is any live tet with both a and b; returns false when it has not.
+  /// `seed` is any live tet with both a and b; returns false when it has not,
+  /// or when the tets around the edge do not form a proper ring or fan.
   bool GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const;
 
   /// The live tet containing x, walking across faces from `start` towards x

@@ -1,9 +1,11 @@
 #include "MeshInvariants.h"
 #include "Reconnection.h"
 #include "TestMeshes.h"
+#include "TetTopology.h"
 
 #include <gtest/gtest.h>
 
+#include <random>
 #include <thread>
 
 using namespace localremesh;
@@ -146,4 +148,59 @@ TEST(Reconnection, ParallelSearchGivesTheSequentialResult)
   }
   EXPECT_EQ(parallel.Report.EdgeRemovals, sequential.Report.EdgeRemovals);
   EXPECT_EQ(parallel.Report.FaceRemovals, sequential.Report.FaceRemovals);
+}
+
+TEST(Reconnection, TangledInputIsNeverMadeWorse)
+{
+  // jitter interior nodes hard enough to invert tets, without any validity check
+  for (unsigned seed : { 1u, 2u, 3u })
+  {
+    TetMesh cube = fixtures::KuhnCube(5);
+    std::vector<Vec3> points = cube.GetPoints();
+    std::vector<Tet> tets;
+    for (Index t = 0; t < cube.NumberOfSlots(); ++t)
+      tets.push_back(cube.Nodes(t));
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-0.18, 0.18);
+    for (Vec3& p : points)
+    {
+      const bool boundary = p[0] == 0 || p[0] == 1 || p[1] == 0 || p[1] == 1 || p[2] == 0 || p[2] == 1;
+      if (!boundary)
+        p = { p[0] + u(rng), p[1] + u(rng), p[2] + u(rng) };
+    }
+    TetMesh before(points, tets);
+    ASSERT_EQ(before.BuildAdjacency(), "");
+    TetMesh after = before;
+    std::vector<Index> origin(after.NumberOfSlots());
+    for (Index t = 0; t < after.NumberOfSlots(); ++t)
+      origin[t] = t;
+    std::vector<std::int64_t> regions;
+    const ReconnectionReport report =
+      Reconnect(after, ComputeLocks(after, {}, {}), regions, origin, ReconnectionOptions());
+    const InvariantReport check = CheckInvariants({ &before, {}, {} }, { &after, {}, {} }, {}, false);
+    for (const auto& v : check.Violations)
+      ADD_FAILURE() << "seed " << seed << ": " << v;
+    ASSERT_GT(report.InvertedBefore, 0) << "seed " << seed;
+    EXPECT_LT(report.InvertedAfter, report.InvertedBefore) << "seed " << seed;
+    EXPECT_EQ(check.InvertedAfter, report.InvertedAfter);
+    // every edge still has one proper ring or fan of tets around it
+    for (Index t = 0; t < after.NumberOfSlots(); ++t)
+    {
+      for (int e = 0; e < 6 && after.IsAlive(t); ++e)
+      {
+        const Tet& n = after.Nodes(t);
+        const Index a = n[kTetEdges[e][0]], b = n[kTetEdges[e][1]];
+        TetMesh::EdgeRing ring;
+        ASSERT_TRUE(after.GetEdgeRing(a, b, t, ring)) << "seed " << seed;
+        Index count = 0;
+        for (Index s = 0; s < after.NumberOfSlots(); ++s)
+        {
+          const Tet& m = after.Nodes(s);
+          count += after.IsAlive(s) && std::find(m.begin(), m.end(), a) != m.end() &&
+            std::find(m.begin(), m.end(), b) != m.end();
+        }
+        ASSERT_EQ(Index(ring.Ring.size()), count) << "edge with two separate fans, seed " << seed;
+      }
+    }
+  }
 }
