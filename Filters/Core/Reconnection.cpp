@@ -312,7 +312,7 @@ private:
   // An edge the change creates that the mesh already has elsewhere would make
   // that edge non-manifold. It cannot happen where the mesh is untangled (the
   // new tets fill exactly the cavity), but tangled input can lead there.
-  bool CreatesExistingEdge(const Change& change) const
+  bool CreatesExistingEdge(const Change& change)
   {
     std::vector<std::array<Index, 2>> cavityEdges, newEdges;
     auto edgesOf = [](const Tet& t, std::vector<std::array<Index, 2>>& out) {
@@ -338,7 +338,9 @@ private:
       {
         continue;
       }
-      for (Index t : this->Mesh.VertexStar(p))
+      this->Mark.resize(this->Mesh.NumberOfSlots(), 0);
+      this->Mesh.VertexStar(p, this->Star, this->Mark);
+      for (Index t : this->Star)
       {
         const Tet& n = this->Mesh.Nodes(t);
         if (std::find(n.begin(), n.end(), q) != n.end())
