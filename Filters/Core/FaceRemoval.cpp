@@ -55,9 +55,15 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
   first.TU = t;
   first.TW = tw;
   const Index w = ApexOpposite(mesh, tw, first.V);
-  std::vector<Node> nodes = { first };
+  // Scratch space kept per thread: this runs for every face of every bad tet.
+  thread_local std::vector<Node> nodes;
+  thread_local std::vector<std::array<Index, 3>> seen;
+  thread_local std::vector<int> chosen;
+  thread_local std::vector<std::pair<Index, Index>> directed;
+  thread_local std::vector<Index> vertices;
+  nodes.assign(1, first);
+  seen.clear();
   // few faces: a linear search beats a set
-  std::vector<std::array<Index, 3>> seen;
   auto key = [](std::array<Index, 3> v) {
     std::sort(v.begin(), v.end());
     return v;
@@ -138,7 +144,7 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
 
   // The chosen faces; they must form a disk with every vertex on its rim, or
   // the new tets would not fill the cavity.
-  std::vector<int> chosen = { 0 };
+  chosen.assign(1, 0);
   for (std::size_t c = 0; c < chosen.size(); ++c)
   {
     for (int i = 0; i < 3; ++i)
@@ -149,8 +155,8 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
       }
     }
   }
-  std::vector<std::pair<Index, Index>> directed;
-  std::vector<Index> vertices;
+  directed.clear();
+  vertices.clear();
   for (int n : chosen)
   {
     for (int i = 0; i < 3; ++i)

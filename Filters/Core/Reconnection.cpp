@@ -225,8 +225,8 @@ private:
   {
     Change best;
     const Tet nodes = this->Mesh.Nodes(t);
-    TetMesh::EdgeRing ring;
-    std::vector<Vec3> link;
+    thread_local TetMesh::EdgeRing ring; // scratch, per thread
+    thread_local std::vector<Vec3> link;
     for (int e = 0; e < 6; ++e)
     {
       const Index a = nodes[kTetEdges[e][0]], b = nodes[kTetEdges[e][1]];
