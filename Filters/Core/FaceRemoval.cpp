@@ -68,7 +68,7 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
     std::sort(v.begin(), v.end());
     return v;
   };
-  auto firstVisit = [&seen](const std::array<Index, 3>& k) {
+  auto firstVisit = [](const std::array<Index, 3>& k) {
     if (std::find(seen.begin(), seen.end(), k) != seen.end())
     {
       return false;
