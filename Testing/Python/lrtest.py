@@ -65,3 +65,20 @@ def run_pvpython(code, env=None):
     result = subprocess.run(["pvpython", "-c", code],
                             capture_output=True, text=True, env=full_env, timeout=600)
     return result.returncode, result.stdout + result.stderr
+
+
+def results_per_backend(test, name, code):
+    """Runs `code` in a child pvpython once per vtkSMPTools backend. The code
+    computes an array `result`; returns {backend: result}, asserting on the way
+    that the child ran and used the backend asked for."""
+    script = ("import lrtest, numpy as np\nfrom lrtest import simple\n"
+              "from vtkmodules.vtkCommonCore import vtkSMPTools\n"
+              "print('BACKEND', vtkSMPTools.GetBackend())\n" + code + "\nnp.save(%r, result)\n")
+    results = {}
+    for backend in ["Sequential", "STDThread"]:
+        path = "%s/%s_%s.npy" % (OUTPUT, name, backend)
+        status, text = run_pvpython(script % path, {"VTK_SMP_BACKEND_IN_USE": backend})
+        test.assertEqual(status, 0, text)
+        test.assertIn("BACKEND " + backend, text)
+        results[backend] = np.load(path)
+    return results

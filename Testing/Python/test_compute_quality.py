@@ -174,22 +174,9 @@ print("CELLS", out.GetNumberOfCells())
 
 class ParallelBackend(unittest.TestCase):
     def test_stdthread_gives_the_sequential_result(self):
-        code = """
-import lrtest, numpy as np, sys
-from lrtest import simple
-from vtkmodules.vtkCommonCore import vtkSMPTools
-print("BACKEND", vtkSMPTools.GetBackend())
+        results = lrtest.results_per_backend(self, "quality", """
 out = lrtest.fetch(simple.ComputeEENEQuality(Input=lrtest.cube_source(0.1, "shear")))
-arrays = [lrtest.cell_array(out, n) for n in ["EAS", "EE", "NE", "SF", "DegenerateType"]]
-np.save(sys.argv[0] if False else "%s", np.vstack(arrays))
-"""
-        results = {}
-        for backend in ["Sequential", "STDThread"]:
-            path = "%s/smp_%s.npy" % (lrtest.OUTPUT, backend)
-            status, text = lrtest.run_pvpython(code % path, {"VTK_SMP_BACKEND_IN_USE": backend})
-            self.assertEqual(status, 0, text)
-            self.assertIn("BACKEND " + backend, text)
-            results[backend] = np.load(path)
+result = np.vstack([lrtest.cell_array(out, n) for n in ["EAS", "EE", "NE", "SF", "DegenerateType"]])""")
         np.testing.assert_array_equal(results["Sequential"], results["STDThread"])
 
 

@@ -196,22 +196,11 @@ print("CELLS", out.GetNumberOfCells())
         self.assertIn("'NoSuchArray' is not a one-component cell array", text)
 
     def test_stdthread_gives_the_sequential_result(self):
-        code = """
-import lrtest, numpy as np
-from lrtest import simple
-from vtkmodules.vtkCommonCore import vtkSMPTools
-print("BACKEND", vtkSMPTools.GetBackend())
+        results = lrtest.results_per_backend(self, "reconnect", """
 points, tets = lrtest.meshes.cube_mesh(0.1, "shear", lrtest.OUTPUT)
-out = lrtest.fetch(simple.ReconnectDPFlips(Input=lrtest.producer(lrtest.meshes.to_unstructured_grid(points, tets))))
-np.save("%s", lrtest.vtk_to_numpy(out.GetCells().GetConnectivityArray()))
-"""
-        results = {}
-        for backend in ["Sequential", "STDThread"]:
-            path = "%s/reconnect_%s.npy" % (lrtest.OUTPUT, backend)
-            status, text = lrtest.run_pvpython(code % path, {"VTK_SMP_BACKEND_IN_USE": backend})
-            self.assertEqual(status, 0, text)
-            self.assertIn("BACKEND " + backend, text)
-            results[backend] = np.load(path)
+grid = lrtest.meshes.to_unstructured_grid(points, tets)
+out = lrtest.fetch(simple.ReconnectDPFlips(Input=lrtest.producer(grid)))
+result = lrtest.vtk_to_numpy(out.GetCells().GetConnectivityArray())""")
         np.testing.assert_array_equal(results["Sequential"], results["STDThread"])
 
     def test_non_tet_cells_pass_through_and_lock_their_faces(self):
