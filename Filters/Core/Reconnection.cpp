@@ -16,6 +16,16 @@ constexpr std::size_t kBatch = 1024; ///< tets looked at together (in parallel)
 /// Fewer tets than this to look at are not worth waking threads for.
 constexpr std::size_t kParallelMinimum = 32;
 
+Vec3 Centroid(const TetMesh& mesh, const Tet& t)
+{
+  Vec3 c = { 0, 0, 0 };
+  for (Index v : t)
+  {
+    c = c + 0.25 * mesh.Point(v);
+  }
+  return c;
+}
+
 struct EdgeKeyHash
 {
   std::size_t operator()(const std::array<Index, 2>& k) const
@@ -413,19 +423,9 @@ private:
       this->Region[s] = region;
       this->Quality[s] = this->TetQuality(this->Mesh.Nodes(s));
       this->LockBits[s] = this->ComputeLockBits(this->Mesh.Nodes(s));
-      this->Origin[s] = oldOrigin[this->Containing(oldTets, this->Centroid(this->Mesh.Nodes(s)))];
+      this->Origin[s] = oldOrigin[this->Containing(oldTets, Centroid(this->Mesh, this->Mesh.Nodes(s)))];
     }
     return true;
-  }
-
-  Vec3 Centroid(const Tet& t) const
-  {
-    Vec3 c = { 0, 0, 0 };
-    for (Index v : t)
-    {
-      c = c + 0.25 * this->Mesh.Point(v);
-    }
-    return c;
   }
 
   // The old tet that contains x: the one whose smallest barycentric coordinate
@@ -524,13 +524,8 @@ ReconnectionReport Reconnect(TetMesh& mesh, const MeshLocks& locks, std::vector<
     {
       continue;
     }
-    Vec3 centroid = { 0, 0, 0 };
-    for (Index v : mesh.Nodes(t))
-    {
-      centroid = centroid + 0.25 * mesh.Point(v);
-    }
     // (a walk stopped short by inverted input tets must not cross an interface)
-    const Index located = input.Locate(centroid, origin[t]);
+    const Index located = input.Locate(Centroid(mesh, mesh.Nodes(t)), origin[t]);
     if (inputRegion[located] == region[t])
     {
       origin[t] = located;

@@ -194,25 +194,8 @@ void TetMesh::VertexStar(Index v, std::vector<Index>& star, std::vector<char>& m
 std::vector<Index> TetMesh::VertexStar(Index v) const
 {
   std::vector<Index> star;
-  const Index start = this->VertexTet[v];
-  if (start == kNoIndex)
-  {
-    return star;
-  }
-  star.push_back(start);
-  for (std::size_t i = 0; i < star.size(); ++i)
-  {
-    const Index t = star[i];
-    const int lv = LocalIndex(this->Tets[t], v);
-    for (int f = 0; f < 4; ++f)
-    {
-      const Index n = this->Neighbors[4 * t + f];
-      if (f != lv && n != kNoIndex && std::find(star.begin(), star.end(), n) == star.end())
-      {
-        star.push_back(n);
-      }
-    }
-  }
+  std::vector<char> mark(this->NumberOfSlots(), 0);
+  this->VertexStar(v, star, mark);
   return star;
 }
 

@@ -49,7 +49,8 @@ public:
   Index Neighbor(Index t, int f) const { return this->Neighbors[4 * t + f]; }
   /// Some live tet that has v as a node, or kNoIndex for an unused node.
   Index IncidentTet(Index v) const { return this->VertexTet[v]; }
-  /// All live tets that have v as a node (walk across faces around v).
+  /// All live tets that have v as a node (walk across faces around v). O(slots)
+  /// for its scratch space: hot loops use the overload below.
   std::vector<Index> VertexStar(Index v) const;
   /// The same into `star`, in time linear in its size: `mark` (one entry per
   /// slot, all 0) is the caller's scratch space and is all 0 again on return.
