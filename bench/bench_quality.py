@@ -16,7 +16,9 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
+sys.path.insert(0, HERE)
 import meshes  # noqa: E402
+import benchlib  # noqa: E402
 from paraview import simple  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkSMPTools  # noqa: E402
 
@@ -35,14 +37,6 @@ def source_for(args):
     return src, len(points), len(tets)
 
 
-def status_kib(field):
-    with open("/proc/self/status") as f:
-        for line in f:
-            if line.startswith(field + ":"):
-                return int(line.split()[1])
-    raise RuntimeError(field)
-
-
 def seconds_once(make, src):
     proxy = make(src)
     start = time.perf_counter()
@@ -55,12 +49,7 @@ def seconds_once(make, src):
 def peak_extra_mib(args):
     """In a child process: one filter's peak RSS above the loaded mesh."""
     src, _, _ = source_for(args)
-    with open("/proc/self/clear_refs", "w") as f:
-        f.write("5")  # resets VmHWM to the current RSS
-    before = status_kib("VmRSS")
-    PEERS[args.child](src).UpdatePipeline()
-    print(json.dumps({"extra_mib": (status_kib("VmHWM") - before) / 1024.0,
-                      "mesh_mib": before / 1024.0}))
+    print(json.dumps(benchlib.peak_extra_mib(lambda: PEERS[args.child](src).UpdatePipeline())))
 
 
 def main():
@@ -111,7 +100,7 @@ def main():
                 name, backend, t, ours / t, results["memory_mib"][name]["extra_mib"]))
     lines += ["", "resident with the mesh loaded: %.0f MiB; cores: %d; best of %d runs;"
               " peak memory measured with the default (Sequential) backend" %
-              (results["memory_mib"]["ours"]["mesh_mib"], os.cpu_count(), args.repeat)]
+              (results["memory_mib"]["ours"]["resident_mib"], os.cpu_count(), args.repeat)]
     text = "\n".join(lines) + "\n"
     print(text)
     with open(os.path.join(args.output, "bench_quality.md"), "w") as f:

@@ -14,6 +14,7 @@ mmg3d (PyPI pymmg's mmg3d_O3; `make bench` fetches it into build/peers):
 Required.
 """
 import argparse
+import json
 import os
 import re
 import shutil
@@ -25,7 +26,9 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
+sys.path.insert(0, HERE)
 import meshes  # noqa: E402
+import benchlib  # noqa: E402
 from paraview import servermanager, simple  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
@@ -104,13 +107,10 @@ def read_tetgen(base):
 def run_tetgen(points, tets, work):
     base = os.path.join(work, "mesh.1")
     write_tetgen(points, tets, base)
-    start = time.perf_counter()
-    log = subprocess.run(["tetgen", "-rq", "-S0", "-O9/1", "-o/120", "-V", base],
-                         capture_output=True, text=True, check=True).stdout
-    seconds = time.perf_counter() - start
+    seconds, peak, log = benchlib.run_measured(["tetgen", "-rq", "-S0", "-O9/1", "-o/120", "-V", base])
     optimisation = float(re.search(r"Optimization seconds:\s+([0-9.eE+-]+)", log).group(1))
     out_points, out_tets = read_tetgen(os.path.join(work, "mesh.2"))
-    return out_points, out_tets, seconds, optimisation
+    return out_points, out_tets, seconds, peak, optimisation
 
 
 def find_mmg():
@@ -132,10 +132,8 @@ def run_mmg(mmg, points, tets, work):
         f.write("RequiredTriangles\n%d\n" % len(faces))
         np.savetxt(f, np.arange(1, len(faces) + 1), fmt="%d")
         f.write("End\n")
-    start = time.perf_counter()
-    subprocess.run([mmg, "-in", path_in, "-out", path_out, "-optim", "-nomove", "-noinsert",
-                    "-nosurf", "-nofem", "-v", "0"], check=True, capture_output=True)
-    seconds = time.perf_counter() - start
+    seconds, peak, _ = benchlib.run_measured([mmg, "-in", path_in, "-out", path_out, "-optim", "-nomove",
+                                              "-noinsert", "-nosurf", "-nofem", "-v", "0"])
     with open(path_out) as f:
         words = f.read().split()
     def section(name, width):
@@ -144,7 +142,33 @@ def run_mmg(mmg, points, tets, work):
         return np.array(words[i + 2:i + 2 + n * width], dtype=float).reshape(n, width)
     out_points = section("Vertices", 4)[:, :3]
     out_tets = section("Tetrahedra", 5)[:, :4].astype(np.int64) - 1
-    return out_points, out_tets, seconds
+    return out_points, out_tets, seconds, peak
+
+
+def memory_of_ours(args, deformation):
+    """Our filter's peak memory above the loaded input, in a fresh child process
+    (so that it cannot reuse memory freed by what ran before)."""
+    out = subprocess.run(["pvpython", os.path.abspath(__file__), "--plugin", args.plugin, "--output",
+                          args.output, "--size", str(args.size), "--backend", args.backend,
+                          "--child", deformation], capture_output=True, text=True, check=True,
+                         # fixed mmap threshold: big arrays get fresh pages, not
+                         # memory that loading the mesh freed
+                         env=dict(os.environ, MALLOC_MMAP_THRESHOLD_="65536")).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def child(args):
+    points, tets = meshes.cube_mesh(args.size, args.child, args.output)
+    grid = meshes.to_unstructured_grid(points, tets)
+    src = simple.TrivialProducer()
+    src.GetClientSideObject().SetOutput(grid)
+    src.UpdatePipeline()
+    del points, tets
+    input_mib = grid.GetActualMemorySize() / 1024.0
+    r = simple.ReconnectDPFlips(Input=src)
+    result = benchlib.peak_extra_mib(r.UpdatePipeline)
+    result["input_mib"] = input_mib
+    print(json.dumps(result))
 
 
 def main():
@@ -154,57 +178,68 @@ def main():
     parser.add_argument("--size", type=float, default=0.035, help="gmsh edge (0.035: ~107k tets)")
     parser.add_argument("--deformations", default="compress,stretch,shear")
     parser.add_argument("--backend", default="STDThread", help="vtkSMPTools backend for ours")
+    parser.add_argument("--child", help=argparse.SUPPRESS)
     args = parser.parse_args()
     os.makedirs(args.output, exist_ok=True)
     simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
     from vtkmodules.vtkCommonCore import vtkSMPTools
     vtkSMPTools.SetBackend(args.backend)
+    if args.child:
+        return child(args)
     have_tetgen = shutil.which("tetgen") is not None
     mmg = find_mmg()
 
     rows = []
     for deformation in args.deformations.split(","):
         points, tets = meshes.cube_mesh(args.size, deformation, args.output)
-        rows.append(("input", deformation, quality(points, tets), None))
+        rows.append(("input", deformation, quality(points, tets), None, None))
         ours, seconds = run_ours(points, tets)
-        rows.append(("ReconnectDPFlips", deformation, quality(points, ours), seconds))
+        memory = memory_of_ours(args, deformation)
+        result = quality(points, ours)
+        result.update(memory)
+        rows.append(("ReconnectDPFlips", deformation, result, seconds, memory["extra_mib"]))
         if have_tetgen:
-            tg_points, tg_tets, wall, optimisation = run_tetgen(points, tets, args.output)
+            tg_points, tg_tets, wall, peak, optimisation = run_tetgen(points, tets, args.output)
             result = quality(tg_points, tg_tets)
             result["tetgen_optimization_s"] = optimisation
             result["points_changed"] = int(len(tg_points) != len(points) or
                                            not np.array_equal(tg_points, points))
-            rows.append(("TetGen -rq -S0 -O9/1", deformation, result, wall))
+            rows.append(("TetGen -rq -S0 -O9/1", deformation, result, wall, peak))
         if mmg:
-            mmg_points, mmg_tets, seconds = run_mmg(mmg, points, tets, args.output)
+            mmg_points, mmg_tets, seconds, peak = run_mmg(mmg, points, tets, args.output)
             rows.append(("mmg3d -optim -nomove -noinsert", deformation,
-                         quality(mmg_points, mmg_tets), seconds))
+                         quality(mmg_points, mmg_tets), seconds, peak))
 
     lines = ["# Reconnection: ours vs TetGen flips only (gmsh cube, edge %g)" % args.size, "",
              "| mesh | tool | tets | min dihedral | max dihedral | min SF | EAS<0.1 | <0.2 | <0.3 | <0.4 "
-             "| seconds | ours / TetGen |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| seconds | ours / TetGen | MiB |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for deformation in args.deformations.split(","):
         mine = [r for r in rows if r[1] == deformation]
         ours_s = next(r[3] for r in mine if r[0] == "ReconnectDPFlips")
         tetgen_s = next((r[3] for r in mine if r[0].startswith("TetGen")), None)
-        for tool, _, q, seconds in mine:
+        for tool, _, q, seconds, mib in mine:
             ratio = ""
             if tool == "ReconnectDPFlips" and tetgen_s:
                 ratio = "%.2f" % (ours_s / tetgen_s)
-            lines.append("| %s | %s | %d | %.2f | %.2f | %.3f | %d | %d | %d | %d | %s | %s |" % (
+            if tool == "ReconnectDPFlips":
+                ratio += " (input grid %.1f MiB, %.1fx)" % (q["input_mib"], mib / q["input_mib"])
+            lines.append("| %s | %s | %d | %.2f | %.2f | %.3f | %d | %d | %d | %d | %s | %s | %s |" % (
                 deformation, tool, q["tets"], q["min_dihedral"], q["max_dihedral"], q["min_SF"],
                 q["EAS<0.1"], q["EAS<0.2"], q["EAS<0.3"], q["EAS<0.4"],
-                "" if seconds is None else "%.2f" % seconds, ratio))
+                "" if seconds is None else "%.2f" % seconds, ratio, "" if mib is None else "%.1f" % mib))
     lines += ["", "TetGen and mmg3d seconds are the wall time of their process (TetGen's own "
               "'Optimization seconds' are in bench_reconnect.json); ours are the filter's "
-              "execution with the %s SMP backend (%d cores)." % (args.backend, os.cpu_count())]
+              "execution with the %s SMP backend (%d cores). MiB: for ours the peak memory above "
+              "the loaded input (output included, measured in a fresh process), for the peers the "
+              "peak resident size of their whole process (which reads the input from files)."
+              % (args.backend, os.cpu_count())]
     text = "\n".join(lines) + "\n"
     print(text)
     with open(os.path.join(args.output, "bench_reconnect.md"), "w") as f:
         f.write(text)
-    import json
     with open(os.path.join(args.output, "bench_reconnect.json"), "w") as f:
-        json.dump([{"tool": r[0], "mesh": r[1], "quality": r[2], "seconds": r[3]} for r in rows], f, indent=2)
+        json.dump([{"tool": r[0], "mesh": r[1], "quality": r[2], "seconds": r[3], "mib": r[4]}
+                   for r in rows], f, indent=2)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,45 @@
+"""What both benchmarks measure the same way: peak memory of a filter in this
+process, and wall time and peak memory of a peer's process."""
+import json
+import subprocess
+
+
+def status_kib(field):
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith(field + ":"):
+                return int(line.split()[1])
+    raise RuntimeError(field)
+
+
+def peak_extra_mib(run):
+    """Runs run() and returns the rise of this process's peak RSS (VmHWM, reset
+    through /proc/self/clear_refs) over its resident size before, in MiB, and
+    that resident size."""
+    with open("/proc/self/clear_refs", "w") as f:
+        f.write("5")  # resets VmHWM to the current RSS
+    before = status_kib("VmRSS")
+    run()
+    return {"extra_mib": (status_kib("VmHWM") - before) / 1024.0, "resident_mib": before / 1024.0}
+
+
+# Runs a command and reports its wall time and peak RSS (of the command alone:
+# a fresh python process waits for it, so RUSAGE_CHILDREN holds just that one).
+_MEASURE = """
+import json, resource, subprocess, sys, time
+start = time.perf_counter()
+done = subprocess.run(sys.argv[1:], capture_output=True, text=True)
+seconds = time.perf_counter() - start
+print(json.dumps({"seconds": seconds, "peak_mib": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0,
+                  "returncode": done.returncode, "stdout": done.stdout, "stderr": done.stderr}))
+"""
+
+
+def run_measured(command):
+    """(seconds, peak MiB, stdout) of a peer's process; raises when it fails."""
+    out = subprocess.run(["python3", "-c", _MEASURE] + command,
+                         capture_output=True, text=True, check=True).stdout
+    result = json.loads(out.strip().splitlines()[-1])
+    if result["returncode"] != 0:
+        raise RuntimeError("%s failed: %s" % (command[0], result["stderr"][-2000:]))
+    return result["seconds"], result["peak_mib"], result["stdout"]
