@@ -100,6 +100,8 @@ bool ToTetMesh(
   // through like non-tet cells, so the faces they share with this piece lock.
   vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
   const vtkIdType numberOfCells = input->GetNumberOfCells();
+  tets.reserve(numberOfCells);
+  out.CellOfTet.reserve(numberOfCells);
   for (vtkIdType c = 0; c < numberOfCells; ++c)
   {
     const int type = input->GetCellType(c);
@@ -111,7 +113,7 @@ bool ToTetMesh(
       input->GetCellPoints(c, npts, pts);
       tets.push_back({ static_cast<localremesh::Index>(pts[0]), static_cast<localremesh::Index>(pts[1]),
         static_cast<localremesh::Index>(pts[2]), static_cast<localremesh::Index>(pts[3]) });
-      out.CellOfTet.push_back(c);
+      out.CellOfTet.push_back(static_cast<localremesh::Index>(c));
       if (regions)
       {
         out.Regions.push_back(std::llround(regions->GetComponent(c, 0)));
@@ -142,6 +144,7 @@ bool ToTetMesh(
       addTriangle(cell->GetPointIds());
     }
   }
+  out.CellOfTet.shrink_to_fit();
   out.Mesh = localremesh::TetMesh(std::move(points), std::move(tets));
   const std::string problem = out.Mesh.BuildAdjacency(
     [&out](localremesh::Index t) { return "cell " + std::to_string(out.CellOfTet[t]); });
@@ -157,20 +160,21 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
   const std::vector<localremesh::Index>& origin, vtkUnstructuredGrid* output)
 {
   const localremesh::TetMesh& mesh = in.Mesh;
-  std::vector<localremesh::Index> slotOfCell(input->GetNumberOfCells(), localremesh::kNoIndex);
-  for (std::size_t s = 0; s < in.CellOfTet.size(); ++s)
-  {
-    slotOfCell[in.CellOfTet[s]] = static_cast<localremesh::Index>(s);
-  }
   std::vector<char> written(mesh.NumberOfSlots(), 0);
   vtkCellData* inCD = input->GetCellData();
   vtkCellData* outCD = output->GetCellData();
-  outCD->CopyAllocate(inCD, mesh.NumberOfTets() + input->GetNumberOfCells() - in.CellOfTet.size());
-  output->Allocate(input->GetNumberOfCells());
+  // exact sizes: no growth by doubling (memory is one of the targets)
+  const vtkIdType cells = mesh.NumberOfTets() + input->GetNumberOfCells() - in.CellOfTet.size();
+  const vtkIdType otherIds = input->GetCells()->GetNumberOfConnectivityIds() - 4 * in.CellOfTet.size();
+  outCD->CopyAllocate(inCD, cells);
+  output->AllocateExact(cells, otherIds + 4 * mesh.NumberOfTets());
   vtkNew<vtkIdList> ids;
+  // CellOfTet ascends: the input's tets were made slots in cell order
+  std::size_t next = 0;
   for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
   {
-    const localremesh::Index s = slotOfCell[c];
+    const bool tet = next < in.CellOfTet.size() && in.CellOfTet[next] == c;
+    const localremesh::Index s = tet ? static_cast<localremesh::Index>(next++) : localremesh::kNoIndex;
     if (s == localremesh::kNoIndex)
     {
       input->GetCellPoints(c, ids);

@@ -28,7 +28,7 @@ bool CheckConnectivity(vtkUnstructuredGrid* input, std::string& error);
 struct TetMeshInput
 {
   localremesh::TetMesh Mesh;
-  std::vector<vtkIdType> CellOfTet;        ///< input cell id of each tet slot
+  std::vector<localremesh::Index> CellOfTet; ///< input cell id of each tet slot
   std::vector<std::int64_t> Regions;       ///< per tet slot; empty without a region array
   localremesh::FaceSet NonTetFaces;        ///< triangles of the non-tet cells
 };

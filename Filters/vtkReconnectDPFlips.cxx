@@ -60,7 +60,6 @@ int vtkReconnectDPFlips::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  const localremesh::MeshLocks locks = localremesh::ComputeLocks(in.Mesh, in.Regions, in.NonTetFaces);
   std::vector<localremesh::Index> origin(in.Mesh.NumberOfSlots());
   std::iota(origin.begin(), origin.end(), 0);
 
@@ -88,9 +87,9 @@ int vtkReconnectDPFlips::RequestData(
       body(begin, end);
     });
   };
-  std::vector<std::int64_t> regions = in.Regions;
-  const localremesh::ReconnectionReport report =
-    localremesh::Reconnect(in.Mesh, locks, regions, origin, options);
+  const localremesh::ReconnectionReport report = localremesh::Reconnect(in.Mesh,
+    localremesh::ComputeLocks(in.Mesh, in.Regions, in.NonTetFaces), in.Regions, origin, options);
+  in.Mesh.ReleaseAdjacency(); // done with local edits: less memory while the output is written
 
   // Same points, same point data: not one node moves.
   output->SetPoints(input->GetPoints());

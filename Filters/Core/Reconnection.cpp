@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <unordered_set>
 
 namespace localremesh
 {
@@ -26,13 +25,18 @@ Vec3 Centroid(const TetMesh& mesh, const Tet& t)
   return c;
 }
 
-struct EdgeKeyHash
+template <typename Key>
+void SortUnique(std::vector<Key>& keys)
 {
-  std::size_t operator()(const std::array<Index, 2>& k) const
-  {
-    return static_cast<std::size_t>(k[0]) * 0x9E3779B97F4A7C15ULL ^ static_cast<std::size_t>(k[1]);
-  }
-};
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+}
+
+std::array<Index, 2> EdgeKey(const Tet& t, int e)
+{
+  const Index a = t[kTetEdges[e][0]], b = t[kTetEdges[e][1]];
+  return { std::min(a, b), std::max(a, b) };
+}
 
 // One candidate change: remove Cavity, add NewTets; Quality its new minimum.
 struct Change
@@ -44,7 +48,8 @@ struct Change
   int EdgeRing = 0; ///< ring size for an edge removal, 0 otherwise
   int Faces = 0;    ///< faces for a multi-face removal
   std::vector<Tet> CavityNodes; ///< the cavity as it was when the change was found
-  std::vector<std::array<Index, 2>> NoGain; ///< edges whose removal was found not to help
+  /// (tet slot, local edge) for every tet around an edge whose removal was found not to help
+  std::vector<std::pair<Index, int>> NoGain;
 };
 
 class Reconnector
@@ -53,6 +58,7 @@ public:
   Reconnector(TetMesh& mesh, const MeshLocks& locks, std::vector<std::int64_t>& region,
     std::vector<Index>& origin, const ReconnectionOptions& options)
     : Mesh(mesh)
+    , Locks(locks)
     , Region(region)
     , Origin(origin)
     , Options(options)
@@ -64,20 +70,26 @@ public:
         if (locks.IsLocked(t, f))
         {
           const auto key = FaceKey(mesh.Nodes(t), f);
-          this->LockedFaces.insert(key);
-          this->LockedEdges.insert({ key[0], key[1] });
-          this->LockedEdges.insert({ key[0], key[2] });
-          this->LockedEdges.insert({ key[1], key[2] });
+          this->LockedFaces.push_back(key);
+          this->LockedEdges.push_back({ key[0], key[1] });
+          this->LockedEdges.push_back({ key[0], key[2] });
+          this->LockedEdges.push_back({ key[1], key[2] });
         }
       }
     }
+    SortUnique(this->LockedFaces);
+    SortUnique(this->LockedEdges);
     this->Quality.resize(mesh.NumberOfSlots());
-    this->Clean.assign(mesh.NumberOfSlots(), 0);
+    this->CleanSince.assign(mesh.NumberOfSlots(), kNever);
+    this->NoGainSince.assign(mesh.NumberOfSlots(), 0);
+    this->NoGainBits.assign(mesh.NumberOfSlots(), 0);
+    this->NodeStamp.assign(mesh.NumberOfPoints(), 0);
     this->LockBits.resize(mesh.NumberOfSlots());
     for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
     {
       this->Quality[t] = mesh.IsAlive(t) ? this->TetQuality(mesh.Nodes(t)) : 0.0;
       this->LockBits[t] = mesh.IsAlive(t) ? this->ComputeLockBits(mesh.Nodes(t)) : 0;
+      this->InvalidTets += mesh.IsAlive(t) && this->Quality[t] == kInvalidTetQuality;
     }
   }
 
@@ -95,7 +107,7 @@ public:
         std::vector<Index> bad;
         for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
         {
-          if (this->Mesh.IsAlive(t) && !this->Clean[t] && this->Quality[t] < sweep[level])
+          if (this->Mesh.IsAlive(t) && !this->IsClean(t) && this->Quality[t] < sweep[level])
           {
             bad.push_back(t);
           }
@@ -122,7 +134,7 @@ public:
           for (std::size_t i = first; i < std::min(bad.size(), first + kBatch); ++i)
           {
             const Index t = bad[i];
-            if (this->Mesh.IsAlive(t) && this->Quality[t] < sweep[level] && !this->Clean[t])
+            if (this->Mesh.IsAlive(t) && this->Quality[t] < sweep[level] && !this->IsClean(t))
             {
               todo.push_back(t);
             }
@@ -144,10 +156,13 @@ public:
           }
           for (std::size_t k = 0; k < todo.size(); ++k)
           {
-            this->NoGainEdges.insert(found[k].NoGain.begin(), found[k].NoGain.end());
+            for (const auto& [slot, e] : found[k].NoGain)
+            {
+              this->MarkNoGain(slot, e);
+            }
             // Whether a change helps does not depend on the threshold: a tet
             // need not be looked at again until something near it changes.
-            this->Clean[todo[k]] = found[k].Cavity.empty();
+            this->CleanSince[todo[k]] = found[k].Cavity.empty() ? this->Stamp : kNever;
           }
           for (std::size_t k = 0; k < found.size(); ++k)
           {
@@ -158,7 +173,7 @@ public:
             }
             if (!this->Apply(change))
             {
-              this->Clean[todo[k]] = 1; // refused: do not propose it again and again
+              this->CleanSince[todo[k]] = this->Stamp; // refused: do not propose it again and again
               continue;
             }
             ++changes;
@@ -176,6 +191,38 @@ public:
   }
 
 private:
+  std::int64_t RegionOf(Index t) const { return this->Region.empty() ? 0 : this->Region[t]; }
+
+  std::uint32_t LastChange(const Tet& t) const
+  {
+    return std::max(std::max(this->NodeStamp[t[0]], this->NodeStamp[t[1]]),
+      std::max(this->NodeStamp[t[2]], this->NodeStamp[t[3]]));
+  }
+
+  bool IsClean(Index t) const
+  {
+    return this->CleanSince[t] != kNever && this->LastChange(this->Mesh.Nodes(t)) <= this->CleanSince[t];
+  }
+
+  bool IsNoGain(Index t, int e) const
+  {
+    const Tet& n = this->Mesh.Nodes(t);
+    return (this->NoGainBits[t] >> e & 1) &&
+      std::min(this->NodeStamp[n[kTetEdges[e][0]]], this->NodeStamp[n[kTetEdges[e][1]]]) <=
+      this->NoGainSince[t];
+  }
+
+  void MarkNoGain(Index t, int e)
+  {
+    std::uint8_t still = 0; // the marks of this slot that still hold, now at Stamp
+    for (int k = 0; k < 6; ++k)
+    {
+      still |= this->IsNoGain(t, k) ? 1 << k : 0;
+    }
+    this->NoGainBits[t] = std::uint8_t(still | 1 << e);
+    this->NoGainSince[t] = this->Stamp;
+  }
+
   double TetQuality(const Tet& t) const
   {
     return TetObjective(this->Options.Quality, this->Mesh.Point(t[0]), this->Mesh.Point(t[1]),
@@ -185,15 +232,23 @@ private:
   // Bit f: face f is locked; bit 4 + e: edge e lies on a locked face.
   std::uint16_t ComputeLockBits(const Tet& t) const
   {
+    int lockedNodes = 0;
+    for (Index v : t)
+    {
+      lockedNodes += this->Locks.IsLockedPoint(v);
+    }
+    if (lockedNodes < 2)
+    {
+      return 0; // a locked edge or face has only locked nodes
+    }
     std::uint16_t bits = 0;
     for (int f = 0; f < 4; ++f)
     {
-      bits |= this->LockedFaces.count(FaceKey(t, f)) ? 1 << f : 0;
+      bits |= std::binary_search(this->LockedFaces.begin(), this->LockedFaces.end(), FaceKey(t, f)) ? 1 << f : 0;
     }
     for (int e = 0; e < 6; ++e)
     {
-      const Index a = t[kTetEdges[e][0]], b = t[kTetEdges[e][1]];
-      bits |= this->LockedEdges.count({ std::min(a, b), std::max(a, b) }) ? 1 << (4 + e) : 0;
+      bits |= std::binary_search(this->LockedEdges.begin(), this->LockedEdges.end(), EdgeKey(t, e)) ? 1 << (4 + e) : 0;
     }
     return bits;
   }
@@ -240,8 +295,7 @@ private:
     for (int e = 0; e < 6; ++e)
     {
       const Index a = nodes[kTetEdges[e][0]], b = nodes[kTetEdges[e][1]];
-      const std::array<Index, 2> edge = { std::min(a, b), std::max(a, b) };
-      if ((this->LockBits[t] >> (4 + e) & 1) || this->NoGainEdges.count(edge))
+      if ((this->LockBits[t] >> (4 + e) & 1) || this->IsNoGain(t, e))
       {
         continue; // on a locked face (boundary and interface edges stay), or known not to help
       }
@@ -254,7 +308,7 @@ private:
       bool free = true;
       for (Index r : ring.Ring)
       {
-        free = free && this->Region[r] == this->Region[t];
+        free = free && this->RegionOf(r) == this->RegionOf(t);
       }
       if (!free)
       {
@@ -271,7 +325,13 @@ private:
         this->Mesh.Point(a), this->Mesh.Point(b), link, this->Options.Quality, floor);
       if (removal.Quality <= old + this->Options.MinimumImprovement)
       {
-        best.NoGain.push_back(edge);
+        for (Index r : ring.Ring)
+        {
+          const Tet& n = this->Mesh.Nodes(r);
+          const int ia = static_cast<int>(std::find(n.begin(), n.end(), a) - n.begin());
+          const int ib = static_cast<int>(std::find(n.begin(), n.end(), b) - n.begin());
+          best.NoGain.emplace_back(r, kTetEdgeIndex[ia][ib]);
+        }
       }
       if (this->Better(removal.Quality, old, best))
       {
@@ -287,7 +347,7 @@ private:
     {
       const auto removable = [this](Index s, int f) {
         const Index n = this->Mesh.Neighbor(s, f);
-        return n != kNoIndex && this->Region[n] == this->Region[s] && !(this->LockBits[s] >> f & 1);
+        return n != kNoIndex && this->RegionOf(n) == this->RegionOf(s) && !(this->LockBits[s] >> f & 1);
       };
       // Each face of t once: seen from its other side, the same faces are
       // sandwiched between the same two nodes.
@@ -325,23 +385,22 @@ private:
   bool CreatesExistingEdge(const Change& change)
   {
     std::vector<std::array<Index, 2>> cavityEdges, newEdges;
-    auto edgesOf = [](const Tet& t, std::vector<std::array<Index, 2>>& out) {
-      for (const auto& e : kTetEdges)
-      {
-        out.push_back({ std::min(t[e[0]], t[e[1]]), std::max(t[e[0]], t[e[1]]) });
-      }
-    };
     for (Index t : change.Cavity)
     {
-      edgesOf(this->Mesh.Nodes(t), cavityEdges);
-    }
-    for (const Tet& t : change.NewTets)
-    {
-      edgesOf(t, newEdges);
+      for (int e = 0; e < 6; ++e)
+      {
+        cavityEdges.push_back(EdgeKey(this->Mesh.Nodes(t), e));
+      }
     }
     std::sort(cavityEdges.begin(), cavityEdges.end());
-    std::sort(newEdges.begin(), newEdges.end());
-    newEdges.erase(std::unique(newEdges.begin(), newEdges.end()), newEdges.end());
+    for (const Tet& t : change.NewTets)
+    {
+      for (int e = 0; e < 6; ++e)
+      {
+        newEdges.push_back(EdgeKey(t, e));
+      }
+    }
+    SortUnique(newEdges);
     for (const auto& [p, q] : newEdges)
     {
       if (std::binary_search(cavityEdges.begin(), cavityEdges.end(), std::array<Index, 2>{ p, q }))
@@ -365,7 +424,8 @@ private:
   // Makes the change; false (nothing changed) when it would break the mesh.
   bool Apply(const Change& change)
   {
-    if (this->CreatesExistingEdge(change))
+    // (only tangled meshes can get there: see CreatesExistingEdge)
+    if (this->InvalidTets > 0 && this->CreatesExistingEdge(change))
     {
       return false;
     }
@@ -377,15 +437,7 @@ private:
       oldTets.push_back(this->Mesh.Nodes(t));
       oldOrigin.push_back(this->Origin[t]);
     }
-    const std::int64_t region = this->Region[change.Cavity.front()];
-    // The rings of the cavity's edges change: forget what was known of them.
-    for (const Tet& old : oldTets)
-    {
-      for (const auto& e : kTetEdges)
-      {
-        this->NoGainEdges.erase({ std::min(old[e[0]], old[e[1]]), std::max(old[e[0]], old[e[1]]) });
-      }
-    }
+    const std::int64_t region = this->RegionOf(change.Cavity.front());
     std::vector<Index> slots;
     try
     {
@@ -396,32 +448,40 @@ private:
       return false; // not conforming: ReplaceTets left the mesh as it was
     }
     const Index n = this->Mesh.NumberOfSlots();
-    this->Region.resize(n);
+    if (!this->Region.empty())
+    {
+      this->Region.resize(n);
+    }
     this->Origin.resize(n);
     this->Quality.resize(n);
-    this->Clean.resize(n);
+    this->CleanSince.resize(n);
+    this->NoGainSince.resize(n);
+    this->NoGainBits.resize(n);
     this->LockBits.resize(n);
-    // what is near the change may now have a change of its own
-    std::vector<Index> nodes;
-    for (Index s : slots)
+    // What is near the change may now have a change of its own, and the
+    // rings of the cavity's edges changed: stamp its nodes (see IsClean).
+    ++this->Stamp;
+    for (Index t : change.Cavity)
     {
-      nodes.insert(nodes.end(), this->Mesh.Nodes(s).begin(), this->Mesh.Nodes(s).end());
+      this->InvalidTets -= this->Quality[t] == kInvalidTetQuality;
     }
-    std::sort(nodes.begin(), nodes.end());
-    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-    this->Mark.resize(n, 0);
-    for (Index v : nodes)
+    for (const Tet& t : change.NewTets)
     {
-      this->Mesh.VertexStar(v, this->Star, this->Mark);
-      for (Index near : this->Star)
+      for (Index v : t)
       {
-        this->Clean[near] = 0;
+        this->NodeStamp[v] = this->Stamp;
       }
     }
     for (Index s : slots)
     {
-      this->Region[s] = region;
+      if (!this->Region.empty())
+      {
+        this->Region[s] = region;
+      }
+      this->CleanSince[s] = kNever;
+      this->NoGainBits[s] = 0;
       this->Quality[s] = this->TetQuality(this->Mesh.Nodes(s));
+      this->InvalidTets += this->Quality[s] == kInvalidTetQuality;
       this->LockBits[s] = this->ComputeLockBits(this->Mesh.Nodes(s));
       this->Origin[s] = oldOrigin[this->Containing(oldTets, Centroid(this->Mesh, this->Mesh.Nodes(s)))];
     }
@@ -490,47 +550,35 @@ private:
   }
 
   TetMesh& Mesh;
+  const MeshLocks& Locks;
   std::vector<std::int64_t>& Region;
   std::vector<Index>& Origin;
   const ReconnectionOptions& Options;
   std::vector<double> Quality;
   std::vector<std::uint16_t> LockBits; ///< per slot, see ComputeLockBits
-  std::vector<char> Clean; ///< looked at, nothing to gain, nothing near it changed since
+  // What need not be looked at again, by stamps: Stamp counts the changes
+  // made, NodeStamp is the Stamp of the last change that had the node. A tet
+  // looked at (at Stamp s) with nothing to gain stays so until a change has
+  // one of its nodes; an edge whose removal did not help (on every tet around
+  // it) stays so until a change has both its ends (its ring changes only so).
+  static constexpr std::uint32_t kNever = 0xFFFFFFFFu;
+  std::uint32_t Stamp = 0;
+  std::vector<std::uint32_t> NodeStamp;
+  std::vector<std::uint32_t> CleanSince; ///< per slot: s, or kNever
+  std::vector<std::uint32_t> NoGainSince; ///< per slot: the s of its NoGainBits
+  std::int64_t InvalidTets = 0; ///< tets of quality kInvalidTetQuality (inverted or flat)
+  /// Bit e: removing local edge e was found not to help, and its ring has not changed since.
+  std::vector<std::uint8_t> NoGainBits;
   std::vector<Index> Star; ///< scratch space of VertexStar
   std::vector<char> Mark;
-  std::unordered_set<FaceKeyType, FaceKeyHash> LockedFaces;
-  std::unordered_set<std::array<Index, 2>, EdgeKeyHash> LockedEdges;
-  /// Edges whose removal was found not to help, until their ring changes.
-  std::unordered_set<std::array<Index, 2>, EdgeKeyHash> NoGainEdges;
+  std::vector<FaceKeyType> LockedFaces;             ///< sorted
+  std::vector<std::array<Index, 2>> LockedEdges;    ///< sorted: the edges of the locked faces
 };
 } // namespace
 
 ReconnectionReport Reconnect(TetMesh& mesh, const MeshLocks& locks, std::vector<std::int64_t>& region,
   std::vector<Index>& origin, const ReconnectionOptions& options)
 {
-  if (region.empty())
-  {
-    region.assign(mesh.NumberOfSlots(), 0);
-  }
-  const TetMesh input = mesh; // nodes never move: the same domain, for locating
-  const std::vector<std::int64_t> inputRegion = region;
-  Reconnector reconnector(mesh, locks, region, origin, options);
-  const ReconnectionReport report = reconnector.Run();
-  // A chain of changes hands data on tet by tet; make each new tet's origin
-  // the input tet under its centroid.
-  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
-  {
-    if (!mesh.IsAlive(t) || (t < input.NumberOfSlots() && mesh.Nodes(t) == input.Nodes(t)))
-    {
-      continue;
-    }
-    // (a walk stopped short by inverted input tets must not cross an interface)
-    const Index located = input.Locate(Centroid(mesh, mesh.Nodes(t)), origin[t]);
-    if (inputRegion[located] == region[t])
-    {
-      origin[t] = located;
-    }
-  }
-  return report;
+  return Reconnector(mesh, locks, region, origin, options).Run();
 }
 } // namespace localremesh

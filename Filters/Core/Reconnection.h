@@ -42,10 +42,11 @@ struct ReconnectionReport
   bool Aborted = false;
 };
 
-/// Tet slots of `mesh` carry `region` (may be empty) and `origin` (the input
-/// tet slot each tet inherits its data from); both are updated for new tets: a
-/// new tet inherits from the input tet that contains its centroid (located at
-/// the end by a walk in the input mesh, from the cavity tet that contained it).
+/// Tet slots of `mesh` carry `region` (may be empty: one region) and `origin`
+/// (the input tet slot each tet inherits its data from); both are updated for
+/// new tets: a new tet inherits the origin of the tet of its cavity that
+/// contains its centroid (so, along a chain of changes, an input tet within
+/// about one edge length of it; tested).
 ReconnectionReport Reconnect(TetMesh& mesh, const MeshLocks& locks, std::vector<std::int64_t>& region,
   std::vector<Index>& origin, const ReconnectionOptions& options);
 } // namespace localremesh

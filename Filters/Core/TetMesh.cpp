@@ -334,6 +334,12 @@ Index TetMesh::Locate(const Vec3& x, Index start) const
   return t;
 }
 
+void TetMesh::ReleaseAdjacency()
+{
+  std::vector<Index>().swap(this->Neighbors);
+  std::vector<Index>().swap(this->VertexTet);
+}
+
 Index TetMesh::AddPoint(const Vec3& p)
 {
   this->Points.push_back(p);

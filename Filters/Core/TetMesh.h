@@ -84,6 +84,10 @@ public:
   std::vector<Index> ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added);
   Index AddPoint(const Vec3& p);
 
+  /// Frees the adjacency (no query but Nodes/Point/IsAlive works until the
+  /// next BuildAdjacency): for callers done editing, to write their output in less memory.
+  void ReleaseAdjacency();
+
   /// Consistency check of the adjacency (for tests and debug builds): empty or
   /// the first problem found.
   std::string CheckAdjacency() const;

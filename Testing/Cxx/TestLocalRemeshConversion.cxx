@@ -53,7 +53,7 @@ TEST(vtkLocalRemeshConversion, TetsRegionsAndLocks)
   std::string error;
   ASSERT_TRUE(vtkLocalRemeshConversion::ToTetMesh(grid, "Material", in, error)) << error;
   EXPECT_EQ(in.Mesh.NumberOfTets(), 2);
-  EXPECT_EQ(in.CellOfTet, (std::vector<vtkIdType>{ 1, 3 }));
+  EXPECT_EQ(in.CellOfTet, (std::vector<localremesh::Index>{ 1, 3 }));
   EXPECT_EQ(in.Regions, (std::vector<std::int64_t>{ 1, 2 }));
   EXPECT_EQ(in.NonTetFaces.size(), 3u); // the wedge's two caps and the triangle
   const MeshLocks locks = ComputeLocks(in.Mesh, in.Regions, in.NonTetFaces);
@@ -84,7 +84,7 @@ TEST(vtkLocalRemeshConversion, GhostTetsLockTheirFaces)
   std::string error;
   ASSERT_TRUE(vtkLocalRemeshConversion::ToTetMesh(grid, nullptr, in, error)) << error;
   EXPECT_EQ(in.Mesh.NumberOfTets(), 1);
-  EXPECT_EQ(in.CellOfTet, (std::vector<vtkIdType>{ 1 }));
+  EXPECT_EQ(in.CellOfTet, (std::vector<localremesh::Index>{ 1 }));
   const MeshLocks locks = ComputeLocks(in.Mesh, in.Regions, in.NonTetFaces);
   // tet A's face against the ghost tet is locked like the one against the wedge
   EXPECT_EQ(locks.NumberOfLockedFaces[int(FaceKind::NonTetInterface)], 2);

@@ -96,22 +96,18 @@ class ReconnectDeformedMeshes(unittest.TestCase):
         self.assertGreater(inverted[0], 0)
         self.assertLess(inverted[1], inverted[0])
 
-    def test_new_tets_inherit_the_data_of_an_overlapping_input_tet(self):
+    def test_new_tets_inherit_the_data_of_a_nearby_input_tet(self):
+        # a new tet inherits from the cavity tet under its centroid, so along a
+        # chain of changes from an input tet at most about one edge away
         for key, (_, _, out, grid) in self.results.items():
             parents = lrtest.cell_array(out, "InputCell").astype(np.int64)
             self.assertTrue(np.all((parents >= 0) & (parents < grid.GetNumberOfCells())))
             conn = lrtest.vtk_to_numpy(out.GetCells().GetConnectivityArray()).reshape(-1, 4)
             points = lrtest.vtk_to_numpy(out.GetPoints().GetData())
             grid_conn = lrtest.vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
-            # each tet's centroid lies in (or on) its parent: all barycentrics >= -1e-9
-            centroid = points[conn].mean(axis=1)
-            corners = points[grid_conn[parents]]
-            t = np.transpose(corners[:, 1:] - corners[:, :1], (0, 2, 1))
-            bary = np.linalg.solve(t, (centroid - corners[:, 0])[..., None])[..., 0]
-            bary = np.column_stack([1 - bary.sum(axis=1), bary])
-            inside = bary.min(axis=1) >= -1e-9
-            inverted_parent = np.linalg.det(t) <= 0
-            self.assertTrue(np.all(inside | inverted_parent), key)
+            edge = np.median(np.linalg.norm(points[grid_conn[:, 0]] - points[grid_conn[:, 1]], axis=1))
+            distance = np.linalg.norm(points[conn].mean(axis=1) - points[grid_conn[parents]].mean(axis=1), axis=1)
+            self.assertLess(distance.max(), 1.5 * edge, key)
 
 
 class ReconnectOptions(unittest.TestCase):
