@@ -89,7 +89,7 @@ int vtkReconnectDPFlips::RequestData(
   };
   const localremesh::ReconnectionReport report = localremesh::Reconnect(in.Mesh,
     localremesh::ComputeLocks(in.Mesh, in.Regions, in.NonTetFaces), in.Regions, origin, options);
-  in.Mesh.ReleaseAdjacency(); // done with local edits: less memory while the output is written
+  in.Mesh.KeepTetsOnly(); // less memory while the output is written
 
   // Same points, same point data: not one node moves.
   output->SetPoints(input->GetPoints());

@@ -334,8 +334,9 @@ Index TetMesh::Locate(const Vec3& x, Index start) const
   return t;
 }
 
-void TetMesh::ReleaseAdjacency()
+void TetMesh::KeepTetsOnly()
 {
+  std::vector<Vec3>().swap(this->Points);
   std::vector<Index>().swap(this->Neighbors);
   std::vector<Index>().swap(this->VertexTet);
 }

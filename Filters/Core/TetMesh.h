@@ -84,9 +84,9 @@ public:
   std::vector<Index> ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added);
   Index AddPoint(const Vec3& p);
 
-  /// Frees the adjacency (no query but Nodes/Point/IsAlive works until the
-  /// next BuildAdjacency): for callers done editing, to write their output in less memory.
-  void ReleaseAdjacency();
+  /// Frees all but the tets (only NumberOfSlots/NumberOfTets/IsAlive/Nodes work
+  /// afterwards): for callers done with the mesh but for writing out its cells.
+  void KeepTetsOnly();
 
   /// Consistency check of the adjacency (for tests and debug builds): empty or
   /// the first problem found.
