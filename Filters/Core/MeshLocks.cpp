@@ -47,4 +47,25 @@ MeshLocks ComputeLocks(
   }
   return locks;
 }
+
+LockedFaceSet::LockedFaceSet(const TetMesh& mesh, const MeshLocks& locks)
+  : Points(locks.LockedPoints)
+{
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    for (int f = 0; f < 4 && mesh.IsAlive(t); ++f)
+    {
+      if (locks.IsLocked(t, f))
+      {
+        const FaceKeyType key = FaceKey(mesh.Nodes(t), f);
+        this->Faces.push_back(key);
+        this->Edges.push_back({ key[0], key[1] });
+        this->Edges.push_back({ key[0], key[2] });
+        this->Edges.push_back({ key[1], key[2] });
+      }
+    }
+  }
+  SortUnique(this->Faces);
+  SortUnique(this->Edges);
+}
 } // namespace localremesh

@@ -29,6 +29,31 @@ struct MeshLocks
   bool IsLockedPoint(Index v) const { return this->LockedPoints[v] != 0; }
 };
 
+/// The locked faces, their edges and nodes, by node ids: lock tests that stay
+/// right through local edits (tet slots change; the locked faces do not). Nodes
+/// added later are never locked.
+class LockedFaceSet
+{
+public:
+  LockedFaceSet(const TetMesh& mesh, const MeshLocks& locks);
+  bool IsLockedPoint(Index v) const { return v < Index(this->Points.size()) && this->Points[v]; }
+  bool IsLockedFace(const FaceKeyType& key) const
+  {
+    return std::binary_search(this->Faces.begin(), this->Faces.end(), key);
+  }
+  /// An edge of a locked face.
+  bool IsLockedEdge(const EdgeKeyType& key) const
+  {
+    return this->IsLockedPoint(key[0]) && this->IsLockedPoint(key[1]) &&
+      std::binary_search(this->Edges.begin(), this->Edges.end(), key);
+  }
+
+private:
+  std::vector<char> Points;
+  std::vector<FaceKeyType> Faces; ///< sorted
+  std::vector<EdgeKeyType> Edges; ///< sorted
+};
+
 /// `regions` (one value per tet slot) may be empty: no interfaces. `nonTetFaces`
 /// holds the triangle faces of the mesh's non-tet cells (FaceKey form).
 MeshLocks ComputeLocks(

@@ -25,19 +25,6 @@ Vec3 Centroid(const TetMesh& mesh, const Tet& t)
   return c;
 }
 
-template <typename Key>
-void SortUnique(std::vector<Key>& keys)
-{
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-}
-
-std::array<Index, 2> EdgeKey(const Tet& t, int e)
-{
-  const Index a = t[kTetEdges[e][0]], b = t[kTetEdges[e][1]];
-  return { std::min(a, b), std::max(a, b) };
-}
-
 // One candidate change: remove Cavity, add NewTets; Quality its new minimum.
 struct Change
 {
@@ -58,27 +45,11 @@ public:
   Reconnector(TetMesh& mesh, const MeshLocks& locks, std::vector<std::int64_t>& region,
     std::vector<Index>& origin, const ReconnectionOptions& options)
     : Mesh(mesh)
-    , Locks(locks)
+    , Locked(mesh, locks)
     , Region(region)
     , Origin(origin)
     , Options(options)
   {
-    for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
-    {
-      for (int f = 0; f < 4 && mesh.IsAlive(t); ++f)
-      {
-        if (locks.IsLocked(t, f))
-        {
-          const auto key = FaceKey(mesh.Nodes(t), f);
-          this->LockedFaces.push_back(key);
-          this->LockedEdges.push_back({ key[0], key[1] });
-          this->LockedEdges.push_back({ key[0], key[2] });
-          this->LockedEdges.push_back({ key[1], key[2] });
-        }
-      }
-    }
-    SortUnique(this->LockedFaces);
-    SortUnique(this->LockedEdges);
     this->Quality.resize(mesh.NumberOfSlots());
     this->CleanSince.assign(mesh.NumberOfSlots(), kNever);
     this->NoGainSince.assign(mesh.NumberOfSlots(), 0);
@@ -232,23 +203,14 @@ private:
   // Bit f: face f is locked; bit 4 + e: edge e lies on a locked face.
   std::uint16_t ComputeLockBits(const Tet& t) const
   {
-    int lockedNodes = 0;
-    for (Index v : t)
-    {
-      lockedNodes += this->Locks.IsLockedPoint(v);
-    }
-    if (lockedNodes < 2)
-    {
-      return 0; // a locked edge or face has only locked nodes
-    }
     std::uint16_t bits = 0;
     for (int f = 0; f < 4; ++f)
     {
-      bits |= std::binary_search(this->LockedFaces.begin(), this->LockedFaces.end(), FaceKey(t, f)) ? 1 << f : 0;
+      bits |= this->Locked.IsLockedFace(FaceKey(t, f)) ? 1 << f : 0;
     }
     for (int e = 0; e < 6; ++e)
     {
-      bits |= std::binary_search(this->LockedEdges.begin(), this->LockedEdges.end(), EdgeKey(t, e)) ? 1 << (4 + e) : 0;
+      bits |= this->Locked.IsLockedEdge(EdgeKey(t, e)) ? 1 << (4 + e) : 0;
     }
     return bits;
   }
@@ -550,7 +512,7 @@ private:
   }
 
   TetMesh& Mesh;
-  const MeshLocks& Locks;
+  const LockedFaceSet Locked;
   std::vector<std::int64_t>& Region;
   std::vector<Index>& Origin;
   const ReconnectionOptions& Options;
@@ -571,8 +533,6 @@ private:
   std::vector<std::uint8_t> NoGainBits;
   std::vector<Index> Star; ///< scratch space of VertexStar
   std::vector<char> Mark;
-  std::vector<FaceKeyType> LockedFaces;             ///< sorted
-  std::vector<std::array<Index, 2>> LockedEdges;    ///< sorted: the edges of the locked faces
 };
 } // namespace
 

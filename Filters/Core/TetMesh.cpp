@@ -1,4 +1,5 @@
 #include "TetMesh.h"
+#include "TetTopology.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -21,6 +22,12 @@ int LocalIndex(const Tet& t, Index v)
 }
 
 } // namespace
+
+EdgeKeyType EdgeKey(const Tet& t, int e)
+{
+  const Index a = t[kTetEdges[e][0]], b = t[kTetEdges[e][1]];
+  return { std::min(a, b), std::max(a, b) };
+}
 
 std::array<Index, 3> FaceKey(const Tet& t, int f)
 {

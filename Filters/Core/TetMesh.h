@@ -6,6 +6,7 @@
 
 #include "Vec3.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -107,6 +108,17 @@ private:
 /// Sorted node triple of face f of tet nodes t: a key for matching faces.
 std::array<Index, 3> FaceKey(const Tet& t, int f);
 using FaceKeyType = std::array<Index, 3>;
+using EdgeKeyType = std::array<Index, 2>;
+/// Sorted node pair of edge e (kTetEdges) of tet nodes t.
+EdgeKeyType EdgeKey(const Tet& t, int e);
+
+/// Sorts keys and drops repeats (for binary_search over lists of keys).
+template <typename Key>
+void SortUnique(std::vector<Key>& keys)
+{
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+}
 struct FaceKeyHash
 {
   std::size_t operator()(const FaceKeyType& k) const
