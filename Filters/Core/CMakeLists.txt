@@ -1,7 +1,10 @@
 # The VTK-free core. Built static with PIC and linked into the plugin, so the
 # plugin is one self-contained LocalRemesh.so.
 add_library(LocalRemeshCore STATIC
+  CavityStar.cpp
   DegenerateClassification.cpp
+  DegenerateRemoval.cpp
+  DegenerateRepair.cpp
   DistanceMeasures.cpp
   EdgeRemoval.cpp
   FaceRemoval.cpp

@@ -12,6 +12,7 @@ struct SegmentPair
 {
   double Distance2; ///< squared
   bool Crossing;
+  double S, T;      ///< the closest points
 };
 
 // Closest points of segments p + s d1 and q + t d2, s, t in [0, 1].
@@ -57,7 +58,7 @@ SegmentPair SegmentDistance(const Vec3& p, const Vec3& d1, const Vec3& q, const 
     }
   }
   const Vec3 gap = (p + s * d1) - (q + t * d2);
-  return { Norm2(gap), crossing };
+  return { Norm2(gap), crossing, s, t };
 }
 } // namespace
 
@@ -82,6 +83,8 @@ EdgeEdgeDistance MinEdgeEdgeDistance(const TetGeometry& g)
       best2 = distance2;
       best.Edge = i;
       best.Crossing = pair.Crossing;
+      best.S = pair.S;
+      best.T = pair.T;
     }
   }
   best.Distance = std::sqrt(best2);

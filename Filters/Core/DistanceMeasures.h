@@ -15,6 +15,9 @@ struct EdgeEdgeDistance
   /// "crossing diagonals" of a quadrilateral footprint (Type I). Then Distance
   /// equals Eq. 5's line distance |s.(e1 x e2)| / |e1 x e2|.
   bool Crossing = false;
+  /// The closest points: at fraction S along Edge (from its first node) and T
+  /// along the opposite edge.
+  double S = 0.0, T = 0.0;
 };
 
 struct NodeEdgeDistance

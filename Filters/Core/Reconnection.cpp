@@ -446,6 +446,10 @@ private:
       this->InvalidTets += this->Quality[s] == kInvalidTetQuality;
       this->LockBits[s] = this->ComputeLockBits(this->Mesh.Nodes(s));
       this->Origin[s] = oldOrigin[this->Containing(oldTets, Centroid(this->Mesh, this->Mesh.Nodes(s)))];
+      if (this->Options.TetCreated)
+      {
+        this->Options.TetCreated(s);
+      }
     }
     return true;
   }

@@ -29,6 +29,8 @@ struct ReconnectionOptions
   /// passes vtkSMPTools::For); unset: one call. The result does not depend on it.
   std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>
     ParallelFor;
+  /// Called with the slot of every tet a change makes (optional).
+  std::function<void(Index slot)> TetCreated;
 };
 
 struct ReconnectionReport

@@ -84,6 +84,8 @@ public:
   /// conformingly (topology only: orientation is the caller's to check).
   std::vector<Index> ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added);
   Index AddPoint(const Vec3& p);
+  /// Moves node v (the tets around it change shape: callers check them first).
+  void SetPoint(Index v, const Vec3& p) { this->Points[v] = p; }
 
   /// Frees all but the tets (only NumberOfSlots/NumberOfTets/IsAlive/Nodes work
   /// afterwards): for callers done with the mesh but for writing out its cells.

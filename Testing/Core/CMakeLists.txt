@@ -1,5 +1,6 @@
 add_executable(LocalRemeshCoreTests
   TestDegenerateClassification.cpp
+  TestDegenerateRemoval.cpp
   TestDistanceMeasures.cpp
   TestEdgeRemoval.cpp
   TestFaceRemoval.cpp

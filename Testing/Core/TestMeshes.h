@@ -54,8 +54,8 @@ namespace localremesh::fixtures
 {
 /// KuhnCube(n) with interior nodes jittered (by up to `jitter` cell widths,
 /// keeping every tet positive) and then squashed to z' = z / 3: a mesh full of
-/// flat tets, like the paper's compressed cube.
-inline TetMesh DeformedKuhnCube(int n, double jitter, unsigned seed)
+/// flat tets, like the paper's compressed cube (squash 1: jittered only).
+inline TetMesh DeformedKuhnCube(int n, double jitter, unsigned seed, double squash = 3.0)
 {
   TetMesh cube = KuhnCube(n);
   std::vector<Vec3> points = cube.GetPoints();
@@ -86,7 +86,7 @@ inline TetMesh DeformedKuhnCube(int n, double jitter, unsigned seed)
     }
   }
   for (Vec3& p : points)
-    p[2] /= 3.0;
+    p[2] /= squash;
   TetMesh mesh(points, tets);
   mesh.BuildAdjacency();
   return mesh;

@@ -1,0 +1,277 @@
+#include "DegenerateRemoval.h"
+
+#include "Predicates.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace localremesh
+{
+namespace
+{
+bool IsDegenerate(int type)
+{
+  return type >= TypeI && type <= TypeIV;
+}
+
+// The type's own repair first, then the others, Type I's (the most robust in
+// Table 2) before II, IV and III.
+std::vector<RepairKind> RepairOrder(int type)
+{
+  std::vector<RepairKind> order = { RepairKind(type) };
+  for (RepairKind kind : { RepairKind::TypeI, RepairKind::TypeII, RepairKind::TypeIV, RepairKind::TypeIII })
+  {
+    if (kind != RepairKind(type))
+    {
+      order.push_back(kind);
+    }
+  }
+  return order;
+}
+
+class Remover
+{
+public:
+  Remover(TetMesh& mesh, std::vector<std::int64_t>& region, const FaceSet& nonTetFaces,
+    std::vector<Index>& origin, std::vector<std::uint8_t>& repair, const DegenerateRemovalOptions& options)
+    : Mesh(mesh)
+    , Region(region)
+    , NonTetFaces(nonTetFaces)
+    , Origin(origin)
+    , Repair(repair)
+    , Options(options)
+  {
+    this->Repair.resize(mesh.NumberOfSlots(), 0);
+  }
+
+  DegenerateRemovalReport Run()
+  {
+    DegenerateRemovalReport report;
+    report.MinBefore = this->MinimumQuality();
+    for (int pass = 0; pass < this->Options.MaxPasses; ++pass)
+    {
+      std::vector<std::pair<double, Index>> bad = this->Degenerate();
+      if (pass == 0)
+      {
+        for (const auto& entry : bad)
+        {
+          ++report.Found[this->Types[entry.second]];
+        }
+      }
+      if (bad.empty())
+      {
+        break;
+      }
+      report.Passes = pass + 1;
+      const LockedFaceSet locked(
+        this->Mesh, ComputeLocks(this->Mesh, this->Region, this->NonTetFaces));
+      std::int64_t changes = 0;
+      for (std::size_t i = 0; i < bad.size(); ++i)
+      {
+        if (i % 256 == 0 && this->Options.Progress &&
+          !this->Options.Progress((pass + double(i) / bad.size()) / this->Options.MaxPasses))
+        {
+          report.Aborted = true;
+          break;
+        }
+        changes += this->RepairTet(bad[i].second, locked, report);
+      }
+      if (changes == 0 || report.Aborted)
+      {
+        break;
+      }
+      if (this->Options.ReconnectBetweenPasses)
+      {
+        ReconnectionOptions reconnection = this->Options.Reconnection;
+        reconnection.Progress = nullptr;
+        reconnection.TetCreated = [this](Index s) {
+          this->Repair.resize(this->Mesh.NumberOfSlots(), 0);
+          this->Repair[s] = kReconnected;
+        };
+        const ReconnectionReport r = Reconnect(this->Mesh,
+          ComputeLocks(this->Mesh, this->Region, this->NonTetFaces), this->Region, this->Origin, reconnection);
+        report.Reconnections += std::accumulate(r.EdgeRemovals.begin(), r.EdgeRemovals.end(), std::int64_t(0)) +
+          std::accumulate(r.FaceRemovals.begin(), r.FaceRemovals.end(), std::int64_t(0));
+      }
+    }
+    for (const auto& entry : this->Degenerate())
+    {
+      const int type = this->Types[entry.second];
+      ++report.Left[type];
+      ++report.LeftBecause[type][entry.second < Index(this->Refusal.size()) ? this->Refusal[entry.second] : 0];
+    }
+    report.MinAfter = this->MinimumQuality();
+    return report;
+  }
+
+private:
+  // Every degenerate tet, worst EAS first; Types[t] gets every slot's type.
+  std::vector<std::pair<double, Index>> Degenerate()
+  {
+    const Index n = this->Mesh.NumberOfSlots();
+    this->Types.assign(n, Fine);
+    std::vector<double> eas(n, 0.0);
+    const auto classify = [&](std::int64_t begin, std::int64_t end) {
+      for (Index t = Index(begin); t < Index(end); ++t)
+      {
+        if (this->Mesh.IsAlive(t))
+        {
+          TetQuality q;
+          this->Types[t] = static_cast<std::int8_t>(this->Classify(t, q));
+          eas[t] = q.EAS;
+        }
+      }
+    };
+    if (this->Options.Reconnection.ParallelFor)
+    {
+      this->Options.Reconnection.ParallelFor(n, classify);
+    }
+    else
+    {
+      classify(0, n);
+    }
+    std::vector<std::pair<double, Index>> bad;
+    for (Index t = 0; t < n; ++t)
+    {
+      if (IsDegenerate(this->Types[t]))
+      {
+        bad.emplace_back(eas[t], t);
+      }
+    }
+    std::sort(bad.begin(), bad.end());
+    return bad;
+  }
+
+  DegenerateType Classify(Index t, TetQuality& q) const
+  {
+    Vec3 p[4];
+    this->Mesh.GetTetPoints(t, p);
+    q = ComputeTetQuality(p);
+    return localremesh::Classify(q, Orient3D(p[0], p[1], p[2], p[3]), this->Options.Thresholds);
+  }
+
+  double MinimumQuality() const
+  {
+    double minimum = 2.0;
+    for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
+    {
+      if (this->Mesh.IsAlive(t))
+      {
+        Vec3 p[4];
+        this->Mesh.GetTetPoints(t, p);
+        minimum = std::min(minimum, TetObjective(this->Options.Quality, p[0], p[1], p[2], p[3]));
+      }
+    }
+    return minimum;
+  }
+
+  // Repairs tet t if it is (still) degenerate; 1 when a repair was made.
+  int RepairTet(Index t, const LockedFaceSet& locked, DegenerateRemovalReport& report)
+  {
+    if (!this->Mesh.IsAlive(t))
+    {
+      return 0;
+    }
+    TetQuality q;
+    const int type = this->Classify(t, q);
+    if (!IsDegenerate(type))
+    {
+      return 0;
+    }
+    RepairPlan bestPlan;
+    RepairOutcome best;
+    best.Refusal = RepairRefusal::NotApplicable;
+    RepairRefusal own = RepairRefusal::None; // why the type's own repair failed
+    for (RepairKind kind : RepairOrder(type))
+    {
+      RepairRefusal refusal = RepairRefusal::NotApplicable; // the furthest any plan got
+      for (const RepairPlan& plan :
+        PlanRepairs(this->Mesh, t, q, kind, this->Options.TypeIBreakPoint, locked))
+      {
+        RepairOutcome outcome = EvaluateRepair(this->Mesh, plan, locked, this->Region, this->Options.Quality);
+        refusal = std::max(refusal, outcome.Refusal == RepairRefusal::None ? refusal : outcome.Refusal);
+        if (outcome.Refusal == RepairRefusal::None &&
+          (best.Refusal != RepairRefusal::None || outcome.NewQuality > best.NewQuality))
+        {
+          best = std::move(outcome);
+          bestPlan = plan;
+        }
+      }
+      if (kind == RepairKind(type))
+      {
+        own = best.Refusal == RepairRefusal::None ? RepairRefusal::None : refusal;
+      }
+      if (best.Refusal == RepairRefusal::None && !this->Options.TryAllRepairs)
+      {
+        break;
+      }
+    }
+    if (best.Refusal != RepairRefusal::None)
+    {
+      this->SetRefusal(t, own);
+      return 0;
+    }
+    std::vector<Index> parentOrigin;
+    for (Index parent : best.Parents)
+    {
+      parentOrigin.push_back(this->Origin[parent]);
+    }
+    const std::int64_t region = this->Region.empty() ? 0 : this->Region[bestPlan.Cavity.front()];
+    Index centre = kNoIndex;
+    const std::vector<Index> slots = ApplyRepair(this->Mesh, bestPlan, best, centre);
+    if (slots.empty())
+    {
+      this->SetRefusal(t, RepairRefusal::NotConforming);
+      return 0;
+    }
+    const Index n = this->Mesh.NumberOfSlots();
+    this->Origin.resize(n);
+    this->Repair.resize(n, 0);
+    if (!this->Region.empty())
+    {
+      this->Region.resize(n);
+    }
+    for (std::size_t i = 0; i < slots.size(); ++i)
+    {
+      this->Origin[slots[i]] = parentOrigin[i];
+      this->Repair[slots[i]] = static_cast<std::uint8_t>(bestPlan.Kind);
+      if (!this->Region.empty())
+      {
+        this->Region[slots[i]] = region;
+      }
+      this->SetRefusal(slots[i], RepairRefusal::None);
+    }
+    if (bestPlan.Moves)
+    {
+      report.Events.push_back({ centre, bestPlan.EdgeA, bestPlan.EdgeB, bestPlan.T });
+    }
+    report.DeletedNodes.insert(report.DeletedNodes.end(), bestPlan.Deleted.begin(), bestPlan.Deleted.end());
+    ++report.Repaired[type];
+    ++report.RepairsMade[int(bestPlan.Kind)];
+    return 1;
+  }
+
+  void SetRefusal(Index t, RepairRefusal refusal)
+  {
+    this->Refusal.resize(std::max<std::size_t>(this->Refusal.size(), t + 1), 0);
+    this->Refusal[t] = static_cast<std::uint8_t>(refusal);
+  }
+
+  TetMesh& Mesh;
+  std::vector<std::int64_t>& Region;
+  const FaceSet& NonTetFaces;
+  std::vector<Index>& Origin;
+  std::vector<std::uint8_t>& Repair;
+  const DegenerateRemovalOptions& Options;
+  std::vector<std::int8_t> Types;     ///< per slot, from the last classification
+  std::vector<std::uint8_t> Refusal;  ///< per slot: why its last repair failed
+};
+} // namespace
+
+DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int64_t>& region,
+  const FaceSet& nonTetFaces, std::vector<Index>& origin, std::vector<std::uint8_t>& repair,
+  const DegenerateRemovalOptions& options)
+{
+  return Remover(mesh, region, nonTetFaces, origin, repair, options).Run();
+}
+} // namespace localremesh

@@ -1,0 +1,65 @@
+// The degenerate-removal stage (§2.3, §3.2): passes that classify every tet
+// (Type I-IV), repair each degenerate one by the repair of its type, or by
+// another when that fails, and reconnect between passes, until none is left
+// or a pass changes nothing. Locked faces and their nodes never change.
+#pragma once
+
+#include "DegenerateClassification.h"
+#include "DegenerateRepair.h"
+#include "MeshLocks.h"
+#include "Reconnection.h"
+
+#include <array>
+#include <functional>
+#include <vector>
+
+namespace localremesh
+{
+struct DegenerateRemovalOptions
+{
+  ClassificationThresholds Thresholds;
+  Objective Quality = Objective::EAS; ///< what "the cavity's minimum quality rises" measures
+  BreakPoint TypeIBreakPoint = BreakPoint::Midpoint;
+  /// Try every applicable repair and make the best (the Table 2 experiment),
+  /// instead of the type's own, then the others in turn until one is made.
+  bool TryAllRepairs = false;
+  int MaxPasses = 10;
+  bool ReconnectBetweenPasses = true;
+  ReconnectionOptions Reconnection; ///< for the passes between (its Progress is not used)
+  std::function<bool(double)> Progress; ///< fraction done; false aborts (the mesh stays valid)
+};
+
+/// What happened to a node: the event log replays on point data in order.
+struct PointEvent
+{
+  Index Node;     ///< a new node, or one that moved
+  Index A, B;     ///< it now lies on edge (A, B) as the nodes were then
+  double T;       ///< at (1 - T) A + T B
+};
+
+struct DegenerateRemovalReport
+{
+  /// Index: Type I-IV (1-4; 0 unused). Found: in the first pass.
+  std::array<std::int64_t, 5> Found{}, Repaired{};
+  /// Left at the end, by type, and why the last try failed (RepairRefusal).
+  std::array<std::int64_t, 5> Left{};
+  std::array<std::array<std::int64_t, 6>, 5> LeftBecause{};
+  std::array<std::int64_t, 5> RepairsMade{}; ///< by the repair used (RepairKind)
+  std::int64_t Reconnections = 0; ///< changes made by the reconnection passes
+  int Passes = 0;
+  bool Aborted = false;
+  double MinBefore = 0, MinAfter = 0; ///< objective over the mesh
+  std::vector<PointEvent> Events;
+  std::vector<Index> DeletedNodes;
+};
+
+/// `region` (per tet slot, may be empty), `origin` (the input tet each slot
+/// inherits cell data from) and `repair` (per slot: the RepairKind that made
+/// it, 5 for a reconnection pass, 0 untouched) are updated for new tets.
+DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int64_t>& region,
+  const FaceSet& nonTetFaces, std::vector<Index>& origin, std::vector<std::uint8_t>& repair,
+  const DegenerateRemovalOptions& options);
+
+/// The value of `repair` for tets made by a reconnection pass.
+constexpr std::uint8_t kReconnected = 5;
+} // namespace localremesh

@@ -1,0 +1,290 @@
+#include "DegenerateRepair.h"
+
+#include "TetTopology.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace localremesh
+{
+namespace
+{
+Vec3 Lerp(const Vec3& a, const Vec3& b, double t)
+{
+  return a + t * (b - a);
+}
+
+// Adds the tets around edge (a, b) to `cavity`; false unless they close around it.
+bool AddRing(const TetMesh& mesh, Index a, Index b, Index seed, std::vector<Index>& cavity)
+{
+  TetMesh::EdgeRing ring;
+  if (!mesh.GetEdgeRing(a, b, seed, ring) || !ring.Closed)
+  {
+    return false;
+  }
+  cavity.insert(cavity.end(), ring.Ring.begin(), ring.Ring.end());
+  return true;
+}
+
+void AddStar(const TetMesh& mesh, Index v, std::vector<Index>& cavity)
+{
+  thread_local std::vector<Index> star;
+  thread_local std::vector<char> mark;
+  mark.resize(mesh.NumberOfSlots(), 0);
+  mesh.VertexStar(v, star, mark);
+  cavity.insert(cavity.end(), star.begin(), star.end());
+}
+
+RepairPlan Collapse(const TetMesh& mesh, RepairKind kind, Index keep, Index remove, bool toMidpoint)
+{
+  RepairPlan plan;
+  plan.Kind = kind;
+  plan.Centre = keep;
+  AddStar(mesh, remove, plan.Cavity);
+  if (toMidpoint)
+  {
+    AddStar(mesh, keep, plan.Cavity);
+    plan.Moves = true;
+    plan.EdgeA = keep;
+    plan.EdgeB = remove;
+    plan.T = 0.5;
+    plan.Position = Lerp(mesh.Point(keep), mesh.Point(remove), 0.5);
+  }
+  plan.Deleted = { remove };
+  return plan;
+}
+} // namespace
+
+std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuality& q,
+  RepairKind kind, BreakPoint breakPoint, const LockedFaceSet& locked)
+{
+  const Tet& n = mesh.Nodes(t);
+  std::vector<RepairPlan> plans;
+  switch (kind)
+  {
+    case RepairKind::TypeI:
+    {
+      const int e1 = q.EEDetail.Edge, e2 = 5 - e1; // opposite edges
+      if (!q.EEDetail.Crossing || locked.IsLockedEdge(EdgeKey(n, e1)) ||
+        locked.IsLockedEdge(EdgeKey(n, e2)))
+      {
+        break;
+      }
+      RepairPlan plan;
+      plan.Kind = kind;
+      if (!AddRing(mesh, n[kTetEdges[e1][0]], n[kTetEdges[e1][1]], t, plan.Cavity) ||
+        !AddRing(mesh, n[kTetEdges[e2][0]], n[kTetEdges[e2][1]], t, plan.Cavity))
+      {
+        break;
+      }
+      plan.Moves = true;
+      // the new node ends on one diagonal, at its break point: one plan each
+      const double at[2] = { breakPoint == BreakPoint::Midpoint ? 0.5 : q.EEDetail.S,
+        breakPoint == BreakPoint::Midpoint ? 0.5 : q.EEDetail.T };
+      for (int k = 0; k < 2; ++k)
+      {
+        const int e = k == 0 ? e1 : e2;
+        plan.EdgeA = n[kTetEdges[e][0]];
+        plan.EdgeB = n[kTetEdges[e][1]];
+        plan.T = at[k];
+        plan.Position = Lerp(mesh.Point(plan.EdgeA), mesh.Point(plan.EdgeB), plan.T);
+        plans.push_back(plan);
+      }
+      break;
+    }
+    case RepairKind::TypeII:
+    {
+      // the node of the smallest NE moves onto its edge, at its foot there
+      const Index c = n[q.NEDetail.Node];
+      const Index a = n[kTetEdges[q.NEDetail.Edge][0]], b = n[kTetEdges[q.NEDetail.Edge][1]];
+      const Vec3 ab = mesh.Point(b) - mesh.Point(a);
+      const double length2 = Dot(ab, ab);
+      const double foot = length2 > 0 ? Dot(mesh.Point(c) - mesh.Point(a), ab) / length2 : 0.0;
+      RepairPlan plan;
+      plan.Kind = kind;
+      if (locked.IsLockedPoint(c) || locked.IsLockedEdge(EdgeKey(n, q.NEDetail.Edge)) ||
+        !(foot > 0.0 && foot < 1.0) || !AddRing(mesh, a, b, t, plan.Cavity))
+      {
+        break;
+      }
+      AddStar(mesh, c, plan.Cavity);
+      plan.Centre = c;
+      plan.Moves = true;
+      plan.EdgeA = a;
+      plan.EdgeB = b;
+      plan.T = foot;
+      plan.Position = Lerp(mesh.Point(a), mesh.Point(b), foot);
+      plans.push_back(plan);
+      break;
+    }
+    case RepairKind::TypeIII:
+    {
+      const int apex = q.NFDetail.Node;
+      if (locked.IsLockedPoint(n[apex]))
+      {
+        break;
+      }
+      int basal = -1;
+      double shortest = 0.0;
+      for (int k = 0; k < 4; ++k)
+      {
+        const double length = Norm(mesh.Point(n[k]) - mesh.Point(n[apex]));
+        if (k != apex && (basal < 0 || length < shortest))
+        {
+          basal = k;
+          shortest = length;
+        }
+      }
+      plans.push_back(Collapse(mesh, kind, n[basal], n[apex], false));
+      break;
+    }
+    case RepairKind::TypeIV:
+    {
+      const Index u = n[kTetEdges[q.ShortestEdgeIndex][0]], v = n[kTetEdges[q.ShortestEdgeIndex][1]];
+      const bool lockedU = locked.IsLockedPoint(u), lockedV = locked.IsLockedPoint(v);
+      if (!lockedU || !lockedV)
+      {
+        // a locked node stays where it is and keeps the other
+        plans.push_back(lockedV ? Collapse(mesh, kind, v, u, false)
+                                : Collapse(mesh, kind, u, v, !lockedU));
+      }
+      break;
+    }
+    case RepairKind::None:
+      break;
+  }
+  for (RepairPlan& plan : plans)
+  {
+    SortUnique(plan.Cavity);
+  }
+  return plans;
+}
+
+RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const LockedFaceSet& locked,
+  const std::vector<std::int64_t>& region, Objective objective, double minimumImprovement)
+{
+  RepairOutcome out;
+  for (Index t : plan.Cavity)
+  {
+    if (!region.empty() && region[t] != region[plan.Cavity.front()])
+    {
+      out.Refusal = RepairRefusal::Locked;
+      return out;
+    }
+  }
+  std::vector<CavityFace> dropped;
+  StarTets(mesh, CavityBoundary(mesh, plan.Cavity), plan.Centre, out.NewTets, out.Parents, dropped);
+  for (const CavityFace& face : dropped)
+  {
+    // faces at a kept node vanish with the collapsed edge: never a locked one
+    if (locked.IsLockedFace(FaceKey(mesh.Nodes(face.Owner), face.Face)))
+    {
+      out.Refusal = RepairRefusal::Locked;
+      return out;
+    }
+  }
+  auto point = [&](Index v) -> const Vec3& {
+    return v == plan.Centre && plan.Moves ? plan.Position : mesh.Point(v);
+  };
+  out.OldQuality = 2.0;
+  for (Index t : plan.Cavity)
+  {
+    const Tet& n = mesh.Nodes(t);
+    out.OldQuality = std::min(out.OldQuality,
+      TetObjective(objective, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3])));
+  }
+  out.NewQuality = 2.0;
+  for (const Tet& n : out.NewTets)
+  {
+    for (Index v : n)
+    {
+      if (std::find(plan.Deleted.begin(), plan.Deleted.end(), v) != plan.Deleted.end())
+      {
+        out.Refusal = RepairRefusal::NotConforming;
+        return out;
+      }
+    }
+    const double q = TetObjective(objective, point(n[0]), point(n[1]), point(n[2]), point(n[3]));
+    if (q == kInvalidTetQuality)
+    {
+      out.Refusal = RepairRefusal::Inverted;
+      return out;
+    }
+    out.NewQuality = std::min(out.NewQuality, q);
+  }
+  if (out.NewTets.empty())
+  {
+    out.Refusal = RepairRefusal::NotConforming;
+    return out;
+  }
+  if (!plan.Moves)
+  {
+    // A kept node gains edges; one it already has outside the cavity would
+    // make that edge non-manifold (the link condition of edge collapse).
+    std::vector<Index> star, cavityNodes;
+    std::vector<char> mark(mesh.NumberOfSlots(), 0);
+    mesh.VertexStar(plan.Centre, star, mark);
+    for (Index t : plan.Cavity)
+    {
+      const Tet& n = mesh.Nodes(t);
+      if (std::find(n.begin(), n.end(), plan.Centre) != n.end())
+      {
+        cavityNodes.insert(cavityNodes.end(), n.begin(), n.end());
+      }
+    }
+    SortUnique(cavityNodes);
+    for (Index t : star)
+    {
+      if (std::binary_search(plan.Cavity.begin(), plan.Cavity.end(), t))
+      {
+        continue;
+      }
+      for (Index x : mesh.Nodes(t))
+      {
+        if (std::binary_search(cavityNodes.begin(), cavityNodes.end(), x))
+        {
+          continue; // an edge the cavity already had
+        }
+        for (const Tet& n : out.NewTets)
+        {
+          if (std::find(n.begin(), n.end(), x) != n.end())
+          {
+            out.Refusal = RepairRefusal::NotConforming;
+            return out;
+          }
+        }
+      }
+    }
+  }
+  if (out.NewQuality <= out.OldQuality + minimumImprovement)
+  {
+    out.Refusal = RepairRefusal::LowersQuality;
+  }
+  return out;
+}
+
+std::vector<Index> ApplyRepair(
+  TetMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome, Index& centre)
+{
+  centre = plan.Centre == kNewNode ? mesh.AddPoint(plan.Position) : plan.Centre;
+  std::vector<Tet> tets = outcome.NewTets;
+  for (Tet& t : tets)
+  {
+    std::replace(t.begin(), t.end(), kNewNode, centre);
+  }
+  std::vector<Index> slots;
+  try
+  {
+    slots = mesh.ReplaceTets(plan.Cavity, tets);
+  }
+  catch (const std::logic_error&)
+  {
+    return {};
+  }
+  if (plan.Moves)
+  {
+    mesh.SetPoint(centre, plan.Position);
+  }
+  return slots;
+}
+} // namespace localremesh

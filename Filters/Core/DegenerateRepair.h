@@ -1,0 +1,90 @@
+// The type-specific repairs of flat tets (§2.3, Figs. 6-8), each planned as one
+// cavity edit (CavityStar), checked on the plan before the mesh is touched, and
+// made only when the cavity's minimum quality rises (the paper's rule: a
+// removal that lowers quality is not made).
+#pragma once
+
+#include "CavityStar.h"
+#include "MeshLocks.h"
+#include "QualityObjective.h"
+#include "TetQuality.h"
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace localremesh
+{
+/// Which repair; the values are the Type I-IV of the classification.
+enum class RepairKind : int
+{
+  None = 0,
+  TypeI = 1,   ///< split both crossing diagonals, collapse the edge between the new nodes
+  TypeII = 2,  ///< split the edge of the smallest NE, collapse the new node with the node opposite
+  TypeIII = 3, ///< collapse the shortest apex edge toward the basal node
+  TypeIV = 4   ///< collapse the shortest edge, the node left at its midpoint
+};
+
+/// Where Type I breaks the diagonals: their midpoints (the paper's finding) or
+/// their closest points. Either way the node it leaves lies on one diagonal.
+enum class BreakPoint : int
+{
+  Midpoint = 0,
+  Nearest = 1
+};
+
+/// Node id that stands for the node a plan creates.
+constexpr Index kNewNode = std::numeric_limits<Index>::max();
+
+struct RepairPlan
+{
+  RepairKind Kind = RepairKind::None;
+  std::vector<Index> Cavity; ///< sorted tet slots
+  Index Centre = kNewNode;   ///< the node joined to the cavity's boundary
+  bool Moves = false;        ///< the centre is a new node or an existing one that moves
+  Vec3 Position = { 0, 0, 0 }; ///< of the centre afterwards
+  /// Position = (1 - T) EdgeA + T EdgeB for a new or moved centre: its point
+  /// data is interpolated there.
+  Index EdgeA = kNoIndex, EdgeB = kNoIndex;
+  double T = 0.0;
+  std::vector<Index> Deleted; ///< nodes the repair removes
+};
+
+/// The plans of `kind` for tet t (q: its quality): two for Type I (the node
+/// ends on either diagonal), one otherwise; none where the kind does not apply
+/// (Type I without crossing diagonals), where a node it would move or delete is
+/// locked, or where it would split an edge of a locked face.
+std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuality& q,
+  RepairKind kind, BreakPoint breakPoint, const LockedFaceSet& locked);
+
+/// Why a plan is not made, in the order of the checks (a larger value got further).
+enum class RepairRefusal : int
+{
+  None = 0,
+  NotApplicable = 1, ///< no plan (see PlanRepairs)
+  Locked = 2,        ///< it would remove a locked face, or join two regions
+  NotConforming = 3, ///< the new tets would not fit the mesh around them
+  Inverted = 4,      ///< a new tet would not be positively oriented (exact test)
+  LowersQuality = 5  ///< the cavity's minimum quality would not rise
+};
+
+struct RepairOutcome
+{
+  RepairRefusal Refusal = RepairRefusal::None;
+  double OldQuality = 0, NewQuality = 0; ///< minimum objective over the cavity, before and after
+  std::vector<Tet> NewTets;   ///< kNewNode for the node a plan creates
+  std::vector<Index> Parents; ///< the cavity tet each new tet inherits its data from
+};
+
+/// Checks a plan on the unchanged mesh: regions, locked faces, exact
+/// orientation of every new tet, fit, and quality (objective; the minimum must
+/// rise by more than minimumImprovement).
+RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const LockedFaceSet& locked,
+  const std::vector<std::int64_t>& region, Objective objective, double minimumImprovement = 0.0);
+
+/// Makes an evaluated plan. Returns the new tets' slots, or nothing (the mesh as
+/// it was, but for an unused new node) when the mesh refuses the edit. `centre`
+/// gets the centre's id (the new node's, when it makes one).
+std::vector<Index> ApplyRepair(
+  TetMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome, Index& centre);
+} // namespace localremesh

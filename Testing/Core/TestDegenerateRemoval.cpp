@@ -1,0 +1,310 @@
+// The degenerate repairs (§2.3): each type made as one flat tet in an otherwise
+// good mesh, repaired by its own method, every invariant checked; locked flat
+// tets stay and are reported; point data along the edges stays exact.
+#include "DegenerateRemoval.h"
+#include "MeshInvariants.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+using namespace localremesh;
+
+namespace
+{
+DegenerateType TypeOf(const TetMesh& mesh, Index t, const ClassificationThresholds& thresholds = {})
+{
+  Vec3 p[4];
+  mesh.GetTetPoints(t, p);
+  return Classify(ComputeTetQuality(p), Orient3D(p[0], p[1], p[2], p[3]), thresholds);
+}
+
+int CountDegenerate(const TetMesh& mesh)
+{
+  int count = 0;
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    const int type = mesh.IsAlive(t) ? TypeOf(mesh, t) : Fine;
+    count += type >= TypeI && type <= TypeIV;
+  }
+  return count;
+}
+
+struct FlatTet
+{
+  TetMesh Mesh;
+  Index Tet = kNoIndex;
+  Index Node = kNoIndex; ///< the node moved to flatten it
+};
+
+// Moves one interior node v of a jittered Kuhn cube (no degenerate tet) to just
+// over the opposite face F of one of its tets, where the type wants it (Fig. 2):
+// over F's centroid (III), next to an edge inside F (II), beyond an edge (I),
+// next to a node (IV). Of the (v, tet) that leave every tet positive, the one
+// that flattens fewest other tets with it (two or three: v's star bends).
+std::optional<FlatTet> MakeFlatTet(DegenerateType type)
+{
+  // jittered, so that no link faces are coplanar and one tet flattens alone
+  const TetMesh cube = fixtures::DeformedKuhnCube(4, 0.25, 2, 1.0);
+  std::optional<FlatTet> best;
+  int fewest = 0;
+  const double h = 0.25;
+  for (Index v = 0; v < cube.NumberOfPoints(); ++v)
+  {
+    const Vec3 p = cube.Point(v);
+    if (std::min({ p[0], p[1], p[2] }) <= 0 || std::max({ p[0], p[1], p[2] }) >= 1)
+    {
+      continue; // boundary node
+    }
+    for (Index t : cube.VertexStar(v))
+    {
+      const Tet& n = cube.Nodes(t);
+      const int local = static_cast<int>(std::find(n.begin(), n.end(), v) - n.begin());
+      const Vec3 f0 = cube.Point(n[kTetFaces[local][0]]), f1 = cube.Point(n[kTetFaces[local][1]]),
+                 f2 = cube.Point(n[kTetFaces[local][2]]);
+      Vec3 normal = Cross(f1 - f0, f2 - f0);
+      normal = (1.0 / Norm(normal)) * normal;
+      if (Dot(normal, p - f0) < 0)
+      {
+        normal = -1.0 * normal;
+      }
+      Vec3 target;
+      switch (type)
+      {
+        case TypeIII:
+          target = (1.0 / 3.0) * (f0 + f1 + f2);
+          break;
+        case TypeII:
+          target = 0.46 * f0 + 0.46 * f1 + 0.08 * f2;
+          break;
+        case TypeI:
+          target = 0.5 * (f0 + f1) + 0.25 * (0.5 * (f0 + f1) - f2);
+          break;
+        default:
+          target = f0 + 0.1 * ((1.0 / 3.0) * (f0 + f1 + f2) - f0);
+          break;
+      }
+      target = target + 0.02 * h * normal;
+      std::vector<Vec3> points = cube.GetPoints();
+      points[v] = target;
+      std::vector<Tet> tets;
+      for (Index s = 0; s < cube.NumberOfSlots(); ++s)
+      {
+        tets.push_back(cube.Nodes(s));
+      }
+      TetMesh moved(points, tets);
+      moved.BuildAdjacency();
+      bool positive = true;
+      for (Index s : moved.VertexStar(v))
+      {
+        Vec3 q[4];
+        moved.GetTetPoints(s, q);
+        positive = positive && Orient3D(q[0], q[1], q[2], q[3]) > 0;
+      }
+      const int count = positive && TypeOf(moved, t) == type ? CountDegenerate(moved) : 0;
+      if (count && (!best || count < fewest))
+      {
+        best = FlatTet{ std::move(moved), t, v };
+        fewest = count;
+      }
+    }
+  }
+  return best;
+}
+
+// The mesh without the nodes no tet uses (what the filter writes), and for each
+// of its nodes the node it was.
+TetMesh Compacted(const TetMesh& mesh, std::vector<Index>& original)
+{
+  std::vector<Index> renumber(mesh.NumberOfPoints(), kNoIndex);
+  std::vector<Vec3> points;
+  original.clear();
+  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    if (mesh.IncidentTet(v) != kNoIndex)
+    {
+      renumber[v] = static_cast<Index>(points.size());
+      points.push_back(mesh.Point(v));
+      original.push_back(v);
+    }
+  }
+  std::vector<Tet> tets;
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    if (mesh.IsAlive(t))
+    {
+      Tet n = mesh.Nodes(t);
+      for (Index& v : n)
+      {
+        v = renumber[v];
+      }
+      tets.push_back(n);
+    }
+  }
+  TetMesh out(points, tets);
+  out.BuildAdjacency();
+  return out;
+}
+
+struct Result
+{
+  DegenerateRemovalReport Report;
+  InvariantReport Invariants;
+  TetMesh After;
+  std::vector<std::uint8_t> Repair;
+};
+
+Result Remove(const TetMesh& input, DegenerateRemovalOptions options = {},
+  std::vector<std::int64_t> region = {})
+{
+  Result r;
+  TetMesh mesh = input;
+  std::vector<Index> origin(mesh.NumberOfSlots());
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    origin[t] = t;
+  }
+  const std::vector<std::int64_t> inputRegion = region;
+  r.Report = RemoveDegenerateTets(mesh, region, {}, origin, r.Repair, options);
+  EXPECT_EQ(mesh.CheckAdjacency(), "");
+  std::vector<Index> original;
+  r.After = Compacted(mesh, original);
+  const Index inputPoints = input.NumberOfPoints();
+  for (Index& o : original)
+  {
+    o = o < inputPoints ? o : kNoIndex;
+  }
+  std::vector<std::int64_t> outRegion;
+  for (Index t = 0; t < mesh.NumberOfSlots() && !region.empty(); ++t)
+  {
+    if (mesh.IsAlive(t))
+    {
+      outRegion.push_back(region[t]);
+    }
+  }
+  r.Invariants = CheckInvariants({ &input, inputRegion, {} }, { &r.After, outRegion, {} }, original, true);
+  return r;
+}
+
+void ExpectRepairedByOwnMethod(DegenerateType type)
+{
+  const auto flat = MakeFlatTet(type);
+  ASSERT_TRUE(flat) << "no flat tet of type " << type << " could be made";
+  DegenerateRemovalOptions options;
+  options.ReconnectBetweenPasses = false;
+  const Result r = Remove(flat->Mesh, options);
+  EXPECT_TRUE(r.Invariants.Passed()) << r.Invariants.Violations.front();
+  EXPECT_GE(r.Report.Found[type], 1);
+  EXPECT_GE(r.Report.RepairsMade[type], 1); // by its own method
+  EXPECT_LE(CountDegenerate(r.After), CountDegenerate(flat->Mesh));
+  EXPECT_GT(r.Report.MinAfter, r.Report.MinBefore);
+  // the flat tet is gone
+  const Tet flatNodes = flat->Mesh.Nodes(flat->Tet);
+  for (Index t = 0; t < r.After.NumberOfSlots(); ++t)
+  {
+    EXPECT_NE(r.After.Nodes(t), flatNodes);
+  }
+  // what each repair does to nodes: I creates one, II moves one, III deletes one, IV moves and deletes
+  if (type == TypeI)
+  {
+    EXPECT_GE(r.Invariants.PointsCreated, 1);
+  }
+  if (type == TypeII || type == TypeIV)
+  {
+    EXPECT_GE(r.Invariants.PointsMoved, 1);
+  }
+  if (type == TypeIII || type == TypeIV)
+  {
+    EXPECT_GE(r.Invariants.PointsDeleted, 1);
+  }
+}
+} // namespace
+
+TEST(DegenerateRemoval, TypeIBySplittingBothDiagonals) { ExpectRepairedByOwnMethod(TypeI); }
+TEST(DegenerateRemoval, TypeIIByMovingTheNodeOntoItsEdge) { ExpectRepairedByOwnMethod(TypeII); }
+TEST(DegenerateRemoval, TypeIIIByCollapsingTheApex) { ExpectRepairedByOwnMethod(TypeIII); }
+TEST(DegenerateRemoval, TypeIVByCollapsingTheShortEdge) { ExpectRepairedByOwnMethod(TypeIV); }
+
+TEST(DegenerateRemoval, PointEventsKeepALinearFieldExact)
+{
+  for (DegenerateType type : { TypeI, TypeII, TypeIV })
+  {
+    const auto flat = MakeFlatTet(type);
+    ASSERT_TRUE(flat);
+    TetMesh mesh = flat->Mesh;
+    std::vector<std::int64_t> region;
+    std::vector<Index> origin(mesh.NumberOfSlots(), 0);
+    std::vector<std::uint8_t> repair;
+    DegenerateRemovalOptions options;
+    options.ReconnectBetweenPasses = false;
+    const auto report = RemoveDegenerateTets(mesh, region, {}, origin, repair, options);
+    ASSERT_GE(report.Events.size(), 1u);
+    auto field = [](const Vec3& x) { return 2.0 * x[0] - 3.0 * x[1] + 0.5 * x[2] + 1.0; };
+    std::vector<double> data;
+    for (Index v = 0; v < flat->Mesh.NumberOfPoints(); ++v)
+    {
+      data.push_back(field(flat->Mesh.Point(v)));
+    }
+    data.resize(mesh.NumberOfPoints());
+    for (const PointEvent& e : report.Events)
+    {
+      data[e.Node] = (1 - e.T) * data[e.A] + e.T * data[e.B];
+    }
+    for (const PointEvent& e : report.Events)
+    {
+      EXPECT_NEAR(data[e.Node], field(mesh.Point(e.Node)), 1e-12) << "type " << type;
+    }
+  }
+}
+
+TEST(DegenerateRemoval, ALockedFlatTetStaysAndIsReported)
+{
+  // the flat tet's four face neighbours in another region: its faces are an
+  // interface, so all its nodes are locked
+  const auto flat = MakeFlatTet(TypeIII);
+  ASSERT_TRUE(flat);
+  std::vector<std::int64_t> region(flat->Mesh.NumberOfSlots(), 0);
+  for (int f = 0; f < 4; ++f)
+  {
+    region[flat->Mesh.Neighbor(flat->Tet, f)] = 1;
+  }
+  const Result r = Remove(flat->Mesh, {}, region);
+  EXPECT_TRUE(r.Invariants.Passed()) << r.Invariants.Violations.front();
+  EXPECT_EQ(r.Report.Repaired[TypeIII], 0);
+  EXPECT_EQ(r.Report.Left[TypeIII], 1);
+  EXPECT_EQ(r.Report.LeftBecause[TypeIII][int(RepairRefusal::NotApplicable)] +
+      r.Report.LeftBecause[TypeIII][int(RepairRefusal::Locked)],
+    1);
+  EXPECT_EQ(r.Invariants.PointsMoved + r.Invariants.PointsCreated + r.Invariants.PointsDeleted, 0);
+}
+
+TEST(DegenerateRemoval, ARepairThatLowersQualityIsRefused)
+{
+  // Type IV's collapse judged by a minimum improvement no repair can reach
+  const auto flat = MakeFlatTet(TypeIV);
+  ASSERT_TRUE(flat);
+  const LockedFaceSet locked(flat->Mesh, ComputeLocks(flat->Mesh, {}, {}));
+  Vec3 p[4];
+  flat->Mesh.GetTetPoints(flat->Tet, p);
+  const auto plans =
+    PlanRepairs(flat->Mesh, flat->Tet, ComputeTetQuality(p), RepairKind::TypeIV, BreakPoint::Midpoint, locked);
+  ASSERT_EQ(plans.size(), 1u);
+  const RepairOutcome fine = EvaluateRepair(flat->Mesh, plans[0], locked, {}, Objective::EAS);
+  EXPECT_EQ(fine.Refusal, RepairRefusal::None);
+  const RepairOutcome refused =
+    EvaluateRepair(flat->Mesh, plans[0], locked, {}, Objective::EAS, fine.NewQuality - fine.OldQuality);
+  EXPECT_EQ(refused.Refusal, RepairRefusal::LowersQuality);
+}
+
+TEST(DegenerateRemoval, DeformedCubeKeepsEveryInvariant)
+{
+  const TetMesh mesh = fixtures::DeformedKuhnCube(6, 0.3, 7);
+  const int before = CountDegenerate(mesh);
+  ASSERT_GT(before, 10);
+  const Result r = Remove(mesh);
+  EXPECT_TRUE(r.Invariants.Passed()) << r.Invariants.Violations.front();
+  EXPECT_LT(CountDegenerate(r.After), before / 2);
+  EXPECT_GT(r.Report.Repaired[1] + r.Report.Repaired[2] + r.Report.Repaired[3] + r.Report.Repaired[4], 0);
+}
