@@ -1,7 +1,8 @@
 set(classes
   vtkComputeEENEQuality
   vtkCheckMeshInvariants
-  vtkReconnectDPFlips)
+  vtkReconnectDPFlips
+  vtkRemoveDegenerateTets)
 
 vtk_module_add_module(LocalRemesh::Filters
   FORCE_STATIC

@@ -157,7 +157,8 @@ bool ToTetMesh(
 }
 
 void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
-  const std::vector<localremesh::Index>& origin, vtkUnstructuredGrid* output)
+  const std::vector<localremesh::Index>& origin, vtkUnstructuredGrid* output,
+  const std::vector<vtkIdType>* pointMap, std::vector<localremesh::Index>* cellSlots)
 {
   const localremesh::TetMesh& mesh = in.Mesh;
   std::vector<char> written(mesh.NumberOfSlots(), 0);
@@ -168,6 +169,28 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
   const vtkIdType otherIds = input->GetCells()->GetNumberOfConnectivityIds() - 4 * in.CellOfTet.size();
   outCD->CopyAllocate(inCD, cells);
   output->AllocateExact(cells, otherIds + 4 * mesh.NumberOfTets());
+  if (cellSlots)
+  {
+    cellSlots->clear();
+    cellSlots->reserve(cells);
+  }
+  auto insert = [&](int type, vtkIdType npts, const vtkIdType* pts, vtkIdType from, localremesh::Index slot) {
+    thread_local std::vector<vtkIdType> mapped;
+    if (pointMap)
+    {
+      mapped.assign(pts, pts + npts);
+      for (vtkIdType& id : mapped)
+      {
+        id = (*pointMap)[id];
+      }
+      pts = mapped.data();
+    }
+    outCD->CopyData(inCD, from, output->InsertNextCell(type, npts, pts));
+    if (cellSlots)
+    {
+      cellSlots->push_back(slot);
+    }
+  };
   vtkNew<vtkIdList> ids;
   // CellOfTet ascends: the input's tets were made slots in cell order
   std::size_t next = 0;
@@ -178,7 +201,7 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
     if (s == localremesh::kNoIndex)
     {
       input->GetCellPoints(c, ids);
-      outCD->CopyData(inCD, c, output->InsertNextCell(input->GetCellType(c), ids));
+      insert(input->GetCellType(c), ids->GetNumberOfIds(), ids->GetPointer(0), c, s);
       continue;
     }
     vtkIdType npts;
@@ -187,7 +210,7 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
     const localremesh::Tet& nodes = mesh.Nodes(s);
     if (mesh.IsAlive(s) && std::equal(nodes.begin(), nodes.end(), pts))
     {
-      outCD->CopyData(inCD, c, output->InsertNextCell(VTK_TETRA, 4, pts));
+      insert(VTK_TETRA, 4, pts, c, s);
       written[s] = 1;
     }
   }
@@ -197,7 +220,7 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
     {
       const localremesh::Tet& nodes = mesh.Nodes(s);
       const vtkIdType pts[4] = { nodes[0], nodes[1], nodes[2], nodes[3] };
-      outCD->CopyData(inCD, in.CellOfTet[origin[s]], output->InsertNextCell(VTK_TETRA, 4, pts));
+      insert(VTK_TETRA, 4, pts, in.CellOfTet[origin[s]], s);
     }
   }
   outCD->Squeeze();

@@ -45,9 +45,12 @@ bool ToTetMesh(
 /// Writes the cells of `output` from the edited mesh: every non-tet cell and
 /// every tet the edit left as it was, in input order, then the new tets, which
 /// take the cell data of input cell CellOfTet[origin[slot]]. Points and point
-/// data are the caller's.
+/// data are the caller's; `pointMap` (optional) gives the output id of every
+/// node (stages that delete nodes renumber). `cellSlots` (optional) gets the
+/// tet slot of each output cell (kNoIndex for the non-tet ones).
 void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
-  const std::vector<localremesh::Index>& origin, vtkUnstructuredGrid* output);
+  const std::vector<localremesh::Index>& origin, vtkUnstructuredGrid* output,
+  const std::vector<vtkIdType>* pointMap = nullptr, std::vector<localremesh::Index>* cellSlots = nullptr);
 }
 
 #endif

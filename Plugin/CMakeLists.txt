@@ -5,6 +5,7 @@ paraview_add_plugin(LocalRemesh
   SERVER_MANAGER_XML
     ComputeEENEQuality.xml
     ReconnectDPFlips.xml
+    RemoveDegenerateTets.xml
     CheckMeshInvariants.xml
   UI_RESOURCES "${CMAKE_CURRENT_SOURCE_DIR}/../Icons/LocalRemeshIcons.qrc"
   SOURCES

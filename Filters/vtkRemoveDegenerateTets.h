@@ -1,0 +1,101 @@
+/**
+ * @class vtkRemoveDegenerateTets
+ * @brief Removes the flat tets reconnection cannot fix (Moyle & Ventikos §2.3, §3.2).
+ *
+ * Classifies every tet as the quality stage does (same thresholds) and repairs
+ * each degenerate one by the method of its type: Type I splits both crossing
+ * diagonals and collapses the edge between the two new nodes (one new node, on
+ * a diagonal, at its midpoint or the point nearest the other: TypeIBreakPoint);
+ * Type II moves the node of the smallest NE onto its edge (split, then
+ * collapse); Type III collapses the shortest apex edge toward the basal node;
+ * Type IV collapses the shortest edge to its midpoint (or toward a locked end).
+ * Each repair is checked before it is made (exact orientation, locked faces
+ * and nodes, fit) and made only when the cavity's minimum quality (Objective)
+ * rises; when the type's own repair fails the others are tried (TryAllRepairs:
+ * all, the best is made). Passes repeat, with a reconnection pass between them
+ * (ReconnectBetweenPasses), until none is left or a pass changes nothing.
+ *
+ * Boundary faces, region interfaces (RegionArray) and faces next to non-tet
+ * cells never change, nor do their nodes. Every point and cell array is
+ * carried: new nodes interpolate along the edge they were made on, moved nodes
+ * take the value where they now are on their edge, new cells inherit from the
+ * cell they replace. Added arrays: NodeOrigin (point: 0 kept, 1 created,
+ * 2 moved), OriginalPointId (point: input id, -1 for created) and RepairType
+ * (cell: 1-4 the repair that made it, 5 a reconnection pass, 0 untouched).
+ */
+#ifndef vtkRemoveDegenerateTets_h
+#define vtkRemoveDegenerateTets_h
+
+#include "LocalRemeshFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+#include <string>
+
+class LOCALREMESHFILTERS_EXPORT vtkRemoveDegenerateTets : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkRemoveDegenerateTets* New();
+  vtkTypeMacro(vtkRemoveDegenerateTets, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Classification thresholds, as in Compute EE/NE Quality (§3.2 defaults).
+  vtkSetClampMacro(SEThreshold, double, 0.0, 10.0);
+  vtkGetMacro(SEThreshold, double);
+  vtkSetClampMacro(NEThreshold, double, 0.0, 10.0);
+  vtkGetMacro(NEThreshold, double);
+  vtkSetClampMacro(EASThreshold, double, 0.0, 1.0);
+  vtkGetMacro(EASThreshold, double);
+  vtkSetClampMacro(EEThreshold, double, 0.0, 10.0);
+  vtkGetMacro(EEThreshold, double);
+  ///@}
+
+  /// The quality a repair must raise (0 EAS, 1 SF, 2 NSR, 3 min sine).
+  vtkSetClampMacro(Objective, int, 0, 3);
+  vtkGetMacro(Objective, int);
+
+  enum BreakPointType
+  {
+    MIDPOINT = 0,
+    NEAREST = 1
+  };
+  vtkSetClampMacro(TypeIBreakPoint, int, MIDPOINT, NEAREST);
+  vtkGetMacro(TypeIBreakPoint, int);
+
+  vtkSetMacro(TryAllRepairs, bool);
+  vtkGetMacro(TryAllRepairs, bool);
+  vtkBooleanMacro(TryAllRepairs, bool);
+
+  vtkSetClampMacro(MaxPasses, int, 1, 1000);
+  vtkGetMacro(MaxPasses, int);
+
+  vtkSetMacro(ReconnectBetweenPasses, bool);
+  vtkGetMacro(ReconnectBetweenPasses, bool);
+  vtkBooleanMacro(ReconnectBetweenPasses, bool);
+
+  /// Cell array whose value changes across region interfaces; empty or "(none)" for none.
+  vtkSetStdStringFromCharMacro(RegionArray);
+  vtkGetCharFromStdStringMacro(RegionArray);
+
+protected:
+  vtkRemoveDegenerateTets() = default;
+  ~vtkRemoveDegenerateTets() override = default;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double SEThreshold = 0.2;
+  double NEThreshold = 0.21;
+  double EASThreshold = 0.2;
+  double EEThreshold = 0.18;
+  int Objective = 0;
+  int TypeIBreakPoint = MIDPOINT;
+  bool TryAllRepairs = false;
+  int MaxPasses = 10;
+  bool ReconnectBetweenPasses = true;
+  std::string RegionArray;
+
+private:
+  vtkRemoveDegenerateTets(const vtkRemoveDegenerateTets&) = delete;
+  void operator=(const vtkRemoveDegenerateTets&) = delete;
+};
+
+#endif

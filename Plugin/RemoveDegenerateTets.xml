@@ -1,0 +1,99 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="RemoveDegenerateTets" class="vtkRemoveDegenerateTets" label="Remove Degenerate Tets">
+      <Documentation
+        long_help="Removes the flat tets reconnection cannot fix by the paper's type-by-type edge split and collapse repairs (Moyle and Ventikos, sections 2.3 and 3.2)."
+        short_help="Repair Type I-IV flat tets by edge split and collapse.">
+        Classifies every tet as Compute EE/NE Quality does and repairs each degenerate one by the
+        method of its type: Type I splits both crossing diagonals and collapses the edge between the
+        two new nodes (one new node, on a diagonal); Type II moves the node of the smallest NE onto
+        its edge; Type III collapses the shortest apex edge toward the basal node; Type IV collapses
+        the shortest edge to its midpoint. Each repair is checked first (exact orientation, locked
+        faces and nodes, fit) and made only when the minimum quality of the tets it replaces rises;
+        when the type's own repair fails the others are tried. Passes repeat, with a reconnection
+        pass between them, until none is left or a pass changes nothing. Boundary faces, region
+        interfaces and faces next to non-tet cells never change, nor do their nodes. Point data of
+        new and moved nodes is interpolated along their edge; new cells inherit the cell data of the
+        cell they replace. Adds NodeOrigin (0 kept, 1 created, 2 moved), OriginalPointId and
+        RepairType (1-4 the repair that made the cell, 5 a reconnection pass, 0 untouched); field
+        data: found, repaired and left per type and why, node changes, largest displacement, seconds.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid" />
+        </DataTypeDomain>
+        <InputArrayDomain name="cell_arrays" attribute_type="cell" number_of_components="1" optional="1" />
+        <Documentation>The tetrahedral mesh (other cells pass through and lock their faces).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="SEThreshold" command="SetSEThreshold" number_of_elements="1" default_values="0.2">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Type IV: shortest edge below this fraction of the mean edge (section 3.2: 0.2).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="NEThreshold" command="SetNEThreshold" number_of_elements="1" default_values="0.21">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Type II: node-to-edge distance (Eq. 6) below this fraction of the mean edge (0.21).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EASThreshold" command="SetEASThreshold" number_of_elements="1" default_values="0.2">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Type III: EAS below this with "NF real" (a node over its opposite face) (0.2).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EEThreshold" command="SetEEThreshold" number_of_elements="1" default_values="0.18">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Type I: crossing diagonals closer than this fraction of the mean edge (Eq. 5) (0.18).</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Classification thresholds">
+        <Property name="SEThreshold" />
+        <Property name="NEThreshold" />
+        <Property name="EASThreshold" />
+        <Property name="EEThreshold" />
+      </PropertyGroup>
+      <IntVectorProperty name="Objective" command="SetObjective" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="EAS" />
+          <Entry value="1" text="SF" />
+          <Entry value="2" text="NSR" />
+          <Entry value="3" text="Min sine of dihedral angles" />
+        </EnumerationDomain>
+        <Documentation>The quality whose minimum over the replaced tets a repair must raise.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TypeIBreakPoint" command="SetTypeIBreakPoint" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Midpoint" />
+          <Entry value="1" text="Nearest" />
+        </EnumerationDomain>
+        <Documentation>Where Type I breaks the crossing diagonals: at their midpoints (the paper found this
+          gives the better quality most often) or at their points nearest each other. The new node ends on
+          one of the diagonals at its break point, the better of the two.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TryAllRepairs" command="SetTryAllRepairs" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Try every repair on each degenerate tet and make the best (as the Table 2 experiment
+          did). Off: the type's own repair, then the others (I, II, IV, III) until one is made.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxPasses" command="SetMaxPasses" number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="1" max="100" />
+        <Documentation>Most classify-and-repair passes.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ReconnectBetweenPasses" command="SetReconnectBetweenPasses" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Run the reconnection stage (default properties) between passes.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="RegionArray" command="SetRegionArray" number_of_elements="1" default_values="(none)">
+        <ArrayListDomain name="array_list" input_domain_name="cell_arrays" none_string="(none)">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Cell array of region or material ids: faces between cells of different value are
+          interfaces and never change, nor do their nodes. (none): no interfaces.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="Local Remeshing" icon=":/LocalRemeshIcons/RemoveDegenerateTets.svg" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
