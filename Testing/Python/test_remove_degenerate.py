@@ -1,0 +1,126 @@
+"""pvpython tests of Remove Degenerate Tets, each result checked by Check Mesh Invariants."""
+import unittest
+
+import lrtest
+import numpy as np
+from lrtest import simple
+from test_reconnect import counts, invariants, with_arrays
+
+
+def degenerate_count(proxy):
+    types = lrtest.cell_array(lrtest.fetch(simple.ComputeEENEQuality(Input=proxy)), "DegenerateType")
+    return int(np.count_nonzero((types >= 1) & (types <= 4)))
+
+
+class RemoveOnDeformedMeshes(unittest.TestCase):
+    CASES = ["compress", "stretch", "shear"]
+
+    @classmethod
+    def setUpClass(cls):
+        cls.results = {}
+        for kind in cls.CASES:
+            points, tets = lrtest.meshes.cube_mesh(0.1, kind, lrtest.OUTPUT)
+            source = lrtest.producer(with_arrays(points, tets))
+            reconnected = simple.ReconnectDPFlips(Input=source)
+            removed = simple.RemoveDegenerateTets(Input=reconnected)
+            cls.results[kind] = (source, reconnected, removed, lrtest.fetch(removed), points)
+
+    def test_every_invariant_holds(self):
+        for kind, (source, _, removed, _, _) in self.results.items():
+            passed, violations, check = invariants(source, removed, AllowMovedNodes=1)
+            self.assertTrue(passed, (kind, violations))
+
+    def test_degenerate_tets_are_removed(self):
+        for kind, (_, reconnected, removed, out, _) in self.results.items():
+            before, after = degenerate_count(reconnected), degenerate_count(removed)
+            self.assertLess(after, before, kind)
+            found, repaired, left = (counts(out, n) for n in ("DegenerateFound", "DegenerateRepaired", "DegenerateLeft"))
+            self.assertEqual(int(found.sum()), before, kind)
+            self.assertEqual(int(left.sum()), after, kind)
+            self.assertGreater(repaired.sum(), 0, kind)
+            reasons = sum(counts(out, n) for n in ("LeftNotTried", "LeftNoRepairApplies", "LeftLocked",
+                                                     "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality"))
+            np.testing.assert_array_equal(reasons, left)
+            minimum = lrtest.field_tuple(out, "ObjectiveMinimum")
+            self.assertGreaterEqual(minimum[1], minimum[0], kind)
+
+    def test_nodes_are_reported_and_kept_nodes_are_bit_identical(self):
+        for kind, (_, _, _, out, points) in self.results.items():
+            origin = lrtest.vtk_to_numpy(out.GetPointData().GetArray("NodeOrigin"))
+            original = lrtest.vtk_to_numpy(out.GetPointData().GetArray("OriginalPointId"))
+            xyz = lrtest.vtk_to_numpy(out.GetPoints().GetData())
+            kept = origin == 0
+            np.testing.assert_array_equal(xyz[kept], points[original[kept]])
+            self.assertTrue(np.all(original[origin == 1] == -1))
+            moved, created, deleted = lrtest.field_tuple(out, "NodeChanges")
+            self.assertEqual(created, np.count_nonzero(origin == 1), kind)
+            self.assertEqual(moved, np.count_nonzero(origin == 2), kind)
+            self.assertEqual(len(points) - deleted, np.count_nonzero(original >= 0), kind)
+            self.assertGreater(moved + created + deleted, 0, kind)
+            self.assertLess(moved + created + deleted, 0.05 * len(points), kind)  # the aim: under 5%
+            shift = np.linalg.norm(xyz[origin == 2] - points[original[origin == 2]], axis=1)
+            self.assertAlmostEqual(lrtest.field_tuple(out, "LargestNodeDisplacement")[0],
+                                   shift.max() if len(shift) else 0.0, places=12)
+
+    def test_every_array_is_carried_and_a_linear_field_stays_exact(self):
+        for kind, (_, _, _, out, _) in self.results.items():
+            xyz = lrtest.vtk_to_numpy(out.GetPoints().GetData())
+            pressure = lrtest.vtk_to_numpy(out.GetPointData().GetArray("Pressure"))
+            np.testing.assert_allclose(pressure, 2.0 * xyz[:, 0] + 1.0, rtol=0, atol=1e-12, err_msg=kind)
+            self.assertIsNotNone(out.GetCellData().GetArray("InputCell"))
+            self.assertEqual(out.GetFieldData().GetArray("SolverStep").GetValue(0), 42)
+            repair = lrtest.cell_array(out, "RepairType")
+            self.assertTrue(np.all((repair >= 0) & (repair <= 5)))
+            self.assertTrue(np.any((repair >= 1) & (repair <= 4)), kind)
+            self.assertEqual(counts(out, "RepairsByMethod").sum(), counts(out, "DegenerateRepaired").sum())
+
+
+class RemoveOptions(unittest.TestCase):
+    def setUp(self):
+        points, tets = lrtest.meshes.cube_mesh(0.1, "shear", lrtest.OUTPUT)
+        self.points = points
+        self.source = lrtest.producer(with_arrays(points, tets))
+
+    def test_options_keep_the_invariants(self):
+        for properties in ({"TryAllRepairs": 1}, {"TypeIBreakPoint": "Nearest"}, {"ReconnectBetweenPasses": 0},
+                           {"MaxPasses": 1}, {"Objective": "SF"}):
+            removed = simple.RemoveDegenerateTets(Input=self.source, **properties)
+            passed, violations, _ = invariants(self.source, removed, AllowMovedNodes=1)
+            self.assertTrue(passed, (properties, violations))
+            self.assertLess(degenerate_count(removed), degenerate_count(self.source), properties)
+
+    def test_without_reconnection_no_tet_is_made_by_it(self):
+        out = lrtest.fetch(simple.RemoveDegenerateTets(Input=self.source, ReconnectBetweenPasses=0))
+        self.assertFalse(np.any(lrtest.cell_array(out, "RepairType") == 5))
+        self.assertEqual(lrtest.field_tuple(out, "RemovalPasses")[1], 0)
+
+    def test_interfaces_and_their_nodes_stay(self):
+        from test_reconnect import with_arrays as arrays
+        points, tets = lrtest.meshes.cube_mesh(0.1, "shear", lrtest.OUTPUT)
+        regions = (points[tets].mean(axis=1)[:, 0] > 0.5).astype(int)
+        source = lrtest.producer(arrays(points, tets, regions))
+        removed = simple.RemoveDegenerateTets(Input=source, RegionArray="Material")
+        passed, violations, _ = invariants(source, removed, RegionArray="Material", AllowMovedNodes=1)
+        self.assertTrue(passed, violations)
+
+    def test_bad_input(self):
+        from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
+        empty = lrtest.fetch(simple.RemoveDegenerateTets(Input=lrtest.producer(vtkUnstructuredGrid())))
+        self.assertEqual(empty.GetNumberOfCells(), 0)
+        code = """
+import lrtest, math
+from lrtest import simple
+from test_compute_quality import mixed_grid
+g = mixed_grid()
+g.GetPoints().SetPoint(4, math.nan, 0, 0)
+out = lrtest.fetch(simple.RemoveDegenerateTets(Input=lrtest.producer(g)))
+print("CELLS", out.GetNumberOfCells())
+"""
+        status, text = lrtest.run_pvpython(code)
+        self.assertEqual(status, 0, text)
+        self.assertIn("NaN or infinite coordinates", text)
+        self.assertIn("CELLS 0", text)
+
+
+if __name__ == "__main__":
+    unittest.main()
