@@ -1,7 +1,8 @@
 """The demo: the bundled sheared cube (the paper's §3.2 test mesh,
-z' = z + 1.5 y) through Compute EE/NE Quality, Reconnect (DP Flips) and
-Compute EE/NE Quality again, checked by Check Mesh Invariants, with a text
-report and pictures of the flat tets, coloured by type, before and after.
+z' = z + 1.5 y) through Compute EE/NE Quality, Reconnect (DP Flips), Remove
+Degenerate Tets and Compute EE/NE Quality again, each result checked by Check
+Mesh Invariants, with a text report and pictures of the flat tets, coloured by
+type: input, after reconnection, after removal.
 Run by `make demo`; also a template for scripts:
 
     xvfb-run -a pvpython Examples/demo.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so
@@ -53,6 +54,28 @@ def reconnect_report(reconnected, check):
     return lines
 
 
+def removal_report(removed, check):
+    fd, fc = removed.GetFieldData(), check.GetFieldData()
+    tuples = lambda name: [int(fd.GetArray(name).GetTuple(i)[0]) for i in range(4)]
+    found, repaired, left = tuples("DegenerateFound"), tuples("DegenerateRepaired"), tuples("DegenerateLeft")
+    violations = fc.GetAbstractArray("InvariantViolations")
+    lines = ["", "Remove Degenerate Tets: %.2f s, %d passes" % (
+        fd.GetArray("RemoveSeconds").GetValue(0), fd.GetArray("RemovalPasses").GetTuple(0)[0]),
+        "             Type I  Type II  Type III  Type IV"]
+    for name, values in [("found", found), ("repaired", repaired), ("left", left)]:
+        lines.append("%-10s %8d %8d %9d %8d" % ((name,) + tuple(values)))
+    for name in ["LeftNoRepairApplies", "LeftLocked", "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality"]:
+        values = tuples(name)
+        if any(values):
+            lines.append("  %-24s %s" % (name[4:], values))
+    lines += ["repairs by method (I-IV): %s" % tuples("RepairsByMethod"),
+              "nodes moved / created / deleted: %d / %d / %d (largest move %.3g)" % (
+                  fc.GetArray("NodeChanges").GetTuple(0)[1:] + (fd.GetArray("LargestNodeDisplacement").GetValue(0),)),
+              "invariants: %s" % ("all kept" if fc.GetArray("InvariantsPassed").GetValue(0) else
+                                  "; ".join(violations.GetValue(i) for i in range(violations.GetNumberOfValues())))]
+    return lines
+
+
 def picture(quality, png, title):
     view = simple.CreateRenderView()
     view.ViewSize = [1200, 900]
@@ -98,22 +121,30 @@ def main():
     reconnected = simple.ReconnectDPFlips(Input=mesh)
     after = simple.ComputeEENEQuality(Input=reconnected)
     check = simple.CheckMeshInvariants(Input=mesh, Result=reconnected)
+    removed = simple.RemoveDegenerateTets(Input=reconnected)
+    final = simple.ComputeEENEQuality(Input=removed)
+    check_removed = simple.CheckMeshInvariants(Input=mesh, Result=removed, AllowMovedNodes=1)
     data = {name: servermanager.Fetch(proxy) for name, proxy in
-            [("before", before), ("reconnected", reconnected), ("after", after), ("check", check)]}
+            [("before", before), ("reconnected", reconnected), ("after", after), ("check", check),
+             ("removed", removed), ("final", final), ("check_removed", check_removed)]}
     lines = ["LocalRemesh demo: %s (%d points, %d tets)" % (args.mesh, data["before"].GetNumberOfPoints(),
                                                             data["before"].GetNumberOfCells()), ""]
-    lines += quality_report(data["before"], data["after"])
+    lines += ["after Reconnect:"] + quality_report(data["before"], data["after"])
     lines += reconnect_report(data["reconnected"], data["check"])
+    lines += ["", "after Reconnect and Remove Degenerate Tets:"] + quality_report(data["before"], data["final"])
+    lines += removal_report(data["removed"], data["check_removed"])
     text = "\n".join(lines) + "\n"
     with open(os.path.join(args.output, "report.txt"), "w") as f:
         f.write(text)
     print(text)
     simple.SaveData(os.path.join(args.output, "sheared_cube_reconnected.vtu"), proxy=after,
                     DataMode="Binary")
+    simple.SaveData(os.path.join(args.output, "sheared_cube_repaired.vtu"), proxy=final, DataMode="Binary")
     for name, proxy, title in [("before", before, "input: flat tets by type"),
-                               ("after", after, "after Reconnect (DP Flips)")]:
+                               ("after", after, "after Reconnect (DP Flips)"),
+                               ("final", final, "after Reconnect and Remove Degenerate Tets")]:
         picture(proxy, os.path.join(args.output, "quality_%s.png" % name), title)
-    print("wrote", os.path.join(args.output, "report.txt"), os.path.join(args.output, "quality_after.png"))
+    print("wrote", os.path.join(args.output, "report.txt"), os.path.join(args.output, "quality_final.png"))
 
 
 if __name__ == "__main__":
