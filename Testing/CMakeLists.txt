@@ -30,7 +30,7 @@ add_test(NAME Examples.Fig1
     "${PROJECT_SOURCE_DIR}/Examples/fig1_isosurfaces.py" --plugin "$<TARGET_FILE:LocalRemesh>"
     --resolution 24 --output "${CMAKE_CURRENT_BINARY_DIR}/output/fig1")
 set_tests_properties(Examples.Demo PROPERTIES
-  PASS_REGULAR_EXPRESSION "invariants: all kept.*wrote .*quality_after\\.png"
+  PASS_REGULAR_EXPRESSION "invariants: all kept.*Remove Degenerate Tets.*invariants: all kept.*wrote .*quality_final\\.png"
   FAIL_REGULAR_EXPRESSION "[Dd]eprecat;ERROR"
   TIMEOUT 300)
 set_tests_properties(Examples.Fig1 PROPERTIES
