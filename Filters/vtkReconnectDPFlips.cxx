@@ -87,8 +87,10 @@ int vtkReconnectDPFlips::RequestData(
       body(begin, end);
     });
   };
-  const localremesh::ReconnectionReport report = localremesh::Reconnect(in.Mesh,
-    localremesh::ComputeLocks(in.Mesh, in.Regions, in.NonTetFaces), in.Regions, origin, options);
+  // (the per-face locks are gone before the sweep starts: only the locked faces' keys stay)
+  const localremesh::LockedFaceSet locked(in.Mesh, localremesh::ComputeLocks(in.Mesh, in.Regions, in.NonTetFaces));
+  const localremesh::ReconnectionReport report =
+    localremesh::Reconnect(in.Mesh, locked, in.Regions, origin, options);
   in.Mesh.KeepTetsOnly(); // less memory while the output is written
 
   // Same points, same point data: not one node moves.

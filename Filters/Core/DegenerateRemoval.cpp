@@ -89,7 +89,8 @@ public:
           this->Repair[s] = kReconnected;
         };
         const ReconnectionReport r = Reconnect(this->Mesh,
-          ComputeLocks(this->Mesh, this->Region, this->NonTetFaces), this->Region, this->Origin, reconnection);
+          LockedFaceSet(this->Mesh, ComputeLocks(this->Mesh, this->Region, this->NonTetFaces)), this->Region,
+          this->Origin, reconnection);
         report.Reconnections += std::accumulate(r.EdgeRemovals.begin(), r.EdgeRemovals.end(), std::int64_t(0)) +
           std::accumulate(r.FaceRemovals.begin(), r.FaceRemovals.end(), std::int64_t(0));
       }

@@ -42,10 +42,10 @@ struct Change
 class Reconnector
 {
 public:
-  Reconnector(TetMesh& mesh, const MeshLocks& locks, std::vector<std::int64_t>& region,
+  Reconnector(TetMesh& mesh, const LockedFaceSet& locked, std::vector<std::int64_t>& region,
     std::vector<Index>& origin, const ReconnectionOptions& options)
     : Mesh(mesh)
-    , Locked(mesh, locks)
+    , Locked(locked)
     , Region(region)
     , Origin(origin)
     , Options(options)
@@ -516,7 +516,7 @@ private:
   }
 
   TetMesh& Mesh;
-  const LockedFaceSet Locked;
+  const LockedFaceSet& Locked;
   std::vector<std::int64_t>& Region;
   std::vector<Index>& Origin;
   const ReconnectionOptions& Options;
@@ -540,9 +540,9 @@ private:
 };
 } // namespace
 
-ReconnectionReport Reconnect(TetMesh& mesh, const MeshLocks& locks, std::vector<std::int64_t>& region,
+ReconnectionReport Reconnect(TetMesh& mesh, const LockedFaceSet& locked, std::vector<std::int64_t>& region,
   std::vector<Index>& origin, const ReconnectionOptions& options)
 {
-  return Reconnector(mesh, locks, region, origin, options).Run();
+  return Reconnector(mesh, locked, region, origin, options).Run();
 }
 } // namespace localremesh

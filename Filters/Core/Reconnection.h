@@ -49,6 +49,6 @@ struct ReconnectionReport
 /// new tets: a new tet inherits the origin of the tet of its cavity that
 /// contains its centroid (so, along a chain of changes, an input tet within
 /// about one edge length of it; tested).
-ReconnectionReport Reconnect(TetMesh& mesh, const MeshLocks& locks, std::vector<std::int64_t>& region,
+ReconnectionReport Reconnect(TetMesh& mesh, const LockedFaceSet& locked, std::vector<std::int64_t>& region,
   std::vector<Index>& origin, const ReconnectionOptions& options);
 } // namespace localremesh

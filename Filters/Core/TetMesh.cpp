@@ -68,8 +68,9 @@ std::string TetMesh::BuildAdjacency(const std::function<std::string(Index)>& tet
   this->VertexTet.assign(np, kNoIndex);
   this->FreeSlots.clear();
 
-  // Counting sort of the faces by their smallest node, then matching inside
-  // each (small) bucket: O(n) overall.
+  // The tets of every node (counting sort, 4 ids a tet); a face is matched
+  // among the tets of its smallest node: O(n), and a third of the memory of
+  // sorting all 4n faces.
   std::vector<Index> offsets(np + 1, 0);
   for (Index t = 0; t < nt; ++t)
   {
@@ -94,61 +95,62 @@ std::string TetMesh::BuildAdjacency(const std::function<std::string(Index)>& tet
         }
       }
       this->VertexTet[nodes[i]] = t;
-    }
-    for (int f = 0; f < 4; ++f)
-    {
-      ++offsets[FaceKey(nodes, f)[0] + 1];
+      ++offsets[nodes[i] + 1];
     }
   }
   for (Index v = 0; v < np; ++v)
   {
     offsets[v + 1] += offsets[v];
   }
-  struct Entry
+  std::vector<Index> incident(offsets[np]);
   {
-    Index B, C, TetFace;
-  };
-  std::vector<Entry> entries(offsets[np]);
-  std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
-  for (Index t = 0; t < nt; ++t)
-  {
-    if (!this->Alive[t])
+    std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
+    for (Index t = 0; t < nt; ++t)
     {
-      continue;
-    }
-    for (int f = 0; f < 4; ++f)
-    {
-      const auto k = FaceKey(this->Tets[t], f);
-      entries[fill[k[0]]++] = { k[1], k[2], 4 * t + f };
+      for (int i = 0; i < 4 && this->Alive[t]; ++i)
+      {
+        incident[fill[this->Tets[t][i]]++] = t;
+      }
     }
   }
-  for (Index v = 0; v < np; ++v)
+  for (Index t = 0; t < nt; ++t)
   {
-    auto first = entries.begin() + offsets[v];
-    auto last = entries.begin() + offsets[v + 1];
-    std::sort(first, last, [](const Entry& x, const Entry& y) {
-      return x.B != y.B ? x.B < y.B : (x.C != y.C ? x.C < y.C : x.TetFace < y.TetFace);
-    });
-    for (auto it = first; it != last;)
+    for (int f = 0; f < 4 && this->Alive[t]; ++f)
     {
-      auto next = it + 1;
-      while (next != last && next->B == it->B && next->C == it->C)
+      if (this->Neighbors[4 * t + f] != kNoIndex)
       {
-        ++next;
+        continue; // matched from the other side
       }
-      const auto count = next - it;
+      const auto k = FaceKey(this->Tets[t], f);
+      Index other = kNoIndex, count = 1;
+      for (Index i = offsets[k[0]]; i < offsets[k[0] + 1]; ++i)
+      {
+        const Index s = incident[i];
+        const Tet& n = this->Tets[s];
+        if (s != t && std::find(n.begin(), n.end(), k[1]) != n.end() &&
+          std::find(n.begin(), n.end(), k[2]) != n.end())
+        {
+          other = s;
+          ++count;
+        }
+      }
       if (count > 2)
       {
-        return "face (" + std::to_string(v) + ", " + std::to_string(it->B) + ", " +
-          std::to_string(it->C) + ") of " + name(it->TetFace / 4) + " is shared by " +
-          std::to_string(count) + " tets (non-manifold or duplicate tets)";
+        return "face (" + std::to_string(k[0]) + ", " + std::to_string(k[1]) + ", " +
+          std::to_string(k[2]) + ") of " + name(t) + " is shared by " + std::to_string(count) +
+          " tets (non-manifold or duplicate tets)";
       }
-      if (count == 2)
+      if (other != kNoIndex)
       {
-        this->Neighbors[it->TetFace] = (it + 1)->TetFace / 4;
-        this->Neighbors[(it + 1)->TetFace] = it->TetFace / 4;
+        const Tet& n = this->Tets[other];
+        int g = 0;
+        while (g < 4 && (n[g] == k[0] || n[g] == k[1] || n[g] == k[2]))
+        {
+          ++g; // the face of `other` opposite its node outside the face
+        }
+        this->Neighbors[4 * t + f] = other;
+        this->Neighbors[4 * other + g] = t;
       }
-      it = next;
     }
   }
   for (Index t = 0; t < nt; ++t)

@@ -27,7 +27,7 @@ ReconnectRun Reconnected(const ReconnectionOptions& options, std::vector<std::in
   for (Index t = 0; t < run.After.NumberOfSlots(); ++t)
     run.Origin[t] = t;
   const MeshLocks locks = ComputeLocks(run.After, regions, {});
-  run.Report = Reconnect(run.After, locks, regions, run.Origin, options);
+  run.Report = Reconnect(run.After, LockedFaceSet(run.After, locks), regions, run.Origin, options);
   return run;
 }
 
@@ -82,7 +82,7 @@ TEST(Reconnection, SecondRunOnlyImproves)
   ReconnectRun run = Reconnected(options);
   std::vector<std::int64_t> regions;
   const ReconnectionReport again =
-    Reconnect(run.After, ComputeLocks(run.After, {}, {}), regions, run.Origin, options);
+    Reconnect(run.After, LockedFaceSet(run.After, ComputeLocks(run.After, {}, {})), regions, run.Origin, options);
   EXPECT_GE(again.MinAfter, again.MinBefore);
   EXPECT_DOUBLE_EQ(again.MinBefore, run.Report.MinAfter);
   EXPECT_EQ(run.After.CheckAdjacency(), "");
@@ -176,7 +176,7 @@ TEST(Reconnection, TangledInputIsNeverMadeWorse)
       origin[t] = t;
     std::vector<std::int64_t> regions;
     const ReconnectionReport report =
-      Reconnect(after, ComputeLocks(after, {}, {}), regions, origin, ReconnectionOptions());
+      Reconnect(after, LockedFaceSet(after, ComputeLocks(after, {}, {})), regions, origin, ReconnectionOptions());
     const InvariantReport check = CheckInvariants({ &before, {}, {} }, { &after, {}, {} }, {}, false);
     for (const auto& v : check.Violations)
       ADD_FAILURE() << "seed " << seed << ": " << v;
