@@ -27,4 +27,11 @@ std::vector<CavityFace> CavityBoundary(const TetMesh& mesh, const std::vector<In
 /// the owner of each. Faces that contain the centre go to `dropped`.
 void StarTets(const TetMesh& mesh, const std::vector<CavityFace>& boundary, Index centre,
   std::vector<Tet>& tets, std::vector<Index>& parents, std::vector<CavityFace>& dropped);
+
+Vec3 Centroid(const TetMesh& mesh, const Tet& t);
+
+/// Which of `tets` (node ids of mesh) contains x: the one whose smallest
+/// barycentric coordinate of x is largest (exactly the container when there is
+/// one). Data parents of new tets are chosen so.
+std::size_t ContainingTet(const TetMesh& mesh, const std::vector<Tet>& tets, const Vec3& x);
 } // namespace localremesh

@@ -1,6 +1,7 @@
 #include "Reconnection.h"
 
 #include "EdgeRemoval.h"
+#include "CavityStar.h"
 #include "FaceRemoval.h"
 #include "TetGeometry.h"
 
@@ -14,16 +15,6 @@ namespace
 constexpr std::size_t kBatch = 1024; ///< tets looked at together (in parallel)
 /// Fewer tets than this to look at are not worth waking threads for.
 constexpr std::size_t kParallelMinimum = 32;
-
-Vec3 Centroid(const TetMesh& mesh, const Tet& t)
-{
-  Vec3 c = { 0, 0, 0 };
-  for (Index v : t)
-  {
-    c = c + 0.25 * mesh.Point(v);
-  }
-  return c;
-}
 
 // One candidate change: remove Cavity, add NewTets; Quality its new minimum.
 struct Change
@@ -445,47 +436,13 @@ private:
       this->Quality[s] = this->TetQuality(this->Mesh.Nodes(s));
       this->InvalidTets += this->Quality[s] == kInvalidTetQuality;
       this->LockBits[s] = this->ComputeLockBits(this->Mesh.Nodes(s));
-      this->Origin[s] = oldOrigin[this->Containing(oldTets, Centroid(this->Mesh, this->Mesh.Nodes(s)))];
+      this->Origin[s] = oldOrigin[ContainingTet(this->Mesh, oldTets, Centroid(this->Mesh, this->Mesh.Nodes(s)))];
       if (this->Options.TetCreated)
       {
         this->Options.TetCreated(s);
       }
     }
     return true;
-  }
-
-  // The old tet that contains x: the one whose smallest barycentric coordinate
-  // of x is largest (exactly the container when there is one).
-  std::size_t Containing(const std::vector<Tet>& tets, const Vec3& x) const
-  {
-    std::size_t best = 0;
-    double bestValue = -1e300;
-    for (std::size_t i = 0; i < tets.size(); ++i)
-    {
-      Vec3 p[4];
-      for (int k = 0; k < 4; ++k)
-      {
-        p[k] = this->Mesh.Point(tets[i][k]);
-      }
-      const TetGeometry g(p);
-      if (g.Det == 0.0)
-      {
-        continue;
-      }
-      double smallest = 1e300;
-      for (int f = 0; f < 4; ++f)
-      {
-        // barycentric coordinate of x for vertex f: its height over face f, signed
-        const Vec3& a = p[kTetFaces[f][0]];
-        smallest = std::min(smallest, -Dot(g.FaceNormal[f], x - a) / g.Det);
-      }
-      if (smallest > bestValue)
-      {
-        bestValue = smallest;
-        best = i;
-      }
-    }
-    return best;
   }
 
   void Summarise(double& minimum, double& mean, std::int64_t& inverted, std::vector<std::int64_t>& below) const
