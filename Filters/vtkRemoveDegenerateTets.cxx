@@ -88,6 +88,7 @@ int vtkRemoveDegenerateTets::RequestData(
   options.TryAllRepairs = this->TryAllRepairs;
   options.MaxPasses = this->MaxPasses;
   options.ReconnectBetweenPasses = this->ReconnectBetweenPasses;
+  options.ReconnectEachRepair = this->ReconnectEachRepair;
   options.Reconnection.ParallelFor = [](std::int64_t n,
                                        const std::function<void(std::int64_t, std::int64_t)>& body) {
     vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&body](vtkIdType b, vtkIdType e) { body(b, e); });
@@ -233,5 +234,6 @@ void vtkRemoveDegenerateTets::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TryAllRepairs: " << this->TryAllRepairs << "\n";
   os << indent << "MaxPasses: " << this->MaxPasses << "\n";
   os << indent << "ReconnectBetweenPasses: " << this->ReconnectBetweenPasses << "\n";
+  os << indent << "ReconnectEachRepair: " << this->ReconnectEachRepair << "\n";
   os << indent << "RegionArray: " << this->RegionArray << "\n";
 }

@@ -69,6 +69,13 @@ public:
   vtkSetClampMacro(MaxPasses, int, 1, 1000);
   vtkGetMacro(MaxPasses, int);
 
+  /// When no repair of a tet raises its cavity's minimum quality alone, try
+  /// the repairs together with the reconnection of their neighbourhood (on a
+  /// copy) and make the best that raises the minimum then.
+  vtkSetMacro(ReconnectEachRepair, bool);
+  vtkGetMacro(ReconnectEachRepair, bool);
+  vtkBooleanMacro(ReconnectEachRepair, bool);
+
   vtkSetMacro(ReconnectBetweenPasses, bool);
   vtkGetMacro(ReconnectBetweenPasses, bool);
   vtkBooleanMacro(ReconnectBetweenPasses, bool);
@@ -91,6 +98,7 @@ protected:
   bool TryAllRepairs = false;
   int MaxPasses = 10;
   bool ReconnectBetweenPasses = true;
+  bool ReconnectEachRepair = true;
   std::string RegionArray;
 
 private:

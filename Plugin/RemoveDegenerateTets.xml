@@ -78,6 +78,12 @@
         <IntRangeDomain name="range" min="1" max="100" />
         <Documentation>Most classify-and-repair passes.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ReconnectEachRepair" command="SetReconnectEachRepair" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>When no repair of a tet raises the minimum quality of the tets it replaces, try the
+          repairs again together with the reconnection of their neighbourhood (on a copy of it) and make the
+          best that raises the minimum then (beyond the paper: the paper reconnects only between passes).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ReconnectBetweenPasses" command="SetReconnectBetweenPasses" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>Run the reconnection stage (default properties) between passes.</Documentation>

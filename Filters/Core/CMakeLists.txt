@@ -5,6 +5,7 @@ add_library(LocalRemeshCore STATIC
   DegenerateClassification.cpp
   DegenerateRemoval.cpp
   DegenerateRepair.cpp
+  LocalCopy.cpp
   DistanceMeasures.cpp
   EdgeRemoval.cpp
   FaceRemoval.cpp

@@ -1,5 +1,6 @@
 #include "DegenerateRemoval.h"
 
+#include "LocalCopy.h"
 #include "Predicates.h"
 
 #include <algorithm>
@@ -166,6 +167,17 @@ private:
     return minimum;
   }
 
+  // A repair ready to be made: the plan, the tets it removes and adds, and
+  // the parent (a removed slot) of each added tet.
+  struct Edit
+  {
+    RepairPlan Plan;
+    std::vector<Index> Removed;
+    std::vector<Tet> Added;
+    std::vector<Index> Parents;
+    double Quality = kInvalidTetQuality;
+  };
+
   // Repairs tet t if it is (still) degenerate; 1 when a repair was made.
   int RepairTet(Index t, const LockedFaceSet& locked, DegenerateRemovalReport& report)
   {
@@ -179,10 +191,11 @@ private:
     {
       return 0;
     }
-    RepairPlan bestPlan;
-    RepairOutcome best;
-    best.Refusal = RepairRefusal::NotApplicable;
+    Edit best;
     RepairRefusal own = RepairRefusal::None; // why the type's own repair failed
+    // plans that fit but lower the cavity's quality: tried again with their
+    // neighbourhood reconnected when nothing else works
+    std::vector<std::pair<RepairPlan, RepairOutcome>> lowering;
     for (RepairKind kind : RepairOrder(type))
     {
       RepairRefusal refusal = RepairRefusal::NotApplicable; // the furthest any plan got
@@ -191,38 +204,61 @@ private:
       {
         RepairOutcome outcome = EvaluateRepair(this->Mesh, plan, locked, this->Region, this->Options.Quality);
         refusal = std::max(refusal, outcome.Refusal == RepairRefusal::None ? refusal : outcome.Refusal);
-        if (outcome.Refusal == RepairRefusal::None &&
-          (best.Refusal != RepairRefusal::None || outcome.NewQuality > best.NewQuality))
+        if (outcome.Refusal == RepairRefusal::None && outcome.NewQuality > best.Quality)
         {
-          best = std::move(outcome);
-          bestPlan = plan;
+          best = { plan, plan.Cavity, outcome.NewTets, outcome.Parents, outcome.NewQuality };
+        }
+        else if (outcome.Refusal == RepairRefusal::LowersQuality)
+        {
+          lowering.emplace_back(plan, std::move(outcome));
         }
       }
       if (kind == RepairKind(type))
       {
-        own = best.Refusal == RepairRefusal::None ? RepairRefusal::None : refusal;
+        own = best.Added.empty() ? refusal : RepairRefusal::None;
       }
-      if (best.Refusal == RepairRefusal::None && !this->Options.TryAllRepairs)
+      if (!best.Added.empty() && !this->Options.TryAllRepairs)
       {
         break;
       }
     }
-    if (best.Refusal != RepairRefusal::None)
+    if (best.Added.empty() && this->Options.ReconnectEachRepair)
+    {
+      for (const auto& [plan, outcome] : lowering)
+      {
+        LocalResult local = RepairWithReconnection(
+          this->Mesh, plan, outcome, this->Region, this->Options.Quality, this->Options.Reconnection);
+        if (local.Improved && local.NewQuality > best.Quality)
+        {
+          best = { plan, std::move(local.Removed), std::move(local.Added), std::move(local.Parents),
+            local.NewQuality };
+          if (!this->Options.TryAllRepairs)
+          {
+            break;
+          }
+        }
+      }
+    }
+    if (best.Added.empty())
     {
       this->SetRefusal(t, own);
       return 0;
     }
+    return this->Make(best, type, report);
+  }
+
+  int Make(const Edit& edit, int type, DegenerateRemovalReport& report)
+  {
     std::vector<Index> parentOrigin;
-    for (Index parent : best.Parents)
+    for (Index parent : edit.Parents)
     {
       parentOrigin.push_back(this->Origin[parent]);
     }
-    const std::int64_t region = this->Region.empty() ? 0 : this->Region[bestPlan.Cavity.front()];
+    const std::int64_t region = this->Region.empty() ? 0 : this->Region[edit.Removed.front()];
     Index centre = kNoIndex;
-    const std::vector<Index> slots = ApplyRepair(this->Mesh, bestPlan, best, centre);
+    const std::vector<Index> slots = ApplyRepair(this->Mesh, edit.Plan, edit.Removed, edit.Added, centre);
     if (slots.empty())
     {
-      this->SetRefusal(t, RepairRefusal::NotConforming);
       return 0;
     }
     const Index n = this->Mesh.NumberOfSlots();
@@ -235,20 +271,20 @@ private:
     for (std::size_t i = 0; i < slots.size(); ++i)
     {
       this->Origin[slots[i]] = parentOrigin[i];
-      this->Repair[slots[i]] = static_cast<std::uint8_t>(bestPlan.Kind);
+      this->Repair[slots[i]] = static_cast<std::uint8_t>(edit.Plan.Kind);
       if (!this->Region.empty())
       {
         this->Region[slots[i]] = region;
       }
       this->SetRefusal(slots[i], RepairRefusal::None);
     }
-    if (bestPlan.Moves)
+    if (edit.Plan.Moves)
     {
-      report.Events.push_back({ centre, bestPlan.EdgeA, bestPlan.EdgeB, bestPlan.T });
+      report.Events.push_back({ centre, edit.Plan.EdgeA, edit.Plan.EdgeB, edit.Plan.T });
     }
-    report.DeletedNodes.insert(report.DeletedNodes.end(), bestPlan.Deleted.begin(), bestPlan.Deleted.end());
+    report.DeletedNodes.insert(report.DeletedNodes.end(), edit.Plan.Deleted.begin(), edit.Plan.Deleted.end());
     ++report.Repaired[type];
-    ++report.RepairsMade[int(bestPlan.Kind)];
+    ++report.RepairsMade[int(edit.Plan.Kind)];
     return 1;
   }
 

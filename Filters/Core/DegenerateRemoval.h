@@ -25,6 +25,10 @@ struct DegenerateRemovalOptions
   bool TryAllRepairs = false;
   int MaxPasses = 10;
   bool ReconnectBetweenPasses = true;
+  /// When no repair of a tet raises its cavity's minimum quality, try those
+  /// that fit together with the reconnection of their neighbourhood (on a copy,
+  /// LocalCopy.h), and make the best that raises the minimum so.
+  bool ReconnectEachRepair = true;
   ReconnectionOptions Reconnection; ///< for the passes between (its Progress is not used)
   std::function<bool(double)> Progress; ///< fraction done; false aborts (the mesh stays valid)
 };

@@ -263,11 +263,11 @@ RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const 
   return out;
 }
 
-std::vector<Index> ApplyRepair(
-  TetMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome, Index& centre)
+std::vector<Index> ApplyRepair(TetMesh& mesh, const RepairPlan& plan, const std::vector<Index>& cavity,
+  const std::vector<Tet>& newTets, Index& centre)
 {
   centre = plan.Centre == kNewNode ? mesh.AddPoint(plan.Position) : plan.Centre;
-  std::vector<Tet> tets = outcome.NewTets;
+  std::vector<Tet> tets = newTets;
   for (Tet& t : tets)
   {
     std::replace(t.begin(), t.end(), kNewNode, centre);
@@ -275,7 +275,7 @@ std::vector<Index> ApplyRepair(
   std::vector<Index> slots;
   try
   {
-    slots = mesh.ReplaceTets(plan.Cavity, tets);
+    slots = mesh.ReplaceTets(cavity, tets);
   }
   catch (const std::logic_error&)
   {

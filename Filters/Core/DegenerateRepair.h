@@ -82,9 +82,11 @@ struct RepairOutcome
 RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const LockedFaceSet& locked,
   const std::vector<std::int64_t>& region, Objective objective, double minimumImprovement = 0.0);
 
-/// Makes an evaluated plan. Returns the new tets' slots, or nothing (the mesh as
-/// it was, but for an unused new node) when the mesh refuses the edit. `centre`
-/// gets the centre's id (the new node's, when it makes one).
-std::vector<Index> ApplyRepair(
-  TetMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome, Index& centre);
+/// Makes a checked plan: removes `cavity` (the plan's, or a larger one when
+/// more was changed with it), adds `tets` (kNewNode for the plan's new node) and
+/// moves or creates the centre. Returns the new tets' slots, or nothing (the mesh
+/// as it was, but for an unused new node) when the mesh refuses the edit.
+/// `centre` gets the centre's id (the new node's, when it makes one).
+std::vector<Index> ApplyRepair(TetMesh& mesh, const RepairPlan& plan, const std::vector<Index>& cavity,
+  const std::vector<Tet>& tets, Index& centre);
 } // namespace localremesh

@@ -303,8 +303,16 @@ TEST(DegenerateRemoval, DeformedCubeKeepsEveryInvariant)
   const TetMesh mesh = fixtures::DeformedKuhnCube(6, 0.3, 7);
   const int before = CountDegenerate(mesh);
   ASSERT_GT(before, 10);
-  const Result r = Remove(mesh);
-  EXPECT_TRUE(r.Invariants.Passed()) << r.Invariants.Violations.front();
-  EXPECT_LT(CountDegenerate(r.After), before / 2);
-  EXPECT_GT(r.Report.Repaired[1] + r.Report.Repaired[2] + r.Report.Repaired[3] + r.Report.Repaired[4], 0);
+  int left[2];
+  for (bool reconnectEach : { false, true })
+  {
+    DegenerateRemovalOptions options;
+    options.ReconnectEachRepair = reconnectEach;
+    const Result r = Remove(mesh, options);
+    EXPECT_TRUE(r.Invariants.Passed()) << r.Invariants.Violations.front();
+    left[reconnectEach] = CountDegenerate(r.After);
+    EXPECT_LT(left[reconnectEach], before / 2);
+  }
+  // repairs tried with their neighbourhood reconnected remove more
+  EXPECT_LT(left[1], left[0]);
 }

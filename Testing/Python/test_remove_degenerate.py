@@ -83,7 +83,7 @@ class RemoveOptions(unittest.TestCase):
 
     def test_options_keep_the_invariants(self):
         for properties in ({"TryAllRepairs": 1}, {"TypeIBreakPoint": "Nearest"}, {"ReconnectBetweenPasses": 0},
-                           {"MaxPasses": 1}, {"Objective": "SF"}):
+                           {"MaxPasses": 1}, {"Objective": "SF"}, {"ReconnectEachRepair": 0}):
             removed = simple.RemoveDegenerateTets(Input=self.source, **properties)
             passed, violations, _ = invariants(self.source, removed, AllowMovedNodes=1)
             self.assertTrue(passed, (properties, violations))

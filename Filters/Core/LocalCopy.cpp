@@ -1,0 +1,150 @@
+#include "LocalCopy.h"
+
+#include <algorithm>
+#include <unordered_map>
+
+namespace localremesh
+{
+namespace
+{
+Tet Sorted(Tet t)
+{
+  std::sort(t.begin(), t.end());
+  return t;
+}
+} // namespace
+
+LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome,
+  const std::vector<std::int64_t>& region, Objective objective, const ReconnectionOptions& reconnection)
+{
+  LocalResult result;
+  // the neighbourhood: every tet (of the cavity's region) at a node of the cavity
+  std::vector<Index> around, star;
+  std::vector<char> mark(mesh.NumberOfSlots(), 0);
+  for (Index t : plan.Cavity)
+  {
+    for (Index v : mesh.Nodes(t))
+    {
+      mesh.VertexStar(v, star, mark);
+      around.insert(around.end(), star.begin(), star.end());
+    }
+  }
+  SortUnique(around);
+  const std::int64_t cavityRegion = region.empty() ? 0 : region[plan.Cavity.front()];
+  around.erase(std::remove_if(around.begin(), around.end(),
+                 [&](Index t) { return !region.empty() && region[t] != cavityRegion; }),
+    around.end());
+
+  std::unordered_map<Index, Index> local;
+  std::vector<Index> global;
+  std::vector<Vec3> points;
+  auto localId = [&](Index v) {
+    if (v == kNewNode)
+    {
+      return kNewNode;
+    }
+    auto [it, added] = local.emplace(v, static_cast<Index>(global.size()));
+    if (added)
+    {
+      global.push_back(v);
+      points.push_back(mesh.Point(v));
+    }
+    return it->second;
+  };
+  std::vector<Tet> tets;
+  for (Index t : around)
+  {
+    Tet n = mesh.Nodes(t);
+    for (Index& v : n)
+    {
+      v = localId(v);
+    }
+    tets.push_back(n);
+  }
+  TetMesh copy(points, tets);
+  if (!copy.BuildAdjacency().empty())
+  {
+    return result;
+  }
+  // the plan, in the copy's ids
+  RepairPlan localPlan = plan;
+  localPlan.Cavity.clear();
+  for (Index t : plan.Cavity)
+  {
+    localPlan.Cavity.push_back(
+      static_cast<Index>(std::lower_bound(around.begin(), around.end(), t) - around.begin()));
+  }
+  localPlan.Centre = localId(plan.Centre);
+  RepairOutcome localOutcome = outcome;
+  for (Tet& n : localOutcome.NewTets)
+  {
+    for (Index& v : n)
+    {
+      v = localId(v);
+    }
+  }
+  Index centre = kNoIndex;
+  if (ApplyRepair(copy, localPlan, localPlan.Cavity, localOutcome.NewTets, centre).empty())
+  {
+    return result;
+  }
+  std::vector<std::int64_t> noRegion;
+  std::vector<Index> origin(copy.NumberOfSlots(), 0);
+  ReconnectionOptions options = reconnection;
+  options.Progress = nullptr;
+  options.ParallelFor = nullptr;
+  options.TetCreated = nullptr;
+  Reconnect(copy, LockedFaceSet(copy, ComputeLocks(copy, {}, {})), noRegion, origin, options);
+
+  // What changed: tets of the copy that are not as they were (a tet at a moved
+  // node changed even with the same nodes).
+  const bool moved = plan.Moves && plan.Centre != kNewNode;
+  auto changed = [&](const Tet& n) { return moved && std::find(n.begin(), n.end(), centre) != n.end(); };
+  std::vector<Tet> before, after;
+  for (const Tet& n : tets)
+  {
+    before.push_back(Sorted(n));
+  }
+  for (Index t = 0; t < copy.NumberOfSlots(); ++t)
+  {
+    if (copy.IsAlive(t))
+    {
+      after.push_back(Sorted(copy.Nodes(t)));
+    }
+  }
+  std::sort(after.begin(), after.end());
+  std::vector<Tet> removedNodes;
+  result.OldQuality = result.NewQuality = 2.0;
+  for (std::size_t i = 0; i < tets.size(); ++i)
+  {
+    if (changed(tets[i]) || !std::binary_search(after.begin(), after.end(), before[i]))
+    {
+      result.Removed.push_back(around[i]);
+      removedNodes.push_back(tets[i]);
+      const Tet& n = mesh.Nodes(around[i]);
+      result.OldQuality = std::min(result.OldQuality,
+        TetObjective(objective, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3])));
+    }
+  }
+  std::sort(before.begin(), before.end());
+  for (Index t = 0; t < copy.NumberOfSlots(); ++t)
+  {
+    const Tet& n = copy.Nodes(t);
+    if (!copy.IsAlive(t) || (!changed(n) && std::binary_search(before.begin(), before.end(), Sorted(n))))
+    {
+      continue;
+    }
+    result.NewQuality = std::min(result.NewQuality,
+      TetObjective(objective, copy.Point(n[0]), copy.Point(n[1]), copy.Point(n[2]), copy.Point(n[3])));
+    result.Parents.push_back(result.Removed[ContainingTet(copy, removedNodes, Centroid(copy, n))]);
+    Tet g;
+    for (int k = 0; k < 4; ++k)
+    {
+      g[k] = n[k] == centre && plan.Centre == kNewNode ? kNewNode : global[n[k]];
+    }
+    result.Added.push_back(g);
+  }
+  result.Improved = !result.Added.empty() && result.NewQuality > result.OldQuality;
+  return result;
+}
+} // namespace localremesh
