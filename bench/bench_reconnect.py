@@ -119,7 +119,7 @@ def find_mmg():
     return next((c for c in candidates if c and os.access(c, os.X_OK)), None)
 
 
-def run_mmg(mmg, points, tets, work):
+def run_mmg(mmg, points, tets, work, options=("-nomove", "-noinsert")):
     faces = boundary_faces(tets) + 1
     path_in, path_out = os.path.join(work, "mmg_in.mesh"), os.path.join(work, "mmg_out.mesh")
     with open(path_in, "w") as f:
@@ -132,8 +132,8 @@ def run_mmg(mmg, points, tets, work):
         f.write("RequiredTriangles\n%d\n" % len(faces))
         np.savetxt(f, np.arange(1, len(faces) + 1), fmt="%d")
         f.write("End\n")
-    seconds, peak, _ = benchlib.run_measured([mmg, "-in", path_in, "-out", path_out, "-optim", "-nomove",
-                                              "-noinsert", "-nosurf", "-nofem", "-v", "0"])
+    seconds, peak, _ = benchlib.run_measured([mmg, "-in", path_in, "-out", path_out, "-optim"] + list(options) +
+                                             ["-nosurf", "-nofem", "-v", "0"])
     with open(path_out) as f:
         words = f.read().split()
     def section(name, width):

@@ -1,0 +1,133 @@
+"""Benchmark: Reconnect (DP Flips) then Remove Degenerate Tets against mmg3d's
+optimisation with node moves and insertions allowed (`-optim -nosurf -nofem`,
+boundary triangles Required), on the same deformed ~1M-tet cube, in one run.
+Every result is measured by our Compute EE/NE Quality.
+
+    pvpython bench/bench_remove.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
+sys.path.insert(0, HERE)
+import benchlib  # noqa: E402
+import bench_reconnect as common  # noqa: E402
+import meshes  # noqa: E402
+from paraview import servermanager, simple  # noqa: E402
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+
+
+def degenerate(points, tets):
+    src = simple.TrivialProducer()
+    src.GetClientSideObject().SetOutput(meshes.to_unstructured_grid(points, tets))
+    types = vtk_to_numpy(servermanager.Fetch(simple.ComputeEENEQuality(Input=src)).GetCellData()
+                         .GetArray("DegenerateType"))
+    return [int(np.count_nonzero(types == k)) for k in (1, 2, 3, 4)]
+
+
+def pipeline(src):
+    return simple.RemoveDegenerateTets(Input=simple.ReconnectDPFlips(Input=src))
+
+
+def run_ours(points, tets):
+    src = simple.TrivialProducer()
+    src.GetClientSideObject().SetOutput(meshes.to_unstructured_grid(points, tets))
+    src.UpdatePipeline()
+    reconnect = simple.ReconnectDPFlips(Input=src)
+    remove = simple.RemoveDegenerateTets(Input=reconnect)
+    start = time.perf_counter()
+    reconnect.UpdatePipeline()
+    middle = time.perf_counter()
+    remove.UpdatePipeline()
+    end = time.perf_counter()
+    out = servermanager.Fetch(remove)
+    out_points = vtk_to_numpy(out.GetPoints().GetData()).astype(np.float64)
+    out_tets = vtk_to_numpy(out.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    changes = out.GetFieldData().GetArray("NodeChanges").GetTuple(0)
+    return out_points, out_tets, end - start, middle - start, changes
+
+
+def child(args):
+    points, tets = meshes.cube_mesh(args.size, args.child, args.output)
+    grid = meshes.to_unstructured_grid(points, tets)
+    src = simple.TrivialProducer()
+    src.GetClientSideObject().SetOutput(grid)
+    src.UpdatePipeline()
+    del points, tets
+    input_mib = grid.GetActualMemorySize() / 1024.0
+    reconnected = simple.ReconnectDPFlips(Input=src)
+    reconnected.UpdatePipeline()
+    result = benchlib.peak_extra_mib(simple.RemoveDegenerateTets(Input=reconnected).UpdatePipeline)
+    result["input_mib"] = input_mib
+    print(json.dumps(result))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--plugin", required=True)
+    parser.add_argument("--output", default="bench-output")
+    parser.add_argument("--size", type=float, default=0.0165, help="gmsh edge (0.0165: ~1M tets)")
+    parser.add_argument("--deformations", default="shear")
+    parser.add_argument("--backend", default="STDThread")
+    parser.add_argument("--child", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    os.makedirs(args.output, exist_ok=True)
+    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
+    from vtkmodules.vtkCommonCore import vtkSMPTools
+    vtkSMPTools.SetBackend(args.backend)
+    if args.child:
+        return child(args)
+    mmg = common.find_mmg()
+    lines = ["# Reconnect + Remove Degenerate Tets vs mmg3d (gmsh cube, edge %g)" % args.size, "",
+             "| mesh | tool | tets | nodes moved / created / deleted | min dihedral | max dihedral | min SF "
+             "| Type I | II | III | IV | seconds | MiB |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    rows = []
+    for deformation in args.deformations.split(","):
+        points, tets = meshes.cube_mesh(args.size, deformation, args.output)
+        q = common.quality(points, tets)
+        rows.append((deformation, "input", q, degenerate(points, tets), "", None, None))
+        out_points, out_tets, seconds, reconnect_s, changes = run_ours(points, tets)
+        memory = subprocess.run(["pvpython", os.path.abspath(__file__), "--plugin", args.plugin, "--output",
+                                 args.output, "--size", str(args.size), "--backend", args.backend,
+                                 "--child", deformation], capture_output=True, text=True, check=True,
+                                env=dict(os.environ, MALLOC_MMAP_THRESHOLD_="65536")).stdout
+        memory = json.loads(memory.strip().splitlines()[-1])
+        q = common.quality(out_points, out_tets)
+        q["reconnect_s"] = reconnect_s
+        q.update(memory)
+        rows.append((deformation, "ours: Reconnect + Remove", q, degenerate(out_points, out_tets),
+                     "%d / %d / %d" % changes, seconds, memory["extra_mib"]))
+        if mmg:
+            m_points, m_tets, m_seconds, m_peak = common.run_mmg(mmg, points, tets, args.output, options=())
+            rows.append((deformation, "mmg3d -optim (moves, inserts)", common.quality(m_points, m_tets),
+                         degenerate(m_points, m_tets), "%d nodes out of %d in" % (len(m_points), len(points)),
+                         m_seconds, m_peak))
+    for deformation, tool, q, types, changes, seconds, mib in rows:
+        lines.append("| %s | %s | %d | %s | %.2f | %.2f | %.3f | %d | %d | %d | %d | %s | %s |" % (
+            deformation, tool, q["tets"], changes, q["min_dihedral"], q["max_dihedral"], q["min_SF"],
+            types[0], types[1], types[2], types[3], "" if seconds is None else "%.1f" % seconds,
+            "" if mib is None else "%.0f" % mib))
+    ours = [r for r in rows if r[1].startswith("ours")]
+    lines += ["", "Ours: seconds of both filters (%s; Reconnect alone: %s s); MiB: peak memory of Remove "
+              "Degenerate Tets above its input (input grid %s MiB), in a fresh process. mmg3d: wall time "
+              "and peak resident size of its process." % (
+                  args.backend, ", ".join("%.1f" % r[2]["reconnect_s"] for r in ours),
+                  ", ".join("%.1f" % r[2]["input_mib"] for r in ours))]
+    text = "\n".join(lines) + "\n"
+    print(text)
+    with open(os.path.join(args.output, "bench_remove.md"), "w") as f:
+        f.write(text)
+    with open(os.path.join(args.output, "bench_remove.json"), "w") as f:
+        json.dump([{"mesh": r[0], "tool": r[1], "quality": r[2], "types": r[3], "nodes": r[4],
+                    "seconds": r[5], "mib": r[6]} for r in rows], f, indent=2)
+
+
+if __name__ == "__main__":
+    main()
