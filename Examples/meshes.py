@@ -121,6 +121,59 @@ def cached_msh(name, geo_text, cache_dir):
     return read_msh2_tets(msh)
 
 
+def read_tetgen(base):
+    """(points, tets) of TetGen's base.node / base.ele, tets as 0-based point indices."""
+    with open(base + ".node") as f:
+        n = int(f.readline().split()[0])
+        nodes = np.loadtxt(f, max_rows=n, comments="#")
+    with open(base + ".ele") as f:
+        m = int(f.readline().split()[0])
+        ele = np.loadtxt(f, max_rows=m, dtype=np.int64, comments="#")
+    index = {int(k): i for i, k in enumerate(nodes[:, 0])}
+    tets = np.vectorize(index.get)(ele[:, 1:5])
+    return nodes[:, 1:4], tets
+
+
+CUBE_POLY = """8 3 0 0
+1 0 0 0
+2 1 0 0
+3 1 1 0
+4 0 1 0
+5 0 0 1
+6 1 0 1
+7 1 1 1
+8 0 1 1
+6 0
+1
+4 1 2 3 4
+1
+4 5 6 7 8
+1
+4 1 2 6 5
+1
+4 2 3 7 6
+1
+4 3 4 8 7
+1
+4 4 1 5 8
+0
+0
+"""
+
+
+def tetgen_cube(switches="pq1.414a0.00033", deformation="none", cache_dir=None):
+    """The unit cube meshed by TetGen (the paper's §3.2 mesh is about this size:
+    -pq1.414a0.00033 gives ~6,800 tets), then deformed."""
+    folder = cache_dir or tempfile.mkdtemp()
+    base = os.path.join(folder, "cube_tetgen_%s" % switches.replace(".", "_"))
+    if not os.path.exists(base + ".1.ele"):
+        with open(base + ".poly", "w") as f:
+            f.write(CUBE_POLY)
+        subprocess.run(["tetgen", "-" + switches + "Q", base + ".poly"], check=True, capture_output=True)
+    points, tets = read_tetgen(base + ".1")
+    return deform(points, deformation), tets
+
+
 def cube_mesh(size, deformation="none", cache_dir=None):
     """(points, tets) of the deformed unit cube, cached as .msh in cache_dir."""
     points, tets = cached_msh("cube_%g.msh" % size, CUBE_GEO.format(size=size), cache_dir)

@@ -92,6 +92,9 @@ int vtkComputeEENEQuality::RequestData(
   vtkNew<vtkUnsignedCharArray> nfReal;
   nfReal->SetName("NFReal");
   nfReal->SetNumberOfValues(numberOfCells);
+  vtkNew<vtkUnsignedCharArray> eeCrossing; // the Type I criterion beside EE
+  eeCrossing->SetName("EECrossing");
+  eeCrossing->SetNumberOfValues(numberOfCells);
 
   const localremesh::ClassificationThresholds thresholds = { this->SEThreshold,
     this->NEThreshold, this->EASThreshold, this->EEThreshold };
@@ -119,6 +122,7 @@ int vtkComputeEENEQuality::RequestData(
         }
         types->SetValue(c, localremesh::NotATet);
         nfReal->SetValue(c, 0);
+        eeCrossing->SetValue(c, 0);
         ++summary.Counts[0];
         continue;
       }
@@ -138,6 +142,7 @@ int vtkComputeEENEQuality::RequestData(
       types->SetValue(c, type);
       ++summary.Counts[type + 1];
       nfReal->SetValue(c, q.NFDetail.ProjectsInside ? 1 : 0);
+      eeCrossing->SetValue(c, q.EEDetail.Crossing ? 1 : 0);
     }
   };
 
@@ -174,6 +179,7 @@ int vtkComputeEENEQuality::RequestData(
     cd->AddArray(array);
   }
   cd->AddArray(nfReal);
+  cd->AddArray(eeCrossing);
   cd->SetScalars(types);
 
   vtkFieldData* fd = output->GetFieldData();

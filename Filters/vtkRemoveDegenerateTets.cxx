@@ -4,6 +4,7 @@
 #include "vtkLocalRemeshFieldData.h"
 
 #include "vtkCellData.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -19,6 +20,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -53,6 +55,46 @@ void ReplayPointData(vtkPointData* input, vtkIdType nodes,
     {
       array->InterpolateTuple(e.Node, e.A, array, e.B, array, e.T);
     }
+  }
+}
+
+// The Table 2 experiment: what each repair would give each tet below the EAS
+// threshold, as cell arrays on an unchanged copy of the input.
+void WriteComparison(vtkUnstructuredGrid* input, const vtkLocalRemeshConversion::TetMeshInput& in,
+  const localremesh::DegenerateRemovalOptions& options, vtkUnstructuredGrid* output)
+{
+  output->ShallowCopy(input);
+  const char* names[5] = { "RepairQualityBefore", "RepairQualityTypeI", "RepairQualityTypeII",
+    "RepairQualityTypeIII", "RepairQualityTypeIV" };
+  vtkNew<vtkDoubleArray> arrays[5];
+  for (int k = 0; k < 5; ++k)
+  {
+    arrays[k]->SetName(names[k]);
+    arrays[k]->SetNumberOfValues(input->GetNumberOfCells());
+    arrays[k]->Fill(std::numeric_limits<double>::quiet_NaN());
+  }
+  const localremesh::TetMesh& mesh = in.Mesh;
+  const localremesh::LockedFaceSet locked(mesh, localremesh::ComputeLocks(mesh, in.Regions, in.NonTetFaces));
+  for (localremesh::Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    localremesh::Vec3 p[4];
+    mesh.GetTetPoints(t, p);
+    const localremesh::TetQuality q = localremesh::ComputeTetQuality(p);
+    if (q.EAS >= options.Thresholds.EAS)
+    {
+      continue;
+    }
+    const localremesh::RepairComparison c = localremesh::CompareRepairs(
+      mesh, t, q, locked, in.Regions, options.Quality, options.TypeIBreakPoint);
+    arrays[0]->SetValue(in.CellOfTet[t], c.Before);
+    for (int k = 1; k < 5; ++k)
+    {
+      arrays[k]->SetValue(in.CellOfTet[t], c.After[k]);
+    }
+  }
+  for (auto& array : arrays)
+  {
+    output->GetCellData()->AddArray(array);
   }
 }
 }
@@ -97,6 +139,11 @@ int vtkRemoveDegenerateTets::RequestData(
     this->UpdateProgress(0.95 * fraction);
     return !this->GetAbortExecute();
   };
+  if (this->CompareRepairs)
+  {
+    WriteComparison(input, in, options, output);
+    return 1;
+  }
   const localremesh::DegenerateRemovalReport report = localremesh::RemoveDegenerateTets(
     in.Mesh, in.Regions, in.NonTetFaces, origin, repair, options);
 
@@ -235,5 +282,6 @@ void vtkRemoveDegenerateTets::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxPasses: " << this->MaxPasses << "\n";
   os << indent << "ReconnectBetweenPasses: " << this->ReconnectBetweenPasses << "\n";
   os << indent << "ReconnectEachRepair: " << this->ReconnectEachRepair << "\n";
+  os << indent << "CompareRepairs: " << this->CompareRepairs << "\n";
   os << indent << "RegionArray: " << this->RegionArray << "\n";
 }

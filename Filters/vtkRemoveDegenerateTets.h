@@ -80,6 +80,15 @@ public:
   vtkGetMacro(ReconnectBetweenPasses, bool);
   vtkBooleanMacro(ReconnectBetweenPasses, bool);
 
+  /// Leave the mesh as it is and add, for every tet with EAS below
+  /// EASThreshold, what each repair would give it (the experiment of §3.2,
+  /// Table 2): cell arrays RepairQualityBefore and RepairQualityTypeI .. IV,
+  /// minimum Objective over the tets the repairs touch, before and after each
+  /// (NaN where the repair cannot be made, and for the other tets).
+  vtkSetMacro(CompareRepairs, bool);
+  vtkGetMacro(CompareRepairs, bool);
+  vtkBooleanMacro(CompareRepairs, bool);
+
   /// Cell array whose value changes across region interfaces; empty or "(none)" for none.
   vtkSetStdStringFromCharMacro(RegionArray);
   vtkGetCharFromStdStringMacro(RegionArray);
@@ -99,6 +108,7 @@ protected:
   int MaxPasses = 10;
   bool ReconnectBetweenPasses = true;
   bool ReconnectEachRepair = true;
+  bool CompareRepairs = false;
   std::string RegionArray;
 
 private:

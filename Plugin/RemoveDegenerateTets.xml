@@ -88,6 +88,14 @@
         <BooleanDomain name="bool" />
         <Documentation>Run the reconnection stage (default properties) between passes.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CompareRepairs" command="SetCompareRepairs" number_of_elements="1" default_values="0"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Leave the mesh as it is and add, for every tet with EAS below EASThreshold, what each
+          repair would give it (the experiment of section 3.2, Table 2): RepairQualityBefore and
+          RepairQualityTypeI to TypeIV, the minimum Objective over the tets the repairs touch before and after
+          each (NaN where a repair cannot be made).</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="RegionArray" command="SetRegionArray" number_of_elements="1" default_values="(none)">
         <ArrayListDomain name="array_list" input_domain_name="cell_arrays" none_string="(none)">
           <RequiredProperties>

@@ -37,3 +37,11 @@ set_tests_properties(Examples.Fig1 PROPERTIES
   PASS_REGULAR_EXPRESSION "fig1_isosurfaces.png"
   FAIL_REGULAR_EXPRESSION "[Dd]eprecat;ERROR"
   TIMEOUT 300)
+# The paper's §3.2 experiments (Table 2, threshold optimisation, the claim), end to end.
+add_test(NAME Examples.Table2
+  COMMAND "${PVPYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/table2.py"
+    --plugin "$<TARGET_FILE:LocalRemesh>" --step 0.05 --output "${CMAKE_CURRENT_BINARY_DIR}/output/table2")
+set_tests_properties(Examples.Table2 PROPERTIES
+  PASS_REGULAR_EXPRESSION "\\| all \\| [0-9]+ \\|.*paper's thresholds.*\\| shear \\|"
+  FAIL_REGULAR_EXPRESSION "[Dd]eprecat;ERROR"
+  TIMEOUT 300)

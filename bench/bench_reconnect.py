@@ -92,24 +92,12 @@ def write_tetgen(points, tets, base):
             f.write("%d %d %d %d %d\n" % (i + 1, t[0], t[1], t[2], i + 1))
 
 
-def read_tetgen(base):
-    with open(base + ".node") as f:
-        n = int(f.readline().split()[0])
-        nodes = np.loadtxt(f, max_rows=n, comments="#")
-    with open(base + ".ele") as f:
-        m = int(f.readline().split()[0])
-        ele = np.loadtxt(f, max_rows=m, dtype=np.int64, comments="#")
-    index = {int(k): i for i, k in enumerate(nodes[:, 0])}
-    tets = np.vectorize(index.get)(ele[:, 1:5])
-    return nodes[:, 1:4], tets
-
-
 def run_tetgen(points, tets, work):
     base = os.path.join(work, "mesh.1")
     write_tetgen(points, tets, base)
     seconds, peak, log = benchlib.run_measured(["tetgen", "-rq", "-S0", "-O9/1", "-o/120", "-V", base])
     optimisation = float(re.search(r"Optimization seconds:\s+([0-9.eE+-]+)", log).group(1))
-    out_points, out_tets = read_tetgen(os.path.join(work, "mesh.2"))
+    out_points, out_tets = meshes.read_tetgen(os.path.join(work, "mesh.2"))
     return out_points, out_tets, seconds, peak, optimisation
 
 

@@ -9,6 +9,7 @@
 #include "QualityObjective.h"
 #include "TetQuality.h"
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -81,6 +82,19 @@ struct RepairOutcome
 /// rise by more than minimumImprovement).
 RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const LockedFaceSet& locked,
   const std::vector<std::int64_t>& region, Objective objective, double minimumImprovement = 0.0);
+
+/// What each repair would give tet t (the experiment of §3.2, Table 2): the
+/// minimum quality over the union U of the cavities of all the plans, before,
+/// and after each kind's best plan that fits (its new tets, the rest of U as it
+/// is; lower than before when the repair lowers quality); NaN where a kind has
+/// no plan that fits (none applies, locked, inverted, not conforming).
+struct RepairComparison
+{
+  double Before = 0.0;
+  std::array<double, 5> After{}; ///< index: RepairKind (Type I-IV)
+};
+RepairComparison CompareRepairs(const TetMesh& mesh, Index t, const TetQuality& q, const LockedFaceSet& locked,
+  const std::vector<std::int64_t>& region, Objective objective, BreakPoint breakPoint);
 
 /// Makes a checked plan: removes `cavity` (the plan's, or a larger one when
 /// more was changed with it), adds `tets` (kNewNode for the plan's new node) and
