@@ -196,22 +196,38 @@ private:
     // plans that fit but lower the cavity's quality: tried again with their
     // neighbourhood reconnected when nothing else works
     std::vector<std::pair<RepairPlan, RepairOutcome>> lowering;
+    // Beyond the paper's rule (the minimum quality must rise), a repair must
+    // also leave fewer degenerate tets than it removes: otherwise it may trade
+    // one flat tet for another (measured on the §3.2 cubes: fewer left, fewer
+    // nodes touched).
+    bool lastResort = false; // (then strictly fewer)
+    auto consider = [&](Edit candidate) {
+      if (candidate.Quality > best.Quality && this->FewerDegenerate(candidate, lastResort))
+      {
+        best = std::move(candidate);
+      }
+    };
+    auto evaluate = [&](const RepairPlan& plan) {
+      RepairOutcome outcome = EvaluateRepair(this->Mesh, plan, locked, this->Region, this->Options.Quality);
+      const RepairRefusal refusal = outcome.Refusal;
+      if (refusal == RepairRefusal::None)
+      {
+        consider({ plan, plan.Cavity, outcome.NewTets, outcome.Parents, outcome.NewQuality });
+      }
+      else if (refusal == RepairRefusal::LowersQuality)
+      {
+        lowering.emplace_back(plan, std::move(outcome));
+      }
+      return refusal;
+    };
     for (RepairKind kind : RepairOrder(type))
     {
       RepairRefusal refusal = RepairRefusal::NotApplicable; // the furthest any plan got
       for (const RepairPlan& plan :
         PlanRepairs(this->Mesh, t, q, kind, this->Options.TypeIBreakPoint, locked))
       {
-        RepairOutcome outcome = EvaluateRepair(this->Mesh, plan, locked, this->Region, this->Options.Quality);
-        refusal = std::max(refusal, outcome.Refusal == RepairRefusal::None ? refusal : outcome.Refusal);
-        if (outcome.Refusal == RepairRefusal::None && outcome.NewQuality > best.Quality)
-        {
-          best = { plan, plan.Cavity, outcome.NewTets, outcome.Parents, outcome.NewQuality };
-        }
-        else if (outcome.Refusal == RepairRefusal::LowersQuality)
-        {
-          lowering.emplace_back(plan, std::move(outcome));
-        }
+        const RepairRefusal r = evaluate(plan);
+        refusal = std::max(refusal, r == RepairRefusal::None ? refusal : r);
       }
       if (kind == RepairKind(type))
       {
@@ -222,17 +238,27 @@ private:
         break;
       }
     }
+    // Last resorts: any collapse of a free node of the tet toward a neighbour,
+    // then the plans that lower quality alone, with their neighbourhood reconnected.
+    lastResort = true;
+    if (best.Added.empty())
+    {
+      for (const RepairPlan& plan : CollapsePlans(this->Mesh, t, locked))
+      {
+        evaluate(plan);
+      }
+    }
     if (best.Added.empty() && this->Options.ReconnectEachRepair)
     {
       for (const auto& [plan, outcome] : lowering)
       {
         LocalResult local = RepairWithReconnection(
           this->Mesh, plan, outcome, this->Region, this->Options.Quality, this->Options.Reconnection);
-        if (local.Improved && local.NewQuality > best.Quality)
+        if (local.Improved)
         {
-          best = { plan, std::move(local.Removed), std::move(local.Added), std::move(local.Parents),
-            local.NewQuality };
-          if (!this->Options.TryAllRepairs)
+          consider({ plan, std::move(local.Removed), std::move(local.Added), std::move(local.Parents),
+            local.NewQuality });
+          if (!best.Added.empty() && !this->Options.TryAllRepairs)
           {
             break;
           }
@@ -245,6 +271,33 @@ private:
       return 0;
     }
     return this->Make(best, type, report);
+  }
+
+  // The edit leaves no more degenerate tets than it removes (strictly fewer).
+  bool FewerDegenerate(const Edit& edit, bool strictly) const
+  {
+    auto count = [&](const std::vector<Tet>& tets, bool planned) {
+      int degenerate = 0;
+      for (const Tet& n : tets)
+      {
+        Vec3 p[4];
+        for (int k = 0; k < 4; ++k)
+        {
+          const bool centre = planned && edit.Plan.Moves && (n[k] == edit.Plan.Centre);
+          p[k] = centre ? edit.Plan.Position : this->Mesh.Point(n[k]);
+        }
+        degenerate += IsDegenerate(localremesh::Classify(
+          ComputeTetQuality(p), Orient3D(p[0], p[1], p[2], p[3]), this->Options.Thresholds));
+      }
+      return degenerate;
+    };
+    std::vector<Tet> removed;
+    for (Index s : edit.Removed)
+    {
+      removed.push_back(this->Mesh.Nodes(s));
+    }
+    const int after = count(edit.Added, true), before = count(removed, false);
+    return strictly ? after < before : after <= before;
   }
 
   int Make(const Edit& edit, int type, DegenerateRemovalReport& report)

@@ -161,6 +161,38 @@ std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuali
   return plans;
 }
 
+std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked)
+{
+  std::vector<RepairPlan> plans;
+  std::vector<Index> star, neighbours;
+  std::vector<char> mark(mesh.NumberOfSlots(), 0);
+  for (Index remove : mesh.Nodes(t))
+  {
+    if (locked.IsLockedPoint(remove))
+    {
+      continue;
+    }
+    // toward every node it shares an edge with: one outside the tet keeps a
+    // flat tet's base face (on the boundary, say) where it is
+    mesh.VertexStar(remove, star, mark);
+    neighbours.clear();
+    for (Index s : star)
+    {
+      neighbours.insert(neighbours.end(), mesh.Nodes(s).begin(), mesh.Nodes(s).end());
+    }
+    SortUnique(neighbours);
+    for (Index keep : neighbours)
+    {
+      if (keep != remove)
+      {
+        plans.push_back(Collapse(mesh, RepairKind::TypeIII, keep, remove, false));
+        SortUnique(plans.back().Cavity);
+      }
+    }
+  }
+  return plans;
+}
+
 RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const LockedFaceSet& locked,
   const std::vector<std::int64_t>& region, Objective objective, double minimumImprovement)
 {

@@ -58,6 +58,11 @@ struct RepairPlan
 std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuality& q,
   RepairKind kind, BreakPoint breakPoint, const LockedFaceSet& locked);
 
+/// The last resort for a flat tet whose own repairs all fail: every edge
+/// collapse of one of its unlocked nodes toward a node it shares an edge with,
+/// which stays (the operation of Figs. 5 and 8 along any such edge; Kind TypeIII).
+std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked);
+
 /// Why a plan is not made, in the order of the checks (a larger value got further).
 enum class RepairRefusal : int
 {
