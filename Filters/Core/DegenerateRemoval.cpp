@@ -10,6 +10,10 @@ namespace localremesh
 {
 namespace
 {
+/// Plans tried with their neighbourhood reconnected, per flat tet, at most (the
+/// most promising first; on the §3.2 cubes 8 left fewer than 2 or 4, in less time than 4).
+constexpr std::size_t kMostReconnectedTries = 8;
+
 bool IsDegenerate(int type)
 {
   return type >= TypeI && type <= TypeIV;
@@ -250,6 +254,10 @@ private:
     }
     if (best.Added.empty() && this->Options.ReconnectEachRepair)
     {
+      // the most promising first, and only a few: each costs a reconnection sweep
+      std::sort(lowering.begin(), lowering.end(),
+        [](const auto& x, const auto& y) { return x.second.NewQuality > y.second.NewQuality; });
+      lowering.resize(std::min<std::size_t>(lowering.size(), kMostReconnectedTries));
       for (const auto& [plan, outcome] : lowering)
       {
         LocalResult local = RepairWithReconnection(

@@ -165,7 +165,8 @@ std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const Locked
 {
   std::vector<RepairPlan> plans;
   std::vector<Index> star, neighbours;
-  std::vector<char> mark(mesh.NumberOfSlots(), 0);
+  thread_local std::vector<char> mark; // all 0 between uses
+  mark.resize(mesh.NumberOfSlots(), 0);
   for (Index remove : mesh.Nodes(t))
   {
     if (locked.IsLockedPoint(remove))
@@ -255,7 +256,8 @@ RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const 
     // A kept node gains edges; one it already has outside the cavity would
     // make that edge non-manifold (the link condition of edge collapse).
     std::vector<Index> star, cavityNodes;
-    std::vector<char> mark(mesh.NumberOfSlots(), 0);
+    thread_local std::vector<char> mark; // all 0 between uses
+    mark.resize(mesh.NumberOfSlots(), 0);
     mesh.VertexStar(plan.Centre, star, mark);
     for (Index t : plan.Cavity)
     {

@@ -20,7 +20,8 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
   LocalResult result;
   // the neighbourhood: every tet (of the cavity's region) at a node of the cavity
   std::vector<Index> around, star;
-  std::vector<char> mark(mesh.NumberOfSlots(), 0);
+  thread_local std::vector<char> mark; // all 0 between uses
+  mark.resize(mesh.NumberOfSlots(), 0);
   for (Index t : plan.Cavity)
   {
     for (Index v : mesh.Nodes(t))
