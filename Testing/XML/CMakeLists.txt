@@ -13,7 +13,7 @@ add_test(NAME XML.MakeMesh
 set_tests_properties(XML.MakeMesh PROPERTIES FIXTURES_SETUP gui_mesh)
 
 set(display 93)
-foreach (name IN ITEMS ComputeEENEQuality ReconnectDPFlips)
+foreach (name IN ITEMS ComputeEENEQuality ReconnectDPFlips RemoveDegenerateTets)
   configure_file("${name}.xml.in" "${CMAKE_CURRENT_BINARY_DIR}/${name}.xml" @ONLY)
   add_test(NAME XML.${name}
     COMMAND "${XVFB_RUN}" -a -n ${display} -s "-screen 0 1280x1024x24 -noreset"
