@@ -35,6 +35,7 @@ peers:
 bench: deps build peers
 	pvpython bench/bench_quality.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 	pvpython bench/bench_reconnect.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
+	pvpython bench/bench_remove.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 
 clean:
 	rm -rf $(BUILD_DIR)
