@@ -133,10 +133,11 @@ def run_mmg(mmg, points, tets, work, options=("-nomove", "-noinsert")):
     return out_points, out_tets, seconds, peak
 
 
-def memory_of_ours(args, deformation):
-    """Our filter's peak memory above the loaded input, in a fresh child process
-    (so that it cannot reuse memory freed by what ran before)."""
-    out = subprocess.run(["pvpython", os.path.abspath(__file__), "--plugin", args.plugin, "--output",
+def memory_in_child(script, args, deformation):
+    """The peak memory of our stage above its loaded input, measured by `script
+    --child deformation` in a fresh process (so that it cannot reuse memory
+    freed by what ran before)."""
+    out = subprocess.run(["pvpython", os.path.abspath(script), "--plugin", args.plugin, "--output",
                           args.output, "--size", str(args.size), "--backend", args.backend,
                           "--child", deformation], capture_output=True, text=True, check=True,
                          # fixed mmap threshold: big arrays get fresh pages, not
@@ -145,7 +146,8 @@ def memory_of_ours(args, deformation):
     return json.loads(out.strip().splitlines()[-1])
 
 
-def child(args):
+def child(args, stage):
+    """In the child: prints the peak memory of stage(source).UpdatePipeline()."""
     points, tets = meshes.cube_mesh(args.size, args.child, args.output)
     grid = meshes.to_unstructured_grid(points, tets)
     src = simple.TrivialProducer()
@@ -153,8 +155,7 @@ def child(args):
     src.UpdatePipeline()
     del points, tets
     input_mib = grid.GetActualMemorySize() / 1024.0
-    r = simple.ReconnectDPFlips(Input=src)
-    result = benchlib.peak_extra_mib(r.UpdatePipeline)
+    result = benchlib.peak_extra_mib(stage(src).UpdatePipeline)
     result["input_mib"] = input_mib
     print(json.dumps(result))
 
@@ -173,7 +174,7 @@ def main():
     from vtkmodules.vtkCommonCore import vtkSMPTools
     vtkSMPTools.SetBackend(args.backend)
     if args.child:
-        return child(args)
+        return child(args, lambda src: simple.ReconnectDPFlips(Input=src))
     have_tetgen = shutil.which("tetgen") is not None
     mmg = find_mmg()
 
@@ -182,7 +183,7 @@ def main():
         points, tets = meshes.cube_mesh(args.size, deformation, args.output)
         rows.append(("input", deformation, quality(points, tets), None, None))
         ours, seconds = run_ours(points, tets)
-        memory = memory_of_ours(args, deformation)
+        memory = memory_in_child(__file__, args, deformation)
         result = quality(points, ours)
         result.update(memory)
         rows.append(("ReconnectDPFlips", deformation, result, seconds, memory["extra_mib"]))

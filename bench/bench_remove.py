@@ -8,7 +8,6 @@ Every result is measured by our Compute EE/NE Quality.
 import argparse
 import json
 import os
-import subprocess
 import sys
 import time
 
@@ -17,7 +16,6 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
 sys.path.insert(0, HERE)
-import benchlib  # noqa: E402
 import bench_reconnect as common  # noqa: E402
 import meshes  # noqa: E402
 from paraview import servermanager, simple  # noqa: E402
@@ -30,10 +28,6 @@ def degenerate(points, tets):
     types = vtk_to_numpy(servermanager.Fetch(simple.ComputeEENEQuality(Input=src)).GetCellData()
                          .GetArray("DegenerateType"))
     return [int(np.count_nonzero(types == k)) for k in (1, 2, 3, 4)]
-
-
-def pipeline(src):
-    return simple.RemoveDegenerateTets(Input=simple.ReconnectDPFlips(Input=src))
 
 
 def run_ours(points, tets):
@@ -54,19 +48,11 @@ def run_ours(points, tets):
     return out_points, out_tets, end - start, middle - start, changes
 
 
-def child(args):
-    points, tets = meshes.cube_mesh(args.size, args.child, args.output)
-    grid = meshes.to_unstructured_grid(points, tets)
-    src = simple.TrivialProducer()
-    src.GetClientSideObject().SetOutput(grid)
-    src.UpdatePipeline()
-    del points, tets
-    input_mib = grid.GetActualMemorySize() / 1024.0
+def reconnected_then_remove(src):
+    """Remove Degenerate Tets on the reconnected mesh (the reconnection done first)."""
     reconnected = simple.ReconnectDPFlips(Input=src)
     reconnected.UpdatePipeline()
-    result = benchlib.peak_extra_mib(simple.RemoveDegenerateTets(Input=reconnected).UpdatePipeline)
-    result["input_mib"] = input_mib
-    print(json.dumps(result))
+    return simple.RemoveDegenerateTets(Input=reconnected)
 
 
 def main():
@@ -83,7 +69,7 @@ def main():
     from vtkmodules.vtkCommonCore import vtkSMPTools
     vtkSMPTools.SetBackend(args.backend)
     if args.child:
-        return child(args)
+        return common.child(args, reconnected_then_remove)
     mmg = common.find_mmg()
     lines = ["# Reconnect + Remove Degenerate Tets vs mmg3d (gmsh cube, edge %g)" % args.size, "",
              "| mesh | tool | tets | nodes moved / created / deleted | min dihedral | max dihedral | min SF "
@@ -94,11 +80,7 @@ def main():
         q = common.quality(points, tets)
         rows.append((deformation, "input", q, degenerate(points, tets), "", None, None))
         out_points, out_tets, seconds, reconnect_s, changes = run_ours(points, tets)
-        memory = subprocess.run(["pvpython", os.path.abspath(__file__), "--plugin", args.plugin, "--output",
-                                 args.output, "--size", str(args.size), "--backend", args.backend,
-                                 "--child", deformation], capture_output=True, text=True, check=True,
-                                env=dict(os.environ, MALLOC_MMAP_THRESHOLD_="65536")).stdout
-        memory = json.loads(memory.strip().splitlines()[-1])
+        memory = common.memory_in_child(__file__, args, deformation)
         q = common.quality(out_points, out_tets)
         q["reconnect_s"] = reconnect_s
         q.update(memory)
