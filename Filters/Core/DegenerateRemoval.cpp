@@ -92,6 +92,7 @@ public:
         reconnection.TetCreated = [this](Index s) {
           this->Repair.resize(this->Mesh.NumberOfSlots(), 0);
           this->Repair[s] = kReconnected;
+          this->SetRefusal(s, RepairRefusal::None); // a new tet, not tried yet
         };
         const ReconnectionReport r = Reconnect(this->Mesh,
           LockedFaceSet(this->Mesh, ComputeLocks(this->Mesh, this->Region, this->NonTetFaces)), this->Region,
