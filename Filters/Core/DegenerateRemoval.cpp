@@ -89,10 +89,12 @@ public:
       {
         ReconnectionOptions reconnection = this->Options.Reconnection;
         reconnection.Progress = nullptr;
+        ++this->Stamp;
         reconnection.TetCreated = [this](Index s) {
           this->Repair.resize(this->Mesh.NumberOfSlots(), 0);
           this->Repair[s] = kReconnected;
           this->SetRefusal(s, RepairRefusal::None); // a new tet, not tried yet
+          this->Touched(s);
         };
         const ReconnectionReport r = Reconnect(this->Mesh,
           LockedFaceSet(this->Mesh, ComputeLocks(this->Mesh, this->Region, this->NonTetFaces)), this->Region,
@@ -192,7 +194,7 @@ private:
     }
     TetQuality q;
     const int type = this->Classify(t, q);
-    if (!IsDegenerate(type))
+    if (!IsDegenerate(type) || this->NothingChangedSinceItFailed(t))
     {
       return 0;
     }
@@ -276,6 +278,8 @@ private:
     }
     if (best.Added.empty())
     {
+      this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), t + 1), 0);
+      this->FailedAt[t] = this->Stamp;
       this->SetRefusal(t, own);
       return 0;
     }
@@ -309,6 +313,48 @@ private:
     return strictly ? after < before : after <= before;
   }
 
+  // Stamps: Stamp counts the edits, NodeStamp is the Stamp of the last edit at
+  // a node, FailedAt the Stamp when every repair of a slot's tet failed. While
+  // no node of the tets around its nodes changed, it is not tried again (the
+  // reconnection retries reach one ring further, so this may skip a repair that
+  // would now work; on the §3.2 cubes and the 110k-tet sheared cube the result
+  // was the same, in 20-35% less time).
+  void Touched(Index slot)
+  {
+    this->NodeStamp.resize(this->Mesh.NumberOfPoints(), 0);
+    this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), slot + 1), 0);
+    this->FailedAt[slot] = 0;
+    for (Index v : this->Mesh.Nodes(slot))
+    {
+      this->NodeStamp[v] = this->Stamp;
+    }
+  }
+
+  bool NothingChangedSinceItFailed(Index t)
+  {
+    if (t >= Index(this->FailedAt.size()) || this->FailedAt[t] == 0)
+    {
+      return false;
+    }
+    this->NodeStamp.resize(this->Mesh.NumberOfPoints(), 0);
+    this->Mark.resize(this->Mesh.NumberOfSlots(), 0);
+    for (Index v : this->Mesh.Nodes(t))
+    {
+      this->Mesh.VertexStar(v, this->Star, this->Mark);
+      for (Index s : this->Star)
+      {
+        for (Index w : this->Mesh.Nodes(s))
+        {
+          if (this->NodeStamp[w] > this->FailedAt[t])
+          {
+            return false;
+          }
+        }
+      }
+    }
+    return true;
+  }
+
   int Make(const Edit& edit, int type, DegenerateRemovalReport& report)
   {
     std::vector<Index> parentOrigin;
@@ -330,8 +376,10 @@ private:
     {
       this->Region.resize(n);
     }
+    ++this->Stamp;
     for (std::size_t i = 0; i < slots.size(); ++i)
     {
+      this->Touched(slots[i]);
       this->Origin[slots[i]] = parentOrigin[i];
       this->Repair[slots[i]] = static_cast<std::uint8_t>(edit.Plan.Kind);
       if (!this->Region.empty())
@@ -364,6 +412,10 @@ private:
   const DegenerateRemovalOptions& Options;
   std::vector<std::int8_t> Types;     ///< per slot, from the last classification
   std::vector<std::uint8_t> Refusal;  ///< per slot: why its last repair failed
+  std::uint32_t Stamp = 1;            ///< see Touched
+  std::vector<std::uint32_t> NodeStamp, FailedAt;
+  std::vector<Index> Star;            ///< scratch space of VertexStar
+  std::vector<char> Mark;
 };
 } // namespace
 
