@@ -68,6 +68,7 @@ public:
         break;
       }
       report.Passes = pass + 1;
+      const std::uint32_t passStart = this->Stamp;
       const LockedFaceSet locked(
         this->Mesh, ComputeLocks(this->Mesh, this->Region, this->NonTetFaces));
       std::int64_t changes = 0;
@@ -89,6 +90,17 @@ public:
       {
         ReconnectionOptions reconnection = this->Options.Reconnection;
         reconnection.Progress = nullptr;
+        // only around this pass's repairs: the rest was reconnected before
+        reconnection.LookAt = [this, passStart](Index s) {
+          for (Index v : this->Mesh.Nodes(s))
+          {
+            if (v < Index(this->NodeStamp.size()) && this->NodeStamp[v] > passStart)
+            {
+              return true;
+            }
+          }
+          return false;
+        };
         ++this->Stamp;
         reconnection.TetCreated = [this](Index s) {
           this->Repair.resize(this->Mesh.NumberOfSlots(), 0);

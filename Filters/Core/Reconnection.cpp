@@ -43,6 +43,13 @@ public:
   {
     this->Quality.resize(mesh.NumberOfSlots());
     this->CleanSince.assign(mesh.NumberOfSlots(), kNever);
+    for (Index t = 0; t < mesh.NumberOfSlots() && options.LookAt; ++t)
+    {
+      if (mesh.IsAlive(t) && !options.LookAt(t))
+      {
+        this->CleanSince[t] = 0; // as if looked at, until a change reaches it
+      }
+    }
     this->NoGainSince.assign(mesh.NumberOfSlots(), 0);
     this->NoGainBits.assign(mesh.NumberOfSlots(), 0);
     this->NodeStamp.assign(mesh.NumberOfPoints(), 0);

@@ -29,6 +29,10 @@ struct ReconnectionOptions
   /// passes vtkSMPTools::For); unset: one call. The result does not depend on it.
   std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>
     ParallelFor;
+  /// When set, only the tets it accepts are looked at first; the others count
+  /// as looked at with nothing to gain, until a change reaches one of their
+  /// nodes (for a sweep after local edits of an already reconnected mesh).
+  std::function<bool(Index slot)> LookAt;
   /// Called with the slot of every tet a change makes (optional).
   std::function<void(Index slot)> TetCreated;
 };
