@@ -86,7 +86,8 @@
       </IntVectorProperty>
       <IntVectorProperty name="ReconnectBetweenPasses" command="SetReconnectBetweenPasses" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
-        <Documentation>Run the reconnection stage (default properties) between passes.</Documentation>
+        <Documentation>Run the reconnection stage (default properties) between passes, around the
+          repairs of the pass (the rest of the mesh counts as reconnected already: apply Reconnect first).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CompareRepairs" command="SetCompareRepairs" number_of_elements="1" default_values="0"
         panel_visibility="advanced">

@@ -24,7 +24,7 @@ struct DegenerateRemovalOptions
   /// instead of the type's own, then the others in turn until one is made.
   bool TryAllRepairs = false;
   int MaxPasses = 10;
-  bool ReconnectBetweenPasses = true;
+  bool ReconnectBetweenPasses = true; ///< around each pass's repairs (ReconnectionOptions::LookAt)
   /// When no repair of a tet raises its cavity's minimum quality, try those
   /// that fit together with the reconnection of their neighbourhood (on a copy,
   /// LocalCopy.h), and make the best that raises the minimum so.
