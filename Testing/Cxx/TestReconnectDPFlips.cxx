@@ -3,6 +3,8 @@
 // a valid mesh with the changes made until then, and a warning.
 #include "vtkReconnectDPFlips.h"
 
+#include "TestGrids.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkFieldData.h"
@@ -20,61 +22,6 @@
 
 namespace
 {
-// n^3 cubes of six Kuhn tets each, interior nodes jittered, squashed z' = z/3:
-// thousands of poor tets for the sweep.
-vtkNew<vtkUnstructuredGrid> JitteredBlock(int n)
-{
-  vtkNew<vtkUnstructuredGrid> grid;
-  vtkNew<vtkPoints> points;
-  unsigned state = 12345;
-  auto jitter = [&state]() {
-    state = state * 1103515245u + 12345u;
-    return ((state >> 8) % 1000) / 1000.0 - 0.5;
-  };
-  auto id = [n](int i, int j, int k) { return vtkIdType(i + (n + 1) * (j + (n + 1) * k)); };
-  for (int k = 0; k <= n; ++k)
-  {
-    for (int j = 0; j <= n; ++j)
-    {
-      for (int i = 0; i <= n; ++i)
-      {
-        const bool inside = i > 0 && j > 0 && k > 0 && i < n && j < n && k < n;
-        const double d = inside ? 0.4 : 0.0;
-        points->InsertNextPoint(i + d * jitter(), j + d * jitter(), (k + d * jitter()) / 3.0);
-      }
-    }
-  }
-  grid->SetPoints(points);
-  const int axes[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 } };
-  for (int k = 0; k < n; ++k)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        for (const auto& a : axes)
-        {
-          std::array<int, 3> c = { i, j, k };
-          vtkIdType ids[4];
-          ids[0] = id(c[0], c[1], c[2]);
-          for (int s = 0; s < 3; ++s)
-          {
-            ++c[a[s]];
-            ids[s + 1] = id(c[0], c[1], c[2]);
-          }
-          const bool even = (a[0] + 1) % 3 == a[1]; // permutation parity: orientation
-          if (!even)
-          {
-            std::swap(ids[1], ids[2]);
-          }
-          grid->InsertNextCell(VTK_TETRA, 4, ids);
-        }
-      }
-    }
-  }
-  return grid;
-}
-
 double TotalFlips(vtkReconnectDPFlips* filter)
 {
   double total = 0;
