@@ -55,9 +55,7 @@ int vtkCheckMeshInvariants::RequestData(
   }
   output->ShallowCopy(after);
 
-  const char* region = this->RegionArray.empty() || this->RegionArray == "(none)"
-    ? nullptr
-    : this->RegionArray.c_str();
+  const char* region = this->RegionArray.c_str();
   vtkLocalRemeshConversion::TetMeshInput in, out;
   std::string error;
   std::vector<std::string> violations;

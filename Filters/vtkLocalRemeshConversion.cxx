@@ -9,6 +9,7 @@
 #include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointSet.h"
+#include "vtkSMPTools.h"
 #include "vtkPoints.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -82,7 +83,7 @@ bool ToTetMesh(
     return false;
   }
   vtkDataArray* regions = nullptr;
-  if (regionArray && *regionArray)
+  if (regionArray && *regionArray && std::string(regionArray) != "(none)")
   {
     regions = input->GetCellData()->GetArray(regionArray);
     if (!regions || regions->GetNumberOfComponents() != 1)
@@ -154,6 +155,15 @@ bool ToTetMesh(
     return false;
   }
   return true;
+}
+
+localremesh::ParallelForFunction SMPParallelFor()
+{
+  return [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&body](vtkIdType begin, vtkIdType end) {
+      body(begin, end);
+    });
+  };
 }
 
 void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,

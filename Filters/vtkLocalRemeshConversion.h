@@ -3,6 +3,7 @@
 #define vtkLocalRemeshConversion_h
 
 #include "MeshLocks.h"
+#include "Reconnection.h"
 #include "TetMesh.h"
 #include "Vec3.h"
 
@@ -35,12 +36,16 @@ struct TetMeshInput
 
 /// Builds the mesh and its adjacency from the tets that are not ghost cells;
 /// ghost cells and non-tet cells lock the faces they share with it.
-/// `regionArray` (may be null or empty) names
+/// `regionArray` (null, empty or "(none)", the properties' none string, for
+/// none) names
 /// a one-component cell array whose value changes across region interfaces.
 /// Returns false with a user-facing `error` for unusable input (NaN points, a
 /// missing region array, non-manifold or duplicate tets).
 bool ToTetMesh(
   vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput& out, std::string& error);
+
+/// The core's parallel loop run by vtkSMPTools::For, with the user's SMP backend.
+localremesh::ParallelForFunction SMPParallelFor();
 
 /// Writes the cells of `output` from the edited mesh: every non-tet cell and
 /// every tet the edit left as it was, in input order, then the new tets, which

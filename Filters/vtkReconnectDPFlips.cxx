@@ -10,7 +10,6 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkSMPTools.h"
 #include "vtkUnstructuredGrid.h"
 
 #include "Reconnection.h"
@@ -51,11 +50,9 @@ int vtkReconnectDPFlips::RequestData(
     output->ShallowCopy(input);
     return 1;
   }
-  const bool noRegion = this->RegionArray.empty() || this->RegionArray == "(none)";
   vtkLocalRemeshConversion::TetMeshInput in;
   std::string error;
-  if (!vtkLocalRemeshConversion::ToTetMesh(
-        input, noRegion ? nullptr : this->RegionArray.c_str(), in, error))
+  if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -81,12 +78,7 @@ int vtkReconnectDPFlips::RequestData(
   };
   // Candidate changes are searched for in parallel with the SMP backend the
   // user chose; the result is the same for any backend.
-  options.ParallelFor = [](std::int64_t n,
-                          const std::function<void(std::int64_t, std::int64_t)>& body) {
-    vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&body](vtkIdType begin, vtkIdType end) {
-      body(begin, end);
-    });
-  };
+  options.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
   // (the per-face locks are gone before the sweep starts: only the locked faces' keys stay)
   const localremesh::LockedFaceSet locked(in.Mesh, localremesh::ComputeLocks(in.Mesh, in.Regions, in.NonTetFaces));
   const localremesh::ReconnectionReport report =

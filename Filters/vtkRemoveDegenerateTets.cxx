@@ -12,7 +12,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
-#include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -110,10 +109,9 @@ int vtkRemoveDegenerateTets::RequestData(
     output->ShallowCopy(input);
     return 1;
   }
-  const bool noRegion = this->RegionArray.empty() || this->RegionArray == "(none)";
   vtkLocalRemeshConversion::TetMeshInput in;
   std::string error;
-  if (!vtkLocalRemeshConversion::ToTetMesh(input, noRegion ? nullptr : this->RegionArray.c_str(), in, error))
+  if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -131,10 +129,7 @@ int vtkRemoveDegenerateTets::RequestData(
   options.MaxPasses = this->MaxPasses;
   options.ReconnectBetweenPasses = this->ReconnectBetweenPasses;
   options.ReconnectEachRepair = this->ReconnectEachRepair;
-  options.Reconnection.ParallelFor = [](std::int64_t n,
-                                       const std::function<void(std::int64_t, std::int64_t)>& body) {
-    vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&body](vtkIdType b, vtkIdType e) { body(b, e); });
-  };
+  options.Reconnection.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
   options.Progress = [this](double fraction) {
     this->UpdateProgress(0.95 * fraction);
     return !this->GetAbortExecute();

@@ -13,6 +13,9 @@
 
 namespace localremesh
 {
+using ParallelForFunction =
+  std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>;
+
 struct ReconnectionOptions
 {
   Objective Quality = Objective::EAS;
@@ -25,10 +28,9 @@ struct ReconnectionOptions
   /// Called now and then with the fraction done; returning false aborts (the
   /// mesh stays valid, with the changes made so far).
   std::function<bool(double)> Progress;
-  /// Runs body(begin, end) over [0, n), possibly in parallel (the VTK filter
-  /// passes vtkSMPTools::For); unset: one call. The result does not depend on it.
-  std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>
-    ParallelFor;
+  /// Runs body(begin, end) over [0, n), possibly in parallel (the VTK filters
+  /// pass vtkSMPTools::For); unset: one call. The result does not depend on it.
+  ParallelForFunction ParallelFor;
   /// When set, only the tets it accepts are looked at first; the others count
   /// as looked at with nothing to gain, until a change reaches one of their
   /// nodes (for a sweep after local edits of an already reconnected mesh).
