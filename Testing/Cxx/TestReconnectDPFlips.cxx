@@ -3,20 +3,11 @@
 // a valid mesh with the changes made until then, and a warning.
 #include "vtkReconnectDPFlips.h"
 
-#include "TestGrids.h"
-
-#include "vtkCallbackCommand.h"
-#include "vtkCommand.h"
-#include "vtkFieldData.h"
-#include "vtkIntArray.h"
-#include "vtkNew.h"
-#include "vtkPoints.h"
-#include "vtkUnstructuredGrid.h"
+#include "TestHelpers.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <string>
 #include <vector>
 
@@ -24,16 +15,8 @@ namespace
 {
 double TotalFlips(vtkReconnectDPFlips* filter)
 {
-  double total = 0;
-  for (const char* name : { "EdgeRemovalsByRingSize", "FaceRemovalsByFaceCount" })
-  {
-    vtkDataArray* counts = filter->GetOutput()->GetFieldData()->GetArray(name);
-    for (vtkIdType i = 0; i < counts->GetNumberOfTuples(); ++i)
-    {
-      total += counts->GetTuple1(i);
-    }
-  }
-  return total;
+  vtkFieldData* fd = filter->GetOutput()->GetFieldData();
+  return FieldSum(fd, "EdgeRemovalsByRingSize") + FieldSum(fd, "FaceRemovalsByFaceCount");
 }
 }
 
@@ -42,12 +25,7 @@ TEST(vtkReconnectDPFlips, ReportsProgressToTheEnd)
   auto grid = JitteredBlock(12);
   vtkNew<vtkReconnectDPFlips> filter;
   std::vector<double> progress;
-  vtkNew<vtkCallbackCommand> observer;
-  observer->SetClientData(&progress);
-  observer->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-    static_cast<std::vector<double>*>(client)->push_back(*static_cast<double*>(call));
-  });
-  filter->AddObserver(vtkCommand::ProgressEvent, observer);
+  RecordProgress(filter, progress);
   filter->SetInputData(grid);
   filter->Update();
   ASSERT_GE(progress.size(), 10u);
@@ -68,21 +46,9 @@ TEST(vtkReconnectDPFlips, AbortKeepsTheChangesMadeSoFarAndWarns)
   full->Update();
 
   vtkNew<vtkReconnectDPFlips> filter;
-  vtkNew<vtkCallbackCommand> abort;
-  abort->SetCallback([](vtkObject* caller, unsigned long, void*, void* call) {
-    if (*static_cast<double*>(call) > 0.3)
-    {
-      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-    }
-  });
-  filter->AddObserver(vtkCommand::ProgressEvent, abort);
+  AbortAfter(filter, 0.3);
   std::string warnings;
-  vtkNew<vtkCallbackCommand> warning;
-  warning->SetClientData(&warnings);
-  warning->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-    *static_cast<std::string*>(client) += static_cast<const char*>(call);
-  });
-  filter->AddObserver(vtkCommand::WarningEvent, warning);
+  RecordWarnings(filter, warnings);
   filter->SetInputData(grid);
   filter->Update();
   EXPECT_NE(warnings.find("aborted"), std::string::npos) << warnings;
