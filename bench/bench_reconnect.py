@@ -42,7 +42,7 @@ def boundary_faces(tets):
 
 
 def quality(points, tets):
-    """Min/max dihedral, min SF, counts below EAS 0.1-0.4, inverted, by our quality filter."""
+    """Min/max dihedral, min SF, counts below EAS 0.1-0.4, inverted and of Type I-IV, by our quality filter."""
     src = simple.TrivialProducer()
     src.GetClientSideObject().SetOutput(meshes.to_unstructured_grid(points, tets))
     q = simple.ComputeEENEQuality(Input=src)
@@ -53,7 +53,9 @@ def quality(points, tets):
               "min_dihedral": float(vtk_to_numpy(cd.GetArray("MinDihedralAngle")).min()),
               "max_dihedral": float(vtk_to_numpy(cd.GetArray("MaxDihedralAngle")).max()),
               "min_SF": float(vtk_to_numpy(cd.GetArray("SF")).min()),
-              "inverted": int(np.count_nonzero(vtk_to_numpy(cd.GetArray("DegenerateType")) == 5))}
+              "inverted": int(np.count_nonzero(vtk_to_numpy(cd.GetArray("DegenerateType")) == 5)),
+              "types": [int(np.count_nonzero(vtk_to_numpy(cd.GetArray("DegenerateType")) == k))
+                        for k in (1, 2, 3, 4)]}
     for t in (0.1, 0.2, 0.3, 0.4):
         result["EAS<%.1f" % t] = int(np.count_nonzero(eas < t))
     simple.Delete(q)

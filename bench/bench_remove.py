@@ -22,14 +22,6 @@ from paraview import servermanager, simple  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 
-def degenerate(points, tets):
-    src = simple.TrivialProducer()
-    src.GetClientSideObject().SetOutput(meshes.to_unstructured_grid(points, tets))
-    types = vtk_to_numpy(servermanager.Fetch(simple.ComputeEENEQuality(Input=src)).GetCellData()
-                         .GetArray("DegenerateType"))
-    return [int(np.count_nonzero(types == k)) for k in (1, 2, 3, 4)]
-
-
 def run_ours(points, tets):
     src = simple.TrivialProducer()
     src.GetClientSideObject().SetOutput(meshes.to_unstructured_grid(points, tets))
@@ -78,20 +70,21 @@ def main():
     for deformation in args.deformations.split(","):
         points, tets = meshes.cube_mesh(args.size, deformation, args.output)
         q = common.quality(points, tets)
-        rows.append((deformation, "input", q, degenerate(points, tets), "", None, None))
+        rows.append((deformation, "input", q, "", None, None))
         out_points, out_tets, seconds, reconnect_s, changes = run_ours(points, tets)
         memory = common.memory_in_child(__file__, args, deformation)
         q = common.quality(out_points, out_tets)
         q["reconnect_s"] = reconnect_s
         q.update(memory)
-        rows.append((deformation, "ours: Reconnect + Remove", q, degenerate(out_points, out_tets),
-                     "%d / %d / %d" % changes, seconds, memory["extra_mib"]))
+        rows.append((deformation, "ours: Reconnect + Remove", q, "%d / %d / %d" % changes, seconds,
+                     memory["extra_mib"]))
         if mmg:
             m_points, m_tets, m_seconds, m_peak = common.run_mmg(mmg, points, tets, args.output, options=())
-            rows.append((deformation, "mmg3d -optim (moves, inserts)", common.quality(m_points, m_tets),
-                         degenerate(m_points, m_tets), "%d nodes out of %d in" % (len(m_points), len(points)),
-                         m_seconds, m_peak))
-    for deformation, tool, q, types, changes, seconds, mib in rows:
+            q = common.quality(m_points, m_tets)
+            rows.append((deformation, "mmg3d -optim (moves, inserts)", q,
+                         "%d nodes out of %d in" % (len(m_points), len(points)), m_seconds, m_peak))
+    for deformation, tool, q, changes, seconds, mib in rows:
+        types = q["types"]
         lines.append("| %s | %s | %d | %s | %.2f | %.2f | %.3f | %d | %d | %d | %d | %s | %s |" % (
             deformation, tool, q["tets"], changes, q["min_dihedral"], q["max_dihedral"], q["min_SF"],
             types[0], types[1], types[2], types[3], "" if seconds is None else "%.1f" % seconds,
@@ -107,8 +100,8 @@ def main():
     with open(os.path.join(args.output, "bench_remove.md"), "w") as f:
         f.write(text)
     with open(os.path.join(args.output, "bench_remove.json"), "w") as f:
-        json.dump([{"mesh": r[0], "tool": r[1], "quality": r[2], "types": r[3], "nodes": r[4],
-                    "seconds": r[5], "mib": r[6]} for r in rows], f, indent=2)
+        json.dump([{"mesh": r[0], "tool": r[1], "quality": r[2], "nodes": r[3], "seconds": r[4], "mib": r[5]}
+                   for r in rows], f, indent=2)
 
 
 if __name__ == "__main__":
