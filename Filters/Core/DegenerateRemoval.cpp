@@ -53,6 +53,8 @@ public:
   {
     DegenerateRemovalReport report;
     report.MinBefore = this->MinimumQuality();
+    // By node ids, so right through every edit: the locked faces never change.
+    const LockedFaceSet locked(this->Mesh, ComputeLocks(this->Mesh, this->Region, this->NonTetFaces));
     for (int pass = 0; pass < this->Options.MaxPasses; ++pass)
     {
       std::vector<std::pair<double, Index>> bad = this->Degenerate();
@@ -69,8 +71,6 @@ public:
       }
       report.Passes = pass + 1;
       const std::uint32_t passStart = this->Stamp;
-      const LockedFaceSet locked(
-        this->Mesh, ComputeLocks(this->Mesh, this->Region, this->NonTetFaces));
       std::int64_t changes = 0;
       for (std::size_t i = 0; i < bad.size(); ++i)
       {
@@ -108,9 +108,7 @@ public:
           this->SetRefusal(s, RepairRefusal::None); // a new tet, not tried yet
           this->Touched(s);
         };
-        const ReconnectionReport r = Reconnect(this->Mesh,
-          LockedFaceSet(this->Mesh, ComputeLocks(this->Mesh, this->Region, this->NonTetFaces)), this->Region,
-          this->Origin, reconnection);
+        const ReconnectionReport r = Reconnect(this->Mesh, locked, this->Region, this->Origin, reconnection);
         report.Reconnections += std::accumulate(r.EdgeRemovals.begin(), r.EdgeRemovals.end(), std::int64_t(0)) +
           std::accumulate(r.FaceRemovals.begin(), r.FaceRemovals.end(), std::int64_t(0));
       }
