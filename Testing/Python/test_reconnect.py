@@ -42,6 +42,20 @@ def with_arrays(points, tets, regions=None):
     return grid
 
 
+def with_wedge(points, tets):
+    """with_arrays' mesh and a wedge glued under its bottom face z = 0."""
+    from vtkmodules.vtkCommonDataModel import VTK_WEDGE
+    grid = with_arrays(points, tets)
+    bottom = [f for f in lrtest.meshes_boundary_faces(tets) if np.all(points[f][:, 2] == 0.0)][0]
+    base = grid.GetNumberOfPoints()
+    for corner in bottom:
+        grid.GetPoints().InsertNextPoint(points[corner] - [0, 0, 0.05])
+        grid.GetPointData().GetArray("Pressure").InsertNextValue(0.0)
+    grid.InsertNextCell(VTK_WEDGE, 6, [int(bottom[0]), int(bottom[1]), int(bottom[2]), base, base + 1, base + 2])
+    grid.GetCellData().GetArray("InputCell").InsertNextValue(-1)
+    return grid
+
+
 class ReconnectDeformedMeshes(unittest.TestCase):
     CASES = [("stretch", None), ("compress", None), ("shear", None), ("sphere", 0.25),
              ("sphere", 0.4)]
@@ -201,16 +215,7 @@ result = lrtest.vtk_to_numpy(out.GetCells().GetConnectivityArray())""")
 
     def test_non_tet_cells_pass_through_and_lock_their_faces(self):
         from vtkmodules.vtkCommonDataModel import VTK_TETRA, VTK_WEDGE
-        # a wedge glued under the bottom face z = 0 of the compressed cube
-        grid = with_arrays(self.points, self.tets)
-        bottom = [f for f in lrtest.meshes_boundary_faces(self.tets)
-                  if np.all(self.points[f][:, 2] == 0.0)][0]
-        base = grid.GetNumberOfPoints()
-        for corner in bottom:
-            grid.GetPoints().InsertNextPoint(self.points[corner] - [0, 0, 0.05])
-            grid.GetPointData().GetArray("Pressure").InsertNextValue(0.0)
-        grid.InsertNextCell(VTK_WEDGE, 6, [int(bottom[0]), int(bottom[1]), int(bottom[2]), base, base + 1, base + 2])
-        grid.GetCellData().GetArray("InputCell").InsertNextValue(-1)
+        grid = with_wedge(self.points, self.tets)
         source = lrtest.producer(grid)
         r = simple.ReconnectDPFlips(Input=source)
         out = lrtest.fetch(r)

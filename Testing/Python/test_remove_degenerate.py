@@ -4,7 +4,7 @@ import unittest
 import lrtest
 import numpy as np
 from lrtest import simple
-from test_reconnect import counts, invariants, with_arrays
+from test_reconnect import counts, invariants, with_arrays, with_wedge
 
 
 def degenerate_count(proxy):
@@ -101,6 +101,23 @@ class RemoveOptions(unittest.TestCase):
         source = lrtest.producer(arrays(points, tets, regions))
         removed = simple.RemoveDegenerateTets(Input=source, RegionArray="Material")
         passed, violations, _ = invariants(source, removed, RegionArray="Material", AllowMovedNodes=1)
+        self.assertTrue(passed, violations)
+
+    def test_non_tet_cells_pass_through_with_their_points(self):
+        from vtkmodules.vtkCommonDataModel import VTK_WEDGE
+        points, tets = lrtest.meshes.cube_mesh(0.1, "compress", lrtest.OUTPUT)
+        grid = with_wedge(points, tets)
+        source = lrtest.producer(grid)
+        removed = simple.RemoveDegenerateTets(Input=simple.ReconnectDPFlips(Input=source))
+        out = lrtest.fetch(removed)
+        self.assertGreater(lrtest.field_tuple(out, "NodeChanges")[2], 0)  # nodes deleted: ids shift
+        wedges = [i for i in range(out.GetNumberOfCells()) if out.GetCellType(i) == VTK_WEDGE]
+        self.assertEqual(len(wedges), 1)
+        ids = out.GetCell(wedges[0]).GetPointIds()
+        corners = [out.GetPoint(ids.GetId(k)) for k in range(6)]
+        wedge_in = grid.GetCell(grid.GetNumberOfCells() - 1).GetPointIds()
+        np.testing.assert_array_equal(corners, [grid.GetPoint(wedge_in.GetId(k)) for k in range(6)])
+        passed, violations, _ = invariants(source, removed, AllowMovedNodes=1)
         self.assertTrue(passed, violations)
 
     def test_bad_input(self):
