@@ -240,7 +240,8 @@ int vtkRemoveDegenerateTets::RequestData(
     }
     AddCounts(fd, reasons[why], ByType(counts));
   }
-  AddCounts(fd, "RepairsByMethod", ByType(report.RepairsMade));
+  const auto& made = report.RepairsMade; // Type I-IV's repairs, then relocations
+  AddCounts(fd, "RepairsByMethod", { made[1], made[2], made[3], made[4], made[5] });
   AddTuple(fd, "NodeChanges", { "Moved", "Created", "Deleted" },
     { double(movedCount), double(createdCount), double(deletedCount) });
   AddTuple(fd, "LargestNodeDisplacement", { "Distance" }, { largestMove });

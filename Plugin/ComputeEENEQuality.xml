@@ -38,9 +38,9 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="EASThreshold" command="SetEASThreshold" number_of_elements="1" default_values="0.2">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>Type III (section 2.3, threshold from section 3.2): equi-angle skewness (Eq. 4) below
-          this value while the node nearest its opposite face projects inside that face ("NF real",
-          triangular footprint). Checked third.</Documentation>
+        <Documentation>Degenerate at all (section 3.2): only tets with equi-angle skewness (Eq. 4) below
+          this value are classified. Type III (section 2.3) is then a tet whose node nearest its
+          opposite face projects inside that face ("NF real", triangular footprint), checked third.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="EEThreshold" command="SetEEThreshold" number_of_elements="1" default_values="0.18">
         <DoubleRangeDomain name="range" min="0" max="1" />

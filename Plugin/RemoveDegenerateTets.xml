@@ -10,12 +10,14 @@
         its edge; Type III collapses the shortest apex edge toward the basal node; Type IV collapses
         the shortest edge to its midpoint. Each repair is checked first (exact orientation, locked
         faces and nodes, fit) and made only when the minimum quality of the tets it replaces rises;
-        when the type's own repair fails the others are tried. Passes repeat, with a reconnection
+        when the type's own repair fails the others are tried, then any collapse of a free node of
+        the tet, and last (beyond the paper) moving a free node of the tet part of the way along one
+        of its edges. Passes repeat, with a reconnection
         pass between them, until none is left or a pass changes nothing. Boundary faces, region
         interfaces and faces next to non-tet cells never change, nor do their nodes. Point data of
         new and moved nodes is interpolated along their edge; new cells inherit the cell data of the
         cell they replace. Adds NodeOrigin (0 kept, 1 created, 2 moved), OriginalPointId and
-        RepairType (1-4 the repair that made the cell, 5 a reconnection pass, 0 untouched); field
+        RepairType (1-4 the repair that made the cell, 5 a node of it moved along an edge, 6 a reconnection pass, 0 untouched); field
         data: found, repaired and left per type and why, node changes, largest displacement, seconds.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
@@ -39,7 +41,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="EASThreshold" command="SetEASThreshold" number_of_elements="1" default_values="0.2">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>Type III: EAS below this with "NF real" (a node over its opposite face) (0.2).</Documentation>
+        <Documentation>Only tets with EAS below this are degenerate; Type III: "NF real" (a node over its opposite face) (0.2).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="EEThreshold" command="SetEEThreshold" number_of_elements="1" default_values="0.18">
         <DoubleRangeDomain name="range" min="0" max="1" />

@@ -9,6 +9,12 @@ DegenerateType Classify(
   {
     return Inverted;
   }
+  // Only low-quality tets are degenerate: §3.2 classifies "each element with EAS < 0.2"; a tet
+  // with a short NE but good angles is not flat and no repair of it raises the quality.
+  if (!(q.EAS < thresholds.EAS))
+  {
+    return Fine;
+  }
   if (q.SE < thresholds.SE)
   {
     return TypeIV;
@@ -17,7 +23,7 @@ DegenerateType Classify(
   {
     return TypeII;
   }
-  if (q.EAS < thresholds.EAS && q.NFDetail.ProjectsInside)
+  if (q.NFDetail.ProjectsInside)
   {
     return TypeIII;
   }

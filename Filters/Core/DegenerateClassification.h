@@ -11,7 +11,7 @@ enum DegenerateType : int
   Fine = 0,
   TypeI = 1,   ///< crossing diagonals, quadrilateral footprint: small EE
   TypeII = 2,  ///< a node near an edge: small NE
-  TypeIII = 3, ///< a node over the opposite face, triangular footprint: low EAS, NF real
+  TypeIII = 3, ///< a node over the opposite face, triangular footprint: NF real
   TypeIV = 4,  ///< a short edge: small SE
   Inverted = 5 ///< V <= 0, decided by the exact orientation predicate
 };
@@ -25,7 +25,8 @@ struct ClassificationThresholds
   double EE = 0.18;
 };
 
-/// Priority IV, II, III, I (§2.3). `orientation` is Orient3D of the tet's nodes.
+/// A positive tet is degenerate when its EAS is below thresholds.EAS (§3.2), and its type then
+/// goes by priority IV, II, III, I (§2.3). `orientation` is Orient3D of the tet's nodes.
 DegenerateType Classify(
   const TetQuality& q, int orientation, const ClassificationThresholds& thresholds);
 

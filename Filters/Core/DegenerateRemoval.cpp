@@ -257,16 +257,11 @@ private:
     }
     // Last resorts: any collapse of a free node of the tet toward a neighbour,
     // then the plans that lower quality alone, with their neighbourhood reconnected.
-    lastResort = true;
-    if (best.Added.empty())
-    {
-      for (const RepairPlan& plan : CollapsePlans(this->Mesh, t, locked))
+    auto reconnected = [&]() {
+      if (!best.Added.empty() || !this->Options.ReconnectEachRepair)
       {
-        evaluate(plan);
+        return;
       }
-    }
-    if (best.Added.empty() && this->Options.ReconnectEachRepair)
-    {
       // the most promising first, and only a few: each costs a reconnection sweep
       std::sort(lowering.begin(), lowering.end(),
         [](const auto& x, const auto& y) { return x.second.NewQuality > y.second.NewQuality; });
@@ -285,7 +280,31 @@ private:
           }
         }
       }
+      lowering.clear();
+    };
+    lastResort = true;
+    if (best.Added.empty())
+    {
+      for (const RepairPlan& plan : CollapsePlans(this->Mesh, t, locked))
+      {
+        evaluate(plan);
+      }
     }
+    reconnected();
+    // Beyond the paper, when no change of connectivity works (a free node held
+    // by the boundary around it): that node moves along one of its edges, alone,
+    // then with its neighbourhood reconnected. As many degenerate tets as before
+    // will do here: every move raises the minimum quality of the tets it
+    // changes, so moves cannot cycle, and the next pass may finish the repair.
+    if (best.Added.empty())
+    {
+      lastResort = false;
+      for (const RepairPlan& plan : RelocationPlans(this->Mesh, t, locked))
+      {
+        evaluate(plan);
+      }
+    }
+    reconnected();
     if (best.Added.empty())
     {
       this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), t + 1), 0);

@@ -48,7 +48,7 @@ struct DegenerateRemovalReport
   /// Left at the end, by type, and why the last try failed (RepairRefusal).
   std::array<std::int64_t, 5> Left{};
   std::array<std::array<std::int64_t, 6>, 5> LeftBecause{};
-  std::array<std::int64_t, 5> RepairsMade{}; ///< by the repair used (RepairKind)
+  std::array<std::int64_t, 6> RepairsMade{}; ///< by the repair used (RepairKind)
   std::int64_t Reconnections = 0; ///< changes made by the reconnection passes
   int Passes = 0;
   bool Aborted = false;
@@ -59,11 +59,11 @@ struct DegenerateRemovalReport
 
 /// `region` (per tet slot, may be empty), `origin` (the input tet each slot
 /// inherits cell data from) and `repair` (per slot: the RepairKind that made
-/// it, 5 for a reconnection pass, 0 untouched) are updated for new tets.
+/// it, kReconnected for a reconnection pass, 0 untouched) are updated for new tets.
 DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int64_t>& region,
   const FaceSet& nonTetFaces, std::vector<Index>& origin, std::vector<std::uint8_t>& repair,
   const DegenerateRemovalOptions& options);
 
 /// The value of `repair` for tets made by a reconnection pass.
-constexpr std::uint8_t kReconnected = 5;
+constexpr std::uint8_t kReconnected = 6;
 } // namespace localremesh

@@ -152,6 +152,7 @@ std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuali
       break;
     }
     case RepairKind::None:
+    case RepairKind::Relocation: // see RelocationPlans
       break;
   }
   for (RepairPlan& plan : plans)
@@ -161,36 +162,71 @@ std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuali
   return plans;
 }
 
-std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked)
+namespace
 {
-  std::vector<RepairPlan> plans;
+// Calls f(v, star of v, nodes v shares an edge with) for each free node v of tet t.
+template <class F>
+void ForEachFreeNode(const TetMesh& mesh, Index t, const LockedFaceSet& locked, F f)
+{
   std::vector<Index> star, neighbours;
   thread_local std::vector<char> mark; // all 0 between uses
   mark.resize(mesh.NumberOfSlots(), 0);
-  for (Index remove : mesh.Nodes(t))
+  for (Index v : mesh.Nodes(t))
   {
-    if (locked.IsLockedPoint(remove))
+    if (locked.IsLockedPoint(v))
     {
       continue;
     }
-    // toward every node it shares an edge with: one outside the tet keeps a
-    // flat tet's base face (on the boundary, say) where it is
-    mesh.VertexStar(remove, star, mark);
+    mesh.VertexStar(v, star, mark);
     neighbours.clear();
     for (Index s : star)
     {
       neighbours.insert(neighbours.end(), mesh.Nodes(s).begin(), mesh.Nodes(s).end());
     }
     SortUnique(neighbours);
+    neighbours.erase(std::find(neighbours.begin(), neighbours.end(), v));
+    SortUnique(star);
+    f(v, star, neighbours);
+  }
+}
+} // namespace
+
+std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked)
+{
+  std::vector<RepairPlan> plans;
+  // toward every node it shares an edge with: one outside the tet keeps a flat
+  // tet's base face (on the boundary, say) where it is
+  ForEachFreeNode(mesh, t, locked, [&](Index remove, const std::vector<Index>&, const std::vector<Index>& neighbours) {
     for (Index keep : neighbours)
     {
-      if (keep != remove)
+      plans.push_back(Collapse(mesh, RepairKind::TypeIII, keep, remove, false));
+      SortUnique(plans.back().Cavity);
+    }
+  });
+  return plans;
+}
+
+std::vector<RepairPlan> RelocationPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked)
+{
+  std::vector<RepairPlan> plans;
+  ForEachFreeNode(mesh, t, locked, [&](Index v, const std::vector<Index>& star, const std::vector<Index>& neighbours) {
+    RepairPlan plan;
+    plan.Kind = RepairKind::Relocation;
+    plan.Cavity = star;
+    plan.Centre = v;
+    plan.Moves = true;
+    plan.EdgeA = v;
+    for (Index toward : neighbours)
+    {
+      plan.EdgeB = toward;
+      for (double step : kRelocationSteps)
       {
-        plans.push_back(Collapse(mesh, RepairKind::TypeIII, keep, remove, false));
-        SortUnique(plans.back().Cavity);
+        plan.T = step;
+        plan.Position = Lerp(mesh.Point(v), mesh.Point(toward), step);
+        plans.push_back(plan);
       }
     }
-  }
+  });
   return plans;
 }
 

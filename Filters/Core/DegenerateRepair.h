@@ -23,7 +23,8 @@ enum class RepairKind : int
   TypeI = 1,   ///< split both crossing diagonals, collapse the edge between the new nodes
   TypeII = 2,  ///< split the edge of the smallest NE, collapse the new node with the node opposite
   TypeIII = 3, ///< collapse the shortest apex edge toward the basal node
-  TypeIV = 4   ///< collapse the shortest edge, the node left at its midpoint
+  TypeIV = 4,  ///< collapse the shortest edge, the node left at its midpoint
+  Relocation = 5 ///< beyond the paper: a free node of the tet moves along one of its edges
 };
 
 /// Where Type I breaks the diagonals: their midpoints (the paper's finding) or
@@ -62,6 +63,13 @@ std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuali
 /// collapse of one of its unlocked nodes toward a node it shares an edge with,
 /// which stays (the operation of Figs. 5 and 8 along any such edge; Kind TypeIII).
 std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked);
+
+/// The last resort after the collapses, for a flat tet whose free node sits on
+/// a locked face it cannot be collapsed into (a node just inside the boundary):
+/// that node moves part of the way along one of its edges, its connectivity
+/// kept; fractions `kRelocationSteps` of the edge (Kind Relocation).
+inline constexpr double kRelocationSteps[] = { 0.1, 0.2, 0.3, 0.4, 0.5 };
+std::vector<RepairPlan> RelocationPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked);
 
 /// Why a plan is not made, in the order of the checks (a larger value got further).
 enum class RepairRefusal : int

@@ -63,15 +63,19 @@ class ComputeQualityOnDeformedCubes(unittest.TestCase):
                                            rtol=1e-12, err_msg=name)
 
     def test_classification_follows_the_thresholds_in_priority_order(self):
+        fine_with_short_ne = 0
         for data in self.outputs.values():
             t = lrtest.cell_array(data, "DegenerateType")
             se, ne, eas, ee = (lrtest.cell_array(data, n) for n in ["SE", "NE", "EAS", "EE"])
             nf_real = lrtest.cell_array(data, "NFReal").astype(bool)
-            self.assertTrue(np.all((t == 4) == (se < 0.2)))
-            self.assertTrue(np.all((t == 2) == ((se >= 0.2) & (ne < 0.21))))
-            self.assertTrue(np.all((t == 3) == ((se >= 0.2) & (ne >= 0.21) & (eas < 0.2) & nf_real)))
-            self.assertTrue(np.all(ee[t == 1] < 0.18))
-            self.assertTrue(np.all(~((t == 0) & (se < 0.2))))
+            low = eas < 0.2  # only low-quality tets are degenerate (§3.2)
+            self.assertTrue(np.all((t == 4) == (low & (se < 0.2))))
+            self.assertTrue(np.all((t == 2) == (low & (se >= 0.2) & (ne < 0.21))))
+            self.assertTrue(np.all((t == 3) == (low & (se >= 0.2) & (ne >= 0.21) & nf_real)))
+            self.assertTrue(np.all(low[t == 1] & (ee[t == 1] < 0.18)))
+            self.assertTrue(np.all(~((t == 0) & low & (se < 0.2))))
+            fine_with_short_ne += np.count_nonzero((t == 0) & (ne < 0.21))
+        self.assertGreater(fine_with_short_ne, 0)  # a short NE with good angles is not degenerate
 
     def test_thresholds_are_properties(self):
         source = lrtest.cube_source(0.1, "compress")
