@@ -56,7 +56,7 @@ def reconnect_report(reconnected, check):
 
 def removal_report(removed, check):
     fd, fc = removed.GetFieldData(), check.GetFieldData()
-    tuples = lambda name: [int(fd.GetArray(name).GetTuple(i)[0]) for i in range(4)]
+    tuples = lambda name: [int(fd.GetArray(name).GetTuple(i)[0]) for i in range(fd.GetArray(name).GetNumberOfTuples())]
     found, repaired, left = tuples("DegenerateFound"), tuples("DegenerateRepaired"), tuples("DegenerateLeft")
     violations = fc.GetAbstractArray("InvariantViolations")
     lines = ["", "Remove Degenerate Tets: %.2f s, %d passes" % (
@@ -68,7 +68,7 @@ def removal_report(removed, check):
         values = tuples(name)
         if any(values):
             lines.append("  %-24s %s" % (name[4:], values))
-    lines += ["repairs by method (I-IV): %s" % tuples("RepairsByMethod"),
+    lines += ["repairs by method (I-IV, node moved): %s" % tuples("RepairsByMethod"),
               "nodes moved / created / deleted: %d / %d / %d (largest move %.3g)" % (
                   fc.GetArray("NodeChanges").GetTuple(0)[1:] + (fd.GetArray("LargestNodeDisplacement").GetValue(0),)),
               "invariants: %s" % ("all kept" if fc.GetArray("InvariantsPassed").GetValue(0) else

@@ -56,6 +56,22 @@ def field_tuple(data, name):
     return np.array(array.GetTuple(0))
 
 
+def progress_shown(proxy):
+    """Updates proxy and returns the progress (0-100) ParaView's progress handler,
+    which the GUI's progress bar follows, reported for the proxy's VTK class."""
+    from vtkmodules.vtkCommonCore import vtkCommand
+    handler = servermanager.ActiveConnection.Session.GetProgressHandler()
+    name = proxy.GetClientSideObject().GetClassName()
+    seen = []
+    tag = handler.AddObserver(vtkCommand.ProgressEvent, lambda h, _: seen.append(
+        (h.GetLastProgressText(), h.GetLastProgress())))
+    try:
+        proxy.UpdatePipeline()
+    finally:
+        handler.RemoveObserver(tag)
+    return [value for text, value in seen if text == name]
+
+
 def run_pvpython(code, env=None):
     """Runs code in a child pvpython (with this module importable); returns
     (exit code, stdout + stderr). A crash shows as a negative exit code."""

@@ -141,6 +141,13 @@ class ReconnectOptions(unittest.TestCase):
         self.assertEqual(r.MultiFaceRemoval, 1)
         self.assertEqual(r.MinimumImprovement, 0.0)
 
+    def test_progress_reaches_paraview(self):
+        # what the GUI's progress bar shows (ParaView passes on a few steps a
+        # second, not always the last): steps of the filter's own, rising
+        shown = lrtest.progress_shown(simple.ReconnectDPFlips(Input=lrtest.cube_source(0.05, "shear")))
+        self.assertTrue(any(0 < value < 100 for value in shown), shown)
+        self.assertEqual(shown, sorted(shown))
+
     def test_every_objective_improves_its_own_minimum(self):
         for objective in ["EAS", "SF", "NSR", "Min sine of dihedral angles"]:
             r = simple.ReconnectDPFlips(Input=self.source, Objective=objective)

@@ -89,6 +89,13 @@ class RemoveOptions(unittest.TestCase):
             self.assertTrue(passed, (properties, violations))
             self.assertLess(degenerate_count(removed), degenerate_count(self.source), properties)
 
+    def test_progress_reaches_paraview(self):
+        # what the GUI's progress bar shows (ParaView passes on a few steps a
+        # second, not always the last): steps of the filter's own, rising
+        shown = lrtest.progress_shown(simple.RemoveDegenerateTets(Input=lrtest.cube_source(0.05, "shear")))
+        self.assertTrue(any(0 < value < 100 for value in shown), shown)
+        self.assertEqual(shown, sorted(shown))
+
     def test_without_reconnection_no_tet_is_made_by_it(self):
         out = lrtest.fetch(simple.RemoveDegenerateTets(Input=self.source, ReconnectBetweenPasses=0))
         self.assertFalse(np.any(lrtest.cell_array(out, "RepairType") == 6))
