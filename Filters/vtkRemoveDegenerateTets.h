@@ -13,8 +13,9 @@
  * and nodes, fit) and made only when the cavity's minimum quality (Objective)
  * rises; when the type's own repair fails the others are tried (TryAllRepairs:
  * all, the best is made), then any collapse of a free node of the tet, then
- * (beyond the paper) a free node of it moved along one of its edges. Passes repeat, with a reconnection pass between them
- * (ReconnectBetweenPasses), until none is left or a pass changes nothing.
+ * (beyond the paper) a free node of it moved along one of its edges. Passes
+ * repeat, with a reconnection pass between them (ReconnectBetweenPasses),
+ * until none is left or a pass changes nothing.
  *
  * Boundary faces, region interfaces (RegionArray) and faces next to non-tet
  * cells never change, nor do their nodes. Every point and cell array is

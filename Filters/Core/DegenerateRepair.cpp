@@ -196,7 +196,7 @@ std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const Locked
   std::vector<RepairPlan> plans;
   // toward every node it shares an edge with: one outside the tet keeps a flat
   // tet's base face (on the boundary, say) where it is
-  ForEachFreeNode(mesh, t, locked, [&](Index remove, const std::vector<Index>&, const std::vector<Index>& neighbours) {
+  ForEachFreeNode(mesh, t, locked, [&](Index remove, const auto&, const auto& neighbours) {
     for (Index keep : neighbours)
     {
       plans.push_back(Collapse(mesh, RepairKind::TypeIII, keep, remove, false));
@@ -209,7 +209,7 @@ std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const Locked
 std::vector<RepairPlan> RelocationPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked)
 {
   std::vector<RepairPlan> plans;
-  ForEachFreeNode(mesh, t, locked, [&](Index v, const std::vector<Index>& star, const std::vector<Index>& neighbours) {
+  ForEachFreeNode(mesh, t, locked, [&](Index v, const auto& star, const auto& neighbours) {
     RepairPlan plan;
     plan.Kind = RepairKind::Relocation;
     plan.Cavity = star;

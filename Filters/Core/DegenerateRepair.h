@@ -64,10 +64,11 @@ std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuali
 /// which stays (the operation of Figs. 5 and 8 along any such edge; Kind TypeIII).
 std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked);
 
-/// The last resort after the collapses, for a flat tet whose free node sits on
-/// a locked face it cannot be collapsed into (a node just inside the boundary):
-/// that node moves part of the way along one of its edges, its connectivity
-/// kept; fractions `kRelocationSteps` of the edge (Kind Relocation).
+/// The last resort after the collapses, for a flat tet whose free node is held
+/// by locked faces around it (every collapse would remove one): that node moves
+/// part of the way along one of its edges, its connectivity kept (Kind
+/// Relocation). On the §3.2 cubes, steps of 0.05 up to 0.5 left as many flat
+/// tets with an interior node as these, at twice the cost.
 inline constexpr double kRelocationSteps[] = { 0.1, 0.2, 0.3, 0.4, 0.5 };
 std::vector<RepairPlan> RelocationPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked);
 
