@@ -76,29 +76,44 @@ def removal_report(removed, check):
     return lines
 
 
-def picture(quality, png, title):
+REPAIR_NAMES = ["Type I's repair", "Type II's repair", "Type III's / a collapse", "Type IV's repair",
+                "a node moved"]
+
+
+def picture(quality, png, title, array="DegenerateType", last=5):
+    """The mesh as a faint hull and its cells with `array` in 1..last solid
+    (none: the title says so)."""
     view = simple.CreateRenderView()
     view.ViewSize = [1200, 900]
     view.OrientationAxesVisibility = 1
     view.Background = [1, 1, 1]
     view.UseColorPaletteForBackground = 0
-    # the whole mesh as a faint hull, the flat tets solid and coloured by type
     hull = simple.Show(quality, view)
     hull.SetRepresentationType("Surface")
     simple.ColorBy(hull, None)
     hull.DiffuseColor = [0.7, 0.7, 0.7]
     hull.Opacity = 0.12
-    flat = simple.Threshold(Input=quality, Scalars=["CELLS", "DegenerateType"],
-                            LowerThreshold=1, UpperThreshold=5, ThresholdMethod="Between")
-    shown = simple.Show(flat, view)
-    shown.SetRepresentationType("Surface With Edges")
-    simple.ColorBy(shown, ("CELLS", "DegenerateType"))
-    shown.SetScalarBarVisibility(view, True)
+    flat = simple.Threshold(Input=quality, Scalars=["CELLS", array],
+                            LowerThreshold=1, UpperThreshold=last, ThresholdMethod="Between")
+    flat.UpdatePipeline()
+    if flat.GetDataInformation().GetNumberOfCells() == 0:
+        title += ": none"
+    else:
+        shown = simple.Show(flat, view)
+        shown.SetRepresentationType("Surface With Edges")
+        simple.ColorBy(shown, ("CELLS", array))
+        lut = simple.GetColorTransferFunction(array)
+        if array == "RepairType":  # categories, like DegenerateType's (the plugin names those)
+            lut.InterpretValuesAsCategories = 1
+            lut.Annotations = sum(([str(k + 1), name] for k, name in enumerate(REPAIR_NAMES)), [])
+            lut.IndexedColors = [0.12, 0.47, 0.71, 1.0, 0.5, 0.05, 0.17, 0.63, 0.17, 0.58, 0.4, 0.74,
+                                 0.55, 0.34, 0.29]
+        shown.SetScalarBarVisibility(view, True)
+        bar = simple.GetScalarBar(lut, view)
+        bar.TitleColor = bar.LabelColor = [0, 0, 0]
     label = simple.Show(simple.Text(Text=title), view)
     label.Color = [0, 0, 0]
     label.WindowLocation = "Upper Left Corner"
-    bar = simple.GetScalarBar(simple.GetColorTransferFunction("DegenerateType"), view)
-    bar.TitleColor = bar.LabelColor = [0, 0, 0]
     simple.Render(view)  # the first render resets the camera; set ours after it
     view.CameraPosition = [4.0, -3.0, 2.2]
     view.CameraFocalPoint = [0.5, 0.5, 1.25]
@@ -141,10 +156,13 @@ def main():
                     DataMode="Binary")
     simple.SaveData(os.path.join(args.output, "sheared_cube_repaired.vtu"), proxy=final, DataMode="Binary")
     for name, proxy, title in [("before", before, "input: flat tets by type"),
-                               ("after", after, "after Reconnect (DP Flips)"),
-                               ("final", final, "after Reconnect and Remove Degenerate Tets")]:
+                               ("after", after, "after Reconnect (DP Flips): flat tets by type"),
+                               ("final", final, "after Reconnect and Remove Degenerate Tets: flat tets left")]:
         picture(proxy, os.path.join(args.output, "quality_%s.png" % name), title)
-    print("wrote", os.path.join(args.output, "report.txt"), os.path.join(args.output, "quality_final.png"))
+    picture(final, os.path.join(args.output, "repairs.png"),
+            "Remove Degenerate Tets: the cells its repairs made", "RepairType", len(REPAIR_NAMES))
+    print("wrote", os.path.join(args.output, "report.txt"), os.path.join(args.output, "quality_final.png"),
+          os.path.join(args.output, "repairs.png"))
 
 
 if __name__ == "__main__":
