@@ -1,5 +1,6 @@
 #include "vtkLocalRemeshConversion.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCell.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -163,6 +164,18 @@ localremesh::ParallelForFunction SMPParallelFor()
     vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&body](vtkIdType begin, vtkIdType end) {
       body(begin, end);
     });
+  };
+}
+
+std::function<bool(double)> ProgressCallback(vtkAlgorithm* algorithm)
+{
+  return [algorithm, reported = -1.0](double fraction) mutable {
+    if (fraction - reported >= 0.01)
+    {
+      reported = fraction;
+      algorithm->UpdateProgress(0.95 * fraction);
+    }
+    return !algorithm->GetAbortExecute();
   };
 }
 

@@ -9,9 +9,11 @@
 
 #include "vtkType.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkPointSet;
 class vtkUnstructuredGrid;
 
@@ -46,6 +48,11 @@ bool ToTetMesh(
 
 /// The core's parallel loop run by vtkSMPTools::For, with the user's SMP backend.
 localremesh::ParallelForFunction SMPParallelFor();
+
+/// The core's progress callback for `algorithm`: the fraction done goes to
+/// UpdateProgress as 0-0.95 (the rest is writing the output), in whole percents
+/// only (ParaView's progress handling is not free); false once the user aborts.
+std::function<bool(double)> ProgressCallback(vtkAlgorithm* algorithm);
 
 /// Writes the cells of `output` from the edited mesh: every non-tet cell and
 /// every tet the edit left as it was, in input order, then the new tets, which

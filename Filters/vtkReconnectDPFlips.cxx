@@ -66,16 +66,7 @@ int vtkReconnectDPFlips::RequestData(
   options.MultiFaceRemoval = this->MultiFaceRemoval;
   options.ThresholdSweep = this->Sweep;
   options.MinimumImprovement = this->MinimumImprovement;
-  // ParaView's progress handling is not free: report whole percents only.
-  double reported = -1.0;
-  options.Progress = [this, &reported](double fraction) {
-    if (fraction - reported >= 0.01)
-    {
-      reported = fraction;
-      this->UpdateProgress(0.95 * fraction);
-    }
-    return !this->GetAbortExecute();
-  };
+  options.Progress = vtkLocalRemeshConversion::ProgressCallback(this);
   // Candidate changes are searched for in parallel with the SMP backend the
   // user chose; the result is the same for any backend.
   options.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();

@@ -130,10 +130,7 @@ int vtkRemoveDegenerateTets::RequestData(
   options.ReconnectBetweenPasses = this->ReconnectBetweenPasses;
   options.ReconnectEachRepair = this->ReconnectEachRepair;
   options.Reconnection.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
-  options.Progress = [this](double fraction) {
-    this->UpdateProgress(0.95 * fraction);
-    return !this->GetAbortExecute();
-  };
+  options.Progress = vtkLocalRemeshConversion::ProgressCallback(this);
   if (this->CompareRepairs)
   {
     WriteComparison(input, in, options, output);

@@ -196,11 +196,15 @@ std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const Locked
   std::vector<RepairPlan> plans;
   // toward every node it shares an edge with: one outside the tet keeps a flat
   // tet's base face (on the boundary, say) where it is
-  ForEachFreeNode(mesh, t, locked, [&](Index remove, const auto&, const auto& neighbours) {
+  ForEachFreeNode(mesh, t, locked, [&](Index remove, const auto& star, const auto& neighbours) {
+    RepairPlan plan; // Collapse(mesh, TypeIII, keep, remove, false), its star walked once
+    plan.Kind = RepairKind::TypeIII;
+    plan.Cavity = star;
+    plan.Deleted = { remove };
     for (Index keep : neighbours)
     {
-      plans.push_back(Collapse(mesh, RepairKind::TypeIII, keep, remove, false));
-      SortUnique(plans.back().Cavity);
+      plan.Centre = keep;
+      plans.push_back(plan);
     }
   });
   return plans;
