@@ -96,6 +96,16 @@ class RemoveOptions(unittest.TestCase):
         self.assertTrue(any(0 < value < 100 for value in shown), shown)
         self.assertEqual(shown, sorted(shown))
 
+    def test_tangled_input_keeps_the_invariants(self):
+        # the sphere in a duct moved so far that tets invert: none may be made worse
+        for shift in (0.25, 0.4):
+            points, tets = lrtest.meshes.sphere_in_duct(0.2, shift, lrtest.OUTPUT)
+            source = lrtest.producer(with_arrays(points, tets))
+            for stage in (source, simple.ReconnectDPFlips(Input=source)):
+                passed, violations, _ = invariants(source, simple.RemoveDegenerateTets(Input=stage),
+                                                   AllowMovedNodes=1)
+                self.assertTrue(passed, (shift, violations))
+
     def test_without_reconnection_no_tet_is_made_by_it(self):
         out = lrtest.fetch(simple.RemoveDegenerateTets(Input=self.source, ReconnectBetweenPasses=0))
         self.assertFalse(np.any(lrtest.cell_array(out, "RepairType") == 6))
