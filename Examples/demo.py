@@ -68,7 +68,7 @@ def removal_report(removed, check):
         values = tuples(name)
         if any(values):
             lines.append("  %-24s %s" % (name[4:], values))
-    lines += ["repairs by method (I-IV, node moved): %s" % tuples("RepairsByMethod"),
+    lines += ["repairs by method (I-IV, node moved, node inserted): %s" % tuples("RepairsByMethod"),
               "nodes moved / created / deleted: %d / %d / %d (largest move %.3g)" % (
                   fc.GetArray("NodeChanges").GetTuple(0)[1:] + (fd.GetArray("LargestNodeDisplacement").GetValue(0),)),
               "invariants: %s" % ("all kept" if fc.GetArray("InvariantsPassed").GetValue(0) else
@@ -77,7 +77,7 @@ def removal_report(removed, check):
 
 
 REPAIR_NAMES = ["Type I's repair", "Type II's repair", "Type III's / a collapse", "Type IV's repair",
-                "a node moved"]
+                "a node moved", "a node inserted"]
 
 
 def picture(quality, png, title, array="DegenerateType", last=5):
@@ -107,7 +107,7 @@ def picture(quality, png, title, array="DegenerateType", last=5):
             lut.InterpretValuesAsCategories = 1
             lut.Annotations = sum(([str(k + 1), name] for k, name in enumerate(REPAIR_NAMES)), [])
             lut.IndexedColors = [0.12, 0.47, 0.71, 1.0, 0.5, 0.05, 0.17, 0.63, 0.17, 0.58, 0.4, 0.74,
-                                 0.55, 0.34, 0.29]
+                                 0.55, 0.34, 0.29, 0.89, 0.47, 0.76]
         shown.SetScalarBarVisibility(view, True)
         bar = simple.GetScalarBar(lut, view)
         bar.TitleColor = bar.LabelColor = [0, 0, 0]

@@ -154,6 +154,13 @@ def main():
             kind, " / ".join(map(str, c["before"])), " / ".join(map(str, c["left"])), c["left_interior"],
             moved, created, deleted, c["points"], 100.0 * (moved + created + deleted) / c["points"],
             c["min_dihedral_reconnected"], c["min_dihedral"], c["inverted"]))
+    # the paper's claim, with the aim: every degenerate tet with an
+    # interior node removed, none inverted, under 5% of the nodes touched
+    missed = [kind for kind, c in claims.items()
+              if c["left_interior"] or c["inverted"] or sum(c["nodes"]) >= 0.05 * c["points"]]
+    lines += ["", "claim %s" % ("missed on " + ", ".join(missed) if missed else
+                                "met: no degenerate tet with an interior node left, none inverted, "
+                                "under 5% of the nodes touched, on every mesh")]
     text = "\n".join(lines) + "\n"
     print(text)
     with open(os.path.join(args.output, "table2.md"), "w") as f:

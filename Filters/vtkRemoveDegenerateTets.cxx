@@ -6,6 +6,7 @@
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -37,7 +38,7 @@ std::vector<std::int64_t> ByType(const std::array<std::int64_t, 5>& counts)
 }
 
 // Point data of every core node, input nodes first: the repairs' events
-// replayed in order, each node interpolated along its edge as it was then.
+// replayed in order, each node interpolated from its sources as they were then.
 void ReplayPointData(vtkPointData* input, vtkIdType nodes,
   const std::vector<localremesh::PointEvent>& events, vtkPointData* work)
 {
@@ -50,9 +51,16 @@ void ReplayPointData(vtkPointData* input, vtkIdType nodes,
   {
     vtkAbstractArray* array = work->GetAbstractArray(a);
     array->SetNumberOfTuples(nodes);
+    vtkNew<vtkIdList> sources;
     for (const localremesh::PointEvent& e : events)
     {
-      array->InterpolateTuple(e.Node, e.A, array, e.B, array, e.T);
+      sources->SetNumberOfIds(e.Source.Size);
+      for (int k = 0; k < e.Source.Size; ++k)
+      {
+        sources->SetId(k, e.Source.Nodes[k]);
+      }
+      double weights[4] = { e.Source.Weights[0], e.Source.Weights[1], e.Source.Weights[2], e.Source.Weights[3] };
+      array->InterpolateTuple(e.Node, sources, array, weights);
     }
   }
 }
@@ -237,8 +245,8 @@ int vtkRemoveDegenerateTets::RequestData(
     }
     AddCounts(fd, reasons[why], ByType(counts));
   }
-  const auto& made = report.RepairsMade; // Type I-IV's repairs, then relocations
-  AddCounts(fd, "RepairsByMethod", { made[1], made[2], made[3], made[4], made[5] });
+  const auto& made = report.RepairsMade; // Type I-IV's repairs, then moves, then insertions
+  AddCounts(fd, "RepairsByMethod", { made[1], made[2], made[3], made[4], made[5], made[6] });
   AddTuple(fd, "NodeChanges", { "Moved", "Created", "Deleted" },
     { double(movedCount), double(createdCount), double(deletedCount) });
   AddTuple(fd, "LargestNodeDisplacement", { "Distance" }, { largestMove });

@@ -13,18 +13,20 @@
  * and nodes, fit) and made only when the cavity's minimum quality (Objective)
  * rises; when the type's own repair fails the others are tried (TryAllRepairs:
  * all, the best is made), then any collapse of a free node of the tet, then
- * (beyond the paper) a free node of it moved along one of its edges. Passes
+ * (beyond the paper) an edge of it split with a new node at the point that
+ * maximises the minimum quality around it, or else a free node of it moved
+ * along one of its edges or to its best point. Passes
  * repeat, with a reconnection pass between them (ReconnectBetweenPasses),
  * until none is left or a pass changes nothing.
  *
  * Boundary faces, region interfaces (RegionArray) and faces next to non-tet
  * cells never change, nor do their nodes. Every point and cell array is
- * carried: new nodes interpolate along the edge they were made on, moved nodes
- * take the value where they now are on their edge, new cells inherit from the
+ * carried: new and moved nodes interpolate along the edge they were placed on,
+ * or in the tet that contained their position, new cells inherit from the
  * cell they replace. Added arrays: NodeOrigin (point: 0 kept, 1 created,
  * 2 moved), OriginalPointId (point: input id, -1 for created) and RepairType
- * (cell: 1-4 the repair that made it, 5 a node of it moved along an edge (the
- * last resort), 6 a reconnection pass, 0 untouched).
+ * (cell: 1-4 the repair that made it, 5 a node of it moved, 6 an edge split at
+ * the best point (the last resorts), 7 a reconnection pass, 0 untouched).
  */
 #ifndef vtkRemoveDegenerateTets_h
 #define vtkRemoveDegenerateTets_h

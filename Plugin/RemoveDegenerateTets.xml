@@ -11,13 +11,15 @@
         the shortest edge to its midpoint. Each repair is checked first (exact orientation, locked
         faces and nodes, fit) and made only when the minimum quality of the tets it replaces rises;
         when the type's own repair fails the others are tried, then any collapse of a free node of
-        the tet, and last (beyond the paper) moving a free node of the tet part of the way along one
-        of its edges. Passes repeat, with a reconnection
+        the tet, and last (beyond the paper) splitting an edge of the tet with a new node at the
+        point that maximises the minimum quality around it, or else moving a free node of the tet
+        along one of its edges or to the point that maximises the minimum quality of its tets.
+        Passes repeat, with a reconnection
         pass between them, until none is left or a pass changes nothing. Boundary faces, region
         interfaces and faces next to non-tet cells never change, nor do their nodes. Point data of
-        new and moved nodes is interpolated along their edge; new cells inherit the cell data of the
+        new and moved nodes is interpolated along their edge, or in the tet they were placed in; new cells inherit the cell data of the
         cell they replace. Adds NodeOrigin (0 kept, 1 created, 2 moved), OriginalPointId and
-        RepairType (1-4 the repair that made the cell, 5 a node of it moved along an edge, 6 a reconnection pass, 0 untouched); field
+        RepairType (1-4 the repair that made the cell, 5 a node of it moved, 6 an edge split at the best point, 7 a reconnection pass, 0 untouched); field
         data: found, repaired and left per type and why, node changes, largest displacement, seconds.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">

@@ -42,6 +42,6 @@ add_test(NAME Examples.Table2
   COMMAND "${PVPYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/table2.py"
     --plugin "$<TARGET_FILE:LocalRemesh>" --step 0.05 --output "${CMAKE_CURRENT_BINARY_DIR}/output/table2")
 set_tests_properties(Examples.Table2 PROPERTIES
-  PASS_REGULAR_EXPRESSION "\\| all \\| [0-9]+ \\|.*paper's thresholds.*\\| shear \\|"
+  PASS_REGULAR_EXPRESSION "\\| all \\| [0-9]+ \\|.*paper's thresholds.*\\| shear \\|.*claim met"
   FAIL_REGULAR_EXPRESSION "[Dd]eprecat;ERROR"
   TIMEOUT 300)

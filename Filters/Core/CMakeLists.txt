@@ -14,6 +14,8 @@ add_library(LocalRemeshCore STATIC
   LockedSurface.cpp
   MeshInvariants.cpp
   MeshLocks.cpp
+  NodePlacement.cpp
+  PointSource.cpp
   Predicates.cpp
   ShapeMeasures.cpp
   TetGeometry.cpp

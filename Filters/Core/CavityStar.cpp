@@ -73,8 +73,7 @@ std::size_t ContainingTet(const TetMesh& mesh, const std::vector<Tet>& tets, con
     double smallest = 1e300;
     for (int f = 0; f < 4; ++f)
     {
-      // barycentric coordinate of x for vertex f: its height over face f, signed
-      smallest = std::min(smallest, -Dot(g.FaceNormal[f], x - p[kTetFaces[f][0]]) / g.Det);
+      smallest = std::min(smallest, g.Barycentric(f, x));
     }
     if (smallest > bestValue)
     {

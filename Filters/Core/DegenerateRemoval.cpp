@@ -291,17 +291,22 @@ private:
       }
     }
     reconnected();
-    // Beyond the paper, when no change of connectivity works (a free node held
-    // by the boundary around it): that node moves along one of its edges, alone,
-    // then with its neighbourhood reconnected. As many degenerate tets as before
-    // will do here: every move raises the minimum quality of the tets it
-    // changes, so moves cannot cycle, and the next pass may finish the repair.
-    if (best.Added.empty())
+    // Beyond the paper, when no collapse works (a free node held by the
+    // boundary around it): a new node at the best point of an edge's ring, or
+    // else a free node moved to its best point, each alone, then with its
+    // neighbourhood reconnected. New nodes first: they leave every existing
+    // node where it is. As many degenerate tets as before will do here: each
+    // raises the minimum quality of the tets it changes, so they cannot cycle,
+    // and the next pass may finish the repair.
+    lastResort = false;
+    for (auto plans : { &SplitPlans, &RelocationPlans })
     {
-      lastResort = false;
-      for (const RepairPlan& plan : RelocationPlans(this->Mesh, t, locked))
+      if (best.Added.empty())
       {
-        evaluate(plan);
+        for (const RepairPlan& plan : plans(this->Mesh, t, locked, this->Options.Quality))
+        {
+          evaluate(plan);
+        }
       }
     }
     reconnected();
@@ -419,7 +424,7 @@ private:
     }
     if (edit.Plan.Moves)
     {
-      report.Events.push_back({ centre, edit.Plan.EdgeA, edit.Plan.EdgeB, edit.Plan.T });
+      report.Events.push_back({ centre, edit.Plan.Source });
     }
     report.DeletedNodes.insert(report.DeletedNodes.end(), edit.Plan.Deleted.begin(), edit.Plan.Deleted.end());
     ++report.Repaired[type];

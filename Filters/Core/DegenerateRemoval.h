@@ -36,9 +36,8 @@ struct DegenerateRemovalOptions
 /// What happened to a node: the event log replays on point data in order.
 struct PointEvent
 {
-  Index Node;     ///< a new node, or one that moved
-  Index A, B;     ///< it now lies on edge (A, B) as the nodes were then
-  double T;       ///< at (1 - T) A + T B
+  Index Node;         ///< a new node, or one that moved
+  PointSource Source; ///< its data from these nodes as they were then
 };
 
 struct DegenerateRemovalReport
@@ -48,7 +47,7 @@ struct DegenerateRemovalReport
   /// Left at the end, by type, and why the last try failed (RepairRefusal).
   std::array<std::int64_t, 5> Left{};
   std::array<std::array<std::int64_t, 6>, 5> LeftBecause{};
-  std::array<std::int64_t, 6> RepairsMade{}; ///< by the repair used (RepairKind)
+  std::array<std::int64_t, 7> RepairsMade{}; ///< by the repair used (RepairKind)
   std::int64_t Reconnections = 0; ///< changes made by the reconnection passes
   int Passes = 0;
   bool Aborted = false;
@@ -65,5 +64,5 @@ DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int
   const DegenerateRemovalOptions& options);
 
 /// The value of `repair` for tets made by a reconnection pass.
-constexpr std::uint8_t kReconnected = 6;
+constexpr std::uint8_t kReconnected = 7;
 } // namespace localremesh

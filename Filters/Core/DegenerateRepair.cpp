@@ -1,5 +1,6 @@
 #include "DegenerateRepair.h"
 
+#include "NodePlacement.h"
 #include "TetTopology.h"
 
 #include <algorithm>
@@ -46,9 +47,7 @@ RepairPlan Collapse(const TetMesh& mesh, RepairKind kind, Index keep, Index remo
   {
     AddStar(mesh, keep, plan.Cavity);
     plan.Moves = true;
-    plan.EdgeA = keep;
-    plan.EdgeB = remove;
-    plan.T = 0.5;
+    plan.Source = PointSource::OnEdge(keep, remove, 0.5);
     plan.Position = Lerp(mesh.Point(keep), mesh.Point(remove), 0.5);
   }
   plan.Deleted = { remove };
@@ -85,10 +84,9 @@ std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuali
       for (int k = 0; k < 2; ++k)
       {
         const int e = k == 0 ? e1 : e2;
-        plan.EdgeA = n[kTetEdges[e][0]];
-        plan.EdgeB = n[kTetEdges[e][1]];
-        plan.T = at[k];
-        plan.Position = Lerp(mesh.Point(plan.EdgeA), mesh.Point(plan.EdgeB), plan.T);
+        const Index a = n[kTetEdges[e][0]], b = n[kTetEdges[e][1]];
+        plan.Source = PointSource::OnEdge(a, b, at[k]);
+        plan.Position = Lerp(mesh.Point(a), mesh.Point(b), at[k]);
         plans.push_back(plan);
       }
       break;
@@ -111,9 +109,7 @@ std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuali
       AddStar(mesh, c, plan.Cavity);
       plan.Centre = c;
       plan.Moves = true;
-      plan.EdgeA = a;
-      plan.EdgeB = b;
-      plan.T = foot;
+      plan.Source = PointSource::OnEdge(a, b, foot);
       plan.Position = Lerp(mesh.Point(a), mesh.Point(b), foot);
       plans.push_back(plan);
       break;
@@ -153,6 +149,7 @@ std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuali
     }
     case RepairKind::None:
     case RepairKind::Relocation: // see RelocationPlans
+    case RepairKind::Insertion:  // see SplitPlans
       break;
   }
   for (RepairPlan& plan : plans)
@@ -210,7 +207,54 @@ std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const Locked
   return plans;
 }
 
-std::vector<RepairPlan> RelocationPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked)
+namespace
+{
+// The plan's new tets placed at their best: Position and Source set; false
+// when no valid position was found.
+bool PlaceCentre(const TetMesh& mesh, RepairPlan& plan, Objective objective)
+{
+  std::vector<Tet> tets;
+  std::vector<Index> parents;
+  std::vector<CavityFace> dropped;
+  StarTets(mesh, CavityBoundary(mesh, plan.Cavity), plan.Centre, tets, parents, dropped);
+  if (!dropped.empty() || BestPosition(mesh, tets, plan.Centre, objective, plan.Position) == kInvalidTetQuality)
+  {
+    return false;
+  }
+  std::vector<Tet> old;
+  for (Index s : plan.Cavity)
+  {
+    old.push_back(mesh.Nodes(s));
+  }
+  plan.Source = InTet(mesh, old[ContainingTet(mesh, old, plan.Position)], plan.Position);
+  return true;
+}
+} // namespace
+
+std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective)
+{
+  std::vector<RepairPlan> plans;
+  const Tet& n = mesh.Nodes(t);
+  for (int e = 0; e < 6; ++e)
+  {
+    const Index a = n[kTetEdges[e][0]], b = n[kTetEdges[e][1]];
+    RepairPlan plan;
+    plan.Kind = RepairKind::Insertion;
+    plan.Moves = true;
+    plan.Position = Lerp(mesh.Point(a), mesh.Point(b), 0.5);
+    if (!locked.IsLockedEdge(EdgeKey(n, e)) && AddRing(mesh, a, b, t, plan.Cavity))
+    {
+      SortUnique(plan.Cavity);
+      if (PlaceCentre(mesh, plan, objective))
+      {
+        plans.push_back(std::move(plan));
+      }
+    }
+  }
+  return plans;
+}
+
+std::vector<RepairPlan> RelocationPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective)
 {
   std::vector<RepairPlan> plans;
   ForEachFreeNode(mesh, t, locked, [&](Index v, const auto& star, const auto& neighbours) {
@@ -219,16 +263,19 @@ std::vector<RepairPlan> RelocationPlans(const TetMesh& mesh, Index t, const Lock
     plan.Cavity = star;
     plan.Centre = v;
     plan.Moves = true;
-    plan.EdgeA = v;
     for (Index toward : neighbours)
     {
-      plan.EdgeB = toward;
-      for (double step : kRelocationSteps)
+      for (double step : { 0.1, 0.2, 0.3, 0.4, 0.5 })
       {
-        plan.T = step;
+        plan.Source = PointSource::OnEdge(v, toward, step);
         plan.Position = Lerp(mesh.Point(v), mesh.Point(toward), step);
         plans.push_back(plan);
       }
+    }
+    plan.Position = mesh.Point(v);
+    if (PlaceCentre(mesh, plan, objective))
+    {
+      plans.push_back(std::move(plan));
     }
   });
   return plans;

@@ -6,6 +6,7 @@
 
 #include "CavityStar.h"
 #include "MeshLocks.h"
+#include "PointSource.h"
 #include "QualityObjective.h"
 #include "TetQuality.h"
 
@@ -24,7 +25,8 @@ enum class RepairKind : int
   TypeII = 2,  ///< split the edge of the smallest NE, collapse the new node with the node opposite
   TypeIII = 3, ///< collapse the shortest apex edge toward the basal node
   TypeIV = 4,  ///< collapse the shortest edge, the node left at its midpoint
-  Relocation = 5 ///< beyond the paper: a free node of the tet moves along one of its edges
+  Relocation = 5, ///< beyond the paper: a free node of the tet moves, its connectivity kept
+  Insertion = 6   ///< beyond the paper: an edge of the tet split at the best point near it
 };
 
 /// Where Type I breaks the diagonals: their midpoints (the paper's finding) or
@@ -45,10 +47,7 @@ struct RepairPlan
   Index Centre = kNewNode;   ///< the node joined to the cavity's boundary
   bool Moves = false;        ///< the centre is a new node or an existing one that moves
   Vec3 Position = { 0, 0, 0 }; ///< of the centre afterwards
-  /// Position = (1 - T) EdgeA + T EdgeB for a new or moved centre: its point
-  /// data is interpolated there.
-  Index EdgeA = kNoIndex, EdgeB = kNoIndex;
-  double T = 0.0;
+  PointSource Source; ///< of a new or moved centre's point data
   std::vector<Index> Deleted; ///< nodes the repair removes
 };
 
@@ -64,13 +63,15 @@ std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuali
 /// which stays (the operation of Figs. 5 and 8 along any such edge; Kind TypeIII).
 std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked);
 
-/// The last resort after the collapses, for a flat tet whose free node is held
-/// by locked faces around it (every collapse would remove one): that node moves
-/// part of the way along one of its edges, its connectivity kept (Kind
-/// Relocation). On the §3.2 cubes, steps of 0.05 up to 0.5 left as many flat
-/// tets with an interior node as these, at twice the cost.
-inline constexpr double kRelocationSteps[] = { 0.1, 0.2, 0.3, 0.4, 0.5 };
-std::vector<RepairPlan> RelocationPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked);
+/// The last resorts after the collapses, for a flat tet whose free node is held
+/// by locked faces around it (every collapse would remove one).
+/// Splits: each edge of the tet not on a locked face gets a new node, joined to
+/// the faces around the edge, at the point that maximises their minimum
+/// `objective` (NodePlacement.h; from the edge's midpoint).
+std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective);
+/// Moves: each free node of the tet goes to the point that maximises the minimum
+/// `objective` of its tets, its connectivity kept (Kind Relocation).
+std::vector<RepairPlan> RelocationPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective);
 
 /// Why a plan is not made, in the order of the checks (a larger value got further).
 enum class RepairRefusal : int

@@ -23,5 +23,11 @@ struct TetGeometry
   /// `edgeLengths` is false (the shape measures do not need them).
   explicit TetGeometry(const Vec3 (&p)[4], bool edgeLengths = true);
   double Volume() const { return Det / 6.0; }
+  /// Barycentric coordinate of x for vertex f: its signed height over face f,
+  /// as a fraction of the vertex's (Det != 0).
+  double Barycentric(int f, const Vec3& x) const
+  {
+    return -Dot(FaceNormal[f], x - P[kTetFaces[f][0]]) / Det;
+  }
 };
 } // namespace localremesh

@@ -242,6 +242,32 @@ TEST(DegenerateRemoval, TypeIIByMovingTheNodeOntoItsEdge) { ExpectRepairedByOwnM
 TEST(DegenerateRemoval, TypeIIIByCollapsingTheApex) { ExpectRepairedByOwnMethod(TypeIII); }
 TEST(DegenerateRemoval, TypeIVByCollapsingTheShortEdge) { ExpectRepairedByOwnMethod(TypeIV); }
 
+// A linear field on the input's nodes, replayed through the events as the VTK
+// filter does, equals the field at every new or moved node.
+void ExpectLinearFieldExact(const TetMesh& input, const TetMesh& output, const std::vector<PointEvent>& events)
+{
+  auto field = [](const Vec3& x) { return 2.0 * x[0] - 3.0 * x[1] + 0.5 * x[2] + 1.0; };
+  std::vector<double> data;
+  for (Index v = 0; v < input.NumberOfPoints(); ++v)
+  {
+    data.push_back(field(input.Point(v)));
+  }
+  data.resize(output.NumberOfPoints());
+  for (const PointEvent& e : events)
+  {
+    double value = 0.0;
+    for (int k = 0; k < e.Source.Size; ++k)
+    {
+      value += e.Source.Weights[k] * data[e.Source.Nodes[k]];
+    }
+    data[e.Node] = value;
+  }
+  for (const PointEvent& e : events)
+  {
+    EXPECT_NEAR(data[e.Node], field(output.Point(e.Node)), 1e-12) << "node " << e.Node;
+  }
+}
+
 TEST(DegenerateRemoval, PointEventsKeepALinearFieldExact)
 {
   for (DegenerateType type : { TypeI, TypeII, TypeIV })
@@ -255,22 +281,8 @@ TEST(DegenerateRemoval, PointEventsKeepALinearFieldExact)
     DegenerateRemovalOptions options;
     options.ReconnectBetweenPasses = false;
     const auto report = RemoveDegenerateTets(mesh, region, {}, origin, repair, options);
-    ASSERT_GE(report.Events.size(), 1u);
-    auto field = [](const Vec3& x) { return 2.0 * x[0] - 3.0 * x[1] + 0.5 * x[2] + 1.0; };
-    std::vector<double> data;
-    for (Index v = 0; v < flat->Mesh.NumberOfPoints(); ++v)
-    {
-      data.push_back(field(flat->Mesh.Point(v)));
-    }
-    data.resize(mesh.NumberOfPoints());
-    for (const PointEvent& e : report.Events)
-    {
-      data[e.Node] = (1 - e.T) * data[e.A] + e.T * data[e.B];
-    }
-    for (const PointEvent& e : report.Events)
-    {
-      EXPECT_NEAR(data[e.Node], field(mesh.Point(e.Node)), 1e-12) << "type " << type;
-    }
+    ASSERT_GE(report.Events.size(), 1u) << "type " << type;
+    ExpectLinearFieldExact(flat->Mesh, mesh, report.Events);
   }
 }
 
@@ -295,10 +307,11 @@ TEST(DegenerateRemoval, ALockedFlatTetStaysAndIsReported)
   EXPECT_EQ(r.Invariants.PointsMoved + r.Invariants.PointsCreated + r.Invariants.PointsDeleted, 0);
 }
 
-TEST(DegenerateRemoval, AFreeNodeInsideAnInterfaceMovesAlongAnEdge)
+TEST(DegenerateRemoval, AFreeNodeInsideAnInterfaceIsRepairedInside)
 {
   // Type III whose apex is enclosed by an interface: every collapse of it would
-  // remove interface faces, so it moves along one of its edges, nothing else changes.
+  // remove interface faces, so one of its edges is split at the best point, or
+  // the apex moves to its best point; nothing else changes.
   const auto flat = MakeFlatTet(TypeIII);
   ASSERT_TRUE(flat);
   std::vector<std::int64_t> region(flat->Mesh.NumberOfSlots(), 1);
@@ -312,17 +325,12 @@ TEST(DegenerateRemoval, AFreeNodeInsideAnInterfaceMovesAlongAnEdge)
   const Result r = Remove(flat->Mesh, options, region);
   EXPECT_TRUE(r.Invariants.Passed()) << r.Invariants.Violations.front();
   EXPECT_EQ(r.Report.Left[TypeIII], 0);
-  EXPECT_GE(r.Report.RepairsMade[int(RepairKind::Relocation)], 1);
+  EXPECT_GE(r.Report.RepairsMade[int(RepairKind::Relocation)] + r.Report.RepairsMade[int(RepairKind::Insertion)], 1);
   EXPECT_EQ(r.Report.RepairsMade[int(RepairKind::TypeIII)], 0);
-  EXPECT_EQ(r.Invariants.PointsCreated + r.Invariants.PointsDeleted, 0);
-  EXPECT_GE(r.Invariants.PointsMoved, 1);
+  EXPECT_EQ(r.Invariants.PointsDeleted, 0);
+  EXPECT_LE(r.Invariants.PointsMoved, 1); // the apex, if any
   EXPECT_GT(r.Report.MinAfter, r.Report.MinBefore);
-  for (const PointEvent& e : r.Report.Events) // along an edge of its own
-  {
-    EXPECT_EQ(e.A, e.Node);
-    EXPECT_GT(e.T, 0.0);
-    EXPECT_LE(e.T, 0.5);
-  }
+  ExpectLinearFieldExact(flat->Mesh, r.After, r.Report.Events);
 }
 
 TEST(DegenerateRemoval, ARepairThatLowersQualityIsRefused)

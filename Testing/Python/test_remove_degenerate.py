@@ -70,7 +70,7 @@ class RemoveOnDeformedMeshes(unittest.TestCase):
             self.assertIsNotNone(out.GetCellData().GetArray("InputCell"))
             self.assertEqual(out.GetFieldData().GetArray("SolverStep").GetValue(0), 42)
             repair = lrtest.cell_array(out, "RepairType")
-            self.assertTrue(np.all((repair >= 0) & (repair <= 6)))  # 5 a node moved, 6 a reconnection
+            self.assertTrue(np.all((repair >= 0) & (repair <= 7)))  # 5 moved, 6 inserted, 7 reconnected
             self.assertTrue(np.any((repair >= 1) & (repair <= 4)), kind)
             self.assertEqual(counts(out, "RepairsByMethod").sum(), counts(out, "DegenerateRepaired").sum())
 
@@ -108,7 +108,7 @@ class RemoveOptions(unittest.TestCase):
 
     def test_without_reconnection_no_tet_is_made_by_it(self):
         out = lrtest.fetch(simple.RemoveDegenerateTets(Input=self.source, ReconnectBetweenPasses=0))
-        self.assertFalse(np.any(lrtest.cell_array(out, "RepairType") == 6))
+        self.assertFalse(np.any(lrtest.cell_array(out, "RepairType") == 7))
         self.assertEqual(lrtest.field_tuple(out, "RemovalPasses")[1], 0)
 
     def test_interfaces_and_their_nodes_stay(self):
