@@ -6,6 +6,7 @@ add_executable(LocalRemeshCoreTests
   TestFaceRemoval.cpp
   TestReconnection.cpp
   TestLockedSurface.cpp
+  TestNodePlacement.cpp
   TestPredicates.cpp
   TestShapeMeasures.cpp
   TestTetMesh.cpp)
