@@ -293,7 +293,7 @@ private:
     reconnected();
     // Beyond the paper, when no collapse works (a free node held by the
     // boundary around it): a new node at the best point of an edge's ring, or
-    // else a free node moved to its best point, each alone, then with its
+    // else a free node moved (RelocationPlans), each alone, then with its
     // neighbourhood reconnected. New nodes first: they leave every existing
     // node where it is. As many degenerate tets as before will do here: each
     // raises the minimum quality of the tets it changes, so they cannot cycle,

@@ -209,8 +209,9 @@ std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const Locked
 
 namespace
 {
-// The plan's new tets placed at their best: Position and Source set; false
-// when no valid position was found.
+// Puts the plan's centre where the smallest objective of its new tets is
+// largest (Position, and Source for its point data); false when no valid
+// position was found.
 bool PlaceCentre(const TetMesh& mesh, RepairPlan& plan, Objective objective)
 {
   std::vector<Tet> tets;
@@ -265,7 +266,7 @@ std::vector<RepairPlan> RelocationPlans(const TetMesh& mesh, Index t, const Lock
     plan.Moves = true;
     for (Index toward : neighbours)
     {
-      for (double step : { 0.1, 0.2, 0.3, 0.4, 0.5 })
+      for (double step : kRelocationSteps)
       {
         plan.Source = PointSource::OnEdge(v, toward, step);
         plan.Position = Lerp(mesh.Point(v), mesh.Point(toward), step);

@@ -69,8 +69,13 @@ std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const Locked
 /// the faces around the edge, at the point that maximises their minimum
 /// `objective` (NodePlacement.h; from the edge's midpoint).
 std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective);
-/// Moves: each free node of the tet goes to the point that maximises the minimum
-/// `objective` of its tets, its connectivity kept (Kind Relocation).
+/// Moves: each free node of the tet goes part of the way along one of its edges
+/// (kRelocationSteps), or to the point that maximises the minimum `objective` of
+/// its tets, its connectivity kept (Kind Relocation). The steps are kept beside
+/// the best point because the repair also must not leave more degenerate tets:
+/// on the sheared §3.2 cube the best point alone left 3 with an interior node,
+/// with the steps none; steps of 0.05 left as many as these, at twice the cost.
+inline constexpr double kRelocationSteps[] = { 0.1, 0.2, 0.3, 0.4, 0.5 };
 std::vector<RepairPlan> RelocationPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective);
 
 /// Why a plan is not made, in the order of the checks (a larger value got further).

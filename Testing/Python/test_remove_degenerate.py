@@ -7,9 +7,20 @@ from lrtest import simple
 from test_reconnect import counts, invariants, with_arrays, with_wedge
 
 
-def degenerate_count(proxy):
-    types = lrtest.cell_array(lrtest.fetch(simple.ComputeEENEQuality(Input=proxy)), "DegenerateType")
-    return int(np.count_nonzero((types >= 1) & (types <= 4)))
+def degenerate_count(proxy, interior_only=False):
+    """Tets of Type I-IV; with interior_only, those with a node off the boundary
+    (the ones the paper's claim says are all removed)."""
+    quality = lrtest.fetch(simple.ComputeEENEQuality(Input=proxy))
+    types = lrtest.cell_array(quality, "DegenerateType")
+    degenerate = (types >= 1) & (types <= 4)
+    if interior_only:
+        conn = lrtest.vtk_to_numpy(quality.GetCells().GetConnectivityArray()).reshape(-1, 4)
+        faces = np.sort(conn[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
+        unique, count = np.unique(faces, axis=0, return_counts=True)
+        on_boundary = np.zeros(quality.GetNumberOfPoints(), bool)
+        on_boundary[np.unique(unique[count == 1])] = True
+        degenerate &= ~np.all(on_boundary[conn], axis=1)
+    return int(np.count_nonzero(degenerate))
 
 
 class RemoveOnDeformedMeshes(unittest.TestCase):
@@ -34,6 +45,7 @@ class RemoveOnDeformedMeshes(unittest.TestCase):
         for kind, (_, reconnected, removed, out, _) in self.results.items():
             before, after = degenerate_count(reconnected), degenerate_count(removed)
             self.assertLess(after, before, kind)
+            self.assertEqual(degenerate_count(removed, interior_only=True), 0, kind)
             found, repaired, left = (counts(out, n) for n in ("DegenerateFound", "DegenerateRepaired", "DegenerateLeft"))
             self.assertEqual(int(found.sum()), before, kind)
             self.assertEqual(int(left.sum()), after, kind)
@@ -102,9 +114,10 @@ class RemoveOptions(unittest.TestCase):
             points, tets = lrtest.meshes.sphere_in_duct(0.2, shift, lrtest.OUTPUT)
             source = lrtest.producer(with_arrays(points, tets))
             for stage in (source, simple.ReconnectDPFlips(Input=source)):
-                passed, violations, _ = invariants(source, simple.RemoveDegenerateTets(Input=stage),
-                                                   AllowMovedNodes=1)
+                removed = simple.RemoveDegenerateTets(Input=stage)
+                passed, violations, _ = invariants(source, removed, AllowMovedNodes=1)
                 self.assertTrue(passed, (shift, violations))
+            self.assertEqual(degenerate_count(removed, interior_only=True), 0, shift)  # after Reconnect
 
     def test_without_reconnection_no_tet_is_made_by_it(self):
         out = lrtest.fetch(simple.RemoveDegenerateTets(Input=self.source, ReconnectBetweenPasses=0))
