@@ -8,9 +8,11 @@ namespace localremesh
 {
 namespace
 {
-/// Restarts of the simplex and steps of each: on the §3.2 cubes the minimum
-/// no longer rose after the third restart.
-constexpr int kRestarts = 4;
+/// Runs of the simplex, each from the best point of the one before (the
+/// minimum is not smooth, and a simplex can stall on one of its ridges), and
+/// steps of each. On the §3.2 cubes, the gmsh cubes and the sphere in a duct,
+/// 1, 2, 4 and 8 runs gave the same results: two, for meshes where it matters.
+constexpr int kRuns = 2;
 constexpr int kSteps = 120;
 
 struct StarFunction
@@ -73,7 +75,7 @@ double BestPosition(const TetMesh& mesh, const std::vector<Tet>& tets, Index cen
   // Nelder-Mead, maximising: reflection 1, expansion 2, contraction and shrink 1/2.
   Vec3 best = position;
   double bestValue = f(best);
-  for (int restart = 0; restart < kRestarts; ++restart)
+  for (int run = 0; run < kRuns; ++run)
   {
     std::array<Vec3, 4> x = { best, best, best, best };
     std::array<double, 4> v{};
