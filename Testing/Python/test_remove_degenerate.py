@@ -85,6 +85,8 @@ class RemoveOnDeformedMeshes(unittest.TestCase):
             self.assertTrue(np.all((repair >= 0) & (repair <= 7)))  # 5 moved, 6 inserted, 7 reconnected
             self.assertTrue(np.any((repair >= 1) & (repair <= 4)), kind)
             self.assertEqual(counts(out, "RepairsByMethod").sum(), counts(out, "DegenerateRepaired").sum())
+        # the linear field above covers nodes placed by optimisation too (data from 4 weighted nodes)
+        self.assertGreater(sum(counts(out, "RepairsByMethod")[5] for _, _, _, out, _ in self.results.values()), 0)
 
 
 class RemoveOptions(unittest.TestCase):
