@@ -34,6 +34,10 @@ Physical Volume(1) = {{3}};
 SPHERE_CENTRE = np.array([1.5, 1.0, 1.0])
 SPHERE_RADIUS = 0.3
 
+# The same duct as a .geo file with Physical Surfaces (inlet, outlet, walls,
+# sphere) and a Physical Volume; size and sphere centre set by -setnumber.
+SPHERE_DUCT_GEO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "Data", "sphere_duct.geo")
+
 
 def gmsh_mesh(geo_text, msh_path):
     """Runs gmsh (3D, one thread: deterministic) on a .geo text."""
@@ -192,6 +196,86 @@ def sphere_in_duct(size, shift, cache_dir=None):
     moved = points.copy()
     moved[:, 0] += shift * (1.0 - s) ** 2
     return moved, tets
+
+
+def gmsh_sphere_duct(size, centre_x, msh_path, geo=SPHERE_DUCT_GEO):
+    """Meshes Data/sphere_duct.geo with gmsh (3D, one thread: the same numbers
+    give the same mesh) at edge length `size`, the sphere centred at
+    (centre_x, 1, 1); writes msh_path (ASCII 2.2). Returns gmsh's wall time in
+    seconds (the subprocess, writing the file included)."""
+    import time
+    command = ["gmsh", "-3", "-nt", "1", "-v", "1", "-format", "msh2",
+               "-setnumber", "lc", repr(float(size)), "-setnumber", "cx", repr(float(centre_x)),
+               "-o", msh_path, geo]
+    start = time.perf_counter()
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
+    return time.perf_counter() - start
+
+
+def sphere_duct_mesh(size, centre_x=SPHERE_CENTRE[0], cache_dir=None):
+    """(points, tets) of Data/sphere_duct.geo meshed at `size` with the sphere
+    at (centre_x, 1, 1), cached as .msh in cache_dir."""
+    cache_dir = cache_dir or tempfile.gettempdir()
+    os.makedirs(cache_dir, exist_ok=True)
+    msh = os.path.join(cache_dir, "sphere_duct_%r_%r.msh" % (float(size), float(centre_x)))
+    if not os.path.exists(msh):
+        gmsh_sphere_duct(size, centre_x, msh + ".part.msh")
+        os.replace(msh + ".part.msh", msh)
+    return read_msh2_tets(msh)
+
+
+def boundary_node_mask(tets, point_count):
+    """True for the nodes on a face that belongs to one tet only."""
+    tets = np.asarray(tets, dtype=np.int64)
+    faces = np.sort(tets[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
+    unique, count = np.unique(faces, axis=0, return_counts=True)
+    mask = np.zeros(point_count, dtype=bool)
+    mask[unique[count == 1].ravel()] = True
+    return mask
+
+
+def sphere_node_mask(points, boundary, centre, radius=SPHERE_RADIUS, tolerance=1e-6):
+    """The boundary nodes on the sphere: within tolerance * radius of the
+    sphere of that centre and radius (the duct's walls are at least 0.7 away)."""
+    distance = np.linalg.norm(np.asarray(points) - np.asarray(centre, dtype=float), axis=1)
+    return boundary & (np.abs(distance - radius) <= tolerance * radius)
+
+
+def sphere_displacement(points, tets, centre, shift, radius=SPHERE_RADIUS, tolerance=1e-6):
+    """The prescribed displacement of one step of the Fig. 11 loop, for the
+    current mesh (rebuilt every step: remeshing renumbers the nodes): the
+    sphere-surface nodes (boundary nodes within tolerance of the sphere at
+    `centre`) move by `shift` (a 3-vector), every other node by 0 (the duct's
+    walls stay; interior values are not used by Pseudo-Elastic Deform).
+    Returns (displacement (n, 3) float64, sphere node mask)."""
+    points = np.asarray(points, dtype=np.float64)
+    boundary = boundary_node_mask(tets, len(points))
+    sphere = sphere_node_mask(points, boundary, centre, radius, tolerance)
+    displacement = np.zeros_like(points)
+    displacement[sphere] = np.asarray(shift, dtype=np.float64)
+    return displacement, sphere
+
+
+def grid_arrays(grid):
+    """(points (n, 3) float64, tets (m, 4) int64) of a tet-only vtkUnstructuredGrid."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    points = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64, copy=False)
+    cells = grid.GetCells()
+    connectivity = vtk_to_numpy(cells.GetConnectivityArray()).astype(np.int64, copy=False)
+    offsets = vtk_to_numpy(cells.GetOffsetsArray())
+    if not np.all(np.diff(offsets) == 4):
+        raise ValueError("not a tet-only mesh")
+    return points, connectivity.reshape(-1, 4)
+
+
+def set_point_array(grid, name, values):
+    """Adds (or replaces) a float64 point array of the grid."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    array = numpy_to_vtk(np.ascontiguousarray(values, dtype=np.float64), deep=True)
+    array.SetName(name)
+    grid.GetPointData().RemoveArray(name)
+    grid.GetPointData().AddArray(array)
+    return array
 
 
 def main():
