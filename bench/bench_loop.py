@@ -1,0 +1,103 @@
+"""The moving-mesh benchmark: the paper's Fig. 11 case at the target size. A
+sphere in the 4 x 2 x 2 duct (gmsh edge 0.157: ~20k tets) travels 2.4 diameters
+in 8 steps; every step Pseudo-Elastic Deform + Local Remesh of the current mesh
+(Examples/sphere_duct.py's loop), against a global gmsh remesh of the same
+domain with the sphere at the same place (gmsh -3 -nt 1 writing a .msh: wall
+time of the subprocess), in one run; both measured by Compute EE/NE Quality,
+and the same motion without remeshing beside them. The claim checked: every
+step valid (no inverted tet, no degenerate tet with an interior node), node
+count within 10% of the start. Writes bench_loop.md (a markdown table) and
+bench_loop.json to --output; exit status 1 when the claim fails.
+
+    pvpython bench/bench_loop.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output build/bench
+"""
+import argparse
+import datetime
+import json
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
+import sphere_duct  # noqa: E402
+
+
+def table(records, args, backend):
+    first = records[0]["remesh"]
+    lines = ["# Moving mesh: sphere in a duct, Deform + Local Remesh vs global gmsh remesh", "",
+             "Command: `pvpython bench/bench_loop.py --plugin ... --size %g --steps %d --travel %g` (%s UTC, "
+             "vtkSMPTools backend %s, %d cores)" % (args.size, args.steps, args.travel,
+                                                    datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"),
+                                                    backend, os.cpu_count()),
+             "", "Start: %d nodes, %d tets, min dihedral %.2f, min EAS %.3f. Sphere step %.4g (%.2f diameters, "
+             "%.2f edge lengths)." % (first["nodes"], first["tets"], first["min_dihedral"], first["min_eas"],
+                                      records[0]["shift_step"], records[0]["shift_step"] / sphere_duct.DIAMETER,
+                                      records[0]["shift_step"] / args.size),
+             "",
+             "| step | travel (D) | ours: nodes (% start) | tets | moved / created / deleted | Type I-IV (interior) "
+             "| inverted | min dihedral | min EAS | deform s | remesh s | ours s | gmsh: tets | Type I-IV | inverted "
+             "| min dihedral | min EAS | gmsh s | ours / gmsh | no remeshing: Type I-IV | inverted | min dihedral |",
+             "|" + "---|" * 22]
+    for rec in records[1:]:
+        r, g, n = rec["remesh"], rec["gmsh"], rec["noremesh"]
+        ours = r["deform_seconds"] + r["remesh_seconds"]
+        lines.append("| %d | %.2f | %d (%.1f%%) | %d | %d / %d / %d | %d (%d) | %d | %.2f | %.3f | %.3f | %.3f | "
+                     "**%.3f** | %d | %d | %d | %.2f | %.3f | **%.3f** | **%.2f** | %d | %d | %.2f |" % (
+                         rec["step"], rec["travel"], r["nodes"], 100.0 * r["nodes"] / first["nodes"], r["tets"],
+                         r["moved"], r["created"], r["deleted"], r["degenerate"], r["degenerate_interior"],
+                         r["inverted"], r["min_dihedral"], r["min_eas"], r["deform_seconds"], r["remesh_seconds"],
+                         ours, g["tets"], g["degenerate"], g["inverted"], g["min_dihedral"], g["min_eas"],
+                         g["gmsh_seconds"], ours / g["gmsh_seconds"], n["degenerate"], n["inverted"],
+                         n["min_dihedral"]))
+    ours = sum(rec["remesh"]["deform_seconds"] + rec["remesh"]["remesh_seconds"] for rec in records[1:])
+    gmsh = sum(rec["gmsh"]["gmsh_seconds"] for rec in records[1:])
+    valid = all(rec["remesh"]["inverted"] == 0 and rec["remesh"]["degenerate_interior"] == 0
+                for rec in records[1:])
+    counts = all(abs(rec["remesh"]["nodes"] - first["nodes"]) <= 0.1 * first["nodes"] for rec in records[1:])
+    touched = [100.0 * rec["remesh"]["touched"] / rec["remesh"]["nodes"] for rec in records[1:]]
+    lines += ["", "Total over %d steps: ours (deform + local remesh) %.2f s, gmsh %.2f s, ours / gmsh %.2f. "
+              "Nodes touched by Local Remesh per step: %.1f-%.1f%%." % (
+                  len(records) - 1, ours, gmsh, ours / gmsh, min(touched), max(touched)),
+              "Every step valid (no inverted tet, no Type I-IV tet with an interior node): **%s**; node count "
+              "within 10%% of the start: **%s** (%d -> %d)." % (
+                  "yes" if valid else "NO", "yes" if counts else "NO", first["nodes"],
+                  records[-1]["remesh"]["nodes"]),
+              "", "Ours: wall time of each filter's update in this pvpython process (conversion to and from VTK "
+              "included); gmsh: wall time of `gmsh -3 -nt 1` writing the .msh (Debian gmsh 4.8), its start-up "
+              "included; quality of both by Compute EE/NE Quality (degenerate: EAS < 0.2, typed I-IV). "
+              "No remeshing: Pseudo-Elastic Deform of the original mesh by the total shift."]
+    return lines, valid and counts
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--plugin", required=True)
+    parser.add_argument("--output", default="bench-output")
+    parser.add_argument("--size", type=float, default=0.157, help="gmsh edge (0.157: ~20k tets)")
+    parser.add_argument("--steps", type=int, default=8)
+    parser.add_argument("--travel", type=float, default=2.4, help="sphere travel in diameters")
+    parser.add_argument("--backend", default="STDThread")
+    args = parser.parse_args()
+    from vtkmodules.vtkCommonCore import vtkSMPTools
+    vtkSMPTools.SetBackend(args.backend)
+    folder = os.path.join(args.output, "loop")
+    loop_args = sphere_duct.parser().parse_args(
+        ["--plugin", args.plugin, "--output", folder, "--size", repr(args.size), "--steps", str(args.steps),
+         "--travel", repr(args.travel), "--no-pictures", "--no-series"])
+    start = time.perf_counter()
+    records = sphere_duct.run(loop_args)
+    lines, ok = table(records, args, vtkSMPTools.GetBackend())
+    lines.append("Whole run (with the no-remeshing branch, quality and gmsh): %.1f s." % (time.perf_counter() - start))
+    os.makedirs(args.output, exist_ok=True)
+    with open(os.path.join(args.output, "bench_loop.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.join(args.output, "bench_loop.json"), "w") as f:
+        json.dump(records, f, indent=1, default=float)
+    print("\n".join(lines))
+    print("wrote", os.path.join(args.output, "bench_loop.md"))
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
