@@ -8,6 +8,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkUnstructuredGrid.h"
@@ -70,6 +71,17 @@ int vtkReconnectDPFlips::RequestData(
   // Candidate changes are searched for in parallel with the SMP backend the
   // user chose; the result is the same for any backend.
   options.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
+  vtkNew<vtkIntArray> changeOperation, changeSize;
+  vtkNew<vtkDoubleArray> changeBefore, changeAfter;
+  if (this->RecordChanges)
+  {
+    options.ChangeMade = [&](const localremesh::ReconnectionChange& change) {
+      changeOperation->InsertNextValue(change.EdgeRemoval ? 0 : 1);
+      changeSize->InsertNextValue(change.Size);
+      changeBefore->InsertNextValue(change.QualityBefore);
+      changeAfter->InsertNextValue(change.QualityAfter);
+    };
+  }
   // (the per-face locks are gone before the sweep starts: only the locked faces' keys stay)
   const localremesh::LockedFaceSet locked(in.Mesh, localremesh::ComputeLocks(in.Mesh, in.Regions, in.NonTetFaces));
   const localremesh::ReconnectionReport report =
@@ -99,6 +111,17 @@ int vtkReconnectDPFlips::RequestData(
   }
   fd->AddArray(sweep);
   fd->AddArray(removed);
+  if (this->RecordChanges)
+  {
+    changeOperation->SetName("ChangeOperation");
+    changeSize->SetName("ChangeSize");
+    changeBefore->SetName("ChangeQualityBefore");
+    changeAfter->SetName("ChangeQualityAfter");
+    fd->AddArray(changeOperation);
+    fd->AddArray(changeSize);
+    fd->AddArray(changeBefore);
+    fd->AddArray(changeAfter);
+  }
   AddTuple(fd, "ObjectiveBefore", { "Minimum", "Mean" }, { report.MinBefore, report.MeanBefore });
   AddTuple(fd, "ObjectiveAfter", { "Minimum", "Mean" }, { report.MinAfter, report.MeanAfter });
   AddTuple(fd, "InvertedTets", { "Before", "After" },
@@ -128,4 +151,5 @@ void vtkReconnectDPFlips::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << "\n" << indent << "MinimumImprovement: " << this->MinimumImprovement << "\n";
   os << indent << "RegionArray: " << this->RegionArray << "\n";
+  os << indent << "RecordChanges: " << this->RecordChanges << "\n";
 }

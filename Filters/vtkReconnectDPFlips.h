@@ -62,6 +62,15 @@ public:
   vtkSetStdStringFromCharMacro(RegionArray);
   vtkGetCharFromStdStringMacro(RegionArray);
 
+  /// Also record every change made, in order, as field data arrays
+  /// ChangeOperation (0 edge removal, 1 multi-face removal), ChangeSize (ring
+  /// size m or face count k), ChangeQualityBefore and ChangeQualityAfter (the
+  /// minimum objective of the cavity before and after; -1 for an inverted
+  /// tet): the paper's Fig. 10 data. Off by default.
+  vtkSetMacro(RecordChanges, bool);
+  vtkGetMacro(RecordChanges, bool);
+  vtkBooleanMacro(RecordChanges, bool);
+
 protected:
   vtkReconnectDPFlips();
   ~vtkReconnectDPFlips() override = default;
@@ -73,6 +82,7 @@ protected:
   std::vector<double> Sweep = { 0.1, 0.2, 0.3, 0.4 };
   double MinimumImprovement = 0.0;
   std::string RegionArray;
+  bool RecordChanges = false;
 
 private:
   vtkReconnectDPFlips(const vtkReconnectDPFlips&) = delete;

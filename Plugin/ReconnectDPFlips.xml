@@ -67,6 +67,15 @@
         <Documentation>Cell array of region or material ids: faces between cells of different value are
           interfaces and never change (section 2.2). (none): no interfaces.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="RecordChanges" command="SetRecordChanges" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Also record every change made, in the order made, as field data arrays:
+          ChangeOperation (0 edge removal, 1 multi-face removal), ChangeSize (ring size m of an edge
+          removal, face count k of a multi-face removal), ChangeQualityBefore and ChangeQualityAfter
+          (the minimum Objective over the tets the change replaced and over those it made; -1 stands
+          for an inverted tet). The data of the paper's Fig. 10 (quality gain by ring size).</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Local Remeshing" icon=":/LocalRemeshIcons/ReconnectDPFlips.svg" />
       </Hints>

@@ -147,6 +147,11 @@ public:
             }
             ++changes;
             ++(change.EdgeRing ? report.EdgeRemovals[change.EdgeRing] : report.FaceRemovals[change.Faces]);
+            if (this->Options.ChangeMade)
+            {
+              this->Options.ChangeMade({ change.EdgeRing != 0, change.EdgeRing ? change.EdgeRing : change.Faces,
+                change.OldQuality, change.Quality });
+            }
           }
         }
         if (changes == 0 || report.Aborted)

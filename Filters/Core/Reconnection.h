@@ -16,6 +16,15 @@ namespace localremesh
 using ParallelForFunction =
   std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>;
 
+/// One change the sweep made (see ReconnectionOptions::ChangeMade).
+struct ReconnectionChange
+{
+  bool EdgeRemoval = true; ///< edge removal; false: multi-face removal
+  int Size = 0;            ///< ring size m of an edge removal, face count k of a multi-face removal
+  double QualityBefore = 0; ///< minimum objective of the cavity's tets before the change
+  double QualityAfter = 0;  ///< ... and of the tets that replace them
+};
+
 struct ReconnectionOptions
 {
   Objective Quality = Objective::EAS;
@@ -37,6 +46,9 @@ struct ReconnectionOptions
   std::function<bool(Index slot)> LookAt;
   /// Called with the slot of every tet a change makes (optional).
   std::function<void(Index slot)> TetCreated;
+  /// Called once for every change made, after it is made, in the order they
+  /// are made (serially; the same order for every ParallelFor) (optional).
+  std::function<void(const ReconnectionChange&)> ChangeMade;
 };
 
 struct ReconnectionReport

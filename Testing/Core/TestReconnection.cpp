@@ -60,6 +60,43 @@ TEST(Reconnection, ImprovesADeformedCubeAndKeepsEveryInvariant)
       EXPECT_TRUE(run.Origin[t] >= 0 && run.Origin[t] < run.Before.NumberOfSlots());
 }
 
+TEST(Reconnection, ChangeMadeSeesEveryChangeOfTheReport)
+{
+  ReconnectionOptions options;
+  std::vector<ReconnectionChange> changes;
+  options.ChangeMade = [&changes](const ReconnectionChange& change) { changes.push_back(change); };
+  const ReconnectRun run = Reconnected(options);
+  std::vector<std::int64_t> edges(run.Report.EdgeRemovals.size(), 0), faces(run.Report.FaceRemovals.size(), 0);
+  for (const ReconnectionChange& change : changes)
+  {
+    EXPECT_GT(change.QualityAfter, change.QualityBefore);
+    auto& histogram = change.EdgeRemoval ? edges : faces;
+    ASSERT_GE(change.Size, change.EdgeRemoval ? 3 : 1);
+    ASSERT_LT(change.Size, static_cast<int>(histogram.size()));
+    ++histogram[change.Size];
+  }
+  EXPECT_GT(changes.size(), 0u);
+  EXPECT_EQ(edges, run.Report.EdgeRemovals);
+  EXPECT_EQ(faces, run.Report.FaceRemovals);
+  // the same records, in the same order, when the search runs on two threads
+  std::vector<ReconnectionChange> parallel;
+  options.ChangeMade = [&parallel](const ReconnectionChange& change) { parallel.push_back(change); };
+  options.ParallelFor = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
+    std::thread other(body, n / 2, n);
+    body(0, n / 2);
+    other.join();
+  };
+  Reconnected(options);
+  ASSERT_EQ(parallel.size(), changes.size());
+  for (std::size_t i = 0; i < changes.size(); ++i)
+  {
+    EXPECT_EQ(parallel[i].EdgeRemoval, changes[i].EdgeRemoval);
+    EXPECT_EQ(parallel[i].Size, changes[i].Size);
+    EXPECT_EQ(parallel[i].QualityBefore, changes[i].QualityBefore);
+    EXPECT_EQ(parallel[i].QualityAfter, changes[i].QualityAfter);
+  }
+}
+
 TEST(Reconnection, InterfacesStay)
 {
   TetMesh probe = fixtures::DeformedKuhnCube(6, 0.35, 5);
