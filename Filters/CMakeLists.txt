@@ -2,7 +2,9 @@ set(classes
   vtkComputeEENEQuality
   vtkCheckMeshInvariants
   vtkReconnectDPFlips
-  vtkRemoveDegenerateTets)
+  vtkRemoveDegenerateTets
+  vtkPseudoElasticDeform
+  vtkLocalRemesh)
 
 vtk_module_add_module(LocalRemesh::Filters
   FORCE_STATIC

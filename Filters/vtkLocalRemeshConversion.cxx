@@ -8,6 +8,9 @@
 #include "vtkDataArray.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkFieldData.h"
+#include "vtkPointData.h"
 #include "vtkNew.h"
 #include "vtkPointSet.h"
 #include "vtkSMPTools.h"
@@ -20,6 +23,37 @@
 #include <limits>
 
 #include <cmath>
+
+namespace
+{
+// Point data of every core node, input nodes first: the edits' events
+// replayed in order, each node interpolated from its sources as they were then.
+void ReplayPointData(vtkPointData* input, vtkIdType nodes,
+  const std::vector<localremesh::PointEvent>& events, vtkPointData* work)
+{
+  work->CopyAllocate(input, nodes);
+  for (vtkIdType i = 0; i < input->GetNumberOfTuples(); ++i)
+  {
+    work->CopyData(input, i, i);
+  }
+  for (int a = 0; a < work->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = work->GetAbstractArray(a);
+    array->SetNumberOfTuples(nodes);
+    vtkNew<vtkIdList> sources;
+    for (const localremesh::PointEvent& e : events)
+    {
+      sources->SetNumberOfIds(e.Source.Size);
+      for (int k = 0; k < e.Source.Size; ++k)
+      {
+        sources->SetId(k, e.Source.Nodes[k]);
+      }
+      double weights[4] = { e.Source.Weights[0], e.Source.Weights[1], e.Source.Weights[2], e.Source.Weights[3] };
+      array->InterpolateTuple(e.Node, sources, array, weights);
+    }
+  }
+}
+} // namespace
 
 namespace vtkLocalRemeshConversion
 {
@@ -247,5 +281,95 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
     }
   }
   outCD->Squeeze();
+}
+
+NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
+  const std::vector<localremesh::Index>& origin, const std::vector<std::uint8_t>& repair,
+  const std::vector<localremesh::PointEvent>& events, const std::vector<localremesh::Index>& deleted,
+  vtkUnstructuredGrid* output, std::vector<localremesh::Index>* coreNodes)
+{
+  const localremesh::TetMesh& mesh = in.Mesh;
+  const vtkIdType inputPoints = input->GetNumberOfPoints();
+  std::vector<char> gone(mesh.NumberOfPoints(), 0), moved(mesh.NumberOfPoints(), 0);
+  for (localremesh::Index v : deleted)
+  {
+    gone[v] = 1;
+  }
+  for (const localremesh::PointEvent& e : events)
+  {
+    moved[e.Node] = 1;
+  }
+  std::vector<vtkIdType> pointMap(mesh.NumberOfPoints(), -1);
+  vtkNew<vtkPoints> points;
+  points->SetDataType(input->GetPoints()->GetDataType());
+  vtkNew<vtkUnsignedCharArray> nodeOrigin;
+  nodeOrigin->SetName("NodeOrigin");
+  vtkNew<vtkIdTypeArray> originalId;
+  originalId->SetName("OriginalPointId");
+  std::vector<localremesh::Index> kept;
+  NodeChanges changes;
+  for (localremesh::Index v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    const bool created = v >= inputPoints;
+    if (gone[v] || (created && mesh.IncidentTet(v) == localremesh::kNoIndex))
+    {
+      continue;
+    }
+    pointMap[v] = static_cast<vtkIdType>(kept.size());
+    kept.push_back(v);
+    double p[3];
+    if (created || moved[v])
+    {
+      points->InsertNextPoint(mesh.Point(v).data());
+    }
+    else
+    {
+      input->GetPoints()->GetPoint(v, p); // the input's value, bit for bit
+      points->InsertNextPoint(p);
+    }
+    if (!created && moved[v])
+    {
+      input->GetPoints()->GetPoint(v, p);
+      const localremesh::Vec3 q = mesh.Point(v);
+      changes.LargestDisplacement = std::max(changes.LargestDisplacement,
+        std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2])));
+    }
+    changes.Created += created;
+    changes.Moved += !created && moved[v];
+    nodeOrigin->InsertNextValue(created ? 1 : moved[v] ? 2 : 0);
+    originalId->InsertNextValue(created ? -1 : v);
+  }
+  changes.Deleted = inputPoints - (static_cast<vtkIdType>(kept.size()) - changes.Created);
+  output->SetPoints(points);
+
+  vtkNew<vtkPointData> work;
+  ReplayPointData(input->GetPointData(), mesh.NumberOfPoints(), events, work);
+  vtkPointData* outPD = output->GetPointData();
+  outPD->CopyAllocate(work, static_cast<vtkIdType>(kept.size()));
+  for (std::size_t i = 0; i < kept.size(); ++i)
+  {
+    outPD->CopyData(work, kept[i], static_cast<vtkIdType>(i));
+  }
+  outPD->AddArray(nodeOrigin);
+  outPD->AddArray(originalId);
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+
+  std::vector<localremesh::Index> cellSlots;
+  WriteCells(input, in, origin, output, &pointMap, &cellSlots);
+  vtkNew<vtkUnsignedCharArray> repairType;
+  repairType->SetName("RepairType");
+  repairType->SetNumberOfValues(static_cast<vtkIdType>(cellSlots.size()));
+  for (std::size_t c = 0; c < cellSlots.size(); ++c)
+  {
+    const localremesh::Index s = cellSlots[c];
+    repairType->SetValue(static_cast<vtkIdType>(c),
+      s != localremesh::kNoIndex && s < static_cast<localremesh::Index>(repair.size()) ? repair[s] : 0);
+  }
+  output->GetCellData()->AddArray(repairType);
+  if (coreNodes)
+  {
+    *coreNodes = std::move(kept);
+  }
+  return changes;
 }
 }

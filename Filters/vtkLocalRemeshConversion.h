@@ -3,6 +3,7 @@
 #define vtkLocalRemeshConversion_h
 
 #include "MeshLocks.h"
+#include "PointSource.h"
 #include "Reconnection.h"
 #include "TetMesh.h"
 #include "Vec3.h"
@@ -63,6 +64,25 @@ std::function<bool(double)> ProgressCallback(vtkAlgorithm* algorithm);
 void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
   const std::vector<localremesh::Index>& origin, vtkUnstructuredGrid* output,
   const std::vector<vtkIdType>* pointMap = nullptr, std::vector<localremesh::Index>* cellSlots = nullptr);
+
+/// What writing an edited mesh did to the nodes.
+struct NodeChanges
+{
+  vtkIdType Moved = 0, Created = 0, Deleted = 0;
+  double LargestDisplacement = 0.0; ///< of a moved input node
+};
+
+/// The output of a stage that creates, moves and deletes nodes: the input's
+/// nodes that were not deleted (same order, bit for bit unless moved), then
+/// the new nodes still in use; point data of new and moved nodes from the
+/// `events` replayed in order; point arrays NodeOrigin (0 kept, 1 created, 2
+/// moved) and OriginalPointId (-1 for new); cells as WriteCells, and the cell
+/// array RepairType from `repair` (per tet slot; 0 for untouched and non-tet
+/// cells). `coreNodes` (optional) gets the core node of each output point.
+NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
+  const std::vector<localremesh::Index>& origin, const std::vector<std::uint8_t>& repair,
+  const std::vector<localremesh::PointEvent>& events, const std::vector<localremesh::Index>& deleted,
+  vtkUnstructuredGrid* output, std::vector<localremesh::Index>* coreNodes = nullptr);
 }
 
 #endif

@@ -7,6 +7,8 @@ paraview_add_plugin(LocalRemesh
     ReconnectDPFlips.xml
     RemoveDegenerateTets.xml
     CheckMeshInvariants.xml
+    PseudoElasticDeform.xml
+    LocalRemesh.xml
   UI_RESOURCES "${CMAKE_CURRENT_SOURCE_DIR}/../Icons/LocalRemeshIcons.qrc"
   SOURCES
     LocalRemeshColorSettings.cxx)

@@ -6,6 +6,7 @@ add_library(LocalRemeshCore STATIC
   DegenerateRemoval.cpp
   DegenerateRepair.cpp
   LocalCopy.cpp
+  LocalRemesh.cpp
   DistanceMeasures.cpp
   EdgeRemoval.cpp
   FaceRemoval.cpp
@@ -14,10 +15,16 @@ add_library(LocalRemeshCore STATIC
   LockedSurface.cpp
   MeshInvariants.cpp
   MeshLocks.cpp
+  Motion/MeshMotion.cpp
+  Motion/NodeGraph.cpp
+  Motion/PseudoElastic.cpp
+  Motion/RigidLayers.cpp
   NodePlacement.cpp
   PointSource.cpp
   Predicates.cpp
   ShapeMeasures.cpp
+  Size/EdgeSizing.cpp
+  Size/TargetSize.cpp
   TetGeometry.cpp
   TetMesh.cpp
   TetQuality.cpp)
@@ -31,5 +38,5 @@ target_include_directories(LocalRemeshCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(LocalRemeshCore PUBLIC _USE_MATH_DEFINES)
 target_link_libraries(LocalRemeshCore
   PUBLIC OpenMeshCore
-  PRIVATE CGAL::CGAL)
+  PRIVATE CGAL::CGAL Eigen3::Eigen)
 target_compile_options(LocalRemeshCore PRIVATE -Wall -Wextra)

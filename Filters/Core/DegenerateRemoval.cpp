@@ -323,27 +323,9 @@ private:
   // The edit leaves no more degenerate tets than it removes (strictly fewer).
   bool FewerDegenerate(const Edit& edit, bool strictly) const
   {
-    auto count = [&](const std::vector<Tet>& tets, bool planned) {
-      int degenerate = 0;
-      for (const Tet& n : tets)
-      {
-        Vec3 p[4];
-        for (int k = 0; k < 4; ++k)
-        {
-          const bool centre = planned && edit.Plan.Moves && (n[k] == edit.Plan.Centre);
-          p[k] = centre ? edit.Plan.Position : this->Mesh.Point(n[k]);
-        }
-        degenerate += IsDegenerate(localremesh::Classify(
-          ComputeTetQuality(p), Orient3D(p[0], p[1], p[2], p[3]), this->Options.Thresholds));
-      }
-      return degenerate;
-    };
-    std::vector<Tet> removed;
-    for (Index s : edit.Removed)
-    {
-      removed.push_back(this->Mesh.Nodes(s));
-    }
-    const int after = count(edit.Added, true), before = count(removed, false);
+    const ClassificationThresholds& thresholds = this->Options.Thresholds;
+    const int after = CountDegenerate(this->Mesh, edit.Added, &edit.Plan, thresholds);
+    const int before = CountDegenerate(this->Mesh, edit.Removed, thresholds);
     return strictly ? after < before : after <= before;
   }
 
@@ -391,36 +373,18 @@ private:
 
   int Make(const Edit& edit, int type, DegenerateRemovalReport& report)
   {
-    std::vector<Index> parentOrigin;
-    for (Index parent : edit.Parents)
-    {
-      parentOrigin.push_back(this->Origin[parent]);
-    }
-    const std::int64_t region = this->Region.empty() ? 0 : this->Region[edit.Removed.front()];
     Index centre = kNoIndex;
-    const std::vector<Index> slots = ApplyRepair(this->Mesh, edit.Plan, edit.Removed, edit.Added, centre);
+    const std::vector<Index> slots = ApplyTrackedRepair(this->Mesh, edit.Plan, edit.Removed, edit.Added,
+      edit.Parents, this->Region, this->Origin, this->Repair, centre);
     if (slots.empty())
     {
       return 0;
     }
-    const Index n = this->Mesh.NumberOfSlots();
-    this->Origin.resize(n);
-    this->Repair.resize(n, 0);
-    if (!this->Region.empty())
-    {
-      this->Region.resize(n);
-    }
     ++this->Stamp;
-    for (std::size_t i = 0; i < slots.size(); ++i)
+    for (Index slot : slots)
     {
-      this->Touched(slots[i]);
-      this->Origin[slots[i]] = parentOrigin[i];
-      this->Repair[slots[i]] = static_cast<std::uint8_t>(edit.Plan.Kind);
-      if (!this->Region.empty())
-      {
-        this->Region[slots[i]] = region;
-      }
-      this->SetRefusal(slots[i], RepairRefusal::None);
+      this->Touched(slot);
+      this->SetRefusal(slot, RepairRefusal::None);
     }
     if (edit.Plan.Moves)
     {

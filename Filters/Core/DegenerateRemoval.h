@@ -33,13 +33,6 @@ struct DegenerateRemovalOptions
   std::function<bool(double)> Progress; ///< fraction done; false aborts (the mesh stays valid)
 };
 
-/// What happened to a node: the event log replays on point data in order.
-struct PointEvent
-{
-  Index Node;         ///< a new node, or one that moved
-  PointSource Source; ///< its data from these nodes as they were then
-};
-
 struct DegenerateRemovalReport
 {
   /// Index: Type I-IV (1-4; 0 unused). Found: in the first pass.

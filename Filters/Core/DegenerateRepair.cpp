@@ -1,6 +1,7 @@
 #include "DegenerateRepair.h"
 
 #include "NodePlacement.h"
+#include "Predicates.h"
 #include "TetTopology.h"
 
 #include <algorithm>
@@ -36,8 +37,24 @@ void AddStar(const TetMesh& mesh, Index v, std::vector<Index>& cavity)
   mesh.VertexStar(v, star, mark);
   cavity.insert(cavity.end(), star.begin(), star.end());
 }
+} // namespace
 
-RepairPlan Collapse(const TetMesh& mesh, RepairKind kind, Index keep, Index remove, bool toMidpoint)
+bool PlanEdgeSplit(const TetMesh& mesh, RepairKind kind, Index a, Index b, Index seed, RepairPlan& plan)
+{
+  plan = RepairPlan();
+  plan.Kind = kind;
+  plan.Moves = true;
+  plan.Position = Lerp(mesh.Point(a), mesh.Point(b), 0.5);
+  plan.Source = PointSource::OnEdge(a, b, 0.5);
+  if (!AddRing(mesh, a, b, seed, plan.Cavity))
+  {
+    return false;
+  }
+  SortUnique(plan.Cavity);
+  return true;
+}
+
+RepairPlan PlanEdgeCollapse(const TetMesh& mesh, RepairKind kind, Index keep, Index remove, bool toMidpoint)
 {
   RepairPlan plan;
   plan.Kind = kind;
@@ -50,10 +67,10 @@ RepairPlan Collapse(const TetMesh& mesh, RepairKind kind, Index keep, Index remo
     plan.Source = PointSource::OnEdge(keep, remove, 0.5);
     plan.Position = Lerp(mesh.Point(keep), mesh.Point(remove), 0.5);
   }
+  SortUnique(plan.Cavity);
   plan.Deleted = { remove };
   return plan;
 }
-} // namespace
 
 std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuality& q,
   RepairKind kind, BreakPoint breakPoint, const LockedFaceSet& locked)
@@ -132,7 +149,7 @@ std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuali
           shortest = length;
         }
       }
-      plans.push_back(Collapse(mesh, kind, n[basal], n[apex], false));
+      plans.push_back(PlanEdgeCollapse(mesh, kind, n[basal], n[apex], false));
       break;
     }
     case RepairKind::TypeIV:
@@ -142,14 +159,16 @@ std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuali
       if (!lockedU || !lockedV)
       {
         // a locked node stays where it is and keeps the other
-        plans.push_back(lockedV ? Collapse(mesh, kind, v, u, false)
-                                : Collapse(mesh, kind, u, v, !lockedU));
+        plans.push_back(lockedV ? PlanEdgeCollapse(mesh, kind, v, u, false)
+                                : PlanEdgeCollapse(mesh, kind, u, v, !lockedU));
       }
       break;
     }
     case RepairKind::None:
     case RepairKind::Relocation: // see RelocationPlans
     case RepairKind::Insertion:  // see SplitPlans
+    case RepairKind::SplitLong:  // size control, EdgeSizing.h
+    case RepairKind::CollapseShort:
       break;
   }
   for (RepairPlan& plan : plans)
@@ -194,7 +213,7 @@ std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const Locked
   // toward every node it shares an edge with: one outside the tet keeps a flat
   // tet's base face (on the boundary, say) where it is
   ForEachFreeNode(mesh, t, locked, [&](Index remove, const auto& star, const auto& neighbours) {
-    RepairPlan plan; // Collapse(mesh, TypeIII, keep, remove, false), its star walked once
+    RepairPlan plan; // PlanEdgeCollapse(mesh, TypeIII, keep, remove, false), its star walked once
     plan.Kind = RepairKind::TypeIII;
     plan.Cavity = star;
     plan.Deleted = { remove };
@@ -238,14 +257,10 @@ std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFac
   const Tet& n = mesh.Nodes(t);
   for (int e = 0; e < 6; ++e)
   {
-    const Index a = n[kTetEdges[e][0]], b = n[kTetEdges[e][1]];
-    RepairPlan plan;
-    plan.Kind = RepairKind::Insertion;
-    plan.Moves = true;
-    plan.Position = Lerp(mesh.Point(a), mesh.Point(b), 0.5);
-    if (!locked.IsLockedEdge(EdgeKey(n, e)) && AddRing(mesh, a, b, t, plan.Cavity))
+    RepairPlan plan; // from the midpoint to the best point
+    if (!locked.IsLockedEdge(EdgeKey(n, e)) &&
+      PlanEdgeSplit(mesh, RepairKind::Insertion, n[kTetEdges[e][0]], n[kTetEdges[e][1]], t, plan))
     {
-      SortUnique(plan.Cavity);
       if (PlaceCentre(mesh, plan, objective))
       {
         plans.push_back(std::move(plan));
@@ -455,5 +470,62 @@ std::vector<Index> ApplyRepair(TetMesh& mesh, const RepairPlan& plan, const std:
     mesh.SetPoint(centre, plan.Position);
   }
   return slots;
+}
+std::vector<Index> ApplyTrackedRepair(TetMesh& mesh, const RepairPlan& plan, const std::vector<Index>& cavity,
+  const std::vector<Tet>& tets, const std::vector<Index>& parents, std::vector<std::int64_t>& region,
+  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, Index& centre)
+{
+  std::vector<Index> parentOrigin;
+  for (Index parent : parents)
+  {
+    parentOrigin.push_back(origin[parent]);
+  }
+  const std::int64_t cavityRegion = region.empty() ? 0 : region[cavity.front()];
+  const std::vector<Index> slots = ApplyRepair(mesh, plan, cavity, tets, centre);
+  const Index n = mesh.NumberOfSlots();
+  origin.resize(n);
+  repair.resize(n, 0);
+  if (!region.empty())
+  {
+    region.resize(n);
+  }
+  for (std::size_t i = 0; i < slots.size(); ++i)
+  {
+    origin[slots[i]] = parentOrigin[i];
+    repair[slots[i]] = static_cast<std::uint8_t>(plan.Kind);
+    if (!region.empty())
+    {
+      region[slots[i]] = cavityRegion;
+    }
+  }
+  return slots;
+}
+
+int CountDegenerate(const TetMesh& mesh, const std::vector<Tet>& tets, const RepairPlan* plan,
+  const ClassificationThresholds& thresholds)
+{
+  int degenerate = 0;
+  for (const Tet& n : tets)
+  {
+    Vec3 p[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      const bool centre = plan && plan->Moves && n[k] == plan->Centre;
+      p[k] = centre ? plan->Position : mesh.Point(n[k]);
+    }
+    const int type = Classify(ComputeTetQuality(p), Orient3D(p[0], p[1], p[2], p[3]), thresholds);
+    degenerate += type >= TypeI && type <= TypeIV;
+  }
+  return degenerate;
+}
+
+int CountDegenerate(const TetMesh& mesh, const std::vector<Index>& slots, const ClassificationThresholds& thresholds)
+{
+  std::vector<Tet> tets;
+  for (Index s : slots)
+  {
+    tets.push_back(mesh.Nodes(s));
+  }
+  return CountDegenerate(mesh, tets, nullptr, thresholds);
 }
 } // namespace localremesh

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "CavityStar.h"
+#include "DegenerateClassification.h"
 #include "MeshLocks.h"
 #include "PointSource.h"
 #include "QualityObjective.h"
@@ -26,7 +27,10 @@ enum class RepairKind : int
   TypeIII = 3, ///< collapse the shortest apex edge toward the basal node
   TypeIV = 4,  ///< collapse the shortest edge, the node left at its midpoint
   Relocation = 5, ///< beyond the paper: a free node of the tet moves, its connectivity kept
-  Insertion = 6   ///< beyond the paper: an edge of the tet split at the best point near it
+  Insertion = 6,  ///< beyond the paper: an edge of the tet split at the best point near it
+  // (7 is kReconnected, DegenerateRemoval.h: tets made by a reconnection pass)
+  SplitLong = 8,     ///< size control (Local Remesh): a long edge split at its midpoint (Fig. 4)
+  CollapseShort = 9  ///< size control: a short edge collapsed toward its kept end (Fig. 5)
 };
 
 /// Where Type I breaks the diagonals: their midpoints (the paper's finding) or
@@ -50,6 +54,15 @@ struct RepairPlan
   PointSource Source; ///< of a new or moved centre's point data
   std::vector<Index> Deleted; ///< nodes the repair removes
 };
+
+/// The paper's building blocks (§2.2, Figs. 4 and 5), as plans of `kind`.
+/// Edge split: a new node at the midpoint of (a, b), joined to the faces of the
+/// tets around the edge (seed: a live tet with both); false when those tets do
+/// not close around the edge (an edge on the mesh boundary).
+bool PlanEdgeSplit(const TetMesh& mesh, RepairKind kind, Index a, Index b, Index seed, RepairPlan& plan);
+/// Edge collapse: node `remove` merges into `keep`, which stays where it is
+/// (toMidpoint: which moves to the edge's midpoint).
+RepairPlan PlanEdgeCollapse(const TetMesh& mesh, RepairKind kind, Index keep, Index remove, bool toMidpoint);
 
 /// The plans of `kind` for tet t (q: its quality): two for Type I (the node
 /// ends on either diagonal), one otherwise; none where the kind does not apply
@@ -123,4 +136,19 @@ RepairComparison CompareRepairs(const TetMesh& mesh, Index t, const TetQuality& 
 /// `centre` gets the centre's id (the new node's, when it makes one).
 std::vector<Index> ApplyRepair(TetMesh& mesh, const RepairPlan& plan, const std::vector<Index>& cavity,
   const std::vector<Tet>& tets, Index& centre);
+
+/// ApplyRepair, and the per-slot arrays of the new tets: `origin` (the input
+/// tet a slot inherits cell data from) from `parents` (a cavity slot per new
+/// tet), `region` (when not empty) the cavity's, `repair` the plan's Kind.
+std::vector<Index> ApplyTrackedRepair(TetMesh& mesh, const RepairPlan& plan, const std::vector<Index>& cavity,
+  const std::vector<Tet>& tets, const std::vector<Index>& parents, std::vector<std::int64_t>& region,
+  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, Index& centre);
+
+/// How many of `tets` are degenerate (Type I-IV) by `thresholds`; with a plan
+/// whose centre moves, at the centre's planned position (for new tets, kNewNode
+/// being the plan's centre).
+int CountDegenerate(const TetMesh& mesh, const std::vector<Tet>& tets, const RepairPlan* plan,
+  const ClassificationThresholds& thresholds);
+/// The same for live tet slots as they are.
+int CountDegenerate(const TetMesh& mesh, const std::vector<Index>& slots, const ClassificationThresholds& thresholds);
 } // namespace localremesh

@@ -27,6 +27,13 @@ struct PointSource
   }
 };
 
+/// What happened to a node: the event log replays on point data in order.
+struct PointEvent
+{
+  Index Node;         ///< a new node, or one that moved
+  PointSource Source; ///< its data from these nodes as they were then
+};
+
 /// x in tet n of the mesh by its barycentric coordinates (any below zero, from
 /// round-off, clamped to zero and the rest scaled to sum to one).
 PointSource InTet(const TetMesh& mesh, const Tet& n, const Vec3& x);

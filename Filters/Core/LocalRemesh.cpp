@@ -1,0 +1,201 @@
+#include "LocalRemesh.h"
+
+#include "Predicates.h"
+#include "QualityObjective.h"
+#include "Size/TargetSize.h"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+
+namespace localremesh
+{
+MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective,
+  const ClassificationThresholds& thresholds, const ParallelForFunction& parallelFor)
+{
+  const Index n = mesh.NumberOfSlots();
+  std::vector<std::int8_t> type(n, NotATet);
+  std::vector<char> interior(n, 0);
+  std::vector<double> objectiveValue(n, 2.0), dihedral(n, 180.0);
+  std::vector<char> low(n, 0);
+  const auto body = [&](std::int64_t begin, std::int64_t end) {
+    for (Index t = Index(begin); t < Index(end); ++t)
+    {
+      if (!mesh.IsAlive(t))
+      {
+        continue;
+      }
+      Vec3 p[4];
+      mesh.GetTetPoints(t, p);
+      const TetQuality q = ComputeTetQuality(p);
+      type[t] = std::int8_t(Classify(q, Orient3D(p[0], p[1], p[2], p[3]), thresholds));
+      objectiveValue[t] = TetObjective(objective, p[0], p[1], p[2], p[3]);
+      dihedral[t] = q.MinDihedral;
+      const Tet& nodes = mesh.Nodes(t);
+      interior[t] = std::any_of(nodes.begin(), nodes.end(), [&](Index v) { return !locked.IsLockedPoint(v); });
+      low[t] = q.EAS < thresholds.EAS;
+    }
+  };
+  parallelFor ? parallelFor(n, body) : body(0, n);
+  MeshSummary s;
+  s.MinObjective = 2.0;
+  s.MinDihedral = 180.0;
+  for (Index t = 0; t < n; ++t)
+  {
+    if (!mesh.IsAlive(t))
+    {
+      continue;
+    }
+    ++s.Types[type[t] + 1];
+    s.MinObjective = std::min(s.MinObjective, objectiveValue[t]);
+    s.MinDihedral = std::min(s.MinDihedral, dihedral[t]);
+    s.LowQualityInterior += low[t] && interior[t];
+    s.DegenerateInterior += interior[t] && type[t] >= TypeI && type[t] <= TypeIV;
+  }
+  return s;
+}
+
+namespace
+{
+double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::int64_t Changes(const ReconnectionReport& r)
+{
+  return std::accumulate(r.EdgeRemovals.begin(), r.EdgeRemovals.end(), std::int64_t(0)) +
+    std::accumulate(r.FaceRemovals.begin(), r.FaceRemovals.end(), std::int64_t(0));
+}
+
+// The nodes of every tet that is not as it was in `before` (slot by slot).
+std::vector<char> ChangedNodes(const TetMesh& mesh, const std::vector<Tet>& before, const std::vector<char>& aliveBefore)
+{
+  std::vector<char> changed(mesh.NumberOfPoints(), 0);
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    const bool same = t < Index(before.size()) && aliveBefore[t] && before[t] == mesh.Nodes(t);
+    if (mesh.IsAlive(t) && !same)
+    {
+      for (Index v : mesh.Nodes(t))
+      {
+        changed[v] = 1;
+      }
+    }
+  }
+  return changed;
+}
+} // namespace
+
+LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& region, const FaceSet& nonTetFaces,
+  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
+  const LocalRemeshOptions& options)
+{
+  LocalRemeshReport report;
+  const LockedFaceSet locked(mesh, ComputeLocks(mesh, region, nonTetFaces));
+  const ClassificationThresholds& thresholds = options.Removal.Thresholds;
+  const ParallelForFunction& parallelFor = options.Reconnection.ParallelFor;
+  report.Before = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor);
+  repair.resize(mesh.NumberOfSlots(), 0);
+  size.resize(mesh.NumberOfPoints(), 0.0);
+
+  auto progress = [&](double fraction) {
+    if (options.Progress && !options.Progress(fraction))
+    {
+      report.Aborted = true;
+    }
+    return !report.Aborted;
+  };
+  auto reconnect = [&](std::function<bool(Index)> lookAt, double from, double to) {
+    const auto start = std::chrono::steady_clock::now();
+    ReconnectionOptions r = options.Reconnection;
+    r.LookAt = std::move(lookAt);
+    r.Progress = [&](double f) { return progress(from + f * (to - from)); };
+    r.TetCreated = [&](Index s) {
+      repair.resize(mesh.NumberOfSlots(), 0);
+      repair[s] = kReconnected;
+    };
+    const ReconnectionReport rr = Reconnect(mesh, locked, region, origin, r);
+    report.ReconnectSeconds += SecondsSince(start);
+    report.Aborted = report.Aborted || rr.Aborted;
+    const std::int64_t changes = Changes(rr);
+    report.Reconnections += changes;
+    return changes;
+  };
+
+  // The whole mesh once (the first stage of the workflow), then only where
+  // the other stages changed it: the rest counts as reconnected.
+  reconnect(nullptr, 0.0, 0.3);
+  const int iterations = std::max(options.MaxIterations, 1);
+  for (int it = 0; it < iterations && !report.Aborted; ++it)
+  {
+    const double from = 0.3 + 0.7 * it / iterations, span = 0.7 / iterations;
+    std::vector<Tet> before(mesh.NumberOfSlots());
+    std::vector<char> aliveBefore(mesh.NumberOfSlots());
+    for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+    {
+      before[t] = mesh.Nodes(t);
+      aliveBefore[t] = mesh.IsAlive(t);
+    }
+
+    auto start = std::chrono::steady_clock::now();
+    DegenerateRemovalOptions removal = options.Removal;
+    removal.Reconnection.ParallelFor = parallelFor;
+    removal.Progress = [&](double f) { return progress(from + 0.6 * span * f); };
+    const DegenerateRemovalReport rem =
+      RemoveDegenerateTets(mesh, region, nonTetFaces, origin, repair, removal);
+    report.RemoveSeconds += SecondsSince(start);
+    report.Aborted = report.Aborted || rem.Aborted;
+    if (it == 0)
+    {
+      report.Found = rem.Found;
+    }
+    for (int k = 0; k < 5; ++k)
+    {
+      report.Repaired[k] += rem.Repaired[k];
+    }
+    for (std::size_t k = 0; k < rem.RepairsMade.size(); ++k)
+    {
+      report.RepairsMade[k] += rem.RepairsMade[k];
+    }
+    report.Left = rem.Left;
+    report.LeftBecause = rem.LeftBecause;
+    report.Reconnections += rem.Reconnections;
+    const std::size_t firstEvent = report.Events.size();
+    report.Events.insert(report.Events.end(), rem.Events.begin(), rem.Events.end());
+    report.DeletedNodes.insert(report.DeletedNodes.end(), rem.DeletedNodes.begin(), rem.DeletedNodes.end());
+    ReplayEvents(size, mesh.NumberOfPoints(), report.Events, firstEvent);
+    std::int64_t changes = std::accumulate(rem.Repaired.begin(), rem.Repaired.end(), std::int64_t(0)) + rem.Reconnections;
+
+    if (options.KeepSize && !report.Aborted)
+    {
+      start = std::chrono::steady_clock::now();
+      SizeOptions sizing = options.Size;
+      sizing.Quality = options.Removal.Quality;
+      sizing.Thresholds = thresholds;
+      const SizeReport s = AdaptSize(
+        mesh, locked, region, origin, repair, size, report.Events, report.DeletedNodes, sizing);
+      report.SizeSeconds += SecondsSince(start);
+      report.Size.Splits += s.Splits;
+      report.Size.Collapses += s.Collapses;
+      report.Size.LongLeft = s.LongLeft;
+      report.Size.ShortLeft = s.ShortLeft;
+      changes += s.Splits + s.Collapses;
+    }
+    report.Iterations = it + 1;
+    if (changes == 0 || report.Aborted)
+    {
+      break;
+    }
+    const std::vector<char> changed = ChangedNodes(mesh, before, aliveBefore);
+    reconnect(
+      [&](Index s) {
+        const Tet& n = mesh.Nodes(s);
+        return std::any_of(n.begin(), n.end(), [&](Index v) { return changed[v] != 0; });
+      },
+      from + 0.6 * span, from + span);
+  }
+  report.After = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor);
+  return report;
+}
+} // namespace localremesh

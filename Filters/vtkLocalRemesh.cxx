@@ -1,0 +1,257 @@
+#include "vtkLocalRemesh.h"
+
+#include "vtkLocalRemeshConversion.h"
+#include "vtkLocalRemeshFieldData.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
+#include "vtkPointData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include "LocalRemesh.h"
+#include "Size/TargetSize.h"
+
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+vtkStandardNewMacro(vtkLocalRemesh);
+
+using vtkLocalRemeshFieldData::AddTuple;
+
+// Defaults from the core's options: one source for each.
+vtkLocalRemesh::vtkLocalRemesh()
+{
+  const localremesh::LocalRemeshOptions o;
+  this->Objective = int(o.Reconnection.Quality);
+  this->Sweep = o.Reconnection.ThresholdSweep;
+  this->MaxRingSize = o.Reconnection.MaxRingSize;
+  this->MultiFaceRemoval = o.Reconnection.MultiFaceRemoval;
+  this->MinimumImprovement = o.Reconnection.MinimumImprovement;
+  const localremesh::ClassificationThresholds& t = o.Removal.Thresholds;
+  this->SEThreshold = t.SE;
+  this->NEThreshold = t.NE;
+  this->EASThreshold = t.EAS;
+  this->EEThreshold = t.EE;
+  this->TypeIBreakPoint = int(o.Removal.TypeIBreakPoint);
+  this->TryAllRepairs = o.Removal.TryAllRepairs;
+  this->MaxPasses = o.Removal.MaxPasses;
+  this->ReconnectBetweenPasses = o.Removal.ReconnectBetweenPasses;
+  this->ReconnectEachRepair = o.Removal.ReconnectEachRepair;
+  this->KeepSize = o.KeepSize;
+  this->SplitAbove = o.Size.SplitAbove;
+  this->CollapseBelow = o.Size.CollapseBelow;
+  this->MaxIterations = o.MaxIterations;
+}
+
+void vtkLocalRemesh::AddSweepThreshold(double value)
+{
+  this->Sweep.push_back(value);
+  this->Modified();
+}
+
+void vtkLocalRemesh::ClearSweepThresholds()
+{
+  if (!this->Sweep.empty())
+  {
+    this->Sweep.clear();
+    this->Modified();
+  }
+}
+
+namespace
+{
+bool IsNone(const std::string& name)
+{
+  return name.empty() || name == "(none)";
+}
+
+// The target edge length of every input node: the named point array (one
+// component, finite and positive at every node of a tet), or the input's own.
+bool TargetSizes(vtkUnstructuredGrid* input, const std::string& name, const localremesh::TetMesh& mesh,
+  std::vector<double>& size, std::string& error)
+{
+  if (IsNone(name))
+  {
+    size = localremesh::MeshEdgeLengths(mesh);
+    return true;
+  }
+  vtkDataArray* array = input->GetPointData()->GetArray(name.c_str());
+  if (!array || array->GetNumberOfComponents() != 1)
+  {
+    error = "SizeArray '" + name + "' is not a one-component point array of the input";
+    return false;
+  }
+  size.resize(mesh.NumberOfPoints());
+  for (localremesh::Index v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    size[v] = array->GetComponent(v, 0);
+    if (mesh.IncidentTet(v) != localremesh::kNoIndex && !(std::isfinite(size[v]) && size[v] > 0.0))
+    {
+      error = "SizeArray '" + name + "' has a value that is not a positive number at point " + std::to_string(v) +
+        ": every node of a tet needs a target edge length";
+      return false;
+    }
+  }
+  return true;
+}
+
+void AddTypeCounts(vtkFieldData* fd, const char* name, const localremesh::MeshSummary& s, vtkIdType nonTets)
+{
+  std::vector<double> values(s.Types.begin(), s.Types.end());
+  values[0] = double(nonTets);
+  AddTuple(fd, name, { "NotATet", "Fine", "TypeI", "TypeII", "TypeIII", "TypeIV", "Inverted" }, values);
+}
+
+std::int64_t Degenerate(const localremesh::MeshSummary& s)
+{
+  return s.Types[localremesh::TypeI + 1] + s.Types[localremesh::TypeII + 1] + s.Types[localremesh::TypeIII + 1] +
+    s.Types[localremesh::TypeIV + 1];
+}
+}
+
+int vtkLocalRemesh::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  const auto start = std::chrono::steady_clock::now();
+  if (input->GetNumberOfCells() == 0)
+  {
+    output->ShallowCopy(input);
+    return 1;
+  }
+  if (this->SplitAbove < 2.0 * this->CollapseBelow)
+  {
+    vtkErrorMacro(<< "SplitAbove (" << this->SplitAbove << ") must be at least twice CollapseBelow ("
+                  << this->CollapseBelow << "): otherwise the halves of a split edge are collapsed again");
+    return 0;
+  }
+  vtkLocalRemeshConversion::TetMeshInput in;
+  std::string error;
+  std::vector<double> size;
+  if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error) ||
+    !TargetSizes(input, this->SizeArray, in.Mesh, size, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  std::vector<localremesh::Index> origin(in.Mesh.NumberOfSlots());
+  std::iota(origin.begin(), origin.end(), 0);
+  std::vector<std::uint8_t> repair;
+
+  localremesh::LocalRemeshOptions options;
+  options.Reconnection.Quality = static_cast<localremesh::Objective>(this->Objective);
+  options.Reconnection.MaxRingSize = this->MaxRingSize;
+  options.Reconnection.MultiFaceRemoval = this->MultiFaceRemoval;
+  options.Reconnection.ThresholdSweep = this->Sweep;
+  options.Reconnection.MinimumImprovement = this->MinimumImprovement;
+  options.Reconnection.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
+  options.Removal.Thresholds = { this->SEThreshold, this->NEThreshold, this->EASThreshold, this->EEThreshold };
+  options.Removal.Quality = options.Reconnection.Quality;
+  options.Removal.TypeIBreakPoint = static_cast<localremesh::BreakPoint>(this->TypeIBreakPoint);
+  options.Removal.TryAllRepairs = this->TryAllRepairs;
+  options.Removal.MaxPasses = this->MaxPasses;
+  options.Removal.ReconnectBetweenPasses = this->ReconnectBetweenPasses;
+  options.Removal.ReconnectEachRepair = this->ReconnectEachRepair;
+  options.Removal.Reconnection = options.Reconnection; // between passes: the same reconnection
+  options.KeepSize = this->KeepSize;
+  options.Size.SplitAbove = this->SplitAbove;
+  options.Size.CollapseBelow = this->CollapseBelow;
+  options.MaxIterations = this->MaxIterations;
+  options.Progress = vtkLocalRemeshConversion::ProgressCallback(this);
+  const localremesh::LocalRemeshReport report =
+    localremesh::RunLocalRemesh(in.Mesh, in.Regions, in.NonTetFaces, origin, repair, size, options);
+
+  std::vector<localremesh::Index> coreNodes;
+  const vtkLocalRemeshConversion::NodeChanges nodes = vtkLocalRemeshConversion::WriteEditedMesh(
+    input, in, origin, repair, report.Events, report.DeletedNodes, output, &coreNodes);
+  vtkNew<vtkDoubleArray> target;
+  target->SetName("TargetSize");
+  target->SetNumberOfValues(static_cast<vtkIdType>(coreNodes.size()));
+  for (std::size_t i = 0; i < coreNodes.size(); ++i)
+  {
+    target->SetValue(static_cast<vtkIdType>(i), size[coreNodes[i]]);
+  }
+  output->GetPointData()->RemoveArray("TargetSize"); // the input's, carried: ours replaces it
+  output->GetPointData()->AddArray(target);
+
+  vtkFieldData* fd = output->GetFieldData();
+  const vtkIdType nonTets = input->GetNumberOfCells() - static_cast<vtkIdType>(in.CellOfTet.size());
+  AddTypeCounts(fd, "DegenerateTypeCountsBefore", report.Before, nonTets);
+  AddTypeCounts(fd, "DegenerateTypeCountsAfter", report.After, nonTets);
+  AddTuple(fd, "ObjectiveMinimum", { "Before", "After" }, { report.Before.MinObjective, report.After.MinObjective });
+  AddTuple(fd, "MinDihedralAngle", { "Before", "After" }, { report.Before.MinDihedral, report.After.MinDihedral });
+  AddTuple(fd, "LowQualityInterior", { "Before", "After" },
+    { double(report.Before.LowQualityInterior), double(report.After.LowQualityInterior) });
+  AddTuple(fd, "DegenerateInterior", { "Before", "After" },
+    { double(report.Before.DegenerateInterior), double(report.After.DegenerateInterior) });
+  const std::string left = vtkLocalRemeshFieldData::AddRemovalCounts(
+    fd, report.Found, report.Repaired, report.Left, report.LeftBecause, report.RepairsMade);
+  AddTuple(fd, "NodeChanges", { "Moved", "Created", "Deleted" },
+    { double(nodes.Moved), double(nodes.Created), double(nodes.Deleted) });
+  AddTuple(fd, "LargestNodeDisplacement", { "Distance" }, { nodes.LargestDisplacement });
+  AddTuple(fd, "SizeChanges", { "Splits", "Collapses", "LongLeft", "ShortLeft" },
+    { double(report.Size.Splits), double(report.Size.Collapses), double(report.Size.LongLeft),
+      double(report.Size.ShortLeft) });
+  AddTuple(fd, "LocalRemeshIterations", { "Iterations", "Reconnections" },
+    { double(report.Iterations), double(report.Reconnections) });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  AddTuple(fd, "StageSeconds", { "Reconnect", "Remove", "Size", "Total" },
+    { report.ReconnectSeconds, report.RemoveSeconds, report.SizeSeconds, seconds });
+
+  std::ostringstream summary;
+  summary << "Local Remesh: degenerate tets " << Degenerate(report.Before) << " -> " << Degenerate(report.After)
+          << " (with an interior node: " << report.Before.DegenerateInterior << " -> "
+          << report.After.DegenerateInterior << "), inverted " << report.Before.Types[localremesh::Inverted + 1]
+          << " -> " << report.After.Types[localremesh::Inverted + 1] << ", min dihedral angle "
+          << report.Before.MinDihedral << " -> " << report.After.MinDihedral << " deg; nodes moved / created / deleted "
+          << nodes.Moved << " / " << nodes.Created << " / " << nodes.Deleted << "; " << report.Size.Splits
+          << " long edges split, " << report.Size.Collapses << " short collapsed; " << report.Iterations
+          << " iteration(s), " << seconds << " s (reconnect " << report.ReconnectSeconds << ", remove "
+          << report.RemoveSeconds << ", size " << report.SizeSeconds << ")\n";
+  vtkOutputWindowDisplayText(summary.str().c_str());
+  if (!left.empty())
+  {
+    vtkWarningMacro(<< left);
+  }
+  if (report.Aborted)
+  {
+    vtkWarningMacro("Local Remesh aborted; the output has the changes made until then.");
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkLocalRemesh::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Objective: " << this->Objective << "\n";
+  os << indent << "SweepThresholds:";
+  for (double t : this->Sweep)
+  {
+    os << " " << t;
+  }
+  os << "\n" << indent << "MaxRingSize: " << this->MaxRingSize << "\n";
+  os << indent << "MultiFaceRemoval: " << this->MultiFaceRemoval << "\n";
+  os << indent << "MinimumImprovement: " << this->MinimumImprovement << "\n";
+  os << indent << "Thresholds SE/NE/EAS/EE: " << this->SEThreshold << " " << this->NEThreshold << " "
+     << this->EASThreshold << " " << this->EEThreshold << "\n";
+  os << indent << "TypeIBreakPoint: " << this->TypeIBreakPoint << "\n";
+  os << indent << "TryAllRepairs: " << this->TryAllRepairs << "\n";
+  os << indent << "MaxPasses: " << this->MaxPasses << "\n";
+  os << indent << "ReconnectBetweenPasses: " << this->ReconnectBetweenPasses << "\n";
+  os << indent << "ReconnectEachRepair: " << this->ReconnectEachRepair << "\n";
+  os << indent << "KeepSize: " << this->KeepSize << "\n";
+  os << indent << "SizeArray: " << this->SizeArray << "\n";
+  os << indent << "SplitAbove: " << this->SplitAbove << "\n";
+  os << indent << "CollapseBelow: " << this->CollapseBelow << "\n";
+  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "RegionArray: " << this->RegionArray << "\n";
+}

@@ -1,0 +1,126 @@
+/**
+ * @class vtkLocalRemesh
+ * @brief The whole local remeshing workflow (Moyle & Ventikos §3.1, Fig. 11), iterated.
+ *
+ * Reconnects the whole mesh (as vtkReconnectDPFlips), then repeats, while
+ * anything changes: remove the degenerate tets (as vtkRemoveDegenerateTets),
+ * keep the mesh size (split edges longer than SplitAbove times their target
+ * length, Fig. 4, and collapse edges shorter than CollapseBelow times it toward
+ * one end, Fig. 5, under the rules of every repair), and reconnect where those
+ * changed the mesh. The stages share one core mesh, adjacency and set of locks.
+ *
+ * The target edge length per node comes from SizeArray, or, without one, from
+ * the input (mean length of the edges at each node); it is written as the
+ * point array TargetSize, so the next step of a loop passes it back as
+ * SizeArray and the mesh keeps the size it was made with.
+ *
+ * Output as vtkRemoveDegenerateTets (kept nodes bit for bit in input order,
+ * then new ones; NodeOrigin, OriginalPointId, RepairType: 1-7 as there, 8 a long
+ * edge split, 9 a short edge collapsed), plus TargetSize; field data sums up
+ * before and after (counts per type, minimum quality, node changes, seconds per
+ * stage), also shown in ParaView's output messages.
+ */
+#ifndef vtkLocalRemesh_h
+#define vtkLocalRemesh_h
+
+#include "LocalRemeshFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+#include <string>
+#include <vector>
+
+class LOCALREMESHFILTERS_EXPORT vtkLocalRemesh : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkLocalRemesh* New();
+  vtkTypeMacro(vtkLocalRemesh, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Reconnection (vtkReconnectDPFlips' properties). Objective is also what
+  /// the repairs and size changes must not lower.
+  vtkSetClampMacro(Objective, int, 0, 3);
+  vtkGetMacro(Objective, int);
+  void AddSweepThreshold(double value);
+  void ClearSweepThresholds();
+  vtkSetClampMacro(MaxRingSize, int, 3, 20);
+  vtkGetMacro(MaxRingSize, int);
+  vtkSetMacro(MultiFaceRemoval, bool);
+  vtkGetMacro(MultiFaceRemoval, bool);
+  vtkSetClampMacro(MinimumImprovement, double, 0.0, 1.0);
+  vtkGetMacro(MinimumImprovement, double);
+  ///@}
+
+  ///@{
+  /// Degenerate removal (vtkRemoveDegenerateTets' properties).
+  vtkSetClampMacro(SEThreshold, double, 0.0, 10.0);
+  vtkGetMacro(SEThreshold, double);
+  vtkSetClampMacro(NEThreshold, double, 0.0, 10.0);
+  vtkGetMacro(NEThreshold, double);
+  vtkSetClampMacro(EASThreshold, double, 0.0, 1.0);
+  vtkGetMacro(EASThreshold, double);
+  vtkSetClampMacro(EEThreshold, double, 0.0, 10.0);
+  vtkGetMacro(EEThreshold, double);
+  vtkSetClampMacro(TypeIBreakPoint, int, 0, 1);
+  vtkGetMacro(TypeIBreakPoint, int);
+  vtkSetMacro(TryAllRepairs, bool);
+  vtkGetMacro(TryAllRepairs, bool);
+  vtkSetClampMacro(MaxPasses, int, 1, 1000);
+  vtkGetMacro(MaxPasses, int);
+  vtkSetMacro(ReconnectBetweenPasses, bool);
+  vtkGetMacro(ReconnectBetweenPasses, bool);
+  vtkSetMacro(ReconnectEachRepair, bool);
+  vtkGetMacro(ReconnectEachRepair, bool);
+  ///@}
+
+  ///@{
+  /// Size control: on/off, the point array of target edge lengths (empty or
+  /// "(none)": computed from the input), and the band outside which edges are
+  /// split or collapsed (multiples of the target; SplitAbove must be at least
+  /// twice CollapseBelow, so that the halves of a split edge are not collapsed).
+  vtkSetMacro(KeepSize, bool);
+  vtkGetMacro(KeepSize, bool);
+  vtkSetStdStringFromCharMacro(SizeArray);
+  vtkGetCharFromStdStringMacro(SizeArray);
+  vtkSetClampMacro(SplitAbove, double, 1.0, 100.0);
+  vtkGetMacro(SplitAbove, double);
+  vtkSetClampMacro(CollapseBelow, double, 0.0, 1.0);
+  vtkGetMacro(CollapseBelow, double);
+  ///@}
+
+  /// Most rounds of remove, size, reconnect.
+  vtkSetClampMacro(MaxIterations, int, 1, 100);
+  vtkGetMacro(MaxIterations, int);
+
+  /// Cell array whose value changes across region interfaces; empty or "(none)" for none.
+  vtkSetStdStringFromCharMacro(RegionArray);
+  vtkGetCharFromStdStringMacro(RegionArray);
+
+protected:
+  vtkLocalRemesh();
+  ~vtkLocalRemesh() override = default;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Objective;
+  std::vector<double> Sweep;
+  int MaxRingSize;
+  bool MultiFaceRemoval;
+  double MinimumImprovement;
+  double SEThreshold, NEThreshold, EASThreshold, EEThreshold;
+  int TypeIBreakPoint;
+  bool TryAllRepairs;
+  int MaxPasses;
+  bool ReconnectBetweenPasses;
+  bool ReconnectEachRepair;
+  bool KeepSize;
+  std::string SizeArray;
+  double SplitAbove, CollapseBelow;
+  int MaxIterations;
+  std::string RegionArray;
+
+private:
+  vtkLocalRemesh(const vtkLocalRemesh&) = delete;
+  void operator=(const vtkLocalRemesh&) = delete;
+};
+
+#endif

@@ -1,0 +1,184 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="LocalRemesh" class="vtkLocalRemesh" label="Local Remesh">
+      <Documentation
+        long_help="The whole local remeshing workflow of Moyle and Ventikos (section 3.1, Fig. 11), iterated: reconnection, degenerate removal and size control in one pass over a shared mesh."
+        short_help="Reconnect, remove degenerate tets and keep the mesh size, iterated.">
+        Reconnects the whole mesh (as Reconnect (DP Flips)), then repeats while anything changes:
+        removes the degenerate tets (as Remove Degenerate Tets), keeps the mesh size (edges longer
+        than SplitAbove times their target length are split at their midpoint, Fig. 4; edges shorter
+        than CollapseBelow times it are collapsed toward one end, Fig. 5), and reconnects where those
+        changed the mesh. Every change follows the same rules: boundary faces, region interfaces and
+        faces next to non-tet cells never change, nor do their nodes; every new tet is positive by an
+        exact test; the minimum quality of the tets a change replaces does not drop; no change leaves
+        more degenerate tets than it removes. The target edge length per node comes from SizeArray,
+        or, without one, from the input mesh (the mean length of the edges at each node), and is
+        written as the point array TargetSize: pass it back as SizeArray at the next step of a loop,
+        and the mesh keeps the size it was made with. Kept nodes stay bit for bit, in input order,
+        then the new ones; point data of new and moved nodes is interpolated along their edge (or in
+        the tet that contained them), new cells inherit from the cell they replace. Adds NodeOrigin,
+        OriginalPointId, TargetSize and RepairType (1-7 as Remove Degenerate Tets, 8 a long edge
+        split, 9 a short edge collapsed); field data: counts per type before and after, minimum
+        quality, node changes, size changes, seconds per stage (also in the output messages).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid" />
+        </DataTypeDomain>
+        <InputArrayDomain name="cell_arrays" attribute_type="cell" number_of_components="1" optional="1" />
+        <InputArrayDomain name="point_arrays" attribute_type="point" number_of_components="1" optional="1" />
+        <Documentation>The tetrahedral mesh (other cells pass through and lock their faces).</Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="Objective" command="SetObjective" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="EAS" />
+          <Entry value="1" text="SF" />
+          <Entry value="2" text="NSR" />
+          <Entry value="3" text="Min sine of dihedral angles" />
+        </EnumerationDomain>
+        <Documentation>The quality every change must raise (reconnections, repairs) or keep (size changes)
+          over the tets it replaces: equi-angle skewness with dihedral angles (Eq. 4, the paper's choice),
+          shape factor (Eq. 1), normalised shape ratio (Eq. 2), or the smallest sine of the dihedral angles.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ThresholdSweep" command="AddSweepThreshold" clean_command="ClearSweepThresholds"
+        repeat_command="1" number_of_elements_per_command="1" use_index="0"
+        number_of_elements="4" default_values="0.1 0.2 0.3 0.4">
+        <Documentation>Rising thresholds of the reconnection sweep (section 3.1): only tets whose Objective
+          is below the current threshold are inspected, until nothing improves; then the next.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxRingSize" command="SetMaxRingSize" number_of_elements="1" default_values="8">
+        <IntRangeDomain name="range" min="3" max="20" />
+        <Documentation>Largest number of tets around an edge that edge removal tries (the paper: up to 8).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MultiFaceRemoval" command="SetMultiFaceRemoval" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Also use Shewchuk's multi-face removal (2-3 flips and beyond). Off: edge removal only,
+          as in the paper.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MinimumImprovement" command="SetMinimumImprovement" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>A reconnection must raise the local minimum quality by more than this (section 3.1
+          discusses 0.2).</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Reconnection">
+        <Property name="Objective" />
+        <Property name="ThresholdSweep" />
+        <Property name="MaxRingSize" />
+        <Property name="MultiFaceRemoval" />
+        <Property name="MinimumImprovement" />
+      </PropertyGroup>
+
+      <DoubleVectorProperty name="SEThreshold" command="SetSEThreshold" number_of_elements="1" default_values="0.2">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Type IV: shortest edge below this fraction of the mean edge (section 3.2: 0.2).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="NEThreshold" command="SetNEThreshold" number_of_elements="1" default_values="0.21">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Type II: node-to-edge distance (Eq. 6) below this fraction of the mean edge (0.21).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EASThreshold" command="SetEASThreshold" number_of_elements="1" default_values="0.2">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Only tets with EAS below this are degenerate; Type III: "NF real" (0.2).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EEThreshold" command="SetEEThreshold" number_of_elements="1" default_values="0.18">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Type I: crossing diagonals closer than this fraction of the mean edge (Eq. 5) (0.18).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="TypeIBreakPoint" command="SetTypeIBreakPoint" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Midpoint" />
+          <Entry value="1" text="Nearest" />
+        </EnumerationDomain>
+        <Documentation>Where Type I breaks the crossing diagonals: midpoints (the paper's finding) or the
+          points nearest each other.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TryAllRepairs" command="SetTryAllRepairs" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Try every repair on each degenerate tet and make the best. Off: the type's own
+          repair, then the others (I, II, IV, III) until one is made.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxPasses" command="SetMaxPasses" number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="1" max="100" />
+        <Documentation>Most classify-and-repair passes of each removal.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ReconnectBetweenPasses" command="SetReconnectBetweenPasses" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Reconnect around each removal pass's repairs before the next pass.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ReconnectEachRepair" command="SetReconnectEachRepair" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>When no repair of a tet raises the minimum quality alone, try the repairs together with
+          the reconnection of their neighbourhood (beyond the paper).</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Degenerate removal">
+        <Property name="SEThreshold" />
+        <Property name="NEThreshold" />
+        <Property name="EASThreshold" />
+        <Property name="EEThreshold" />
+        <Property name="TypeIBreakPoint" />
+        <Property name="TryAllRepairs" />
+        <Property name="MaxPasses" />
+        <Property name="ReconnectBetweenPasses" />
+        <Property name="ReconnectEachRepair" />
+      </PropertyGroup>
+
+      <IntVectorProperty name="KeepSize" command="SetKeepSize" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Split long and collapse short edges against the target edge length, so that over the
+          steps of a loop the mesh neither coarsens (collapses remove nodes) nor stretches.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="SizeArray" command="SetSizeArray" number_of_elements="1" default_values="(none)">
+        <ArrayListDomain name="array_list" input_domain_name="point_arrays" none_string="(none)">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Point array of target edge lengths (TargetSize of the previous step). (none): computed
+          from the input mesh, the mean length of the edges at each node.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="SplitAbove" command="SetSplitAbove" number_of_elements="1" default_values="1.5">
+        <DoubleRangeDomain name="range" min="1" max="10" />
+        <Documentation>Split an edge longer than this multiple of its target length (the mean of its ends'
+          targets), at its midpoint. At least twice CollapseBelow.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CollapseBelow" command="SetCollapseBelow" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Collapse an edge shorter than this multiple of its target length toward one of its ends,
+          which stays where it is (a locked end always stays).</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Mesh size">
+        <Property name="KeepSize" />
+        <Property name="SizeArray" />
+        <Property name="SplitAbove" />
+        <Property name="CollapseBelow" />
+      </PropertyGroup>
+
+      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="5">
+        <IntRangeDomain name="range" min="1" max="20" />
+        <Documentation>Most rounds of removal, size control and reconnection after the first reconnection;
+          the rounds stop as soon as one changes nothing.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="RegionArray" command="SetRegionArray" number_of_elements="1" default_values="(none)">
+        <ArrayListDomain name="array_list" input_domain_name="cell_arrays" none_string="(none)">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Cell array of region or material ids: faces between cells of different value are
+          interfaces and never change, nor do their nodes. (none): no interfaces.</Documentation>
+      </StringVectorProperty>
+      <PropertyGroup label="Loop and regions">
+        <Property name="MaxIterations" />
+        <Property name="RegionArray" />
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Local Remeshing" icon=":/LocalRemeshIcons/LocalRemesh.svg" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
