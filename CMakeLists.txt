@@ -36,6 +36,7 @@ paraview_plugin_build(
   LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
   PLUGINS ${plugins})
 
+add_subdirectory(scripts)  # bin/localremesh, the batch command
 if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()
