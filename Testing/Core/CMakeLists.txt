@@ -5,9 +5,11 @@ add_executable(LocalRemeshCoreTests
   TestEdgeRemoval.cpp
   TestFaceRemoval.cpp
   TestReconnection.cpp
+  TestLocalRemesh.cpp
   TestLockedSurface.cpp
   TestNodePlacement.cpp
   TestPredicates.cpp
+  TestPseudoElastic.cpp
   TestShapeMeasures.cpp
   TestTetMesh.cpp)
 target_link_libraries(LocalRemeshCoreTests PRIVATE LocalRemeshCore GTest::gtest GTest::gtest_main)

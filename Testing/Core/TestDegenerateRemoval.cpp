@@ -127,40 +127,6 @@ std::optional<FlatTet> MakeFlatTet(DegenerateType type)
   return best;
 }
 
-// The mesh without the nodes no tet uses (what the filter writes), and for each
-// of its nodes the node it was.
-TetMesh Compacted(const TetMesh& mesh, std::vector<Index>& original)
-{
-  std::vector<Index> renumber(mesh.NumberOfPoints(), kNoIndex);
-  std::vector<Vec3> points;
-  original.clear();
-  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
-  {
-    if (mesh.IncidentTet(v) != kNoIndex)
-    {
-      renumber[v] = static_cast<Index>(points.size());
-      points.push_back(mesh.Point(v));
-      original.push_back(v);
-    }
-  }
-  std::vector<Tet> tets;
-  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
-  {
-    if (mesh.IsAlive(t))
-    {
-      Tet n = mesh.Nodes(t);
-      for (Index& v : n)
-      {
-        v = renumber[v];
-      }
-      tets.push_back(n);
-    }
-  }
-  TetMesh out(points, tets);
-  out.BuildAdjacency();
-  return out;
-}
-
 struct Result
 {
   DegenerateRemovalReport Report;
@@ -182,22 +148,7 @@ Result Remove(const TetMesh& input, DegenerateRemovalOptions options = {},
   const std::vector<std::int64_t> inputRegion = region;
   r.Report = RemoveDegenerateTets(mesh, region, {}, origin, r.Repair, options);
   EXPECT_EQ(mesh.CheckAdjacency(), "");
-  std::vector<Index> original;
-  r.After = Compacted(mesh, original);
-  const Index inputPoints = input.NumberOfPoints();
-  for (Index& o : original)
-  {
-    o = o < inputPoints ? o : kNoIndex;
-  }
-  std::vector<std::int64_t> outRegion;
-  for (Index t = 0; t < mesh.NumberOfSlots() && !region.empty(); ++t)
-  {
-    if (mesh.IsAlive(t))
-    {
-      outRegion.push_back(region[t]);
-    }
-  }
-  r.Invariants = CheckInvariants({ &input, inputRegion, {} }, { &r.After, outRegion, {} }, original, true);
+  r.Invariants = fixtures::CheckEdited(input, inputRegion, mesh, region, r.After);
   return r;
 }
 

@@ -5,6 +5,7 @@
 #include "TetMesh.h"
 
 #include <algorithm>
+#include <numeric>
 
 namespace localremesh::fixtures
 {
@@ -107,5 +108,67 @@ inline std::vector<std::int64_t> HalfRegions(const TetMesh& mesh)
     regions[t] = x < 0.5 ? 0 : 1;
   }
   return regions;
+}
+} // namespace localremesh::fixtures
+
+#include "MeshInvariants.h"
+
+namespace localremesh::fixtures
+{
+// The mesh without the nodes no tet uses (what the filter writes), and for each
+// of its nodes the node it was.
+inline TetMesh Compacted(const TetMesh& mesh, std::vector<Index>& original)
+{
+  std::vector<Index> renumber(mesh.NumberOfPoints(), kNoIndex);
+  std::vector<Vec3> points;
+  original.clear();
+  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    if (mesh.IncidentTet(v) != kNoIndex)
+    {
+      renumber[v] = static_cast<Index>(points.size());
+      points.push_back(mesh.Point(v));
+      original.push_back(v);
+    }
+  }
+  std::vector<Tet> tets;
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    if (mesh.IsAlive(t))
+    {
+      Tet n = mesh.Nodes(t);
+      for (Index& v : n)
+      {
+        v = renumber[v];
+      }
+      tets.push_back(n);
+    }
+  }
+  TetMesh out(points, tets);
+  out.BuildAdjacency();
+  return out;
+}
+
+
+/// The invariants between `input` and `mesh`, an edited copy of it (nodes
+/// appended, deleted ones unused): `after` gets the mesh as a filter writes it.
+inline InvariantReport CheckEdited(const TetMesh& input, const std::vector<std::int64_t>& inputRegion,
+  const TetMesh& mesh, const std::vector<std::int64_t>& region, TetMesh& after)
+{
+  std::vector<Index> original;
+  after = Compacted(mesh, original);
+  for (Index& o : original)
+  {
+    o = o < input.NumberOfPoints() ? o : kNoIndex;
+  }
+  std::vector<std::int64_t> outRegion;
+  for (Index t = 0; t < mesh.NumberOfSlots() && !region.empty(); ++t)
+  {
+    if (mesh.IsAlive(t))
+    {
+      outRegion.push_back(region[t]);
+    }
+  }
+  return CheckInvariants({ &input, inputRegion, {} }, { &after, outRegion, {} }, original, true);
 }
 } // namespace localremesh::fixtures
