@@ -12,6 +12,7 @@ endif ()
 find_package(ParaView 5.11 REQUIRED)
 find_package(OpenMesh REQUIRED)
 find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")

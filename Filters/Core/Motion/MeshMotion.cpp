@@ -1,0 +1,78 @@
+#include "Motion/MeshMotion.h"
+
+#include "Motion/NodeGraph.h"
+#include "Predicates.h"
+
+#include <atomic>
+
+namespace localremesh
+{
+std::vector<char> PrescribedNodes(const TetMesh& mesh, const MeshLocks& locks)
+{
+  std::vector<char> prescribed(locks.LockedPoints.begin(), locks.LockedPoints.end());
+  prescribed.resize(mesh.NumberOfPoints(), 0);
+  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    prescribed[v] = prescribed[v] || mesh.IncidentTet(v) == kNoIndex;
+  }
+  return prescribed;
+}
+
+Vec3 MovedPoint(const TetMesh& mesh, const std::vector<Vec3>& displacement, Index v)
+{
+  const Vec3& x = mesh.Point(v);
+  const Vec3& d = displacement[v];
+  return { x[0] + d[0], x[1] + d[1], x[2] + d[2] };
+}
+
+Index CountInvertedTets(const TetMesh& mesh, const std::vector<Vec3>* displacement,
+  const ParallelForFunction& parallelFor)
+{
+  std::atomic<Index> inverted(0);
+  auto body = [&](std::int64_t first, std::int64_t last) {
+    Index count = 0;
+    for (Index t = static_cast<Index>(first); t < static_cast<Index>(last); ++t)
+    {
+      if (!mesh.IsAlive(t))
+      {
+        continue;
+      }
+      Vec3 p[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        const Index v = mesh.Nodes(t)[k];
+        p[k] = displacement ? MovedPoint(mesh, *displacement, v) : mesh.Point(v);
+      }
+      count += Orient3D(p[0], p[1], p[2], p[3]) <= 0;
+    }
+    inverted += count;
+  };
+  if (parallelFor)
+  {
+    parallelFor(mesh.NumberOfSlots(), body);
+  }
+  else
+  {
+    body(0, mesh.NumberOfSlots());
+  }
+  return inverted;
+}
+
+MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed,
+  std::vector<Vec3>& displacement, const MeshMotionOptions& options)
+{
+  MeshMotionReport report;
+  report.InvertedBefore = CountInvertedTets(mesh, nullptr, options.Solve.ParallelFor);
+  if (options.RigidLayers > 0)
+  {
+    const NodeLists neighbours = NodeNeighbours(mesh, NodeTets(mesh));
+    report.Layers = AddRigidLayers(mesh, neighbours, options.RigidLayers, prescribed, displacement);
+  }
+  report.Solve = SolvePseudoElastic(mesh, prescribed, displacement, options.Solve);
+  if (report.Solve.Converged)
+  {
+    report.InvertedAfter = CountInvertedTets(mesh, &displacement, options.Solve.ParallelFor);
+  }
+  return report;
+}
+} // namespace localremesh

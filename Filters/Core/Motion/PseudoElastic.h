@@ -1,0 +1,71 @@
+// The pseudo-elastic mesh motion of §2.4: the displacement of the free nodes
+// is the solution of P1 linear elasticity with Poisson's ratio 0 (lambda = 0),
+// the prescribed nodes' displacements as Dirichlet conditions. (The paper
+// calls its solid model hyper-elastic; linear is what is implemented here.)
+#pragma once
+
+#include "TetMesh.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace localremesh
+{
+/// The same type as Reconnection.h's (an alias may be declared twice): runs
+/// body(begin, end) over [0, n), possibly in parallel.
+using ParallelForFunction =
+  std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>;
+
+enum class ElasticSolver : int
+{
+  Automatic = 0,         ///< Direct below DirectBelow free nodes, else CG
+  ConjugateGradient = 1, ///< preconditioned CG (Eigen)
+  Direct = 2,            ///< sparse LDL^T (Eigen's SimplicialLDLT)
+};
+
+enum class CGPreconditioner : int
+{
+  IncompleteCholesky = 0, ///< Eigen's IncompleteCholesky (AMD ordering)
+  Diagonal = 1,           ///< Jacobi
+};
+
+struct PseudoElasticOptions
+{
+  ElasticSolver Solver = ElasticSolver::Automatic;
+  /// Automatic picks Direct for fewer free nodes than this (measured: see
+  /// TestPseudoElastic's DISABLED_SolverTimings).
+  Index DirectBelow = 20000;
+  CGPreconditioner Preconditioner = CGPreconditioner::IncompleteCholesky;
+  double Tolerance = 1e-8;  ///< CG: relative residual |b - Ax| / |b|
+  int MaxIterations = 10000;
+  /// CG starts from the free nodes' given displacements (else from 0).
+  bool WarmStart = false;
+  /// Each element's stiffness times (V_mean / |V|)^chi: small elements stiffer.
+  double StiffeningExponent = 0.0;
+  /// CG reports progress and checks for abort every this many iterations.
+  int ChunkIterations = 10;
+  ParallelForFunction ParallelFor;
+  /// Fraction done; returns false to abort.
+  std::function<bool(double)> Progress;
+};
+
+struct PseudoElasticReport
+{
+  bool Converged = false;
+  bool Aborted = false;
+  std::string Error;           ///< why not converged, for the user
+  ElasticSolver Used = ElasticSolver::Automatic; ///< Automatic: nothing to solve
+  int Iterations = 0;          ///< CG iterations (0 for Direct)
+  double Residual = 0.0;       ///< true relative residual |b - Ax| / |b| of the result
+  Index FreeNodes = 0;
+  Index FlatTets = 0;          ///< zero-volume tets left out of the stiffness
+};
+
+/// Solves for the displacement of every node that is not `prescribed` and has
+/// a tet; `displacement` holds the prescribed values (and, with WarmStart, the
+/// start of the others) and gets the solution. The nodes without a tet keep
+/// their values. On failure `displacement` may hold a partial result.
+PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const std::vector<char>& prescribed,
+  std::vector<Vec3>& displacement, const PseudoElasticOptions& options);
+} // namespace localremesh

@@ -1,0 +1,211 @@
+#include "Motion/RigidLayers.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace localremesh
+{
+Vec3 RigidMotion::Displacement(const Vec3& x) const
+{
+  if (this->IsTranslation)
+  {
+    return this->Shift;
+  }
+  const Vec3 r = x - this->Centre;
+  const auto& R = this->Rotation;
+  Vec3 y;
+  for (int a = 0; a < 3; ++a)
+  {
+    y[a] = R[3 * a] * r[0] + R[3 * a + 1] * r[1] + R[3 * a + 2] * r[2] + this->Target[a];
+  }
+  return y - x;
+}
+
+RigidMotion FitRigidMotion(const std::vector<Vec3>& points, const std::vector<Vec3>& d, double& misfit)
+{
+  RigidMotion motion;
+  misfit = 0.0;
+  if (points.empty())
+  {
+    return motion;
+  }
+  motion.Shift = d[0];
+  if (std::all_of(d.begin(), d.end(), [&d](const Vec3& v) { return v == d[0]; }))
+  {
+    return motion; // exactly a translation: no rounding from a rotation
+  }
+  motion.IsTranslation = false;
+  // Centred coordinates keep the fit accurate far from the origin.
+  const double n = static_cast<double>(points.size());
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero(), target = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      centre[a] += points[i][a] / n;
+      target[a] += (points[i][a] + d[i][a]) / n;
+    }
+  }
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    Eigen::Vector3d p, q;
+    for (int a = 0; a < 3; ++a)
+    {
+      p[a] = points[i][a] - centre[a];
+      q[a] = points[i][a] + d[i][a] - target[a];
+    }
+    H += p * q.transpose();
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d flip = Eigen::Matrix3d::Identity();
+  flip(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
+  const Eigen::Matrix3d R = svd.matrixV() * flip * svd.matrixU().transpose();
+  for (int a = 0; a < 3; ++a)
+  {
+    motion.Centre[a] = centre[a];
+    motion.Target[a] = target[a];
+    for (int b = 0; b < 3; ++b)
+    {
+      motion.Rotation[3 * a + b] = R(a, b);
+    }
+  }
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    misfit = std::max(misfit, Norm(motion.Displacement(points[i]) - d[i]));
+  }
+  return motion;
+}
+
+namespace
+{
+bool Moving(const Vec3& d)
+{
+  return d[0] != 0.0 || d[1] != 0.0 || d[2] != 0.0;
+}
+}
+
+RigidLayersReport AddRigidLayers(const TetMesh& mesh, const NodeLists& neighbours, int layers,
+  std::vector<char>& prescribed, std::vector<Vec3>& displacement)
+{
+  RigidLayersReport report;
+  const Index n = mesh.NumberOfPoints();
+  if (layers <= 0)
+  {
+    return report;
+  }
+  // Patches: components of the moving boundary, found in node order, so
+  // patch p's smallest node is smaller than patch p+1's.
+  std::vector<Index> patch(n, kNoIndex);
+  std::vector<RigidMotion> motions;
+  std::vector<char> rigid;
+  std::vector<Index> stack, members;
+  for (Index seed = 0; seed < n; ++seed)
+  {
+    if (!prescribed[seed] || patch[seed] != kNoIndex || !Moving(displacement[seed]))
+    {
+      continue;
+    }
+    const Index id = static_cast<Index>(motions.size());
+    members.clear();
+    stack.assign(1, seed);
+    patch[seed] = id;
+    while (!stack.empty())
+    {
+      const Index v = stack.back();
+      stack.pop_back();
+      members.push_back(v);
+      for (const Index* w = neighbours.begin(v); w != neighbours.end(v); ++w)
+      {
+        if (prescribed[*w] && patch[*w] == kNoIndex && Moving(displacement[*w]))
+        {
+          patch[*w] = id;
+          stack.push_back(*w);
+        }
+      }
+    }
+    std::vector<Vec3> x, d;
+    Vec3 low = mesh.Point(members[0]), high = low;
+    double largest = 0.0;
+    for (Index v : members)
+    {
+      x.push_back(mesh.Point(v));
+      d.push_back(displacement[v]);
+      for (int a = 0; a < 3; ++a)
+      {
+        low[a] = std::min(low[a], mesh.Point(v)[a]);
+        high[a] = std::max(high[a], mesh.Point(v)[a]);
+      }
+      largest = std::max(largest, Norm(displacement[v]));
+    }
+    double misfit = 0.0;
+    motions.push_back(FitRigidMotion(x, d, misfit));
+    rigid.push_back(misfit <= 1e-9 * Norm(high - low) + 1e-12 * largest);
+  }
+  report.Patches = static_cast<Index>(motions.size());
+  report.RigidPatches = static_cast<Index>(std::count(rigid.begin(), rigid.end(), 1));
+
+  // Breadth-first, one layer at a time through free nodes. `source` is the
+  // prescribed node each reached node descends from.
+  std::vector<Index> source(n, kNoIndex);
+  std::vector<Index> frontier;
+  for (Index v = 0; v < n; ++v)
+  {
+    if (patch[v] != kNoIndex)
+    {
+      source[v] = v;
+      frontier.push_back(v);
+    }
+  }
+  std::vector<Index> next;
+  std::vector<char> reached(n, 0);
+  for (int layer = 0; layer < layers && !frontier.empty(); ++layer)
+  {
+    next.clear();
+    for (Index v : frontier)
+    {
+      for (const Index* w = neighbours.begin(v); w != neighbours.end(v); ++w)
+      {
+        if (prescribed[*w] && !reached[*w])
+        {
+          continue; // the boundary itself, or a node of an earlier layer
+        }
+        const Index s = source[v];
+        if (!reached[*w])
+        {
+          reached[*w] = 2; // reached in this layer
+          patch[*w] = patch[s];
+          source[*w] = s;
+          next.push_back(*w);
+        }
+        else if (reached[*w] == 2 &&
+          std::make_pair(patch[s], s) < std::make_pair(patch[*w], source[*w]))
+        {
+          patch[*w] = patch[s];
+          source[*w] = s;
+        }
+      }
+    }
+    for (Index w : next)
+    {
+      reached[w] = 1;
+      prescribed[w] = 1; // so later layers do not come back to it
+    }
+    std::sort(next.begin(), next.end());
+    frontier.swap(next);
+  }
+  for (Index v = 0; v < n; ++v)
+  {
+    if (reached[v])
+    {
+      const Index p = patch[v];
+      displacement[v] = rigid[p] ? motions[p].Displacement(mesh.Point(v)) : displacement[source[v]];
+      ++report.LayerNodes;
+    }
+  }
+  return report;
+}
+} // namespace localremesh

@@ -1,0 +1,194 @@
+#include "vtkPseudoElasticDeform.h"
+
+#include "vtkLocalRemeshConversion.h"
+#include "vtkLocalRemeshFieldData.h"
+
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include "Motion/MeshMotion.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+vtkStandardNewMacro(vtkPseudoElasticDeform);
+
+using vtkLocalRemeshFieldData::AddTuple;
+
+vtkPseudoElasticDeform::vtkPseudoElasticDeform()
+{
+  // no default array: the user must say which one holds the displacement
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, static_cast<const char*>(nullptr));
+}
+
+int vtkPseudoElasticDeform::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using namespace localremesh;
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  const auto start = std::chrono::steady_clock::now();
+  output->ShallowCopy(input); // also what bad input gets: the input, unchanged
+  if (input->GetNumberOfCells() == 0)
+  {
+    return 1;
+  }
+  // Errors leave the input as the output, so a pipeline (or a solver's time
+  // loop) continues with an unmoved mesh and the message says why.
+  auto fail = [this, input, output](const std::string& what) {
+    vtkErrorMacro(<< what << "; the input is passed through unchanged");
+    output->ShallowCopy(input);
+    return 1;
+  };
+
+  int association = -1;
+  vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
+  vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
+  const char* name = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
+    ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  if (!array)
+  {
+    return fail(name && *name ? std::string("The input has no point array '") + name +
+          "' (DisplacementArray)"
+                              : std::string("No DisplacementArray chosen: pick the point array of "
+                                            "prescribed displacements"));
+  }
+  const std::string arrayName = array->GetName() ? array->GetName() : "";
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    return fail("DisplacementArray '" + arrayName + "' is not a point array");
+  }
+  if (array->GetNumberOfComponents() != 3)
+  {
+    return fail("DisplacementArray '" + arrayName + "' has " + std::to_string(array->GetNumberOfComponents()) +
+      " component(s); a displacement needs 3");
+  }
+
+  vtkLocalRemeshConversion::TetMeshInput in;
+  std::string error;
+  if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error))
+  {
+    return fail(error);
+  }
+  const TetMesh& mesh = in.Mesh;
+  const MeshLocks locks = ComputeLocks(mesh, in.Regions, in.NonTetFaces);
+  std::vector<char> prescribed = PrescribedNodes(mesh, locks);
+  // Non-tet and ghost cells pass through unchanged: all their nodes are prescribed.
+  std::vector<char> used(mesh.NumberOfPoints(), 0);
+  vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    const bool other = input->GetCellType(c) != VTK_TETRA ||
+      (ghosts && (ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL));
+    vtkIdType npts;
+    const vtkIdType* pts;
+    input->GetCellPoints(c, npts, pts);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      used[pts[k]] = 1;
+      prescribed[pts[k]] = prescribed[pts[k]] || other;
+    }
+  }
+
+  std::vector<Vec3> displacement(mesh.NumberOfPoints());
+  vtkIdType bad = 0, firstBad = -1;
+  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    Vec3& d = displacement[v];
+    array->GetTuple(v, d.data());
+    const bool finite = std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2]);
+    if (prescribed[v] && !finite)
+    {
+      if (!used[v])
+      {
+        d = { 0, 0, 0 }; // a point of no cell: nothing to move
+      }
+      else if (bad++ == 0)
+      {
+        firstBad = v;
+      }
+    }
+  }
+  if (bad)
+  {
+    return fail(std::to_string(bad) + " prescribed node(s) have NaN or infinite values in DisplacementArray '" +
+      arrayName + "' (the first is point " + std::to_string(firstBad) + ")");
+  }
+
+  MeshMotionOptions options;
+  options.RigidLayers = this->RigidLayers;
+  PseudoElasticOptions& solve = options.Solve;
+  solve.Solver = static_cast<ElasticSolver>(this->Solver);
+  solve.Tolerance = this->Tolerance;
+  solve.MaxIterations = this->MaxIterations;
+  solve.WarmStart = this->WarmStart;
+  solve.StiffeningExponent = this->StiffeningExponent;
+  solve.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
+  solve.Progress = vtkLocalRemeshConversion::ProgressCallback(this);
+  const MeshMotionReport report = MoveMesh(mesh, prescribed, displacement, options);
+  if (report.Solve.Aborted)
+  {
+    vtkWarningMacro("Pseudo-Elastic Deform aborted; the input is passed through unchanged");
+    output->ShallowCopy(input);
+    return 1;
+  }
+  if (!report.Solve.Converged)
+  {
+    return fail("The pseudo-elastic solve failed: " + report.Solve.Error);
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(mesh.NumberOfPoints());
+  vtkNew<vtkDoubleArray> moved;
+  moved->SetName("MeshDisplacement");
+  moved->SetNumberOfComponents(3);
+  moved->SetNumberOfTuples(mesh.NumberOfPoints());
+  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    points->SetPoint(v, MovedPoint(mesh, displacement, v).data());
+    moved->SetTypedTuple(v, displacement[v].data());
+  }
+  output->SetPoints(points);
+  output->GetPointData()->AddArray(moved);
+
+  vtkFieldData* fd = output->GetFieldData();
+  AddTuple(fd, "DeformIterations", { "Iterations" }, { double(report.Solve.Iterations) });
+  AddTuple(fd, "DeformResidual", { "RelativeResidual" }, { report.Solve.Residual });
+  AddTuple(fd, "DeformSolver", { "Solver" }, { double(static_cast<int>(report.Solve.Used)) });
+  AddTuple(fd, "RigidNodes", { "Nodes" }, { double(report.Layers.LayerNodes) });
+  AddTuple(fd, "InvertedTets", { "Before", "After" }, { double(report.InvertedBefore), double(report.InvertedAfter) });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  AddTuple(fd, "DeformSeconds", { "Seconds" }, { seconds });
+  if (report.InvertedAfter > 0)
+  {
+    vtkWarningMacro(<< report.InvertedAfter << " inverted tets after the motion (" << report.InvertedBefore
+                    << " before); Local Remesh untangles what flips can");
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPseudoElasticDeform::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Solver: " << this->Solver << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "WarmStart: " << this->WarmStart << "\n";
+  os << indent << "StiffeningExponent: " << this->StiffeningExponent << "\n";
+  os << indent << "RigidLayers: " << this->RigidLayers << "\n";
+  os << indent << "RegionArray: " << this->RegionArray << "\n";
+}
