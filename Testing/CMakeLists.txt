@@ -45,3 +45,16 @@ set_tests_properties(Examples.Table2 PROPERTIES
   PASS_REGULAR_EXPRESSION "\\| all \\| [0-9]+ \\|.*paper's thresholds.*\\| shear \\|.*claim met"
   FAIL_REGULAR_EXPRESSION "[Dd]eprecat;ERROR"
   TIMEOUT 300)
+# The paper's membrane case (§3.1, Figs. 9 and 10) at a small size: it fails (exit code 1)
+# when a prescribed node is off x + d, a tet changes channel, the membrane changes or Check
+# Mesh Invariants fails; skipped (77) when the plugin has no Pseudo-Elastic Deform.
+add_test(NAME Examples.Membrane
+  COMMAND "${PVPYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/membrane.py"
+    --plugin "$<TARGET_FILE:LocalRemesh>" --size 0.25 --fractions 0.5,1.0
+    --output "${CMAKE_CURRENT_BINARY_DIR}/output/membrane")
+set_tests_properties(Examples.Membrane PROPERTIES
+  PASS_REGULAR_EXPRESSION "below EAS 0\\.1 / 0\\.2 / 0\\.3 / 0\\.4 before.*\\| stretch \\| [0-9]+ / [0-9]+ / [0-9]+ / [0-9]+ \\|.*\\| compress \\| [0-9]+ / [0-9]+ / [0-9]+ / [0-9]+ \\|.*wrote .*fig10\\.png.*membrane: all checks passed"
+  FAIL_REGULAR_EXPRESSION "[Dd]eprecat;ERROR;PROBLEM"
+  SKIP_RETURN_CODE 77
+  SKIP_REGULAR_EXPRESSION "membrane: skipped"
+  TIMEOUT 120)
