@@ -12,6 +12,19 @@ using namespace localremesh;
 
 namespace
 {
+// The mesh's tets over other points.
+TetMesh WithPoints(const TetMesh& mesh, const std::vector<Vec3>& points)
+{
+  std::vector<Tet> tets;
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    tets.push_back(mesh.Nodes(t));
+  }
+  TetMesh moved(points, tets);
+  moved.BuildAdjacency();
+  return moved;
+}
+
 // The cube with every node scaled along z (a uniform stretch or squash).
 TetMesh Scaled(const TetMesh& cube, double z)
 {
@@ -20,14 +33,19 @@ TetMesh Scaled(const TetMesh& cube, double z)
   {
     p[2] *= z;
   }
-  std::vector<Tet> tets;
-  for (Index t = 0; t < cube.NumberOfSlots(); ++t)
-  {
-    tets.push_back(cube.Nodes(t));
-  }
-  TetMesh mesh(points, tets);
-  mesh.BuildAdjacency();
-  return mesh;
+  return WithPoints(cube, points);
+}
+
+// The cube with interior nodes of even (i, j, k) moved 80% of the way to
+// their +x neighbour: short edges in a mesh otherwise of its own size.
+TetMesh Pinched(const TetMesh& cube, int n)
+{
+  std::vector<Vec3> points = cube.GetPoints();
+  for (int k = 2; k < n; k += 2)
+    for (int j = 2; j < n; j += 2)
+      for (int i = 2; i < n; i += 2)
+        points[i + (n + 1) * (j + (n + 1) * k)][0] += 0.8 / n;
+  return WithPoints(cube, points);
 }
 
 double MinimumQuality(const TetMesh& mesh)
@@ -43,25 +61,6 @@ double MinimumQuality(const TetMesh& mesh)
     }
   }
   return q;
-}
-
-// The cube with interior nodes of even (i, j, k) moved 80% of the way to
-// their +x neighbour: short edges in a mesh otherwise of its own size.
-TetMesh Pinched(const TetMesh& cube, int n)
-{
-  std::vector<Vec3> points = cube.GetPoints();
-  for (int k = 2; k < n; k += 2)
-    for (int j = 2; j < n; j += 2)
-      for (int i = 2; i < n; i += 2)
-        points[i + (n + 1) * (j + (n + 1) * k)][0] += 0.8 / n;
-  std::vector<Tet> tets;
-  for (Index t = 0; t < cube.NumberOfSlots(); ++t)
-  {
-    tets.push_back(cube.Nodes(t));
-  }
-  TetMesh mesh(points, tets);
-  mesh.BuildAdjacency();
-  return mesh;
 }
 
 // Edges of the live tets out of the band [collapse, split] x target.
