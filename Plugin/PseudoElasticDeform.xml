@@ -72,10 +72,11 @@
           <Entry value="1" text="ConjugateGradient" />
           <Entry value="2" text="Direct" />
         </EnumerationDomain>
-        <Documentation>Automatic: the direct sparse LDL^T solve for fewer than 20,000 free nodes (faster
-          there, as measured), conjugate gradients preconditioned by incomplete Cholesky above.
+        <Documentation>Automatic: conjugate gradients with the diagonal (Jacobi) preconditioner, and the
+          direct sparse LDL^T solve only below 100 free nodes (measured: the direct solve was never
+          faster, and its cost grows quickly in 3D: 0.18 s against CG's 0.01 s at 1,331 free nodes).
           ConjugateGradient: always CG (Tolerance, MaxIterations, WarmStart). Direct: always the
-          direct solve (memory grows fast with the mesh).</Documentation>
+          direct solve (exact, but time and memory grow fast with the mesh).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1" default_values="1e-8">
         <DoubleRangeDomain name="range" min="1e-14" max="0.1" />

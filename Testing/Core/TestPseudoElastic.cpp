@@ -210,11 +210,11 @@ TEST(PseudoElastic, ConjugateGradientAndDirectAgree)
 {
   const TetMesh mesh = JitteredCube(6, 0.25);
   const std::vector<char> prescribed = Boundary(mesh);
-  std::vector<Vec3> cg = Prescribe(mesh, prescribed, kBump), direct = cg, diagonal = cg;
+  std::vector<Vec3> cg = Prescribe(mesh, prescribed, kBump), direct = cg, ic = cg;
   MeshMotionOptions options = Options(0);
   const MeshMotionReport a = MoveMesh(mesh, prescribed, cg, options);
-  options.Solve.Preconditioner = CGPreconditioner::Diagonal;
-  const MeshMotionReport c = MoveMesh(mesh, prescribed, diagonal, options);
+  options.Solve.Preconditioner = CGPreconditioner::IncompleteCholesky;
+  const MeshMotionReport c = MoveMesh(mesh, prescribed, ic, options);
   const MeshMotionReport b = MoveMesh(mesh, prescribed, direct, Options(0, ElasticSolver::Direct));
   ASSERT_TRUE(a.Solve.Converged && b.Solve.Converged && c.Solve.Converged);
   EXPECT_GT(a.Solve.Iterations, 0);
@@ -224,12 +224,27 @@ TEST(PseudoElastic, ConjugateGradientAndDirectAgree)
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
   {
     scale = std::max(scale, Norm(direct[v]));
-    differs = std::max({ differs, Norm(cg[v] - direct[v]), Norm(diagonal[v] - direct[v]) });
+    differs = std::max({ differs, Norm(cg[v] - direct[v]), Norm(ic[v] - direct[v]) });
     if (prescribed[v])
       EXPECT_EQ(cg[v], kBump(mesh.Point(v)));
   }
   EXPECT_GT(scale, 0.01);
   EXPECT_LT(differs, 1e-9 * scale);
+}
+
+TEST(PseudoElastic, AutomaticSolvesSmallSystemsDirectly)
+{
+  for (int n : { 4, 8 }) // 27 and 343 free nodes
+  {
+    const TetMesh mesh = JitteredCube(n, 0.2);
+    const std::vector<char> prescribed = Boundary(mesh);
+    std::vector<Vec3> d = Prescribe(mesh, prescribed, kBump);
+    const MeshMotionReport report = MoveMesh(mesh, prescribed, d, Options(0, ElasticSolver::Automatic));
+    ASSERT_TRUE(report.Solve.Converged);
+    EXPECT_EQ(report.Solve.Used,
+      report.Solve.FreeNodes < PseudoElasticOptions().DirectBelow ? ElasticSolver::Direct : ElasticSolver::ConjugateGradient);
+    EXPECT_EQ(report.Solve.Used, n == 4 ? ElasticSolver::Direct : ElasticSolver::ConjugateGradient);
+  }
 }
 
 TEST(PseudoElastic, WarmStartFromTheSolutionTakesNoIterations)

@@ -33,10 +33,17 @@ enum class CGPreconditioner : int
 struct PseudoElasticOptions
 {
   ElasticSolver Solver = ElasticSolver::Automatic;
-  /// Automatic picks Direct for fewer free nodes than this (measured: see
-  /// TestPseudoElastic's DISABLED_SolverTimings).
-  Index DirectBelow = 20000;
-  CGPreconditioner Preconditioner = CGPreconditioner::IncompleteCholesky;
+  /// Automatic picks Direct for fewer free nodes than this. Measured
+  /// (TestPseudoElastic's DISABLED_SolverTimings, jittered Kuhn cubes): the
+  /// direct solve was never faster than Jacobi CG (27 free nodes: 0.2 ms
+  /// against 0.1 ms; 1,331: 184 ms against 11 ms; Eigen's simplicial LDL^T
+  /// fills in badly in 3D), so it is used only where both take under a
+  /// millisecond and its answer is exact.
+  Index DirectBelow = 100;
+  /// Jacobi: fewer operations per iteration win over IC's fewer iterations at
+  /// every size measured (1,331 free nodes: 11 ms against 33 ms; 29,791: 1.8 s
+  /// against 2.7 s).
+  CGPreconditioner Preconditioner = CGPreconditioner::Diagonal;
   double Tolerance = 1e-8;  ///< CG: relative residual |b - Ax| / |b|
   int MaxIterations = 10000;
   /// CG starts from the free nodes' given displacements (else from 0).
