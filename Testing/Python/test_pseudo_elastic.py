@@ -182,6 +182,33 @@ class DeformTheDuct(unittest.TestCase):
         self.assertGreater(np.count_nonzero(interface), 10)
         self.assertTrue(np.array_equal(points_of(out)[interface], points[interface] + d2[interface]))
 
+    def test_non_tet_cells_and_their_nodes_move_as_prescribed(self):
+        from test_reconnect import with_wedge
+        from vtkmodules.util.numpy_support import numpy_to_vtk
+        from vtkmodules.vtkCommonDataModel import VTK_WEDGE
+        points, tets = lrtest.meshes.cube_mesh(0.2, "none", lrtest.OUTPUT)
+        grid = with_wedge(points, tets)
+        n = grid.GetNumberOfPoints()
+        xyz = lrtest.vtk_to_numpy(grid.GetPoints().GetData()).copy()
+        d = np.full((n, 3), 55.0)
+        d[:, :] = [0.0, 0.0, -0.01] * (xyz[:, 2:3] <= 0.0) + 55.0 * (xyz[:, 2:3] > 0.0)
+        d[len(points):] = [0.0, 0.0, -0.01]  # the wedge's own nodes
+        boundary = np.zeros(n, bool)
+        boundary[np.unique(lrtest.meshes_boundary_faces(tets))] = True
+        d[boundary & (xyz[:, 2] > 0.0)] = 0.0
+        array = numpy_to_vtk(d, deep=True)
+        array.SetName("Displacement")
+        grid.GetPointData().AddArray(array)
+        out = lrtest.fetch(simple.PseudoElasticDeform(Input=lrtest.producer(grid),
+                                                      DisplacementArray=["POINTS", "Displacement"]))
+        moved = points_of(out)
+        fixed = boundary.copy()
+        fixed[len(points):] = True
+        self.assertTrue(np.array_equal(moved[fixed], xyz[fixed] + d[fixed]))
+        self.assertTrue(np.all(np.abs(moved[~fixed] - xyz[~fixed]) < 0.011))
+        self.assertEqual(out.GetCellType(out.GetNumberOfCells() - 1), VTK_WEDGE)
+        np.testing.assert_array_equal(lrtest.field_tuple(out, "InvertedTets"), [0, 0])
+
     def test_progress_reaches_paraview(self):
         # ParaView passes on a few progress steps a second: a solve long enough
         # to see, on a finer cube whose faces all move (a smooth field)
@@ -245,18 +272,22 @@ try:
     run("nancoordinates", grid)
 except Exception as error:
     print("CASE nancoordinates raised", error)
+grid = t.duct_grid(t.SMALL)[0]
+grid.GetPointData().RemoveArray("Displacement")
+run("unchosen", grid, DisplacementArray=["POINTS", ""])
 empty = lrtest.fetch(simple.PseudoElasticDeform(Input=lrtest.producer(vtkUnstructuredGrid())))
 print("EMPTY", empty.GetNumberOfCells(), empty.GetNumberOfPoints())
 """
         status, text = lrtest.run_pvpython(code)
         self.assertEqual(status, 0, text)
-        for case in ("missing", "onecomponent", "nan", "notconverged"):
+        for case in ("missing", "onecomponent", "nan", "notconverged", "unchosen"):
             self.assertIn("CASE %s cells True same True moved False" % case, text)
         self.assertIn("The input has no point array 'Nope'", text)
         self.assertIn("DisplacementArray 'Pressure' has 1 component(s); a displacement needs 3", text)
         self.assertIn("prescribed node(s) have NaN or infinite values in DisplacementArray 'Displacement'", text)
         self.assertIn("CG did not converge", text)
         self.assertIn("NaN or infinite coordinates", text)
+        self.assertIn("No DisplacementArray chosen", text)
         self.assertIn("EMPTY 0 0", text)
         self.assertGreaterEqual(text.count("the input is passed through unchanged"), 5, text)
         self.assertGreaterEqual(text.count("ERR|"), 5, text)  # ParaView's error lines

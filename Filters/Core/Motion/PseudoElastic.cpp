@@ -180,7 +180,8 @@ LinearSystem Assemble(const TetMesh& mesh, const std::vector<char>& prescribed,
         double weight = std::abs(volume);
         if (chi != 0.0)
         {
-          weight *= std::pow(meanVolume / std::abs(volume), chi);
+          // capped, so that a nearly flat tet cannot overflow the weight
+          weight *= std::pow(std::min(meanVolume / std::abs(volume), 1e8), chi);
         }
         const Tet& nodes = mesh.Nodes(*t);
         const int i = static_cast<int>(std::find(nodes.begin(), nodes.end(), v) - nodes.begin());

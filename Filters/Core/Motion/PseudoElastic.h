@@ -48,7 +48,8 @@ struct PseudoElasticOptions
   int MaxIterations = 10000;
   /// CG starts from the free nodes' given displacements (else from 0).
   bool WarmStart = false;
-  /// Each element's stiffness times (V_mean / |V|)^chi: small elements stiffer.
+  /// Each element's stiffness times (V_mean / |V|)^chi: small elements stiffer
+  /// (V_mean / |V| capped at 1e8; flat tets have no stiffness at all).
   double StiffeningExponent = 0.0;
   /// CG reports progress and checks for abort every this many iterations.
   int ChunkIterations = 10;
