@@ -9,7 +9,7 @@ intermediate quality.
    upper one.
 2. The motion: the membrane's nodes are displaced normal to it,
    d_y = A sin(pi x / L) sin(pi z / W) (clamped at its rim), every outer wall 0;
-   Pseudo-Elastic Deform (RigidLayers 2) moves the rest. The membrane bulges
+   Pseudo-Elastic Deform (RigidLayers 2, `--rigid-layers`) moves the rest. The membrane bulges
    into the upper channel: the lower channel is stretched, the upper one
    compressed. A rises in steps of `--amplitude-step` until the motion fails:
    the first A whose mesh has an inverted tet (exact orientation test of
@@ -23,9 +23,13 @@ intermediate quality.
    beside the paper's percentages (stretch 100/95/90/60, compression
    100/93/73/37). The fraction whose stretched-channel counts are nearest to
    Fig. 9's (1/179/1781/3635) is marked.
+   Each mesh is reconnected twice: with the default properties (edge and
+   multi-face removal) and with edge removal only (MultiFaceRemoval 0), the
+   paper's reconnection.
 4. Fig. 10: the gain of every change of that sweep (RecordChanges: the minimum
    EAS of the cavity after minus before) against the ring size of the removed
-   edge (and the face count of a multi-face removal), as fig10.png.
+   edge, fig10.png (edge removal only, as the paper), fig10_default.png (the
+   default sweep; multi-face removals by their face count).
 5. The invariants: membrane nodes exactly at x + d (bit for bit), every tet in
    one channel only, the membrane (the faces between Region 1 and 2) the same
    before and after, Check Mesh Invariants (RegionArray Region) passed; the
@@ -33,7 +37,10 @@ intermediate quality.
 
     pvpython Examples/membrane.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output build/membrane
 
-It ends "membrane: all checks passed" or raises.
+Writes report.txt (everything printed) beside the pictures. The default size
+(lc 0.07: 83,599 tets) takes about a minute; `--size 0.25` a few seconds. It ends
+"membrane: all checks passed", or exits 1 listing each PROBLEM (77 when the plugin
+has no Pseudo-Elastic Deform).
 """
 import argparse
 import os
@@ -188,7 +195,7 @@ def deform(points, tets, region, displacement, rigid_layers=RIGID_LAYERS):
 
 
 def quality(points, tets, region):
-    """(EAS with inverted tets at -1, i.e. below every threshold; number inverted; the data)."""
+    """(EAS per tet, an inverted one at -1, i.e. below every threshold; Compute EE/NE Quality's output)."""
     from paraview import simple
     data = fetch(simple.ComputeEENEQuality(Input=producer(grid_of(points, tets, region))))
     return eas_of(data), data
@@ -282,8 +289,9 @@ def sweep_table(runs, chosen):
         default, edges = runs[fraction]
         for r in (STRETCHED, COMPRESSED):
             name = CHANNEL_NAMES[r]
-            rows.append("| %s%.2f | %s | %s | %s | %s | %s | %s | %s |" % (
-                "**" if fraction == chosen else "", fraction, name, counts(default["before"][r]),
+            mark = "**" if fraction == chosen else ""
+            rows.append("| %s%.2f%s | %s | %s | %s | %s | %s | %s | %s |" % (
+                mark, fraction, mark, name, counts(default["before"][r]),
                 counts(default["after"][r]), percents(default["before"][r], default["after"][r]),
                 counts(edges["after"][r]), percents(edges["before"][r], edges["after"][r]),
                 " / ".join(str(p) for p in PAPER_PERCENT[name])))
@@ -313,16 +321,18 @@ def fig10(run, png, title):
     edge = c["ChangeOperation"] == 0
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.8))
     ax = axes[0]
-    ax.scatter(x[edge], (after - before)[edge], s=7, alpha=0.5, label="edge removal")
-    ax.scatter(x[~edge], (after - before)[~edge], s=7, alpha=0.5, color="tab:orange", label="multi-face removal")
+    for mask, colour, label in ((edge, "tab:blue", "edge removal"), (~edge, "tab:orange", "multi-face removal")):
+        if np.any(mask):
+            ax.scatter(x[mask], (after - before)[mask], s=7, alpha=0.5, color=colour, label=label)
     ax.axhline(0.0, color="k", linestyle="--", linewidth=1, label="ΔEAS 0: improved above")
     ax.axhline(0.2, color="k", linestyle=":", linewidth=1.5, label="ΔEAS 0.2")
     ax.set_ylabel("ΔEAS of the cavity minimum")
     ax.set_title("(a) gain of each change", fontsize=10)
     ax = axes[1]
     ax.scatter(x, before, s=7, facecolors="none", edgecolors="0.6", label="before")
-    ax.scatter(x[edge], after[edge], s=7, alpha=0.5, label="after (edge removal)")
-    ax.scatter(x[~edge], after[~edge], s=7, alpha=0.5, color="tab:orange", label="after (multi-face)")
+    for mask, colour, label in ((edge, "tab:blue", "after (edge removal)"), (~edge, "tab:orange", "after (multi-face)")):
+        if np.any(mask):
+            ax.scatter(x[mask], after[mask], s=7, alpha=0.5, color=colour, label=label)
     ax.axhline(ACCEPTABLE_EAS, color="r", linestyle="-", linewidth=1.2,
                label="acceptable limit, EAS %.1f" % ACCEPTABLE_EAS)
     ax.set_ylabel("minimum EAS of the cavity")
@@ -417,7 +427,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--plugin", required=True, help="LocalRemesh.so")
     parser.add_argument("--output", required=True, help="folder for the report, fig10.png and the meshes")
-    parser.add_argument("--size", type=float, default=0.1, help="gmsh edge length (lc)")
+    parser.add_argument("--size", type=float, default=0.07, help="gmsh edge length (lc); 0.07: 83,599 tets")
     parser.add_argument("--amplitude-step", type=float, default=0.05, help="step of A in the failure search")
     parser.add_argument("--fractions", default="0.5,0.6,0.7,0.8,0.9,1.0",
                         help="interpolation fractions between the original (0) and the failed (1) mesh")
