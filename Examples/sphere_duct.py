@@ -37,6 +37,7 @@ from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid  # noqa: E402
 
 TYPES = ["NotATet", "Fine", "TypeI", "TypeII", "TypeIII", "TypeIV", "Inverted"]
 DIAMETER = 2.0 * meshes.SPHERE_RADIUS
+SPLIT_ABOVE, COLLAPSE_BELOW = 1.8, 0.7  # Local Remesh's size band here (see parser())
 BLUE, ORANGE, GREEN = "#1f77b4", "#ff7f0e", "#2ca02c"
 
 
@@ -109,7 +110,8 @@ class SphereDuctLoop:
         self.shift = np.array([travel * DIAMETER / steps, 0.0, 0.0])
         self.centre = meshes.SPHERE_CENTRE.astype(np.float64).copy()
         self.deform_properties = dict(RigidLayers=2) if deform_properties is None else deform_properties
-        self.remesh_properties = {} if remesh_properties is None else remesh_properties
+        self.remesh_properties = (dict(SplitAbove=SPLIT_ABOVE, CollapseBelow=COLLAPSE_BELOW)
+                                  if remesh_properties is None else remesh_properties)
         points, tets = meshes.sphere_duct_mesh(size, meshes.SPHERE_CENTRE[0], cache_dir)
         self.original = meshes.to_unstructured_grid(points, tets)
         self.original_points = points
@@ -136,10 +138,10 @@ class SphereDuctLoop:
 
     def remesh(self, grid):
         source = producer(grid)
-        properties = dict(self.remesh_properties)
-        if grid.GetPointData().GetArray("TargetSize") is not None:
-            properties["SizeArray"] = ["POINTS", "TargetSize"]
-        repaired = simple.LocalRemesh(Input=source, **properties)
+        repaired = simple.LocalRemesh(Input=source, **self.remesh_properties)
+        if grid.GetPointData().GetArray("TargetSize") is not None:  # carried from the last step
+            single = repaired.GetProperty("SizeArray").GetNumberOfElements() == 1
+            repaired.SizeArray = "TargetSize" if single else ["POINTS", "TargetSize"]
         out, seconds = run_filter(repaired)
         delete(repaired, source)
         return out, seconds
@@ -207,7 +209,8 @@ def remesh_figures(loop, result, quality_figures):
         "moved": int(changes[0]), "created": int(changes[1]), "deleted": int(changes[2]),
         "splits": int(sizes[0]), "collapses": int(sizes[1]),
         "iterations": field(r, "LocalRemeshIterations", (0,))[0],
-        "low_quality_interior_left": field(r, "LowQualityInteriorLeft", (float("nan"),))[0],
+        "low_quality_interior_left": field(r, "LowQualityInterior", (float("nan"),) * 2)[1],
+        "long_left": int(sizes[2]) if len(sizes) > 2 else 0, "short_left": int(sizes[3]) if len(sizes) > 3 else 0,
         "sphere_nodes": int(np.count_nonzero(result["sphere"]))})
     figures["touched"] = figures["moved"] + figures["created"] + figures["deleted"]
     return figures
@@ -369,7 +372,7 @@ def finish(view, png):
     view.CameraFocalPoint = [2.0, 1.0, 1.0]
     view.CameraViewUp = [0, 0.86, 0.51]
     view.CameraParallelProjection = 1
-    view.CameraParallelScale = 1.45
+    view.CameraParallelScale = 1.55
     simple.SaveScreenshot(png, view, ImageResolution=[1200, 700])
     simple.Delete(view)
 
@@ -436,8 +439,13 @@ def run(args):
     cache = os.path.join(args.output, "gmsh")
     os.makedirs(cache, exist_ok=True)
     start_time = time.perf_counter()
+    remesh_properties = {}
+    if args.split_above:
+        remesh_properties["SplitAbove"] = args.split_above
+    if args.collapse_below:
+        remesh_properties["CollapseBelow"] = args.collapse_below
     loop = SphereDuctLoop(args.size, args.steps, args.travel, cache,
-                          dict(RigidLayers=args.rigid_layers))
+                          dict(RigidLayers=args.rigid_layers, StiffeningExponent=args.stiffening), remesh_properties)
     for branch in ("remesh", "noremesh"):
         os.makedirs(os.path.join(args.output, branch), exist_ok=True)
     measured, figures = quality(loop.original)
@@ -513,6 +521,14 @@ def parser():
     p.add_argument("--steps", type=int, default=8, help="number of steps")
     p.add_argument("--travel", type=float, default=2.4, help="total sphere travel, in sphere diameters")
     p.add_argument("--rigid-layers", type=int, default=2, help="Pseudo-Elastic Deform's RigidLayers")
+    p.add_argument("--stiffening", type=float, default=0.0, help="Pseudo-Elastic Deform's StiffeningExponent")
+    # Local Remesh's size band for this case. The filter's defaults (1.5, 0.5) refine
+    # the wake more than they coarsen ahead of the sphere: +19% nodes after 8 steps
+    # at size 0.3, +22% at 0.157; with 1.8 and 0.7, -2% and (see bench/RESULTS-loop.md).
+    p.add_argument("--split-above", type=float, default=SPLIT_ABOVE,
+                   help="Local Remesh's SplitAbove (default %(default)s; 0 = the filter's own default)")
+    p.add_argument("--collapse-below", type=float, default=COLLAPSE_BELOW,
+                   help="Local Remesh's CollapseBelow (default %(default)s; 0 = the filter's own default)")
     p.add_argument("--check", action="store_true", help="Check Mesh Invariants on every Local Remesh step")
     p.add_argument("--no-gmsh", action="store_true", help="skip the global gmsh remesh beside each step")
     p.add_argument("--no-pictures", action="store_true", help="no screenshots (no X server needed)")

@@ -29,7 +29,18 @@ add_test(NAME Examples.Fig1
   COMMAND "${XVFB_RUN}" -a -n 92 -s "-screen 0 1280x1024x24 -noreset" "${PVPYTHON_EXECUTABLE}"
     "${PROJECT_SOURCE_DIR}/Examples/fig1_isosurfaces.py" --plugin "$<TARGET_FILE:LocalRemesh>"
     --resolution 24 --output "${CMAKE_CURRENT_BINARY_DIR}/output/fig1")
+# The demo is the moving sphere (Fig. 11); its time series is the GUI test's input.
 set_tests_properties(Examples.Demo PROPERTIES
+  PASS_REGULAR_EXPRESSION "summary: every step valid \\(no inverted tet, no degenerate tet with an interior node\\): yes; node count within 10% of the start: yes.*invariants of every Local Remesh step: all kept.*wrote .*remesh\\.pvd.*fig11_c_local_remesh\\.png.*demo done"
+  FAIL_REGULAR_EXPRESSION "[Dd]eprecat;ERROR"
+  FIXTURES_SETUP sphere_demo
+  TIMEOUT 300)
+# The former demo: the bundled sheared cube through the stages one by one.
+add_test(NAME Examples.StagesDemo
+  COMMAND "${XVFB_RUN}" -a -n 98 -s "-screen 0 1280x1024x24 -noreset" "${PVPYTHON_EXECUTABLE}"
+    "${PROJECT_SOURCE_DIR}/Examples/stages_demo.py" --plugin "$<TARGET_FILE:LocalRemesh>"
+    --output "${CMAKE_CURRENT_BINARY_DIR}/output/stages_demo")
+set_tests_properties(Examples.StagesDemo PROPERTIES
   PASS_REGULAR_EXPRESSION "invariants: all kept.*Remove Degenerate Tets.*invariants: all kept.*wrote .*quality_final\\.png"
   FAIL_REGULAR_EXPRESSION "[Dd]eprecat;ERROR"
   TIMEOUT 300)

@@ -15,7 +15,7 @@ sys.path.insert(0, os.path.join(lrtest.SOURCE_DIR, "Examples"))
 import sphere_duct  # noqa: E402
 
 meshes = lrtest.meshes
-SIZE, STEPS, TRAVEL = 0.3, 6, 1.8  # 0.09 per step = 0.3 diameters = 0.6 edge lengths
+SIZE, STEPS, TRAVEL = 0.3, 8, 2.4  # the demo: 0.18 per step = 0.3 diameters = 0.6 edge lengths
 
 
 def point_array(grid, name):

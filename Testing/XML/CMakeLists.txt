@@ -28,3 +28,16 @@ foreach (name IN ITEMS ComputeEENEQuality ReconnectDPFlips RemoveDegenerateTets)
     TIMEOUT 300)
   math(EXPR display "${display} + 1")
 endforeach ()
+
+# The demo's time series (Examples.Demo writes it) opened in the GUI, coloured by type.
+set(SERIES "${CMAKE_CURRENT_BINARY_DIR}/../output/demo/remesh.pvd")
+configure_file(SphereDuctSeries.xml.in "${CMAKE_CURRENT_BINARY_DIR}/SphereDuctSeries.xml" @ONLY)
+add_test(NAME XML.SphereDuctSeries
+  COMMAND "${XVFB_RUN}" -a -n 99 -s "-screen 0 1280x1024x24 -noreset"
+    "${PARAVIEW_EXECUTABLE}" --dr
+    "--plugin-search-paths=$<TARGET_FILE_DIR:LocalRemesh>" --plugins=LocalRemesh
+    "--test-script=${CMAKE_CURRENT_BINARY_DIR}/SphereDuctSeries.xml"
+    "--test-directory=${gui_output}"
+    "--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baseline/SphereDuctSeries.png"
+    --exit)
+set_tests_properties(XML.SphereDuctSeries PROPERTIES FIXTURES_REQUIRED sphere_demo TIMEOUT 300)
