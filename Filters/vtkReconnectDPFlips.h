@@ -65,7 +65,7 @@ public:
   /// Also record every change made, in order, as field data arrays
   /// ChangeOperation (0 edge removal, 1 multi-face removal), ChangeSize (ring
   /// size m or face count k), ChangeQualityBefore and ChangeQualityAfter (the
-  /// minimum objective of the cavity before and after; -1 for an inverted
+  /// minimum objective of the cavity before and after; -1 for an inverted or flat
   /// tet): the paper's Fig. 10 data. Off by default.
   vtkSetMacro(RecordChanges, bool);
   vtkGetMacro(RecordChanges, bool);

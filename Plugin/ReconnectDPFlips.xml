@@ -74,7 +74,7 @@
           ChangeOperation (0 edge removal, 1 multi-face removal), ChangeSize (ring size m of an edge
           removal, face count k of a multi-face removal), ChangeQualityBefore and ChangeQualityAfter
           (the minimum Objective over the tets the change replaced and over those it made; -1 stands
-          for an inverted tet). The data of the paper's Fig. 10 (quality gain by ring size).</Documentation>
+          for an inverted or flat tet). The data of the paper's Fig. 10 (quality gain by ring size).</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Local Remeshing" icon=":/LocalRemeshIcons/ReconnectDPFlips.svg" />

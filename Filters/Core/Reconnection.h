@@ -21,7 +21,7 @@ struct ReconnectionChange
 {
   bool EdgeRemoval = true; ///< edge removal; false: multi-face removal
   int Size = 0;            ///< ring size m of an edge removal, face count k of a multi-face removal
-  double QualityBefore = 0; ///< minimum objective of the cavity's tets before the change
+  double QualityBefore = 0; ///< minimum objective of the cavity's tets before the change (-1: inverted or flat)
   double QualityAfter = 0;  ///< ... and of the tets that replace them
 };
 
