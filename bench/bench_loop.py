@@ -36,20 +36,31 @@ def table(records, args, backend):
                                       records[0]["shift_step"] / args.size),
              "",
              "| step | travel (D) | ours: nodes (% start) | tets | moved / created / deleted | Type I-IV (interior) "
-             "| inverted | min dihedral | min EAS | deform s | remesh s | ours s | gmsh: tets | Type I-IV | inverted "
-             "| min dihedral | min EAS | gmsh s | ours / gmsh | no remeshing: Type I-IV | inverted | min dihedral |",
+             "| inverted | min dihedral | min / mean EAS | deform s | remesh s | ours s | gmsh: tets | Type I-IV | inverted "
+             "| min dihedral | min / mean EAS | gmsh s | ours / gmsh | no remeshing: Type I-IV | inverted | min dihedral |",
              "|" + "---|" * 22]
     for rec in records[1:]:
         r, g, n = rec["remesh"], rec["gmsh"], rec["noremesh"]
         ours = r["deform_seconds"] + r["remesh_seconds"]
-        lines.append("| %d | %.2f | %d (%.1f%%) | %d | %d / %d / %d | %d (%d) | %d | %.2f | %.3f | %.3f | %.3f | "
-                     "**%.3f** | %d | %d | %d | %.2f | %.3f | **%.3f** | **%.2f** | %d | %d | %.2f |" % (
+        lines.append("| %d | %.2f | %d (%.1f%%) | %d | %d / %d / %d | %d (%d) | %d | %.2f | %.3f / %.3f | %.3f | "
+                     "%.3f | **%.3f** | %d | %d | %d | %.2f | %.3f / %.3f | **%.3f** | **%.2f** | %d | %d | %.2f |" % (
                          rec["step"], rec["travel"], r["nodes"], 100.0 * r["nodes"] / first["nodes"], r["tets"],
                          r["moved"], r["created"], r["deleted"], r["degenerate"], r["degenerate_interior"],
-                         r["inverted"], r["min_dihedral"], r["min_eas"], r["deform_seconds"], r["remesh_seconds"],
-                         ours, g["tets"], g["degenerate"], g["inverted"], g["min_dihedral"], g["min_eas"],
-                         g["gmsh_seconds"], ours / g["gmsh_seconds"], n["degenerate"], n["inverted"],
-                         n["min_dihedral"]))
+                         r["inverted"], r["min_dihedral"], r["min_eas"], r["mean_eas"], r["deform_seconds"],
+                         r["remesh_seconds"], ours, g["tets"], g["degenerate"], g["inverted"], g["min_dihedral"],
+                         g["min_eas"], g["mean_eas"], g["gmsh_seconds"], ours / g["gmsh_seconds"], n["degenerate"],
+                         n["inverted"], n["min_dihedral"]))
+    lines += ["", "Local Remesh per step: seconds by stage (inside the filter) and its size control "
+              "(SplitAbove x / CollapseBelow x the target edge length):", "",
+              "| step | Reconnect s | Remove s | Size s | Total s | iterations | splits | collapses | long edges left "
+              "| short edges left | Pseudo-Elastic Deform: solver iterations | inverted after the motion |",
+              "|" + "---|" * 12]
+    for rec in records[1:]:
+        r = rec["remesh"]
+        stages = r["stage_seconds"] or (float("nan"),) * 4
+        lines.append("| %d | %.3f | %.3f | %.3f | %.3f | %d | %d | %d | %d | %d | %d | %d |" % (
+            rec["step"], stages[0], stages[1], stages[2], stages[3], r["iterations"], r["splits"], r["collapses"],
+            r["long_left"], r["short_left"], r["deform_iterations"], r["inverted_after_deform"]))
     ours = sum(rec["remesh"]["deform_seconds"] + rec["remesh"]["remesh_seconds"] for rec in records[1:])
     gmsh = sum(rec["gmsh"]["gmsh_seconds"] for rec in records[1:])
     valid = all(rec["remesh"]["inverted"] == 0 and rec["remesh"]["degenerate_interior"] == 0
