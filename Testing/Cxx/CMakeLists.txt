@@ -1,5 +1,6 @@
 add_executable(LocalRemeshFilterTests TestComputeEENEQuality.cxx TestLocalRemeshConversion.cxx
-  TestReconnectDPFlips.cxx TestRemoveDegenerateTets.cxx)
+  TestReconnectDPFlips.cxx TestRemoveDegenerateTets.cxx
+  TestPseudoElasticDeform.cxx)
 target_link_libraries(LocalRemeshFilterTests PRIVATE LocalRemesh::Filters GTest::gtest GTest::gtest_main)
 gtest_discover_tests(LocalRemeshFilterTests TEST_PREFIX "Cxx." DISCOVERY_TIMEOUT 60)
 # the conversion header is private to the module and includes the core
