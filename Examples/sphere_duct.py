@@ -379,8 +379,9 @@ def finish(view, png):
 
 def pictures(noremesh, remeshed, centre_x, folder):
     """Fig. 11: (a) no remeshing, the mesh on the mid-plane z = 1 (whole cells,
-    coloured by type); (b) its degenerate and inverted tets; (c) with local
-    remeshing: its mid-plane cells and degenerate tets (none)."""
+    coloured by type); (b) its degenerate and inverted tets (below the
+    mid-plane, so that the sphere shows); (c) with local remeshing: its
+    mid-plane cells and degenerate tets (none)."""
     written = []
     sources = []
 
@@ -408,13 +409,19 @@ def pictures(noremesh, remeshed, centre_x, folder):
     finish(view, written[-1])
 
     cells, count = flat(a)
-    view = view_for("(b) no remeshing: %d degenerate / inverted tets" % count)
+    view = view_for("(b) no remeshing: %d degenerate / inverted tets (those below the mid-plane shown)" % count)
     hull = simple.Show(a, view)
     simple.ColorBy(hull, None)
     hull.DiffuseColor = [0.7, 0.7, 0.7]
     hull.Opacity = 0.1
     if count:
-        show_types(cells, view)
+        lower = simple.Clip(Input=cells, ClipType="Plane")
+        lower.ClipType.Origin = [2.0, 1.0, 1.0]
+        lower.ClipType.Normal = [0.0, 0.0, 1.0]
+        lower.Crinkleclip = 1
+        lower.Invert = 1
+        sources.append(lower)
+        show_types(lower, view)
     sources.append(show_sphere(view, centre_x))
     written.append(os.path.join(folder, "fig11_b_degenerate_no_remeshing.png"))
     finish(view, written[-1])
