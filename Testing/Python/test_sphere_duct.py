@@ -66,22 +66,43 @@ class SphereDuctLoop(unittest.TestCase):
         for k, step in enumerate(self.steps, 1):
             np.testing.assert_array_equal(step["sphere_roots"], self.sphere_roots, "step %d" % k)
 
+    def boundary_errors(self, step, points, tets):
+        """What is wrong with the boundary nodes of a step's result (points, tets):
+        created, lost, or not bit for bit where prescribed."""
+        root = step["root"]
+        boundary = meshes.boundary_node_mask(tets, len(points))
+        if not np.all(root[boundary] >= 0):
+            return ["a boundary node was created"]
+        if not np.array_equal(np.sort(root[boundary]), np.sort(np.concatenate([self.sphere_roots, self.wall_roots]))):
+            return ["the boundary nodes changed"]
+        where = np.full(self.start_nodes, -1)
+        where[root[root >= 0]] = np.flatnonzero(root >= 0)
+        errors = []
+        for name, roots in (("sphere", self.sphere_roots), ("wall", self.wall_roots)):
+            got, want = points[where[roots]], step["expected"][roots]
+            if not np.array_equal(got, want):
+                errors.append("%s nodes off by up to %g" % (name, np.abs(got - want).max()))
+        return errors
+
     def test_boundary_nodes_exactly_where_prescribed(self):
         for k, step in enumerate(self.steps, 1):
-            grid = step["result"]["remeshed"]
-            points, tets = meshes.grid_arrays(grid)
-            root = step["root"]
-            boundary = meshes.boundary_node_mask(tets, len(points))
-            self.assertTrue(np.all(root[boundary] >= 0), "step %d: a boundary node was created" % k)
-            np.testing.assert_array_equal(np.sort(root[boundary]), np.sort(np.concatenate(
-                [self.sphere_roots, self.wall_roots])), "step %d: the boundary nodes changed" % k)
-            where = np.full(self.start_nodes, -1)
-            where[root[root >= 0]] = np.flatnonzero(root >= 0)
-            for name, roots in (("sphere", self.sphere_roots), ("wall", self.wall_roots)):
-                got = points[where[roots]]
-                want = step["expected"][roots]
-                self.assertTrue(np.array_equal(got, want), "step %d: %s nodes off by up to %g" % (
-                    k, name, np.abs(got - want).max()))
+            points, tets = meshes.grid_arrays(step["result"]["remeshed"])
+            self.assertEqual(self.boundary_errors(step, points, tets), [], "step %d" % k)
+
+    def test_the_boundary_check_sees_one_ulp(self):
+        # The check above can fail: one sphere node moved by one ulp, or the
+        # step's shift added once more than prescribed, is caught.
+        step = self.steps[-1]
+        points, tets = meshes.grid_arrays(step["result"]["remeshed"])
+        where = np.flatnonzero(step["root"] == self.sphere_roots[0])[0]
+        nudged = points.copy()
+        nudged[where, 1] = np.nextafter(nudged[where, 1], np.inf)
+        self.assertEqual(self.boundary_errors(step, nudged, tets), ["sphere nodes off by up to %g" % (
+            nudged[where, 1] - points[where, 1])])
+        shifted = points.copy()
+        on_sphere = np.isin(step["root"], self.sphere_roots)
+        shifted[on_sphere, 0] += self.loop.shift[0]
+        self.assertEqual(len(self.boundary_errors(step, shifted, tets)), 1)
 
     def test_deform_moves_the_sphere_by_the_prescribed_shift(self):
         for k, step in enumerate(self.steps, 1):
@@ -123,7 +144,9 @@ class SphereDuctLoop(unittest.TestCase):
         # The case is hard: the same motion by Pseudo-Elastic Deform alone leaves
         # degenerate or inverted tets, and a lower minimum dihedral angle.
         last = self.steps[-1]["figures"]
-        self.assertGreater(self.still_figures["degenerate"] + self.still_figures["inverted"], 0)
+        # (so the validity measures above can fail: here they see the tets).
+        self.assertGreater(self.still_figures["degenerate_interior"], 0)
+        self.assertGreater(self.still_figures["inverted"], 0)
         self.assertLess(self.still_figures["min_dihedral"], last["min_dihedral"])
 
 
