@@ -266,6 +266,79 @@ class Gmsh(unittest.TestCase):
         self.assertNotIn("%", stderr)
 
 
+TWO_BOXES_GEO = """
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 1, 1, 0.5};
+Box(2) = {0, 0, 0.5, 1, 1, 0.5};
+BooleanFragments{ Volume{1}; Delete; }{ Volume{2}; Delete; }
+Mesh.CharacteristicLengthMax = 0.15;
+Physical Volume("lower", 1) = {1};
+Physical Volume("upper", 2) = {2};
+"""
+
+
+def interface(path):
+    """The faces between tets of the two volumes, as sorted corner coordinates; the volume
+    of a tet from gmsh:physical, or from the Abaqus element set "lower"."""
+    mesh = read(path)
+    tet = tets(mesh)
+    if "gmsh:physical" in mesh.cell_data:
+        tag = np.concatenate([t for b, t in zip(mesh.cells, mesh.cell_data["gmsh:physical"]) if b.type == "tetra"])
+    else:
+        first = next(i for i, b in enumerate(mesh.cells) if b.type == "tetra")
+        assert all(b.type == "tetra" for b in mesh.cells[first:])
+        tag = np.zeros(len(tet), int)
+        starts = np.cumsum([0] + [len(b.data) for b in mesh.cells[first:]])
+        for b, ids in enumerate(mesh.cell_sets["lower"][first:]):
+            tag[starts[b] + np.asarray(ids, dtype=int)] = 1
+    faces = np.sort(tet[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
+    owner = np.repeat(tag, 4)
+    order = np.lexsort(faces.T[::-1])
+    faces, owner = faces[order], owner[order]
+    pairs = np.nonzero(np.all(faces[1:] == faces[:-1], axis=1) & (owner[1:] != owner[:-1]))[0]
+    return sorted(tuple(sorted(map(tuple, mesh.points[faces[i]]))) for i in pairs)
+
+
+class Regions(unittest.TestCase):
+    """Two volumes meshed together, no surface group between them: the interface is kept by
+    RegionArray alone (gmsh:physical by default; for Abaqus, the element sets)."""
+
+    @classmethod
+    def setUpClass(cls):
+        geo, plain = os.path.join(OUT, "two_boxes.geo"), os.path.join(OUT, "two_boxes_plain.msh")
+        with open(geo, "w") as f:
+            f.write(TWO_BOXES_GEO)
+        subprocess.run(["gmsh", "-3", "-nt", "1", "-format", "msh22", "-v", "1", "-o", plain, geo], check=True)
+        cls.msh = os.path.join(OUT, "two_boxes.msh")
+        with open(plain) as f, open(cls.msh, "w") as g:
+            g.write(shear_msh(f.read(), "2.2"))
+        cls.inp = os.path.join(OUT, "two_boxes.inp")
+        subprocess.run(["gmsh", cls.msh, "-0", "-v", "1", "-o", cls.inp], check=True)
+
+    def check(self, source):
+        before = interface(source)
+        self.assertGreater(len(before), 50)
+        base, ext = os.path.splitext(source)
+        kept, free = base + "_out" + ext, base + "_none" + ext
+        status, stdout, stderr = run(source, kept)
+        self.assertEqual(status, 0, stderr)
+        self.assertIn("Nodes created", stdout)
+        self.assertEqual(interface(kept), before)
+        status, _, stderr = run(source, free, "--region-array", "none")
+        self.assertEqual(status, 0, stderr)
+        self.assertNotEqual(interface(free), before)  # without it the interface changes here
+
+    def test_gmsh_physical_volumes(self):
+        self.check(self.msh)
+
+    def test_abaqus_element_sets(self):
+        self.check(self.inp)
+        after = read(os.path.splitext(self.inp)[0] + "_out.inp")
+        self.assertEqual(sorted(after.cell_sets), sorted(read(self.inp).cell_sets))
+        self.assertEqual(sum(len(ids) for ids in after.cell_sets["lower"])
+                         + sum(len(ids) for ids in after.cell_sets["upper"]), len(tets(after)))
+
+
 class Vtu(unittest.TestCase):
     def test_round_trip_keeps_arrays(self):
         points, tet = lrtest.meshes.cube_mesh(0.1, "shear", lrtest.OUTPUT)
