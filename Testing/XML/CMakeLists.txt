@@ -30,6 +30,9 @@ foreach (name IN ITEMS ComputeEENEQuality ReconnectDPFlips RemoveDegenerateTets)
 endforeach ()
 
 # The demo's time series (Examples.Demo writes it) opened in the GUI, coloured by type.
+# It shows Local Remesh's output: when that changes on purpose, run this test and copy
+# ${gui_output}/SphereDuctSeries.png (the image it made) to Baseline/.
+file(MAKE_DIRECTORY "${gui_output}")
 set(SERIES "${CMAKE_CURRENT_BINARY_DIR}/../output/demo/remesh.pvd")
 configure_file(SphereDuctSeries.xml.in "${CMAKE_CURRENT_BINARY_DIR}/SphereDuctSeries.xml" @ONLY)
 add_test(NAME XML.SphereDuctSeries
