@@ -203,7 +203,7 @@ def remesh_figures(loop, result, quality_figures):
         "deform_iterations": field(d, "DeformIterations", (0,))[0],
         "deform_residual": field(d, "DeformResidual", (float("nan"),))[0],
         "rigid_nodes": field(d, "RigidNodes", (0,))[0],
-        "inverted_after_deform": field(d, "InvertedTets", (0,))[0],
+        "inverted_after_deform": field(d, "InvertedTets", (0,))[-1],  # (Before, After) the motion
         "stage_seconds": field(r, "StageSeconds"),
         "counts_before_remesh": field(r, "DegenerateTypeCountsBefore"),
         "moved": int(changes[0]), "created": int(changes[1]), "deleted": int(changes[2]),
