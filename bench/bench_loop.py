@@ -6,7 +6,7 @@ domain with the sphere at the same place (gmsh -3 -nt 1 writing a .msh: wall
 time of the subprocess), in one run; both measured by Compute EE/NE Quality,
 and the same motion without remeshing beside them. The claim checked: every
 step valid (no inverted tet, no degenerate tet with an interior node), node
-count within 10% of the start. Writes bench_loop.md (a markdown table) and
+count within 10% of the start, Check Mesh Invariants kept. Writes bench_loop.md (a markdown table) and
 bench_loop.json to --output; exit status 1 when the claim fails.
 
     pvpython bench/bench_loop.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output build/bench
@@ -66,19 +66,21 @@ def table(records, args, backend):
     valid = all(rec["remesh"]["inverted"] == 0 and rec["remesh"]["degenerate_interior"] == 0
                 for rec in records[1:])
     counts = all(abs(rec["remesh"]["nodes"] - first["nodes"]) <= 0.1 * first["nodes"] for rec in records[1:])
+    kept = all(rec["remesh"].get("invariants") == "all kept" for rec in records[1:])
     touched = [100.0 * rec["remesh"]["touched"] / rec["remesh"]["nodes"] for rec in records[1:]]
     lines += ["", "Total over %d steps: ours (deform + local remesh) %.2f s, gmsh %.2f s, ours / gmsh %.2f. "
               "Nodes touched by Local Remesh per step: %.1f-%.1f%%." % (
                   len(records) - 1, ours, gmsh, ours / gmsh, min(touched), max(touched)),
               "Every step valid (no inverted tet, no Type I-IV tet with an interior node): **%s**; node count "
-              "within 10%% of the start: **%s** (%d -> %d)." % (
-                  "yes" if valid else "NO", "yes" if counts else "NO", first["nodes"],
-                  records[-1]["remesh"]["nodes"]),
+              "within 10%% of the start: **%s** (%d -> %d); Check Mesh Invariants on every Local Remesh step: "
+              "**%s**." % ("yes" if valid else "NO", "yes" if counts else "NO", first["nodes"],
+                           records[-1]["remesh"]["nodes"], "all kept" if kept else "BROKEN"),
               "", "Ours: wall time of each filter's update in this pvpython process (conversion to and from VTK "
               "included); gmsh: wall time of `gmsh -3 -nt 1` writing the .msh (Debian gmsh 4.8), its start-up "
-              "included; quality of both by Compute EE/NE Quality (degenerate: EAS < 0.2, typed I-IV). "
+              "included; quality of both by Compute EE/NE Quality (degenerate: EAS < 0.2, typed I-IV); Check Mesh "
+              "Invariants (deformed mesh -> Local Remesh's output, moved nodes allowed) outside the timings. "
               "No remeshing: Pseudo-Elastic Deform of the original mesh by the total shift."]
-    return lines, valid and counts
+    return lines, valid and counts and kept
 
 
 def main():
@@ -99,7 +101,7 @@ def main():
     loop_args = sphere_duct.parser().parse_args(
         ["--plugin", args.plugin, "--output", folder, "--size", repr(args.size), "--steps", str(args.steps),
          "--travel", repr(args.travel), "--split-above", repr(args.split_above),
-         "--collapse-below", repr(args.collapse_below), "--no-pictures", "--no-series"])
+         "--collapse-below", repr(args.collapse_below), "--no-pictures", "--no-series", "--check"])
     start = time.perf_counter()
     records = sphere_duct.run(loop_args)
     lines, ok = table(records, args, vtkSMPTools.GetBackend())
