@@ -219,8 +219,9 @@ def sphere_duct_mesh(size, centre_x=SPHERE_CENTRE[0], cache_dir=None):
     os.makedirs(cache_dir, exist_ok=True)
     msh = os.path.join(cache_dir, "sphere_duct_%r_%r.msh" % (float(size), float(centre_x)))
     if not os.path.exists(msh):
-        gmsh_sphere_duct(size, centre_x, msh + ".part.msh")
-        os.replace(msh + ".part.msh", msh)
+        part = "%s.%d.part.msh" % (msh, os.getpid())  # tests running at once each write their own
+        gmsh_sphere_duct(size, centre_x, part)
+        os.replace(part, msh)
     return read_msh2_tets(msh)
 
 
