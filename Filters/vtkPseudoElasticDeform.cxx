@@ -172,6 +172,10 @@ int vtkPseudoElasticDeform::RequestData(
   AddTuple(fd, "InvertedTets", { "Before", "After" }, { double(report.InvertedBefore), double(report.InvertedAfter) });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   AddTuple(fd, "DeformSeconds", { "Seconds" }, { seconds });
+  if (report.Solve.FlatTets > 0)
+  {
+    vtkWarningMacro(<< report.Solve.FlatTets << " flat (zero-volume) tets have no stiffness: the motion ignores them");
+  }
   if (report.InvertedAfter > 0)
   {
     vtkWarningMacro(<< report.InvertedAfter << " inverted tets after the motion (" << report.InvertedBefore
