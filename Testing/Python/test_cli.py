@@ -399,6 +399,27 @@ class Deform(unittest.TestCase):
         check = subprocess.run(["gmsh", "-check", out], capture_output=True)
         self.assertEqual(check.returncode, 0)
 
+    def test_a_solver_loop_in_place_carries_the_target_size(self):
+        """IN = OUT, step after step; TargetSize of a step is the next step's SizeArray."""
+        if not has_filter(DEFORM):
+            self.skipTest("the plugin has no %s filter" % DEFORM)
+        path = os.path.join(OUT, "loop.msh")
+        mesh = read(cube_msh("4.1", sheared=False))
+        sizes = []
+        for step in range(2):
+            shift = np.zeros_like(mesh.points)
+            shift[:, 2] = 0.3 * mesh.points[:, 1]  # the solver's boundary motion of this step
+            mesh.point_data["Displacement"] = shift
+            meshio.write(path, mesh, file_format="gmsh", binary=False)
+            status, stdout, stderr = run(path, path, "--deform", "Displacement", "--deform-rigid-layers", "1")
+            self.assertEqual(status, 0, stderr)
+            mesh = read(path)
+            self.assertAlmostEqual(mesh.points[:, 2].max(), 1 + 0.3 * (step + 1), places=12)
+            sizes.append((mesh.point_data["TargetSize"].copy(), mesh.point_data["OriginalPointId"].astype(int)))
+        (first, _), (second, original) = sizes
+        kept = original >= 0
+        np.testing.assert_array_equal(second[kept], first[original[kept]])  # carried, not recomputed
+
     def test_deform_without_that_array_is_an_error(self):
         if not has_filter(DEFORM):
             self.skipTest("the plugin has no %s filter" % DEFORM)
