@@ -255,6 +255,39 @@ class Gmsh(unittest.TestCase):
             self.assertEqual(stdout, "")
             self.assertEqual(triangles(read(again)), triangles(read(out)))
 
+    def test_binary_41_is_written_binary(self):
+        source = cube_msh("4.1")
+        binary, out = os.path.join(OUT, "cube41_binary.msh"), os.path.join(OUT, "out41_binary.msh")
+        subprocess.run(["gmsh", source, "-0", "-bin", "-format", "msh41", "-v", "1", "-o", binary], check=True)
+        status, stdout, stderr = run(binary, out)
+        self.assertEqual(status, 0, stderr)
+        self.assertIn("Gmsh 4.1 binary", stdout)
+        with open(out, "rb") as f:
+            self.assertEqual(f.read(20).split(b"\n")[1], b"4.1 1 8")
+        check = subprocess.run(["gmsh", "-check", out], capture_output=True, text=True, timeout=300)
+        self.assertEqual(check.returncode, 0, check.stdout + check.stderr)
+        self.assertEqual(triangles(read(out)), triangles(read(source)))
+
+    def test_cell_data_of_a_22_file_is_read_and_kept(self):
+        """meshio 7 cannot read $ElementData of 2.2 files; the command can, and writes it back."""
+        mesh = read(cube_msh("2.2"))
+        mesh.cell_data["Material"] = [np.full(len(b.data), 7.0) for b in mesh.cells]
+        source, out = os.path.join(OUT, "material22.msh"), os.path.join(OUT, "material22_out.msh")
+        meshio.write(source, mesh, file_format="gmsh22", binary=False)
+        status, _, stderr = run(source, out, "-q")
+        self.assertEqual(status, 0, stderr)
+        with open(out) as f:
+            text = f.read()
+        self.assertIn('$ElementData\n1\n"Material"', text)
+        self.assertNotIn('"RepairType"', text)  # added cell arrays are left out of 2.2 files
+        check = subprocess.run(["gmsh", "-check", out], capture_output=True, text=True, timeout=300)
+        self.assertEqual(check.returncode, 0, check.stdout + check.stderr)
+        again = os.path.join(OUT, "material22_again.vtu")
+        status, _, stderr = run(out, again, "-q")  # read back (by the command's reader)
+        self.assertEqual(status, 0, stderr)
+        material = lrtest.cell_array(lrtest.fetch(simple.XMLUnstructuredGridReader(FileName=[again])), "Material")
+        self.assertTrue(np.all(material == 7.0))
+
     def test_progress_bar(self):
         source = cube_msh("4.1")
         status, _, stderr = run(source, os.path.join(OUT, "progress.msh"), "--progress", "-q")
