@@ -410,6 +410,18 @@ class Vtu(unittest.TestCase):
         self.assertEqual(check.returncode, 0)
 
 
+    def test_a_vtu_as_paraview_saves_it_by_default(self):
+        """SaveData's default .vtu (appended raw data), which ParaView 5.11 itself cannot read back
+        with some Debian expat builds (SETUP.md); the command then reads it through meshio."""
+        source = os.path.join(OUT, "saved_default.vtu")
+        simple.SaveData(source, proxy=lrtest.cube_source(0.1, "shear"))
+        with open(source, "rb") as f:
+            self.assertIn(b'format="appended"', f.read(2000))
+        status, stdout, stderr = run(source, os.path.join(OUT, "saved_default_out.vtu"))
+        self.assertEqual(status, 0, stderr)
+        self.assertRegex(stdout, r"Nodes created \d+")
+
+
 class Deform(unittest.TestCase):
     def test_deform_moves_the_boundary_then_remeshes(self):
         if not has_filter(DEFORM):
