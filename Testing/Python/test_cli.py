@@ -255,6 +255,20 @@ class Gmsh(unittest.TestCase):
             self.assertEqual(stdout, "")
             self.assertEqual(triangles(read(again)), triangles(read(out)))
 
+    def test_conversion_between_versions_keeps_the_groups(self):
+        for source_version, target, header in (("2.2", "gmsh", "4.1"), ("4.1", "gmsh22", "2.2")):
+            source = cube_msh(source_version)
+            out = os.path.join(OUT, "converted_to_%s.msh" % target)
+            status, _, stderr = run(source, out, "--output-format", target, "-q")
+            self.assertEqual(status, 0, stderr)
+            with open(out) as f:
+                self.assertEqual(f.read(40).split("\n")[1].split()[0], header)
+            check = subprocess.run(["gmsh", "-check", out], capture_output=True, text=True, timeout=300)
+            self.assertEqual(check.returncode, 0, check.stdout + check.stderr)
+            self.assertNotIn("Error", check.stdout + check.stderr)
+            self.assertEqual(sorted(groups(read(out))), sorted(groups(read(source))))
+            self.assertEqual(triangles(read(out)), triangles(read(source)))
+
     def test_binary_41_is_written_binary(self):
         source = cube_msh("4.1")
         binary, out = os.path.join(OUT, "cube41_binary.msh"), os.path.join(OUT, "out41_binary.msh")
