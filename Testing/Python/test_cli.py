@@ -475,6 +475,7 @@ class Deform(unittest.TestCase):
             mesh = read(path)
             self.assertAlmostEqual(mesh.points[:, 2].max(), 1 + 0.3 * (step + 1), places=12)
             sizes.append((mesh.point_data["TargetSize"].copy(), mesh.point_data["OriginalPointId"].astype(int)))
+        self.assertEqual([n for n in os.listdir(OUT) if n.endswith(".part")], [])  # written, then renamed
         (first, _), (second, original) = sizes
         kept = original >= 0
         np.testing.assert_array_equal(second[kept], first[original[kept]])  # carried, not recomputed
