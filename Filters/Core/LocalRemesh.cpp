@@ -68,22 +68,45 @@ std::int64_t Changes(const ReconnectionReport& r)
     std::accumulate(r.FaceRemovals.begin(), r.FaceRemovals.end(), std::int64_t(0));
 }
 
-// The nodes of every tet that is not as it was in `before` (slot by slot).
-std::vector<char> ChangedNodes(const TetMesh& mesh, const std::vector<Tet>& before, const std::vector<char>& aliveBefore)
+// The tets of a mesh at one moment, slot by slot, to tell what changed since.
+struct Snapshot
 {
-  std::vector<char> changed(mesh.NumberOfPoints(), 0);
-  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  std::vector<Tet> Tets;
+  std::vector<char> Alive;
+  Snapshot() = default;
+  explicit Snapshot(const TetMesh& mesh)
+    : Tets(mesh.NumberOfSlots())
+    , Alive(mesh.NumberOfSlots())
   {
-    const bool same = t < Index(before.size()) && aliveBefore[t] && before[t] == mesh.Nodes(t);
-    if (mesh.IsAlive(t) && !same)
+    for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
     {
-      for (Index v : mesh.Nodes(t))
-      {
-        changed[v] = 1;
-      }
+      this->Tets[t] = mesh.Nodes(t);
+      this->Alive[t] = mesh.IsAlive(t);
     }
   }
-  return changed;
+  /// The nodes of every live tet that is not as it was.
+  std::vector<char> ChangedNodes(const TetMesh& mesh) const
+  {
+    std::vector<char> changed(mesh.NumberOfPoints(), 0);
+    for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+    {
+      const bool same = t < Index(this->Tets.size()) && this->Alive[t] && this->Tets[t] == mesh.Nodes(t);
+      if (mesh.IsAlive(t) && !same)
+      {
+        for (Index v : mesh.Nodes(t))
+        {
+          changed[v] = 1;
+        }
+      }
+    }
+    return changed;
+  }
+};
+
+bool TouchesAny(const TetMesh& mesh, Index t, const std::vector<char>& nodes)
+{
+  const Tet& n = mesh.Nodes(t);
+  return std::any_of(n.begin(), n.end(), [&](Index v) { return v < Index(nodes.size()) && nodes[v]; });
 }
 } // namespace
 
@@ -127,16 +150,12 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
   // the other stages changed it: the rest counts as reconnected.
   reconnect(nullptr, 0.0, 0.3);
   const int iterations = std::max(options.MaxIterations, 1);
+  Snapshot sized; // the mesh after the last size pass (empty: none yet)
+  SizeMemory memory;
   for (int it = 0; it < iterations && !report.Aborted; ++it)
   {
     const double from = 0.3 + 0.7 * it / iterations, span = 0.7 / iterations;
-    std::vector<Tet> before(mesh.NumberOfSlots());
-    std::vector<char> aliveBefore(mesh.NumberOfSlots());
-    for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
-    {
-      before[t] = mesh.Nodes(t);
-      aliveBefore[t] = mesh.IsAlive(t);
-    }
+    const Snapshot before(mesh);
 
     auto start = std::chrono::steady_clock::now();
     DegenerateRemovalOptions removal = options.Removal;
@@ -173,6 +192,15 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
       SizeOptions sizing = options.Size;
       sizing.Quality = options.Removal.Quality;
       sizing.Thresholds = thresholds;
+      sizing.Reconnection = options.Reconnection;
+      // after the first pass only where the mesh changed since: the rest is in the band already
+      const std::vector<char> changed = sized.Tets.empty() ? std::vector<char>() : sized.ChangedNodes(mesh);
+      if (!sized.Tets.empty())
+      {
+        sizing.LookAt = [&](Index s) { return TouchesAny(mesh, s, changed); };
+        memory.Changed(changed);
+      }
+      sizing.Memory = &memory;
       const SizeReport s = AdaptSize(
         mesh, locked, region, origin, repair, size, report.Events, report.DeletedNodes, sizing);
       report.SizeSeconds += SecondsSince(start);
@@ -181,19 +209,15 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
       report.Size.LongLeft = s.LongLeft;
       report.Size.ShortLeft = s.ShortLeft;
       changes += s.Splits + s.Collapses;
+      sized = Snapshot(mesh);
     }
     report.Iterations = it + 1;
     if (changes == 0 || report.Aborted)
     {
       break;
     }
-    const std::vector<char> changed = ChangedNodes(mesh, before, aliveBefore);
-    reconnect(
-      [&](Index s) {
-        const Tet& n = mesh.Nodes(s);
-        return std::any_of(n.begin(), n.end(), [&](Index v) { return changed[v] != 0; });
-      },
-      from + 0.6 * span, from + span);
+    const std::vector<char> changed = before.ChangedNodes(mesh);
+    reconnect([&](Index s) { return TouchesAny(mesh, s, changed); }, from + 0.6 * span, from + span);
   }
   report.After = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor);
   return report;

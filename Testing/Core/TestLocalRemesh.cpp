@@ -63,6 +63,8 @@ double MinimumQuality(const TetMesh& mesh)
   return q;
 }
 
+const double kSplit = SizeOptions().SplitAbove, kCollapse = SizeOptions().CollapseBelow;
+
 // Edges of the live tets out of the band [collapse, split] x target.
 std::pair<int, int> OutOfBand(const TetMesh& mesh, const std::vector<double>& size, double split, double collapse)
 {
@@ -135,7 +137,7 @@ TEST(EdgeSizing, StretchedMeshGetsItsLongEdgesSplit)
   const TetMesh cube = fixtures::KuhnCube(4);
   const std::vector<double> target = MeshEdgeLengths(cube); // what the mesh was made for
   const TetMesh stretched = Scaled(cube, 3.0);
-  const auto before = OutOfBand(stretched, target, 1.5, 0.5);
+  const auto before = OutOfBand(stretched, target, kSplit, kCollapse);
   ASSERT_GT(before.first, 20);
   const Sized r = Adapt(stretched, target);
   EXPECT_TRUE(r.Invariants.Passed()) << r.Invariants.Violations.front();
@@ -143,7 +145,7 @@ TEST(EdgeSizing, StretchedMeshGetsItsLongEdgesSplit)
   EXPECT_EQ(r.Invariants.PointsMoved, 0);
   // (a few new nodes may end close to each other, and one of them go again)
   EXPECT_EQ(r.Invariants.PointsCreated - r.Invariants.PointsDeleted, r.Report.Splits - r.Report.Collapses);
-  EXPECT_LT(OutOfBand(r.Mesh, r.Size, 1.5, 0.5).first, before.first);
+  EXPECT_LT(OutOfBand(r.Mesh, r.Size, kSplit, kCollapse).first, before.first);
   EXPECT_GE(MinimumQuality(r.Mesh), MinimumQuality(stretched));
   // every split is recorded: a new node at the midpoint of its edge
   ASSERT_EQ(std::int64_t(r.Events.size()), r.Report.Splits);
@@ -169,15 +171,15 @@ TEST(EdgeSizing, PinchedMeshGetsItsShortEdgesCollapsedWithoutMovingANode)
   const TetMesh cube = fixtures::KuhnCube(6);
   const std::vector<double> target = MeshEdgeLengths(cube);
   const TetMesh squashed = Pinched(cube, 6);
-  const auto before = OutOfBand(squashed, target, 1.5, 0.5);
+  const auto before = OutOfBand(squashed, target, kSplit, kCollapse);
   ASSERT_GT(before.second, 5);
   const Sized r = Adapt(squashed, target);
   EXPECT_TRUE(r.Invariants.Passed()) << r.Invariants.Violations.front();
   EXPECT_GT(r.Report.Collapses, 0);
   EXPECT_EQ(r.Invariants.PointsMoved, 0);
-  EXPECT_EQ(r.Invariants.PointsDeleted, r.Report.Collapses);
+  EXPECT_EQ(r.Invariants.PointsDeleted - r.Invariants.PointsCreated, r.Report.Collapses - r.Report.Splits);
   EXPECT_GE(MinimumQuality(r.Mesh), MinimumQuality(squashed));
-  EXPECT_LT(OutOfBand(r.Mesh, r.Size, 1.5, 0.5).second, before.second);
+  EXPECT_LT(OutOfBand(r.Mesh, r.Size, kSplit, kCollapse).second, before.second);
   // a collapse keeps its surviving node where it was: the input's nodes are
   // either where they were (bit for bit: PointsMoved) or gone
   EXPECT_EQ(r.Invariants.PointsKept + r.Invariants.PointsDeleted, squashed.NumberOfPoints());

@@ -1,5 +1,7 @@
 #include "EdgeSizing.h"
 
+#include "LocalCopy.h"
+
 #include "Size/TargetSize.h"
 #include "TetTopology.h"
 
@@ -33,52 +35,58 @@ public:
     std::vector<std::uint8_t>& repair, std::vector<double>& size, std::vector<PointEvent>& events,
     std::vector<Index>& deleted, const SizeOptions& options)
     : Mesh(mesh), Locked(locked), Region(region), Origin(origin), Repair(repair), Size(size), Events(events),
-      Deleted(deleted), Options(options)
+      Deleted(deleted), Options(options), Memory(options.Memory)
   {
   }
 
   SizeReport Run()
   {
     SizeReport report;
+    std::function<bool(Index)> lookAt = this->Options.LookAt;
     for (int sweep = 0; sweep < this->Options.MaxSweeps; ++sweep)
     {
       std::vector<SizedEdge> longEdges, shortEdges;
-      this->OutOfBand(longEdges, shortEdges);
-      report.LongLeft = std::int64_t(longEdges.size());
-      report.ShortLeft = std::int64_t(shortEdges.size());
+      this->OutOfBand(lookAt, longEdges, shortEdges);
       this->Busy.assign(this->Mesh.NumberOfPoints(), 0);
       std::int64_t made = 0;
       // longest first, then shortest first: the worst size errors get the first choice
       for (auto e = longEdges.rbegin(); e != longEdges.rend(); ++e)
       {
-        made += this->Split(*e, report);
+        made += this->TryEdge(*e, true, report);
       }
       for (const SizedEdge& e : shortEdges)
       {
-        made += this->Collapse(e, report);
+        made += this->TryEdge(e, false, report);
       }
       if (made == 0)
       {
         break;
       }
-      std::vector<SizedEdge> longAfter, shortAfter;
-      this->OutOfBand(longAfter, shortAfter);
-      report.LongLeft = std::int64_t(longAfter.size());
-      report.ShortLeft = std::int64_t(shortAfter.size());
+      // the next sweep: around this one's edits
+      const std::vector<char> touched = this->Busy;
+      lookAt = [this, touched](Index t) {
+        const Tet& n = this->Mesh.Nodes(t);
+        return std::any_of(n.begin(), n.end(), [&](Index v) { return v < Index(touched.size()) && touched[v]; });
+      };
     }
+    std::vector<SizedEdge> longLeft, shortLeft;
+    this->OutOfBand(nullptr, longLeft, shortLeft);
+    report.LongLeft = std::int64_t(longLeft.size());
+    report.ShortLeft = std::int64_t(shortLeft.size());
     return report;
   }
 
 private:
-  // Every free edge out of the band, sorted by ratio (each once, with a tet
-  // that has it). An edge of a locked face never changes; a collapse needs a
+  // Every free edge out of the band (of the tets lookAt accepts), sorted by
+  // ratio (each once, with a tet that has it). An edge of a locked face never changes; a collapse needs a
   // free end.
-  void OutOfBand(std::vector<SizedEdge>& longEdges, std::vector<SizedEdge>& shortEdges) const
+  void OutOfBand(const std::function<bool(Index)>& lookAt, std::vector<SizedEdge>& longEdges,
+    std::vector<SizedEdge>& shortEdges) const
   {
     std::vector<SizedEdge> all;
     for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
     {
-      if (!this->Mesh.IsAlive(t))
+      if (!this->Mesh.IsAlive(t) || (lookAt && !lookAt(t)))
       {
         continue;
       }
@@ -121,41 +129,95 @@ private:
     return this->Mesh.IsAlive(e.Seed) && has(e.Seed) ? e.Seed : kNoIndex;
   }
 
-  bool Free(const SizedEdge& e) const { return !this->Busy[e.A] && !this->Busy[e.B]; }
-
-  int Split(const SizedEdge& e, SizeReport& report)
+  // Splits or collapses edge e unless an edit of this sweep touched its nodes,
+  // or it failed before and no node of the tets around its ends changed since.
+  int TryEdge(const SizedEdge& e, bool isLong, SizeReport& report)
   {
-    const Index seed = this->Free(e) ? this->TetWithEdge(e) : kNoIndex;
+    const Index seed = this->Busy[e.A] || this->Busy[e.B] ? kNoIndex : this->TetWithEdge(e);
+    if (seed == kNoIndex || this->FailedBefore(e))
+    {
+      return 0;
+    }
+    const int made = isLong ? this->Split(e, seed, report) : this->Collapse(e, report);
+    if (!made && this->Memory)
+    {
+      this->Memory->FailedAt[{ e.A, e.B }] = this->Memory->Stamp;
+    }
+    return made;
+  }
+
+  bool FailedBefore(const SizedEdge& e)
+  {
+    if (!this->Memory)
+    {
+      return false;
+    }
+    const auto failed = this->Memory->FailedAt.find({ e.A, e.B });
+    if (failed == this->Memory->FailedAt.end())
+    {
+      return false;
+    }
+    std::vector<std::uint32_t>& stamp = this->Memory->NodeStamp;
+    stamp.resize(this->Mesh.NumberOfPoints(), 0);
+    this->Mark.resize(this->Mesh.NumberOfSlots(), 0);
+    for (Index end : { e.A, e.B })
+    {
+      this->Mesh.VertexStar(end, this->Star, this->Mark);
+      for (Index t : this->Star)
+      {
+        for (Index v : this->Mesh.Nodes(t))
+        {
+          if (stamp[v] > failed->second)
+          {
+            return false;
+          }
+        }
+      }
+    }
+    return true;
+  }
+
+  int Split(const SizedEdge& e, Index seed, SizeReport& report)
+  {
     RepairPlan plan;
-    if (seed == kNoIndex || !PlanEdgeSplit(this->Mesh, RepairKind::SplitLong, e.A, e.B, seed, plan))
+    if (!PlanEdgeSplit(this->Mesh, RepairKind::SplitLong, e.A, e.B, seed, plan))
     {
       return 0;
     }
     const RepairOutcome outcome =
       EvaluateRepair(this->Mesh, plan, this->Locked, this->Region, this->Options.Quality, kNoDrop);
-    if (outcome.Refusal != RepairRefusal::None || !this->NoMoreDegenerate(plan, outcome))
+    const bool made = outcome.Refusal == RepairRefusal::None
+      ? this->NoMoreDegenerate(plan, plan.Cavity, outcome.NewTets) &&
+        this->Make(plan, plan.Cavity, outcome.NewTets, outcome.Parents)
+      : outcome.Refusal == RepairRefusal::LowersQuality && this->WithReconnection(plan, outcome, kNewNode);
+    report.Splits += made;
+    return made;
+  }
+
+  // A split or collapse that lowers the quality alone, made when it and the
+  // reconnection of its neighbourhood together raise it (LocalCopy.h).
+  bool WithReconnection(const RepairPlan& plan, const RepairOutcome& outcome, Index keep)
+  {
+    if (!this->Options.ReconnectChanges)
     {
-      return 0;
+      return false;
     }
-    if (!this->Make(plan, outcome))
-    {
-      return 0;
-    }
-    ++report.Splits;
-    return 1;
+    ReconnectionOptions reconnection = this->Options.Reconnection;
+    reconnection.Quality = this->Options.Quality;
+    const LocalResult local =
+      RepairWithReconnection(this->Mesh, plan, outcome, this->Region, this->Options.Quality, reconnection);
+    return local.Improved && (keep == kNewNode || this->NoLongEdges(keep, local.Added)) &&
+      this->NoMoreDegenerate(plan, local.Removed, local.Added) &&
+      this->Make(plan, local.Removed, local.Added, local.Parents);
   }
 
   int Collapse(const SizedEdge& e, SizeReport& report)
   {
-    if (!this->Free(e) || this->TetWithEdge(e) == kNoIndex)
-    {
-      return 0;
-    }
     // Either end may go (not a locked one); the other stays where it is, so
     // no existing node moves. The better of the two is made.
-    RepairPlan best;
-    RepairOutcome bestOutcome;
-    bestOutcome.NewQuality = kInvalidTetQuality;
+    RepairPlan best, lowering;
+    RepairOutcome bestOutcome, loweringOutcome;
+    bestOutcome.NewQuality = loweringOutcome.NewQuality = kInvalidTetQuality;
     for (const auto& [keep, remove] : { std::pair{ e.A, e.B }, std::pair{ e.B, e.A } })
     {
       if (this->Locked.IsLockedPoint(remove))
@@ -165,14 +227,30 @@ private:
       RepairPlan plan = PlanEdgeCollapse(this->Mesh, RepairKind::CollapseShort, keep, remove, false);
       RepairOutcome outcome =
         EvaluateRepair(this->Mesh, plan, this->Locked, this->Region, this->Options.Quality, kNoDrop);
-      if (outcome.Refusal == RepairRefusal::None && outcome.NewQuality > bestOutcome.NewQuality &&
-        this->NoLongEdges(keep, outcome) && this->NoMoreDegenerate(plan, outcome))
+      const bool fits = outcome.Refusal == RepairRefusal::None || outcome.Refusal == RepairRefusal::LowersQuality;
+      if (!fits || !this->NoLongEdges(keep, outcome.NewTets))
       {
-        best = std::move(plan);
-        bestOutcome = std::move(outcome);
+        continue;
+      }
+      const bool alone = outcome.Refusal == RepairRefusal::None;
+      RepairPlan& chosen = alone ? best : lowering;
+      RepairOutcome& chosenOutcome = alone ? bestOutcome : loweringOutcome;
+      if (outcome.NewQuality > chosenOutcome.NewQuality && this->NoMoreDegenerate(plan, plan.Cavity, outcome.NewTets))
+      {
+        chosen = std::move(plan);
+        chosenOutcome = std::move(outcome);
       }
     }
-    if (best.Kind == RepairKind::None || !this->Make(best, bestOutcome))
+    if (best.Kind != RepairKind::None)
+    {
+      if (!this->Make(best, best.Cavity, bestOutcome.NewTets, bestOutcome.Parents))
+      {
+        return 0;
+      }
+      ++report.Collapses;
+      return 1;
+    }
+    if (lowering.Kind == RepairKind::None || !this->WithReconnection(lowering, loweringOutcome, lowering.Centre))
     {
       return 0;
     }
@@ -181,9 +259,9 @@ private:
   }
 
   // A collapse must not make an edge the next split would cut again.
-  bool NoLongEdges(Index keep, const RepairOutcome& outcome) const
+  bool NoLongEdges(Index keep, const std::vector<Tet>& tets) const
   {
-    for (const Tet& n : outcome.NewTets)
+    for (const Tet& n : tets)
     {
       for (Index x : n)
       {
@@ -197,17 +275,18 @@ private:
     return true;
   }
 
-  bool NoMoreDegenerate(const RepairPlan& plan, const RepairOutcome& outcome) const
+  bool NoMoreDegenerate(const RepairPlan& plan, const std::vector<Index>& removed, const std::vector<Tet>& added) const
   {
-    return CountDegenerate(this->Mesh, outcome.NewTets, &plan, this->Options.Thresholds) <=
-      CountDegenerate(this->Mesh, plan.Cavity, this->Options.Thresholds);
+    return CountDegenerate(this->Mesh, added, &plan, this->Options.Thresholds) <=
+      CountDegenerate(this->Mesh, removed, this->Options.Thresholds);
   }
 
-  bool Make(const RepairPlan& plan, const RepairOutcome& outcome)
+  bool Make(const RepairPlan& plan, const std::vector<Index>& removed, const std::vector<Tet>& added,
+    const std::vector<Index>& parents)
   {
     Index centre = kNoIndex;
-    const std::vector<Index> slots = ApplyTrackedRepair(this->Mesh, plan, plan.Cavity, outcome.NewTets,
-      outcome.Parents, this->Region, this->Origin, this->Repair, centre);
+    const std::vector<Index> slots = ApplyTrackedRepair(
+      this->Mesh, plan, removed, added, parents, this->Region, this->Origin, this->Repair, centre);
     if (slots.empty())
     {
       return false;
@@ -220,16 +299,28 @@ private:
     this->Deleted.insert(this->Deleted.end(), plan.Deleted.begin(), plan.Deleted.end());
     // nodes of the changed tets wait for the next sweep (their edges changed)
     this->Busy.resize(this->Mesh.NumberOfPoints(), 0);
+    if (this->Memory)
+    {
+      ++this->Memory->Stamp;
+    }
     for (Index s : slots)
     {
       for (Index v : this->Mesh.Nodes(s))
       {
         this->Busy[v] = 1;
+        this->Changed(v);
       }
     }
     for (Index v : plan.Deleted)
     {
       this->Busy[v] = 1;
+    }
+    for (Index s : removed)
+    {
+      for (Index v : this->Mesh.Nodes(s)) // (a freed slot keeps its nodes)
+      {
+        this->Busy[v] = 1;
+      }
     }
     return true;
   }
@@ -243,7 +334,19 @@ private:
   std::vector<PointEvent>& Events;
   std::vector<Index>& Deleted;
   const SizeOptions& Options;
+  void Changed(Index v)
+  {
+    if (this->Memory)
+    {
+      this->Memory->NodeStamp.resize(this->Mesh.NumberOfPoints(), 0);
+      this->Memory->NodeStamp[v] = this->Memory->Stamp;
+    }
+  }
+
   std::vector<char> Busy; ///< per node: an edit of this sweep touched it
+  SizeMemory* Memory = nullptr;
+  std::vector<Index> Star; ///< scratch space of VertexStar
+  std::vector<char> Mark;
 };
 } // namespace
 

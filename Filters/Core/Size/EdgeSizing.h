@@ -8,23 +8,66 @@
 
 #include "DegenerateRepair.h"
 #include "MeshLocks.h"
+#include "Reconnection.h"
+
+#include <algorithm>
+#include <functional>
+#include <map>
 
 #include <cstdint>
 #include <vector>
 
 namespace localremesh
 {
+/// What the size passes of one run remember between calls: the edges whose
+/// split or collapse failed, and when each node last changed (stamps), so that
+/// an edge is tried again only when a node of the tets around its ends changed.
+struct SizeMemory
+{
+  std::uint32_t Stamp = 1;
+  std::vector<std::uint32_t> NodeStamp;
+  std::map<EdgeKeyType, std::uint32_t> FailedAt;
+  /// Nodes changed by someone else (the other stages) since the last call.
+  void Changed(const std::vector<char>& nodes)
+  {
+    ++this->Stamp;
+    this->NodeStamp.resize(std::max(this->NodeStamp.size(), nodes.size()), 0);
+    for (std::size_t v = 0; v < nodes.size(); ++v)
+    {
+      if (nodes[v])
+      {
+        this->NodeStamp[v] = this->Stamp;
+      }
+    }
+    ++this->Stamp;
+  }
+};
+
 struct SizeOptions
 {
-  /// Split an edge longer than this multiple of its target length. Beyond the
-  /// paper (which gives no bound); a wide band, so that only edges far from
-  /// the size change (nodes are touched only where the size really drifted).
-  double SplitAbove = 1.5;
-  /// Collapse an edge shorter than this multiple of its target length.
-  double CollapseBelow = 0.5;
+  /// Split an edge longer than this multiple of its target length, collapse
+  /// one shorter than this one. Beyond the paper (which gives no bounds),
+  /// chosen by measurement on the moving sphere (bench/RESULTS-loop.md): the
+  /// node count after 8 steps was 124% of the start with 1.5 / 0.5, 108% with
+  /// 1.6 / 0.6, 99.8% with 1.7 / 0.65 and 92% with 1.8 / 0.7, every step valid.
+  /// (Collapses fail more often than splits, hence a band that leans that way.)
+  double SplitAbove = 1.7;
+  double CollapseBelow = 0.65;
   Objective Quality = Objective::EAS;
   ClassificationThresholds Thresholds;
-  int MaxSweeps = 4; ///< sweeps over all edges; each edits edges whose nodes no other edit touched
+  /// A split or collapse that fits but lowers the minimum quality alone is
+  /// tried again with its neighbourhood reconnected (on a copy, LocalCopy.h),
+  /// and made when the two together raise it: in a compressed region most
+  /// collapses alone lower it (measured on the moving sphere: 389 made, 44,000
+  /// refused so), in a stretched one many splits.
+  bool ReconnectChanges = true;
+  ReconnectionOptions Reconnection; ///< for those tries
+  /// Sweeps; the first looks at every edge (of the tets LookAt accepts, when
+  /// set), the next ones at the edges of tets the sweep before changed. Each
+  /// edits only edges whose nodes no other edit of the sweep touched.
+  int MaxSweeps = 4;
+  std::function<bool(Index slot)> LookAt;
+  SizeMemory* Memory = nullptr; ///< optional
 };
 
 struct SizeReport
