@@ -373,7 +373,7 @@ TEST(PseudoElastic, RigidLayersFollowARotatedBoundaryAndElseTheNearestNode)
       EXPECT_LT(Norm(d[v] - rotation(mesh.Point(v))), 1e-14);
 
   // not rigid: each first-layer node takes the displacement of its source,
-  // the lowest-numbered moving node next to it
+  // the nearest moving node next to it
   std::vector<Vec3> bent(mesh.NumberOfPoints(), { 0, 0, 0 });
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
     if (inner[v])
@@ -384,20 +384,27 @@ TEST(PseudoElastic, RigidLayersFollowARotatedBoundaryAndElseTheNearestNode)
   EXPECT_EQ(report.Layers.Patches, 1);
   EXPECT_EQ(report.Layers.RigidPatches, 0);
   const NodeLists neighbours = NodeNeighbours(mesh, NodeTets(mesh));
-  Index checked = 0;
+  Index checked = 0, differs = 0;
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
   {
     if (prescribed[v] || distance[v] != 1)
       continue;
-    Index source = kNoIndex;
-    for (const Index* w = neighbours.begin(v); w != neighbours.end(v) && source == kNoIndex; ++w)
+    Index source = kNoIndex, lowest = kNoIndex;
+    for (const Index* w = neighbours.begin(v); w != neighbours.end(v); ++w)
       if (inner[*w])
-        source = *w;
+      {
+        lowest = lowest == kNoIndex ? *w : lowest;
+        if (source == kNoIndex ||
+          Norm2(mesh.Point(*w) - mesh.Point(v)) < Norm2(mesh.Point(source) - mesh.Point(v)))
+          source = *w;
+      }
     ASSERT_NE(source, kNoIndex);
     EXPECT_EQ(bent[v], given[source]);
     ++checked;
+    differs += given[source] != given[lowest];
   }
   EXPECT_GT(checked, 20);
+  EXPECT_GT(differs, 10); // the nearest, not merely the first by number
 }
 
 TEST(PseudoElastic, FitRigidMotionRecoversARotationAndRejectsAStretch)

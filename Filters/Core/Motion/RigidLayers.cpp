@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace localremesh
 {
@@ -173,7 +174,14 @@ RigidLayersReport AddRigidLayers(const TetMesh& mesh, const NodeLists& neighbour
         {
           continue; // the boundary itself, or a node of an earlier layer
         }
+        // Of the sources reaching a node in the same layer: the lower patch,
+        // then the nearest source (a node takes the motion of the boundary
+        // next to it, not of any node that happens to have a lower id),
+        // then the lower id.
         const Index s = source[v];
+        auto key = [&mesh, w](Index patchId, Index from) {
+          return std::make_tuple(patchId, Norm2(mesh.Point(*w) - mesh.Point(from)), from);
+        };
         if (!reached[*w])
         {
           reached[*w] = 2; // reached in this layer
@@ -181,8 +189,7 @@ RigidLayersReport AddRigidLayers(const TetMesh& mesh, const NodeLists& neighbour
           source[*w] = s;
           next.push_back(*w);
         }
-        else if (reached[*w] == 2 &&
-          std::make_pair(patch[s], s) < std::make_pair(patch[*w], source[*w]))
+        else if (reached[*w] == 2 && key(patch[s], s) < key(patch[*w], source[*w]))
         {
           patch[*w] = patch[s];
           source[*w] = s;

@@ -47,7 +47,8 @@ struct RigidLayersReport
 /// largest displacement), with that motion at its own position, otherwise
 /// with the displacement of the prescribed node the search started from. A
 /// node reached from two patches in the same layer goes to the lower patch
-/// (patches numbered by their smallest node id), then the lower source node.
+/// (patches numbered by their smallest node id); from several sources of one
+/// patch, to the nearest (then the lower id).
 RigidLayersReport AddRigidLayers(const TetMesh& mesh, const NodeLists& neighbours, int layers,
   std::vector<char>& prescribed, std::vector<Vec3>& displacement);
 } // namespace localremesh
