@@ -74,7 +74,7 @@
         </EnumerationDomain>
         <Documentation>Automatic: conjugate gradients with the diagonal (Jacobi) preconditioner, and the
           direct sparse LDL^T solve only below 100 free nodes (measured: the direct solve was never
-          faster, and its cost grows quickly in 3D: 0.18 s against CG's 0.01 s at 1,331 free nodes).
+          faster, and its cost grows quickly in 3D: 0.13 s against CG's 0.01 s at 1,331 free nodes).
           ConjugateGradient: always CG (Tolerance, MaxIterations, WarmStart). Direct: always the
           direct solve (exact, but time and memory grow fast with the mesh).</Documentation>
       </IntVectorProperty>
