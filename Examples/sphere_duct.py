@@ -37,7 +37,6 @@ from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid  # noqa: E402
 
 TYPES = ["NotATet", "Fine", "TypeI", "TypeII", "TypeIII", "TypeIV", "Inverted"]
 DIAMETER = 2.0 * meshes.SPHERE_RADIUS
-SPLIT_ABOVE, COLLAPSE_BELOW = 1.8, 0.7  # Local Remesh's size band here (see parser())
 BLUE, ORANGE, GREEN = "#1f77b4", "#ff7f0e", "#2ca02c"
 
 
@@ -110,8 +109,7 @@ class SphereDuctLoop:
         self.shift = np.array([travel * DIAMETER / steps, 0.0, 0.0])
         self.centre = meshes.SPHERE_CENTRE.astype(np.float64).copy()
         self.deform_properties = dict(RigidLayers=2) if deform_properties is None else deform_properties
-        self.remesh_properties = (dict(SplitAbove=SPLIT_ABOVE, CollapseBelow=COLLAPSE_BELOW)
-                                  if remesh_properties is None else remesh_properties)
+        self.remesh_properties = {} if remesh_properties is None else remesh_properties
         points, tets = meshes.sphere_duct_mesh(size, meshes.SPHERE_CENTRE[0], cache_dir)
         self.original = meshes.to_unstructured_grid(points, tets)
         self.original_points = points
@@ -139,6 +137,7 @@ class SphereDuctLoop:
     def remesh(self, grid):
         source = producer(grid)
         repaired = simple.LocalRemesh(Input=source, **self.remesh_properties)
+        self.band = (repaired.SplitAbove, repaired.CollapseBelow)  # the size band in use
         if grid.GetPointData().GetArray("TargetSize") is not None:  # carried from the last step
             single = repaired.GetProperty("SizeArray").GetNumberOfElements() == 1
             repaired.SizeArray = "TargetSize" if single else ["POINTS", "TargetSize"]
@@ -211,7 +210,7 @@ def remesh_figures(loop, result, quality_figures):
         "iterations": field(r, "LocalRemeshIterations", (0,))[0],
         "low_quality_interior_left": field(r, "LowQualityInterior", (float("nan"),) * 2)[1],
         "long_left": int(sizes[2]) if len(sizes) > 2 else 0, "short_left": int(sizes[3]) if len(sizes) > 3 else 0,
-        "sphere_nodes": int(np.count_nonzero(result["sphere"]))})
+        "sphere_nodes": int(np.count_nonzero(result["sphere"])), "band": list(loop.band)})
     figures["touched"] = figures["moved"] + figures["created"] + figures["deleted"]
     return figures
 
@@ -237,8 +236,10 @@ def format_report(args, records):
     lines = ["Sphere in a square duct (Moyle & Ventikos Fig. 11): edge %g, %d steps of %.4g (%.3g diameters), "
              "sphere travel %.3g diameters" % (args.size, args.steps, records[-1]["shift_step"],
                                                records[-1]["shift_step"] / DIAMETER, args.travel),
-             "start: %d nodes, %d tets; min dihedral %.2f deg, min EAS %.3f" % (
-                 first["nodes"], first["tets"], first["min_dihedral"], first["min_eas"]),
+             "start: %d nodes, %d tets; min dihedral %.2f deg, min EAS %.3f; Local Remesh's size band: split "
+             "above %g, collapse below %g x the target edge length" % (
+                 first["nodes"], first["tets"], first["min_dihedral"], first["min_eas"],
+                 records[-1]["remesh"]["band"][0], records[-1]["remesh"]["band"][1]),
              "types: NotATet Fine TypeI TypeII TypeIII TypeIV Inverted; 'interior' = with a node off the boundary",
              ""]
     for rec in records[1:]:
@@ -529,13 +530,12 @@ def parser():
     p.add_argument("--travel", type=float, default=2.4, help="total sphere travel, in sphere diameters")
     p.add_argument("--rigid-layers", type=int, default=2, help="Pseudo-Elastic Deform's RigidLayers")
     p.add_argument("--stiffening", type=float, default=0.0, help="Pseudo-Elastic Deform's StiffeningExponent")
-    # Local Remesh's size band for this case. The filter's defaults (1.5, 0.5) refine
-    # the wake more than they coarsen ahead of the sphere: +19% nodes after 8 steps
-    # at size 0.3, +22% at 0.157; with 1.8 and 0.7, -2% and (see bench/RESULTS-loop.md).
-    p.add_argument("--split-above", type=float, default=SPLIT_ABOVE,
-                   help="Local Remesh's SplitAbove (default %(default)s; 0 = the filter's own default)")
-    p.add_argument("--collapse-below", type=float, default=COLLAPSE_BELOW,
-                   help="Local Remesh's CollapseBelow (default %(default)s; 0 = the filter's own default)")
+    # Local Remesh's size band (the filter's defaults unless given; bench/RESULTS-loop.md
+    # has the node counts other bands give on this case).
+    p.add_argument("--split-above", type=float, default=0.0,
+                   help="Local Remesh's SplitAbove (0: the filter's default)")
+    p.add_argument("--collapse-below", type=float, default=0.0,
+                   help="Local Remesh's CollapseBelow (0: the filter's default)")
     p.add_argument("--check", action="store_true", help="Check Mesh Invariants on every Local Remesh step")
     p.add_argument("--no-gmsh", action="store_true", help="skip the global gmsh remesh beside each step")
     p.add_argument("--no-pictures", action="store_true", help="no screenshots (no X server needed)")

@@ -27,9 +27,10 @@ def table(records, args, backend):
     first = records[0]["remesh"]
     lines = ["# Moving mesh: sphere in a duct, Deform + Local Remesh vs global gmsh remesh", "",
              "Command: `pvpython bench/bench_loop.py --plugin ... --size %g --steps %d --travel %g --split-above %g "
-             "--collapse-below %g` (%s UTC, vtkSMPTools backend %s, %d cores)" % (
+             "--collapse-below %g` (%s UTC, vtkSMPTools backend %s, %d cores; Local Remesh's size band %g / %g)" % (
                  args.size, args.steps, args.travel, args.split_above, args.collapse_below,
-                 datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), backend, os.cpu_count()),
+                 datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), backend, os.cpu_count(),
+                 records[-1]["remesh"]["band"][0], records[-1]["remesh"]["band"][1]),
              "", "Start: %d nodes, %d tets, min dihedral %.2f, min EAS %.3f. Sphere step %.4g (%.2f diameters, "
              "%.2f edge lengths)." % (first["nodes"], first["tets"], first["min_dihedral"], first["min_eas"],
                                       records[0]["shift_step"], records[0]["shift_step"] / sphere_duct.DIAMETER,
@@ -91,9 +92,9 @@ def main():
     parser.add_argument("--steps", type=int, default=8)
     parser.add_argument("--travel", type=float, default=2.4, help="sphere travel in diameters")
     parser.add_argument("--backend", default="STDThread")
-    parser.add_argument("--split-above", type=float, default=sphere_duct.SPLIT_ABOVE, help="0: the filter's default")
-    parser.add_argument("--collapse-below", type=float, default=sphere_duct.COLLAPSE_BELOW,
-                        help="0: the filter's default")
+    parser.add_argument("--split-above", type=float, default=0.0, help="Local Remesh's SplitAbove (0: its default)")
+    parser.add_argument("--collapse-below", type=float, default=0.0,
+                        help="Local Remesh's CollapseBelow (0: its default)")
     args = parser.parse_args()
     from vtkmodules.vtkCommonCore import vtkSMPTools
     vtkSMPTools.SetBackend(args.backend)
