@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian bookworm packages LocalRemesh needs (see ../shared/SETUP.md).
+# Installs the Debian bookworm packages LocalRemesh needs. paraview-dev does not pull in the
+# -dev packages its bundled VTK's CMake config looks for (HDF5, NetCDF, GDAL, FFMPEG, Qt5, ...).
 # Idempotent and non-interactive: packages already present are skipped.
 set -euo pipefail
 
