@@ -1,5 +1,7 @@
 #include "DegenerateClassification.h"
 
+#include "Predicates.h"
+
 namespace localremesh
 {
 DegenerateType Classify(
@@ -32,6 +34,23 @@ DegenerateType Classify(
     return TypeI;
   }
   return Fine;
+}
+
+DegenerateType ClassifyTet(const Vec3 (&p)[4], const ClassificationThresholds& thresholds, double* eas)
+{
+  double low, high;
+  DihedralAngleRange(TetGeometry(p), low, high);
+  const double value = EquiangleSkew(low, high); // as ComputeTetQuality computes it
+  if (eas)
+  {
+    *eas = value;
+  }
+  const int orientation = Orient3D(p[0], p[1], p[2], p[3]);
+  if (orientation <= 0 || !(value < thresholds.EAS))
+  {
+    return orientation <= 0 ? Inverted : Fine;
+  }
+  return Classify(ComputeTetQuality(p), orientation, thresholds);
 }
 
 const char* DegenerateTypeName(int type)

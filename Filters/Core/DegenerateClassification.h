@@ -30,6 +30,12 @@ struct ClassificationThresholds
 DegenerateType Classify(
   const TetQuality& q, int orientation, const ClassificationThresholds& thresholds);
 
+/// The same from the tet's points: Classify(ComputeTetQuality(p), Orient3D(p), thresholds),
+/// with the distance measures computed only for a positive tet below the EAS threshold (the
+/// others are Inverted or Fine whatever they are): most tets of a mesh cost one angle pass.
+/// `eas` (optional) gets the tet's EAS.
+DegenerateType ClassifyTet(const Vec3 (&p)[4], const ClassificationThresholds& thresholds, double* eas = nullptr);
+
 /// Display name of a type ("Fine", "Type I", ..., "Inverted", "Not a tet").
 const char* DegenerateTypeName(int type);
 } // namespace localremesh

@@ -135,9 +135,9 @@ private:
       {
         if (this->Mesh.IsAlive(t))
         {
-          TetQuality q;
-          this->Types[t] = static_cast<std::int8_t>(this->Classify(t, q));
-          eas[t] = q.EAS;
+          Vec3 p[4];
+          this->Mesh.GetTetPoints(t, p);
+          this->Types[t] = static_cast<std::int8_t>(ClassifyTet(p, this->Options.Thresholds, &eas[t]));
         }
       }
     };

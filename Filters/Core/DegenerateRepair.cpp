@@ -513,7 +513,7 @@ int CountDegenerate(const TetMesh& mesh, const std::vector<Tet>& tets, const Rep
       const bool centre = plan && plan->Moves && n[k] == plan->Centre;
       p[k] = centre ? plan->Position : mesh.Point(n[k]);
     }
-    const int type = Classify(ComputeTetQuality(p), Orient3D(p[0], p[1], p[2], p[3]), thresholds);
+    const int type = ClassifyTet(p, thresholds);
     degenerate += type >= TypeI && type <= TypeIV;
   }
   return degenerate;
