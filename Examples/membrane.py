@@ -65,33 +65,6 @@ SKIPPED = 77  # exit code without Pseudo-Elastic Deform (ctest's SKIP_RETURN_COD
 
 # --- the mesh -----------------------------------------------------------------------------------
 
-def read_msh2(path):
-    """Nodes, tets with their physical volume tag, and triangles with their
-    physical surface tag, of an ASCII gmsh 2.2 file (meshes.read_msh2_tets drops the tags)."""
-    with open(path) as f:
-        lines = f.read().split("\n")
-    i = lines.index("$Nodes")
-    n = int(lines[i + 1])
-    nodes = np.array([l.split() for l in lines[i + 2:i + 2 + n]], dtype=float)
-    ids = nodes[:, 0].astype(np.int64)
-    index = np.full(ids.max() + 1, -1, dtype=np.int64)
-    index[ids] = np.arange(n)
-    j = lines.index("$Elements")
-    m = int(lines[j + 1])
-    cells = {"4": ([], []), "2": ([], [])}  # tets, triangles: (nodes, physical tag)
-    for line in lines[j + 2:j + 2 + m]:
-        fields = line.split()
-        if fields[1] in cells:
-            ntags = int(fields[2])
-            size = 4 if fields[1] == "4" else 3
-            cells[fields[1]][0].append(fields[3 + ntags:3 + ntags + size])
-            cells[fields[1]][1].append(int(fields[3]))
-    tets = index[np.array(cells["4"][0], dtype=np.int64)]
-    triangles = index[np.array(cells["2"][0], dtype=np.int64)]
-    return (nodes[:, 1:4].copy(), tets, np.array(cells["4"][1], dtype=np.int32),
-            triangles, np.array(cells["2"][1], dtype=np.int32))
-
-
 def membrane_mesh(size, cache_dir):
     """(points, tets, region, membrane nodes, wall nodes) of the gmsh mesh of
     edge `size`, cached in cache_dir."""
@@ -101,7 +74,7 @@ def membrane_mesh(size, cache_dir):
         with open(GEO) as f:
             meshes.gmsh_mesh("lc = %r;\n" % size + f.read(), msh + ".part")
         os.replace(msh + ".part", msh)
-    points, tets, region, triangles, tags = read_msh2(msh)
+    points, tets, region, triangles, tags = meshes.read_msh2(msh)
     membrane = np.unique(triangles[tags == MEMBRANE])
     walls = np.unique(triangles[np.isin(tags, WALLS)])
     assert set(np.unique(region)) == {STRETCHED, COMPRESSED}, "Physical Volumes 1 and 2 expected"

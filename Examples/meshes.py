@@ -50,8 +50,9 @@ def gmsh_mesh(geo_text, msh_path):
         os.unlink(geo.name)
 
 
-def read_msh2_tets(msh_path):
-    """Nodes and linear tets (type 4) of an ASCII gmsh 2.2 file."""
+def read_msh2(msh_path):
+    """Nodes, linear tets (type 4) with their physical volume tag, and triangles
+    (type 2) with their physical surface tag, of an ASCII gmsh 2.2 file."""
     with open(msh_path) as f:
         lines = f.read().split("\n")
     i = lines.index("$Nodes")
@@ -62,14 +63,24 @@ def read_msh2_tets(msh_path):
     index[ids] = np.arange(n)
     j = lines.index("$Elements")
     m = int(lines[j + 1])
-    tets = []
+    cells = {"4": ([], []), "2": ([], [])}  # tets, triangles: (nodes, physical tag)
     for line in lines[j + 2:j + 2 + m]:
         fields = line.split()
-        if fields[1] == "4":
+        if fields[1] in cells:
             ntags = int(fields[2])
-            tets.append(fields[3 + ntags:7 + ntags])
-    tets = index[np.array(tets, dtype=np.int64)]
-    return nodes[:, 1:4].copy(), tets
+            size = 4 if fields[1] == "4" else 3
+            cells[fields[1]][0].append(fields[3 + ntags:3 + ntags + size])
+            cells[fields[1]][1].append(int(fields[3]))
+    tets = index[np.array(cells["4"][0], dtype=np.int64).reshape(-1, 4)]
+    triangles = index[np.array(cells["2"][0], dtype=np.int64).reshape(-1, 3)]
+    return (nodes[:, 1:4].copy(), tets, np.array(cells["4"][1], dtype=np.int32),
+            triangles, np.array(cells["2"][1], dtype=np.int32))
+
+
+def read_msh2_tets(msh_path):
+    """Nodes and linear tets of an ASCII gmsh 2.2 file."""
+    points, tets = read_msh2(msh_path)[:2]
+    return points, tets
 
 
 def deform(points, kind):
