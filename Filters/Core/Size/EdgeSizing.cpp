@@ -12,9 +12,9 @@ namespace localremesh
 {
 namespace
 {
-/// A change must not lower the minimum quality of the tets it replaces (the
-/// issue's rule for size changes: equal is allowed, which EvaluateRepair's
-/// "must rise by more than" expresses with a margin just below zero).
+/// A size change must not lower the minimum quality of the tets it replaces
+/// (equal is allowed: EvaluateRepair's "must rise by more than" with a margin
+/// just below zero), unlike a repair, which must raise it.
 constexpr double kNoDrop = -1e-12;
 
 struct SizedEdge
