@@ -12,7 +12,8 @@
         As in the paper, the nodes within RigidLayers element layers of a moving boundary (prescribed
         nodes with a nonzero displacement) move exactly with it: by the patch's rigid motion when its
         displacements are rigid (a least-squares fit that reproduces them), otherwise with the
-        nearest boundary node's displacement; the deformation is then taken up further into the
+        inverse-squared-distance mean of their neighbours' in the boundary patch and the layers before
+        (so the layers follow the boundary's shape); the deformation is then taken up further into the
         volume, where the repairs of Local Remesh act. The output is the input with the nodes moved
         (double precision; prescribed nodes land exactly on x + d), connectivity and every array
         unchanged, plus the point array MeshDisplacement and field data DeformIterations,
@@ -59,7 +60,8 @@
         <IntRangeDomain name="range" min="0" max="20" />
         <Documentation>The rigid region of section 2.4: nodes within this many element layers of a moving
           boundary (breadth-first over the mesh edges) move exactly with it, rigidly when the boundary
-          patch's motion is rigid, else with the displacement of the nearest boundary node. 0: off.</Documentation>
+          patch's motion is rigid, else with the distance-weighted mean of their neighbours' in the patch and
+          the layers before. 0: off.</Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Motion">
         <Property name="DisplacementArray" />

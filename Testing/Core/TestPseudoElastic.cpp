@@ -350,7 +350,7 @@ TEST(PseudoElastic, RigidLayersMoveExactlyWithATranslatedInnerBoundary)
   }
 }
 
-TEST(PseudoElastic, RigidLayersFollowARotatedBoundaryAndElseTheNearestNode)
+TEST(PseudoElastic, RigidLayersFollowARotatedBoundaryAndElseItsShape)
 {
   const TetMesh mesh = CubeWithHole(12, 5.0 / 12, 7.0 / 12);
   const std::vector<char> prescribed = Boundary(mesh);
@@ -372,8 +372,8 @@ TEST(PseudoElastic, RigidLayersFollowARotatedBoundaryAndElseTheNearestNode)
     if (!prescribed[v] && distance[v] >= 1 && distance[v] <= 2)
       EXPECT_LT(Norm(d[v] - rotation(mesh.Point(v))), 1e-14);
 
-  // not rigid: each first-layer node takes the displacement of its source,
-  // the nearest moving node next to it
+  // not rigid: each first-layer node takes the inverse-squared-distance mean of
+  // its moving neighbours' displacements (a smooth copy of the boundary's shape)
   std::vector<Vec3> bent(mesh.NumberOfPoints(), { 0, 0, 0 });
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
     if (inner[v])
@@ -384,27 +384,25 @@ TEST(PseudoElastic, RigidLayersFollowARotatedBoundaryAndElseTheNearestNode)
   EXPECT_EQ(report.Layers.Patches, 1);
   EXPECT_EQ(report.Layers.RigidPatches, 0);
   const NodeLists neighbours = NodeNeighbours(mesh, NodeTets(mesh));
-  Index checked = 0, differs = 0;
+  Index checked = 0;
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
   {
     if (prescribed[v] || distance[v] != 1)
       continue;
-    Index source = kNoIndex, lowest = kNoIndex;
+    Vec3 sum = { 0, 0, 0 };
+    double weights = 0.0;
     for (const Index* w = neighbours.begin(v); w != neighbours.end(v); ++w)
-      if (inner[*w])
+      if (inner[*w] && Norm(given[*w]) > 0.0)
       {
-        lowest = lowest == kNoIndex ? *w : lowest;
-        if (source == kNoIndex ||
-          Norm2(mesh.Point(*w) - mesh.Point(v)) < Norm2(mesh.Point(source) - mesh.Point(v)))
-          source = *w;
+        const double weight = 1.0 / Norm2(mesh.Point(*w) - mesh.Point(v));
+        sum = sum + weight * given[*w];
+        weights += weight;
       }
-    ASSERT_NE(source, kNoIndex);
-    EXPECT_EQ(bent[v], given[source]);
+    ASSERT_GT(weights, 0.0);
+    EXPECT_LT(Norm(bent[v] - (1.0 / weights) * sum), 1e-15);
     ++checked;
-    differs += given[source] != given[lowest];
   }
   EXPECT_GT(checked, 20);
-  EXPECT_GT(differs, 10); // the nearest, not merely the first by number
 }
 
 TEST(PseudoElastic, FitRigidMotionRecoversARotationAndRejectsAStretch)

@@ -89,6 +89,34 @@ bool Moving(const Vec3& d)
 }
 }
 
+namespace
+{
+// The displacement of a layer node of a patch that does not move rigidly: the
+// mean of its neighbours' that are final already (the patch's own nodes and
+// nodes of earlier layers of the same patch), weighted by inverse squared
+// distance. Neighbouring layer nodes then move alike, so the layer follows the
+// boundary's shape; copying one boundary node's displacement each (the first
+// version) sheared the tets between layer nodes that copied different nodes:
+// a bent membrane inverted tets at a sixth of the amplitude RigidLayers 0 took.
+Vec3 Blend(const TetMesh& mesh, const NodeLists& neighbours, const std::vector<Index>& patch,
+  const std::vector<char>& reached, const std::vector<Vec3>& displacement, Index w)
+{
+  Vec3 sum = { 0, 0, 0 };
+  double weights = 0.0;
+  for (const Index* u = neighbours.begin(w); u != neighbours.end(w); ++u)
+  {
+    if (patch[*u] != patch[w] || reached[*u] == 2) // another patch, or this layer
+    {
+      continue;
+    }
+    const double weight = 1.0 / Norm2(mesh.Point(*u) - mesh.Point(w));
+    sum = sum + weight * displacement[*u];
+    weights += weight;
+  }
+  return (1.0 / weights) * sum;
+}
+} // namespace
+
 RigidLayersReport AddRigidLayers(const TetMesh& mesh, const NodeLists& neighbours, int layers,
   std::vector<char>& prescribed, std::vector<Vec3>& displacement)
 {
@@ -196,22 +224,19 @@ RigidLayersReport AddRigidLayers(const TetMesh& mesh, const NodeLists& neighbour
         }
       }
     }
+    std::sort(next.begin(), next.end());
+    for (Index w : next)
+    {
+      const Index p = patch[w];
+      displacement[w] = rigid[p] ? motions[p].Displacement(mesh.Point(w)) : Blend(mesh, neighbours, patch, reached, displacement, w);
+      ++report.LayerNodes;
+    }
     for (Index w : next)
     {
       reached[w] = 1;
       prescribed[w] = 1; // so later layers do not come back to it
     }
-    std::sort(next.begin(), next.end());
     frontier.swap(next);
-  }
-  for (Index v = 0; v < n; ++v)
-  {
-    if (reached[v])
-    {
-      const Index p = patch[v];
-      displacement[v] = rigid[p] ? motions[p].Displacement(mesh.Point(v)) : displacement[source[v]];
-      ++report.LayerNodes;
-    }
   }
   return report;
 }

@@ -45,10 +45,10 @@ struct RigidLayersReport
 /// free nodes only) becomes prescribed: when the patch's displacements are
 /// reproduced by a rigid motion (to 1e-9 of its diameter + 1e-12 of its
 /// largest displacement), with that motion at its own position, otherwise
-/// with the displacement of the prescribed node the search started from. A
-/// node reached from two patches in the same layer goes to the lower patch
-/// (patches numbered by their smallest node id); from several sources of one
-/// patch, to the nearest (then the lower id).
+/// with the inverse-squared-distance mean of its neighbours' in the patch and
+/// its earlier layers (so the layers follow the boundary's shape). A node
+/// reached from two patches in the same layer goes to the lower patch
+/// (patches numbered by their smallest node id).
 RigidLayersReport AddRigidLayers(const TetMesh& mesh, const NodeLists& neighbours, int layers,
   std::vector<char>& prescribed, std::vector<Vec3>& displacement);
 } // namespace localremesh
