@@ -109,8 +109,7 @@ public:
           this->Touched(s);
         };
         const ReconnectionReport r = Reconnect(this->Mesh, locked, this->Region, this->Origin, reconnection);
-        report.Reconnections += std::accumulate(r.EdgeRemovals.begin(), r.EdgeRemovals.end(), std::int64_t(0)) +
-          std::accumulate(r.FaceRemovals.begin(), r.FaceRemovals.end(), std::int64_t(0));
+        report.Reconnections += r.Changes();
       }
     }
     for (const auto& entry : this->Degenerate())

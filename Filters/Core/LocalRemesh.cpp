@@ -62,12 +62,6 @@ double SecondsSince(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::int64_t Changes(const ReconnectionReport& r)
-{
-  return std::accumulate(r.EdgeRemovals.begin(), r.EdgeRemovals.end(), std::int64_t(0)) +
-    std::accumulate(r.FaceRemovals.begin(), r.FaceRemovals.end(), std::int64_t(0));
-}
-
 // The tets of a mesh at one moment, slot by slot, to tell what changed since.
 struct Snapshot
 {
@@ -103,11 +97,6 @@ struct Snapshot
   }
 };
 
-bool TouchesAny(const TetMesh& mesh, Index t, const std::vector<char>& nodes)
-{
-  const Tet& n = mesh.Nodes(t);
-  return std::any_of(n.begin(), n.end(), [&](Index v) { return v < Index(nodes.size()) && nodes[v]; });
-}
 } // namespace
 
 LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& region, const FaceSet& nonTetFaces,
@@ -141,7 +130,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     const ReconnectionReport rr = Reconnect(mesh, locked, region, origin, r);
     report.ReconnectSeconds += SecondsSince(start);
     report.Aborted = report.Aborted || rr.Aborted;
-    const std::int64_t changes = Changes(rr);
+    const std::int64_t changes = rr.Changes();
     report.Reconnections += changes;
     return changes;
   };
@@ -197,7 +186,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
       const std::vector<char> changed = sized.Tets.empty() ? std::vector<char>() : sized.ChangedNodes(mesh);
       if (!sized.Tets.empty())
       {
-        sizing.LookAt = [&](Index s) { return TouchesAny(mesh, s, changed); };
+        sizing.LookAt = [&](Index s) { return HasNodeIn(mesh, s, changed); };
         memory.Changed(changed);
       }
       sizing.Memory = &memory;
@@ -217,7 +206,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
       break;
     }
     const std::vector<char> changed = before.ChangedNodes(mesh);
-    reconnect([&](Index s) { return TouchesAny(mesh, s, changed); }, from + 0.6 * span, from + span);
+    reconnect([&](Index s) { return HasNodeIn(mesh, s, changed); }, from + 0.6 * span, from + span);
   }
   report.After = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor);
   return report;

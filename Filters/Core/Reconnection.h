@@ -9,6 +9,7 @@
 #include "TetMesh.h"
 
 #include <functional>
+#include <numeric>
 #include <vector>
 
 namespace localremesh
@@ -60,6 +61,12 @@ struct ReconnectionReport
   double MinBefore = 0, MeanBefore = 0, MinAfter = 0, MeanAfter = 0; ///< objective
   std::int64_t InvertedBefore = 0, InvertedAfter = 0;
   bool Aborted = false;
+  /// All changes made: edge and multi-face removals.
+  std::int64_t Changes() const
+  {
+    return std::accumulate(this->EdgeRemovals.begin(), this->EdgeRemovals.end(), std::int64_t(0)) +
+      std::accumulate(this->FaceRemovals.begin(), this->FaceRemovals.end(), std::int64_t(0));
+  }
 };
 
 /// Tet slots of `mesh` carry `region` (may be empty: one region) and `origin`

@@ -107,6 +107,13 @@ private:
   std::vector<Index> FreeSlots;
 };
 
+/// Tet slot t has a node v with nodes[v] set (nodes beyond the vector's end count as unset).
+inline bool HasNodeIn(const TetMesh& mesh, Index t, const std::vector<char>& nodes)
+{
+  const Tet& n = mesh.Nodes(t);
+  return std::any_of(n.begin(), n.end(), [&](Index v) { return v < Index(nodes.size()) && nodes[v]; });
+}
+
 /// Sorted node triple of face f of tet nodes t: a key for matching faces.
 std::array<Index, 3> FaceKey(const Tet& t, int f);
 using FaceKeyType = std::array<Index, 3>;

@@ -64,10 +64,7 @@ public:
       }
       // the next sweep: around this one's edits
       const std::vector<char> touched = this->Busy;
-      lookAt = [this, touched](Index t) {
-        const Tet& n = this->Mesh.Nodes(t);
-        return std::any_of(n.begin(), n.end(), [&](Index v) { return v < Index(touched.size()) && touched[v]; });
-      };
+      lookAt = [this, touched](Index t) { return HasNodeIn(this->Mesh, t, touched); };
     }
     std::vector<SizedEdge> longLeft, shortLeft;
     this->OutOfBand(nullptr, longLeft, shortLeft);
