@@ -18,16 +18,29 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
   const std::vector<std::int64_t>& region, Objective objective, const ReconnectionOptions& reconnection)
 {
   LocalResult result;
-  // the neighbourhood: every tet (of the cavity's region) at a node of the cavity
-  std::vector<Index> around, star;
+  // The tets the reconnection must lift: the plan's new tets at or below the
+  // minimum it replaces (the others already keep the rule).
+  auto point = [&](Index v) { return v == kNewNode ? plan.Position : mesh.Point(v); };
+  std::vector<char> lowering(outcome.NewTets.size(), 0);
+  for (std::size_t i = 0; i < outcome.NewTets.size(); ++i)
+  {
+    const Tet& n = outcome.NewTets[i];
+    lowering[i] = TetObjective(objective, point(n[0]), point(n[1]), point(n[2]), point(n[3])) <= outcome.OldQuality;
+  }
+  // The neighbourhood: the cavity and every tet (of its region) at a node of a
+  // tet to lift, which holds every edge ring and face pair of those tets.
+  std::vector<Index> around = plan.Cavity, star;
   thread_local std::vector<char> mark; // all 0 between uses
   mark.resize(mesh.NumberOfSlots(), 0);
-  for (Index t : plan.Cavity)
+  for (std::size_t i = 0; i < outcome.NewTets.size(); ++i)
   {
-    for (Index v : mesh.Nodes(t))
+    for (Index v : outcome.NewTets[i])
     {
-      mesh.VertexStar(v, star, mark);
-      around.insert(around.end(), star.begin(), star.end());
+      if (lowering[i] && v != kNewNode)
+      {
+        mesh.VertexStar(v, star, mark);
+        around.insert(around.end(), star.begin(), star.end());
+      }
     }
   }
   SortUnique(around);
@@ -85,7 +98,8 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
     }
   }
   Index centre = kNoIndex;
-  if (ApplyRepair(copy, localPlan, localPlan.Cavity, localOutcome.NewTets, centre).empty())
+  const std::vector<Index> created = ApplyRepair(copy, localPlan, localPlan.Cavity, localOutcome.NewTets, centre);
+  if (created.empty())
   {
     return result;
   }
@@ -95,6 +109,16 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
   options.Progress = nullptr;
   options.ParallelFor = nullptr;
   options.TetCreated = nullptr;
+  // Only the tets to lift are looked at first (the rest of the copy is as
+  // reconnected as the mesh), and only up to the minimum to beat: the local
+  // Reconnect after the stage raises the rest (Local Remesh's driver).
+  std::vector<char> toLift(copy.NumberOfSlots(), 0);
+  for (std::size_t i = 0; i < created.size(); ++i)
+  {
+    toLift[created[i]] = lowering[i];
+  }
+  options.LookAt = [&toLift](Index s) { return s < static_cast<Index>(toLift.size()) && toLift[s]; };
+  options.ThresholdSweep = { outcome.OldQuality };
   Reconnect(copy, LockedFaceSet(copy, ComputeLocks(copy, {}, {})), noRegion, origin, options);
 
   // What changed: tets of the copy that are not as they were (a tet at a moved

@@ -428,6 +428,28 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
       throw std::logic_error("ReplaceTets: the new tets do not cover the cavity boundary");
     }
   }
+  // A face shared by two new tets that the mesh has already outside the
+  // cavity (only in tangled meshes) would be shared by three tets.
+  thread_local std::vector<Index> star;
+  thread_local std::vector<char> mark;
+  mark.resize(this->Tets.size(), 0);
+  for (const auto& [key, count] : uses)
+  {
+    if (count != 2)
+    {
+      continue;
+    }
+    this->VertexStar(key[0], star, mark);
+    for (Index t : star)
+    {
+      const Tet& n = this->Tets[t];
+      if (std::find(n.begin(), n.end(), key[1]) != n.end() && std::find(n.begin(), n.end(), key[2]) != n.end() &&
+        !inCavity(t))
+      {
+        throw std::logic_error("ReplaceTets: a new face is a face of a tet outside the cavity");
+      }
+    }
+  }
   // Faces can match while whole tets repeat (only in tangled meshes): no new
   // tet may have the nodes of another new tet or of a tet next to the cavity.
   std::vector<Tet> sorted;

@@ -122,6 +122,15 @@ MeshMotionOptions Options(int layers, ElasticSolver solver = ElasticSolver::Conj
 }
 
 // Graph distance (in mesh edges, through free nodes only) from the nodes `from`.
+// The prescribed nodes (of tets) that do not move.
+std::vector<char> Fixed(const TetMesh& mesh, const std::vector<char>& prescribed, const std::vector<Vec3>& d)
+{
+  std::vector<char> fixed(mesh.NumberOfPoints(), 0);
+  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+    fixed[v] = prescribed[v] && Norm(d[v]) == 0.0 && mesh.IncidentTet(v) != kNoIndex;
+  return fixed;
+}
+
 std::vector<int> Distances(const TetMesh& mesh, const std::vector<char>& prescribed, const std::vector<char>& from)
 {
   std::vector<std::set<Index>> adjacent(mesh.NumberOfPoints());
@@ -327,12 +336,14 @@ TEST(PseudoElastic, RigidLayersMoveExactlyWithATranslatedInnerBoundary)
     EXPECT_EQ(report.Layers.Patches, 1);
     EXPECT_EQ(report.Layers.RigidPatches, 1);
     const std::vector<int> distance = Distances(mesh, prescribed, inner);
+    const std::vector<int> toFixed = Distances(mesh, prescribed, Fixed(mesh, prescribed, d));
     Index within = 0, beyond = 0;
     for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
     {
       if (prescribed[v])
         continue;
-      if (distance[v] >= 1 && distance[v] <= layers)
+      // a layer node is nearer the moving boundary than the fixed one
+      if (distance[v] >= 1 && distance[v] <= layers && distance[v] < toFixed[v])
       {
         ++within;
         EXPECT_EQ(d[v], shift) << "node " << v << " at distance " << distance[v];
@@ -365,11 +376,13 @@ TEST(PseudoElastic, RigidLayersFollowARotatedBoundaryAndElseItsShape)
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
     if (inner[v])
       d[v] = rotation(mesh.Point(v));
+  // (the nodes on the axis of the hole's top and bottom faces stay: fixed too)
+  const std::vector<int> toFixed = Distances(mesh, prescribed, Fixed(mesh, prescribed, d));
   MeshMotionReport report = MoveMesh(mesh, prescribed, d, Options(2));
   ASSERT_TRUE(report.Solve.Converged);
   EXPECT_EQ(report.Layers.RigidPatches, 1);
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
-    if (!prescribed[v] && distance[v] >= 1 && distance[v] <= 2)
+    if (!prescribed[v] && distance[v] >= 1 && distance[v] <= 2 && distance[v] < toFixed[v])
       EXPECT_LT(Norm(d[v] - rotation(mesh.Point(v))), 1e-14);
 
   // not rigid: each first-layer node takes the inverse-squared-distance mean of

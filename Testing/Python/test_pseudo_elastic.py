@@ -108,7 +108,10 @@ class DeformTheDuct(unittest.TestCase):
     def test_rigid_layers_move_exactly_with_the_sphere(self):
         moved = point_array(self.out, "MeshDisplacement")
         distance = layers_from(self.tets, self.sphere, self.boundary, 3)
-        within = (distance >= 1) & (distance <= 2)
+        # a layer node is nearer the moving sphere than the fixed walls (so half
+        # the layers between them stay free to take up the motion)
+        to_walls = layers_from(self.tets, self.boundary & ~self.sphere, self.boundary, 3)
+        within = (distance >= 1) & (distance <= 2) & ((to_walls < 0) | (distance < to_walls))
         self.assertEqual(lrtest.field_tuple(self.out, "RigidNodes")[0], np.count_nonzero(within))
         self.assertTrue(np.all(moved[within] == SMALL))
         self.assertTrue(np.array_equal(self.xyz[within], self.points[within] + SMALL))

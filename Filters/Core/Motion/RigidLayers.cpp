@@ -117,6 +117,44 @@ Vec3 Blend(const TetMesh& mesh, const NodeLists& neighbours, const std::vector<I
 }
 } // namespace
 
+namespace
+{
+// Edges from every node to the nearest prescribed node that does not move
+// (breadth-first through free nodes), up to `most` (farther: most + 1).
+std::vector<int> LayersToFixedBoundary(
+  const NodeLists& neighbours, const std::vector<char>& prescribed, const std::vector<Vec3>& displacement, int most)
+{
+  const Index n = static_cast<Index>(prescribed.size());
+  std::vector<int> layers(n, most + 1);
+  std::vector<Index> frontier, next;
+  for (Index v = 0; v < n; ++v)
+  {
+    if (prescribed[v] && !Moving(displacement[v]))
+    {
+      layers[v] = 0;
+      frontier.push_back(v);
+    }
+  }
+  for (int layer = 1; layer <= most && !frontier.empty(); ++layer)
+  {
+    next.clear();
+    for (Index v : frontier)
+    {
+      for (const Index* w = neighbours.begin(v); w != neighbours.end(v); ++w)
+      {
+        if (!prescribed[*w] && layers[*w] > layer)
+        {
+          layers[*w] = layer;
+          next.push_back(*w);
+        }
+      }
+    }
+    frontier.swap(next);
+  }
+  return layers;
+}
+} // namespace
+
 RigidLayersReport AddRigidLayers(const TetMesh& mesh, const NodeLists& neighbours, int layers,
   std::vector<char>& prescribed, std::vector<Vec3>& displacement)
 {
@@ -189,6 +227,7 @@ RigidLayersReport AddRigidLayers(const TetMesh& mesh, const NodeLists& neighbour
       frontier.push_back(v);
     }
   }
+  const std::vector<int> toFixed = LayersToFixedBoundary(neighbours, prescribed, displacement, 2 * layers);
   std::vector<Index> next;
   std::vector<char> reached(n, 0);
   for (int layer = 0; layer < layers && !frontier.empty(); ++layer)
@@ -198,9 +237,9 @@ RigidLayersReport AddRigidLayers(const TetMesh& mesh, const NodeLists& neighbour
     {
       for (const Index* w = neighbours.begin(v); w != neighbours.end(v); ++w)
       {
-        if (prescribed[*w] && !reached[*w])
+        if ((prescribed[*w] && !reached[*w]) || toFixed[*w] <= layer + 1)
         {
-          continue; // the boundary itself, or a node of an earlier layer
+          continue; // the boundary itself, a node of an earlier layer, or half way to a fixed boundary
         }
         // Of the sources reaching a node in the same layer: the lower patch,
         // then the nearest source (a node takes the motion of the boundary

@@ -42,7 +42,11 @@ struct RigidLayersReport
 /// The moving boundary is the prescribed nodes with a nonzero displacement;
 /// its patches are the connected components of the edges between two of them.
 /// Every free node within `layers` edges of a patch (breadth-first, through
-/// free nodes only) becomes prescribed: when the patch's displacements are
+/// free nodes only) becomes prescribed, unless it is no nearer the patch
+/// than a prescribed node that does not move (so that between a moving and a
+/// fixed boundary at least half the layers stay free to take up the motion:
+/// a sphere moved close to the outlet of a coarse duct pushed nodes through
+/// it): when the patch's displacements are
 /// reproduced by a rigid motion (to 1e-9 of its diameter + 1e-12 of its
 /// largest displacement), with that motion at its own position, otherwise
 /// with the inverse-squared-distance mean of its neighbours' in the patch and

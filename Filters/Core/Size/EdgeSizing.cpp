@@ -12,9 +12,9 @@ namespace localremesh
 {
 namespace
 {
-/// A size change must not lower the minimum quality of the tets it replaces
-/// (equal is allowed: EvaluateRepair's "must rise by more than" with a margin
-/// just below zero), unlike a repair, which must raise it.
+/// A size change may keep the minimum quality of the tets it replaces
+/// (EvaluateRepair's "must rise by more than" with a margin just below zero),
+/// unlike a repair, which must raise it.
 constexpr double kNoDrop = -1e-12;
 
 struct SizedEdge
@@ -26,6 +26,30 @@ struct SizedEdge
     return this->Ratio != o.Ratio ? this->Ratio < o.Ratio
                                   : (this->A != o.A ? this->A < o.A : this->B < o.B);
   }
+};
+
+/// Edges tried together: their changes are found in parallel on the mesh as
+/// it is, then made in order, each only where no change before it in the batch
+/// touched its tets (otherwise it is looked at again in the next sweep). The
+/// result is the same for every number of threads.
+constexpr std::size_t kBatch = 64;
+
+struct Candidate
+{
+  const SizedEdge* Edge;
+  bool IsLong;
+  Index Seed;
+};
+
+/// What a candidate's try found: a change to make (Plan, with the slots it
+/// replaces and the tets it adds), or none.
+struct SizeChange
+{
+  bool Found = false;
+  RepairPlan Plan;
+  std::vector<Index> Removed;
+  std::vector<Tet> Added;
+  std::vector<Index> Parents;
 };
 
 class Sizer
@@ -47,23 +71,29 @@ public:
     {
       std::vector<SizedEdge> longEdges, shortEdges;
       this->OutOfBand(lookAt, longEdges, shortEdges);
-      this->Busy.assign(this->Mesh.NumberOfPoints(), 0);
-      std::int64_t made = 0;
       // longest first, then shortest first: the worst size errors get the first choice
+      std::vector<Candidate> pending;
       for (auto e = longEdges.rbegin(); e != longEdges.rend(); ++e)
       {
-        made += this->TryEdge(*e, true, report);
+        pending.push_back({ &*e, true, kNoIndex });
       }
       for (const SizedEdge& e : shortEdges)
       {
-        made += this->TryEdge(e, false, report);
+        pending.push_back({ &e, false, kNoIndex });
+      }
+      this->Busy.assign(this->Mesh.NumberOfPoints(), 0);
+      std::int64_t made = 0;
+      while (!pending.empty())
+      {
+        made += this->TryBatch(pending, report);
       }
       if (made == 0)
       {
         break;
       }
       // the next sweep: around this one's edits
-      const std::vector<char> touched = this->Busy;
+      std::vector<char> touched(this->Busy.size());
+      std::transform(this->Busy.begin(), this->Busy.end(), touched.begin(), [](std::uint32_t b) { return b != 0; });
       lookAt = [this, touched](Index t) { return HasNodeIn(this->Mesh, t, touched); };
     }
     std::vector<SizedEdge> longLeft, shortLeft;
@@ -74,6 +104,113 @@ public:
   }
 
 private:
+  // Tries up to kBatch of the pending edges, in order, whose ends' tets share
+  // no node with those of an edge before them in the batch (so that one change
+  // seldom spoils the next); the others stay pending. An edge whose nodes an
+  // edit of this sweep touched waits for the next sweep, one that failed
+  // before with nothing changed around it is not tried again.
+  std::int64_t TryBatch(std::vector<Candidate>& pending, SizeReport& report)
+  {
+    ++this->Batch;
+    std::vector<Candidate> todo, later;
+    this->Claimed.assign(this->Mesh.NumberOfPoints(), 0);
+    for (Candidate& c : pending)
+    {
+      const SizedEdge& e = *c.Edge;
+      if (this->Busy[e.A] || this->Busy[e.B] || (c.Seed = this->TetWithEdge(e)) == kNoIndex || this->FailedBefore(e))
+      {
+        continue;
+      }
+      (todo.size() < kBatch && this->Claim(e) ? todo : later).push_back(c);
+    }
+    pending = std::move(later);
+    std::vector<SizeChange> found(todo.size());
+    const auto evaluate = [&](std::int64_t begin, std::int64_t stop) {
+      for (std::int64_t k = begin; k < stop; ++k)
+      {
+        found[k] = todo[k].IsLong ? this->Split(*todo[k].Edge, todo[k].Seed) : this->Collapse(*todo[k].Edge);
+      }
+    };
+    const ParallelForFunction& parallelFor = this->Options.Reconnection.ParallelFor;
+    if (parallelFor && todo.size() > 1)
+    {
+      parallelFor(static_cast<std::int64_t>(todo.size()), evaluate);
+    }
+    else
+    {
+      evaluate(0, static_cast<std::int64_t>(todo.size()));
+    }
+    // a failure is remembered as of the mesh it was found on
+    const std::uint32_t seen = this->Memory ? this->Memory->Stamp : 0;
+    std::int64_t made = 0;
+    for (std::size_t k = 0; k < todo.size(); ++k)
+    {
+      const SizeChange& change = found[k];
+      if (change.Found && this->Touched(change.Removed))
+      {
+        continue; // the next sweep looks at it again
+      }
+      if (change.Found && this->Make(change.Plan, change.Removed, change.Added, change.Parents))
+      {
+        ++(todo[k].IsLong ? report.Splits : report.Collapses);
+        ++made;
+      }
+      else if (this->Memory)
+      {
+        this->Memory->FailedAt[{ todo[k].Edge->A, todo[k].Edge->B }] = seen;
+      }
+    }
+    return made;
+  }
+
+  // Claims the nodes of the tets at e's ends for this batch, unless one is
+  // claimed already.
+  bool Claim(const SizedEdge& e)
+  {
+    this->Mark.resize(this->Mesh.NumberOfSlots(), 0);
+    std::vector<Index> nodes;
+    for (Index end : { e.A, e.B })
+    {
+      this->Mesh.VertexStar(end, this->Star, this->Mark);
+      for (Index t : this->Star)
+      {
+        for (Index v : this->Mesh.Nodes(t))
+        {
+          if (this->Claimed[v])
+          {
+            return false;
+          }
+          nodes.push_back(v);
+        }
+      }
+    }
+    for (Index v : nodes)
+    {
+      this->Claimed[v] = 1;
+    }
+    return true;
+  }
+
+  // Whether a change made since the batch began touched one of these tets.
+  bool Touched(const std::vector<Index>& slots) const
+  {
+    for (Index s : slots)
+    {
+      if (!this->Mesh.IsAlive(s))
+      {
+        return true;
+      }
+      for (Index v : this->Mesh.Nodes(s))
+      {
+        if (v < static_cast<Index>(this->Busy.size()) && this->Busy[v] == this->Batch)
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
   // Every free edge out of the band (of the tets lookAt accepts), sorted by
   // ratio (each once, with a tet that has it). An edge of a locked face never changes; a collapse needs a
   // free end.
@@ -117,30 +254,13 @@ private:
   }
 
   // A live tet with nodes a and b (the edge's seed when it still has them).
-  Index TetWithEdge(const SizedEdge& e)
+  Index TetWithEdge(const SizedEdge& e) const
   {
     auto has = [&](Index t) {
       const Tet& n = this->Mesh.Nodes(t);
       return std::count(n.begin(), n.end(), e.A) + std::count(n.begin(), n.end(), e.B) == 2;
     };
     return this->Mesh.IsAlive(e.Seed) && has(e.Seed) ? e.Seed : kNoIndex;
-  }
-
-  // Splits or collapses edge e unless an edit of this sweep touched its nodes,
-  // or it failed before and no node of the tets around its ends changed since.
-  int TryEdge(const SizedEdge& e, bool isLong, SizeReport& report)
-  {
-    const Index seed = this->Busy[e.A] || this->Busy[e.B] ? kNoIndex : this->TetWithEdge(e);
-    if (seed == kNoIndex || this->FailedBefore(e))
-    {
-      return 0;
-    }
-    const int made = isLong ? this->Split(e, seed, report) : this->Collapse(e, report);
-    if (!made && this->Memory)
-    {
-      this->Memory->FailedAt[{ e.A, e.B }] = this->Memory->Stamp;
-    }
-    return made;
   }
 
   bool FailedBefore(const SizedEdge& e)
@@ -174,41 +294,55 @@ private:
     return true;
   }
 
-  int Split(const SizedEdge& e, Index seed, SizeReport& report)
+  SizeChange Split(const SizedEdge& e, Index seed) const
   {
-    RepairPlan plan;
-    if (!PlanEdgeSplit(this->Mesh, RepairKind::SplitLong, e.A, e.B, seed, plan))
+    SizeChange change;
+    if (!PlanEdgeSplit(this->Mesh, RepairKind::SplitLong, e.A, e.B, seed, change.Plan))
     {
-      return 0;
+      return change;
     }
-    const RepairOutcome outcome =
-      EvaluateRepair(this->Mesh, plan, this->Locked, this->Region, this->Options.Quality, kNoDrop);
-    const bool made = outcome.Refusal == RepairRefusal::None
-      ? this->NoMoreDegenerate(plan, plan.Cavity, outcome.NewTets) &&
-        this->Make(plan, plan.Cavity, outcome.NewTets, outcome.Parents)
-      : outcome.Refusal == RepairRefusal::LowersQuality && this->WithReconnection(plan, outcome, kNewNode);
-    report.Splits += made;
-    return made;
+    RepairOutcome outcome = this->Evaluate(change.Plan);
+    if (outcome.Refusal == RepairRefusal::None)
+    {
+      if (this->NoMoreDegenerate(change.Plan, change.Plan.Cavity, outcome.NewTets))
+      {
+        change.Found = true;
+        change.Removed = change.Plan.Cavity;
+        change.Added = std::move(outcome.NewTets);
+        change.Parents = std::move(outcome.Parents);
+      }
+      return change;
+    }
+    if (outcome.Refusal == RepairRefusal::LowersQuality)
+    {
+      this->WithReconnection(change, outcome, kNewNode);
+    }
+    return change;
   }
 
   // A split or collapse that lowers the quality alone, made when it and the
   // reconnection of its neighbourhood together raise it (LocalCopy.h).
-  bool WithReconnection(const RepairPlan& plan, const RepairOutcome& outcome, Index keep)
+  void WithReconnection(SizeChange& change, const RepairOutcome& outcome, Index keep) const
   {
     if (!this->Options.ReconnectChanges)
     {
-      return false;
+      return;
     }
     ReconnectionOptions reconnection = this->Options.Reconnection;
     reconnection.Quality = this->Options.Quality;
-    const LocalResult local =
-      RepairWithReconnection(this->Mesh, plan, outcome, this->Region, this->Options.Quality, reconnection);
-    return local.Improved && (keep == kNewNode || this->NoLongEdges(keep, local.Added)) &&
-      this->NoMoreDegenerate(plan, local.Removed, local.Added) &&
-      this->Make(plan, local.Removed, local.Added, local.Parents);
+    LocalResult local =
+      RepairWithReconnection(this->Mesh, change.Plan, outcome, this->Region, this->Options.Quality, reconnection);
+    if (local.Improved && (keep == kNewNode || this->NoLongEdges(keep, local.Added)) &&
+      this->NoMoreDegenerate(change.Plan, local.Removed, local.Added))
+    {
+      change.Found = true;
+      change.Removed = std::move(local.Removed);
+      change.Added = std::move(local.Added);
+      change.Parents = std::move(local.Parents);
+    }
   }
 
-  int Collapse(const SizedEdge& e, SizeReport& report)
+  SizeChange Collapse(const SizedEdge& e) const
   {
     // Either end may go (not a locked one); the other stays where it is, so
     // no existing node moves. The better of the two is made.
@@ -222,8 +356,7 @@ private:
         continue;
       }
       RepairPlan plan = PlanEdgeCollapse(this->Mesh, RepairKind::CollapseShort, keep, remove, false);
-      RepairOutcome outcome =
-        EvaluateRepair(this->Mesh, plan, this->Locked, this->Region, this->Options.Quality, kNoDrop);
+      RepairOutcome outcome = this->Evaluate(plan);
       const bool fits = outcome.Refusal == RepairRefusal::None || outcome.Refusal == RepairRefusal::LowersQuality;
       if (!fits || !this->NoLongEdges(keep, outcome.NewTets))
       {
@@ -238,21 +371,63 @@ private:
         chosenOutcome = std::move(outcome);
       }
     }
+    SizeChange change;
     if (best.Kind != RepairKind::None)
     {
-      if (!this->Make(best, best.Cavity, bestOutcome.NewTets, bestOutcome.Parents))
-      {
-        return 0;
-      }
-      ++report.Collapses;
-      return 1;
+      change.Found = true;
+      change.Removed = best.Cavity;
+      change.Plan = std::move(best);
+      change.Added = std::move(bestOutcome.NewTets);
+      change.Parents = std::move(bestOutcome.Parents);
     }
-    if (lowering.Kind == RepairKind::None || !this->WithReconnection(lowering, loweringOutcome, lowering.Centre))
+    else if (lowering.Kind != RepairKind::None)
     {
-      return 0;
+      const Index keep = lowering.Centre;
+      change.Plan = std::move(lowering);
+      this->WithReconnection(change, loweringOutcome, keep);
     }
-    ++report.Collapses;
-    return 1;
+    return change;
+  }
+
+  // EvaluateRepair under the size rule: the local minimum must not drop. A
+  // change that lowers the minimum of the tets it replaces keeps it when its
+  // new tets stay above the lowest of the tets around them (sharing a face
+  // with the cavity): it makes no new local worst, and needs no reconnection.
+  // Such a change must also leave no edge out of the band (else the splits of
+  // a pinched mesh make short edges no collapse can take: tested).
+  RepairOutcome Evaluate(const RepairPlan& plan) const
+  {
+    RepairOutcome outcome =
+      EvaluateRepair(this->Mesh, plan, this->Locked, this->Region, this->Options.Quality, kNoDrop);
+    if (outcome.Refusal == RepairRefusal::LowersQuality && this->OutOfBandEdges(plan, outcome.NewTets) == 0 &&
+      this->AboveAround(plan, outcome.NewQuality))
+    {
+      outcome.Refusal = RepairRefusal::None;
+    }
+    return outcome;
+  }
+
+  bool AboveAround(const RepairPlan& plan, double quality) const
+  {
+    for (Index t : plan.Cavity)
+    {
+      for (int f = 0; f < 4; ++f)
+      {
+        const Index n = this->Mesh.Neighbor(t, f);
+        if (n == kNoIndex || std::binary_search(plan.Cavity.begin(), plan.Cavity.end(), n))
+        {
+          continue;
+        }
+        const Tet& x = this->Mesh.Nodes(n);
+        const double around = TetObjective(this->Options.Quality, this->Mesh.Point(x[0]), this->Mesh.Point(x[1]),
+          this->Mesh.Point(x[2]), this->Mesh.Point(x[3]));
+        if (quality > around)
+        {
+          return true;
+        }
+      }
+    }
+    return false;
   }
 
   // A collapse must not make an edge the next split would cut again.
@@ -276,6 +451,35 @@ private:
   {
     return CountDegenerate(this->Mesh, added, &plan, this->Options.Thresholds) <=
       CountDegenerate(this->Mesh, removed, this->Options.Thresholds);
+  }
+
+  // The edges of these tets out of the band, each once (kNewNode: the plan's
+  // new node, its target interpolated from its source's).
+  int OutOfBandEdges(const RepairPlan& plan, const std::vector<Tet>& tets) const
+  {
+    double newTarget = 0.0;
+    for (int k = 0; k < plan.Source.Size; ++k)
+    {
+      newTarget += plan.Source.Weights[k] * this->Size[plan.Source.Nodes[k]];
+    }
+    auto point = [&](Index v) { return v == kNewNode ? plan.Position : this->Mesh.Point(v); };
+    auto target = [&](Index v) { return v == kNewNode ? newTarget : this->Size[v]; };
+    std::vector<EdgeKeyType> edges;
+    for (const Tet& n : tets)
+    {
+      for (int e = 0; e < 6; ++e)
+      {
+        edges.push_back(EdgeKey(n, e));
+      }
+    }
+    SortUnique(edges);
+    int count = 0;
+    for (const EdgeKeyType& e : edges)
+    {
+      const double ratio = Norm(point(e[0]) - point(e[1])) / (0.5 * (target(e[0]) + target(e[1])));
+      count += ratio > this->Options.SplitAbove || ratio < this->Options.CollapseBelow;
+    }
+    return count;
   }
 
   bool Make(const RepairPlan& plan, const std::vector<Index>& removed, const std::vector<Tet>& added,
@@ -304,19 +508,19 @@ private:
     {
       for (Index v : this->Mesh.Nodes(s))
       {
-        this->Busy[v] = 1;
+        this->Busy[v] = this->Batch;
         this->Changed(v);
       }
     }
     for (Index v : plan.Deleted)
     {
-      this->Busy[v] = 1;
+      this->Busy[v] = this->Batch;
     }
     for (Index s : removed)
     {
       for (Index v : this->Mesh.Nodes(s)) // (a freed slot keeps its nodes)
       {
-        this->Busy[v] = 1;
+        this->Busy[v] = this->Batch;
       }
     }
     return true;
@@ -340,7 +544,9 @@ private:
     }
   }
 
-  std::vector<char> Busy; ///< per node: an edit of this sweep touched it
+  std::vector<std::uint32_t> Busy; ///< per node: the batch of this sweep whose edit touched it (0: none)
+  std::uint32_t Batch = 0;
+  std::vector<char> Claimed; ///< per node: at an end of an edge of this batch
   SizeMemory* Memory = nullptr;
   std::vector<Index> Star; ///< scratch space of VertexStar
   std::vector<char> Mark;

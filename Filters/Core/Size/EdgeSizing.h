@@ -2,8 +2,11 @@
 // split at their midpoint (Fig. 4), edges much shorter collapsed toward one of
 // their ends (Fig. 5), under the rules of every repair (§2.2-2.3): locked faces
 // and their nodes never change, every new tet is positive by the exact
-// predicate, the minimum quality of the tets replaced does not drop, and no
-// more degenerate tets are left than were removed.
+// predicate, the local minimum quality does not drop (the new tets stay above
+// the lowest of the tets they replace or, when they leave no edge out of the
+// band, of those sharing a face with them), and no more degenerate tets are
+// left than were removed. The edges of a sweep
+// are tried in batches, in parallel, with the same result for any thread count.
 #pragma once
 
 #include "DegenerateRepair.h"
@@ -55,13 +58,13 @@ struct SizeOptions
   double CollapseBelow = 0.65;
   Objective Quality = Objective::EAS;
   ClassificationThresholds Thresholds;
-  /// A split or collapse that fits but lowers the minimum quality alone is
+  /// A split or collapse that fits but lowers the local minimum alone is
   /// tried again with its neighbourhood reconnected (on a copy, LocalCopy.h),
-  /// and made when the two together raise it: in a compressed region most
-  /// collapses alone lower it (measured on the moving sphere: 389 made, 44,000
-  /// refused so), in a stretched one many splits.
+  /// and made when the two together raise the minimum of the tets they
+  /// replace: in a compressed region many collapses alone lower it, in a
+  /// stretched one many splits.
   bool ReconnectChanges = true;
-  ReconnectionOptions Reconnection; ///< for those tries
+  ReconnectionOptions Reconnection; ///< for those tries; its ParallelFor also runs the tries of a batch
   /// Sweeps; the first looks at every edge (of the tets LookAt accepts, when
   /// set), the next ones at the edges of tets the sweep before changed. Each
   /// edits only edges whose nodes no other edit of the sweep touched.
