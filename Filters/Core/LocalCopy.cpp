@@ -1,18 +1,9 @@
 #include "LocalCopy.h"
 
 #include <algorithm>
-#include <unordered_map>
 
 namespace localremesh
 {
-namespace
-{
-Tet Sorted(Tet t)
-{
-  std::sort(t.begin(), t.end());
-  return t;
-}
-} // namespace
 
 LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome,
   const std::vector<std::int64_t>& region, Objective objective, const ReconnectionOptions& reconnection)
@@ -49,38 +40,13 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
                  [&](Index t) { return !region.empty() && region[t] != cavityRegion; }),
     around.end());
 
-  std::unordered_map<Index, Index> local;
-  std::vector<Index> global;
-  std::vector<Vec3> points;
-  auto localId = [&](Index v) {
-    if (v == kNewNode)
-    {
-      return kNewNode;
-    }
-    auto [it, added] = local.emplace(v, static_cast<Index>(global.size()));
-    if (added)
-    {
-      global.push_back(v);
-      points.push_back(mesh.Point(v));
-    }
-    return it->second;
-  };
-  std::vector<Tet> tets;
-  for (Index t : around)
-  {
-    Tet n = mesh.Nodes(t);
-    for (Index& v : n)
-    {
-      v = localId(v);
-    }
-    tets.push_back(n);
-  }
-  TetMesh copy(points, tets);
-  if (!copy.BuildAdjacency().empty())
-  {
-    return result;
-  }
+  std::vector<Index> global; // the mesh's node of each node of the copy
+  TetMesh copy = mesh.SubMesh(around, global);
   // the plan, in the copy's ids
+  auto localId = [&global](Index v) {
+    return v == kNewNode ? kNewNode
+                         : static_cast<Index>(std::find(global.begin(), global.end(), v) - global.begin());
+  };
   RepairPlan localPlan = plan;
   localPlan.Cavity.clear();
   for (Index t : plan.Cavity)
@@ -89,26 +55,32 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
       static_cast<Index>(std::lower_bound(around.begin(), around.end(), t) - around.begin()));
   }
   localPlan.Centre = localId(plan.Centre);
-  RepairOutcome localOutcome = outcome;
-  for (Tet& n : localOutcome.NewTets)
+  std::vector<Tet> newTets = outcome.NewTets;
+  for (Tet& n : newTets)
   {
-    for (Index& v : n)
-    {
-      v = localId(v);
-    }
+    std::transform(n.begin(), n.end(), n.begin(), localId);
   }
   Index centre = kNoIndex;
-  const std::vector<Index> created = ApplyRepair(copy, localPlan, localPlan.Cavity, localOutcome.NewTets, centre);
+  const std::vector<Index> created = ApplyRepair(copy, localPlan, localPlan.Cavity, newTets, centre);
   if (created.empty())
   {
     return result;
+  }
+  // Slots of the copy that hold a tet made here (by the plan or the sweep).
+  std::vector<char> made(copy.NumberOfSlots(), 0);
+  for (Index t : created)
+  {
+    made[t] = 1;
   }
   std::vector<std::int64_t> noRegion;
   std::vector<Index> origin(copy.NumberOfSlots(), 0);
   ReconnectionOptions options = reconnection;
   options.Progress = nullptr;
   options.ParallelFor = nullptr;
-  options.TetCreated = nullptr;
+  options.TetCreated = [&made](Index t) {
+    made.resize(std::max(made.size(), std::size_t(t) + 1), 0);
+    made[t] = 1;
+  };
   // Only the tets to lift are looked at first (the rest of the copy is as
   // reconnected as the mesh), and only up to the minimum to beat: the local
   // Reconnect after the stage raises the rest (Local Remesh's driver).
@@ -117,48 +89,43 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
   {
     toLift[created[i]] = lowering[i];
   }
-  options.LookAt = [&toLift](Index s) { return s < static_cast<Index>(toLift.size()) && toLift[s]; };
+  options.LookAt = [&toLift](Index t) { return t < static_cast<Index>(toLift.size()) && toLift[t]; };
   options.ThresholdSweep = { outcome.OldQuality };
   Reconnect(copy, LockedFaceSet(copy, ComputeLocks(copy, {}, {})), noRegion, origin, options);
+  made.resize(copy.NumberOfSlots(), 0);
 
-  // What changed: tets of the copy that are not as they were (a tet at a moved
-  // node changed even with the same nodes).
+  // What changed: the copy's first slots (the neighbourhood's tets) that are
+  // gone or hold a tet made here, and a tet at a moved node even with the
+  // same nodes; what replaces them: the live tets made here.
   const bool moved = plan.Moves && plan.Centre != kNewNode;
-  auto changed = [&](const Tet& n) { return moved && std::find(n.begin(), n.end(), centre) != n.end(); };
-  std::vector<Tet> before, after;
-  for (const Tet& n : tets)
-  {
-    before.push_back(Sorted(n));
-  }
-  for (Index t = 0; t < copy.NumberOfSlots(); ++t)
-  {
-    if (copy.IsAlive(t))
-    {
-      after.push_back(Sorted(copy.Nodes(t)));
-    }
-  }
-  std::sort(after.begin(), after.end());
   std::vector<Tet> removedNodes;
   result.OldQuality = result.NewQuality = 2.0;
-  for (std::size_t i = 0; i < tets.size(); ++i)
+  for (std::size_t i = 0; i < around.size(); ++i)
   {
-    if (changed(tets[i]) || !std::binary_search(after.begin(), after.end(), before[i]))
-    {
-      result.Removed.push_back(around[i]);
-      removedNodes.push_back(tets[i]);
-      const Tet& n = mesh.Nodes(around[i]);
-      result.OldQuality = std::min(result.OldQuality,
-        TetObjective(objective, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3])));
-    }
-  }
-  std::sort(before.begin(), before.end());
-  for (Index t = 0; t < copy.NumberOfSlots(); ++t)
-  {
-    const Tet& n = copy.Nodes(t);
-    if (!copy.IsAlive(t) || (!changed(n) && std::binary_search(before.begin(), before.end(), Sorted(n))))
+    const Tet& n = mesh.Nodes(around[i]);
+    const bool atMoved = moved && std::find(n.begin(), n.end(), plan.Centre) != n.end();
+    if (copy.IsAlive(Index(i)) && !made[i] && !atMoved)
     {
       continue;
     }
+    if (atMoved && copy.IsAlive(Index(i)) && !made[i])
+    {
+      made[i] = 1; // the same nodes, moved: replaced by itself
+    }
+    result.Removed.push_back(around[i]);
+    Tet local;
+    std::transform(n.begin(), n.end(), local.begin(), localId);
+    removedNodes.push_back(local);
+    result.OldQuality = std::min(result.OldQuality,
+      TetObjective(objective, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3])));
+  }
+  for (Index t = 0; t < copy.NumberOfSlots(); ++t)
+  {
+    if (!copy.IsAlive(t) || !made[t])
+    {
+      continue;
+    }
+    const Tet& n = copy.Nodes(t);
     result.NewQuality = std::min(result.NewQuality,
       TetObjective(objective, copy.Point(n[0]), copy.Point(n[1]), copy.Point(n[2]), copy.Point(n[3])));
     result.Parents.push_back(result.Removed[ContainingTet(copy, removedNodes, Centroid(copy, n))]);

@@ -51,6 +51,55 @@ TetMesh::TetMesh(std::vector<Vec3> points, std::vector<Tet> tets)
   this->Alive.assign(this->Tets.size(), 1);
 }
 
+TetMesh TetMesh::SubMesh(const std::vector<Index>& slots, std::vector<Index>& nodes) const
+{
+  thread_local std::vector<Index> local; // all kNoIndex between uses
+  local.resize(this->Points.size(), kNoIndex);
+  nodes.clear();
+  TetMesh part;
+  part.Tets.reserve(slots.size());
+  for (Index t : slots)
+  {
+    Tet n = this->Tets[t];
+    for (Index& v : n)
+    {
+      if (local[v] == kNoIndex)
+      {
+        local[v] = static_cast<Index>(nodes.size());
+        nodes.push_back(v);
+      }
+      v = local[v];
+    }
+    part.Tets.push_back(n);
+  }
+  part.Alive.assign(slots.size(), 1);
+  part.Neighbors.assign(4 * slots.size(), kNoIndex);
+  part.VertexTet.assign(nodes.size(), kNoIndex);
+  for (std::size_t i = 0; i < slots.size(); ++i)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index n = this->Neighbors[4 * slots[i] + f];
+      const auto at = std::lower_bound(slots.begin(), slots.end(), n);
+      if (n != kNoIndex && at != slots.end() && *at == n)
+      {
+        part.Neighbors[4 * i + f] = static_cast<Index>(at - slots.begin());
+      }
+    }
+    for (Index v : part.Tets[i])
+    {
+      part.VertexTet[v] = static_cast<Index>(i);
+    }
+  }
+  part.Points.reserve(nodes.size());
+  for (Index v : nodes)
+  {
+    part.Points.push_back(this->Points[v]);
+    local[v] = kNoIndex;
+  }
+  return part;
+}
+
 void TetMesh::GetTetPoints(Index t, Vec3 (&p)[4]) const
 {
   for (int i = 0; i < 4; ++i)

@@ -87,6 +87,12 @@ public:
   /// Moves node v (the tets around it change shape: callers check them first).
   void SetPoint(Index v, const Vec3& p) { this->Points[v] = p; }
 
+  /// The tets of `slots` (sorted, live) as a mesh of their own, with its
+  /// adjacency taken from this one's (a face to a tet outside is a boundary
+  /// face there): tet i is slots[i]; `nodes` gets the node of this mesh of
+  /// each node of the part.
+  TetMesh SubMesh(const std::vector<Index>& slots, std::vector<Index>& nodes) const;
+
   /// Frees all but the tets (only NumberOfSlots/NumberOfTets/IsAlive/Nodes work
   /// afterwards): for callers done with the mesh but for writing out its cells.
   void KeepTetsOnly();

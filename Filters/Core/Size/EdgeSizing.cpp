@@ -46,6 +46,7 @@ struct Candidate
 struct SizeChange
 {
   bool Found = false;
+  bool Reconnected = false; ///< a try with reconnection was made
   RepairPlan Plan;
   std::vector<Index> Removed;
   std::vector<Tet> Added;
@@ -157,7 +158,12 @@ private:
       }
       else if (this->Memory)
       {
-        this->Memory->FailedAt[{ todo[k].Edge->A, todo[k].Edge->B }] = seen;
+        const EdgeKeyType key = { todo[k].Edge->A, todo[k].Edge->B };
+        this->Memory->FailedAt[key] = seen;
+        if (change.Reconnected)
+        {
+          this->Memory->ReconnectionFailed.insert(key);
+        }
       }
     }
     return made;
@@ -315,19 +321,21 @@ private:
     }
     if (outcome.Refusal == RepairRefusal::LowersQuality)
     {
-      this->WithReconnection(change, outcome, kNewNode);
+      this->WithReconnection(e, change, outcome, kNewNode);
     }
     return change;
   }
 
   // A split or collapse that lowers the quality alone, made when it and the
   // reconnection of its neighbourhood together raise it (LocalCopy.h).
-  void WithReconnection(SizeChange& change, const RepairOutcome& outcome, Index keep) const
+  void WithReconnection(const SizedEdge& e, SizeChange& change, const RepairOutcome& outcome, Index keep) const
   {
-    if (!this->Options.ReconnectChanges)
+    if (!this->Options.ReconnectChanges ||
+      (this->Memory && this->Memory->ReconnectionFailed.count({ e.A, e.B })))
     {
       return;
     }
+    change.Reconnected = true;
     ReconnectionOptions reconnection = this->Options.Reconnection;
     reconnection.Quality = this->Options.Quality;
     LocalResult local =
@@ -384,7 +392,7 @@ private:
     {
       const Index keep = lowering.Centre;
       change.Plan = std::move(lowering);
-      this->WithReconnection(change, loweringOutcome, keep);
+      this->WithReconnection(e, change, loweringOutcome, keep);
     }
     return change;
   }

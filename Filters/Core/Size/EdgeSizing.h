@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <set>
 
 #include <cstdint>
 #include <vector>
@@ -24,12 +25,16 @@ namespace localremesh
 {
 /// What the size passes of one run remember between calls: the edges whose
 /// split or collapse failed, and when each node last changed (stamps), so that
-/// an edge is tried again only when a node of the tets around its ends changed.
+/// an edge is tried again only when a node of the tets around its ends changed;
+/// and the edges whose try with reconnection failed, which get no other (on
+/// the moving sphere a first such try succeeds about a third of the time, a
+/// later one a twentieth: bench/RESULTS-loop.md).
 struct SizeMemory
 {
   std::uint32_t Stamp = 1;
   std::vector<std::uint32_t> NodeStamp;
   std::map<EdgeKeyType, std::uint32_t> FailedAt;
+  std::set<EdgeKeyType> ReconnectionFailed;
   /// Nodes changed by someone else (the other stages) since the last call.
   void Changed(const std::vector<char>& nodes)
   {
