@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 using namespace localremesh;
 
 namespace
@@ -183,6 +185,36 @@ TEST(EdgeSizing, PinchedMeshGetsItsShortEdgesCollapsedWithoutMovingANode)
   // a collapse keeps its surviving node where it was: the input's nodes are
   // either where they were (bit for bit: PointsMoved) or gone
   EXPECT_EQ(r.Invariants.PointsKept + r.Invariants.PointsDeleted, squashed.NumberOfPoints());
+}
+
+TEST(EdgeSizing, TheSameChangesOnOneThreadOrTwo)
+{
+  // the edges of a batch are tried in parallel and their changes made in
+  // order: the result does not depend on the threads
+  const TetMesh cube = fixtures::KuhnCube(6);
+  const std::vector<double> target = MeshEdgeLengths(cube);
+  SizeOptions twoThreads;
+  twoThreads.Reconnection.ParallelFor = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
+    std::thread other(body, n / 2, n);
+    body(0, n / 2);
+    other.join();
+  };
+  for (const TetMesh& deformed : { Pinched(cube, 6), Scaled(cube, 2.5), fixtures::DeformedKuhnCube(6, 0.3, 7) })
+  {
+    const Sized one = Adapt(deformed, target);
+    const Sized two = Adapt(deformed, target, {}, twoThreads);
+    EXPECT_GT(one.Report.Splits + one.Report.Collapses, 0);
+    EXPECT_EQ(one.Report.Splits, two.Report.Splits);
+    EXPECT_EQ(one.Report.Collapses, two.Report.Collapses);
+    ASSERT_EQ(one.Mesh.NumberOfSlots(), two.Mesh.NumberOfSlots());
+    for (Index t = 0; t < one.Mesh.NumberOfSlots(); ++t)
+    {
+      ASSERT_EQ(one.Mesh.IsAlive(t), two.Mesh.IsAlive(t));
+      EXPECT_EQ(one.Mesh.Nodes(t), two.Mesh.Nodes(t));
+    }
+    EXPECT_EQ(one.Mesh.GetPoints(), two.Mesh.GetPoints());
+    EXPECT_TRUE(two.Invariants.Passed());
+  }
 }
 
 TEST(EdgeSizing, AUniformSquashIsLeftAsItIs)

@@ -127,3 +127,54 @@ TEST(TetMesh, BadInputIsReported)
     std::string::npos);
   EXPECT_EQ(TetMesh(p, { { 0, 1, 2, 3 }, { 1, 2, 3, 4 } }).BuildAdjacency(), "");
 }
+
+TEST(TetMesh, SubMeshHasTheAdjacencyItsTetsWouldBuild)
+{
+  const TetMesh mesh = fixtures::KuhnCube(3);
+  std::vector<Index> slots;
+  for (Index t = 0; t < mesh.NumberOfSlots(); t += 3)
+    slots.push_back(t);
+  std::vector<Index> nodes;
+  const TetMesh part = mesh.SubMesh(slots, nodes);
+  ASSERT_EQ(part.NumberOfSlots(), Index(slots.size()));
+  std::vector<Vec3> points;
+  for (Index v : nodes)
+    points.push_back(mesh.Point(v));
+  std::vector<Tet> tets;
+  for (std::size_t i = 0; i < slots.size(); ++i)
+  {
+    Tet n = part.Nodes(Index(i));
+    for (int k = 0; k < 4; ++k)
+      EXPECT_EQ(nodes[n[k]], mesh.Nodes(slots[i])[k]); // same tet, same order
+    tets.push_back(n);
+  }
+  TetMesh built(points, tets);
+  ASSERT_EQ(built.BuildAdjacency(), "");
+  EXPECT_EQ(part.CheckAdjacency(), "");
+  for (Index t = 0; t < part.NumberOfSlots(); ++t)
+    for (int f = 0; f < 4; ++f)
+      EXPECT_EQ(part.Neighbor(t, f), built.Neighbor(t, f));
+  for (Index v = 0; v < part.NumberOfPoints(); ++v)
+    EXPECT_EQ(part.VertexStar(v).size(), built.VertexStar(v).size());
+}
+
+TEST(TetMesh, ReplaceTetsRefusesAFaceATetOutsideTheCavityHas)
+{
+  // A = (p q r s) and B = (p q r t) share face pqr; their 2-3 flip makes the
+  // faces stp, stq, str. In a tangled mesh C = (s t p u) may have one of them
+  // already (D = (p q t u) joins C to B): the flip would make stp a face of
+  // three tets.
+  const Index p = 0, q = 1, r = 2, s = 3, t = 4, u = 5;
+  const std::vector<Vec3> points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 0, 0, -1 }, { 1, 1, 1 } };
+  const std::vector<Tet> flipped = { { s, t, p, q }, { s, t, q, r }, { s, t, r, p } };
+  TetMesh tangled(points, { { p, q, r, s }, { p, q, r, t }, { s, t, p, u }, { p, q, t, u } });
+  ASSERT_EQ(tangled.BuildAdjacency(), "");
+  EXPECT_THROW(tangled.ReplaceTets({ 0, 1 }, flipped), std::logic_error);
+  EXPECT_EQ(tangled.NumberOfTets(), 4); // left as it was
+  EXPECT_EQ(tangled.CheckAdjacency(), "");
+  // without C the same flip is made
+  TetMesh plain(points, { { p, q, r, s }, { p, q, r, t }, { p, q, t, u } });
+  ASSERT_EQ(plain.BuildAdjacency(), "");
+  EXPECT_EQ(plain.ReplaceTets({ 0, 1 }, flipped).size(), 3u);
+  EXPECT_EQ(plain.CheckAdjacency(), "");
+}
