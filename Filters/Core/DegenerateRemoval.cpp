@@ -4,6 +4,7 @@
 #include "Predicates.h"
 
 #include <algorithm>
+#include <memory>
 #include <numeric>
 
 namespace localremesh
@@ -54,7 +55,10 @@ public:
     DegenerateRemovalReport report;
     report.MinBefore = this->MinimumQuality();
     // By node ids, so right through every edit: the locked faces never change.
-    const LockedFaceSet locked(this->Mesh, ComputeLocks(this->Mesh, this->Region, this->NonTetFaces));
+    const std::unique_ptr<LockedFaceSet> own = this->Options.Locked
+      ? nullptr
+      : std::make_unique<LockedFaceSet>(this->Mesh, ComputeLocks(this->Mesh, this->Region, this->NonTetFaces));
+    const LockedFaceSet& locked = this->Options.Locked ? *this->Options.Locked : *own;
     for (int pass = 0; pass < this->Options.MaxPasses; ++pass)
     {
       std::vector<std::pair<double, Index>> bad = this->Degenerate();
@@ -170,17 +174,27 @@ private:
 
   double MinimumQuality() const
   {
-    double minimum = 2.0;
-    for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
-    {
-      if (this->Mesh.IsAlive(t))
+    std::vector<double> quality(this->Mesh.NumberOfSlots(), 2.0);
+    const auto measure = [&](std::int64_t begin, std::int64_t end) {
+      for (Index t = Index(begin); t < Index(end); ++t)
       {
-        Vec3 p[4];
-        this->Mesh.GetTetPoints(t, p);
-        minimum = std::min(minimum, TetObjective(this->Options.Quality, p[0], p[1], p[2], p[3]));
+        if (this->Mesh.IsAlive(t))
+        {
+          Vec3 p[4];
+          this->Mesh.GetTetPoints(t, p);
+          quality[t] = TetObjective(this->Options.Quality, p[0], p[1], p[2], p[3]);
+        }
       }
+    };
+    if (this->Options.Reconnection.ParallelFor)
+    {
+      this->Options.Reconnection.ParallelFor(this->Mesh.NumberOfSlots(), measure);
     }
-    return minimum;
+    else
+    {
+      measure(0, this->Mesh.NumberOfSlots());
+    }
+    return quality.empty() ? 2.0 : *std::min_element(quality.begin(), quality.end());
   }
 
   // A repair ready to be made: the plan, the tets it removes and adds, and

@@ -149,6 +149,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     auto start = std::chrono::steady_clock::now();
     DegenerateRemovalOptions removal = options.Removal;
     removal.Reconnection.ParallelFor = parallelFor;
+    removal.Locked = &locked;
     removal.Progress = [&](double f) { return progress(from + 0.6 * span * f); };
     const DegenerateRemovalReport rem =
       RemoveDegenerateTets(mesh, region, nonTetFaces, origin, repair, removal);

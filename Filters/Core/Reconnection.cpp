@@ -54,10 +54,25 @@ public:
     this->NoGainBits.assign(mesh.NumberOfSlots(), 0);
     this->NodeStamp.assign(mesh.NumberOfPoints(), 0);
     this->LockBits.resize(mesh.NumberOfSlots());
+    // every tet's quality and locks: the one pass over the whole mesh (in parallel)
+    const auto setUp = [this](std::int64_t begin, std::int64_t end) {
+      for (Index t = static_cast<Index>(begin); t < static_cast<Index>(end); ++t)
+      {
+        const bool alive = this->Mesh.IsAlive(t);
+        this->Quality[t] = alive ? this->TetQuality(this->Mesh.Nodes(t)) : 0.0;
+        this->LockBits[t] = alive ? this->ComputeLockBits(this->Mesh.Nodes(t)) : 0;
+      }
+    };
+    if (options.ParallelFor)
+    {
+      options.ParallelFor(mesh.NumberOfSlots(), setUp);
+    }
+    else
+    {
+      setUp(0, mesh.NumberOfSlots());
+    }
     for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
     {
-      this->Quality[t] = mesh.IsAlive(t) ? this->TetQuality(mesh.Nodes(t)) : 0.0;
-      this->LockBits[t] = mesh.IsAlive(t) ? this->ComputeLockBits(mesh.Nodes(t)) : 0;
       this->InvalidTets += mesh.IsAlive(t) && this->Quality[t] == kInvalidTetQuality;
     }
   }
