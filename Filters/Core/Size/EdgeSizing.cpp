@@ -364,9 +364,13 @@ private:
         continue;
       }
       RepairPlan plan = PlanEdgeCollapse(this->Mesh, RepairKind::CollapseShort, keep, remove, false);
+      if (!this->NoLongEdges(keep, plan)) // (the cheaper test first)
+      {
+        continue;
+      }
       RepairOutcome outcome = this->Evaluate(plan);
       const bool fits = outcome.Refusal == RepairRefusal::None || outcome.Refusal == RepairRefusal::LowersQuality;
-      if (!fits || !this->NoLongEdges(keep, outcome.NewTets))
+      if (!fits)
       {
         continue;
       }
@@ -438,7 +442,22 @@ private:
     return false;
   }
 
-  // A collapse must not make an edge the next split would cut again.
+  // A collapse must not make an edge the next split would cut again: the tets
+  // of its cavity without `keep` get it instead of the node that goes.
+  bool NoLongEdges(Index keep, const RepairPlan& plan) const
+  {
+    std::vector<Tet> tets;
+    for (Index t : plan.Cavity)
+    {
+      const Tet& n = this->Mesh.Nodes(t);
+      if (std::find(n.begin(), n.end(), keep) == n.end())
+      {
+        tets.push_back(n);
+      }
+    }
+    return this->NoLongEdges(keep, tets);
+  }
+
   bool NoLongEdges(Index keep, const std::vector<Tet>& tets) const
   {
     for (const Tet& n : tets)
