@@ -451,6 +451,8 @@ def run(args):
         remesh_properties["SplitAbove"] = args.split_above
     if args.collapse_below:
         remesh_properties["CollapseBelow"] = args.collapse_below
+    if args.max_iterations:
+        remesh_properties["MaxIterations"] = args.max_iterations
     loop = SphereDuctLoop(args.size, args.steps, args.travel, cache,
                           dict(RigidLayers=args.rigid_layers, StiffeningExponent=args.stiffening), remesh_properties)
     for branch in ("remesh", "noremesh"):
@@ -535,6 +537,8 @@ def parser():
                    help="Local Remesh's SplitAbove (0: the filter's default)")
     p.add_argument("--collapse-below", type=float, default=0.0,
                    help="Local Remesh's CollapseBelow (0: the filter's default)")
+    p.add_argument("--max-iterations", type=int, default=0,
+                   help="Local Remesh's MaxIterations (0: the filter's default)")
     p.add_argument("--check", action="store_true", help="Check Mesh Invariants on every Local Remesh step")
     p.add_argument("--no-gmsh", action="store_true", help="skip the global gmsh remesh beside each step")
     p.add_argument("--no-pictures", action="store_true", help="no screenshots (no X server needed)")

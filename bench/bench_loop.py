@@ -27,8 +27,9 @@ def table(records, args, backend):
     first = records[0]["remesh"]
     lines = ["# Moving mesh: sphere in a duct, Deform + Local Remesh vs global gmsh remesh", "",
              "Command: `pvpython bench/bench_loop.py --plugin ... --size %g --steps %d --travel %g --split-above %g "
-             "--collapse-below %g` (%s UTC, vtkSMPTools backend %s, %d cores; Local Remesh's size band %g / %g)" % (
-                 args.size, args.steps, args.travel, args.split_above, args.collapse_below,
+             "--collapse-below %g --max-iterations %d` (%s UTC, vtkSMPTools backend %s, %d cores; Local Remesh's size "
+             "band %g / %g)" % (
+                 args.size, args.steps, args.travel, args.split_above, args.collapse_below, args.max_iterations,
                  datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), backend, os.cpu_count(),
                  records[-1]["remesh"]["band"][0], records[-1]["remesh"]["band"][1]),
              "", "Start: %d nodes, %d tets, min dihedral %.2f, min EAS %.3f. Sphere step %.4g (%.2f diameters, "
@@ -95,6 +96,7 @@ def main():
     parser.add_argument("--split-above", type=float, default=0.0, help="Local Remesh's SplitAbove (0: its default)")
     parser.add_argument("--collapse-below", type=float, default=0.0,
                         help="Local Remesh's CollapseBelow (0: its default)")
+    parser.add_argument("--max-iterations", type=int, default=0, help="Local Remesh's MaxIterations (0: its default)")
     args = parser.parse_args()
     from vtkmodules.vtkCommonCore import vtkSMPTools
     vtkSMPTools.SetBackend(args.backend)
@@ -102,7 +104,8 @@ def main():
     loop_args = sphere_duct.parser().parse_args(
         ["--plugin", args.plugin, "--output", folder, "--size", repr(args.size), "--steps", str(args.steps),
          "--travel", repr(args.travel), "--split-above", repr(args.split_above),
-         "--collapse-below", repr(args.collapse_below), "--no-pictures", "--no-series", "--check"])
+         "--collapse-below", repr(args.collapse_below), "--max-iterations", str(args.max_iterations),
+         "--no-pictures", "--no-series", "--check"])
     start = time.perf_counter()
     records = sphere_duct.run(loop_args)
     lines, ok = table(records, args, vtkSMPTools.GetBackend())
