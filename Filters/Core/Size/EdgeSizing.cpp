@@ -310,7 +310,7 @@ private:
     RepairOutcome outcome = this->Evaluate(change.Plan);
     if (outcome.Refusal == RepairRefusal::None)
     {
-      if (this->NoMoreDegenerate(change.Plan, change.Plan.Cavity, outcome.NewTets))
+      if (this->NoMoreDegenerate(change.Plan, change.Plan.Cavity, outcome.NewTets, outcome.NewQuality))
       {
         change.Found = true;
         change.Removed = change.Plan.Cavity;
@@ -341,7 +341,7 @@ private:
     LocalResult local =
       RepairWithReconnection(this->Mesh, change.Plan, outcome, this->Region, this->Options.Quality, reconnection);
     if (local.Improved && (keep == kNewNode || this->NoLongEdges(keep, local.Added)) &&
-      this->NoMoreDegenerate(change.Plan, local.Removed, local.Added))
+      this->NoMoreDegenerate(change.Plan, local.Removed, local.Added, local.NewQuality))
     {
       change.Found = true;
       change.Removed = std::move(local.Removed);
@@ -377,7 +377,7 @@ private:
       const bool alone = outcome.Refusal == RepairRefusal::None;
       RepairPlan& chosen = alone ? best : lowering;
       RepairOutcome& chosenOutcome = alone ? bestOutcome : loweringOutcome;
-      if (outcome.NewQuality > chosenOutcome.NewQuality && this->NoMoreDegenerate(plan, plan.Cavity, outcome.NewTets))
+      if (outcome.NewQuality > chosenOutcome.NewQuality && this->NoMoreDegenerate(plan, plan.Cavity, outcome.NewTets, outcome.NewQuality))
       {
         chosen = std::move(plan);
         chosenOutcome = std::move(outcome);
@@ -474,8 +474,15 @@ private:
     return true;
   }
 
-  bool NoMoreDegenerate(const RepairPlan& plan, const std::vector<Index>& removed, const std::vector<Tet>& added) const
+  // `lowest`: the objective's minimum over the added tets; with EAS at or above
+  // the EAS threshold none of them is degenerate (ClassifyTet's gate).
+  bool NoMoreDegenerate(const RepairPlan& plan, const std::vector<Index>& removed, const std::vector<Tet>& added,
+    double lowest) const
   {
+    if (this->Options.Quality == Objective::EAS && lowest >= this->Options.Thresholds.EAS)
+    {
+      return true;
+    }
     return CountDegenerate(this->Mesh, added, &plan, this->Options.Thresholds) <=
       CountDegenerate(this->Mesh, removed, this->Options.Thresholds);
   }
