@@ -39,6 +39,7 @@ struct Candidate
   const SizedEdge* Edge;
   bool IsLong;
   Index Seed;
+  std::vector<Index> Around; ///< nodes of the tets at its ends, when first looked at in this sweep
 };
 
 /// What a candidate's try found: a change to make (Plan, with the slots it
@@ -76,11 +77,11 @@ public:
       std::vector<Candidate> pending;
       for (auto e = longEdges.rbegin(); e != longEdges.rend(); ++e)
       {
-        pending.push_back({ &*e, true, kNoIndex });
+        pending.push_back({ &*e, true, kNoIndex, {} });
       }
       for (const SizedEdge& e : shortEdges)
       {
-        pending.push_back({ &e, false, kNoIndex });
+        pending.push_back({ &e, false, kNoIndex, {} });
       }
       this->Busy.assign(this->Mesh.NumberOfPoints(), 0);
       std::int64_t made = 0;
@@ -122,7 +123,7 @@ private:
       {
         continue;
       }
-      (todo.size() < kBatch && this->Claim(e) ? todo : later).push_back(c);
+      (todo.size() < kBatch && this->Claim(c) ? todo : later).push_back(std::move(c));
     }
     pending = std::move(later);
     std::vector<SizeChange> found(todo.size());
@@ -169,28 +170,28 @@ private:
     return made;
   }
 
-  // Claims the nodes of the tets at e's ends for this batch, unless one is
-  // claimed already.
-  bool Claim(const SizedEdge& e)
+  // Claims the nodes of the tets at c's ends for this batch, unless one is
+  // claimed already. (Those nodes are found once a sweep: when a change
+  // made them stale, the batch only pairs edges less well.)
+  bool Claim(Candidate& c)
   {
-    this->Mark.resize(this->Mesh.NumberOfSlots(), 0);
-    std::vector<Index> nodes;
-    for (Index end : { e.A, e.B })
+    if (c.Around.empty())
     {
-      this->Mesh.VertexStar(end, this->Star, this->Mark);
-      for (Index t : this->Star)
+      this->Mark.resize(this->Mesh.NumberOfSlots(), 0);
+      for (Index end : { c.Edge->A, c.Edge->B })
       {
-        for (Index v : this->Mesh.Nodes(t))
+        this->Mesh.VertexStar(end, this->Star, this->Mark);
+        for (Index t : this->Star)
         {
-          if (this->Claimed[v])
-          {
-            return false;
-          }
-          nodes.push_back(v);
+          c.Around.insert(c.Around.end(), this->Mesh.Nodes(t).begin(), this->Mesh.Nodes(t).end());
         }
       }
     }
-    for (Index v : nodes)
+    if (std::any_of(c.Around.begin(), c.Around.end(), [this](Index v) { return this->Claimed[v] != 0; }))
+    {
+      return false;
+    }
+    for (Index v : c.Around)
     {
       this->Claimed[v] = 1;
     }
