@@ -53,7 +53,7 @@ public:
   DegenerateRemovalReport Run()
   {
     DegenerateRemovalReport report;
-    report.MinBefore = this->MinimumQuality();
+    report.MinBefore = this->Options.MeasureMinimum ? this->MinimumQuality() : 0.0;
     // By node ids, so right through every edit: the locked faces never change.
     const std::unique_ptr<LockedFaceSet> own = this->Options.Locked
       ? nullptr
@@ -122,7 +122,7 @@ public:
       ++report.Left[type];
       ++report.LeftBecause[type][entry.second < Index(this->Refusal.size()) ? this->Refusal[entry.second] : 0];
     }
-    report.MinAfter = this->MinimumQuality();
+    report.MinAfter = this->Options.MeasureMinimum ? this->MinimumQuality() : 0.0;
     return report;
   }
 

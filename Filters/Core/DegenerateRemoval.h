@@ -33,6 +33,9 @@ struct DegenerateRemovalOptions
   /// The locked faces, when the caller has them already (Local Remesh's
   /// driver); otherwise computed from the region and non-tet faces.
   const LockedFaceSet* Locked = nullptr;
+  /// Measure the mesh's minimum objective before and after (MinBefore,
+  /// MinAfter: two passes over every tet; Local Remesh's driver has its own).
+  bool MeasureMinimum = true;
   std::function<bool(double)> Progress; ///< fraction done; false aborts (the mesh stays valid)
 };
 
@@ -47,7 +50,7 @@ struct DegenerateRemovalReport
   std::int64_t Reconnections = 0; ///< changes made by the reconnection passes
   int Passes = 0;
   bool Aborted = false;
-  double MinBefore = 0, MinAfter = 0; ///< objective over the mesh
+  double MinBefore = 0, MinAfter = 0; ///< objective over the mesh (when MeasureMinimum)
   std::vector<PointEvent> Events;
   std::vector<Index> DeletedNodes;
 };

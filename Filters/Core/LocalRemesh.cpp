@@ -150,6 +150,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     DegenerateRemovalOptions removal = options.Removal;
     removal.Reconnection.ParallelFor = parallelFor;
     removal.Locked = &locked;
+    removal.MeasureMinimum = false; // (the summaries before and after are the driver's)
     removal.Progress = [&](double f) { return progress(from + 0.6 * span * f); };
     const DegenerateRemovalReport rem =
       RemoveDegenerateTets(mesh, region, nonTetFaces, origin, repair, removal);
