@@ -10,8 +10,9 @@
         than CollapseBelow times it are collapsed toward one end, Fig. 5), and reconnects where those
         changed the mesh. Every change follows the same rules: boundary faces, region interfaces and
         faces next to non-tet cells never change, nor do their nodes; every new tet is positive by an
-        exact test; the minimum quality of the tets a change replaces does not drop; no change leaves
-        more degenerate tets than it removes. The target edge length per node comes from SizeArray,
+        exact test; the local minimum quality does not drop (a size change's new tets stay above the
+        lowest of the tets they replace, or, when they leave no edge out of the band, of the tets
+        around them); no change leaves more degenerate tets than it removes. The target edge length per node comes from SizeArray,
         or, without one, from the input mesh (the mean length of the edges at each node), and is
         written as the point array TargetSize: pass it back as SizeArray at the next step of a loop,
         and the mesh keeps the size it was made with. Kept nodes stay bit for bit, in input order,

@@ -13,7 +13,8 @@
         nodes with a nonzero displacement) move exactly with it: by the patch's rigid motion when its
         displacements are rigid (a least-squares fit that reproduces them), otherwise with the
         inverse-squared-distance mean of their neighbours' in the boundary patch and the layers before
-        (so the layers follow the boundary's shape); the deformation is then taken up further into the
+        (so the layers follow the boundary's shape), but never a node no nearer the moving boundary
+        than a fixed one (half the layers between the two stay free); the deformation is then taken up further into the
         volume, where the repairs of Local Remesh act. The output is the input with the nodes moved
         (double precision; prescribed nodes land exactly on x + d), connectivity and every array
         unchanged, plus the point array MeshDisplacement and field data DeformIterations,
@@ -61,7 +62,7 @@
         <Documentation>The rigid region of section 2.4: nodes within this many element layers of a moving
           boundary (breadth-first over the mesh edges) move exactly with it, rigidly when the boundary
           patch's motion is rigid, else with the distance-weighted mean of their neighbours' in the patch and
-          the layers before. 0: off.</Documentation>
+          the layers before; never a node no nearer the moving boundary than a fixed one. 0: off.</Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Motion">
         <Property name="DisplacementArray" />
