@@ -82,8 +82,9 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
     made[t] = 1;
   };
   // Only the tets to lift are looked at first (the rest of the copy is as
-  // reconnected as the mesh), and only up to the minimum to beat: the local
-  // Reconnect after the stage raises the rest (Local Remesh's driver).
+  // reconnected as the mesh), and only up to the minimum to beat: the
+  // reconnection that follows (between removal passes, after a size pass)
+  // raises the rest.
   std::vector<char> toLift(copy.NumberOfSlots(), 0);
   for (std::size_t i = 0; i < created.size(); ++i)
   {
