@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <tuple>
 #include <unordered_map>
 
 namespace localremesh
@@ -117,9 +118,8 @@ std::string TetMesh::BuildAdjacency(const std::function<std::string(Index)>& tet
   this->VertexTet.assign(np, kNoIndex);
   this->FreeSlots.clear();
 
-  // The tets of every node (counting sort, 4 ids a tet); a face is matched
-  // among the tets of its smallest node: O(n), and a third of the memory of
-  // sorting all 4n faces.
+  // Faces bucketed by their smallest node (counting sort), then matched by
+  // sorting each bucket (a few dozen faces) on the other two nodes: O(n).
   std::vector<Index> offsets(np + 1, 0);
   for (Index t = 0; t < nt; ++t)
   {
@@ -144,63 +144,69 @@ std::string TetMesh::BuildAdjacency(const std::function<std::string(Index)>& tet
         }
       }
       this->VertexTet[nodes[i]] = t;
-      ++offsets[nodes[i] + 1];
+    }
+    for (int f = 0; f < 4; ++f)
+    {
+      ++offsets[FaceKey(nodes, f)[0] + 1];
     }
   }
   for (Index v = 0; v < np; ++v)
   {
     offsets[v + 1] += offsets[v];
   }
-  std::vector<Index> incident(offsets[np]);
+  struct FaceEntry
+  {
+    Index B, C, T, F; // the face's other two nodes, its tet and face there
+    bool operator<(const FaceEntry& o) const
+    {
+      return std::tie(this->B, this->C, this->T, this->F) < std::tie(o.B, o.C, o.T, o.F);
+    }
+  };
+  std::vector<FaceEntry> faces(offsets[np]);
   {
     std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
     for (Index t = 0; t < nt; ++t)
     {
-      for (int i = 0; i < 4 && this->Alive[t]; ++i)
+      for (int f = 0; f < 4 && this->Alive[t]; ++f)
       {
-        incident[fill[this->Tets[t][i]]++] = t;
+        const auto k = FaceKey(this->Tets[t], f);
+        faces[fill[k[0]]++] = { k[1], k[2], t, f };
       }
     }
   }
-  for (Index t = 0; t < nt; ++t)
+  // a face of three or more tets: reported for the lowest tet slot (and face) that has one
+  Index badTet = kNoIndex, badFace = 0, badCount = 0;
+  for (Index v = 0; v < np; ++v)
   {
-    for (int f = 0; f < 4 && this->Alive[t]; ++f)
+    const auto first = faces.begin() + offsets[v], last = faces.begin() + offsets[v + 1];
+    std::sort(first, last);
+    for (auto run = first; run != last;)
     {
-      if (this->Neighbors[4 * t + f] != kNoIndex)
+      auto end = run + 1;
+      while (end != last && end->B == run->B && end->C == run->C)
       {
-        continue; // matched from the other side
+        ++end;
       }
-      const auto k = FaceKey(this->Tets[t], f);
-      Index other = kNoIndex, count = 1;
-      for (Index i = offsets[k[0]]; i < offsets[k[0] + 1]; ++i)
+      if (end - run == 2)
       {
-        const Index s = incident[i];
-        const Tet& n = this->Tets[s];
-        if (s != t && std::find(n.begin(), n.end(), k[1]) != n.end() &&
-          std::find(n.begin(), n.end(), k[2]) != n.end())
-        {
-          other = s;
-          ++count;
-        }
+        const FaceEntry &a = run[0], &b = run[1];
+        this->Neighbors[4 * a.T + a.F] = b.T;
+        this->Neighbors[4 * b.T + b.F] = a.T;
       }
-      if (count > 2)
+      else if (end - run > 2 && (badTet == kNoIndex || std::tie(run->T, run->F) < std::tie(badTet, badFace)))
       {
-        return "face (" + std::to_string(k[0]) + ", " + std::to_string(k[1]) + ", " +
-          std::to_string(k[2]) + ") of " + name(t) + " is shared by " + std::to_string(count) +
-          " tets (non-manifold or duplicate tets)";
+        badTet = run->T; // (sorted: the lowest slot of the run)
+        badFace = run->F;
+        badCount = static_cast<Index>(end - run);
       }
-      if (other != kNoIndex)
-      {
-        const Tet& n = this->Tets[other];
-        int g = 0;
-        while (g < 4 && (n[g] == k[0] || n[g] == k[1] || n[g] == k[2]))
-        {
-          ++g; // the face of `other` opposite its node outside the face
-        }
-        this->Neighbors[4 * t + f] = other;
-        this->Neighbors[4 * other + g] = t;
-      }
+      run = end;
     }
+  }
+  if (badTet != kNoIndex)
+  {
+    const auto k = FaceKey(this->Tets[badTet], badFace);
+    return "face (" + std::to_string(k[0]) + ", " + std::to_string(k[1]) + ", " + std::to_string(k[2]) + ") of " +
+      name(badTet) + " is shared by " + std::to_string(badCount) + " tets (non-manifold or duplicate tets)";
   }
   for (Index t = 0; t < nt; ++t)
   {
