@@ -63,12 +63,12 @@ MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed,
 {
   MeshMotionReport report;
   report.InvertedBefore = CountInvertedTets(mesh, nullptr, options.Solve.ParallelFor);
+  const NodeGraph graph(mesh);
   if (options.RigidLayers > 0)
   {
-    const NodeLists neighbours = NodeNeighbours(mesh, NodeTets(mesh));
-    report.Layers = AddRigidLayers(mesh, neighbours, options.RigidLayers, prescribed, displacement);
+    report.Layers = AddRigidLayers(mesh, graph.Neighbours, options.RigidLayers, prescribed, displacement);
   }
-  report.Solve = SolvePseudoElastic(mesh, prescribed, displacement, options.Solve);
+  report.Solve = SolvePseudoElastic(mesh, graph, prescribed, displacement, options.Solve);
   if (report.Solve.Converged)
   {
     report.InvertedAfter = CountInvertedTets(mesh, &displacement, options.Solve.ParallelFor);

@@ -30,4 +30,15 @@ NodeLists NodeTets(const TetMesh& mesh);
 /// The nodes sharing a tet (hence an edge) with each node, sorted, without the
 /// node itself.
 NodeLists NodeNeighbours(const TetMesh& mesh, const NodeLists& tets);
+
+/// Both lists, built once for all the motion's steps (rigid layers, assembly).
+struct NodeGraph
+{
+  NodeLists Tets, Neighbours;
+  explicit NodeGraph(const TetMesh& mesh)
+    : Tets(NodeTets(mesh))
+    , Neighbours(NodeNeighbours(mesh, this->Tets))
+  {
+  }
+};
 } // namespace localremesh

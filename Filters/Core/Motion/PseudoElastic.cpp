@@ -71,13 +71,13 @@ struct LinearSystem
 // three rows at a time, from the tets around it): no two threads write the
 // same entry, and no element matrices or triplets are stored (for a 1M-tet
 // mesh those would take 2 GB); the prescribed columns go to the right side.
-LinearSystem Assemble(const TetMesh& mesh, const std::vector<char>& prescribed,
+LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, const std::vector<char>& prescribed,
   const std::vector<Vec3>& displacement, const PseudoElasticOptions& options, Index& flatTets)
 {
   LinearSystem system;
   const Index n = mesh.NumberOfPoints();
-  const NodeLists tets = NodeTets(mesh);
-  const NodeLists neighbours = NodeNeighbours(mesh, tets);
+  const NodeLists& tets = graph.Tets;
+  const NodeLists& neighbours = graph.Neighbours;
   std::vector<Index> freeIndex(n, kNoIndex);
   for (Index v = 0; v < n; ++v)
   {
@@ -346,8 +346,14 @@ void SolveCG(const LinearSystem& system, Eigen::VectorXd& x, const PseudoElastic
 PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const std::vector<char>& prescribed,
   std::vector<Vec3>& displacement, const PseudoElasticOptions& options)
 {
+  return SolvePseudoElastic(mesh, NodeGraph(mesh), prescribed, displacement, options);
+}
+
+PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& graph,
+  const std::vector<char>& prescribed, std::vector<Vec3>& displacement, const PseudoElasticOptions& options)
+{
   PseudoElasticReport report;
-  LinearSystem system = Assemble(mesh, prescribed, displacement, options, report.FlatTets);
+  LinearSystem system = Assemble(mesh, graph, prescribed, displacement, options, report.FlatTets);
   report.FreeNodes = static_cast<Index>(system.FreeNodes.size());
   if (!system.Error.empty())
   {

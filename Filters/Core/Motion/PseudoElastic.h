@@ -4,6 +4,7 @@
 // calls its solid model hyper-elastic; linear is what is implemented here.)
 #pragma once
 
+#include "Motion/NodeGraph.h"
 #include "TetMesh.h"
 
 #include <functional>
@@ -76,4 +77,7 @@ struct PseudoElasticReport
 /// their values. On failure `displacement` may hold a partial result.
 PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const std::vector<char>& prescribed,
   std::vector<Vec3>& displacement, const PseudoElasticOptions& options);
+/// The same with the mesh's node graph built already.
+PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& graph,
+  const std::vector<char>& prescribed, std::vector<Vec3>& displacement, const PseudoElasticOptions& options);
 } // namespace localremesh
