@@ -23,6 +23,7 @@
 #include <limits>
 
 #include <cmath>
+#include <numeric>
 
 namespace
 {
@@ -32,10 +33,10 @@ void ReplayPointData(vtkPointData* input, vtkIdType nodes,
   const std::vector<localremesh::PointEvent>& events, vtkPointData* work)
 {
   work->CopyAllocate(input, nodes);
-  for (vtkIdType i = 0; i < input->GetNumberOfTuples(); ++i)
-  {
-    work->CopyData(input, i, i);
-  }
+  vtkNew<vtkIdList> all;
+  all->SetNumberOfIds(input->GetNumberOfTuples());
+  std::iota(all->begin(), all->end(), vtkIdType(0));
+  work->CopyData(input, all, all);
   for (int a = 0; a < work->GetNumberOfArrays(); ++a)
   {
     vtkAbstractArray* array = work->GetAbstractArray(a);
@@ -231,6 +232,10 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
     cellSlots->clear();
     cellSlots->reserve(cells);
   }
+  // the cell data is copied at the end, all cells at once
+  vtkNew<vtkIdList> fromIds, toIds;
+  fromIds->Allocate(cells);
+  toIds->Allocate(cells);
   auto insert = [&](int type, vtkIdType npts, const vtkIdType* pts, vtkIdType from, localremesh::Index slot) {
     thread_local std::vector<vtkIdType> mapped;
     if (pointMap)
@@ -242,7 +247,8 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
       }
       pts = mapped.data();
     }
-    outCD->CopyData(inCD, from, output->InsertNextCell(type, npts, pts));
+    fromIds->InsertNextId(from);
+    toIds->InsertNextId(output->InsertNextCell(type, npts, pts));
     if (cellSlots)
     {
       cellSlots->push_back(slot);
@@ -280,6 +286,7 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
       insert(VTK_TETRA, 4, pts, in.CellOfTet[origin[s]], s);
     }
   }
+  outCD->CopyData(inCD, fromIds, toIds);
   outCD->Squeeze();
 }
 
@@ -346,10 +353,15 @@ NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
   ReplayPointData(input->GetPointData(), mesh.NumberOfPoints(), events, work);
   vtkPointData* outPD = output->GetPointData();
   outPD->CopyAllocate(work, static_cast<vtkIdType>(kept.size()));
+  vtkNew<vtkIdList> from, to;
+  from->SetNumberOfIds(static_cast<vtkIdType>(kept.size()));
+  to->SetNumberOfIds(static_cast<vtkIdType>(kept.size()));
   for (std::size_t i = 0; i < kept.size(); ++i)
   {
-    outPD->CopyData(work, kept[i], static_cast<vtkIdType>(i));
+    from->SetId(static_cast<vtkIdType>(i), kept[i]);
+    to->SetId(static_cast<vtkIdType>(i), static_cast<vtkIdType>(i));
   }
+  outPD->CopyData(work, from, to);
   outPD->AddArray(nodeOrigin);
   outPD->AddArray(originalId);
   output->GetFieldData()->ShallowCopy(input->GetFieldData());
