@@ -31,7 +31,7 @@ NodeLists NodeTets(const TetMesh& mesh);
 /// node itself.
 NodeLists NodeNeighbours(const TetMesh& mesh, const NodeLists& tets);
 
-/// Both lists, built once for all the motion's steps (rigid layers, assembly).
+/// Both lists, built once for the motion's two uses of them (rigid layers, assembly).
 struct NodeGraph
 {
   NodeLists Tets, Neighbours;
