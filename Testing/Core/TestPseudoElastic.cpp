@@ -14,7 +14,6 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
-#include <random>
 #include <set>
 #include <thread>
 
@@ -23,25 +22,10 @@ using namespace localremesh;
 namespace
 {
 // The Kuhn cube with its interior nodes moved at random by up to `jitter`
-// cell widths (small enough to keep every tet positive): tets of many sizes.
-TetMesh JitteredCube(int n, double jitter, unsigned seed = 7)
+// cell widths, every tet positive: tets of many sizes.
+TetMesh JitteredCube(int n, double jitter)
 {
-  const TetMesh cube = fixtures::KuhnCube(n);
-  std::vector<Vec3> points = cube.GetPoints();
-  std::vector<Tet> tets;
-  for (Index t = 0; t < cube.NumberOfSlots(); ++t)
-    tets.push_back(cube.Nodes(t));
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-jitter / n, jitter / n);
-  for (Vec3& p : points)
-  {
-    const bool boundary = p[0] == 0 || p[0] == 1 || p[1] == 0 || p[1] == 1 || p[2] == 0 || p[2] == 1;
-    if (!boundary)
-      p = { p[0] + u(rng), p[1] + u(rng), p[2] + u(rng) };
-  }
-  TetMesh mesh(points, tets);
-  mesh.BuildAdjacency();
-  return mesh;
+  return fixtures::DeformedKuhnCube(n, jitter, 7, 1.0);
 }
 
 // KuhnCube(n) without the tets whose centroid lies in [lo, hi]^3: a cube with
