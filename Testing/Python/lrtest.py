@@ -44,6 +44,12 @@ def fetch(proxy):
     return servermanager.Fetch(proxy)
 
 
+def point_array(data, name):
+    array = data.GetPointData().GetArray(name)
+    assert array is not None, "no point array " + name
+    return vtk_to_numpy(array)
+
+
 def cell_array(data, name):
     array = data.GetCellData().GetArray(name)
     assert array is not None, "no cell array " + name

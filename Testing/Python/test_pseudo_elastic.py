@@ -54,12 +54,6 @@ def points_of(data):
     return lrtest.vtk_to_numpy(data.GetPoints().GetData())
 
 
-def point_array(data, name):
-    array = data.GetPointData().GetArray(name)
-    assert array is not None, "no point array " + name
-    return lrtest.vtk_to_numpy(array)
-
-
 class DeformTheDuct(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -83,12 +77,12 @@ class DeformTheDuct(unittest.TestCase):
                                       conn(source.GetCells().GetConnectivityArray()))
         np.testing.assert_array_equal(conn(self.out.GetCellTypesArray()), conn(source.GetCellTypesArray()))
         for name in ("Pressure", "Displacement"):
-            np.testing.assert_array_equal(point_array(self.out, name), point_array(source, name))
+            np.testing.assert_array_equal(lrtest.point_array(self.out, name), lrtest.point_array(source, name))
         np.testing.assert_array_equal(lrtest.cell_array(self.out, "InputCell"), np.arange(len(self.tets)))
         self.assertEqual(self.out.GetFieldData().GetArray("SolverStep").GetValue(0), 42)
 
     def test_mesh_displacement_is_what_moved_every_node(self):
-        moved = point_array(self.out, "MeshDisplacement")
+        moved = lrtest.point_array(self.out, "MeshDisplacement")
         self.assertEqual(moved.shape, self.points.shape)
         self.assertTrue(np.array_equal(self.xyz, self.points + moved))
         self.assertTrue(np.array_equal(moved[self.boundary], self.d[self.boundary]))
@@ -106,7 +100,7 @@ class DeformTheDuct(unittest.TestCase):
         np.testing.assert_array_equal(lrtest.field_tuple(self.out, "InvertedTets"), [0, 0])
 
     def test_rigid_layers_move_exactly_with_the_sphere(self):
-        moved = point_array(self.out, "MeshDisplacement")
+        moved = lrtest.point_array(self.out, "MeshDisplacement")
         distance = layers_from(self.tets, self.sphere, self.boundary, 3)
         # a layer node is nearer the moving sphere than the fixed walls (so half
         # the layers between them stay free to take up the motion)
@@ -122,7 +116,7 @@ class DeformTheDuct(unittest.TestCase):
         out = lrtest.fetch(simple.PseudoElasticDeform(Input=self.source, DisplacementArray=["POINTS", "Displacement"],
                                                       RigidLayers=0))
         self.assertEqual(lrtest.field_tuple(out, "RigidNodes")[0], 0)
-        self.assertFalse(np.any(np.all(point_array(out, "MeshDisplacement")[within] == SMALL, axis=1)))
+        self.assertFalse(np.any(np.all(lrtest.point_array(out, "MeshDisplacement")[within] == SMALL, axis=1)))
 
     def test_invariants_hold_against_the_moved_boundary(self):
         # the reference: the input with only its prescribed nodes moved; the result
@@ -150,7 +144,7 @@ class DeformTheDuct(unittest.TestCase):
         np.testing.assert_allclose(points_of(direct), self.xyz, rtol=0, atol=1e-7)
         from vtkmodules.util.numpy_support import numpy_to_vtk
         grid = duct_grid(SMALL)[0]
-        start = numpy_to_vtk(point_array(direct, "MeshDisplacement").copy(), deep=True)
+        start = numpy_to_vtk(lrtest.point_array(direct, "MeshDisplacement").copy(), deep=True)
         start.SetName("Displacement")
         grid.GetPointData().AddArray(start)
         warm = lrtest.fetch(simple.PseudoElasticDeform(Input=lrtest.producer(grid), DisplacementArray=["POINTS", "Displacement"],

@@ -18,12 +18,6 @@ meshes = lrtest.meshes
 SIZE, STEPS, TRAVEL = 0.3, 8, 2.4  # the demo: 0.18 per step = 0.3 diameters = 0.6 edge lengths
 
 
-def point_array(grid, name):
-    array = grid.GetPointData().GetArray(name)
-    assert array is not None, "no point array " + name
-    return lrtest.vtk_to_numpy(array)
-
-
 class SphereDuctLoop(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -40,7 +34,7 @@ class SphereDuctLoop(unittest.TestCase):
         cls.steps = []
         for _ in range(STEPS):
             result = cls.loop.advance()
-            displacement = point_array(result["input"], "Displacement")
+            displacement = lrtest.point_array(result["input"], "Displacement")
             on_sphere = np.flatnonzero(result["sphere"])
             roots = result["previous_root"][on_sphere]
             expected[roots] = expected[roots] + displacement[on_sphere]
@@ -109,7 +103,7 @@ class SphereDuctLoop(unittest.TestCase):
             # Pseudo-Elastic Deform's output: sphere nodes at x + d exactly, and the
             # displacement it reports there is the prescribed one (to rounding).
             self.assertEqual(step["deform_error"], 0.0, "step %d" % k)
-            moved = point_array(step["result"]["deformed"], "MeshDisplacement")
+            moved = lrtest.point_array(step["result"]["deformed"], "MeshDisplacement")
             sphere = step["result"]["sphere"]
             shift = np.array([TRAVEL * sphere_duct.DIAMETER / STEPS, 0.0, 0.0])
             np.testing.assert_allclose(moved[sphere], np.tile(shift, (np.count_nonzero(sphere), 1)),
@@ -127,12 +121,12 @@ class SphereDuctLoop(unittest.TestCase):
     def test_arrays_and_field_data(self):
         for k, step in enumerate(self.steps, 1):
             grid = step["result"]["remeshed"]
-            origin = point_array(grid, "NodeOrigin")
-            original = point_array(grid, "OriginalPointId")
+            origin = lrtest.point_array(grid, "NodeOrigin")
+            original = lrtest.point_array(grid, "OriginalPointId")
             np.testing.assert_array_equal(origin == 1, original < 0, "step %d" % k)
-            self.assertEqual(len(point_array(grid, "TargetSize")), grid.GetNumberOfPoints())
+            self.assertEqual(len(lrtest.point_array(grid, "TargetSize")), grid.GetNumberOfPoints())
             for name in ("Displacement", "MeshDisplacement"):
-                point_array(grid, name)
+                lrtest.point_array(grid, name)
             after = lrtest.field_tuple(grid, "DegenerateTypeCountsAfter")
             counts = [step["figures"]["counts"][t] for t in sphere_duct.TYPES]
             np.testing.assert_array_equal(after, counts, "step %d" % k)
