@@ -2,6 +2,7 @@
 
 #include "LocalCopy.h"
 #include "Predicates.h"
+#include "TetScoreCache.h"
 
 #include <algorithm>
 #include <memory>
@@ -133,14 +134,32 @@ private:
     const Index n = this->Mesh.NumberOfSlots();
     this->Types.assign(n, Fine);
     std::vector<double> eas(n, 0.0);
+    TetScoreCache* scores = this->Options.Reconnection.Scores;
+    scores = scores && scores->Serves(this->Mesh, this->Options.Thresholds) ? scores : nullptr;
+    if (scores)
+    {
+      scores->Sync();
+    }
     const auto classify = [&](std::int64_t begin, std::int64_t end) {
       for (Index t = Index(begin); t < Index(end); ++t)
       {
-        if (this->Mesh.IsAlive(t))
+        if (!this->Mesh.IsAlive(t))
         {
-          Vec3 p[4];
-          this->Mesh.GetTetPoints(t, p);
-          this->Types[t] = static_cast<std::int8_t>(ClassifyTet(p, this->Options.Thresholds, &eas[t]));
+          continue;
+        }
+        if (scores && scores->HasType(t))
+        {
+          this->Types[t] = scores->Type[t];
+          eas[t] = scores->EAS[t];
+          continue;
+        }
+        Vec3 p[4];
+        this->Mesh.GetTetPoints(t, p);
+        const DegenerateType type = ClassifyTet(p, this->Options.Thresholds, &eas[t]);
+        this->Types[t] = static_cast<std::int8_t>(type);
+        if (scores)
+        {
+          scores->SetType(t, type, eas[t]);
         }
       }
     };

@@ -29,7 +29,10 @@ struct DegenerateRemovalOptions
   /// that fit together with the reconnection of their neighbourhood (on a copy,
   /// LocalCopy.h), and make the best that raises the minimum so.
   bool ReconnectEachRepair = true;
-  ReconnectionOptions Reconnection; ///< for the passes between (its Progress is not used); its ParallelFor for every pass over all tets
+  /// For the passes between (its Progress is not used); its ParallelFor for
+  /// every pass over all tets, its Scores (when for this mesh and thresholds)
+  /// for the types of the tets.
+  ReconnectionOptions Reconnection;
   /// The locked faces, when the caller has them already (Local Remesh's
   /// driver); otherwise computed from the region and non-tet faces.
   const LockedFaceSet* Locked = nullptr;

@@ -3,6 +3,7 @@
 #include "Predicates.h"
 #include "QualityObjective.h"
 #include "Size/TargetSize.h"
+#include "TetScoreCache.h"
 
 #include <algorithm>
 #include <chrono>
@@ -108,6 +109,8 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
   const ClassificationThresholds& thresholds = options.Removal.Thresholds;
   const ParallelForFunction& parallelFor = options.Reconnection.ParallelFor;
   report.Before = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor);
+  // what every sweep and removal pass knows of the tets, handed on between them
+  TetScoreCache scores(mesh, locked, options.Reconnection.Quality, thresholds);
   repair.resize(mesh.NumberOfSlots(), 0);
   size.resize(mesh.NumberOfPoints(), 0.0);
 
@@ -122,6 +125,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     const auto start = std::chrono::steady_clock::now();
     ReconnectionOptions r = options.Reconnection;
     r.LookAt = std::move(lookAt);
+    r.Scores = &scores;
     r.Progress = [&](double f) { return progress(from + f * (to - from)); };
     r.TetCreated = [&](Index s) {
       repair.resize(mesh.NumberOfSlots(), 0);
@@ -149,6 +153,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     auto start = std::chrono::steady_clock::now();
     DegenerateRemovalOptions removal = options.Removal;
     removal.Reconnection.ParallelFor = parallelFor;
+    removal.Reconnection.Scores = &scores;
     removal.Locked = &locked;
     removal.MeasureMinimum = false; // (the summaries before and after are the driver's)
     removal.Progress = [&](double f) { return progress(from + 0.6 * span * f); };

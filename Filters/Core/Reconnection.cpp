@@ -4,6 +4,7 @@
 #include "CavityStar.h"
 #include "FaceRemoval.h"
 #include "TetGeometry.h"
+#include "TetScoreCache.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -40,8 +41,12 @@ public:
     , Region(region)
     , Origin(origin)
     , Options(options)
+    , Own(mesh, locked, options.Quality, {})
+    , Scores(options.Scores && options.Scores->Serves(mesh, locked, options.Quality) ? *options.Scores : Own)
+    , Quality(Scores.Quality)
+    , LockBits(Scores.LockBits)
   {
-    this->Quality.resize(mesh.NumberOfSlots());
+    this->Scores.Sync();
     this->CleanSince.assign(mesh.NumberOfSlots(), kNever);
     for (Index t = 0; t < mesh.NumberOfSlots() && options.LookAt; ++t)
     {
@@ -53,14 +58,16 @@ public:
     this->NoGainSince.assign(mesh.NumberOfSlots(), 0);
     this->NoGainBits.assign(mesh.NumberOfSlots(), 0);
     this->NodeStamp.assign(mesh.NumberOfPoints(), 0);
-    this->LockBits.resize(mesh.NumberOfSlots());
-    // every tet's quality and locks: the one pass over the whole mesh (in parallel)
+    // the quality and locks of every tet not known yet: the one pass over the
+    // whole mesh (in parallel)
     const auto setUp = [this](std::int64_t begin, std::int64_t end) {
       for (Index t = static_cast<Index>(begin); t < static_cast<Index>(end); ++t)
       {
-        const bool alive = this->Mesh.IsAlive(t);
-        this->Quality[t] = alive ? this->TetQuality(this->Mesh.Nodes(t)) : 0.0;
-        this->LockBits[t] = alive ? this->ComputeLockBits(this->Mesh.Nodes(t)) : 0;
+        if (this->Mesh.IsAlive(t) && !this->Scores.HasObjective(t))
+        {
+          this->Scores.SetObjective(
+            t, this->TetQuality(this->Mesh.Nodes(t)), this->ComputeLockBits(this->Mesh.Nodes(t)));
+        }
       }
     };
     if (options.ParallelFor)
@@ -433,11 +440,9 @@ private:
       this->Region.resize(n);
     }
     this->Origin.resize(n);
-    this->Quality.resize(n);
     this->CleanSince.resize(n);
     this->NoGainSince.resize(n);
     this->NoGainBits.resize(n);
-    this->LockBits.resize(n);
     // What is near the change may now have a change of its own, and the
     // rings of the cavity's edges changed: stamp its nodes (see IsClean).
     ++this->Stamp;
@@ -460,9 +465,9 @@ private:
       }
       this->CleanSince[s] = kNever;
       this->NoGainBits[s] = 0;
-      this->Quality[s] = this->TetQuality(this->Mesh.Nodes(s));
+      this->Scores.Renew(s);
+      this->Scores.SetObjective(s, this->TetQuality(this->Mesh.Nodes(s)), this->ComputeLockBits(this->Mesh.Nodes(s)));
       this->InvalidTets += this->Quality[s] == kInvalidTetQuality;
-      this->LockBits[s] = this->ComputeLockBits(this->Mesh.Nodes(s));
       this->Origin[s] = oldOrigin[ContainingTet(this->Mesh, oldTets, Centroid(this->Mesh, this->Mesh.Nodes(s)))];
       if (this->Options.TetCreated)
       {
@@ -504,8 +509,10 @@ private:
   std::vector<std::int64_t>& Region;
   std::vector<Index>& Origin;
   const ReconnectionOptions& Options;
-  std::vector<double> Quality;
-  std::vector<std::uint16_t> LockBits; ///< per slot, see ComputeLockBits
+  TetScoreCache Own; ///< when the options bring none for this mesh
+  TetScoreCache& Scores;
+  std::vector<double>& Quality; ///< per slot: the objective
+  std::vector<std::uint16_t>& LockBits; ///< per slot, see ComputeLockBits
   // What need not be looked at again, by stamps: Stamp counts the changes
   // made, NodeStamp is the Stamp of the last change that had the node. A tet
   // looked at (at Stamp s) with nothing to gain stays so until a change has

@@ -14,6 +14,8 @@
 
 namespace localremesh
 {
+class TetScoreCache;
+
 using ParallelForFunction =
   std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>;
 
@@ -45,6 +47,10 @@ struct ReconnectionOptions
   /// as looked at with nothing to gain, until a change reaches one of their
   /// nodes (for a sweep after local edits of an already reconnected mesh).
   std::function<bool(Index slot)> LookAt;
+  /// The tets' objective and locks as far as known from an earlier sweep over
+  /// the same mesh and locks, kept up to date (optional; ignored when it is for
+  /// another mesh, locks or objective).
+  TetScoreCache* Scores = nullptr;
   /// Called with the slot of every tet a change makes (optional).
   std::function<void(Index slot)> TetCreated;
   /// Called once for every change made, after it is made, in the order they

@@ -11,6 +11,7 @@ add_executable(LocalRemeshCoreTests
   TestPredicates.cpp
   TestPseudoElastic.cpp
   TestShapeMeasures.cpp
-  TestTetMesh.cpp)
+  TestTetMesh.cpp
+  TestTetScoreCache.cpp)
 target_link_libraries(LocalRemeshCoreTests PRIVATE LocalRemeshCore GTest::gtest GTest::gtest_main)
 gtest_discover_tests(LocalRemeshCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
