@@ -25,7 +25,6 @@ add_library(LocalRemeshCore STATIC
   ShapeMeasures.cpp
   Size/EdgeSizing.cpp
   Size/TargetSize.cpp
-  TetGeometry.cpp
   TetMesh.cpp
   TetQuality.cpp
   TetScoreCache.cpp)

@@ -13,8 +13,7 @@ double TetObjective(Objective objective, const Vec3& a, const Vec3& b, const Vec
   {
     return kInvalidTetQuality;
   }
-  const Vec3 p[4] = { a, b, c, d };
-  const TetGeometry g(p, false); // the shape measures need no edge lengths
+  const TetGeometry g(a, b, c, d, false); // the shape measures need no edge lengths
   switch (objective)
   {
     case Objective::SF:

@@ -55,38 +55,6 @@ double QSNormalized(const TetGeometry& g)
   return 6.0 * std::sqrt(2.0) * g.Volume() / (lrms * lrms * lrms);
 }
 
-namespace
-{
-// The dihedral angle at edge i is between the faces opposite the two nodes of
-// edge 5 - i; with their outward area vectors n1, n2, cos = -n1.n2 / (|n1||n2|)
-// and sin = |Det| |e| / (|n1||n2|). Scaled by |n1||n2|, atan2 of the two is
-// accurate near 0 and pi, where flat tets live.
-double DihedralAngle(const TetGeometry& g, int i)
-{
-  const Vec3& n1 = g.FaceNormal[kTetEdges[5 - i][0]];
-  const Vec3& n2 = g.FaceNormal[kTetEdges[5 - i][1]];
-  const double sine = std::abs(g.Det) * std::sqrt(g.Length2[i]);
-  const double cosine = -Dot(n1, n2);
-  return (sine == 0.0 && cosine == 0.0) ? 0.0 : std::atan2(sine, cosine);
-}
-
-// The edges of the smallest and of the largest dihedral angle, picked by their
-// cosines (a face without area counts as angle 0).
-void ExtremeDihedralEdges(const TetGeometry& g, int& smallest, int& largest)
-{
-  double cosines[6];
-  for (int i = 0; i < 6; ++i)
-  {
-    const int k = kTetEdges[5 - i][0], l = kTetEdges[5 - i][1];
-    const double scale = g.FaceNormalLength[k] * g.FaceNormalLength[l];
-    cosines[i] = scale > 0.0 ? -Dot(g.FaceNormal[k], g.FaceNormal[l]) / scale : 1.0;
-  }
-  const auto [low, high] = std::minmax_element(cosines, cosines + 6);
-  smallest = static_cast<int>(high - cosines);
-  largest = static_cast<int>(low - cosines);
-}
-}
-
 void DihedralAngles(const TetGeometry& g, double angles[6])
 {
   for (int i = 0; i < 6; ++i)
@@ -95,27 +63,11 @@ void DihedralAngles(const TetGeometry& g, double angles[6])
   }
 }
 
-void DihedralAngleRange(const TetGeometry& g, double& minAngle, double& maxAngle)
-{
-  int smallest, largest;
-  ExtremeDihedralEdges(g, smallest, largest);
-  minAngle = DihedralAngle(g, smallest);
-  maxAngle = DihedralAngle(g, largest);
-}
-
 double MinDihedralSine(const TetGeometry& g)
 {
   // the sine is smallest at the angle farthest from 90 degrees: an extreme one
   int smallest, largest;
   ExtremeDihedralEdges(g, smallest, largest);
   return std::min(std::sin(DihedralAngle(g, smallest)), std::sin(DihedralAngle(g, largest)));
-}
-
-double EquiangleSkew(double minDihedral, double maxDihedral)
-{
-  const double pi = std::acos(-1.0);
-  const double skew = std::max((maxDihedral - kIdealDihedral) / (pi - kIdealDihedral),
-    (kIdealDihedral - minDihedral) / kIdealDihedral);
-  return std::clamp(1.0 - skew, 0.0, 1.0);
 }
 } // namespace localremesh
