@@ -27,6 +27,8 @@
 
 namespace
 {
+/// Loops up to this long run one index per task (SMPParallelFor).
+constexpr std::int64_t kOnePerTask = 256;
 // Point data of every core node, input nodes first: the edits' events
 // replayed in order, each node interpolated from its sources as they were then.
 void ReplayPointData(vtkPointData* input, vtkIdType nodes,
@@ -196,7 +198,11 @@ bool ToTetMesh(
 localremesh::ParallelForFunction SMPParallelFor()
 {
   return [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
-    vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&body](vtkIdType begin, vtkIdType end) {
+    // A short loop is a batch of tries of very unequal cost (a size change
+    // with its neighbourhood reconnected can take 40 times another): one per
+    // task balances the threads. Long loops keep vtkSMPTools' own grain.
+    const vtkIdType grain = n <= kOnePerTask ? 1 : 0;
+    vtkSMPTools::For(0, static_cast<vtkIdType>(n), grain, [&body](vtkIdType begin, vtkIdType end) {
       body(begin, end);
     });
   };
