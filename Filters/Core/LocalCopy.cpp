@@ -81,16 +81,18 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
     made.resize(std::max(made.size(), std::size_t(t) + 1), 0);
     made[t] = 1;
   };
-  // Only the tets to lift are looked at first (the rest of the copy is as
-  // reconnected as the mesh), and only up to the minimum to beat: the
-  // reconnection that follows (between removal passes, after a size pass)
-  // raises the rest.
+  // Only the tets to lift are looked at, and those the sweep makes from them
+  // (the rest of the copy is as reconnected as the mesh), and only up to the
+  // minimum to beat: the reconnection that follows (between removal passes,
+  // after a size pass) raises the rest. Letting the sweep reach the copy's
+  // other tets cost more and made fewer size changes (bench/RESULTS-loop.md).
   std::vector<char> toLift(copy.NumberOfSlots(), 0);
   for (std::size_t i = 0; i < created.size(); ++i)
   {
     toLift[created[i]] = lowering[i];
   }
   options.LookAt = [&toLift](Index t) { return t < static_cast<Index>(toLift.size()) && toLift[t]; };
+  options.LookAtNewTetsOnly = true;
   options.ThresholdSweep = { outcome.OldQuality };
   Reconnect(copy, LockedFaceSet(copy, ComputeLocks(copy, {}, {})), noRegion, origin, options);
   made.resize(copy.NumberOfSlots(), 0);

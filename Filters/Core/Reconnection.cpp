@@ -52,7 +52,8 @@ public:
     {
       if (mesh.IsAlive(t) && !options.LookAt(t))
       {
-        this->CleanSince[t] = 0; // as if looked at, until a change reaches it
+        // as if looked at, until a change reaches it (or for good)
+        this->CleanSince[t] = options.LookAtNewTetsOnly ? kForever : 0;
       }
     }
     this->NoGainSince.assign(mesh.NumberOfSlots(), 0);
@@ -197,7 +198,8 @@ private:
 
   bool IsClean(Index t) const
   {
-    return this->CleanSince[t] != kNever && this->LastChange(this->Mesh.Nodes(t)) <= this->CleanSince[t];
+    return this->CleanSince[t] == kForever ||
+      (this->CleanSince[t] != kNever && this->LastChange(this->Mesh.Nodes(t)) <= this->CleanSince[t]);
   }
 
   bool IsNoGain(Index t, int e) const
@@ -519,9 +521,10 @@ private:
   // one of its nodes; an edge whose removal did not help (on every tet around
   // it) stays so until a change has both its ends (its ring changes only so).
   static constexpr std::uint32_t kNever = 0xFFFFFFFFu;
+  static constexpr std::uint32_t kForever = 0xFFFFFFFEu; ///< never looked at (LookAtNewTetsOnly)
   std::uint32_t Stamp = 0;
   std::vector<std::uint32_t> NodeStamp;
-  std::vector<std::uint32_t> CleanSince; ///< per slot: s, or kNever
+  std::vector<std::uint32_t> CleanSince; ///< per slot: s, kNever or kForever
   std::vector<std::uint32_t> NoGainSince; ///< per slot: the s of its NoGainBits
   std::int64_t InvalidTets = 0; ///< tets of quality kInvalidTetQuality (inverted or flat)
   /// Bit e: removing local edge e was found not to help, and its ring has not changed since.

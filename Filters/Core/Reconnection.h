@@ -47,6 +47,10 @@ struct ReconnectionOptions
   /// as looked at with nothing to gain, until a change reaches one of their
   /// nodes (for a sweep after local edits of an already reconnected mesh).
   std::function<bool(Index slot)> LookAt;
+  /// With LookAt: the tets it rejects are never looked at, even when a change
+  /// reaches their nodes; only those it accepts and the tets the sweep makes
+  /// are (for lifting the tets of one edit, LocalCopy.h).
+  bool LookAtNewTetsOnly = false;
   /// The tets' objective and locks as far as known from an earlier sweep over
   /// the same mesh and locks, kept up to date (optional; ignored when it is for
   /// another mesh, locks or objective).

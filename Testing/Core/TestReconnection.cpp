@@ -241,3 +241,64 @@ TEST(Reconnection, TangledInputIsNeverMadeWorse)
     }
   }
 }
+
+// With LookAtNewTetsOnly, every change removes the tet looked at or a tet the
+// sweep made: the sweep follows its own tets and leaves the others as they are.
+TEST(Reconnection, LookAtNewTetsOnlyFollowsItsOwnTets)
+{
+  const auto changesAwayFromOwnTets = [](bool newTetsOnly) {
+    TetMesh mesh = fixtures::DeformedKuhnCube(6, 0.35, 5);
+    std::vector<Index> origin(mesh.NumberOfSlots(), 0);
+    std::vector<std::int64_t> regions;
+    Index worst = 0;
+    std::vector<double> quality(mesh.NumberOfSlots());
+    for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+    {
+      Vec3 p[4];
+      mesh.GetTetPoints(t, p);
+      quality[t] = TetObjective(Objective::EAS, p[0], p[1], p[2], p[3]);
+      worst = quality[t] < quality[worst] ? t : worst;
+    }
+    std::vector<Tet> before(mesh.NumberOfSlots());
+    std::vector<char> own(mesh.NumberOfSlots(), 0), madeNow;
+    for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+      before[t] = mesh.Nodes(t);
+    own[worst] = 1;
+    int away = 0, changes = 0;
+    ReconnectionOptions options;
+    options.ThresholdSweep = { 0.5 };
+    options.LookAt = [worst](Index t) { return t == worst; };
+    options.LookAtNewTetsOnly = newTetsOnly;
+    options.TetCreated = [&](Index s) {
+      madeNow.resize(std::max(madeNow.size(), std::size_t(s) + 1), 0);
+      madeNow[s] = 1;
+    };
+    options.ChangeMade = [&](const ReconnectionChange&) {
+      ++changes;
+      bool fromOwn = false;
+      for (Index t = 0; t < Index(before.size()); ++t)
+      {
+        const bool removed = before[t][0] != kNoIndex && (!mesh.IsAlive(t) || mesh.Nodes(t) != before[t]);
+        fromOwn = fromOwn || (removed && own[t]);
+      }
+      away += !fromOwn;
+      before.resize(mesh.NumberOfSlots(), Tet{ kNoIndex, kNoIndex, kNoIndex, kNoIndex });
+      own.resize(mesh.NumberOfSlots(), 0);
+      madeNow.resize(mesh.NumberOfSlots(), 0);
+      for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+      {
+        if (!mesh.IsAlive(t))
+          before[t] = Tet{ kNoIndex, kNoIndex, kNoIndex, kNoIndex };
+        else if (mesh.Nodes(t) != before[t])
+          before[t] = mesh.Nodes(t), own[t] = madeNow[t];
+        madeNow[t] = 0;
+      }
+    };
+    Reconnect(mesh, LockedFaceSet(mesh, ComputeLocks(mesh, {}, {})), regions, origin, options);
+    EXPECT_GT(changes, 1);
+    EXPECT_EQ(mesh.CheckAdjacency(), "");
+    return away;
+  };
+  EXPECT_EQ(changesAwayFromOwnTets(true), 0);
+  EXPECT_GT(changesAwayFromOwnTets(false), 0); // (what the option changes)
+}
