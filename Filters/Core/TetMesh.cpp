@@ -24,26 +24,6 @@ int LocalIndex(const Tet& t, Index v)
 
 } // namespace
 
-EdgeKeyType EdgeKey(const Tet& t, int e)
-{
-  const Index a = t[kTetEdges[e][0]], b = t[kTetEdges[e][1]];
-  return { std::min(a, b), std::max(a, b) };
-}
-
-std::array<Index, 3> FaceKey(const Tet& t, int f)
-{
-  std::array<Index, 3> k;
-  int n = 0;
-  for (int i = 0; i < 4; ++i)
-  {
-    if (i != f)
-    {
-      k[n++] = t[i];
-    }
-  }
-  std::sort(k.begin(), k.end());
-  return k;
-}
 
 TetMesh::TetMesh(std::vector<Vec3> points, std::vector<Tet> tets)
   : Points(std::move(points))
@@ -443,11 +423,14 @@ void TetMesh::RemoveTet(Index t)
 std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added)
 {
   using Key = std::array<Index, 3>;
-  // The cavity's outer faces and the tet behind each (kNoIndex: mesh boundary).
-  std::unordered_map<Key, Index, FaceKeyHash> outer;
+  // Sorted vectors, not hash maps: a cavity has a few dozen faces, and this
+  // runs for every change and every try of one.
   auto inCavity = [&cavity](Index t) {
     return std::find(cavity.begin(), cavity.end(), t) != cavity.end();
   };
+  // The cavity's outer faces and the tet behind each (kNoIndex: mesh boundary).
+  thread_local std::vector<std::pair<Key, Index>> outer;
+  outer.clear();
   for (Index t : cavity)
   {
     for (int f = 0; f < 4; ++f)
@@ -455,50 +438,66 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
       const Index n = this->Neighbors[4 * t + f];
       if (n == kNoIndex || !inCavity(n))
       {
-        outer[FaceKey(this->Tets[t], f)] = n;
+        outer.emplace_back(FaceKey(this->Tets[t], f), n);
       }
     }
   }
+  std::sort(outer.begin(), outer.end());
+  auto outerFace = [](const Key& key) {
+    const auto o = std::lower_bound(outer.begin(), outer.end(), std::pair<Key, Index>(key, kNoIndex - 1));
+    return o != outer.end() && o->first == key ? o : outer.end();
+  };
   // Check before changing anything: every face of a new tet is an outer face
   // (once) or shared by exactly two new tets, and every outer face is covered.
-  std::unordered_map<Key, int, FaceKeyHash> uses;
-  for (const Tet& nodes : added)
+  thread_local std::vector<std::pair<Key, Index>> faces; // (face, 4 t + f) of the new tets, t counted in `added`
+  faces.clear();
+  for (std::size_t t = 0; t < added.size(); ++t)
   {
     for (int f = 0; f < 4; ++f)
     {
-      ++uses[FaceKey(nodes, f)];
+      faces.emplace_back(FaceKey(added[t], f), static_cast<Index>(4 * t + f));
     }
   }
-  for (const auto& [key, count] : uses)
+  std::sort(faces.begin(), faces.end());
+  std::size_t covered = 0;
+  thread_local std::vector<Key> interior;
+  interior.clear();
+  for (std::size_t i = 0; i < faces.size();)
   {
-    if (count != (outer.count(key) ? 1 : 2))
+    std::size_t j = i;
+    while (j < faces.size() && faces[j].first == faces[i].first)
+    {
+      ++j;
+    }
+    const bool isOuter = outerFace(faces[i].first) != outer.end();
+    if (j - i != (isOuter ? 1u : 2u))
     {
       throw std::logic_error("ReplaceTets: the new tets do not fill the cavity conformingly");
     }
-  }
-  for (const auto& entry : outer)
-  {
-    if (!uses.count(entry.first))
+    covered += isOuter;
+    if (!isOuter)
     {
-      throw std::logic_error("ReplaceTets: the new tets do not cover the cavity boundary");
+      interior.push_back(faces[i].first);
     }
+    i = j;
+  }
+  if (covered != outer.size())
+  {
+    throw std::logic_error("ReplaceTets: the new tets do not cover the cavity boundary");
   }
   // A face shared by two new tets that the mesh has already outside the
-  // cavity (only in tangled meshes) would be shared by three tets.
+  // cavity (only in tangled meshes) would be shared by three tets. (Walked
+  // around its largest node: a node a split makes has no tets yet.)
   thread_local std::vector<Index> star;
   thread_local std::vector<char> mark;
   mark.resize(this->Tets.size(), 0);
-  for (const auto& [key, count] : uses)
+  for (const Key& key : interior)
   {
-    if (count != 2)
-    {
-      continue;
-    }
-    this->VertexStar(key[0], star, mark);
+    this->VertexStar(key[2], star, mark);
     for (Index t : star)
     {
       const Tet& n = this->Tets[t];
-      if (std::find(n.begin(), n.end(), key[1]) != n.end() && std::find(n.begin(), n.end(), key[2]) != n.end() &&
+      if (std::find(n.begin(), n.end(), key[0]) != n.end() && std::find(n.begin(), n.end(), key[1]) != n.end() &&
         !inCavity(t))
       {
         throw std::logic_error("ReplaceTets: a new face is a face of a tet outside the cavity");
@@ -515,7 +514,7 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
     sorted.push_back(k);
     for (int f = 0; f < 4; ++f)
     {
-      auto o = outer.find(FaceKey(nodes, f));
+      const auto o = outerFace(FaceKey(nodes, f));
       if (o != outer.end() && o->second != kNoIndex)
       {
         Tet m = this->Tets[o->second];
@@ -549,33 +548,33 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
       this->VertexTet[v] = t;
     }
   }
-  std::unordered_map<Key, Index, FaceKeyHash> inner; // face -> 4 t + f of its first new tet
-  for (Index t : slots)
+  // Glue: an outer face to the tet behind it, an interior one to the other
+  // new tet with it (its neighbour in the sorted faces).
+  for (std::size_t i = 0; i < faces.size(); ++i)
   {
-    for (int f = 0; f < 4; ++f)
+    const Index t = slots[faces[i].second / 4], f = faces[i].second % 4;
+    const auto o = outerFace(faces[i].first);
+    if (o != outer.end())
     {
-      const Key key = FaceKey(this->Tets[t], f);
-      auto o = outer.find(key);
-      if (o != outer.end())
+      const Index n = o->second;
+      this->Neighbors[4 * t + f] = n;
+      if (n != kNoIndex)
       {
-        const Index n = o->second;
-        this->Neighbors[4 * t + f] = n;
-        if (n != kNoIndex)
+        for (int g = 0; g < 4; ++g)
         {
-          for (int g = 0; g < 4; ++g)
+          if (FaceKey(this->Tets[n], g) == faces[i].first)
           {
-            if (FaceKey(this->Tets[n], g) == key)
-            {
-              this->Neighbors[4 * n + g] = t;
-            }
+            this->Neighbors[4 * n + g] = t;
           }
         }
       }
-      else if (auto [it, first] = inner.emplace(key, 4 * t + f); !first)
-      {
-        this->Neighbors[4 * t + f] = it->second / 4;
-        this->Neighbors[it->second] = t;
-      }
+    }
+    else if (i + 1 < faces.size() && faces[i + 1].first == faces[i].first)
+    {
+      const Index u = slots[faces[i + 1].second / 4], g = faces[i + 1].second % 4;
+      this->Neighbors[4 * t + f] = u;
+      this->Neighbors[4 * u + g] = t;
+      ++i;
     }
   }
   for (Index v : cavityNodes)

@@ -4,6 +4,7 @@
 // free list and are reused, so local edits never renumber the mesh.
 #pragma once
 
+#include "TetTopology.h"
 #include "Vec3.h"
 
 #include <algorithm>
@@ -120,12 +121,28 @@ inline bool HasNodeIn(const TetMesh& mesh, Index t, const std::vector<char>& nod
   return std::any_of(n.begin(), n.end(), [&](Index v) { return v < Index(nodes.size()) && nodes[v]; });
 }
 
-/// Sorted node triple of face f of tet nodes t: a key for matching faces.
-std::array<Index, 3> FaceKey(const Tet& t, int f);
 using FaceKeyType = std::array<Index, 3>;
 using EdgeKeyType = std::array<Index, 2>;
+/// Sorted node triple of face f of tet nodes t: a key for matching faces.
+/// (Inline, like EdgeKey: every face and lock lookup makes one.)
+inline FaceKeyType FaceKey(const Tet& t, int f)
+{
+  // the nodes but f, in order, then a three-element sorting network
+  Index a = t[f == 0 ? 1 : 0], b = t[f <= 1 ? 2 : 1], c = t[f <= 2 ? 3 : 2];
+  if (a > b)
+    std::swap(a, b);
+  if (b > c)
+    std::swap(b, c);
+  if (a > b)
+    std::swap(a, b);
+  return { a, b, c };
+}
 /// Sorted node pair of edge e (kTetEdges) of tet nodes t.
-EdgeKeyType EdgeKey(const Tet& t, int e);
+inline EdgeKeyType EdgeKey(const Tet& t, int e)
+{
+  const Index a = t[kTetEdges[e][0]], b = t[kTetEdges[e][1]];
+  return { std::min(a, b), std::max(a, b) };
+}
 
 /// Sorts keys and drops repeats (for binary_search over lists of keys).
 template <typename Key>

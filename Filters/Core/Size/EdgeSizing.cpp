@@ -115,11 +115,11 @@ private:
   {
     ++this->Batch;
     std::vector<Candidate> todo, later;
-    this->Claimed.assign(this->Mesh.NumberOfPoints(), 0);
+    this->Claimed.resize(this->Mesh.NumberOfPoints(), 0);
     for (Candidate& c : pending)
     {
       const SizedEdge& e = *c.Edge;
-      if (this->Busy[e.A] || this->Busy[e.B] || (c.Seed = this->TetWithEdge(e)) == kNoIndex || this->FailedBefore(e))
+      if (this->Busy[e.A] || this->Busy[e.B] || (c.Seed = this->TetWithEdge(e)) == kNoIndex || this->FailedBefore(c))
       {
         continue;
       }
@@ -170,30 +170,46 @@ private:
     return made;
   }
 
-  // Claims the nodes of the tets at c's ends for this batch, unless one is
-  // claimed already. (Those nodes are found once a sweep: when a change
-  // made them stale, the batch only pairs edges less well.)
-  bool Claim(Candidate& c)
+  // The nodes of the tets at c's ends, found once a sweep. (When a change
+  // made them stale, the batch only pairs edges less well; and a change of
+  // those tets made a tet at an end, whose node then counts as changed.)
+  const std::vector<Index>& Around(Candidate& c)
   {
     if (c.Around.empty())
     {
       this->Mark.resize(this->Mesh.NumberOfSlots(), 0);
+      this->Seen.resize(this->Mesh.NumberOfPoints(), 0);
+      ++this->Seeing;
       for (Index end : { c.Edge->A, c.Edge->B })
       {
         this->Mesh.VertexStar(end, this->Star, this->Mark);
         for (Index t : this->Star)
         {
-          c.Around.insert(c.Around.end(), this->Mesh.Nodes(t).begin(), this->Mesh.Nodes(t).end());
+          for (Index v : this->Mesh.Nodes(t))
+          {
+            if (this->Seen[v] != this->Seeing)
+            {
+              this->Seen[v] = this->Seeing;
+              c.Around.push_back(v);
+            }
+          }
         }
       }
     }
-    if (std::any_of(c.Around.begin(), c.Around.end(), [this](Index v) { return this->Claimed[v] != 0; }))
+    return c.Around;
+  }
+
+  // Claims the nodes around c for this batch, unless one is claimed already.
+  bool Claim(Candidate& c)
+  {
+    const std::vector<Index>& around = this->Around(c);
+    if (std::any_of(around.begin(), around.end(), [this](Index v) { return this->Claimed[v] == this->Batch; }))
     {
       return false;
     }
-    for (Index v : c.Around)
+    for (Index v : around)
     {
-      this->Claimed[v] = 1;
+      this->Claimed[v] = this->Batch;
     }
     return true;
   }
@@ -270,35 +286,22 @@ private:
     return this->Mesh.IsAlive(e.Seed) && has(e.Seed) ? e.Seed : kNoIndex;
   }
 
-  bool FailedBefore(const SizedEdge& e)
+  // Its change failed before, and no node around it changed since.
+  bool FailedBefore(Candidate& c)
   {
     if (!this->Memory)
     {
       return false;
     }
-    const auto failed = this->Memory->FailedAt.find({ e.A, e.B });
+    const auto failed = this->Memory->FailedAt.find({ c.Edge->A, c.Edge->B });
     if (failed == this->Memory->FailedAt.end())
     {
       return false;
     }
     std::vector<std::uint32_t>& stamp = this->Memory->NodeStamp;
     stamp.resize(this->Mesh.NumberOfPoints(), 0);
-    this->Mark.resize(this->Mesh.NumberOfSlots(), 0);
-    for (Index end : { e.A, e.B })
-    {
-      this->Mesh.VertexStar(end, this->Star, this->Mark);
-      for (Index t : this->Star)
-      {
-        for (Index v : this->Mesh.Nodes(t))
-        {
-          if (stamp[v] > failed->second)
-          {
-            return false;
-          }
-        }
-      }
-    }
-    return true;
+    const std::vector<Index>& around = this->Around(c);
+    return std::none_of(around.begin(), around.end(), [&](Index v) { return stamp[v] > failed->second; });
   }
 
   SizeChange Split(const SizedEdge& e, Index seed) const
@@ -412,7 +415,7 @@ private:
   {
     RepairOutcome outcome =
       EvaluateRepair(this->Mesh, plan, this->Locked, this->Region, this->Options.Quality, kNoDrop);
-    if (outcome.Refusal == RepairRefusal::LowersQuality && this->OutOfBandEdges(plan, outcome.NewTets) == 0 &&
+    if (outcome.Refusal == RepairRefusal::LowersQuality && this->AllEdgesInBand(plan, outcome.NewTets) &&
       this->AboveAround(plan, outcome.NewQuality))
     {
       outcome.Refusal = RepairRefusal::None;
@@ -488,9 +491,9 @@ private:
       CountDegenerate(this->Mesh, removed, this->Options.Thresholds);
   }
 
-  // The edges of these tets out of the band, each once (kNewNode: the plan's
-  // new node, its target interpolated from its source's).
-  int OutOfBandEdges(const RepairPlan& plan, const std::vector<Tet>& tets) const
+  // Every edge of these tets is in the band (kNewNode: the plan's new node,
+  // its target interpolated from its source's).
+  bool AllEdgesInBand(const RepairPlan& plan, const std::vector<Tet>& tets) const
   {
     double newTarget = 0.0;
     for (int k = 0; k < plan.Source.Size; ++k)
@@ -499,22 +502,19 @@ private:
     }
     auto point = [&](Index v) { return v == kNewNode ? plan.Position : this->Mesh.Point(v); };
     auto target = [&](Index v) { return v == kNewNode ? newTarget : this->Size[v]; };
-    std::vector<EdgeKeyType> edges;
     for (const Tet& n : tets)
     {
       for (int e = 0; e < 6; ++e)
       {
-        edges.push_back(EdgeKey(n, e));
+        const Index a = n[kTetEdges[e][0]], b = n[kTetEdges[e][1]];
+        const double ratio = Norm(point(a) - point(b)) / (0.5 * (target(a) + target(b)));
+        if (ratio > this->Options.SplitAbove || ratio < this->Options.CollapseBelow)
+        {
+          return false;
+        }
       }
     }
-    SortUnique(edges);
-    int count = 0;
-    for (const EdgeKeyType& e : edges)
-    {
-      const double ratio = Norm(point(e[0]) - point(e[1])) / (0.5 * (target(e[0]) + target(e[1])));
-      count += ratio > this->Options.SplitAbove || ratio < this->Options.CollapseBelow;
-    }
-    return count;
+    return true;
   }
 
   bool Make(const RepairPlan& plan, const std::vector<Index>& removed, const std::vector<Tet>& added,
@@ -581,10 +581,12 @@ private:
 
   std::vector<std::uint32_t> Busy; ///< per node: the batch of this sweep whose edit touched it (0: none)
   std::uint32_t Batch = 0;
-  std::vector<char> Claimed; ///< per node: at an end of an edge of this batch
+  std::vector<std::uint32_t> Claimed; ///< per node: the last batch with an edge it is around
   SizeMemory* Memory = nullptr;
   std::vector<Index> Star; ///< scratch space of VertexStar
   std::vector<char> Mark;
+  std::vector<std::uint32_t> Seen; ///< per node: the last Around() that took it
+  std::uint32_t Seeing = 0;
 };
 } // namespace
 
