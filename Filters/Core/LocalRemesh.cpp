@@ -28,13 +28,15 @@ MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Obje
       }
       Vec3 p[4];
       mesh.GetTetPoints(t, p);
-      const TetQuality q = ComputeTetQuality(p);
-      type[t] = std::int8_t(Classify(q, Orient3D(p[0], p[1], p[2], p[3]), thresholds));
+      // (not ComputeTetQuality: the distance measures only where ClassifyTet needs them)
+      double eas, smallest, largest;
+      type[t] = std::int8_t(ClassifyTet(p, thresholds, &eas));
       objectiveValue[t] = TetObjective(objective, p[0], p[1], p[2], p[3]);
-      dihedral[t] = q.MinDihedral;
+      DihedralAngleRange(TetGeometry(p, false), smallest, largest);
+      dihedral[t] = smallest * kDegreesPerRadian;
       const Tet& nodes = mesh.Nodes(t);
       interior[t] = std::any_of(nodes.begin(), nodes.end(), [&](Index v) { return !locked.IsLockedPoint(v); });
-      low[t] = q.EAS < thresholds.EAS;
+      low[t] = eas < thresholds.EAS;
     }
   };
   parallelFor ? parallelFor(n, body) : body(0, n);

@@ -9,6 +9,8 @@
 
 namespace localremesh
 {
+constexpr double kDegreesPerRadian = 180.0 / M_PI;
+
 /// Ideal dihedral angle of the regular tetrahedron, acos(1/3) = 70.53 deg (Eq. 4).
 extern const double kIdealDihedral;
 

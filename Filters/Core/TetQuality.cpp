@@ -17,9 +17,8 @@ TetQuality ComputeTetQuality(const Vec3 (&p)[4])
   double minAngle, maxAngle;
   DihedralAngleRange(g, minAngle, maxAngle);
   q.EAS = EquiangleSkew(minAngle, maxAngle);
-  const double toDegrees = 180.0 / M_PI;
-  q.MinDihedral = minAngle * toDegrees;
-  q.MaxDihedral = maxAngle * toDegrees;
+  q.MinDihedral = minAngle * kDegreesPerRadian;
+  q.MaxDihedral = maxAngle * kDegreesPerRadian;
 
   q.EEDetail = MinEdgeEdgeDistance(g);
   q.NEDetail = MinNodeEdgeDistance(g);
