@@ -181,11 +181,9 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
   {
     return result;
   }
-  result.Quality = 2.0;
-  for (const Tet& tet : newTets)
-  {
-    result.Quality = std::min(result.Quality, tetQuality(tet));
-  }
+  // the root's value: the smallest quality over exactly these tets (each
+  // boundary edge of the chosen faces is an edge tet the programme rated)
+  result.Quality = nodes[0].Value;
   result.U = u;
   result.W = w;
   result.NewTets = std::move(newTets);
