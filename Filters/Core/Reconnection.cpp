@@ -41,7 +41,7 @@ public:
     , Region(region)
     , Origin(origin)
     , Options(options)
-    , Own(mesh, locked, options.Quality, {})
+    , Own(mesh, locked, options.Quality, {}, false)
     , Scores(options.Scores && options.Scores->Serves(mesh, locked, options.Quality) ? *options.Scores : Own)
     , Quality(Scores.Quality)
     , LockBits(Scores.LockBits)

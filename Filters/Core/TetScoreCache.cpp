@@ -5,7 +5,7 @@ namespace localremesh
 bool TetScoreCache::Serves(const TetMesh& mesh, const ClassificationThresholds& thresholds) const
 {
   const ClassificationThresholds& t = this->Thresholds;
-  return &mesh == this->Mesh && thresholds.SE == t.SE && thresholds.NE == t.NE && thresholds.EAS == t.EAS &&
+  return this->Tracks && &mesh == this->Mesh && thresholds.SE == t.SE && thresholds.NE == t.NE && thresholds.EAS == t.EAS &&
     thresholds.EE == t.EE;
 }
 
@@ -15,17 +15,25 @@ void TetScoreCache::Resize(Index slots)
   {
     return;
   }
-  this->Nodes.resize(slots, Tet{ kNoIndex, kNoIndex, kNoIndex, kNoIndex });
   this->Known.resize(slots, 0);
   this->Quality.resize(slots, 0.0);
   this->LockBits.resize(slots, 0);
-  this->Type.resize(slots, NotATet);
-  this->EAS.resize(slots, 0.0);
+  if (this->Tracks)
+  {
+    this->Nodes.resize(slots, Tet{ kNoIndex, kNoIndex, kNoIndex, kNoIndex });
+    this->Type.resize(slots, NotATet);
+    this->EAS.resize(slots, 0.0);
+  }
 }
 
 void TetScoreCache::Sync()
 {
   const TetMesh& mesh = *this->Mesh;
+  if (!this->Tracks)
+  {
+    this->Resize(mesh.NumberOfSlots());
+    return;
+  }
   std::vector<char> moved(mesh.NumberOfPoints(), 1);
   for (Index v = 0; v < std::min(mesh.NumberOfPoints(), static_cast<Index>(this->Points.size())); ++v)
   {
@@ -47,7 +55,10 @@ void TetScoreCache::Sync()
 void TetScoreCache::Renew(Index t)
 {
   this->Resize(this->Mesh->NumberOfSlots());
-  this->Nodes[t] = this->Mesh->Nodes(t);
+  if (this->Tracks)
+  {
+    this->Nodes[t] = this->Mesh->Nodes(t);
+  }
   this->Known[t] = 0;
 }
 } // namespace localremesh

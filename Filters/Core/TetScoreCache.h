@@ -19,9 +19,12 @@ class TetScoreCache
 {
 public:
   /// The values hold for this mesh, its locks, objective and thresholds only.
+  /// `tracks` false: for one sweep that edits the mesh itself only (no record
+  /// of the nodes and positions the entries are for: Sync forgets nothing),
+  /// and no types.
   TetScoreCache(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective,
-    const ClassificationThresholds& thresholds)
-    : Mesh(&mesh), Locked(&locked), Kind(objective), Thresholds(thresholds)
+    const ClassificationThresholds& thresholds, bool tracks = true)
+    : Mesh(&mesh), Locked(&locked), Kind(objective), Thresholds(thresholds), Tracks(tracks)
   {
   }
 
@@ -30,6 +33,7 @@ public:
   {
     return &mesh == this->Mesh && &locked == this->Locked && objective == this->Kind;
   }
+  /// Whether a stage may read and set types (a tracking cache for this mesh and thresholds).
   bool Serves(const TetMesh& mesh, const ClassificationThresholds& thresholds) const;
 
   /// Forgets the entries of slots that no longer hold the same nodes at the
@@ -47,6 +51,7 @@ public:
     this->LockBits[t] = lockBits;
     this->Known[t] |= kObjective;
   }
+  /// (Only a tracking cache keeps types.)
   void SetType(Index t, DegenerateType type, double eas)
   {
     this->Type[t] = static_cast<std::int8_t>(type);
@@ -71,6 +76,7 @@ private:
   const LockedFaceSet* Locked;
   Objective Kind;
   ClassificationThresholds Thresholds;
+  bool Tracks;
   std::vector<Tet> Nodes;   ///< the tet of each slot the entries are for
   std::vector<Vec3> Points; ///< the node positions they are for
   std::vector<std::uint8_t> Known;
