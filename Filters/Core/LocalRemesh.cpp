@@ -199,13 +199,12 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
         memory.Changed(changed);
       }
       sizing.Memory = &memory;
+      sizing.CountLeft = false; // (once, after the loop)
       const SizeReport s = AdaptSize(
         mesh, locked, region, origin, repair, size, report.Events, report.DeletedNodes, sizing);
       report.SizeSeconds += SecondsSince(start);
       report.Size.Splits += s.Splits;
       report.Size.Collapses += s.Collapses;
-      report.Size.LongLeft = s.LongLeft;
-      report.Size.ShortLeft = s.ShortLeft;
       changes += s.Splits + s.Collapses;
       sized = Snapshot(mesh);
     }
@@ -216,6 +215,10 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     }
     const std::vector<char> changed = before.ChangedNodes(mesh);
     reconnect([&](Index s) { return HasNodeIn(mesh, s, changed); }, from + 0.6 * span, from + span);
+  }
+  if (options.KeepSize)
+  {
+    CountOutOfBand(mesh, locked, size, options.Size, report.Size);
   }
   report.After = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor);
   return report;

@@ -54,6 +54,49 @@ struct SizeChange
   std::vector<Index> Parents;
 };
 
+// Every free edge out of the band (of the tets lookAt accepts), sorted by
+// ratio (each once, with a tet that has it). An edge of a locked face never
+// changes; a collapse needs a free end.
+void FindOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::vector<double>& size,
+  const SizeOptions& options, const std::function<bool(Index)>& lookAt, std::vector<SizedEdge>& longEdges,
+  std::vector<SizedEdge>& shortEdges)
+{
+  std::vector<SizedEdge> all;
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    if (!mesh.IsAlive(t) || (lookAt && !lookAt(t)))
+    {
+      continue;
+    }
+    const Tet& n = mesh.Nodes(t);
+    for (int e = 0; e < 6; ++e)
+    {
+      const EdgeKeyType key = EdgeKey(n, e);
+      const double target = EdgeTarget(size, key[0], key[1]);
+      if (target <= 0.0)
+      {
+        continue;
+      }
+      const double ratio = Norm(mesh.Point(key[0]) - mesh.Point(key[1])) / target;
+      const bool isLong = ratio > options.SplitAbove && !locked.IsLockedEdge(key);
+      const bool isShort = ratio < options.CollapseBelow &&
+        !(locked.IsLockedPoint(key[0]) && locked.IsLockedPoint(key[1]));
+      if (isLong || isShort)
+      {
+        all.push_back({ ratio, key[0], key[1], t });
+      }
+    }
+  }
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end(),
+              [](const SizedEdge& x, const SizedEdge& y) { return x.A == y.A && x.B == y.B; }),
+    all.end());
+  for (const SizedEdge& e : all)
+  {
+    (e.Ratio > 1.0 ? longEdges : shortEdges).push_back(e);
+  }
+}
+
 class Sizer
 {
 public:
@@ -98,10 +141,10 @@ public:
       std::transform(this->Busy.begin(), this->Busy.end(), touched.begin(), [](std::uint32_t b) { return b != 0; });
       lookAt = [this, touched](Index t) { return HasNodeIn(this->Mesh, t, touched); };
     }
-    std::vector<SizedEdge> longLeft, shortLeft;
-    this->OutOfBand(nullptr, longLeft, shortLeft);
-    report.LongLeft = std::int64_t(longLeft.size());
-    report.ShortLeft = std::int64_t(shortLeft.size());
+    if (this->Options.CountLeft)
+    {
+      CountOutOfBand(this->Mesh, this->Locked, this->Size, this->Options, report);
+    }
     return report;
   }
 
@@ -234,46 +277,10 @@ private:
     return false;
   }
 
-  // Every free edge out of the band (of the tets lookAt accepts), sorted by
-  // ratio (each once, with a tet that has it). An edge of a locked face never changes; a collapse needs a
-  // free end.
   void OutOfBand(const std::function<bool(Index)>& lookAt, std::vector<SizedEdge>& longEdges,
     std::vector<SizedEdge>& shortEdges) const
   {
-    std::vector<SizedEdge> all;
-    for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
-    {
-      if (!this->Mesh.IsAlive(t) || (lookAt && !lookAt(t)))
-      {
-        continue;
-      }
-      const Tet& n = this->Mesh.Nodes(t);
-      for (int e = 0; e < 6; ++e)
-      {
-        const EdgeKeyType key = EdgeKey(n, e);
-        const double target = EdgeTarget(this->Size, key[0], key[1]);
-        if (target <= 0.0)
-        {
-          continue;
-        }
-        const double ratio = Norm(this->Mesh.Point(key[0]) - this->Mesh.Point(key[1])) / target;
-        const bool isLong = ratio > this->Options.SplitAbove && !this->Locked.IsLockedEdge(key);
-        const bool isShort = ratio < this->Options.CollapseBelow &&
-          !(this->Locked.IsLockedPoint(key[0]) && this->Locked.IsLockedPoint(key[1]));
-        if (isLong || isShort)
-        {
-          all.push_back({ ratio, key[0], key[1], t });
-        }
-      }
-    }
-    std::sort(all.begin(), all.end());
-    all.erase(std::unique(all.begin(), all.end(),
-                [](const SizedEdge& x, const SizedEdge& y) { return x.A == y.A && x.B == y.B; }),
-      all.end());
-    for (const SizedEdge& e : all)
-    {
-      (e.Ratio > 1.0 ? longEdges : shortEdges).push_back(e);
-    }
+    FindOutOfBand(this->Mesh, this->Locked, this->Size, this->Options, lookAt, longEdges, shortEdges);
   }
 
   // A live tet with nodes a and b (the edge's seed when it still has them).
@@ -589,6 +596,15 @@ private:
   std::uint32_t Seeing = 0;
 };
 } // namespace
+
+void CountOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::vector<double>& size,
+  const SizeOptions& options, SizeReport& report)
+{
+  std::vector<SizedEdge> longLeft, shortLeft;
+  FindOutOfBand(mesh, locked, size, options, nullptr, longLeft, shortLeft);
+  report.LongLeft = std::int64_t(longLeft.size());
+  report.ShortLeft = std::int64_t(shortLeft.size());
+}
 
 SizeReport AdaptSize(TetMesh& mesh, const LockedFaceSet& locked, std::vector<std::int64_t>& region,
   std::vector<Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,

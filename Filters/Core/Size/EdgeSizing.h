@@ -76,6 +76,9 @@ struct SizeOptions
   int MaxSweeps = 4;
   std::function<bool(Index slot)> LookAt;
   SizeMemory* Memory = nullptr; ///< optional
+  /// Count the edges left out of the band at the end (a pass over every tet;
+  /// Local Remesh's driver counts once, after its last pass).
+  bool CountLeft = true;
 };
 
 struct SizeReport
@@ -88,6 +91,10 @@ struct SizeReport
 /// their edge's ends); `events` and `deleted` get the nodes created and removed;
 /// `region`, `origin`, `repair` as for RemoveDegenerateTets (repair gets
 /// SplitLong or CollapseShort).
+/// LongLeft and ShortLeft of `report` for the mesh as it is.
+void CountOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::vector<double>& size,
+  const SizeOptions& options, SizeReport& report);
+
 SizeReport AdaptSize(TetMesh& mesh, const LockedFaceSet& locked, std::vector<std::int64_t>& region,
   std::vector<Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
   std::vector<PointEvent>& events, std::vector<Index>& deleted, const SizeOptions& options);
