@@ -60,6 +60,10 @@ public:
       ? nullptr
       : std::make_unique<LockedFaceSet>(this->Mesh, ComputeLocks(this->Mesh, this->Region, this->NonTetFaces));
     const LockedFaceSet& locked = this->Options.Locked ? *this->Options.Locked : *own;
+    // The degenerate tets of the mesh as it is, when a pass found them and
+    // changed nothing after (no second pass over every tet for the counts).
+    std::vector<std::pair<double, Index>> left;
+    bool leftCurrent = false, edited = false;
     for (int pass = 0; pass < this->Options.MaxPasses; ++pass)
     {
       std::vector<std::pair<double, Index>> bad = this->Degenerate();
@@ -72,6 +76,7 @@ public:
       }
       if (bad.empty())
       {
+        leftCurrent = true;
         break;
       }
       report.Passes = pass + 1;
@@ -87,8 +92,14 @@ public:
         }
         changes += this->RepairTet(bad[i].second, locked, report);
       }
+      edited = edited || changes > 0;
       if (changes == 0 || report.Aborted)
       {
+        if (changes == 0)
+        {
+          left = std::move(bad);
+          leftCurrent = true;
+        }
         break;
       }
       if (this->Options.ReconnectBetweenPasses)
@@ -117,13 +128,17 @@ public:
         report.Reconnections += r.Changes();
       }
     }
-    for (const auto& entry : this->Degenerate())
+    if (!leftCurrent)
+    {
+      left = this->Degenerate();
+    }
+    for (const auto& entry : left)
     {
       const int type = this->Types[entry.second];
       ++report.Left[type];
       ++report.LeftBecause[type][entry.second < Index(this->Refusal.size()) ? this->Refusal[entry.second] : 0];
     }
-    report.MinAfter = this->Options.MeasureMinimum ? this->MinimumQuality() : 0.0;
+    report.MinAfter = !this->Options.MeasureMinimum ? 0.0 : edited ? this->MinimumQuality() : report.MinBefore;
     return report;
   }
 
