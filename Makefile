@@ -37,6 +37,7 @@ bench: deps build peers
 	pvpython bench/bench_reconnect.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 	pvpython bench/bench_remove.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 	pvpython bench/bench_loop.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
+	pvpython bench/bench_steady.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -1,0 +1,82 @@
+"""Benchmark: the steady state of a loop at scale. The sheared gmsh cube
+(~1M tets at the default size) is repaired once (Reconnect, then Remove
+Degenerate Tets), then repaired again: nothing is left to gain, so the second
+repair should cost little beside one Compute EE/NE Quality pass over the same
+mesh (issue 11's target: both stages at most 3x that pass). All in one run, in
+this pvpython process; the first repair is timed too.
+
+    pvpython bench/bench_steady.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so
+"""
+import argparse
+import datetime
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
+import meshes  # noqa: E402
+from paraview import servermanager, simple  # noqa: E402
+from vtkmodules.vtkCommonCore import vtkSMPTools  # noqa: E402
+
+
+def timed(make, grid):
+    """(output copy, wall seconds of the filter's update) of make(producer of grid)."""
+    source = simple.TrivialProducer()
+    source.GetClientSideObject().SetOutput(grid)
+    source.UpdatePipeline()
+    proxy = make(source)
+    start = time.perf_counter()
+    proxy.UpdatePipeline()
+    seconds = time.perf_counter() - start
+    out = servermanager.Fetch(proxy)
+    simple.Delete(proxy)
+    simple.Delete(source)
+    return out, seconds
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--plugin", required=True)
+    parser.add_argument("--output", default="bench-output")
+    parser.add_argument("--size", type=float, default=0.0165, help="gmsh edge (0.0165: ~1M tets)")
+    parser.add_argument("--backend", default="STDThread")
+    args = parser.parse_args()
+    os.makedirs(args.output, exist_ok=True)
+    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
+    vtkSMPTools.SetBackend(args.backend)
+    points, tets = meshes.cube_mesh(args.size, "shear", os.path.join(args.output, "cache"))
+    deformed = meshes.to_unstructured_grid(points, tets)
+
+    quality = lambda s: simple.ComputeEENEQuality(Input=s)  # noqa: E731
+    reconnect = lambda s: simple.ReconnectDPFlips(Input=s)  # noqa: E731
+    remove = lambda s: simple.RemoveDegenerateTets(Input=s)  # noqa: E731
+    rows = []
+    _, q0 = timed(quality, deformed)
+    r1, t_r1 = timed(reconnect, deformed)
+    m1, t_m1 = timed(remove, r1)
+    _, q1 = timed(quality, m1)
+    r2, t_r2 = timed(reconnect, m1)
+    m2, t_m2 = timed(remove, r2)
+    changes = m2.GetFieldData().GetArray("NodeChanges").GetTuple(0)
+    rows.append(("first repair (deformed cube)", q0, t_r1, t_m1))
+    rows.append(("second repair (already repaired)", q1, t_r2, t_m2))
+    lines = ["# The steady state at scale: repairing an already repaired mesh", "",
+             "Command: `pvpython bench/bench_steady.py --plugin ... --size %g` (%s UTC, vtkSMPTools backend %s, %d cores)"
+             % (args.size, datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), vtkSMPTools.GetBackend(),
+                os.cpu_count()), "",
+             "Sheared gmsh cube: %d tets, %d nodes." % (deformed.GetNumberOfCells(), deformed.GetNumberOfPoints()), "",
+             "| repair | quality pass s | Reconnect s | Remove s | both / quality pass |", "|---|---|---|---|---|"]
+    for name, q, r, m in rows:
+        lines.append("| %s | %.2f | %.2f | %.2f | %.1f |" % (name, q, r, m, (r + m) / q))
+    lines += ["", "Second repair: nodes moved / created / deleted %d / %d / %d; tets %d -> %d." % (
+        changes[0], changes[1], changes[2], m1.GetNumberOfCells(), m2.GetNumberOfCells()),
+        "Seconds: wall time of each filter's update in this process (conversion to and from VTK included)."]
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(args.output, "bench_steady.md"), "w") as f:
+        f.write(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
