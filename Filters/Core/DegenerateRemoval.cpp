@@ -315,8 +315,8 @@ private:
       lowering.resize(std::min<std::size_t>(lowering.size(), kMostReconnectedTries));
       for (const auto& [plan, outcome] : lowering)
       {
-        LocalResult local = RepairWithReconnection(
-          this->Mesh, plan, outcome, this->Region, this->Options.Quality, this->Options.Reconnection);
+        LocalResult local = RepairWithReconnection(this->Mesh, plan, outcome, this->Region, this->Options.Quality,
+          this->Options.Reconnection, CopyReach::Neighbourhood);
         if (local.Improved)
         {
           consider({ plan, std::move(local.Removed), std::move(local.Added), std::move(local.Parents),

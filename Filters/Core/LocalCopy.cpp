@@ -6,7 +6,8 @@ namespace localremesh
 {
 
 LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome,
-  const std::vector<std::int64_t>& region, Objective objective, const ReconnectionOptions& reconnection)
+  const std::vector<std::int64_t>& region, Objective objective, const ReconnectionOptions& reconnection,
+  CopyReach reach)
 {
   LocalResult result;
   // The tets the reconnection must lift: the plan's new tets at or below the
@@ -18,19 +19,30 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
     const Tet& n = outcome.NewTets[i];
     lowering[i] = TetObjective(objective, point(n[0]), point(n[1]), point(n[2]), point(n[3])) <= outcome.OldQuality;
   }
-  // The neighbourhood: the cavity and every tet (of its region) at a node of a
-  // tet to lift, which holds every edge ring and face pair of those tets.
+  // The neighbourhood: the cavity and every tet (of its region) at a node of
+  // the cavity, or of a tet to lift (which holds every edge ring and face pair
+  // of those tets).
   std::vector<Index> around = plan.Cavity, star;
   thread_local std::vector<char> mark; // all 0 between uses
   mark.resize(mesh.NumberOfSlots(), 0);
-  for (std::size_t i = 0; i < outcome.NewTets.size(); ++i)
+  const auto addStar = [&](Index v) {
+    mesh.VertexStar(v, star, mark);
+    around.insert(around.end(), star.begin(), star.end());
+  };
+  if (reach == CopyReach::Neighbourhood)
+  {
+    for (Index t : plan.Cavity)
+    {
+      std::for_each(mesh.Nodes(t).begin(), mesh.Nodes(t).end(), addStar);
+    }
+  }
+  for (std::size_t i = 0; i < outcome.NewTets.size() && reach == CopyReach::TetsToLift; ++i)
   {
     for (Index v : outcome.NewTets[i])
     {
       if (lowering[i] && v != kNewNode)
       {
-        mesh.VertexStar(v, star, mark);
-        around.insert(around.end(), star.begin(), star.end());
+        addStar(v);
       }
     }
   }
@@ -81,19 +93,22 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
     made.resize(std::max(made.size(), std::size_t(t) + 1), 0);
     made[t] = 1;
   };
-  // Only the tets to lift are looked at, and those the sweep makes from them
-  // (the rest of the copy is as reconnected as the mesh), and only up to the
-  // minimum to beat: the reconnection that follows (between removal passes,
-  // after a size pass) raises the rest. Letting the sweep reach the copy's
-  // other tets cost more and made fewer size changes (bench/RESULTS-loop.md).
+  // TetsToLift: only the tets to lift are looked at, and those the sweep
+  // makes from them (the rest of the copy is as reconnected as the mesh),
+  // only up to the minimum to beat: the reconnection that follows (after a
+  // size pass) raises the rest. Letting the sweep reach the copy's other tets
+  // cost more and made fewer size changes (bench/RESULTS-loop.md run P).
   std::vector<char> toLift(copy.NumberOfSlots(), 0);
   for (std::size_t i = 0; i < created.size(); ++i)
   {
     toLift[created[i]] = lowering[i];
   }
-  options.LookAt = [&toLift](Index t) { return t < static_cast<Index>(toLift.size()) && toLift[t]; };
-  options.LookAtNewTetsOnly = true;
-  options.ThresholdSweep = { outcome.OldQuality };
+  if (reach == CopyReach::TetsToLift)
+  {
+    options.LookAt = [&toLift](Index t) { return t < static_cast<Index>(toLift.size()) && toLift[t]; };
+    options.LookAtNewTetsOnly = true;
+    options.ThresholdSweep = { outcome.OldQuality };
+  }
   Reconnect(copy, LockedFaceSet(copy, ComputeLocks(copy, {}, {})), noRegion, origin, options);
   made.resize(copy.NumberOfSlots(), 0);
 

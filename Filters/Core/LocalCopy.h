@@ -22,7 +22,22 @@ struct LocalResult
   std::vector<Index> Parents;           ///< for each added tet, the removed slot containing its centroid
 };
 
+/// How far the reconnection of a try reaches.
+enum class CopyReach
+{
+  /// The tets at the cavity's nodes, swept by the caller's options (Remove
+  /// Degenerate Tets: on the 1M-tet sheared cube the targeted reach left a
+  /// smaller minimum angle, 11.88 against 12.05 deg, on the stretched 110k cube
+  /// a larger one, 12.20 against 11.75; trying both kept 12.05 and 11.75:
+  /// bench/RESULTS-remove.md run N).
+  Neighbourhood,
+  /// The tets at the nodes of the new tets to lift, swept only from those and
+  /// only up to the minimum to beat (the size control's many tries).
+  TetsToLift
+};
+
 /// `outcome` is EvaluateRepair's for `plan` (its tets fit and are positive).
 LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome,
-  const std::vector<std::int64_t>& region, Objective objective, const ReconnectionOptions& reconnection);
+  const std::vector<std::int64_t>& region, Objective objective, const ReconnectionOptions& reconnection,
+  CopyReach reach);
 } // namespace localremesh

@@ -350,7 +350,8 @@ private:
     ReconnectionOptions reconnection = this->Options.Reconnection;
     reconnection.Quality = this->Options.Quality;
     LocalResult local =
-      RepairWithReconnection(this->Mesh, change.Plan, outcome, this->Region, this->Options.Quality, reconnection);
+      RepairWithReconnection(this->Mesh, change.Plan, outcome, this->Region, this->Options.Quality, reconnection,
+        CopyReach::TetsToLift);
     if (local.Improved && (keep == kNewNode || this->NoLongEdges(keep, local.Added)) &&
       this->NoMoreDegenerate(change.Plan, local.Removed, local.Added, local.NewQuality))
     {
