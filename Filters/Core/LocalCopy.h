@@ -26,10 +26,8 @@ struct LocalResult
 enum class CopyReach
 {
   /// The tets at the cavity's nodes, swept by the caller's options (Remove
-  /// Degenerate Tets: on the 1M-tet sheared cube the targeted reach left a
-  /// smaller minimum angle, 11.88 against 12.05 deg, on the stretched 110k cube
-  /// a larger one, 12.20 against 11.75; trying both kept 12.05 and 11.75:
-  /// bench/RESULTS-remove.md run N).
+  /// Degenerate Tets: the larger minimum angle on the 1M-tet sheared cube, the
+  /// smaller on the stretched 110k one: bench/RESULTS-remove.md run N).
   Neighbourhood,
   /// The tets at the nodes of the new tets to lift, swept only from those and
   /// only up to the minimum to beat (the size control's many tries).
