@@ -4,7 +4,7 @@
 
 #include "MeshLocks.h"
 #include "PointSource.h"
-#include "Reconnection.h"
+#include "ParallelFor.h"
 #include "TetMesh.h"
 #include "Vec3.h"
 

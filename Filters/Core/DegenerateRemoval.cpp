@@ -178,14 +178,7 @@ private:
         }
       }
     };
-    if (this->Options.Reconnection.ParallelFor)
-    {
-      this->Options.Reconnection.ParallelFor(n, classify);
-    }
-    else
-    {
-      classify(0, n);
-    }
+    RunParallel(this->Options.Reconnection.ParallelFor, n, classify);
     std::vector<std::pair<double, Index>> bad;
     for (Index t = 0; t < n; ++t)
     {
@@ -220,14 +213,7 @@ private:
         }
       }
     };
-    if (this->Options.Reconnection.ParallelFor)
-    {
-      this->Options.Reconnection.ParallelFor(this->Mesh.NumberOfSlots(), measure);
-    }
-    else
-    {
-      measure(0, this->Mesh.NumberOfSlots());
-    }
+    RunParallel(this->Options.Reconnection.ParallelFor, this->Mesh.NumberOfSlots(), measure);
     return quality.empty() ? 2.0 : *std::min_element(quality.begin(), quality.end());
   }
 

@@ -39,7 +39,7 @@ MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Obje
       low[t] = eas < thresholds.EAS;
     }
   };
-  parallelFor ? parallelFor(n, body) : body(0, n);
+  RunParallel(parallelFor, n, body);
   MeshSummary s;
   s.MinObjective = 2.0;
   s.MinDihedral = 180.0;

@@ -71,14 +71,7 @@ public:
         }
       }
     };
-    if (options.ParallelFor)
-    {
-      options.ParallelFor(mesh.NumberOfSlots(), setUp);
-    }
-    else
-    {
-      setUp(0, mesh.NumberOfSlots());
-    }
+    RunParallel(options.ParallelFor, mesh.NumberOfSlots(), setUp);
     for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
     {
       this->InvalidTets += mesh.IsAlive(t) && this->Quality[t] == kInvalidTetQuality;

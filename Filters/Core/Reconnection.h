@@ -5,6 +5,7 @@
 #pragma once
 
 #include "MeshLocks.h"
+#include "ParallelFor.h"
 #include "QualityObjective.h"
 #include "TetMesh.h"
 
@@ -15,9 +16,6 @@
 namespace localremesh
 {
 class TetScoreCache;
-
-using ParallelForFunction =
-  std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>;
 
 /// One change the sweep made (see ReconnectionOptions::ChangeMade).
 struct ReconnectionChange

@@ -47,14 +47,7 @@ Index CountInvertedTets(const TetMesh& mesh, const std::vector<Vec3>* displaceme
     }
     inverted += count;
   };
-  if (parallelFor)
-  {
-    parallelFor(mesh.NumberOfSlots(), body);
-  }
-  else
-  {
-    body(0, mesh.NumberOfSlots());
-  }
+  RunParallel(parallelFor, mesh.NumberOfSlots(), body);
   return inverted;
 }
 

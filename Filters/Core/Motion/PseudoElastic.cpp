@@ -45,19 +45,6 @@ std::string Text(double value)
   return text.str();
 }
 
-void RunParallel(const PseudoElasticOptions& options, std::int64_t n,
-  const std::function<void(std::int64_t, std::int64_t)>& body)
-{
-  if (options.ParallelFor)
-  {
-    options.ParallelFor(n, body);
-  }
-  else if (n > 0)
-  {
-    body(0, n);
-  }
-}
-
 struct LinearSystem
 {
   SparseMatrix A;
@@ -141,7 +128,7 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, const std::ve
   outer[dofs] = static_cast<int>(rowStart[free]);
 
   const double chi = options.StiffeningExponent;
-  RunParallel(options, free, [&](std::int64_t first, std::int64_t last) {
+  RunParallel(options.ParallelFor, free, [&](std::int64_t first, std::int64_t last) {
     std::vector<Index> columns; // node ids, sorted
     for (Index k = static_cast<Index>(first); k < static_cast<Index>(last); ++k)
     {
@@ -250,7 +237,7 @@ void Multiply(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& 
   const double* values = A.valuePtr();
   const double* in = x.data();
   double* out = y.data();
-  RunParallel(options, A.outerSize(), [=](std::int64_t first, std::int64_t last) {
+  RunParallel(options.ParallelFor, A.outerSize(), [=](std::int64_t first, std::int64_t last) {
     for (std::int64_t r = first; r < last; ++r)
     {
       double sum = 0.0;

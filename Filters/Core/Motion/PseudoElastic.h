@@ -5,6 +5,7 @@
 #pragma once
 
 #include "Motion/NodeGraph.h"
+#include "ParallelFor.h"
 #include "TetMesh.h"
 
 #include <functional>
@@ -13,11 +14,6 @@
 
 namespace localremesh
 {
-/// The same type as Reconnection.h's (an alias may be declared twice): runs
-/// body(begin, end) over [0, n), possibly in parallel.
-using ParallelForFunction =
-  std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>;
-
 enum class ElasticSolver : int
 {
   Automatic = 0,         ///< Direct below DirectBelow free nodes, else CG

@@ -1,0 +1,27 @@
+// How the core runs a loop in parallel without depending on VTK: the VTK
+// filters pass a ParallelForFunction over vtkSMPTools, the core calls it
+// through RunParallel.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+namespace localremesh
+{
+using ParallelForFunction =
+  std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>;
+
+/// body over [0, n): through parallelFor when set, else in one call (none when n is 0).
+inline void RunParallel(const ParallelForFunction& parallelFor, std::int64_t n,
+  const std::function<void(std::int64_t, std::int64_t)>& body)
+{
+  if (parallelFor)
+  {
+    parallelFor(n, body);
+  }
+  else if (n > 0)
+  {
+    body(0, n);
+  }
+}
+} // namespace localremesh
