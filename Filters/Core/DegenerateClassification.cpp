@@ -36,14 +36,19 @@ DegenerateType Classify(
   return Fine;
 }
 
-DegenerateType ClassifyTet(const Vec3 (&p)[4], const ClassificationThresholds& thresholds, double* eas)
+DegenerateType ClassifyTet(const Vec3 (&p)[4], const ClassificationThresholds& thresholds, double* eas,
+  double* minDihedral)
 {
   double low, high;
   DihedralAngleRange(TetGeometry(p), low, high);
-  const double value = EquiangleSkew(low, high); // as ComputeTetQuality computes it
+  const double value = EquiangleSkew(low, high); // as ComputeTetQuality computes them
   if (eas)
   {
     *eas = value;
+  }
+  if (minDihedral)
+  {
+    *minDihedral = low * kDegreesPerRadian;
   }
   const int orientation = Orient3D(p[0], p[1], p[2], p[3]);
   if (orientation <= 0 || !(value < thresholds.EAS))

@@ -33,8 +33,10 @@ DegenerateType Classify(
 /// The same from the tet's points: Classify(ComputeTetQuality(p), Orient3D(p), thresholds),
 /// with the distance measures computed only for a positive tet below the EAS threshold (the
 /// others are Inverted or Fine whatever they are): most tets of a mesh cost one angle pass.
-/// `eas` (optional) gets the tet's EAS.
-DegenerateType ClassifyTet(const Vec3 (&p)[4], const ClassificationThresholds& thresholds, double* eas = nullptr);
+/// `eas` and `minDihedral` (optional) get the tet's EAS and smallest dihedral angle (degrees),
+/// as ComputeTetQuality gives them.
+DegenerateType ClassifyTet(const Vec3 (&p)[4], const ClassificationThresholds& thresholds, double* eas = nullptr,
+  double* minDihedral = nullptr);
 
 /// Display name of a type ("Fine", "Type I", ..., "Inverted", "Not a tet").
 const char* DegenerateTypeName(int type);

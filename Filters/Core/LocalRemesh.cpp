@@ -29,11 +29,9 @@ MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Obje
       Vec3 p[4];
       mesh.GetTetPoints(t, p);
       // (not ComputeTetQuality: the distance measures only where ClassifyTet needs them)
-      double eas, smallest, largest;
-      type[t] = std::int8_t(ClassifyTet(p, thresholds, &eas));
+      double eas;
+      type[t] = std::int8_t(ClassifyTet(p, thresholds, &eas, &dihedral[t]));
       objectiveValue[t] = TetObjective(objective, p[0], p[1], p[2], p[3]);
-      DihedralAngleRange(TetGeometry(p, false), smallest, largest);
-      dihedral[t] = smallest * kDegreesPerRadian;
       const Tet& nodes = mesh.Nodes(t);
       interior[t] = std::any_of(nodes.begin(), nodes.end(), [&](Index v) { return !locked.IsLockedPoint(v); });
       low[t] = eas < thresholds.EAS;

@@ -115,7 +115,7 @@ public:
     for (int sweep = 0; sweep < this->Options.MaxSweeps; ++sweep)
     {
       std::vector<SizedEdge> longEdges, shortEdges;
-      this->OutOfBand(lookAt, longEdges, shortEdges);
+      FindOutOfBand(this->Mesh, this->Locked, this->Size, this->Options, lookAt, longEdges, shortEdges);
       // longest first, then shortest first: the worst size errors get the first choice
       std::vector<Candidate> pending;
       for (auto e = longEdges.rbegin(); e != longEdges.rend(); ++e)
@@ -275,12 +275,6 @@ private:
       }
     }
     return false;
-  }
-
-  void OutOfBand(const std::function<bool(Index)>& lookAt, std::vector<SizedEdge>& longEdges,
-    std::vector<SizedEdge>& shortEdges) const
-  {
-    FindOutOfBand(this->Mesh, this->Locked, this->Size, this->Options, lookAt, longEdges, shortEdges);
   }
 
   // A live tet with nodes a and b (the edge's seed when it still has them).
