@@ -82,10 +82,9 @@ int vtkReconnectDPFlips::RequestData(
       changeAfter->InsertNextValue(change.QualityAfter);
     };
   }
-  // (the per-face locks are gone before the sweep starts: only the locked faces' keys stay)
-  const localremesh::LockedFaceSet locked(in.Mesh, localremesh::ComputeLocks(in.Mesh, in.Regions, in.NonTetFaces));
-  const localremesh::ReconnectionReport report =
-    localremesh::Reconnect(in.Mesh, locked, in.Regions, origin, options);
+  // (the boundary, the faces at non-tet cells and those between regions stay:
+  // the sweep reads them from the adjacency and the regions)
+  const localremesh::ReconnectionReport report = localremesh::Reconnect(in.Mesh, in.Regions, origin, options);
   in.Mesh.KeepTetsOnly(); // less memory while the output is written
 
   // Same points, same point data: not one node moves.

@@ -124,7 +124,7 @@ public:
           this->SetRefusal(s, RepairRefusal::None); // a new tet, not tried yet
           this->Touched(s);
         };
-        const ReconnectionReport r = Reconnect(this->Mesh, locked, this->Region, this->Origin, reconnection);
+        const ReconnectionReport r = Reconnect(this->Mesh, this->Region, this->Origin, reconnection);
         report.Reconnections += r.Changes();
       }
     }

@@ -89,6 +89,7 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
   ReconnectionOptions options = reconnection;
   options.Progress = nullptr;
   options.ParallelFor = nullptr;
+  options.MeasureMesh = false; // (rates only the tets the sweep reads)
   options.TetCreated = [&made](Index t) {
     made.resize(std::max(made.size(), std::size_t(t) + 1), 0);
     made[t] = 1;
@@ -109,7 +110,7 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
     options.LookAtNewTetsOnly = true;
     options.ThresholdSweep = { outcome.OldQuality };
   }
-  Reconnect(copy, LockedFaceSet(copy, ComputeLocks(copy, {}, {})), noRegion, origin, options);
+  Reconnect(copy, noRegion, origin, options); // (its hull is locked: no tet behind it)
   made.resize(copy.NumberOfSlots(), 0);
 
   // What changed: the copy's first slots (the neighbourhood's tets) that are

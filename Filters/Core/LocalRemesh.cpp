@@ -110,7 +110,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
   const ParallelForFunction& parallelFor = options.Reconnection.ParallelFor;
   report.Before = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor);
   // what every sweep and removal pass knows of the tets, handed on between them
-  TetScoreCache scores(mesh, locked, options.Reconnection.Quality, thresholds);
+  TetScoreCache scores(mesh, options.Reconnection.Quality, thresholds);
   repair.resize(mesh.NumberOfSlots(), 0);
   size.resize(mesh.NumberOfPoints(), 0.0);
 
@@ -131,7 +131,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
       repair.resize(mesh.NumberOfSlots(), 0);
       repair[s] = kReconnected;
     };
-    const ReconnectionReport rr = Reconnect(mesh, locked, region, origin, r);
+    const ReconnectionReport rr = Reconnect(mesh, region, origin, r);
     report.ReconnectSeconds += SecondsSince(start);
     report.Aborted = report.Aborted || rr.Aborted;
     const std::int64_t changes = rr.Changes();

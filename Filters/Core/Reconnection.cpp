@@ -34,17 +34,15 @@ struct Change
 class Reconnector
 {
 public:
-  Reconnector(TetMesh& mesh, const LockedFaceSet& locked, std::vector<std::int64_t>& region,
-    std::vector<Index>& origin, const ReconnectionOptions& options)
+  Reconnector(TetMesh& mesh, std::vector<std::int64_t>& region, std::vector<Index>& origin,
+    const ReconnectionOptions& options)
     : Mesh(mesh)
-    , Locked(locked)
     , Region(region)
     , Origin(origin)
     , Options(options)
-    , Own(mesh, locked, options.Quality, {}, false)
-    , Scores(options.Scores && options.Scores->Serves(mesh, locked, options.Quality) ? *options.Scores : Own)
+    , Own(mesh, options.Quality, {}, false)
+    , Scores(options.Scores && options.Scores->Serves(mesh, options.Quality) ? *options.Scores : Own)
     , Quality(Scores.Quality)
-    , LockBits(Scores.LockBits)
   {
     this->Scores.Sync();
     this->CleanSince.assign(mesh.NumberOfSlots(), kNever);
@@ -59,15 +57,21 @@ public:
     this->NoGainSince.assign(mesh.NumberOfSlots(), 0);
     this->NoGainBits.assign(mesh.NumberOfSlots(), 0);
     this->NodeStamp.assign(mesh.NumberOfPoints(), 0);
-    // the quality and locks of every tet not known yet: the one pass over the
-    // whole mesh (in parallel)
+    // The quality of every tet not known yet: one pass over the
+    // whole mesh (in parallel), which the summaries need anyway. Without
+    // them, a sequential sweep rates a tet when it first reads it: a sweep of
+    // a few tets in a small copy (LocalCopy.h) then pays for those only.
+    this->Lazy = !options.MeasureMesh && !options.ParallelFor;
+    if (this->Lazy)
+    {
+      return;
+    }
     const auto setUp = [this](std::int64_t begin, std::int64_t end) {
       for (Index t = static_cast<Index>(begin); t < static_cast<Index>(end); ++t)
       {
-        if (this->Mesh.IsAlive(t) && !this->Scores.HasObjective(t))
+        if (this->Mesh.IsAlive(t))
         {
-          this->Scores.SetObjective(
-            t, this->TetQuality(this->Mesh.Nodes(t)), this->ComputeLockBits(this->Mesh.Nodes(t)));
+          this->Known(t);
         }
       }
     };
@@ -83,7 +87,10 @@ public:
     ReconnectionReport report;
     report.EdgeRemovals.assign(this->Options.MaxRingSize + 1, 0);
     report.FaceRemovals.assign(this->Options.MaxFaces + 1, 0);
-    this->Summarise(report.MinBefore, report.MeanBefore, report.InvertedBefore, report.BelowBefore);
+    if (this->Options.MeasureMesh)
+    {
+      this->Summarise(report.MinBefore, report.MeanBefore, report.InvertedBefore, report.BelowBefore);
+    }
     const auto& sweep = this->Options.ThresholdSweep;
     for (std::size_t level = 0; level < sweep.size() && !report.Aborted; ++level)
     {
@@ -92,7 +99,7 @@ public:
         std::vector<Index> bad;
         for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
         {
-          if (this->Mesh.IsAlive(t) && !this->IsClean(t) && this->Quality[t] < sweep[level])
+          if (this->Mesh.IsAlive(t) && !this->IsClean(t) && this->QualityOf(t) < sweep[level])
           {
             bad.push_back(t);
           }
@@ -119,7 +126,7 @@ public:
           for (std::size_t i = first; i < std::min(bad.size(), first + kBatch); ++i)
           {
             const Index t = bad[i];
-            if (this->Mesh.IsAlive(t) && this->Quality[t] < sweep[level] && !this->IsClean(t))
+            if (this->Mesh.IsAlive(t) && !this->IsClean(t) && this->QualityOf(t) < sweep[level])
             {
               todo.push_back(t);
             }
@@ -176,7 +183,10 @@ public:
         }
       }
     }
-    this->Summarise(report.MinAfter, report.MeanAfter, report.InvertedAfter, report.BelowAfter);
+    if (this->Options.MeasureMesh)
+    {
+      this->Summarise(report.MinAfter, report.MeanAfter, report.InvertedAfter, report.BelowAfter);
+    }
     return report;
   }
 
@@ -214,25 +224,22 @@ private:
     this->NoGainSince[t] = this->Stamp;
   }
 
+  // Slot t's objective, computed when not known yet (only sequentially: in
+  // parallel every entry is known from the set-up or from Apply).
+  Index Known(Index t) const
+  {
+    if (!this->Scores.HasObjective(t))
+    {
+      this->Scores.SetObjective(t, this->TetQuality(this->Mesh.Nodes(t)));
+    }
+    return t;
+  }
+  double QualityOf(Index t) const { return this->Quality[this->Known(t)]; }
+
   double TetQuality(const Tet& t) const
   {
     return TetObjective(this->Options.Quality, this->Mesh.Point(t[0]), this->Mesh.Point(t[1]),
       this->Mesh.Point(t[2]), this->Mesh.Point(t[3]));
-  }
-
-  // Bit f: face f is locked; bit 4 + e: edge e lies on a locked face.
-  std::uint16_t ComputeLockBits(const Tet& t) const
-  {
-    std::uint16_t bits = 0;
-    for (int f = 0; f < 4; ++f)
-    {
-      bits |= this->Locked.IsLockedFace(FaceKey(t, f)) ? 1 << f : 0;
-    }
-    for (int e = 0; e < 6; ++e)
-    {
-      bits |= this->Locked.IsLockedEdge(EdgeKey(t, e)) ? 1 << (4 + e) : 0;
-    }
-    return bits;
   }
 
   double MinQuality(const std::vector<Index>& tets) const
@@ -240,7 +247,7 @@ private:
     double q = 2.0;
     for (Index t : tets)
     {
-      q = std::min(q, this->Quality[t]);
+      q = std::min(q, this->QualityOf(t));
     }
     return q;
   }
@@ -277,10 +284,12 @@ private:
     for (int e = 0; e < 6; ++e)
     {
       const Index a = nodes[kTetEdges[e][0]], b = nodes[kTetEdges[e][1]];
-      if ((this->LockBits[t] >> (4 + e) & 1) || this->IsNoGain(t, e))
+      if (this->IsNoGain(t, e))
       {
-        continue; // on a locked face (boundary and interface edges stay), or known not to help
+        continue;
       }
+      // An edge on a locked face has an open ring (a boundary or non-tet
+      // face) or a ring of two regions (an interface): it stays.
       const bool proper = this->Mesh.GetEdgeRing(a, b, t, ring);
       const int m = static_cast<int>(ring.Ring.size());
       if (!proper || !ring.Closed || m < 3 || m > this->Options.MaxRingSize)
@@ -329,7 +338,7 @@ private:
     {
       const auto removable = [this](Index s, int f) {
         const Index n = this->Mesh.Neighbor(s, f);
-        return n != kNoIndex && this->RegionOf(n) == this->RegionOf(s) && !(this->LockBits[s] >> f & 1);
+        return n != kNoIndex && this->RegionOf(n) == this->RegionOf(s);
       };
       // Each face of t once: seen from its other side, the same faces are
       // sandwiched between the same two nodes.
@@ -406,8 +415,9 @@ private:
   // Makes the change; false (nothing changed) when it would break the mesh.
   bool Apply(const Change& change)
   {
-    // (only tangled meshes can get there: see CreatesExistingEdge)
-    if (this->InvalidTets > 0 && this->CreatesExistingEdge(change))
+    // (only tangled meshes can get there: see CreatesExistingEdge; a lazy
+    // sweep does not know whether its mesh is)
+    if ((this->Lazy || this->InvalidTets > 0) && this->CreatesExistingEdge(change))
     {
       return false;
     }
@@ -443,7 +453,7 @@ private:
     ++this->Stamp;
     for (Index t : change.Cavity)
     {
-      this->InvalidTets -= this->Quality[t] == kInvalidTetQuality;
+      this->InvalidTets -= this->QualityOf(t) == kInvalidTetQuality;
     }
     for (const Tet& t : change.NewTets)
     {
@@ -461,7 +471,7 @@ private:
       this->CleanSince[s] = kNever;
       this->NoGainBits[s] = 0;
       this->Scores.Renew(s);
-      this->Scores.SetObjective(s, this->TetQuality(this->Mesh.Nodes(s)), this->ComputeLockBits(this->Mesh.Nodes(s)));
+      this->Scores.SetObjective(s, this->TetQuality(this->Mesh.Nodes(s)));
       this->InvalidTets += this->Quality[s] == kInvalidTetQuality;
       this->Origin[s] = oldOrigin[ContainingTet(this->Mesh, oldTets, Centroid(this->Mesh, this->Mesh.Nodes(s)))];
       if (this->Options.TetCreated)
@@ -500,14 +510,12 @@ private:
   }
 
   TetMesh& Mesh;
-  const LockedFaceSet& Locked;
   std::vector<std::int64_t>& Region;
   std::vector<Index>& Origin;
   const ReconnectionOptions& Options;
   TetScoreCache Own; ///< when the options bring none for this mesh
   TetScoreCache& Scores;
   std::vector<double>& Quality; ///< per slot: the objective
-  std::vector<std::uint16_t>& LockBits; ///< per slot, see ComputeLockBits
   // What need not be looked at again, by stamps: Stamp counts the changes
   // made, NodeStamp is the Stamp of the last change that had the node. A tet
   // looked at (at Stamp s) with nothing to gain stays so until a change has
@@ -519,7 +527,8 @@ private:
   std::vector<std::uint32_t> NodeStamp;
   std::vector<std::uint32_t> CleanSince; ///< per slot: s, kNever or kForever
   std::vector<std::uint32_t> NoGainSince; ///< per slot: the s of its NoGainBits
-  std::int64_t InvalidTets = 0; ///< tets of quality kInvalidTetQuality (inverted or flat)
+  std::int64_t InvalidTets = 0; ///< tets of quality kInvalidTetQuality (inverted or flat); unknown when Lazy
+  bool Lazy = false; ///< entries computed when first read (see the constructor)
   /// Bit e: removing local edge e was found not to help, and its ring has not changed since.
   std::vector<std::uint8_t> NoGainBits;
   std::vector<Index> Star; ///< scratch space of VertexStar
@@ -527,9 +536,9 @@ private:
 };
 } // namespace
 
-ReconnectionReport Reconnect(TetMesh& mesh, const LockedFaceSet& locked, std::vector<std::int64_t>& region,
-  std::vector<Index>& origin, const ReconnectionOptions& options)
+ReconnectionReport Reconnect(TetMesh& mesh, std::vector<std::int64_t>& region, std::vector<Index>& origin,
+  const ReconnectionOptions& options)
 {
-  return Reconnector(mesh, locked, region, origin, options).Run();
+  return Reconnector(mesh, region, origin, options).Run();
 }
 } // namespace localremesh

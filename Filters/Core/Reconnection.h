@@ -4,7 +4,6 @@
 // where the local minimum quality rises.
 #pragma once
 
-#include "MeshLocks.h"
 #include "ParallelFor.h"
 #include "QualityObjective.h"
 #include "TetMesh.h"
@@ -49,10 +48,14 @@ struct ReconnectionOptions
   /// reaches their nodes; only those it accepts and the tets the sweep makes
   /// are (for lifting the tets of one edit, LocalCopy.h).
   bool LookAtNewTetsOnly = false;
-  /// The tets' objective and locks as far as known from an earlier sweep over
-  /// the same mesh and locks, kept up to date (optional; ignored when it is for
-  /// another mesh, locks or objective).
+  /// The tets' objective as far as known from an earlier sweep over the same
+  /// mesh, kept up to date (optional; ignored when it is for another mesh or
+  /// objective).
   TetScoreCache* Scores = nullptr;
+  /// Fill the report's minimum, mean, inverted and below-threshold counts (a
+  /// pass over every tet). Without them and without ParallelFor, tets are
+  /// rated only where the sweep reads them.
+  bool MeasureMesh = true;
   /// Called with the slot of every tet a change makes (optional).
   std::function<void(Index slot)> TetCreated;
   /// Called once for every change made, after it is made, in the order they
@@ -77,11 +80,14 @@ struct ReconnectionReport
   }
 };
 
+/// The faces ComputeLocks locks never change, nor their edges: the sweep
+/// reads them from the adjacency (a face with no tet behind it) and `region`
+/// (a face between two regions).
 /// Tet slots of `mesh` carry `region` (may be empty: one region) and `origin`
 /// (the input tet slot each tet inherits its data from); both are updated for
 /// new tets: a new tet inherits the origin of the tet of its cavity that
 /// contains its centroid (so, along a chain of changes, an input tet within
 /// about one edge length of it; tested).
-ReconnectionReport Reconnect(TetMesh& mesh, const LockedFaceSet& locked, std::vector<std::int64_t>& region,
-  std::vector<Index>& origin, const ReconnectionOptions& options);
+ReconnectionReport Reconnect(TetMesh& mesh, std::vector<std::int64_t>& region, std::vector<Index>& origin,
+  const ReconnectionOptions& options);
 } // namespace localremesh

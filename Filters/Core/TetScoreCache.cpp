@@ -17,7 +17,6 @@ void TetScoreCache::Resize(Index slots)
   }
   this->Known.resize(slots, 0);
   this->Quality.resize(slots, 0.0);
-  this->LockBits.resize(slots, 0);
   if (this->Tracks)
   {
     this->Nodes.resize(slots, Tet{ kNoIndex, kNoIndex, kNoIndex, kNoIndex });

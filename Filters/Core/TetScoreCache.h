@@ -1,12 +1,10 @@
 // What the sweeps of Local Remesh compute for every tet from its nodes and
-// their positions (its objective, which of its faces and edges are locked, its
-// type), kept from one stage to the next: an entry holds while its slot has the
+// their positions (its objective and its type), kept from one stage to the next: an entry holds while its slot has the
 // same nodes at the same places, so that a sweep after a local edit pays for
 // what the edit changed, not for the mesh size.
 #pragma once
 
 #include "DegenerateClassification.h"
-#include "MeshLocks.h"
 #include "QualityObjective.h"
 #include "TetMesh.h"
 
@@ -18,20 +16,20 @@ namespace localremesh
 class TetScoreCache
 {
 public:
-  /// The values hold for this mesh, its locks, objective and thresholds only.
+  /// The values hold for this mesh, objective and thresholds only.
   /// `tracks` false: for one sweep that edits the mesh itself only (no record
   /// of the nodes and positions the entries are for: Sync forgets nothing),
   /// and no types.
-  TetScoreCache(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective,
-    const ClassificationThresholds& thresholds, bool tracks = true)
-    : Mesh(&mesh), Locked(&locked), Kind(objective), Thresholds(thresholds), Tracks(tracks)
+  TetScoreCache(const TetMesh& mesh, Objective objective, const ClassificationThresholds& thresholds,
+    bool tracks = true)
+    : Mesh(&mesh), Kind(objective), Thresholds(thresholds), Tracks(tracks)
   {
   }
 
   /// Whether a stage working with these may use the entries.
-  bool Serves(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective) const
+  bool Serves(const TetMesh& mesh, Objective objective) const
   {
-    return &mesh == this->Mesh && &locked == this->Locked && objective == this->Kind;
+    return &mesh == this->Mesh && objective == this->Kind;
   }
   /// Whether a stage may read and set types (a tracking cache for this mesh and thresholds).
   bool Serves(const TetMesh& mesh, const ClassificationThresholds& thresholds) const;
@@ -45,10 +43,9 @@ public:
   bool HasObjective(Index t) const { return this->Known[t] & kObjective; }
   bool HasType(Index t) const { return this->Known[t] & kType; }
   /// Entries of distinct slots may be set in parallel.
-  void SetObjective(Index t, double objective, std::uint16_t lockBits)
+  void SetObjective(Index t, double objective)
   {
     this->Quality[t] = objective;
-    this->LockBits[t] = lockBits;
     this->Known[t] |= kObjective;
   }
   /// (Only a tracking cache keeps types.)
@@ -60,20 +57,18 @@ public:
   }
 
   std::vector<double> Quality;         ///< TetObjective of the slot's tet
-  std::vector<std::uint16_t> LockBits; ///< its locked faces and edges (Reconnection.cpp)
   std::vector<std::int8_t> Type;       ///< its DegenerateType
   std::vector<double> EAS;             ///< its equiangle skew (as ClassifyTet gives it)
 
 private:
   enum : std::uint8_t
   {
-    kObjective = 1, ///< Objective and LockBits
+    kObjective = 1,
     kType = 2       ///< Type and EAS
   };
   void Resize(Index slots);
 
   const TetMesh* Mesh;
-  const LockedFaceSet* Locked;
   Objective Kind;
   ClassificationThresholds Thresholds;
   bool Tracks;

@@ -26,8 +26,7 @@ ReconnectRun Reconnected(const ReconnectionOptions& options, std::vector<std::in
   run.Origin.resize(run.After.NumberOfSlots());
   for (Index t = 0; t < run.After.NumberOfSlots(); ++t)
     run.Origin[t] = t;
-  const MeshLocks locks = ComputeLocks(run.After, regions, {});
-  run.Report = Reconnect(run.After, LockedFaceSet(run.After, locks), regions, run.Origin, options);
+  run.Report = Reconnect(run.After, regions, run.Origin, options);
   return run;
 }
 
@@ -119,7 +118,7 @@ TEST(Reconnection, SecondRunOnlyImproves)
   ReconnectRun run = Reconnected(options);
   std::vector<std::int64_t> regions;
   const ReconnectionReport again =
-    Reconnect(run.After, LockedFaceSet(run.After, ComputeLocks(run.After, {}, {})), regions, run.Origin, options);
+    Reconnect(run.After, regions, run.Origin, options);
   EXPECT_GE(again.MinAfter, again.MinBefore);
   EXPECT_DOUBLE_EQ(again.MinBefore, run.Report.MinAfter);
   EXPECT_EQ(run.After.CheckAdjacency(), "");
@@ -213,7 +212,7 @@ TEST(Reconnection, TangledInputIsNeverMadeWorse)
       origin[t] = t;
     std::vector<std::int64_t> regions;
     const ReconnectionReport report =
-      Reconnect(after, LockedFaceSet(after, ComputeLocks(after, {}, {})), regions, origin, ReconnectionOptions());
+      Reconnect(after, regions, origin, ReconnectionOptions());
     const InvariantReport check = CheckInvariants({ &before, {}, {} }, { &after, {}, {} }, {}, false);
     for (const auto& v : check.Violations)
       ADD_FAILURE() << "seed " << seed << ": " << v;
@@ -294,7 +293,7 @@ TEST(Reconnection, LookAtNewTetsOnlyFollowsItsOwnTets)
         madeNow[t] = 0;
       }
     };
-    Reconnect(mesh, LockedFaceSet(mesh, ComputeLocks(mesh, {}, {})), regions, origin, options);
+    Reconnect(mesh, regions, origin, options);
     EXPECT_GT(changes, 1);
     EXPECT_EQ(mesh.CheckAdjacency(), "");
     return away;

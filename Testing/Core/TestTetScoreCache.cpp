@@ -35,13 +35,12 @@ void ExpectSameTets(const TetMesh& a, const TetMesh& b)
 TEST(TetScoreCache, ForgetsTheTetsThatChangedOrMovedAndOnlyThose)
 {
   TetMesh mesh = fixtures::DeformedKuhnCube(3, 0.2, 3);
-  const LockedFaceSet locked(mesh, ComputeLocks(mesh, {}, {}));
-  TetScoreCache cache(mesh, locked, Objective::EAS, {});
+  TetScoreCache cache(mesh, Objective::EAS, {});
   cache.Sync();
   for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
   {
     EXPECT_FALSE(cache.HasObjective(t));
-    cache.SetObjective(t, 0.5, 0);
+    cache.SetObjective(t, 0.5);
     cache.SetType(t, Fine, 0.5);
   }
   cache.Sync(); // nothing changed
@@ -64,7 +63,7 @@ TEST(TetScoreCache, ForgetsTheTetsThatChangedOrMovedAndOnlyThose)
 
   // a slot that holds other nodes: forgotten, even when it is alive again
   for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
-    cache.SetObjective(t, 0.5, 0);
+    cache.SetObjective(t, 0.5);
   const Index t0 = star.front();
   const Tet old = mesh.Nodes(t0);
   const std::vector<Index> made = mesh.ReplaceTets({ t0 }, { old }); // the same tet in a slot again
@@ -82,14 +81,12 @@ TEST(TetScoreCache, SweepsSharingItGiveWhatFreshSweepsGive)
   TetMesh shared = fixtures::DeformedKuhnCube(6, 0.35, 5);
   TetMesh fresh = shared;
   std::vector<Index> originShared(shared.NumberOfSlots()), originFresh(fresh.NumberOfSlots());
-  const LockedFaceSet lockedShared(shared, ComputeLocks(shared, {}, {}));
-  const LockedFaceSet lockedFresh(fresh, ComputeLocks(fresh, {}, {}));
-  TetScoreCache cache(shared, lockedShared, options.Quality, {});
+  TetScoreCache cache(shared, options.Quality, {});
   ReconnectionOptions withCache = options;
   withCache.Scores = &cache;
   options.ThresholdSweep = withCache.ThresholdSweep = { 0.1, 0.2 };
-  Reconnect(shared, lockedShared, regions, originShared, withCache);
-  Reconnect(fresh, lockedFresh, regions, originFresh, options);
+  Reconnect(shared, regions, originShared, withCache);
+  Reconnect(fresh, regions, originFresh, options);
   ExpectSameTets(shared, fresh);
 
   const Index v = InteriorNode(shared);
@@ -101,8 +98,8 @@ TEST(TetScoreCache, SweepsSharingItGiveWhatFreshSweepsGive)
   shared.SetPoint(v, p);
   fresh.SetPoint(v, p);
   options.ThresholdSweep = withCache.ThresholdSweep = { 0.1, 0.2, 0.3, 0.4 };
-  const ReconnectionReport a = Reconnect(shared, lockedShared, regions, originShared, withCache);
-  const ReconnectionReport b = Reconnect(fresh, lockedFresh, regions, originFresh, options);
+  const ReconnectionReport a = Reconnect(shared, regions, originShared, withCache);
+  const ReconnectionReport b = Reconnect(fresh, regions, originFresh, options);
   ExpectSameTets(shared, fresh);
   EXPECT_EQ(a.MinBefore, b.MinBefore);
   EXPECT_EQ(a.MinAfter, b.MinAfter);
