@@ -27,7 +27,8 @@ add_library(LocalRemeshCore STATIC
   Size/TargetSize.cpp
   TetMesh.cpp
   TetQuality.cpp
-  TetScoreCache.cpp)
+  TetScoreCache.cpp
+  ThreadScratch.cpp)
 # Hidden symbols: inside LocalRemesh.so the core's calls are direct, not
 # through the PLT (measured: reconnection 25% slower with default visibility).
 set_target_properties(LocalRemeshCore PROPERTIES

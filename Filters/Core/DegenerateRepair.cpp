@@ -3,6 +3,7 @@
 #include "NodePlacement.h"
 #include "Predicates.h"
 #include "TetTopology.h"
+#include "ThreadScratch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -31,8 +32,10 @@ bool AddRing(const TetMesh& mesh, Index a, Index b, Index seed, std::vector<Inde
 
 void AddStar(const TetMesh& mesh, Index v, std::vector<Index>& cavity)
 {
-  thread_local std::vector<Index> star;
-  thread_local std::vector<char> mark;
+  static const ScratchSlot<std::vector<Index>> starSlot;
+  auto& star = starSlot.Get();
+  static const ScratchSlot<std::vector<char>> markSlot;
+  auto& mark = markSlot.Get();
   mark.resize(mesh.NumberOfSlots(), 0);
   mesh.VertexStar(v, star, mark);
   cavity.insert(cavity.end(), star.begin(), star.end());
@@ -185,7 +188,8 @@ template <class F>
 void ForEachFreeNode(const TetMesh& mesh, Index t, const LockedFaceSet& locked, F f)
 {
   std::vector<Index> star, neighbours;
-  thread_local std::vector<char> mark; // all 0 between uses
+  static const ScratchSlot<std::vector<char>> markSlot;
+  auto& mark = markSlot.Get(); // all 0 between uses
   mark.resize(mesh.NumberOfSlots(), 0);
   for (Index v : mesh.Nodes(t))
   {
@@ -359,7 +363,8 @@ RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const 
     // A kept node gains edges; one it already has outside the cavity would
     // make that edge non-manifold (the link condition of edge collapse).
     std::vector<Index> star, cavityNodes;
-    thread_local std::vector<char> mark; // all 0 between uses
+    static const ScratchSlot<std::vector<char>> markSlot;
+    auto& mark = markSlot.Get(); // all 0 between uses
     mark.resize(mesh.NumberOfSlots(), 0);
     mesh.VertexStar(plan.Centre, star, mark);
     for (Index t : plan.Cavity)

@@ -1,5 +1,7 @@
 #include "EdgeRemoval.h"
 
+#include "ThreadScratch.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -24,8 +26,10 @@ EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3
   // best[i][k]: the best worst-quality of triangulating the sub-polygon
   // link[i..k] closed by the segment (i, k); split[i][k] the apex j chosen.
   const double none = std::numeric_limits<double>::infinity();
-  thread_local std::vector<double> best; // scratch, reused: this runs millions of times
-  thread_local std::vector<int> split;
+  static const ScratchSlot<std::vector<double>> bestSlot;
+  auto& best = bestSlot.Get(); // scratch, reused: this runs millions of times
+  static const ScratchSlot<std::vector<int>> splitSlot;
+  auto& split = splitSlot.Get();
   best.assign(m * m, none);
   split.assign(m * m, -1);
   for (int gap = 2; gap < m; ++gap)
@@ -60,7 +64,8 @@ EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3
     }
   }
   result.Quality = best[m - 1];
-  thread_local std::vector<std::array<int, 2>> stack;
+  static const ScratchSlot<std::vector<std::array<int, 2>>> stackSlot;
+  auto& stack = stackSlot.Get();
   stack.assign(1, { 0, m - 1 });
   while (!stack.empty())
   {

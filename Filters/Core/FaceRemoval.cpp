@@ -1,6 +1,7 @@
 #include "FaceRemoval.h"
 
 #include "TetTopology.h"
+#include "ThreadScratch.h"
 
 #include <algorithm>
 
@@ -36,6 +37,15 @@ struct Node
   double Value = 0.0;           ///< best worst quality of the subtree's new tets
   bool Take[3] = { false, false, false };
 };
+
+struct Scratch
+{
+  std::vector<Node> Nodes;
+  std::vector<std::array<Index, 3>> Seen;
+  std::vector<int> Chosen;
+  std::vector<std::pair<Index, Index>> Directed;
+  std::vector<Index> Vertices;
+};
 }
 
 FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective objective,
@@ -56,11 +66,13 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
   first.TW = tw;
   const Index w = ApexOpposite(mesh, tw, first.V);
   // Scratch space kept per thread: this runs for every face of every bad tet.
-  thread_local std::vector<Node> nodes;
-  thread_local std::vector<std::array<Index, 3>> seen;
-  thread_local std::vector<int> chosen;
-  thread_local std::vector<std::pair<Index, Index>> directed;
-  thread_local std::vector<Index> vertices;
+  static const ScratchSlot<Scratch> slot;
+  Scratch& scratch = slot.Get();
+  std::vector<Node>& nodes = scratch.Nodes;
+  std::vector<std::array<Index, 3>>& seen = scratch.Seen;
+  std::vector<int>& chosen = scratch.Chosen;
+  std::vector<std::pair<Index, Index>>& directed = scratch.Directed;
+  std::vector<Index>& vertices = scratch.Vertices;
   nodes.assign(1, first);
   seen.clear();
   // few faces: a linear search beats a set
@@ -68,7 +80,7 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
     std::sort(v.begin(), v.end());
     return v;
   };
-  auto firstVisit = [](const std::array<Index, 3>& k) {
+  auto firstVisit = [&seen](const std::array<Index, 3>& k) {
     if (std::find(seen.begin(), seen.end(), k) != seen.end())
     {
       return false;

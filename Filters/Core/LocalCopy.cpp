@@ -1,5 +1,7 @@
 #include "LocalCopy.h"
 
+#include "ThreadScratch.h"
+
 #include <algorithm>
 
 namespace localremesh
@@ -23,7 +25,8 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
   // the cavity, or of a tet to lift (which holds every edge ring and face pair
   // of those tets).
   std::vector<Index> around = plan.Cavity, star;
-  thread_local std::vector<char> mark; // all 0 between uses
+  static const ScratchSlot<std::vector<char>> markSlot;
+  auto& mark = markSlot.Get(); // all 0 between uses
   mark.resize(mesh.NumberOfSlots(), 0);
   const auto addStar = [&](Index v) {
     mesh.VertexStar(v, star, mark);

@@ -3,6 +3,8 @@
 // through RunParallel.
 #pragma once
 
+#include "ThreadScratch.h"
+
 #include <cstdint>
 #include <functional>
 
@@ -11,13 +13,18 @@ namespace localremesh
 using ParallelForFunction =
   std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>;
 
-/// body over [0, n): through parallelFor when set, else in one call (none when n is 0).
+/// body over [0, n): through parallelFor when set and n is at least
+/// `parallelMinimum` (each chunk with scratch space lent: ThreadScratch.h),
+/// else in one call (none when n is 0).
 inline void RunParallel(const ParallelForFunction& parallelFor, std::int64_t n,
-  const std::function<void(std::int64_t, std::int64_t)>& body)
+  const std::function<void(std::int64_t, std::int64_t)>& body, std::int64_t parallelMinimum = 1)
 {
-  if (parallelFor)
+  if (parallelFor && n >= parallelMinimum)
   {
-    parallelFor(n, body);
+    parallelFor(n, [&body](std::int64_t begin, std::int64_t end) {
+      const ScratchLease lease;
+      body(begin, end);
+    });
   }
   else if (n > 0)
   {

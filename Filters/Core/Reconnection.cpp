@@ -1,10 +1,11 @@
 #include "Reconnection.h"
 
-#include "EdgeRemoval.h"
 #include "CavityStar.h"
+#include "EdgeRemoval.h"
 #include "FaceRemoval.h"
 #include "TetGeometry.h"
 #include "TetScoreCache.h"
+#include "ThreadScratch.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -15,7 +16,7 @@ namespace
 {
 constexpr std::size_t kBatch = 1024; ///< tets looked at together (in parallel)
 /// Fewer tets than this to look at are not worth waking threads for.
-constexpr std::size_t kParallelMinimum = 32;
+constexpr std::int64_t kParallelMinimum = 32;
 
 // One candidate change: remove Cavity, add NewTets; Quality its new minimum.
 struct Change
@@ -138,14 +139,7 @@ public:
               found[k] = this->BestChange(todo[k]);
             }
           };
-          if (this->Options.ParallelFor && todo.size() >= kParallelMinimum)
-          {
-            this->Options.ParallelFor(static_cast<std::int64_t>(todo.size()), evaluate);
-          }
-          else
-          {
-            evaluate(0, static_cast<std::int64_t>(todo.size()));
-          }
+          RunParallel(this->Options.ParallelFor, static_cast<std::int64_t>(todo.size()), evaluate, kParallelMinimum);
           for (std::size_t k = 0; k < todo.size(); ++k)
           {
             for (const auto& [slot, e] : found[k].NoGain)
@@ -279,8 +273,10 @@ private:
   {
     Change best;
     const Tet nodes = this->Mesh.Nodes(t);
-    thread_local TetMesh::EdgeRing ring; // scratch, per thread
-    thread_local std::vector<Vec3> link;
+    static const ScratchSlot<TetMesh::EdgeRing> ringSlot;
+    auto& ring = ringSlot.Get(); // scratch, per thread
+    static const ScratchSlot<std::vector<Vec3>> linkSlot;
+    auto& link = linkSlot.Get();
     for (int e = 0; e < 6; ++e)
     {
       const Index a = nodes[kTetEdges[e][0]], b = nodes[kTetEdges[e][1]];

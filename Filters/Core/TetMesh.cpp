@@ -1,5 +1,7 @@
 #include "TetMesh.h"
+
 #include "TetTopology.h"
+#include "ThreadScratch.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -34,7 +36,8 @@ TetMesh::TetMesh(std::vector<Vec3> points, std::vector<Tet> tets)
 
 TetMesh TetMesh::SubMesh(const std::vector<Index>& slots, std::vector<Index>& nodes) const
 {
-  thread_local std::vector<Index> local; // all kNoIndex between uses
+  static const ScratchSlot<std::vector<Index>> localSlot;
+  auto& local = localSlot.Get(); // all kNoIndex between uses
   local.resize(this->Points.size(), kNoIndex);
   nodes.clear();
   TetMesh part;
@@ -428,8 +431,17 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
   auto inCavity = [&cavity](Index t) {
     return std::find(cavity.begin(), cavity.end(), t) != cavity.end();
   };
+  struct Scratch
+  {
+    std::vector<std::pair<Key, Index>> Outer, Faces;
+    std::vector<Key> Interior;
+    std::vector<Index> Star;
+    std::vector<char> Mark; ///< all 0 between uses
+  };
+  static const ScratchSlot<Scratch> slot;
+  Scratch& scratch = slot.Get();
   // The cavity's outer faces and the tet behind each (kNoIndex: mesh boundary).
-  thread_local std::vector<std::pair<Key, Index>> outer;
+  std::vector<std::pair<Key, Index>>& outer = scratch.Outer;
   outer.clear();
   for (Index t : cavity)
   {
@@ -443,13 +455,13 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
     }
   }
   std::sort(outer.begin(), outer.end());
-  auto outerFace = [](const Key& key) {
+  auto outerFace = [&outer](const Key& key) {
     const auto o = std::lower_bound(outer.begin(), outer.end(), std::pair<Key, Index>(key, kNoIndex - 1));
     return o != outer.end() && o->first == key ? o : outer.end();
   };
   // Check before changing anything: every face of a new tet is an outer face
   // (once) or shared by exactly two new tets, and every outer face is covered.
-  thread_local std::vector<std::pair<Key, Index>> faces; // (face, 4 t + f) of the new tets, t counted in `added`
+  std::vector<std::pair<Key, Index>>& faces = scratch.Faces; // (face, 4 t + f) of the new tets, t counted in `added`
   faces.clear();
   for (std::size_t t = 0; t < added.size(); ++t)
   {
@@ -460,7 +472,7 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
   }
   std::sort(faces.begin(), faces.end());
   std::size_t covered = 0;
-  thread_local std::vector<Key> interior;
+  std::vector<Key>& interior = scratch.Interior;
   interior.clear();
   for (std::size_t i = 0; i < faces.size();)
   {
@@ -488,8 +500,8 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
   // A face shared by two new tets that the mesh has already outside the
   // cavity (only in tangled meshes) would be shared by three tets. (Walked
   // around its largest node: a node a split makes has no tets yet.)
-  thread_local std::vector<Index> star;
-  thread_local std::vector<char> mark;
+  std::vector<Index>& star = scratch.Star;
+  std::vector<char>& mark = scratch.Mark;
   mark.resize(this->Tets.size(), 0);
   for (const Key& key : interior)
   {

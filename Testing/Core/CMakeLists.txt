@@ -12,6 +12,7 @@ add_executable(LocalRemeshCoreTests
   TestPseudoElastic.cpp
   TestShapeMeasures.cpp
   TestTetMesh.cpp
-  TestTetScoreCache.cpp)
+  TestTetScoreCache.cpp
+  TestThreadScratch.cpp)
 target_link_libraries(LocalRemeshCoreTests PRIVATE LocalRemeshCore GTest::gtest GTest::gtest_main)
 gtest_discover_tests(LocalRemeshCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

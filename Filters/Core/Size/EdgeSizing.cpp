@@ -176,15 +176,7 @@ private:
         found[k] = todo[k].IsLong ? this->Split(*todo[k].Edge, todo[k].Seed) : this->Collapse(*todo[k].Edge);
       }
     };
-    const ParallelForFunction& parallelFor = this->Options.Reconnection.ParallelFor;
-    if (parallelFor && todo.size() > 1)
-    {
-      parallelFor(static_cast<std::int64_t>(todo.size()), evaluate);
-    }
-    else
-    {
-      evaluate(0, static_cast<std::int64_t>(todo.size()));
-    }
+    RunParallel(this->Options.Reconnection.ParallelFor, static_cast<std::int64_t>(todo.size()), evaluate, 2);
     // a failure is remembered as of the mesh it was found on
     const std::uint32_t seen = this->Memory ? this->Memory->Stamp : 0;
     std::int64_t made = 0;
