@@ -242,8 +242,8 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
   vtkNew<vtkIdList> fromIds, toIds;
   fromIds->Allocate(cells);
   toIds->Allocate(cells);
+  std::vector<vtkIdType> mapped;
   auto insert = [&](int type, vtkIdType npts, const vtkIdType* pts, vtkIdType from, localremesh::Index slot) {
-    thread_local std::vector<vtkIdType> mapped;
     if (pointMap)
     {
       mapped.assign(pts, pts + npts);
