@@ -53,11 +53,17 @@ def producer(grid):
     return source
 
 
-def run_filter(proxy):
-    """Updates proxy; returns (a copy of its output, wall seconds of the update)."""
-    start = time.perf_counter()
-    proxy.UpdatePipeline()
-    seconds = time.perf_counter() - start
+def run_filter(proxy, repeat=1):
+    """Updates proxy; returns (a copy of its output, wall seconds of the update:
+    the least of `repeat` updates of the same input, which give the same output)."""
+    seconds = []
+    for _ in range(repeat):
+        proxy.GetClientSideObject().Modified()  # (runs again: the filter, and the proxy's update check)
+        proxy.SMProxy.MarkModified(proxy.SMProxy)
+        start = time.perf_counter()
+        proxy.UpdatePipeline()
+        seconds.append(time.perf_counter() - start)
+    seconds = min(seconds)
     copy = vtkUnstructuredGrid()
     copy.DeepCopy(proxy.GetClientSideObject().GetOutputDataObject(0))
     return copy, seconds
@@ -103,8 +109,8 @@ class SphereDuctLoop:
     """The loop's state: the current (remeshed) mesh, the original one, and for
     every current node its id in the original mesh (-1: created by remeshing)."""
 
-    def __init__(self, size, steps, travel, cache_dir, deform_properties=None, remesh_properties=None):
-        self.size, self.steps = size, steps
+    def __init__(self, size, steps, travel, cache_dir, deform_properties=None, remesh_properties=None, repeat=1):
+        self.size, self.steps, self.repeat = size, steps, repeat
         self.shift = np.array([travel * DIAMETER / steps, 0.0, 0.0])
         self.centre = meshes.SPHERE_CENTRE.astype(np.float64).copy()
         self.deform_properties = dict(RigidLayers=2) if deform_properties is None else deform_properties
@@ -129,7 +135,7 @@ class SphereDuctLoop:
         source = producer(grid)
         moved = simple.PseudoElasticDeform(Input=source, DisplacementArray=["POINTS", "Displacement"],
                                            **self.deform_properties)
-        out, seconds = run_filter(moved)
+        out, seconds = run_filter(moved, self.repeat)
         delete(moved, source)
         return out, seconds
 
@@ -140,7 +146,7 @@ class SphereDuctLoop:
         if grid.GetPointData().GetArray("TargetSize") is not None:  # carried from the last step
             single = repaired.GetProperty("SizeArray").GetNumberOfElements() == 1
             repaired.SizeArray = "TargetSize" if single else ["POINTS", "TargetSize"]
-        out, seconds = run_filter(repaired)
+        out, seconds = run_filter(repaired, self.repeat)
         delete(repaired, source)
         return out, seconds
 
@@ -179,11 +185,11 @@ class SphereDuctLoop:
         return self.deform(start)
 
 
-def gmsh_remesh(size, centre_x, folder):
+def gmsh_remesh(size, centre_x, folder, repeat=1):
     """The global alternative: gmsh meshes the whole domain with the sphere at
-    centre_x. Returns (grid, gmsh wall seconds)."""
+    centre_x. Returns (grid, gmsh wall seconds: the least of `repeat` runs)."""
     msh = os.path.join(folder, "gmsh_%r.msh" % float(centre_x))
-    seconds = meshes.gmsh_sphere_duct(size, centre_x, msh)
+    seconds = min(meshes.gmsh_sphere_duct(size, centre_x, msh) for _ in range(repeat))
     points, tets = meshes.read_msh2_tets(msh)
     os.unlink(msh)
     return meshes.to_unstructured_grid(points, tets), seconds
@@ -454,7 +460,8 @@ def run(args):
     if args.max_iterations:
         remesh_properties["MaxIterations"] = args.max_iterations
     loop = SphereDuctLoop(args.size, args.steps, args.travel, cache,
-                          dict(RigidLayers=args.rigid_layers, StiffeningExponent=args.stiffening), remesh_properties)
+                          dict(RigidLayers=args.rigid_layers, StiffeningExponent=args.stiffening), remesh_properties,
+                          args.repeat)
     for branch in ("remesh", "noremesh"):
         os.makedirs(os.path.join(args.output, branch), exist_ok=True)
     measured, figures = quality(loop.original)
@@ -468,7 +475,7 @@ def run(args):
             save_vtu(measured, os.path.join(args.output, name))
             pvd[branch].append((0, name))
     if not args.no_gmsh:
-        g, seconds = gmsh_remesh(args.size, loop.centre[0], cache)
+        g, seconds = gmsh_remesh(args.size, loop.centre[0], cache, args.repeat)
         records[0]["gmsh"] = dict(quality(g)[1], gmsh_seconds=seconds)
     print("step 0: %d nodes, %d tets, min dihedral %.2f" % (figures["nodes"], figures["tets"],
                                                            figures["min_dihedral"]), flush=True)
@@ -484,7 +491,7 @@ def run(args):
         still_q, nf = quality(still)
         rec["noremesh"] = dict(nf, deform_seconds=seconds)
         if not args.no_gmsh:
-            g, seconds = gmsh_remesh(args.size, loop.centre[0], cache)
+            g, seconds = gmsh_remesh(args.size, loop.centre[0], cache, args.repeat)
             rec["gmsh"] = dict(quality(g)[1], gmsh_seconds=seconds)
         if args.write_series:
             for branch, grid in (("remesh", remeshed_q), ("noremesh", still_q)):
@@ -540,6 +547,8 @@ def parser():
     p.add_argument("--max-iterations", type=int, default=0,
                    help="Local Remesh's MaxIterations (0: the filter's default)")
     p.add_argument("--check", action="store_true", help="Check Mesh Invariants on every Local Remesh step")
+    p.add_argument("--repeat", type=int, default=1,
+                   help="time each step's Deform, Local Remesh and gmsh remesh as the least of this many runs")
     p.add_argument("--no-gmsh", action="store_true", help="skip the global gmsh remesh beside each step")
     p.add_argument("--no-pictures", action="store_true", help="no screenshots (no X server needed)")
     p.add_argument("--no-series", dest="write_series", action="store_false", help="do not write the .pvd series")

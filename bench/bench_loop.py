@@ -27,9 +27,10 @@ def table(records, args, backend):
     first = records[0]["remesh"]
     lines = ["# Moving mesh: sphere in a duct, Deform + Local Remesh vs global gmsh remesh", "",
              "Command: `pvpython bench/bench_loop.py --plugin ... --size %g --steps %d --travel %g --split-above %g "
-             "--collapse-below %g --max-iterations %d` (%s UTC, vtkSMPTools backend %s, %d cores; Local Remesh's size "
-             "band %g / %g)" % (
+             "--collapse-below %g --max-iterations %d --repeat %d` (%s UTC, vtkSMPTools backend %s, %d cores; Local "
+             "Remesh's size band %g / %g)" % (
                  args.size, args.steps, args.travel, args.split_above, args.collapse_below, args.max_iterations,
+                 args.repeat,
                  datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), backend, os.cpu_count(),
                  records[-1]["remesh"]["band"][0], records[-1]["remesh"]["band"][1]),
              "", "Start: %d nodes, %d tets, min dihedral %.2f, min EAS %.3f. Sphere step %.4g (%.2f diameters, "
@@ -79,9 +80,11 @@ def table(records, args, backend):
                            records[-1]["remesh"]["nodes"], "all kept" if kept else "BROKEN"),
               "", "Ours: wall time of each filter's update in this pvpython process (conversion to and from VTK "
               "included); gmsh: wall time of `gmsh -3 -nt 1` writing the .msh (Debian gmsh 4.8), its start-up "
-              "included; quality of both by Compute EE/NE Quality (degenerate: EAS < 0.2, typed I-IV); Check Mesh "
-              "Invariants (deformed mesh -> Local Remesh's output, moved nodes allowed) outside the timings. "
-              "No remeshing: Pseudo-Elastic Deform of the original mesh by the total shift."]
+              "included; each the least of %d runs of the step (same input, same output), so that a moment's load "
+              "on the machine does not decide a step. Quality of both by Compute EE/NE Quality (degenerate: "
+              "EAS < 0.2, typed I-IV); Check Mesh Invariants (deformed mesh -> Local Remesh's output, moved nodes "
+              "allowed) outside the timings. No remeshing: Pseudo-Elastic Deform of the original mesh by the total "
+              "shift." % args.repeat]
     return lines, valid and counts and kept
 
 
@@ -97,6 +100,8 @@ def main():
     parser.add_argument("--collapse-below", type=float, default=0.0,
                         help="Local Remesh's CollapseBelow (0: its default)")
     parser.add_argument("--max-iterations", type=int, default=0, help="Local Remesh's MaxIterations (0: its default)")
+    parser.add_argument("--repeat", type=int, default=3,
+                        help="seconds of each step, for ours and gmsh alike: the least of this many runs")
     args = parser.parse_args()
     from vtkmodules.vtkCommonCore import vtkSMPTools
     vtkSMPTools.SetBackend(args.backend)
@@ -105,7 +110,7 @@ def main():
         ["--plugin", args.plugin, "--output", folder, "--size", repr(args.size), "--steps", str(args.steps),
          "--travel", repr(args.travel), "--split-above", repr(args.split_above),
          "--collapse-below", repr(args.collapse_below), "--max-iterations", str(args.max_iterations),
-         "--no-pictures", "--no-series", "--check"])
+         "--no-pictures", "--no-series", "--check", "--repeat", str(args.repeat)])
     start = time.perf_counter()
     records = sphere_duct.run(loop_args)
     lines, ok = table(records, args, vtkSMPTools.GetBackend())
