@@ -209,13 +209,17 @@ private:
 
   void MarkNoGain(Index t, int e)
   {
-    std::uint8_t still = 0; // the marks of this slot that still hold, now at Stamp
-    for (int k = 0; k < 6; ++k)
+    if (this->NoGainSince[t] != this->Stamp)
     {
-      still |= this->IsNoGain(t, k) ? 1 << k : 0;
+      std::uint8_t still = 0; // the marks of this slot that still hold, now at Stamp
+      for (int k = 0; k < 6; ++k)
+      {
+        still |= this->IsNoGain(t, k) ? 1 << k : 0;
+      }
+      this->NoGainBits[t] = still;
+      this->NoGainSince[t] = this->Stamp;
     }
-    this->NoGainBits[t] = std::uint8_t(still | 1 << e);
-    this->NoGainSince[t] = this->Stamp;
+    this->NoGainBits[t] |= std::uint8_t(1 << e);
   }
 
   // Slot t's objective, computed when not known yet (only sequentially: in
@@ -429,7 +433,7 @@ private:
     std::vector<Index> slots;
     try
     {
-      slots = this->Mesh.ReplaceTets(change.Cavity, change.NewTets);
+      slots = this->Mesh.ReplaceTets(change.Cavity, change.NewTets, !this->Lazy && this->InvalidTets == 0);
     }
     catch (const std::logic_error&)
     {

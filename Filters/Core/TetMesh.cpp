@@ -423,7 +423,8 @@ void TetMesh::RemoveTet(Index t)
   this->FreeSlots.push_back(t);
 }
 
-std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added)
+std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added,
+  bool untangled)
 {
   using Key = std::array<Index, 3>;
   // Sorted vectors, not hash maps: a cavity has a few dozen faces, and this
@@ -503,8 +504,9 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
   std::vector<Index>& star = scratch.Star;
   std::vector<char>& mark = scratch.Mark;
   mark.resize(this->Tets.size(), 0);
-  for (const Key& key : interior)
+  for (std::size_t i = 0; i < interior.size() && !untangled; ++i)
   {
+    const Key& key = interior[i];
     this->VertexStar(key[2], star, mark);
     for (Index t : star)
     {
@@ -519,8 +521,9 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
   // Faces can match while whole tets repeat (only in tangled meshes): no new
   // tet may have the nodes of another new tet or of a tet next to the cavity.
   std::vector<Tet> sorted;
-  for (const Tet& nodes : added)
+  for (std::size_t i = 0; i < added.size() && !untangled; ++i)
   {
+    const Tet& nodes = added[i];
     Tet k = nodes;
     std::sort(k.begin(), k.end());
     sorted.push_back(k);

@@ -83,7 +83,11 @@ public:
   /// neighbours. Returns the slots of the new tets. Throws std::logic_error,
   /// leaving the mesh as it was, when the new tets do not fill the cavity
   /// conformingly (topology only: orientation is the caller's to check).
-  std::vector<Index> ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added);
+  /// `untangled`: the caller knows that no tet of the mesh is inverted or flat
+  /// and the new tets are positive; the checks only a tangled mesh can fail
+  /// (a new face or tet that exists outside the cavity) are skipped.
+  std::vector<Index> ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added,
+    bool untangled = false);
   Index AddPoint(const Vec3& p);
   /// Moves node v (the tets around it change shape: callers check them first).
   void SetPoint(Index v, const Vec3& p) { this->Points[v] = p; }
