@@ -20,22 +20,30 @@ struct StarFunction
   std::vector<std::array<Vec3, 4>> Corners; ///< the centre's corner is overwritten
   std::vector<int> Centre;                  ///< which corner of each tet
 
-  double operator()(const Vec3& x)
+  /// The smallest objective of the tets with the centre at x, exact when it
+  /// is above `floor`; otherwise some value at or below floor (where the
+  /// search only asks whether x beats floor). The tet that was the smallest
+  /// last time goes first: most points that lose, lose by it.
+  double operator()(const Vec3& x, double floor = kInvalidTetQuality)
   {
     double minimum = 2.0;
-    for (std::size_t i = 0; i < this->Corners.size(); ++i)
+    const std::size_t n = this->Corners.size(), first = this->Smallest;
+    for (std::size_t k = 0; k < n && minimum > floor; ++k)
     {
+      const std::size_t i = (first + k) % n;
       std::array<Vec3, 4>& p = this->Corners[i];
       p[this->Centre[i]] = x;
-      minimum = std::min(minimum, TetObjective(this->Objective, p[0], p[1], p[2], p[3]));
-      if (minimum == kInvalidTetQuality)
+      const double q = TetObjective(this->Objective, p[0], p[1], p[2], p[3]);
+      if (q < minimum)
       {
-        break;
+        minimum = q;
+        this->Smallest = i;
       }
     }
     return minimum;
   }
   localremesh::Objective Objective = localremesh::Objective::EAS;
+  std::size_t Smallest = 0;
 };
 } // namespace
 
@@ -102,12 +110,15 @@ double BestPosition(const TetMesh& mesh, const std::vector<Tet>& tets, Index cen
       {
         mean = mean + (1.0 / 3.0) * x[order[k]];
       }
+      // (f exact only where it decides: a reflection below the worst point,
+      // an expansion below the reflection, a contraction below both are
+      // refused whatever their value)
       const Vec3 r = mean + (mean - x[lo]);
-      const double vr = f(r);
+      const double vr = f(r, v[lo]);
       if (vr > v[hi])
       {
         const Vec3 e = mean + 2.0 * (mean - x[lo]);
-        const double ve = f(e);
+        const double ve = f(e, vr);
         x[lo] = ve > vr ? e : r;
         v[lo] = std::max(ve, vr);
       }
@@ -119,7 +130,7 @@ double BestPosition(const TetMesh& mesh, const std::vector<Tet>& tets, Index cen
       else
       {
         const Vec3 c = vr > v[lo] ? mean + 0.5 * (r - mean) : mean + 0.5 * (x[lo] - mean);
-        const double vc = f(c);
+        const double vc = f(c, std::max(vr, v[lo]));
         if (vc > std::max(vr, v[lo]))
         {
           x[lo] = c;
