@@ -1,0 +1,133 @@
+"""Benchmark: a raw tetrahedralisation of a CAD surface. The surface of
+Examples/Data/cad_part.geo (gmsh, coarse, sized by curvature: long thin
+triangles) is tetrahedralised as it is (`tetgen -pY`: no node added, so every
+node is on the boundary and locked, and most bad tets can only be reconnected),
+then Reconnect + Remove Degenerate Tets repair it; beside them TetGen meshes the
+same surface anew with quality bounds (`tetgen -pq1.2`, the alternative a user
+has). In one run: seconds, and the tets left degenerate (typed I-IV, with an
+interior node, inverted) by Compute EE/NE Quality.
+
+    pvpython bench/bench_slivers.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output build/bench
+"""
+import argparse
+import datetime
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
+sys.path.insert(0, HERE)
+import benchlib  # noqa: E402
+import meshes  # noqa: E402
+from paraview import servermanager, simple  # noqa: E402
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+from vtkmodules.vtkCommonCore import vtkSMPTools  # noqa: E402
+
+GEO = os.path.join(HERE, "..", "Examples", "Data", "cad_part.geo")
+
+
+def surface_stl(folder):
+    stl = os.path.join(folder, "cad_part.stl")
+    subprocess.run(["gmsh", "-2", GEO, "-format", "stl", "-o", stl], check=True, capture_output=True)
+    return stl
+
+
+def tetgen(switches, stl, folder):
+    """(points, tets, seconds) of `tetgen -<switches>Q` on the surface, in its own folder."""
+    work = os.path.join(folder, "tetgen_" + switches.replace(".", "_"))
+    os.makedirs(work, exist_ok=True)
+    copy = os.path.join(work, "part.stl")
+    with open(stl, "rb") as src, open(copy, "wb") as dst:
+        dst.write(src.read())
+    seconds, _, _ = benchlib.run_measured(["tetgen", "-" + switches + "Q", copy])
+    points, tets = meshes.read_tetgen(os.path.join(work, "part.1"))
+    return points, tets, seconds
+
+
+def measured(grid):
+    """Counts of a grid by Compute EE/NE Quality: tets, typed I-IV, those with a
+    free (interior) node, inverted or flat, min dihedral."""
+    src = simple.TrivialProducer()
+    src.GetClientSideObject().SetOutput(grid)
+    q = simple.ComputeEENEQuality(Input=src)
+    data = servermanager.Fetch(q)
+    types = vtk_to_numpy(data.GetCellData().GetArray("DegenerateType"))
+    tets = vtk_to_numpy(data.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    boundary = meshes.boundary_node_mask(tets, data.GetNumberOfPoints())
+    interior = ~np.all(boundary[tets], axis=1)
+    typed = (types >= 1) & (types <= 4)
+    result = dict(tets=int(len(tets)), typed=int(np.count_nonzero(typed)),
+                  typed_interior=int(np.count_nonzero(typed & interior)),
+                  inverted=int(np.count_nonzero(types == 5)), interior_nodes=int(np.count_nonzero(~boundary)),
+                  min_dihedral=float(vtk_to_numpy(data.GetCellData().GetArray("MinDihedralAngle")).min()))
+    simple.Delete(q)
+    simple.Delete(src)
+    return result
+
+
+def repaired(grid):
+    """(output, seconds of Reconnect, seconds of Remove Degenerate Tets)."""
+    src = simple.TrivialProducer()
+    src.GetClientSideObject().SetOutput(grid)
+    src.UpdatePipeline()
+    r = simple.ReconnectDPFlips(Input=src)
+    start = time.perf_counter()
+    r.UpdatePipeline()
+    t_r = time.perf_counter() - start
+    m = simple.RemoveDegenerateTets(Input=r)
+    start = time.perf_counter()
+    m.UpdatePipeline()
+    t_m = time.perf_counter() - start
+    out = servermanager.Fetch(m)
+    simple.Delete(m)
+    simple.Delete(r)
+    simple.Delete(src)
+    return out, t_r, t_m
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--plugin", required=True)
+    parser.add_argument("--output", default="bench-output")
+    parser.add_argument("--backend", default="STDThread")
+    args = parser.parse_args()
+    folder = os.path.join(args.output, "slivers")
+    os.makedirs(folder, exist_ok=True)
+    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
+    vtkSMPTools.SetBackend(args.backend)
+    stl = surface_stl(folder)
+    points, tets, t_raw = tetgen("pY", stl, folder)
+    raw = meshes.to_unstructured_grid(points, tets)
+    before = measured(raw)
+    out, t_r, t_m = repaired(raw)
+    ours = measured(out)
+    q_points, q_tets, t_q = tetgen("pq1.2", stl, folder)
+    peer = measured(meshes.to_unstructured_grid(q_points, q_tets))
+    rows = [("raw tetrahedralisation (`tetgen -pY`)", before, t_raw), ("ours: Reconnect + Remove", ours, t_r + t_m),
+            ("TetGen anew (`tetgen -pq1.2`)", peer, t_q)]
+    lines = ["# A raw tetrahedralisation of a CAD surface: repaired, or meshed anew", "",
+             "Command: `pvpython bench/bench_slivers.py --plugin ... --output %s` (%s UTC, vtkSMPTools backend %s, "
+             "%d cores)" % (args.output, datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"),
+                           vtkSMPTools.GetBackend(), os.cpu_count()), "",
+             "| mesh | tets | interior nodes | Type I-IV | with an interior node | inverted or flat | min dihedral | seconds |",
+             "|---|---|---|---|---|---|---|---|"]
+    for name, m, seconds in rows:
+        lines.append("| %s | %d | %d | %d | %d | %d | %.2f | %.2f |" % (
+            name, m["tets"], m["interior_nodes"], m["typed"], m["typed_interior"], m["inverted"], m["min_dihedral"],
+            seconds))
+    lines += ["", "Ours: Reconnect %.2f s + Remove Degenerate Tets %.2f s, %.1fx TetGen's time; TetGen: wall time of "
+              "its process (reading the surface and writing the mesh included). A degenerate tet with no interior "
+              "node has every node locked on the boundary: it can only be reconnected or split." % (
+                  t_r, t_m, (t_r + t_m) / t_q)]
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(args.output, "bench_slivers.md"), "w") as f:
+        f.write(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
