@@ -58,10 +58,10 @@ public:
     this->NoGainSince.assign(mesh.NumberOfSlots(), 0);
     this->NoGainBits.assign(mesh.NumberOfSlots(), 0);
     this->NodeStamp.assign(mesh.NumberOfPoints(), 0);
-    // The quality of every tet not known yet: one pass over the
-    // whole mesh (in parallel), which the summaries need anyway. Without
-    // them, a sequential sweep rates a tet when it first reads it: a sweep of
-    // a few tets in a small copy (LocalCopy.h) then pays for those only.
+    // The quality of every tet not known yet: one pass over the whole mesh
+    // (in parallel), which the summaries need anyway. Without them, a
+    // sequential sweep rates a tet when it first reads it: a sweep of a few
+    // tets in a small copy (LocalCopy.h) then pays for those only.
     this->Lazy = !options.MeasureMesh && !options.ParallelFor;
     if (this->Lazy)
     {

@@ -4,11 +4,11 @@
 // Why not thread_local vectors: vtkSMPTools' STDThread backend (VTK 9.2) starts
 // new threads for every loop, so such vectors were allocated again in every
 // loop, and each registered its destructor under the dynamic loader's lock,
-// for which the threads queued (in pvpython, with ParaView's hundreds of
-// libraries loaded, worker threads took 1.6 times as long as one thread for
-// the same work). Instead RunParallel lends every chunk of a loop a set from a
-// pool (ScratchLease); a thread that asks outside any lease keeps the set it
-// gets for its lifetime (the main thread: one set).
+// for which the threads queued in pvpython, with ParaView's hundreds of
+// libraries loaded (bench/RESULTS-loop.md, run Z). Instead RunParallel lends
+// every chunk of a loop a set from a pool (ScratchLease); a thread that asks
+// outside any lease keeps the set it gets for its lifetime (the main thread:
+// one set).
 #pragma once
 
 #include <cstddef>
