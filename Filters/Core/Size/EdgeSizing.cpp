@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 
 namespace localremesh
 {
@@ -117,7 +118,7 @@ public:
       std::vector<SizedEdge> longEdges, shortEdges;
       FindOutOfBand(this->Mesh, this->Locked, this->Size, this->Options, lookAt, longEdges, shortEdges);
       // longest first, then shortest first: the worst size errors get the first choice
-      std::vector<Candidate> pending;
+      std::deque<Candidate> pending;
       for (auto e = longEdges.rbegin(); e != longEdges.rend(); ++e)
       {
         pending.push_back({ &*e, true, kNoIndex, {} });
@@ -126,6 +127,11 @@ public:
       {
         pending.push_back({ &e, false, kNoIndex, {} });
       }
+      // An edge whose change failed before, with nothing changed around it
+      // since, is not tried again: decided once, as the sweep starts (the
+      // sweep's own failures are of edges it no longer holds).
+      pending.erase(std::remove_if(pending.begin(), pending.end(), [this](Candidate& c) { return this->FailedBefore(c); }),
+        pending.end());
       this->Busy.assign(this->Mesh.NumberOfPoints(), 0);
       std::int64_t made = 0;
       while (!pending.empty())
@@ -151,24 +157,30 @@ public:
 private:
   // Tries up to kBatch of the pending edges, in order, whose ends' tets share
   // no node with those of an edge before them in the batch (so that one change
-  // seldom spoils the next); the others stay pending. An edge whose nodes an
-  // edit of this sweep touched waits for the next sweep, one that failed
-  // before with nothing changed around it is not tried again.
-  std::int64_t TryBatch(std::vector<Candidate>& pending, SizeReport& report)
+  // seldom spoils the next); the others stay pending, in order. An edge whose
+  // nodes an edit of this sweep touched waits for the next sweep. (Only the
+  // front of the queue is looked at: a batch costs what it takes, not the
+  // length of the queue.)
+  std::int64_t TryBatch(std::deque<Candidate>& pending, SizeReport& report)
   {
     ++this->Batch;
     std::vector<Candidate> todo, later;
     this->Claimed.resize(this->Mesh.NumberOfPoints(), 0);
-    for (Candidate& c : pending)
+    while (!pending.empty() && todo.size() < kBatch)
     {
+      Candidate c = std::move(pending.front());
+      pending.pop_front();
       const SizedEdge& e = *c.Edge;
-      if (this->Busy[e.A] || this->Busy[e.B] || (c.Seed = this->TetWithEdge(e)) == kNoIndex || this->FailedBefore(c))
+      if (this->Busy[e.A] || this->Busy[e.B] || (c.Seed = this->TetWithEdge(e)) == kNoIndex)
       {
         continue;
       }
-      (todo.size() < kBatch && this->Claim(c) ? todo : later).push_back(std::move(c));
+      (this->Claim(c) ? todo : later).push_back(std::move(c));
     }
-    pending = std::move(later);
+    for (auto c = later.rbegin(); c != later.rend(); ++c)
+    {
+      pending.push_front(std::move(*c));
+    }
     std::vector<SizeChange> found(todo.size());
     const auto evaluate = [&](std::int64_t begin, std::int64_t stop) {
       for (std::int64_t k = begin; k < stop; ++k)
