@@ -102,7 +102,7 @@ def main():
     parser.add_argument("--plugin", required=True)
     parser.add_argument("--output", default="bench-output")
     parser.add_argument("--sizes", default=",".join(SIZES), help="of " + ", ".join(SIZES))
-    parser.add_argument("--threads-at", default="1M", help="the size of the 1 against 2 threads run ('' none)")
+    parser.add_argument("--threads-at", default="1M", help="the size of the 1 against 2 threads run (none: no such run)")
     parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     parser.add_argument("--size", type=float, help=argparse.SUPPRESS)
     parser.add_argument("--backend", default="STDThread", help=argparse.SUPPRESS)
@@ -116,7 +116,7 @@ def main():
     for label in labels:
         results.append(run_child(args, SIZES[label], "STDThread"))
         print(label, json.dumps(results[-1]), flush=True)
-    one = run_child(args, SIZES[args.threads_at], "Sequential") if args.threads_at else None
+    one = run_child(args, SIZES[args.threads_at], "Sequential") if args.threads_at in SIZES else None
     two = results[labels.index(args.threads_at)] if args.threads_at in labels else None
     if one and not two:
         two = run_child(args, SIZES[args.threads_at], "STDThread")
@@ -150,14 +150,11 @@ def main():
               "of the process's peak resident size over its resident size before the stage (the input, and what "
               "the earlier stages' outputs still hold); process peak: the largest resident size of the whole "
               "process (pvpython, ParaView, the input and every output)."]
-    text = "\n".join(lines) + "\n"
-    with open(os.path.join(args.output, "bench_scale.md"), "w") as f:
-        f.write(text)
+    benchlib.write_report(args.output, "bench_scale.md", lines)
     with open(os.path.join(args.output, "bench_scale.json"), "w") as f:
         json.dump({"results": results, "one_thread": one, "slopes": slopes}, f, indent=1)
     if len(results) > 1:
         plot(results, os.path.join(args.output, "scale.png"))
-    print(text)
 
 
 if __name__ == "__main__":

@@ -123,10 +123,7 @@ def main():
               "its process (reading the surface and writing the mesh included). A degenerate tet with no interior "
               "node has every node locked on the boundary: it can only be reconnected or split." % (
                   t_r, t_m, (t_r + t_m) / t_q)]
-    text = "\n".join(lines) + "\n"
-    with open(os.path.join(args.output, "bench_slivers.md"), "w") as f:
-        f.write(text)
-    print(text)
+    benchlib.write_report(args.output, "bench_slivers.md", lines)
 
 
 if __name__ == "__main__":

@@ -15,6 +15,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
+sys.path.insert(0, HERE)
+import benchlib  # noqa: E402
 import meshes  # noqa: E402
 from paraview import servermanager, simple  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkSMPTools  # noqa: E402
@@ -72,10 +74,7 @@ def main():
     lines += ["", "Second repair: nodes moved / created / deleted %d / %d / %d; tets %d -> %d." % (
         changes[0], changes[1], changes[2], m1.GetNumberOfCells(), m2.GetNumberOfCells()),
         "Seconds: wall time of each filter's update in this process (conversion to and from VTK included)."]
-    text = "\n".join(lines) + "\n"
-    with open(os.path.join(args.output, "bench_steady.md"), "w") as f:
-        f.write(text)
-    print(text)
+    benchlib.write_report(args.output, "bench_steady.md", lines)
 
 
 if __name__ == "__main__":

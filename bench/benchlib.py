@@ -1,6 +1,7 @@
-"""What both benchmarks measure the same way: peak memory of a filter in this
-process, and wall time and peak memory of a peer's process."""
+"""What the benchmarks do the same way: peak memory of a filter in this
+process, wall time and peak memory of a peer's process, and the report."""
 import json
+import os
 import subprocess
 
 
@@ -43,3 +44,11 @@ def run_measured(command):
     if result["returncode"] != 0:
         raise RuntimeError("%s failed: %s" % (command[0], result["stderr"][-2000:]))
     return result["seconds"], result["peak_mib"], result["stdout"]
+
+
+def write_report(folder, name, lines):
+    """Writes lines as folder/name (markdown) and prints them."""
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(folder, name), "w") as f:
+        f.write(text)
+    print(text)
