@@ -14,7 +14,6 @@ import datetime
 import os
 import subprocess
 import sys
-import time
 
 import numpy as np
 
@@ -69,26 +68,6 @@ def measured(grid):
     return result
 
 
-def repaired(grid):
-    """(output, seconds of Reconnect, seconds of Remove Degenerate Tets)."""
-    src = simple.TrivialProducer()
-    src.GetClientSideObject().SetOutput(grid)
-    src.UpdatePipeline()
-    r = simple.ReconnectDPFlips(Input=src)
-    start = time.perf_counter()
-    r.UpdatePipeline()
-    t_r = time.perf_counter() - start
-    m = simple.RemoveDegenerateTets(Input=r)
-    start = time.perf_counter()
-    m.UpdatePipeline()
-    t_m = time.perf_counter() - start
-    out = servermanager.Fetch(m)
-    simple.Delete(m)
-    simple.Delete(r)
-    simple.Delete(src)
-    return out, t_r, t_m
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--plugin", required=True)
@@ -103,7 +82,8 @@ def main():
     points, tets, t_raw = tetgen("pY", stl, folder)
     raw = meshes.to_unstructured_grid(points, tets)
     before = measured(raw)
-    out, t_r, t_m = repaired(raw)
+    reconnected, t_r = benchlib.timed(simple.ReconnectDPFlips, raw)
+    out, t_m = benchlib.timed(simple.RemoveDegenerateTets, reconnected)
     ours = measured(out)
     q_points, q_tets, t_q = tetgen("pq1.2", stl, folder)
     peer = measured(meshes.to_unstructured_grid(q_points, q_tets))

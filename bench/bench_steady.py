@@ -11,30 +11,14 @@ import argparse
 import datetime
 import os
 import sys
-import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
 sys.path.insert(0, HERE)
 import benchlib  # noqa: E402
 import meshes  # noqa: E402
-from paraview import servermanager, simple  # noqa: E402
+from paraview import simple  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkSMPTools  # noqa: E402
-
-
-def timed(make, grid):
-    """(output copy, wall seconds of the filter's update) of make(producer of grid)."""
-    source = simple.TrivialProducer()
-    source.GetClientSideObject().SetOutput(grid)
-    source.UpdatePipeline()
-    proxy = make(source)
-    start = time.perf_counter()
-    proxy.UpdatePipeline()
-    seconds = time.perf_counter() - start
-    out = servermanager.Fetch(proxy)
-    simple.Delete(proxy)
-    simple.Delete(source)
-    return out, seconds
 
 
 def main():
@@ -54,12 +38,12 @@ def main():
     reconnect = lambda s: simple.ReconnectDPFlips(Input=s)  # noqa: E731
     remove = lambda s: simple.RemoveDegenerateTets(Input=s)  # noqa: E731
     rows = []
-    _, q0 = timed(quality, deformed)
-    r1, t_r1 = timed(reconnect, deformed)
-    m1, t_m1 = timed(remove, r1)
-    _, q1 = timed(quality, m1)
-    r2, t_r2 = timed(reconnect, m1)
-    m2, t_m2 = timed(remove, r2)
+    _, q0 = benchlib.timed(quality, deformed)
+    r1, t_r1 = benchlib.timed(reconnect, deformed)
+    m1, t_m1 = benchlib.timed(remove, r1)
+    _, q1 = benchlib.timed(quality, m1)
+    r2, t_r2 = benchlib.timed(reconnect, m1)
+    m2, t_m2 = benchlib.timed(remove, r2)
     changes = m2.GetFieldData().GetArray("NodeChanges").GetTuple(0)
     rows.append(("first repair (deformed cube)", q0, t_r1, t_m1))
     rows.append(("second repair (already repaired)", q1, t_r2, t_m2))

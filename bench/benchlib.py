@@ -3,6 +3,7 @@ process, wall time and peak memory of a peer's process, and the report."""
 import json
 import os
 import subprocess
+import time
 
 
 def status_kib(field):
@@ -52,3 +53,20 @@ def write_report(folder, name, lines):
     with open(os.path.join(folder, name), "w") as f:
         f.write(text)
     print(text)
+
+
+def timed(make, grid):
+    """(a copy of the output, wall seconds of the filter's update) of
+    make(a producer of grid), e.g. make = simple.ReconnectDPFlips."""
+    from paraview import servermanager, simple
+    source = simple.TrivialProducer()
+    source.GetClientSideObject().SetOutput(grid)
+    source.UpdatePipeline()
+    proxy = make(source)
+    start = time.perf_counter()
+    proxy.UpdatePipeline()
+    seconds = time.perf_counter() - start
+    out = servermanager.Fetch(proxy)
+    simple.Delete(proxy)
+    simple.Delete(source)
+    return out, seconds
