@@ -15,6 +15,7 @@
 
 #include "LocalRemesh.h"
 #include "Size/TargetSize.h"
+#include "ThreadScratch.h"
 
 #include <chrono>
 #include <cmath>
@@ -119,6 +120,7 @@ std::int64_t Degenerate(const localremesh::MeshSummary& s)
 int vtkLocalRemesh::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const localremesh::ScratchRun scratch; // (freed when the run ends)
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   const auto start = std::chrono::steady_clock::now();

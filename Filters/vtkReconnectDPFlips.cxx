@@ -14,6 +14,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include "Reconnection.h"
+#include "ThreadScratch.h"
 
 #include <chrono>
 #include <numeric>
@@ -43,6 +44,7 @@ void vtkReconnectDPFlips::ClearSweepThresholds()
 int vtkReconnectDPFlips::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const localremesh::ScratchRun scratch; // (freed when the run ends)
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   const auto start = std::chrono::steady_clock::now();

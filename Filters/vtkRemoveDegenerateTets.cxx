@@ -12,6 +12,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include "DegenerateRemoval.h"
+#include "ThreadScratch.h"
 
 #include <chrono>
 #include <cmath>
@@ -68,6 +69,7 @@ void WriteComparison(vtkUnstructuredGrid* input, const vtkLocalRemeshConversion:
 int vtkRemoveDegenerateTets::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const localremesh::ScratchRun scratch; // (freed when the run ends)
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   const auto start = std::chrono::steady_clock::now();

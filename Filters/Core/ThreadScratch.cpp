@@ -67,4 +67,11 @@ ScratchLease::~ScratchLease()
     Held = nullptr;
   }
 }
+
+ScratchRun::~ScratchRun()
+{
+  this->Lease.reset();
+  const std::lock_guard<std::mutex> lock(PoolMutex);
+  Pool().clear();
+}
 } // namespace localremesh

@@ -79,4 +79,19 @@ public:
 private:
   bool Lent = false;
 };
+
+/// One whole run (a filter's execution): the calling thread works on a leased
+/// set, and when the run ends every set no thread holds is freed, so that a
+/// ParaView session keeps no scratch space (sized to the last mesh) between runs.
+class ScratchRun
+{
+public:
+  ScratchRun() = default;
+  ~ScratchRun();
+  ScratchRun(const ScratchRun&) = delete;
+  ScratchRun& operator=(const ScratchRun&) = delete;
+
+private:
+  std::unique_ptr<ScratchLease> Lease = std::make_unique<ScratchLease>();
+};
 } // namespace localremesh

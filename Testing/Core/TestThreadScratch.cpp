@@ -64,3 +64,13 @@ TEST(ThreadScratch, ThreadsInParallelGetTheirOwnAndANestedLeaseKeepsTheOuterOne)
   });
   EXPECT_EQ(seen.size(), 2u);
 }
+
+TEST(ThreadScratch, ARunFreesTheSetsWhenItEnds)
+{
+  std::thread([] {
+    const ScratchRun run;
+    slot.Get().assign(5, 1);
+  }).join();
+  // the next thread starts from a new, empty set
+  EXPECT_TRUE(SeenOnANewThread(9).first.empty());
+}
