@@ -39,13 +39,16 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
       std::for_each(mesh.Nodes(t).begin(), mesh.Nodes(t).end(), addStar);
     }
   }
-  for (std::size_t i = 0; i < outcome.NewTets.size() && reach == CopyReach::TetsToLift; ++i)
+  else
   {
-    for (Index v : outcome.NewTets[i])
+    for (std::size_t i = 0; i < outcome.NewTets.size(); ++i)
     {
-      if (lowering[i] && v != kNewNode)
+      for (Index v : outcome.NewTets[i])
       {
-        addStar(v);
+        if (lowering[i] && v != kNewNode)
+        {
+          addStar(v);
+        }
       }
     }
   }
@@ -102,13 +105,14 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
   // only up to the minimum to beat: the reconnection that follows (after a
   // size pass) raises the rest. Letting the sweep reach the copy's other tets
   // cost more and made fewer size changes (bench/RESULTS-loop.md run P).
-  std::vector<char> toLift(copy.NumberOfSlots(), 0);
-  for (std::size_t i = 0; i < created.size(); ++i)
-  {
-    toLift[created[i]] = lowering[i];
-  }
+  std::vector<char> toLift;
   if (reach == CopyReach::TetsToLift)
   {
+    toLift.assign(copy.NumberOfSlots(), 0);
+    for (std::size_t i = 0; i < created.size(); ++i)
+    {
+      toLift[created[i]] = lowering[i];
+    }
     options.LookAt = [&toLift](Index t) { return t < static_cast<Index>(toLift.size()) && toLift[t]; };
     options.LookAtNewTetsOnly = true;
     options.ThresholdSweep = { outcome.OldQuality };

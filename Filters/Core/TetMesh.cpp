@@ -498,53 +498,55 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
   {
     throw std::logic_error("ReplaceTets: the new tets do not cover the cavity boundary");
   }
-  // A face shared by two new tets that the mesh has already outside the
-  // cavity (only in tangled meshes) would be shared by three tets. (Walked
-  // around its largest node: a node a split makes has no tets yet.)
-  std::vector<Index>& star = scratch.Star;
-  std::vector<char>& mark = scratch.Mark;
-  mark.resize(this->Tets.size(), 0);
-  for (std::size_t i = 0; i < interior.size() && !untangled; ++i)
+  // Checks only a tangled mesh can fail, skipped when the caller knows it has none.
+  if (!untangled)
   {
-    const Key& key = interior[i];
-    this->VertexStar(key[2], star, mark);
-    for (Index t : star)
+    // A face shared by two new tets that the mesh has already outside the
+    // cavity (only in tangled meshes) would be shared by three tets. (Walked
+    // around its largest node: a node a split makes has no tets yet.)
+    std::vector<Index>& star = scratch.Star;
+    std::vector<char>& mark = scratch.Mark;
+    mark.resize(this->Tets.size(), 0);
+    for (const Key& key : interior)
     {
-      const Tet& n = this->Tets[t];
-      if (std::find(n.begin(), n.end(), key[0]) != n.end() && std::find(n.begin(), n.end(), key[1]) != n.end() &&
-        !inCavity(t))
+      this->VertexStar(key[2], star, mark);
+      for (Index t : star)
       {
-        throw std::logic_error("ReplaceTets: a new face is a face of a tet outside the cavity");
-      }
-    }
-  }
-  // Faces can match while whole tets repeat (only in tangled meshes): no new
-  // tet may have the nodes of another new tet or of a tet next to the cavity.
-  std::vector<Tet> sorted;
-  for (std::size_t i = 0; i < added.size() && !untangled; ++i)
-  {
-    const Tet& nodes = added[i];
-    Tet k = nodes;
-    std::sort(k.begin(), k.end());
-    sorted.push_back(k);
-    for (int f = 0; f < 4; ++f)
-    {
-      const auto o = outerFace(FaceKey(nodes, f));
-      if (o != outer.end() && o->second != kNoIndex)
-      {
-        Tet m = this->Tets[o->second];
-        std::sort(m.begin(), m.end());
-        if (m == k)
+        const Tet& n = this->Tets[t];
+        if (std::find(n.begin(), n.end(), key[0]) != n.end() && std::find(n.begin(), n.end(), key[1]) != n.end() &&
+          !inCavity(t))
         {
-          throw std::logic_error("ReplaceTets: a new tet repeats a neighbouring tet");
+          throw std::logic_error("ReplaceTets: a new face is a face of a tet outside the cavity");
         }
       }
     }
-  }
-  std::sort(sorted.begin(), sorted.end());
-  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-  {
-    throw std::logic_error("ReplaceTets: two new tets have the same nodes");
+    // Faces can match while whole tets repeat (only in tangled meshes): no new
+    // tet may have the nodes of another new tet or of a tet next to the cavity.
+    std::vector<Tet> sorted;
+    for (const Tet& nodes : added)
+    {
+      Tet k = nodes;
+      std::sort(k.begin(), k.end());
+      sorted.push_back(k);
+      for (int f = 0; f < 4; ++f)
+      {
+        const auto o = outerFace(FaceKey(nodes, f));
+        if (o != outer.end() && o->second != kNoIndex)
+        {
+          Tet m = this->Tets[o->second];
+          std::sort(m.begin(), m.end());
+          if (m == k)
+          {
+            throw std::logic_error("ReplaceTets: a new tet repeats a neighbouring tet");
+          }
+        }
+      }
+    }
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    {
+      throw std::logic_error("ReplaceTets: two new tets have the same nodes");
+    }
   }
 
   std::vector<Index> cavityNodes;
