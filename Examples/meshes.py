@@ -268,6 +268,38 @@ def sphere_displacement(points, tets, centre, shift, radius=SPHERE_RADIUS, toler
     return displacement, sphere
 
 
+def write_pieces(folder, points, tets, name="cube"):
+    """The mesh cut in two by x = 1/2 (cell centroids) as <folder>/<name>.pvtu,
+    one .vtu per piece, with the nodes' global ids (their index in `points`),
+    as a partitioner (D3, Redistribute DataSet) gives them. Inline binary
+    data (appended raw XML does not parse on Debian's VTK 9.2)."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonCore import VTK_ID_TYPE
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    x = points[tets].mean(axis=1)[:, 0]
+    names = []
+    for piece, mask in enumerate([x < 0.5, x >= 0.5]):
+        used, inverse = np.unique(tets[mask], return_inverse=True)
+        grid = to_unstructured_grid(points[used], inverse.reshape(-1, 4))
+        ids = numpy_to_vtk(used.astype(np.int64), deep=True, array_type=VTK_ID_TYPE)
+        ids.SetName("GlobalIds")
+        grid.GetPointData().SetGlobalIds(ids)
+        names.append("%s_%d.vtu" % (name, piece))
+        writer = vtkXMLUnstructuredGridWriter()
+        writer.SetFileName(os.path.join(folder, names[-1]))
+        writer.SetInputData(grid)
+        writer.SetDataModeToBinary()
+        writer.Write()
+    path = os.path.join(folder, name + ".pvtu")
+    with open(path, "w") as f:
+        f.write('<?xml version="1.0"?>\n<VTKFile type="PUnstructuredGrid" version="0.1" '
+                'byte_order="LittleEndian" header_type="UInt64">\n<PUnstructuredGrid GhostLevel="0">\n'
+                '<PPointData GlobalIds="GlobalIds"><PDataArray type="Int64" Name="GlobalIds"/></PPointData>\n'
+                '<PPoints><PDataArray type="Float64" NumberOfComponents="3"/></PPoints>\n%s\n'
+                '</PUnstructuredGrid>\n</VTKFile>\n' % "\n".join('<Piece Source="%s"/>' % n for n in names))
+    return path
+
+
 def grid_arrays(grid):
     """(points (n, 3) float64, tets (m, 4) int64) of a tet-only vtkUnstructuredGrid."""
     from vtkmodules.util.numpy_support import vtk_to_numpy

@@ -9,6 +9,6 @@ set(classes
 vtk_module_add_module(LocalRemesh::Filters
   FORCE_STATIC
   CLASSES ${classes}
-  SOURCES vtkLocalRemeshConversion.cxx vtkLocalRemeshFieldData.cxx
-  PRIVATE_HEADERS vtkLocalRemeshConversion.h vtkLocalRemeshFieldData.h)
+  SOURCES vtkLocalRemeshConversion.cxx vtkLocalRemeshFieldData.cxx vtkLocalRemeshSeams.cxx
+  PRIVATE_HEADERS vtkLocalRemeshConversion.h vtkLocalRemeshFieldData.h vtkLocalRemeshSeams.h)
 vtk_module_link(LocalRemesh::Filters PRIVATE LocalRemeshCore)

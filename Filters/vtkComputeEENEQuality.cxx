@@ -11,6 +11,8 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkLocalRemeshSeams.h"
+#include "vtkMultiProcessController.h"
 #include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkSMPThreadLocal.h"
@@ -61,13 +63,20 @@ vtkComputeEENEQuality::vtkComputeEENEQuality() = default;
 int vtkComputeEENEQuality::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
-  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  // per cell: under MPI only the field data's figures are the whole mesh's
+  const bool ok = vtkLocalRemeshSeams::RunOnPieces(vtkMultiProcessController::GetGlobalController(), 0,
+    vtkUnstructuredGrid::GetData(inputVector[0]), vtkUnstructuredGrid::GetData(outputVector),
+    [this](vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, bool) { return this->RunPiece(in, out); });
+  return ok ? 1 : 0;
+}
+
+bool vtkComputeEENEQuality::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output)
+{
   output->ShallowCopy(input);
   const vtkIdType numberOfCells = input->GetNumberOfCells();
   if (numberOfCells == 0)
   {
-    return 1;
+    return true;
   }
 
   std::vector<localremesh::Vec3> points;
@@ -77,7 +86,7 @@ int vtkComputeEENEQuality::RequestData(
   {
     vtkErrorMacro(<< error);
     output->Initialize();
-    return 0;
+    return false;
   }
 
   vtkNew<vtkDoubleArray> measures[kNumberOfMeasures];
@@ -156,7 +165,7 @@ int vtkComputeEENEQuality::RequestData(
   if (this->GetAbortExecute())
   {
     output->Initialize();
-    return 1;
+    return true;
   }
 
   localremesh::RunningStatistics statistics[kNumberOfMeasures];
@@ -207,7 +216,7 @@ int vtkComputeEENEQuality::RequestData(
     { this->SEThreshold, this->NEThreshold, this->EASThreshold, this->EEThreshold });
 
   this->UpdateProgress(1.0);
-  return 1;
+  return true;
 }
 
 void vtkComputeEENEQuality::PrintSelf(ostream& os, vtkIndent indent)

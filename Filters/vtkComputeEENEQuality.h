@@ -41,6 +41,8 @@ protected:
   vtkComputeEENEQuality();
   ~vtkComputeEENEQuality() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// One serial run on one mesh.
+  bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
 
   double SEThreshold = 0.2;
   double NEThreshold = 0.21;

@@ -8,6 +8,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkPointData.h"
@@ -121,28 +122,45 @@ int vtkLocalRemesh::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const localremesh::ScratchRun scratch; // (freed when the run ends)
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  const bool ok = vtkLocalRemeshSeams::RunOnPieces(controller, this->SeamRings,
+    vtkUnstructuredGrid::GetData(inputVector[0]), output,
+    [this](vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, bool seam) { return this->RunPiece(in, out, seam); });
+  // after the seams' phase: what is left in the whole mesh
+  const std::string left = vtkLocalRemeshFieldData::LeftWarning(output->GetFieldData());
+  if (ok && !left.empty() && (!controller || controller->GetLocalProcessId() == 0))
+  {
+    vtkWarningMacro(<< left);
+  }
+  this->UpdateProgress(1.0);
+  return ok ? 1 : 0;
+}
+
+bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam)
+{
   const auto start = std::chrono::steady_clock::now();
   if (input->GetNumberOfCells() == 0)
   {
     output->ShallowCopy(input);
-    return 1;
+    return true;
   }
   if (this->SplitAbove < 2.0 * this->CollapseBelow)
   {
     vtkErrorMacro(<< "SplitAbove (" << this->SplitAbove << ") must be at least twice CollapseBelow ("
                   << this->CollapseBelow << "): otherwise the halves of a split edge are collapsed again");
-    return 0;
+    return false;
   }
   vtkLocalRemeshConversion::TetMeshInput in;
   std::string error;
   std::vector<double> size;
   if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error) ||
-    !TargetSizes(input, this->SizeArray, in.Mesh, size, error))
+    // the layer's targets: those of its nodes in the pieces (at the layer's
+    // boundary its own edge lengths would miss the edges beyond)
+    !TargetSizes(input, seam ? std::string("TargetSize") : this->SizeArray, in.Mesh, size, error))
   {
     vtkErrorMacro(<< error);
-    return 0;
+    return false;
   }
   std::vector<localremesh::Index> origin(in.Mesh.NumberOfSlots());
   std::iota(origin.begin(), origin.end(), 0);
@@ -194,7 +212,7 @@ int vtkLocalRemesh::RequestData(
     { double(report.Before.LowQualityInterior), double(report.After.LowQualityInterior) });
   AddTuple(fd, "DegenerateInterior", { "Before", "After" },
     { double(report.Before.DegenerateInterior), double(report.After.DegenerateInterior) });
-  const std::string left = vtkLocalRemeshFieldData::AddRemovalCounts(
+  vtkLocalRemeshFieldData::AddRemovalCounts(
     fd, report.Found, report.Repaired, report.Left, report.LeftBecause, report.RepairsMade);
   AddTuple(fd, "NodeChanges", { "Moved", "Created", "Deleted" },
     { double(nodes.Moved), double(nodes.Created), double(nodes.Deleted) });
@@ -219,16 +237,11 @@ int vtkLocalRemesh::RequestData(
           << " iteration(s), " << seconds << " s (reconnect " << report.ReconnectSeconds << ", remove "
           << report.RemoveSeconds << ", size " << report.SizeSeconds << ")\n";
   vtkOutputWindowDisplayText(summary.str().c_str());
-  if (!left.empty())
-  {
-    vtkWarningMacro(<< left);
-  }
   if (report.Aborted)
   {
     vtkWarningMacro("Local Remesh aborted; the output has the changes made until then.");
   }
-  this->UpdateProgress(1.0);
-  return 1;
+  return true;
 }
 
 void vtkLocalRemesh::PrintSelf(ostream& os, vtkIndent indent)

@@ -24,6 +24,7 @@
 #define vtkLocalRemesh_h
 
 #include "LocalRemeshFiltersModule.h"
+#include "vtkLocalRemeshSeams.h"
 #include "vtkUnstructuredGridAlgorithm.h"
 
 #include <string>
@@ -96,10 +97,19 @@ public:
   vtkSetStdStringFromCharMacro(RegionArray);
   vtkGetCharFromStdStringMacro(RegionArray);
 
+  /// Under MPI (a partitioned mesh, one piece per rank): node rings either
+  /// side of the cut between pieces that the second phase gathers on rank 0
+  /// and repairs as one mesh (see vtkLocalRemeshSeams.h); 0 leaves the cut's
+  /// faces as they are. Serial runs ignore it.
+  vtkSetClampMacro(SeamRings, int, 0, 16);
+  vtkGetMacro(SeamRings, int);
+
 protected:
   vtkLocalRemesh();
   ~vtkLocalRemesh() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// One serial run on one mesh; `seam`: on the layer of vtkLocalRemeshSeams.
+  bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam);
 
   int Objective;
   std::vector<double> Sweep;
@@ -117,6 +127,7 @@ protected:
   double SplitAbove, CollapseBelow;
   int MaxIterations;
   std::string RegionArray;
+  int SeamRings = vtkLocalRemeshSeams::kDefaultRings;
 
 private:
   vtkLocalRemesh(const vtkLocalRemesh&) = delete;

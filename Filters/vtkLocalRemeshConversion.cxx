@@ -34,6 +34,7 @@ constexpr std::int64_t kOnePerTask = 256;
 void ReplayPointData(vtkPointData* input, vtkIdType nodes,
   const std::vector<localremesh::PointEvent>& events, vtkPointData* work)
 {
+  work->CopyGlobalIdsOn(); // (off by default in copies: a node's global id is its own)
   work->CopyAllocate(input, nodes);
   vtkNew<vtkIdList> all;
   all->SetNumberOfIds(input->GetNumberOfTuples());
@@ -358,6 +359,7 @@ NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
   vtkNew<vtkPointData> work;
   ReplayPointData(input->GetPointData(), mesh.NumberOfPoints(), events, work);
   vtkPointData* outPD = output->GetPointData();
+  outPD->CopyGlobalIdsOn();
   outPD->CopyAllocate(work, static_cast<vtkIdType>(kept.size()));
   vtkNew<vtkIdList> from, to;
   from->SetNumberOfIds(static_cast<vtkIdType>(kept.size()));
@@ -368,6 +370,18 @@ NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
     to->SetId(static_cast<vtkIdType>(i), static_cast<vtkIdType>(i));
   }
   outPD->CopyData(work, from, to);
+  if (vtkDataArray* global = outPD->GetGlobalIds())
+  {
+    // A node's global id is its own: the input's for its nodes (moved ones
+    // too, whose other data is interpolated), new ones after the largest.
+    vtkDataArray* inputIds = input->GetPointData()->GetGlobalIds();
+    double next = inputIds->GetNumberOfTuples() ? inputIds->GetRange(0)[1] + 1 : 0;
+    for (std::size_t i = 0; i < kept.size(); ++i)
+    {
+      const bool created = static_cast<vtkIdType>(kept[i]) >= inputPoints;
+      global->SetTuple1(static_cast<vtkIdType>(i), created ? next++ : inputIds->GetTuple1(kept[i]));
+    }
+  }
   outPD->AddArray(nodeOrigin);
   outPD->AddArray(originalId);
   output->GetFieldData()->ShallowCopy(input->GetFieldData());

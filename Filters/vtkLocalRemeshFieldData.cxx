@@ -4,8 +4,154 @@
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
 
 #include <sstream>
+#include <string>
+
+namespace
+{
+enum class Reduction
+{
+  Sum,
+  Minimum,
+  Maximum,
+  Mean,
+  First,
+  Concatenate
+};
+
+/// What one component of a stage's array means across pieces (the one place
+/// that says it).
+Reduction ReductionOf(const std::string& array, const char* component)
+{
+  const std::string c = component ? component : "";
+  if (array.rfind("Change", 0) == 0)
+  {
+    return Reduction::Concatenate; // RecordChanges' lists of changes
+  }
+  if (array == "ClassificationThresholds" || array == "SweepThresholds" || array == "DeformSolver" ||
+    array == "PercentRemovedBelowThreshold") // (the last recomputed from the counts)
+  {
+    return Reduction::First;
+  }
+  if (c == "Minimum" || array == "ObjectiveMinimum" || array == "MinDihedralAngle")
+  {
+    return Reduction::Minimum;
+  }
+  if (c == "Maximum" || array.find("Seconds") != std::string::npos || array == "LargestNodeDisplacement" ||
+    array == "DeformIterations" || array == "DeformResidual")
+  {
+    return Reduction::Maximum; // (time: the slowest piece's)
+  }
+  return c == "Mean" ? Reduction::Mean : Reduction::Sum;
+}
+
+/// One array from the same-named arrays of the pieces that have it.
+vtkSmartPointer<vtkAbstractArray> ReduceArray(
+  const std::vector<vtkDataArray*>& arrays, const std::vector<double>& cells)
+{
+  vtkDataArray* first = arrays.front();
+  vtkSmartPointer<vtkDataArray> whole = vtk::TakeSmartPointer(first->NewInstance());
+  whole->SetName(first->GetName());
+  const int components = first->GetNumberOfComponents();
+  whole->SetNumberOfComponents(components);
+  for (int k = 0; k < components; ++k)
+  {
+    if (const char* name = first->GetComponentName(k))
+    {
+      whole->SetComponentName(k, name);
+    }
+  }
+  if (ReductionOf(first->GetName(), first->GetComponentName(0)) == Reduction::Concatenate)
+  {
+    for (vtkDataArray* a : arrays)
+    {
+      whole->InsertTuples(whole->GetNumberOfTuples(), a->GetNumberOfTuples(), 0, a);
+    }
+    return whole;
+  }
+  whole->SetNumberOfTuples(first->GetNumberOfTuples());
+  int countComponent = -1;
+  for (int k = 0; k < components; ++k)
+  {
+    if (first->GetComponentName(k) && std::string(first->GetComponentName(k)) == "Count")
+    {
+      countComponent = k;
+    }
+  }
+  for (vtkIdType t = 0; t < first->GetNumberOfTuples(); ++t)
+  {
+    for (int k = 0; k < components; ++k)
+    {
+      const Reduction rule = ReductionOf(first->GetName(), first->GetComponentName(k));
+      double value = first->GetComponent(t, k), weight = 0.0, sum = 0.0;
+      for (std::size_t p = 0; p < arrays.size(); ++p)
+      {
+        vtkDataArray* a = arrays[p];
+        if (t >= a->GetNumberOfTuples() || a->GetNumberOfComponents() != components)
+        {
+          continue;
+        }
+        const double x = a->GetComponent(t, k);
+        const double w = countComponent >= 0 ? a->GetComponent(t, countComponent) : cells[p];
+        sum += rule == Reduction::Mean ? w * x : x;
+        weight += w;
+        value = rule == Reduction::Minimum ? std::min(value, x) : rule == Reduction::Maximum ? std::max(value, x) : value;
+      }
+      if (rule == Reduction::Sum)
+      {
+        value = sum;
+      }
+      else if (rule == Reduction::Mean)
+      {
+        value = weight > 0 ? sum / weight : 0.0;
+      }
+      whole->SetComponent(t, k, value);
+    }
+  }
+  return whole;
+}
+
+/// The arrays computed from others, once those are final.
+void Derive(vtkFieldData* fd)
+{
+  vtkDataArray* before = fd->GetArray("TetsBelowThresholdBefore");
+  vtkDataArray* after = fd->GetArray("TetsBelowThresholdAfter");
+  vtkDataArray* removed = fd->GetArray("PercentRemovedBelowThreshold");
+  for (vtkIdType i = 0; before && after && removed && i < removed->GetNumberOfTuples(); ++i)
+  {
+    const double b = before->GetTuple1(i);
+    removed->SetTuple1(i, b > 0 ? 100.0 * (b - after->GetTuple1(i)) / b : 0.0);
+  }
+}
+
+/// `whole`'s `after` plus what the layer's run changed of it (after - before).
+void AddChange(vtkFieldData* whole, vtkFieldData* layer, const char* after, const char* before,
+  int afterComponent = -1, int beforeComponent = -1)
+{
+  vtkDataArray* w = whole->GetArray(after);
+  vtkDataArray* a = layer->GetArray(after);
+  vtkDataArray* b = layer->GetArray(before);
+  if (!w || !a || !b || w->GetNumberOfTuples() != a->GetNumberOfTuples() || a->GetNumberOfTuples() != b->GetNumberOfTuples())
+  {
+    return;
+  }
+  for (vtkIdType t = 0; t < w->GetNumberOfTuples(); ++t)
+  {
+    for (int k = 0; k < w->GetNumberOfComponents(); ++k)
+    {
+      if (afterComponent < 0 || k == afterComponent)
+      {
+        const int ka = afterComponent < 0 ? k : afterComponent, kb = beforeComponent < 0 ? k : beforeComponent;
+        w->SetComponent(t, k, w->GetComponent(t, k) + a->GetComponent(t, ka) - b->GetComponent(t, kb));
+      }
+    }
+  }
+}
+}
 
 namespace vtkLocalRemeshFieldData
 {
@@ -35,7 +181,7 @@ void AddCounts(vtkFieldData* fd, const char* name, const std::vector<std::int64_
   fd->AddArray(array);
 }
 
-std::string AddRemovalCounts(vtkFieldData* fd, const std::array<std::int64_t, 5>& found,
+void AddRemovalCounts(vtkFieldData* fd, const std::array<std::int64_t, 5>& found,
   const std::array<std::int64_t, 5>& repaired, const std::array<std::int64_t, 5>& left,
   const std::array<std::array<std::int64_t, 6>, 5>& leftBecause, const std::array<std::int64_t, 7>& made)
 {
@@ -59,14 +205,76 @@ std::string AddRemovalCounts(vtkFieldData* fd, const std::array<std::int64_t, 5>
   }
   // Type I-IV's repairs, then moves, then insertions
   AddCounts(fd, "RepairsByMethod", { made[1], made[2], made[3], made[4], made[5], made[6] });
-  const std::int64_t total = left[1] + left[2] + left[3] + left[4];
+}
+
+void Reduce(const std::vector<vtkFieldData*>& pieces, const std::vector<double>& cells, vtkFieldData* whole)
+{
+  for (vtkFieldData* piece : pieces)
+  {
+    for (int a = 0; a < piece->GetNumberOfArrays(); ++a)
+    {
+      const char* name = piece->GetAbstractArray(a)->GetName();
+      if (!name || whole->HasArray(name))
+      {
+        continue;
+      }
+      std::vector<vtkDataArray*> arrays;
+      std::vector<double> weights;
+      for (std::size_t p = 0; p < pieces.size(); ++p)
+      {
+        if (vtkDataArray* same = pieces[p]->GetArray(name))
+        {
+          arrays.push_back(same);
+          weights.push_back(cells[p]);
+        }
+      }
+      if (arrays.empty())
+      {
+        whole->AddArray(piece->GetAbstractArray(a)); // not numbers: the first piece's
+      }
+      else
+      {
+        whole->AddArray(ReduceArray(arrays, weights));
+      }
+    }
+  }
+  Derive(whole);
+}
+
+void AddSeamLayer(vtkFieldData* whole, vtkFieldData* layer)
+{
+  // What the layer's run found there was what the first phase left there.
+  AddChange(whole, layer, "DegenerateLeft", "DegenerateFound");
+  AddChange(whole, layer, "DegenerateTypeCountsAfter", "DegenerateTypeCountsBefore");
+  AddChange(whole, layer, "TetsBelowThresholdAfter", "TetsBelowThresholdBefore");
+  AddChange(whole, layer, "InvertedTets", "InvertedTets", 1, 0);
+  for (int a = 0; a < layer->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = layer->GetAbstractArray(a);
+    vtkSmartPointer<vtkAbstractArray> copy = vtk::TakeSmartPointer(array->NewInstance());
+    copy->DeepCopy(array);
+    copy->SetName((std::string("Seam") + array->GetName()).c_str());
+    whole->AddArray(copy);
+  }
+  Derive(whole);
+}
+
+std::string LeftWarning(vtkFieldData* fd)
+{
+  vtkDataArray* left = fd->GetArray("DegenerateLeft");
+  if (!left || left->GetNumberOfTuples() != 4)
+  {
+    return {};
+  }
+  const double total = left->GetTuple1(0) + left->GetTuple1(1) + left->GetTuple1(2) + left->GetTuple1(3);
   if (total == 0)
   {
     return {};
   }
   std::ostringstream text;
-  text << total << " degenerate tet(s) left (Type I-IV: " << left[1] << ", " << left[2] << ", " << left[3]
-       << ", " << left[4] << "); why the last repair failed for each type is in the field data arrays Left*";
+  text << total << " degenerate tet(s) left (Type I-IV: " << left->GetTuple1(0) << ", " << left->GetTuple1(1)
+       << ", " << left->GetTuple1(2) << ", " << left->GetTuple1(3)
+       << "); why the last repair failed for each type is in the field data arrays Left*";
   return text.str();
 }
 }

@@ -19,11 +19,23 @@ void AddTuple(vtkFieldData* fd, const char* name, std::initializer_list<const ch
 void AddCounts(vtkFieldData* fd, const char* name, const std::vector<std::int64_t>& values);
 /// What degenerate removal did (arrays indexed by Type 1-4, RepairKind): the
 /// arrays DegenerateFound, DegenerateRepaired, DegenerateLeft (Type I-IV), the
-/// reasons Left* and RepairsByMethod. Returns the warning to give when
-/// degenerate tets are left (empty when none).
-std::string AddRemovalCounts(vtkFieldData* fd, const std::array<std::int64_t, 5>& found,
+/// reasons Left* and RepairsByMethod.
+void AddRemovalCounts(vtkFieldData* fd, const std::array<std::int64_t, 5>& found,
   const std::array<std::int64_t, 5>& repaired, const std::array<std::int64_t, 5>& left,
   const std::array<std::array<std::int64_t, 6>, 5>& leftBecause, const std::array<std::int64_t, 7>& made);
+/// The warning to give when DegenerateLeft counts degenerate tets (empty when none).
+std::string LeftWarning(vtkFieldData* fd);
+
+/// The pieces' field data (the arrays their stage wrote) as the whole mesh's,
+/// each component by its meaning: counts summed, minima and maxima (times:
+/// the slowest piece), means weighted by their Count component or by the
+/// pieces' `cells`, thresholds as they are, lists of changes concatenated.
+void Reduce(const std::vector<vtkFieldData*>& pieces, const std::vector<double>& cells, vtkFieldData* whole);
+/// Adds the arrays of the seam layer's run (see vtkLocalRemeshSeams) as
+/// Seam*, and to the counts of the state after (DegenerateLeft,
+/// DegenerateTypeCountsAfter, TetsBelowThresholdAfter, InvertedTets' After)
+/// what the layer's run changed of them.
+void AddSeamLayer(vtkFieldData* whole, vtkFieldData* layer);
 }
 
 #endif

@@ -10,6 +10,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -40,6 +41,13 @@ int vtkPseudoElasticDeform::RequestData(
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   const auto start = std::chrono::steady_clock::now();
   output->ShallowCopy(input); // also what bad input gets: the input, unchanged
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1 && controller->GetLocalProcessId() == 0)
+  {
+    // (one solve over the pieces is not written yet)
+    vtkWarningMacro("Under MPI each piece is deformed on its own: the nodes on the cut between pieces are "
+                    "boundary nodes of their pieces and take DisplacementArray's values there");
+  }
   if (input->GetNumberOfCells() == 0)
   {
     return 1;

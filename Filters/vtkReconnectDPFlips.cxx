@@ -8,6 +8,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -45,20 +46,29 @@ int vtkReconnectDPFlips::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const localremesh::ScratchRun scratch; // (freed when the run ends)
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  const bool ok = vtkLocalRemeshSeams::RunOnPieces(controller, this->SeamRings,
+    vtkUnstructuredGrid::GetData(inputVector[0]), output,
+    [this](vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, bool) { return this->RunPiece(in, out); });
+  this->UpdateProgress(1.0);
+  return ok ? 1 : 0;
+}
+
+bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output)
+{
   const auto start = std::chrono::steady_clock::now();
   if (input->GetNumberOfCells() == 0)
   {
     output->ShallowCopy(input);
-    return 1;
+    return true;
   }
   vtkLocalRemeshConversion::TetMeshInput in;
   std::string error;
   if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error))
   {
     vtkErrorMacro(<< error);
-    return 0;
+    return false;
   }
   std::vector<localremesh::Index> origin(in.Mesh.NumberOfSlots());
   std::iota(origin.begin(), origin.end(), 0);
@@ -135,8 +145,7 @@ int vtkReconnectDPFlips::RequestData(
   {
     vtkWarningMacro("Reconnection aborted; the output has the changes made until then.");
   }
-  this->UpdateProgress(1.0);
-  return 1;
+  return true;
 }
 
 void vtkReconnectDPFlips::PrintSelf(ostream& os, vtkIndent indent)

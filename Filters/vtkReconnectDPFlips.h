@@ -18,6 +18,7 @@
 #define vtkReconnectDPFlips_h
 
 #include "LocalRemeshFiltersModule.h"
+#include "vtkLocalRemeshSeams.h"
 #include "vtkUnstructuredGridAlgorithm.h"
 
 #include <string>
@@ -71,10 +72,19 @@ public:
   vtkGetMacro(RecordChanges, bool);
   vtkBooleanMacro(RecordChanges, bool);
 
+  /// Under MPI (a partitioned mesh, one piece per rank): node rings either
+  /// side of the cut between pieces that the second phase gathers on rank 0
+  /// and repairs as one mesh (see vtkLocalRemeshSeams.h); 0 leaves the cut's
+  /// faces as they are. Serial runs ignore it.
+  vtkSetClampMacro(SeamRings, int, 0, 16);
+  vtkGetMacro(SeamRings, int);
+
 protected:
   vtkReconnectDPFlips();
   ~vtkReconnectDPFlips() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// One serial run on one mesh.
+  bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
 
   int Objective = EAS;
   int MaxRingSize = 8;
@@ -82,6 +92,7 @@ protected:
   std::vector<double> Sweep = { 0.1, 0.2, 0.3, 0.4 };
   double MinimumImprovement = 0.0;
   std::string RegionArray;
+  int SeamRings = vtkLocalRemeshSeams::kDefaultRings;
   bool RecordChanges = false;
 
 private:

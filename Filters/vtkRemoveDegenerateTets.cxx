@@ -8,6 +8,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -70,20 +71,35 @@ int vtkRemoveDegenerateTets::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const localremesh::ScratchRun scratch; // (freed when the run ends)
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  const bool ok = vtkLocalRemeshSeams::RunOnPieces(controller, this->SeamRings,
+    vtkUnstructuredGrid::GetData(inputVector[0]), output,
+    [this](vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, bool) { return this->RunPiece(in, out); });
+  // after the seams' phase: what is left in the whole mesh
+  const std::string left = vtkLocalRemeshFieldData::LeftWarning(output->GetFieldData());
+  if (ok && !left.empty() && (!controller || controller->GetLocalProcessId() == 0))
+  {
+    vtkWarningMacro(<< left);
+  }
+  this->UpdateProgress(1.0);
+  return ok ? 1 : 0;
+}
+
+bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output)
+{
   const auto start = std::chrono::steady_clock::now();
   if (input->GetNumberOfCells() == 0)
   {
     output->ShallowCopy(input);
-    return 1;
+    return true;
   }
   vtkLocalRemeshConversion::TetMeshInput in;
   std::string error;
   if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error))
   {
     vtkErrorMacro(<< error);
-    return 0;
+    return false;
   }
   std::vector<localremesh::Index> origin(in.Mesh.NumberOfSlots());
   std::iota(origin.begin(), origin.end(), 0);
@@ -102,7 +118,7 @@ int vtkRemoveDegenerateTets::RequestData(
   if (this->CompareRepairs)
   {
     WriteComparison(input, in, options, output);
-    return 1;
+    return true;
   }
   const localremesh::DegenerateRemovalReport report = localremesh::RemoveDegenerateTets(
     in.Mesh, in.Regions, in.NonTetFaces, origin, repair, options);
@@ -111,7 +127,7 @@ int vtkRemoveDegenerateTets::RequestData(
     input, in, origin, repair, report.Events, report.DeletedNodes, output);
 
   vtkFieldData* fd = output->GetFieldData();
-  const std::string left = vtkLocalRemeshFieldData::AddRemovalCounts(
+  vtkLocalRemeshFieldData::AddRemovalCounts(
     fd, report.Found, report.Repaired, report.Left, report.LeftBecause, report.RepairsMade);
   AddTuple(fd, "NodeChanges", { "Moved", "Created", "Deleted" },
     { double(nodes.Moved), double(nodes.Created), double(nodes.Deleted) });
@@ -121,16 +137,11 @@ int vtkRemoveDegenerateTets::RequestData(
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   AddTuple(fd, "RemoveSeconds", { "Seconds" }, { seconds });
 
-  if (!left.empty())
-  {
-    vtkWarningMacro(<< left);
-  }
   if (report.Aborted)
   {
     vtkWarningMacro("Removal aborted; the output has the repairs made until then.");
   }
-  this->UpdateProgress(1.0);
-  return 1;
+  return true;
 }
 
 void vtkRemoveDegenerateTets::PrintSelf(ostream& os, vtkIndent indent)

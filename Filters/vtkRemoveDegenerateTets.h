@@ -32,6 +32,7 @@
 #define vtkRemoveDegenerateTets_h
 
 #include "LocalRemeshFiltersModule.h"
+#include "vtkLocalRemeshSeams.h"
 #include "vtkUnstructuredGridAlgorithm.h"
 
 #include <string>
@@ -98,10 +99,19 @@ public:
   vtkSetStdStringFromCharMacro(RegionArray);
   vtkGetCharFromStdStringMacro(RegionArray);
 
+  /// Under MPI (a partitioned mesh, one piece per rank): node rings either
+  /// side of the cut between pieces that the second phase gathers on rank 0
+  /// and repairs as one mesh (see vtkLocalRemeshSeams.h); 0 leaves the cut's
+  /// faces as they are. Serial runs ignore it.
+  vtkSetClampMacro(SeamRings, int, 0, 16);
+  vtkGetMacro(SeamRings, int);
+
 protected:
   vtkRemoveDegenerateTets() = default;
   ~vtkRemoveDegenerateTets() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// One serial run on one mesh.
+  bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
 
   double SEThreshold = 0.2;
   double NEThreshold = 0.21;
@@ -115,6 +125,7 @@ protected:
   bool ReconnectEachRepair = true;
   bool CompareRepairs = false;
   std::string RegionArray;
+  int SeamRings = vtkLocalRemeshSeams::kDefaultRings;
 
 private:
   vtkRemoveDegenerateTets(const vtkRemoveDegenerateTets&) = delete;

@@ -174,9 +174,18 @@
         <Documentation>Cell array of region or material ids: faces between cells of different value are
           interfaces and never change, nor do their nodes. (none): no interfaces.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="SeamRings" command="SetSeamRings" number_of_elements="1" default_values="3"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="16" />
+        <Documentation>Under MPI (a partitioned mesh, one piece per rank): each rank first repairs its
+          own piece, where the faces of the cut between pieces stay; then the cells within this many
+          node rings of the cut are gathered on rank 0 and repaired as one mesh, so that nothing is
+          left at the cut. 0: no second phase (the cut's faces stay). Serial runs ignore it.</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Loop and regions">
         <Property name="MaxIterations" />
         <Property name="RegionArray" />
+        <Property name="SeamRings" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Local Remeshing" icon=":/LocalRemeshIcons/LocalRemesh.svg" />

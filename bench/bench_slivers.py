@@ -15,15 +15,12 @@ import os
 import subprocess
 import sys
 
-import numpy as np
-
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
 sys.path.insert(0, HERE)
 import benchlib  # noqa: E402
 import meshes  # noqa: E402
-from paraview import servermanager, simple  # noqa: E402
-from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+from paraview import simple  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkSMPTools  # noqa: E402
 
 GEO = os.path.join(HERE, "..", "Examples", "Data", "cad_part.geo")
@@ -42,30 +39,9 @@ def tetgen(switches, stl, folder):
     copy = os.path.join(work, "part.stl")
     with open(stl, "rb") as src, open(copy, "wb") as dst:
         dst.write(src.read())
-    seconds, _, _ = benchlib.run_measured(["tetgen", "-" + switches + "Q", copy])
+    seconds, _, _ = benchlib.run_benchlib.quality_counts(["tetgen", "-" + switches + "Q", copy])
     points, tets = meshes.read_tetgen(os.path.join(work, "part.1"))
     return points, tets, seconds
-
-
-def measured(grid):
-    """Counts of a grid by Compute EE/NE Quality: tets, typed I-IV, those with a
-    free (interior) node, inverted or flat, min dihedral."""
-    src = simple.TrivialProducer()
-    src.GetClientSideObject().SetOutput(grid)
-    q = simple.ComputeEENEQuality(Input=src)
-    data = servermanager.Fetch(q)
-    types = vtk_to_numpy(data.GetCellData().GetArray("DegenerateType"))
-    tets = vtk_to_numpy(data.GetCells().GetConnectivityArray()).reshape(-1, 4)
-    boundary = meshes.boundary_node_mask(tets, data.GetNumberOfPoints())
-    interior = ~np.all(boundary[tets], axis=1)
-    typed = (types >= 1) & (types <= 4)
-    result = dict(tets=int(len(tets)), typed=int(np.count_nonzero(typed)),
-                  typed_interior=int(np.count_nonzero(typed & interior)),
-                  inverted=int(np.count_nonzero(types == 5)), interior_nodes=int(np.count_nonzero(~boundary)),
-                  min_dihedral=float(vtk_to_numpy(data.GetCellData().GetArray("MinDihedralAngle")).min()))
-    simple.Delete(q)
-    simple.Delete(src)
-    return result
 
 
 def main():
@@ -81,12 +57,12 @@ def main():
     stl = surface_stl(folder)
     points, tets, t_raw = tetgen("pY", stl, folder)
     raw = meshes.to_unstructured_grid(points, tets)
-    before = measured(raw)
+    before = benchlib.quality_counts(raw)
     reconnected, t_r = benchlib.timed(simple.ReconnectDPFlips, raw)
     out, t_m = benchlib.timed(simple.RemoveDegenerateTets, reconnected)
-    ours = measured(out)
+    ours = benchlib.quality_counts(out)
     q_points, q_tets, t_q = tetgen("pq1.2", stl, folder)
-    peer = measured(meshes.to_unstructured_grid(q_points, q_tets))
+    peer = benchlib.quality_counts(meshes.to_unstructured_grid(q_points, q_tets))
     rows = [("raw tetrahedralisation (`tetgen -pY`)", before, t_raw), ("ours: Reconnect + Remove", ours, t_r + t_m),
             ("TetGen anew (`tetgen -pq1.2`)", peer, t_q)]
     lines = ["# A raw tetrahedralisation of a CAD surface: repaired, or meshed anew", "",

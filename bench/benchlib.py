@@ -70,3 +70,28 @@ def timed(make, grid):
     simple.Delete(proxy)
     simple.Delete(source)
     return out, seconds
+
+
+def quality_counts(grid):
+    """Counts of a grid by Compute EE/NE Quality: tets, typed I-IV, those with a
+    free (interior) node, inverted or flat, min dihedral."""
+    import numpy as np
+    from paraview import servermanager, simple
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    import meshes
+    src = simple.TrivialProducer()
+    src.GetClientSideObject().SetOutput(grid)
+    q = simple.ComputeEENEQuality(Input=src)
+    data = servermanager.Fetch(q)
+    types = vtk_to_numpy(data.GetCellData().GetArray("DegenerateType"))
+    tets = vtk_to_numpy(data.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    boundary = meshes.boundary_node_mask(tets, data.GetNumberOfPoints())
+    interior = ~np.all(boundary[tets], axis=1)
+    typed = (types >= 1) & (types <= 4)
+    result = dict(tets=int(len(tets)), typed=int(np.count_nonzero(typed)),
+                  typed_interior=int(np.count_nonzero(typed & interior)),
+                  inverted=int(np.count_nonzero(types == 5)), interior_nodes=int(np.count_nonzero(~boundary)),
+                  min_dihedral=float(vtk_to_numpy(data.GetCellData().GetArray("MinDihedralAngle")).min()))
+    simple.Delete(q)
+    simple.Delete(src)
+    return result

@@ -1,6 +1,9 @@
-"""Reconnect (DP Flips) in ParaView's distributed engine: two ranks of pvbatch, each
-repairing its piece; the merged result must keep every invariant, including
-conformity across the partition."""
+"""The stages in ParaView's distributed engine: two ranks of pvbatch, each with
+its piece of a partitioned .pvtu. The pieces written back, merged, must be one
+mesh that keeps every invariant against the input, with no degenerate tet with
+an interior node left at the cut (the seams' second phase), and the field data
+must be the whole mesh's figures."""
+import json
 import os
 import shutil
 import subprocess
@@ -9,63 +12,121 @@ import unittest
 import lrtest
 import numpy as np
 from lrtest import simple
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+from vtkmodules.util.numpy_support import numpy_to_vtk
+
+from test_remove_degenerate import degenerate_count
 
 PIECES = 2
+SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "parallel_stage.py")
 
 
-def write_pieces(folder):
-    """The compressed cube cut in two by x = 1/2 (cell centroids), as a .pvtu."""
-    points, tets = lrtest.meshes.cube_mesh(0.1, "compress", lrtest.OUTPUT)
-    x = points[tets].mean(axis=1)[:, 0]
-    names = []
-    for piece, mask in enumerate([x < 0.5, x >= 0.5]):
-        used, inverse = np.unique(tets[mask], return_inverse=True)
-        writer = vtkXMLUnstructuredGridWriter()
-        writer.SetFileName(os.path.join(folder, "cube_%d.vtu" % piece))
-        writer.SetInputData(lrtest.meshes.to_unstructured_grid(points[used], inverse.reshape(-1, 4)))
-        writer.SetDataModeToBinary()
-        writer.Write()
-        names.append("cube_%d.vtu" % piece)
-    with open(os.path.join(folder, "cube.pvtu"), "w") as f:
-        f.write('<?xml version="1.0"?>\n<VTKFile type="PUnstructuredGrid" version="0.1" '
-                'byte_order="LittleEndian" header_type="UInt64">\n<PUnstructuredGrid GhostLevel="0">\n'
-                '<PPoints><PDataArray type="Float64" NumberOfComponents="3"/></PPoints>\n%s\n'
-                '</PUnstructuredGrid>\n</VTKFile>\n' % "\n".join('<Piece Source="%s"/>' % n for n in names))
-    return len(tets)
+def merged(path):
+    """The pieces of a .pvtu as one mesh (the copies of the cut's nodes merged
+    by their coordinates), with the global ids as an ordinary point array
+    InputNode (the merge drops the global ids attribute)."""
+    pieces = lrtest.fetch(simple.XMLPartitionedUnstructuredGridReader(FileName=[path]))
+    ids = pieces.GetPointData().GetGlobalIds()
+    if ids is not None:
+        node = numpy_to_vtk(lrtest.vtk_to_numpy(ids).astype(np.float64), deep=True)
+        node.SetName("InputNode")
+        pieces.GetPointData().AddArray(node)
+    return simple.CleantoGrid(Input=lrtest.producer(pieces))
 
 
-class DistributedReconnection(unittest.TestCase):
-    def test_two_ranks(self):
-        folder = os.path.join(lrtest.OUTPUT, "parallel")
-        shutil.rmtree(folder, ignore_errors=True)
-        os.makedirs(folder)
-        tets = write_pieces(folder)
-        # pvpython is itself a singleton MPI process: its OpenMPI variables would
-        # confuse the mpiexec started from it
-        env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
-        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-        script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "parallel_reconnect.py")
-        result = subprocess.run(["mpiexec", "--oversubscribe", "-np", str(PIECES), "pvbatch", "--symmetric", script, folder],
-                                capture_output=True, text=True, env=env, timeout=600)
-        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
-        for rank in range(PIECES):
-            with open(os.path.join(folder, "rank%d.txt" % rank)) as f:
-                ranks, cells, passed = map(int, f.read().split())
-            self.assertEqual(ranks, PIECES)
-            self.assertGreater(cells, 0)
-            self.assertEqual(passed, 1, "rank %d broke an invariant of its piece" % rank)
-        # the pieces together: duplicate nodes on the cut merged, then checked as one mesh
-        before = simple.CleantoGrid(Input=simple.XMLPartitionedUnstructuredGridReader(
-            FileName=[os.path.join(folder, "cube.pvtu")]))
-        after = simple.CleantoGrid(Input=simple.XMLPartitionedUnstructuredGridReader(
-            FileName=[os.path.join(folder, "out.pvtu")]))
-        check = lrtest.fetch(simple.CheckMeshInvariants(Input=before, Result=after))
+def run_ranks(folder, stage, rings, name):
+    """`stage` with SeamRings=`rings` on two ranks, written to <folder>/<name>.pvtu;
+    the field data of each rank."""
+    # pvpython is itself a singleton MPI process: its OpenMPI variables would
+    # confuse the mpiexec started from it
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
+    env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    result = subprocess.run(["mpiexec", "--oversubscribe", "-np", str(PIECES), "pvbatch", "--symmetric", SCRIPT,
+                             folder, stage, str(rings), name], capture_output=True, text=True, env=env, timeout=900)
+    if result.returncode != 0:
+        raise AssertionError(result.stdout + result.stderr)
+    ranks = []
+    for rank in range(PIECES):
+        with open(os.path.join(folder, "fields%d.json" % rank)) as f:
+            ranks.append(json.load(f))
+    return ranks
+
+
+class DistributedStages(unittest.TestCase):
+    """The compressed cube (z' = z/3) at 0.06: degenerate tets everywhere,
+    among them some that only a change of a face of the cut repairs."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.folder = os.path.join(lrtest.OUTPUT, "parallel")
+        shutil.rmtree(cls.folder, ignore_errors=True)
+        os.makedirs(cls.folder)
+        cls.points, cls.tets = lrtest.meshes.cube_mesh(0.06, "compress", lrtest.OUTPUT)
+        lrtest.meshes.write_pieces(cls.folder, cls.points, cls.tets)
+        cls.input = lrtest.producer(lrtest.meshes.to_unstructured_grid(cls.points, cls.tets))
+
+    def run_stage(self, stage, rings):
+        """Runs `stage`; checks the merged output's invariants and that every rank
+        has the same field data. Returns (merged output, field data)."""
+        name = "%s-%d" % (stage, rings)
+        ranks = run_ranks(self.folder, stage, rings, name)
+        for r in ranks:
+            self.assertEqual(r["ranks"], PIECES)
+            self.assertEqual(r["fields"], ranks[0]["fields"], "the ranks' field data differ")
+        after = merged(os.path.join(self.folder, name + ".pvtu"))
+        # output node -> input node: OriginalPointId holds global ids under MPI
+        # (reconnection writes none: its nodes keep their own)
+        ids = "InputNode" if stage == "ReconnectDPFlips" else "OriginalPointId"
+        check = lrtest.fetch(simple.CheckMeshInvariants(Input=self.input, Result=after, OriginalPointIdArray=ids,
+                                                        AllowMovedNodes=stage != "ReconnectDPFlips"))
         text = check.GetFieldData().GetAbstractArray("InvariantViolations")
         self.assertEqual(check.GetFieldData().GetArray("InvariantsPassed").GetValue(0), 1,
                          [text.GetValue(i) for i in range(text.GetNumberOfValues())])
-        self.assertEqual(lrtest.fetch(before).GetNumberOfCells(), tets)
-        self.assertLess(check.GetNumberOfCells(), tets)  # reconnection changed something
+        return after, ranks[0]["fields"]
+
+    def test_the_cut_keeps_degenerate_tets_without_the_seam_phase(self):
+        # (what makes the other tests able to fail)
+        after, fields = self.run_stage("RemoveDegenerateTets", 0)
+        self.assertGreater(degenerate_count(after, interior_only=True), 0)
+        self.assertNotIn("PieceSeams", fields)
+        self.assertEqual(sum(fields["DegenerateLeft"]), degenerate_count(after))
+
+    def test_remove_leaves_nothing_at_the_cut(self):
+        before = degenerate_count(self.input)
+        after, fields = self.run_stage("RemoveDegenerateTets", 3)
+        self.assertEqual(degenerate_count(after, interior_only=True), 0)
+        pieces, cut_faces, layer_cells = fields["PieceSeams"]
+        self.assertEqual(pieces, PIECES)
+        self.assertGreater(cut_faces, 0)
+        self.assertGreater(layer_cells, 0)
+        # the whole mesh's counts: found = what Compute EE/NE Quality finds in the
+        # input, left = what it finds in the output
+        self.assertEqual(sum(fields["DegenerateFound"]), before)
+        self.assertEqual(sum(fields["DegenerateLeft"]), degenerate_count(after))
+        self.assertGreater(sum(fields["SeamDegenerateFound"]), 0)
+        nodes = lrtest.point_array(lrtest.fetch(after), "NodeOrigin")
+        self.assertEqual(np.count_nonzero(nodes == 1), fields["NodeChanges"][1] + fields["SeamNodeChanges"][1])
+
+    def test_reconnect_changes_the_cut(self):
+        after, fields = self.run_stage("ReconnectDPFlips", 3)
+        self.assertLess(lrtest.fetch(after).GetNumberOfCells(), len(self.tets))
+        self.assertGreater(sum(fields["SeamEdgeRemovalsByRingSize"]) + sum(fields["SeamFaceRemovalsByFaceCount"]), 0)
+        # the points are the input's: reconnection moves none
+        self.assertEqual(lrtest.fetch(after).GetNumberOfPoints(), lrtest.fetch(self.input).GetNumberOfPoints())
+
+    def test_local_remesh_leaves_nothing_at_the_cut(self):
+        after, fields = self.run_stage("LocalRemesh", 3)
+        self.assertEqual(degenerate_count(after, interior_only=True), 0)
+        counts = lrtest.fetch(simple.ComputeEENEQuality(Input=after)).GetFieldData().GetArray("DegenerateTypeCounts")
+        self.assertEqual(fields["DegenerateTypeCountsAfter"], [counts.GetComponent(0, k) for k in range(7)])
+
+    def test_quality_figures_are_the_whole_meshs(self):
+        ranks = run_ranks(self.folder, "ComputeEENEQuality", -1, "quality")
+        self.assertEqual(ranks[0]["fields"], ranks[1]["fields"])
+        serial = lrtest.fetch(simple.ComputeEENEQuality(Input=self.input)).GetFieldData()
+        for name in ["DegenerateTypeCounts", "EASStatistics", "EEStatistics", "ClassificationThresholds"]:
+            array = serial.GetArray(name)
+            expected = [array.GetComponent(0, k) for k in range(array.GetNumberOfComponents())]
+            np.testing.assert_allclose(ranks[0]["fields"][name], expected, rtol=1e-12, err_msg=name)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,621 @@
+#include "vtkLocalRemeshSeams.h"
+
+#include "vtkLocalRemeshFieldData.h"
+
+#include "vtkAppendFilter.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkCommunicator.h"
+#include "vtkDataArray.h"
+#include "vtkExtractCells.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkMultiProcessController.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLUnstructuredGridReader.h"
+#include "vtkXMLUnstructuredGridWriter.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <numeric>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+namespace
+{
+constexpr int kTextTag = 48117;
+using Triangle = std::array<vtkIdType, 3>;
+
+bool IsOwnTet(vtkUnstructuredGrid* grid, vtkUnsignedCharArray* ghosts, vtkIdType c)
+{
+  return grid->GetCellType(c) == VTK_TETRA && !(ghosts && ghosts->GetValue(c) != 0);
+}
+
+/// The faces of the piece's own tets that no other of them shares (sorted ids).
+std::vector<Triangle> OpenFaces(vtkUnstructuredGrid* grid)
+{
+  vtkUnsignedCharArray* ghosts = grid->GetCellGhostArray();
+  std::vector<Triangle> faces;
+  vtkNew<vtkIdList> pts;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    if (!IsOwnTet(grid, ghosts, c))
+    {
+      continue;
+    }
+    grid->GetCellPoints(c, pts);
+    for (int skip = 0; skip < 4; ++skip)
+    {
+      Triangle f;
+      for (int k = 0, j = 0; k < 4; ++k)
+      {
+        if (k != skip)
+        {
+          f[j++] = pts->GetId(k);
+        }
+      }
+      std::sort(f.begin(), f.end());
+      faces.push_back(f);
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  std::vector<Triangle> open;
+  for (std::size_t i = 0; i < faces.size();)
+  {
+    std::size_t j = i + 1;
+    while (j < faces.size() && faces[j] == faces[i])
+    {
+      ++j;
+    }
+    if (j == i + 1)
+    {
+      open.push_back(faces[i]);
+    }
+    i = j;
+  }
+  return open;
+}
+
+/// A triangle by its corners' coordinates in lexicographic order: the same
+/// on two ranks exactly when both pieces have that face (the cut's nodes are
+/// copies of one node, bit for bit).
+using FaceKey = std::array<double, 9>;
+struct FaceKeyHash
+{
+  std::size_t operator()(const FaceKey& k) const
+  {
+    std::size_t h = 1469598103934665603ull;
+    for (double x : k)
+    {
+      std::uint64_t bits;
+      std::memcpy(&bits, &x, sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+    }
+    return h;
+  }
+};
+
+FaceKey KeyOf(vtkPoints* points, const Triangle& f)
+{
+  std::array<std::array<double, 3>, 3> p;
+  for (int k = 0; k < 3; ++k)
+  {
+    points->GetPoint(f[k], p[k].data());
+  }
+  std::sort(p.begin(), p.end());
+  FaceKey key;
+  for (int k = 0; k < 9; ++k)
+  {
+    key[k] = p[k / 3][k % 3];
+  }
+  return key;
+}
+
+/// Marks the nodes on the cut: those of open faces that another rank's piece
+/// has too. Returns the number of such faces.
+vtkIdType MarkCut(vtkMultiProcessController* controller, vtkUnstructuredGrid* grid, std::vector<char>& cut)
+{
+  const std::vector<Triangle> open = OpenFaces(grid);
+  std::vector<double> keys;
+  keys.reserve(9 * open.size());
+  for (const Triangle& f : open)
+  {
+    const FaceKey k = KeyOf(grid->GetPoints(), f);
+    keys.insert(keys.end(), k.begin(), k.end());
+  }
+  const int ranks = controller->GetNumberOfProcesses(), me = controller->GetLocalProcessId();
+  const vtkIdType mine = static_cast<vtkIdType>(keys.size());
+  std::vector<vtkIdType> lengths(ranks), offsets(ranks, 0);
+  controller->AllGather(&mine, lengths.data(), 1);
+  for (int r = 1; r < ranks; ++r)
+  {
+    offsets[r] = offsets[r - 1] + lengths[r - 1];
+  }
+  std::vector<double> all(static_cast<std::size_t>(offsets.back() + lengths.back()));
+  controller->AllGatherV(keys.data(), all.data(), mine, lengths.data(), offsets.data());
+  std::unordered_set<FaceKey, FaceKeyHash> others;
+  for (int r = 0; r < ranks; ++r)
+  {
+    for (vtkIdType i = offsets[r]; r != me && i < offsets[r] + lengths[r]; i += 9)
+    {
+      FaceKey k;
+      std::copy(all.begin() + i, all.begin() + i + 9, k.begin());
+      others.insert(k);
+    }
+  }
+  cut.assign(grid->GetNumberOfPoints(), 0);
+  vtkIdType faces = 0;
+  for (std::size_t i = 0; i < open.size(); ++i)
+  {
+    FaceKey k;
+    std::copy(keys.begin() + 9 * i, keys.begin() + 9 * i + 9, k.begin());
+    if (others.count(k))
+    {
+      ++faces;
+      for (vtkIdType v : open[i])
+      {
+        cut[v] = 1;
+      }
+    }
+  }
+  return faces;
+}
+
+/// The piece's own cells (ghost cells are neither) split into the layer, the
+/// cells with a node within `rings` node rings of the cut, and the rest.
+void SplitAtCut(vtkUnstructuredGrid* grid, std::vector<char> near, int rings, std::vector<vtkIdType>& layer,
+  std::vector<vtkIdType>& rest)
+{
+  vtkUnsignedCharArray* ghosts = grid->GetCellGhostArray();
+  const vtkIdType cells = grid->GetNumberOfCells();
+  std::vector<char> inLayer(cells, 0);
+  vtkNew<vtkIdList> pts;
+  for (int ring = 0; ring < rings; ++ring)
+  {
+    std::vector<char> next = near;
+    for (vtkIdType c = 0; c < cells; ++c)
+    {
+      if (inLayer[c] || (ghosts && ghosts->GetValue(c) != 0))
+      {
+        continue;
+      }
+      grid->GetCellPoints(c, pts);
+      if (std::any_of(pts->begin(), pts->end(), [&](vtkIdType v) { return near[v] != 0; }))
+      {
+        inLayer[c] = 1;
+        for (vtkIdType v : *pts)
+        {
+          next[v] = 1;
+        }
+      }
+    }
+    near = std::move(next);
+  }
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    if (!(ghosts && ghosts->GetValue(c) != 0))
+    {
+      (inLayer[c] ? layer : rest).push_back(c);
+    }
+  }
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> Extract(vtkUnstructuredGrid* grid, const std::vector<vtkIdType>& ids)
+{
+  vtkNew<vtkExtractCells> extract;
+  extract->SetInputData(grid);
+  extract->SetCellIds(ids.data(), static_cast<vtkIdType>(ids.size()));
+  extract->Update();
+  auto part = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  part->ShallowCopy(extract->GetOutput());
+  part->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  part->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  part->GetCellData()->RemoveArray("vtkOriginalCellIds"); // (the extraction's)
+  return part;
+}
+
+/// `data`'s array `a` as an array of the class of `like`.
+void Convert(vtkDataSetAttributes* data, int a, vtkDataArray* like)
+{
+  vtkDataArray* array = data->GetArray(a);
+  vtkSmartPointer<vtkDataArray> copy = vtk::TakeSmartPointer(like->NewInstance());
+  copy->DeepCopy(array);
+  copy->SetName(array->GetName());
+  const int attribute = data->IsArrayAnAttribute(a);
+  data->RemoveArray(a);
+  data->AddArray(copy);
+  if (attribute >= 0)
+  {
+    data->SetActiveAttribute(copy->GetName(), attribute);
+  }
+}
+
+/// `data`'s arrays in the classes of `model`'s same-named ones, global ids
+/// as vtkIdTypeArray: a reader gives an Int64 array as vtkTypeInt64Array or
+/// vtkIdTypeArray, and the append below drops an array whose class differs
+/// between its inputs, and global ids that are not vtkIdTypeArray.
+void SameClasses(vtkDataSetAttributes* model, vtkDataSetAttributes* data)
+{
+  vtkNew<vtkIdTypeArray> ids;
+  for (int a = 0; a < data->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = data->GetArray(a);
+    vtkDataArray* like = data->IsArrayAnAttribute(a) == vtkDataSetAttributes::GLOBALIDS ? ids.GetPointer()
+      : array && array->GetName()                                                      ? model->GetArray(array->GetName())
+                                                                                       : nullptr;
+    if (like && !array->IsA(like->GetClassName()))
+    {
+      Convert(data, a, like);
+      a = -1; // (the arrays' order changed)
+    }
+  }
+}
+
+/// One mesh from meshes that share nodes (equal coordinates, equal global
+/// ids) on their common faces. Empty parts are left out (they carry no
+/// arrays, and the append keeps only the arrays every input has).
+vtkSmartPointer<vtkUnstructuredGrid> Merge(const std::vector<vtkUnstructuredGrid*>& parts)
+{
+  vtkNew<vtkAppendFilter> append;
+  append->MergePointsOn();
+  append->SetTolerance(0.0);
+  vtkUnstructuredGrid* model = nullptr;
+  for (vtkUnstructuredGrid* part : parts)
+  {
+    if (part->GetNumberOfCells() > 0)
+    {
+      model = model ? model : part;
+      SameClasses(model->GetPointData(), part->GetPointData()); // (the model's own global ids too)
+      SameClasses(model->GetCellData(), part->GetCellData());
+      append->AddInputData(part);
+    }
+  }
+  auto merged = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  if (append->GetNumberOfInputConnections(0) > 0)
+  {
+    append->Update();
+    merged->ShallowCopy(append->GetOutput());
+  }
+  return merged;
+}
+
+// What each node and cell went through, as the stages record it. The layer's
+// run records it afresh for the layer; the first phase's record is set aside
+// under this prefix and kept wherever the second phase did nothing.
+const char* const kSetAside = "PhaseOne";
+
+void SetAside(vtkDataSetAttributes* data, const char* name)
+{
+  if (vtkAbstractArray* array = data->GetAbstractArray(name))
+  {
+    array->SetName((std::string(kSetAside) + name).c_str());
+  }
+}
+
+/// `second` keeps its value where the second phase changed something (the
+/// stage's own rule `keep`), otherwise it takes the first phase's.
+template <typename Keep>
+void Compose(vtkDataSetAttributes* data, const char* name, Keep keep)
+{
+  const std::string aside = std::string(kSetAside) + name;
+  vtkDataArray* first = data->GetArray(aside.c_str());
+  vtkDataArray* second = data->GetArray(name);
+  if (first && second)
+  {
+    for (vtkIdType i = 0; i < second->GetNumberOfTuples(); ++i)
+    {
+      second->SetTuple1(i, keep(first->GetTuple1(i), second->GetTuple1(i)));
+    }
+    data->RemoveArray(aside.c_str());
+  }
+  else if (first)
+  {
+    first->SetName(name); // the layer's run does not record this
+  }
+}
+
+void SetAsidePhaseOne(vtkUnstructuredGrid* layer)
+{
+  SetAside(layer->GetPointData(), "NodeOrigin");
+  SetAside(layer->GetPointData(), "OriginalPointId");
+  SetAside(layer->GetCellData(), "RepairType");
+}
+
+void ComposeRecords(vtkUnstructuredGrid* layer)
+{
+  // NodeOrigin: 0 kept, 1 created, 2 moved; a node created by the first
+  // phase and moved by the second is still a created one.
+  Compose(layer->GetPointData(), "NodeOrigin", [](double first, double second) {
+    return second == 0 || first == 1 ? first : second;
+  });
+  // the layer's OriginalPointId is an id in the layer; the piece's input id is the first phase's
+  Compose(layer->GetPointData(), "OriginalPointId", [](double first, double second) {
+    return second < 0 ? second : first;
+  });
+  Compose(layer->GetCellData(), "RepairType", [](double first, double second) {
+    return second == 0 ? first : second;
+  });
+}
+
+/// Under MPI, ids that mean the same on every rank: when the input has point
+/// global ids, a run's OriginalPointId (an id in its input) becomes the
+/// input node's global id, and the nodes it created (-1) get fresh global ids
+/// from `next` on (interpolated ids would repeat others, and the merges
+/// below merge by global id). Null when this does not apply.
+vtkDataArray* WrittenOriginalIds(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output)
+{
+  vtkDataArray* original = output->GetPointData()->GetArray("OriginalPointId");
+  const bool apply = input->GetPointData()->GetGlobalIds() && output->GetPointData()->GetGlobalIds() &&
+    original && original != input->GetPointData()->GetArray("OriginalPointId");
+  return apply ? original : nullptr; // (an OriginalPointId passed through is an earlier run's)
+}
+
+vtkIdType CreatedNodes(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output)
+{
+  vtkIdType created = 0;
+  if (vtkDataArray* original = WrittenOriginalIds(input, output))
+  {
+    for (vtkIdType i = 0; i < original->GetNumberOfTuples(); ++i)
+    {
+      created += original->GetTuple1(i) < 0;
+    }
+  }
+  return created;
+}
+
+void ToGlobalIds(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, vtkIdType next)
+{
+  vtkDataArray* original = WrittenOriginalIds(input, output);
+  if (!original)
+  {
+    return;
+  }
+  vtkDataArray* ids = input->GetPointData()->GetGlobalIds();
+  vtkDataArray* global = output->GetPointData()->GetGlobalIds();
+  for (vtkIdType i = 0; i < original->GetNumberOfTuples(); ++i)
+  {
+    const auto v = static_cast<vtkIdType>(original->GetTuple1(i));
+    if (v >= 0)
+    {
+      original->SetTuple1(i, ids->GetTuple1(v));
+    }
+    else
+    {
+      global->SetTuple1(i, static_cast<double>(next++));
+    }
+  }
+}
+
+/// The first global id after every rank's (0 without global ids).
+vtkIdType NextGlobalId(vtkMultiProcessController* controller, vtkUnstructuredGrid* grid)
+{
+  vtkIdType largest = -1, all = -1;
+  if (vtkDataArray* ids = grid->GetPointData()->GetGlobalIds())
+  {
+    for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
+    {
+      largest = std::max(largest, static_cast<vtkIdType>(ids->GetTuple1(i)));
+    }
+  }
+  controller->AllReduce(&largest, &all, 1, vtkCommunicator::MAX_OP);
+  return all + 1;
+}
+
+/// The arrays of `out` that a run wrote (not those of `in` passed through).
+vtkSmartPointer<vtkFieldData> WrittenArrays(vtkFieldData* in, vtkFieldData* out)
+{
+  auto written = vtkSmartPointer<vtkFieldData>::New();
+  for (int a = 0; a < out->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = out->GetAbstractArray(a);
+    bool passed = false;
+    for (int b = 0; in && b < in->GetNumberOfArrays() && !passed; ++b)
+    {
+      passed = in->GetAbstractArray(b) == array;
+    }
+    if (!passed)
+    {
+      written->AddArray(array);
+    }
+  }
+  return written;
+}
+
+// Meshes and field data travel between ranks as XML text, inline binary:
+// the marshalling of data objects drops point global ids and rounds the
+// doubles of an empty grid's field data to 11 digits, and appended raw XML
+// does not parse on this VTK with Debian's expat.
+std::string ToText(vtkUnstructuredGrid* grid)
+{
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetInputData(grid);
+  writer->SetDataModeToBinary();
+  writer->WriteToOutputStringOn();
+  writer->Write();
+  return writer->GetOutputString();
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> FromText(const std::string& text)
+{
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->ReadFromInputStringOn();
+  reader->SetInputString(text);
+  reader->Update();
+  vtkSmartPointer<vtkUnstructuredGrid> grid = reader->GetOutput();
+  return grid;
+}
+
+std::string FieldText(vtkFieldData* fd)
+{
+  vtkNew<vtkUnstructuredGrid> carrier;
+  carrier->SetPoints(vtkNew<vtkPoints>()); // (the reader wants a Points element)
+  carrier->GetFieldData()->ShallowCopy(fd);
+  return ToText(carrier);
+}
+
+void SendText(vtkMultiProcessController* controller, const std::string& text, int to)
+{
+  const vtkIdType length = static_cast<vtkIdType>(text.size());
+  controller->Send(&length, 1, to, kTextTag);
+  controller->Send(text.data(), length, to, kTextTag);
+}
+
+std::string ReceiveText(vtkMultiProcessController* controller, int from)
+{
+  vtkIdType length = 0;
+  controller->Receive(&length, 1, from, kTextTag);
+  std::string text(static_cast<std::size_t>(length), '\0');
+  controller->Receive(&text[0], length, from, kTextTag);
+  return text;
+}
+
+/// Every rank's written arrays reduced on rank 0 (the layer's added there),
+/// then the result on every rank.
+vtkSmartPointer<vtkFieldData> ReduceAcrossRanks(vtkMultiProcessController* controller, vtkFieldData* mine,
+  vtkIdType cells, vtkFieldData* layer)
+{
+  const int ranks = controller->GetNumberOfProcesses();
+  std::vector<double> weights(ranks);
+  const double myCells = static_cast<double>(cells);
+  controller->AllGather(&myCells, weights.data(), 1);
+  std::string text;
+  if (controller->GetLocalProcessId() != 0)
+  {
+    SendText(controller, FieldText(mine), 0);
+  }
+  else
+  {
+    std::vector<vtkSmartPointer<vtkFieldData>> received{ mine };
+    for (int r = 1; r < ranks; ++r)
+    {
+      received.push_back(FromText(ReceiveText(controller, r))->GetFieldData());
+    }
+    std::vector<vtkFieldData*> pieces(received.begin(), received.end());
+    vtkNew<vtkFieldData> whole;
+    vtkLocalRemeshFieldData::Reduce(pieces, weights, whole);
+    if (layer)
+    {
+      vtkLocalRemeshFieldData::AddSeamLayer(whole, layer);
+    }
+    text = FieldText(whole);
+    for (int r = 1; r < ranks; ++r)
+    {
+      SendText(controller, text, r);
+    }
+  }
+  if (controller->GetLocalProcessId() != 0)
+  {
+    text = ReceiveText(controller, 0);
+  }
+  // (rank 0 too reads it back, so that every rank has the same arrays)
+  vtkSmartPointer<vtkFieldData> whole = FromText(text)->GetFieldData();
+  return whole;
+}
+}
+
+namespace vtkLocalRemeshSeams
+{
+bool RunOnPieces(vtkMultiProcessController* controller, int rings, vtkUnstructuredGrid* input,
+  vtkUnstructuredGrid* output, const StageRun& run)
+{
+  if (!controller || controller->GetNumberOfProcesses() < 2)
+  {
+    return run(input, output, false);
+  }
+  const int me = controller->GetLocalProcessId(), ranks = controller->GetNumberOfProcesses();
+  // every rank must reach every collective call below, whatever happened
+  auto everywhere = [controller](bool ok) {
+    int mine = ok ? 1 : 0, all = 0;
+    controller->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
+    return all == 1;
+  };
+  vtkNew<vtkUnstructuredGrid> piece;
+  if (!everywhere(run(input, piece, false)))
+  {
+    output->Initialize();
+    return false;
+  }
+  // fresh global ids for the nodes each rank created, one range per rank
+  vtkIdType next = NextGlobalId(controller, input);
+  std::vector<vtkIdType> created(ranks);
+  const vtkIdType mineCreated = CreatedNodes(input, piece);
+  controller->AllGather(&mineCreated, created.data(), 1);
+  ToGlobalIds(input, piece, next + std::accumulate(created.begin(), created.begin() + me, vtkIdType(0)));
+  next += std::accumulate(created.begin(), created.end(), vtkIdType(0));
+  vtkSmartPointer<vtkFieldData> written = WrittenArrays(input->GetFieldData(), piece->GetFieldData());
+  // the input's field data, then the whole mesh's figures
+  auto finish = [&](vtkUnstructuredGrid* result, vtkFieldData* layerArrays) {
+    vtkSmartPointer<vtkFieldData> whole =
+      ReduceAcrossRanks(controller, written, input->GetNumberOfCells(), layerArrays);
+    output->ShallowCopy(result);
+    output->GetFieldData()->ShallowCopy(input->GetFieldData());
+    for (int a = 0; a < whole->GetNumberOfArrays(); ++a)
+    {
+      output->GetFieldData()->AddArray(whole->GetAbstractArray(a));
+    }
+  };
+  if (rings <= 0)
+  {
+    finish(piece, nullptr);
+    return true;
+  }
+
+  std::vector<char> cut;
+  const vtkIdType cutFaces = MarkCut(controller, piece, cut);
+  std::vector<vtkIdType> layerIds, restIds;
+  SplitAtCut(piece, cut, rings, layerIds, restIds);
+  vtkSmartPointer<vtkUnstructuredGrid> rest = Extract(piece, restIds);
+  vtkSmartPointer<vtkUnstructuredGrid> mine = Extract(piece, layerIds);
+  vtkSmartPointer<vtkUnstructuredGrid> result = rest;
+  vtkSmartPointer<vtkFieldData> layerArrays;
+  bool layerOk = true;
+  if (me != 0)
+  {
+    SendText(controller, ToText(mine), 0);
+  }
+  else
+  {
+    std::vector<vtkSmartPointer<vtkUnstructuredGrid>> parts{ mine };
+    for (int r = 1; r < ranks; ++r)
+    {
+      parts.push_back(FromText(ReceiveText(controller, r)));
+    }
+    std::vector<vtkUnstructuredGrid*> raw(parts.begin(), parts.end());
+    vtkSmartPointer<vtkUnstructuredGrid> layer = Merge(raw);
+    layer->GetFieldData()->ShallowCopy(piece->GetFieldData());
+    SetAsidePhaseOne(layer);
+    vtkNew<vtkUnstructuredGrid> repaired;
+    layerOk = layer->GetNumberOfCells() == 0 || run(layer, repaired, true);
+    if (layerOk && layer->GetNumberOfCells() > 0)
+    {
+      ToGlobalIds(layer, repaired, next);
+      ComposeRecords(repaired);
+      layerArrays = WrittenArrays(layer->GetFieldData(), repaired->GetFieldData());
+      result = Merge({ rest, repaired });
+    }
+  }
+  if (!everywhere(layerOk))
+  {
+    output->Initialize();
+    return false;
+  }
+  // the cut's faces, counted once: each is on two pieces
+  vtkIdType faces = 0;
+  controller->AllReduce(&cutFaces, &faces, 1, vtkCommunicator::SUM_OP);
+  const vtkIdType layerCells = static_cast<vtkIdType>(layerIds.size());
+  vtkIdType gathered = 0;
+  controller->AllReduce(&layerCells, &gathered, 1, vtkCommunicator::SUM_OP);
+  finish(result, layerArrays);
+  vtkLocalRemeshFieldData::AddTuple(output->GetFieldData(), "PieceSeams", { "Pieces", "CutFaces", "LayerCells" },
+    { double(ranks), double(faces / 2), double(gathered) });
+  return true;
+}
+}
