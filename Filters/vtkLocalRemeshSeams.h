@@ -16,10 +16,10 @@ class vtkUnstructuredGrid;
 namespace vtkLocalRemeshSeams
 {
 /// Node rings either side of a cut that the second phase gathers (the
-/// SeamRings property's default): a repair reaches about two rings from the
-/// tet it fixes (a star, an edge's ring), one more keeps the layer's own
-/// boundary out of reach.
-constexpr int kDefaultRings = 3;
+/// SeamRings property's default). On the three deformed cubes of
+/// bench/bench_mpi.py one ring already left nothing; two keep a margin
+/// for repairs that reach past the star of a node on the cut.
+constexpr int kDefaultRings = 2;
 
 /// One serial run of a stage on one mesh, its field data included. `seam` is
 /// true for the run on the gathered layer (the only run on rank 0 then).

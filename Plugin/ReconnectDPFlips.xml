@@ -76,7 +76,7 @@
           (the minimum Objective over the tets the change replaced and over those it made; -1 stands
           for an inverted or flat tet). The data of the paper's Fig. 10 (quality gain by ring size).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="SeamRings" command="SetSeamRings" number_of_elements="1" default_values="3"
+      <IntVectorProperty name="SeamRings" command="SetSeamRings" number_of_elements="1" default_values="2"
         panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="16" />
         <Documentation>Under MPI (a partitioned mesh, one piece per rank): each rank first repairs its

@@ -110,7 +110,7 @@
         <Documentation>Cell array of region or material ids: faces between cells of different value are
           interfaces and never change, nor do their nodes. (none): no interfaces.</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="SeamRings" command="SetSeamRings" number_of_elements="1" default_values="3"
+      <IntVectorProperty name="SeamRings" command="SetSeamRings" number_of_elements="1" default_values="2"
         panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="16" />
         <Documentation>Under MPI (a partitioned mesh, one piece per rank): each rank first repairs its

@@ -1,7 +1,7 @@
 """Benchmark: the stages in ParaView's distributed engine. The sheared cube
 (z' = z + 1.5y) is cut in two at x = 1/2 and written as a two-piece .pvtu;
 `mpiexec -np 2 pvbatch` runs Reconnect + Remove Degenerate Tets on it, one
-piece per rank, with the seams' second phase (SeamRings 1-3; 3 is the default)
+piece per rank, with the seams' second phase (SeamRings 1-3; 2 is the default)
 and without it (0: the faces of the cut stay); beside them the serial run on the
 whole mesh. In one run: seconds (from the read to the last stage's end, on the
 slowest rank), and, on the pieces merged, the degenerate tets left (typed I-IV,
@@ -76,12 +76,13 @@ def main():
     parser.add_argument("--plugin", required=True)
     parser.add_argument("--output", default="bench-output")
     parser.add_argument("--size", type=float, default=0.03, help="gmsh size of the cube (0.03: ~180k tets)")
+    parser.add_argument("--deformation", default="shear", choices=["shear", "compress", "stretch"])
     parser.add_argument("--rings", type=int, nargs="+", default=[0, 1, 2, 3], help="SeamRings values to run")
     args = parser.parse_args()
     folder = os.path.abspath(os.path.join(args.output, "mpi"))
     os.makedirs(folder, exist_ok=True)
     simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
-    points, tets = meshes.cube_mesh(args.size, "shear", folder)
+    points, tets = meshes.cube_mesh(args.size, args.deformation, folder)
     meshes.write_pieces(folder, points, tets)
     grid = meshes.to_unstructured_grid(points, tets)
     before = benchlib.quality_counts(grid)
@@ -92,10 +93,10 @@ def main():
         f = run_ranks(folder, args.plugin, rings, 2)
         rows.append(("2 ranks, SeamRings %d" % rings, f, f["seconds"], f["remove_seams"]))
     lines = ["# The stages under MPI: a two-piece .pvtu, with and without the seams' second phase", "",
-             "Command: `pvpython bench/bench_mpi.py --plugin ... --output %s --size %g` (%s UTC, Sequential "
-             "backend, %d cores); the sheared cube, %d tets, cut at x = 1/2." % (
-                 args.output, args.size, datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), os.cpu_count(),
-                 len(tets)), "",
+             "Command: `pvpython bench/bench_mpi.py --plugin ... --output %s --size %g --deformation %s` (%s UTC, Sequential "
+             "backend, %d cores); the %s cube, %d tets, cut at x = 1/2." % (
+                 args.output, args.size, args.deformation, datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), os.cpu_count(),
+                 {"shear": "sheared", "compress": "compressed", "stretch": "stretched"}[args.deformation], len(tets)), "",
              "| run | tets | Type I-IV | with an interior node | inverted or flat | min dihedral | seconds "
              "| Remove's layer (cut faces, cells) |",
              "|---|---|---|---|---|---|---|---|"]

@@ -39,7 +39,7 @@ def tetgen(switches, stl, folder):
     copy = os.path.join(work, "part.stl")
     with open(stl, "rb") as src, open(copy, "wb") as dst:
         dst.write(src.read())
-    seconds, _, _ = benchlib.run_benchlib.quality_counts(["tetgen", "-" + switches + "Q", copy])
+    seconds, _, _ = benchlib.run_measured(["tetgen", "-" + switches + "Q", copy])
     points, tets = meshes.read_tetgen(os.path.join(work, "part.1"))
     return points, tets, seconds
 

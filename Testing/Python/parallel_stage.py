@@ -14,7 +14,7 @@ folder, stage, rings, out = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv
 simple.LoadPlugin(os.environ["LOCALREMESH_PLUGIN"], remote=False, ns=vars(simple))
 controller = vtkMultiProcessController.GetGlobalController()
 reader = simple.XMLPartitionedUnstructuredGridReader(FileName=[os.path.join(folder, "cube.pvtu")])
-# (rings < 0: a stage without the property)
+# (rings < 0: the default, or a stage without the property)
 result = getattr(simple, stage)(Input=reader, **({"SeamRings": rings} if rings >= 0 else {}))
 result.UpdatePipeline()
 piece = result.GetClientSideObject().GetOutputDataObject(0)

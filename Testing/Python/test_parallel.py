@@ -65,9 +65,10 @@ class DistributedStages(unittest.TestCase):
         cls.input = lrtest.producer(lrtest.meshes.to_unstructured_grid(cls.points, cls.tets))
 
     def run_stage(self, stage, rings):
-        """Runs `stage`; checks the merged output's invariants and that every rank
-        has the same field data. Returns (merged output, field data)."""
-        name = "%s-%d" % (stage, rings)
+        """Runs `stage` (SeamRings=`rings`; -1: the default); checks the merged
+        output's invariants and that every rank has the same field data.
+        Returns (merged output, field data)."""
+        name = "%s-%s" % (stage, rings if rings >= 0 else "default")
         ranks = run_ranks(self.folder, stage, rings, name)
         for r in ranks:
             self.assertEqual(r["ranks"], PIECES)
@@ -92,7 +93,7 @@ class DistributedStages(unittest.TestCase):
 
     def test_remove_leaves_nothing_at_the_cut(self):
         before = degenerate_count(self.input)
-        after, fields = self.run_stage("RemoveDegenerateTets", 3)
+        after, fields = self.run_stage("RemoveDegenerateTets", -1)
         self.assertEqual(degenerate_count(after, interior_only=True), 0)
         pieces, cut_faces, layer_cells = fields["PieceSeams"]
         self.assertEqual(pieces, PIECES)
@@ -107,14 +108,14 @@ class DistributedStages(unittest.TestCase):
         self.assertEqual(np.count_nonzero(nodes == 1), fields["NodeChanges"][1] + fields["SeamNodeChanges"][1])
 
     def test_reconnect_changes_the_cut(self):
-        after, fields = self.run_stage("ReconnectDPFlips", 3)
+        after, fields = self.run_stage("ReconnectDPFlips", -1)
         self.assertLess(lrtest.fetch(after).GetNumberOfCells(), len(self.tets))
         self.assertGreater(sum(fields["SeamEdgeRemovalsByRingSize"]) + sum(fields["SeamFaceRemovalsByFaceCount"]), 0)
         # the points are the input's: reconnection moves none
         self.assertEqual(lrtest.fetch(after).GetNumberOfPoints(), lrtest.fetch(self.input).GetNumberOfPoints())
 
     def test_local_remesh_leaves_nothing_at_the_cut(self):
-        after, fields = self.run_stage("LocalRemesh", 3)
+        after, fields = self.run_stage("LocalRemesh", -1)
         self.assertEqual(degenerate_count(after, interior_only=True), 0)
         counts = lrtest.fetch(simple.ComputeEENEQuality(Input=after)).GetFieldData().GetArray("DegenerateTypeCounts")
         self.assertEqual(fields["DegenerateTypeCountsAfter"], [counts.GetComponent(0, k) for k in range(7)])
