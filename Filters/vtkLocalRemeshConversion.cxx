@@ -15,6 +15,7 @@
 #include "vtkPointSet.h"
 #include "vtkSMPTools.h"
 #include "vtkPoints.h"
+#include "vtkTypeUInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkDataSetAttributes.h"
@@ -106,8 +107,8 @@ bool CheckConnectivity(vtkUnstructuredGrid* input, std::string& error)
   return true;
 }
 
-bool ToTetMesh(
-  vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput& out, std::string& error)
+bool ToTetMesh(vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput& out, std::string& error,
+  bool adjacency)
 {
   constexpr vtkIdType largest = std::numeric_limits<localremesh::Index>::max() / 4;
   if (input->GetNumberOfPoints() > largest || input->GetNumberOfCells() > largest)
@@ -186,14 +187,49 @@ bool ToTetMesh(
   }
   out.CellOfTet.shrink_to_fit();
   out.Mesh = localremesh::TetMesh(std::move(points), std::move(tets));
-  const std::string problem = out.Mesh.BuildAdjacency(
-    [&out](localremesh::Index t) { return "cell " + std::to_string(out.CellOfTet[t]); });
+  return !adjacency || BuildAdjacency(out, error);
+}
+
+bool BuildAdjacency(TetMeshInput& in, std::string& error)
+{
+  const std::string problem =
+    in.Mesh.BuildAdjacency([&in](localremesh::Index t) { return "cell " + std::to_string(in.CellOfTet[t]); });
   if (!problem.empty())
   {
     error = "the tetrahedra do not form a valid mesh: " + problem;
     return false;
   }
   return true;
+}
+
+std::vector<std::uint64_t> ReadSweepMemory(vtkUnstructuredGrid* input, const TetMeshInput& in)
+{
+  auto* array = vtkTypeUInt64Array::SafeDownCast(input->GetCellData()->GetAbstractArray(kSweepMemory));
+  std::vector<std::uint64_t> memory;
+  if (array && array->GetNumberOfComponents() == 1 && array->GetNumberOfTuples() == input->GetNumberOfCells())
+  {
+    memory.resize(in.CellOfTet.size());
+    for (std::size_t t = 0; t < memory.size(); ++t)
+    {
+      memory[t] = array->GetValue(in.CellOfTet[t]);
+    }
+  }
+  return memory;
+}
+
+void WriteSweepMemory(const std::vector<std::uint64_t>& memory, const std::vector<localremesh::Index>& cellSlots,
+  vtkUnstructuredGrid* output)
+{
+  vtkNew<vtkTypeUInt64Array> array;
+  array->SetName(kSweepMemory);
+  array->SetNumberOfValues(static_cast<vtkIdType>(cellSlots.size()));
+  for (std::size_t c = 0; c < cellSlots.size(); ++c)
+  {
+    const localremesh::Index s = cellSlots[c];
+    array->SetValue(static_cast<vtkIdType>(c),
+      s != localremesh::kNoIndex && static_cast<std::size_t>(s) < memory.size() ? memory[s] : 0);
+  }
+  output->GetCellData()->AddArray(array);
 }
 
 localremesh::ParallelForFunction SMPParallelFor()
@@ -300,7 +336,7 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
 NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
   const std::vector<localremesh::Index>& origin, const std::vector<std::uint8_t>& repair,
   const std::vector<localremesh::PointEvent>& events, const std::vector<localremesh::Index>& deleted,
-  vtkUnstructuredGrid* output, std::vector<localremesh::Index>* coreNodes)
+  vtkUnstructuredGrid* output, std::vector<localremesh::Index>* coreNodes, const std::vector<std::uint64_t>* memory)
 {
   const localremesh::TetMesh& mesh = in.Mesh;
   const vtkIdType inputPoints = input->GetNumberOfPoints();
@@ -398,10 +434,35 @@ NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
       s != localremesh::kNoIndex && s < static_cast<localremesh::Index>(repair.size()) ? repair[s] : 0);
   }
   output->GetCellData()->AddArray(repairType);
+  if (memory)
+  {
+    WriteSweepMemory(*memory, cellSlots, output);
+  }
   if (coreNodes)
   {
     *coreNodes = std::move(kept);
   }
   return changes;
+}
+
+void WriteUnchangedMesh(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output)
+{
+  output->ShallowCopy(input);
+  const vtkIdType points = input->GetNumberOfPoints();
+  vtkNew<vtkUnsignedCharArray> nodeOrigin;
+  nodeOrigin->SetName("NodeOrigin");
+  nodeOrigin->SetNumberOfValues(points);
+  nodeOrigin->Fill(0);
+  vtkNew<vtkIdTypeArray> originalId;
+  originalId->SetName("OriginalPointId");
+  originalId->SetNumberOfValues(points);
+  std::iota(originalId->Begin(), originalId->End(), vtkIdType(0));
+  vtkNew<vtkUnsignedCharArray> repairType;
+  repairType->SetName("RepairType");
+  repairType->SetNumberOfValues(input->GetNumberOfCells());
+  repairType->Fill(0);
+  output->GetPointData()->AddArray(nodeOrigin);
+  output->GetPointData()->AddArray(originalId);
+  output->GetCellData()->AddArray(repairType);
 }
 }

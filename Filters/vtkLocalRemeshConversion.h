@@ -44,8 +44,23 @@ struct TetMeshInput
 /// a one-component cell array whose value changes across region interfaces.
 /// Returns false with a user-facing `error` for unusable input (NaN points, a
 /// missing region array, non-manifold or duplicate tets).
-bool ToTetMesh(
-  vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput& out, std::string& error);
+/// `adjacency` false: without it (BuildAdjacency later, or never for a pass
+/// that needs none).
+bool ToTetMesh(vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput& out, std::string& error,
+  bool adjacency = true);
+/// The adjacency of a mesh ToTetMesh made without; false with a user-facing
+/// `error` for tets that do not form a mesh.
+bool BuildAdjacency(TetMeshInput& in, std::string& error);
+
+/// The cell array of the reconnection sweep's memory (SweepMemory.h): per
+/// cell, the key of the tet's neighbourhood when a sweep left it with nothing
+/// to gain, 0 for none.
+constexpr const char* kSweepMemory = "SweepMemory";
+/// The input's memory per tet slot of `in` (empty without the array).
+std::vector<std::uint64_t> ReadSweepMemory(vtkUnstructuredGrid* input, const TetMeshInput& in);
+/// The memory per slot as the output's cell array (`cellSlots`: WriteCells').
+void WriteSweepMemory(const std::vector<std::uint64_t>& memory, const std::vector<localremesh::Index>& cellSlots,
+  vtkUnstructuredGrid* output);
 
 /// The core's parallel loop run by vtkSMPTools::For, with the user's SMP backend.
 localremesh::ParallelForFunction SMPParallelFor();
@@ -78,11 +93,18 @@ struct NodeChanges
 /// `events` replayed in order; point arrays NodeOrigin (0 kept, 1 created, 2
 /// moved) and OriginalPointId (-1 for new); cells as WriteCells, and the cell
 /// array RepairType from `repair` (per tet slot; 0 for untouched and non-tet
-/// cells). `coreNodes` (optional) gets the core node of each output point.
+/// cells). `coreNodes` (optional) gets the core node of each output point;
+/// `memory` (optional, per slot) is written as the cell array kSweepMemory.
 NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
   const std::vector<localremesh::Index>& origin, const std::vector<std::uint8_t>& repair,
   const std::vector<localremesh::PointEvent>& events, const std::vector<localremesh::Index>& deleted,
-  vtkUnstructuredGrid* output, std::vector<localremesh::Index>* coreNodes = nullptr);
+  vtkUnstructuredGrid* output, std::vector<localremesh::Index>* coreNodes = nullptr,
+  const std::vector<std::uint64_t>* memory = nullptr);
+
+/// What WriteEditedMesh writes for an edit that changed nothing, without
+/// rebuilding anything: the input as it is, and the arrays NodeOrigin (all
+/// 0), OriginalPointId (the ids) and RepairType (all 0).
+void WriteUnchangedMesh(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
 }
 
 #endif

@@ -15,6 +15,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include "Reconnection.h"
+#include "SweepMemory.h"
 #include "ThreadScratch.h"
 
 #include <chrono>
@@ -65,13 +66,11 @@ bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGr
   }
   vtkLocalRemeshConversion::TetMeshInput in;
   std::string error;
-  if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error))
+  if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error, false))
   {
     vtkErrorMacro(<< error);
     return false;
   }
-  std::vector<localremesh::Index> origin(in.Mesh.NumberOfSlots());
-  std::iota(origin.begin(), origin.end(), 0);
 
   localremesh::ReconnectionOptions options;
   options.Quality = static_cast<localremesh::Objective>(this->Objective);
@@ -94,16 +93,37 @@ bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGr
       changeAfter->InsertNextValue(change.QualityAfter);
     };
   }
-  // (the boundary, the faces at non-tet cells and those between regions stay:
-  // the sweep reads them from the adjacency and the regions)
-  const localremesh::ReconnectionReport report = localremesh::Reconnect(in.Mesh, in.Regions, origin, options);
-  in.Mesh.KeepTetsOnly(); // less memory while the output is written
+  std::vector<std::uint64_t> memory = vtkLocalRemeshConversion::ReadSweepMemory(input, in);
+  options.Memory = &memory;
+  localremesh::ReconnectionReport report;
+  if (localremesh::NothingToGain(in.Mesh, in.Regions, memory, options, report))
+  {
+    // every tet that could gain was looked at by an earlier run, and nothing
+    // near it changed since: the input is the output (no adjacency built)
+    output->ShallowCopy(input);
+  }
+  else
+  {
+    if (!vtkLocalRemeshConversion::BuildAdjacency(in, error))
+    {
+      vtkErrorMacro(<< error);
+      return false;
+    }
+    std::vector<localremesh::Index> origin(in.Mesh.NumberOfSlots());
+    std::iota(origin.begin(), origin.end(), 0);
+    // (the boundary, the faces at non-tet cells and those between regions stay:
+    // the sweep reads them from the adjacency and the regions)
+    report = localremesh::Reconnect(in.Mesh, in.Regions, origin, options);
+    in.Mesh.KeepTetsOnly(); // less memory while the output is written
 
-  // Same points, same point data: not one node moves.
-  output->SetPoints(input->GetPoints());
-  output->GetPointData()->ShallowCopy(input->GetPointData());
-  output->GetFieldData()->ShallowCopy(input->GetFieldData());
-  vtkLocalRemeshConversion::WriteCells(input, in, origin, output);
+    // Same points, same point data: not one node moves.
+    output->SetPoints(input->GetPoints());
+    output->GetPointData()->ShallowCopy(input->GetPointData());
+    output->GetFieldData()->ShallowCopy(input->GetFieldData());
+    std::vector<localremesh::Index> cellSlots;
+    vtkLocalRemeshConversion::WriteCells(input, in, origin, output, nullptr, &cellSlots);
+    vtkLocalRemeshConversion::WriteSweepMemory(memory, cellSlots, output);
+  }
 
   vtkFieldData* fd = output->GetFieldData();
   AddCounts(fd, "EdgeRemovalsByRingSize", report.EdgeRemovals);

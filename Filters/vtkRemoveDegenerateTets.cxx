@@ -96,7 +96,7 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
   }
   vtkLocalRemeshConversion::TetMeshInput in;
   std::string error;
-  if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error))
+  if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error, false))
   {
     vtkErrorMacro(<< error);
     return false;
@@ -115,16 +115,38 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
   options.ReconnectEachRepair = this->ReconnectEachRepair;
   options.Reconnection.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
   options.Progress = vtkLocalRemeshConversion::ProgressCallback(this);
+  // the reconnection passes keep the sweep's memory (SweepMemory.h) up to
+  // date around the repairs, for the Reconnect that follows
+  std::vector<std::uint64_t> memory = vtkLocalRemeshConversion::ReadSweepMemory(input, in);
+  options.Reconnection.Memory = &memory;
+  localremesh::DegenerateRemovalReport report;
+  // (a mesh with no degenerate tet, a loop's steady state, needs no adjacency)
+  const bool work = this->CompareRepairs || localremesh::HasDegenerateTets(in.Mesh, options, report);
+  if (work && !vtkLocalRemeshConversion::BuildAdjacency(in, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
   if (this->CompareRepairs)
   {
     WriteComparison(input, in, options, output);
     return true;
   }
-  const localremesh::DegenerateRemovalReport report = localremesh::RemoveDegenerateTets(
-    in.Mesh, in.Regions, in.NonTetFaces, origin, repair, options);
+  if (work)
+  {
+    report = localremesh::RemoveDegenerateTets(in.Mesh, in.Regions, in.NonTetFaces, origin, repair, options);
+  }
 
-  const vtkLocalRemeshConversion::NodeChanges nodes = vtkLocalRemeshConversion::WriteEditedMesh(
-    input, in, origin, repair, report.Events, report.DeletedNodes, output);
+  vtkLocalRemeshConversion::NodeChanges nodes;
+  if (work)
+  {
+    nodes = vtkLocalRemeshConversion::WriteEditedMesh(
+      input, in, origin, repair, report.Events, report.DeletedNodes, output, nullptr, &memory);
+  }
+  else
+  {
+    vtkLocalRemeshConversion::WriteUnchangedMesh(input, output);
+  }
 
   vtkFieldData* fd = output->GetFieldData();
   vtkLocalRemeshFieldData::AddRemovalCounts(

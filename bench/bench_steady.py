@@ -44,9 +44,13 @@ def main():
     _, q1 = benchlib.timed(quality, m1)
     r2, t_r2 = benchlib.timed(reconnect, m1)
     m2, t_m2 = benchlib.timed(remove, r2)
+    _, q2 = benchlib.timed(quality, m2)
+    r3, t_r3 = benchlib.timed(reconnect, m2)
+    m3, t_m3 = benchlib.timed(remove, r3)
     changes = m2.GetFieldData().GetArray("NodeChanges").GetTuple(0)
     rows.append(("first repair (deformed cube)", q0, t_r1, t_m1))
     rows.append(("second repair (already repaired)", q1, t_r2, t_m2))
+    rows.append(("third repair", q2, t_r3, t_m3))
     lines = ["# The steady state at scale: repairing an already repaired mesh", "",
              "Command: `pvpython bench/bench_steady.py --plugin ... --size %g` (%s UTC, vtkSMPTools backend %s, %d cores)"
              % (args.size, datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), vtkSMPTools.GetBackend(),
@@ -57,6 +61,7 @@ def main():
         lines.append("| %s | %.2f | %.2f | %.2f | %.1f |" % (name, q, r, m, (r + m) / q))
     lines += ["", "Second repair: nodes moved / created / deleted %d / %d / %d; tets %d -> %d." % (
         changes[0], changes[1], changes[2], m1.GetNumberOfCells(), m2.GetNumberOfCells()),
+        "Third repair: tets %d -> %d." % (m2.GetNumberOfCells(), m3.GetNumberOfCells()),
         "Seconds: wall time of each filter's update in this process (conversion to and from VTK included)."]
     benchlib.write_report(args.output, "bench_steady.md", lines)
 

@@ -12,6 +12,7 @@ add_library(LocalRemeshCore STATIC
   FaceRemoval.cpp
   QualityObjective.cpp
   Reconnection.cpp
+  SweepMemory.cpp
   LockedSurface.cpp
   MeshInvariants.cpp
   MeshLocks.cpp

@@ -36,6 +36,24 @@ std::vector<RepairKind> RepairOrder(int type)
   return order;
 }
 
+/// The least objective over the live tets (2, above every objective, for none).
+double MinimumObjective(const TetMesh& mesh, Objective objective, const ParallelForFunction& parallelFor)
+{
+  std::vector<double> quality(mesh.NumberOfSlots(), 2.0);
+  RunParallel(parallelFor, mesh.NumberOfSlots(), [&](std::int64_t begin, std::int64_t end) {
+    for (Index t = Index(begin); t < Index(end); ++t)
+    {
+      if (mesh.IsAlive(t))
+      {
+        Vec3 p[4];
+        mesh.GetTetPoints(t, p);
+        quality[t] = TetObjective(objective, p[0], p[1], p[2], p[3]);
+      }
+    }
+  });
+  return quality.empty() ? 2.0 : *std::min_element(quality.begin(), quality.end());
+}
+
 class Remover
 {
 public:
@@ -201,20 +219,7 @@ private:
 
   double MinimumQuality() const
   {
-    std::vector<double> quality(this->Mesh.NumberOfSlots(), 2.0);
-    const auto measure = [&](std::int64_t begin, std::int64_t end) {
-      for (Index t = Index(begin); t < Index(end); ++t)
-      {
-        if (this->Mesh.IsAlive(t))
-        {
-          Vec3 p[4];
-          this->Mesh.GetTetPoints(t, p);
-          quality[t] = TetObjective(this->Options.Quality, p[0], p[1], p[2], p[3]);
-        }
-      }
-    };
-    RunParallel(this->Options.Reconnection.ParallelFor, this->Mesh.NumberOfSlots(), measure);
-    return quality.empty() ? 2.0 : *std::min_element(quality.begin(), quality.end());
+    return MinimumObjective(this->Mesh, this->Options.Quality, this->Options.Reconnection.ParallelFor);
   }
 
   // A repair ready to be made: the plan, the tets it removes and adds, and
@@ -455,5 +460,29 @@ DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int
   const DegenerateRemovalOptions& options)
 {
   return Remover(mesh, region, nonTetFaces, origin, repair, options).Run();
+}
+
+bool HasDegenerateTets(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report)
+{
+  std::vector<char> degenerate(mesh.NumberOfSlots(), 0);
+  RunParallel(options.Reconnection.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t begin, std::int64_t end) {
+    for (Index t = Index(begin); t < Index(end); ++t)
+    {
+      if (mesh.IsAlive(t))
+      {
+        Vec3 p[4];
+        mesh.GetTetPoints(t, p);
+        degenerate[t] = IsDegenerate(ClassifyTet(p, options.Thresholds));
+      }
+    }
+  });
+  if (std::find(degenerate.begin(), degenerate.end(), 1) != degenerate.end())
+  {
+    return true;
+  }
+  report = DegenerateRemovalReport();
+  report.MinBefore = options.MeasureMinimum ? MinimumObjective(mesh, options.Quality, options.Reconnection.ParallelFor) : 0.0;
+  report.MinAfter = report.MinBefore;
+  return false;
 }
 } // namespace localremesh

@@ -65,6 +65,12 @@ DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int
   const FaceSet& nonTetFaces, std::vector<Index>& origin, std::vector<std::uint8_t>& repair,
   const DegenerateRemovalOptions& options);
 
+/// Whether the mesh has a degenerate tet (Type I-IV) by the options'
+/// thresholds. Without one removal has nothing to do, and `report` is what
+/// RemoveDegenerateTets would give; `mesh` needs no adjacency (the steady
+/// state of a loop builds none).
+bool HasDegenerateTets(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report);
+
 /// The value of `repair` for tets made by a reconnection pass.
 constexpr std::uint8_t kReconnected = 7;
 } // namespace localremesh

@@ -96,6 +96,7 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
   options.Progress = nullptr;
   options.ParallelFor = nullptr;
   options.MeasureMesh = false; // (rates only the tets the sweep reads)
+  options.Memory = nullptr;     // (the mesh's memory, not the copy's)
   options.TetCreated = [&made](Index t) {
     made.resize(std::max(made.size(), std::size_t(t) + 1), 0);
     made[t] = 1;

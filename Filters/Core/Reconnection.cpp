@@ -4,6 +4,7 @@
 #include "EdgeRemoval.h"
 #include "FaceRemoval.h"
 #include "TetGeometry.h"
+#include "SweepMemory.h"
 #include "TetScoreCache.h"
 #include "ThreadScratch.h"
 
@@ -32,6 +33,38 @@ struct Change
   std::vector<std::pair<Index, int>> NoGain;
 };
 
+} // namespace
+
+void SummariseObjective(const TetMesh& mesh, const std::vector<double>& quality, const std::vector<double>& thresholds,
+  double& minimum, double& mean, std::int64_t& inverted, std::vector<std::int64_t>& below)
+{
+  below.assign(thresholds.size(), 0);
+  minimum = 2.0;
+  double sum = 0.0;
+  std::int64_t count = 0;
+  inverted = 0;
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    if (!mesh.IsAlive(t))
+    {
+      continue;
+    }
+    const double q = quality[t];
+    minimum = std::min(minimum, q);
+    sum += q;
+    ++count;
+    inverted += q == kInvalidTetQuality;
+    for (std::size_t i = 0; i < below.size(); ++i)
+    {
+      below[i] += q < thresholds[i];
+    }
+  }
+  mean = count ? sum / count : 0.0;
+  minimum = count ? minimum : 0.0;
+}
+
+namespace
+{
 class Reconnector
 {
 public:
@@ -58,6 +91,23 @@ public:
     this->NoGainSince.assign(mesh.NumberOfSlots(), 0);
     this->NoGainBits.assign(mesh.NumberOfSlots(), 0);
     this->NodeStamp.assign(mesh.NumberOfPoints(), 0);
+    this->Looked.assign(mesh.NumberOfSlots(), 0);
+    if (options.Memory && !options.Memory->empty())
+    {
+      // an earlier run's tets with nothing to gain, where nothing changed since
+      // (slots made after it remember nothing)
+      const std::vector<std::uint64_t> keys =
+        NeighbourhoodKeys(mesh, region, SweepOptionsKey(options), options.ParallelFor);
+      const Index known = std::min(mesh.NumberOfSlots(), static_cast<Index>(options.Memory->size()));
+      for (Index t = 0; t < known; ++t)
+      {
+        if (mesh.IsAlive(t) && (*options.Memory)[t] == keys[t] && this->CleanSince[t] != kForever)
+        {
+          this->CleanSince[t] = 0;
+          this->Looked[t] = 1;
+        }
+      }
+    }
     // The quality of every tet not known yet: one pass over the whole mesh
     // (in parallel), which the summaries need anyway. Without them, a
     // sequential sweep rates a tet when it first reads it: a sweep of a few
@@ -149,6 +199,7 @@ public:
             // Whether a change helps does not depend on the threshold: a tet
             // need not be looked at again until something near it changes.
             this->CleanSince[todo[k]] = found[k].Cavity.empty() ? this->Stamp : kNever;
+            this->Looked[todo[k]] = 1;
           }
           for (std::size_t k = 0; k < found.size(); ++k)
           {
@@ -181,10 +232,37 @@ public:
     {
       this->Summarise(report.MinAfter, report.MeanAfter, report.InvertedAfter, report.BelowAfter);
     }
+    if (this->Options.Memory)
+    {
+      this->Remember(report.Aborted);
+    }
     return report;
   }
 
 private:
+  /// The keys of the tets left with nothing to gain (none after an abort:
+  /// the tets not looked at yet are not known to be so).
+  void Remember(bool aborted)
+  {
+    std::vector<std::uint64_t>& memory = *this->Options.Memory;
+    memory.assign(this->Mesh.NumberOfSlots(), 0);
+    if (aborted)
+    {
+      return;
+    }
+    const std::vector<std::uint64_t> keys =
+      NeighbourhoodKeys(this->Mesh, this->Region, SweepOptionsKey(this->Options), this->Options.ParallelFor);
+    for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
+    {
+      // (not the tets LookAt passed over: a clean mark there is the caller's
+      // assumption, not a sweep's finding)
+      if (this->Mesh.IsAlive(t) && this->Looked[t] && this->CleanSince[t] != kForever && this->IsClean(t))
+      {
+        memory[t] = keys[t];
+      }
+    }
+  }
+
   std::int64_t RegionOf(Index t) const { return this->Region.empty() ? 0 : this->Region[t]; }
 
   std::uint32_t LastChange(const Tet& t) const
@@ -448,6 +526,7 @@ private:
     this->CleanSince.resize(n);
     this->NoGainSince.resize(n);
     this->NoGainBits.resize(n);
+    this->Looked.resize(n, 0);
     // What is near the change may now have a change of its own, and the
     // rings of the cavity's edges changed: stamp its nodes (see IsClean).
     ++this->Stamp;
@@ -469,6 +548,7 @@ private:
         this->Region[s] = region;
       }
       this->CleanSince[s] = kNever;
+      this->Looked[s] = 0;
       this->NoGainBits[s] = 0;
       this->Scores.Renew(s);
       this->Scores.SetObjective(s, this->TetQuality(this->Mesh.Nodes(s)));
@@ -484,29 +564,7 @@ private:
 
   void Summarise(double& minimum, double& mean, std::int64_t& inverted, std::vector<std::int64_t>& below) const
   {
-    below.assign(this->Options.ThresholdSweep.size(), 0);
-    minimum = 2.0;
-    double sum = 0.0;
-    std::int64_t count = 0;
-    inverted = 0;
-    for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
-    {
-      if (!this->Mesh.IsAlive(t))
-      {
-        continue;
-      }
-      const double q = this->Quality[t];
-      minimum = std::min(minimum, q);
-      sum += q;
-      ++count;
-      inverted += q == kInvalidTetQuality;
-      for (std::size_t i = 0; i < below.size(); ++i)
-      {
-        below[i] += q < this->Options.ThresholdSweep[i];
-      }
-    }
-    mean = count ? sum / count : 0.0;
-    minimum = count ? minimum : 0.0;
+    SummariseObjective(this->Mesh, this->Quality, this->Options.ThresholdSweep, minimum, mean, inverted, below);
   }
 
   TetMesh& Mesh;
@@ -531,6 +589,8 @@ private:
   bool Lazy = false; ///< entries computed when first read (see the constructor)
   /// Bit e: removing local edge e was found not to help, and its ring has not changed since.
   std::vector<std::uint8_t> NoGainBits;
+  /// per slot: looked at by this sweep, or known from its memory to have nothing to gain
+  std::vector<char> Looked;
   std::vector<Index> Star; ///< scratch space of VertexStar
   std::vector<char> Mark;
 };

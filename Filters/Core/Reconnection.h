@@ -56,6 +56,12 @@ struct ReconnectionOptions
   /// pass over every tet). Without them and without ParallelFor, tets are
   /// rated only where the sweep reads them.
   bool MeasureMesh = true;
+  /// The sweep's memory between runs (SweepMemory.h; optional). In: per slot,
+  /// the key an earlier run stored for a tet it left with nothing to gain (0:
+  /// none); such a tet whose neighbourhood still has that key is not looked at
+  /// until a change reaches it. Out, unless aborted: the same for the slots of
+  /// the mesh after this run.
+  std::vector<std::uint64_t>* Memory = nullptr;
   /// Called with the slot of every tet a change makes (optional).
   std::function<void(Index slot)> TetCreated;
   /// Called once for every change made, after it is made, in the order they
@@ -88,6 +94,11 @@ struct ReconnectionReport
 /// new tets: a new tet inherits the origin of the tet of its cavity that
 /// contains its centroid (so, along a chain of changes, an input tet within
 /// about one edge length of it; tested).
+/// The summaries of a report from the objective of every slot: minimum and
+/// mean over the live tets, how many are inverted or flat, how many below each threshold.
+void SummariseObjective(const TetMesh& mesh, const std::vector<double>& quality, const std::vector<double>& thresholds,
+  double& minimum, double& mean, std::int64_t& inverted, std::vector<std::int64_t>& below);
+
 ReconnectionReport Reconnect(TetMesh& mesh, std::vector<std::int64_t>& region, std::vector<Index>& origin,
   const ReconnectionOptions& options);
 } // namespace localremesh

@@ -11,6 +11,7 @@ add_executable(LocalRemeshCoreTests
   TestPredicates.cpp
   TestPseudoElastic.cpp
   TestShapeMeasures.cpp
+  TestSweepMemory.cpp
   TestTetMesh.cpp
   TestTetScoreCache.cpp
   TestThreadScratch.cpp)

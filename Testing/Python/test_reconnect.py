@@ -179,6 +179,36 @@ class ReconnectOptions(unittest.TestCase):
         self.assertGreaterEqual(lrtest.field_tuple(b, "ObjectiveAfter")[0], lrtest.field_tuple(b, "ObjectiveBefore")[0])
         self.assertTrue(invariants(self.source, second)[0])
 
+    def test_a_run_on_its_own_output_remembers_it_has_nothing_to_do(self):
+        # the sweep's memory (cell array SweepMemory): the second run is the
+        # input passed through, with the figures of a run that found nothing
+        first = simple.ReconnectDPFlips(Input=self.source)
+        second = simple.ReconnectDPFlips(Input=first)
+        second.UpdatePipeline()
+        a = first.GetClientSideObject().GetOutputDataObject(0)
+        b = second.GetClientSideObject().GetOutputDataObject(0)
+        self.assertGreater(np.count_nonzero(lrtest.cell_array(a, "SweepMemory")), 0)
+        self.assertIs(b.GetCells(), a.GetCells())
+        self.assertEqual(self.total_flips(b), 0)
+        np.testing.assert_array_equal(counts(b, "TetsBelowThresholdBefore"), counts(a, "TetsBelowThresholdAfter"))
+        np.testing.assert_array_equal(counts(b, "TetsBelowThresholdAfter"), counts(a, "TetsBelowThresholdAfter"))
+        self.assertEqual(lrtest.field_tuple(b, "ObjectiveBefore")[0], lrtest.field_tuple(a, "ObjectiveAfter")[0])
+        # Remove Degenerate Tets keeps it up to date around its repairs: the
+        # Reconnect after it has nothing to look at either
+        removed = simple.RemoveDegenerateTets(Input=first)
+        third = simple.ReconnectDPFlips(Input=removed)
+        third.UpdatePipeline()
+        self.assertIs(third.GetClientSideObject().GetOutputDataObject(0).GetCells(),
+                      removed.GetClientSideObject().GetOutputDataObject(0).GetCells())
+        # other options, or moved nodes: a real run again
+        other = simple.ReconnectDPFlips(Input=first, MaxRingSize=6)
+        other.UpdatePipeline()
+        self.assertIsNot(other.GetClientSideObject().GetOutputDataObject(0).GetCells(), a.GetCells())
+        moved = simple.Transform(Input=first)
+        moved.Transform.Scale = [1.0, 1.0, 1.5]
+        again = simple.ReconnectDPFlips(Input=moved)
+        self.assertGreater(self.total_flips(lrtest.fetch(again)), 0)
+
     def test_region_interfaces_stay(self):
         centroid_x = self.points[self.tets].mean(axis=1)[:, 0]
         source = lrtest.producer(with_arrays(self.points, self.tets, (centroid_x > 0.5).astype(int)))

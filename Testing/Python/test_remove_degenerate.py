@@ -56,6 +56,24 @@ class RemoveOnDeformedMeshes(unittest.TestCase):
             minimum = lrtest.field_tuple(out, "ObjectiveMinimum")
             self.assertGreaterEqual(minimum[1], minimum[0], kind)
 
+    def test_a_mesh_with_no_degenerate_tet_passes_through(self):
+        clean = [kind for kind, result in self.results.items() if degenerate_count(result[2]) == 0]
+        self.assertTrue(clean)  # (where some are left it is a real run again)
+        for kind in clean:
+            _, _, removed, out, _ = self.results[kind]
+            again = simple.RemoveDegenerateTets(Input=removed)
+            again.UpdatePipeline()
+            data = again.GetClientSideObject().GetOutputDataObject(0)
+            self.assertIs(data.GetCells(), removed.GetClientSideObject().GetOutputDataObject(0).GetCells(), kind)
+            self.assertTrue(invariants(removed, again)[0], kind)
+            self.assertFalse(lrtest.point_array(data, "NodeOrigin").any(), kind)
+            np.testing.assert_array_equal(lrtest.point_array(data, "OriginalPointId"), np.arange(data.GetNumberOfPoints()))
+            self.assertFalse(lrtest.cell_array(data, "RepairType").any(), kind)
+            self.assertEqual(counts(data, "DegenerateFound").sum(), 0, kind)
+            minimum = lrtest.field_tuple(data, "ObjectiveMinimum")
+            self.assertEqual(minimum[0], minimum[1], kind)
+            self.assertEqual(minimum[0], lrtest.field_tuple(out, "ObjectiveMinimum")[1], kind)
+
     def test_nodes_are_reported_and_kept_nodes_are_bit_identical(self):
         for kind, (_, _, _, out, points) in self.results.items():
             origin = lrtest.vtk_to_numpy(out.GetPointData().GetArray("NodeOrigin"))
