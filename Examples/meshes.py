@@ -268,11 +268,12 @@ def sphere_displacement(points, tets, centre, shift, radius=SPHERE_RADIUS, toler
     return displacement, sphere
 
 
-def write_pieces(folder, points, tets, name="cube"):
+def write_pieces(folder, points, tets, name="cube", point_arrays=None):
     """The mesh cut in two by x = 1/2 (cell centroids) as <folder>/<name>.pvtu,
     one .vtu per piece, with the nodes' global ids (their index in `points`),
-    as a partitioner (D3, Redistribute DataSet) gives them. Inline binary
-    data (appended raw XML does not parse on Debian's VTK 9.2)."""
+    as a partitioner (D3, Redistribute DataSet) gives them, and the point
+    arrays of `point_arrays` (name: values per node). Inline binary data
+    (appended raw XML does not parse on Debian's VTK 9.2)."""
     from vtkmodules.util.numpy_support import numpy_to_vtk
     from vtkmodules.vtkCommonCore import VTK_ID_TYPE
     from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
@@ -284,6 +285,10 @@ def write_pieces(folder, points, tets, name="cube"):
         ids = numpy_to_vtk(used.astype(np.int64), deep=True, array_type=VTK_ID_TYPE)
         ids.SetName("GlobalIds")
         grid.GetPointData().SetGlobalIds(ids)
+        for array_name, values in (point_arrays or {}).items():
+            array = numpy_to_vtk(np.ascontiguousarray(values[used], dtype=np.float64), deep=True)
+            array.SetName(array_name)
+            grid.GetPointData().AddArray(array)
         names.append("%s_%d.vtu" % (name, piece))
         writer = vtkXMLUnstructuredGridWriter()
         writer.SetFileName(os.path.join(folder, names[-1]))
@@ -294,9 +299,12 @@ def write_pieces(folder, points, tets, name="cube"):
     with open(path, "w") as f:
         f.write('<?xml version="1.0"?>\n<VTKFile type="PUnstructuredGrid" version="0.1" '
                 'byte_order="LittleEndian" header_type="UInt64">\n<PUnstructuredGrid GhostLevel="0">\n'
-                '<PPointData GlobalIds="GlobalIds"><PDataArray type="Int64" Name="GlobalIds"/></PPointData>\n'
+                '<PPointData GlobalIds="GlobalIds"><PDataArray type="Int64" Name="GlobalIds"/>%s</PPointData>\n'
                 '<PPoints><PDataArray type="Float64" NumberOfComponents="3"/></PPoints>\n%s\n'
-                '</PUnstructuredGrid>\n</VTKFile>\n' % "\n".join('<Piece Source="%s"/>' % n for n in names))
+                '</PUnstructuredGrid>\n</VTKFile>\n' % (
+                    "".join('<PDataArray type="Float64" Name="%s" NumberOfComponents="%d"/>' % (
+                        n, 1 if np.ndim(v) == 1 else np.shape(v)[1]) for n, v in (point_arrays or {}).items()),
+                    "\n".join('<Piece Source="%s"/>' % n for n in names)))
     return path
 
 

@@ -8,6 +8,7 @@
 #include "vtkCellType.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkExtractCells.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -26,6 +27,7 @@
 #include <cstring>
 #include <numeric>
 #include <string>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -617,5 +619,108 @@ bool RunOnPieces(vtkMultiProcessController* controller, int rings, vtkUnstructur
   vtkLocalRemeshFieldData::AddTuple(output->GetFieldData(), "PieceSeams", { "Pieces", "CutFaces", "LayerCells" },
     { double(ranks), double(faces / 2), double(gathered) });
   return true;
+}
+
+bool RunOnWhole(vtkMultiProcessController* controller, vtkUnstructuredGrid* input, vtkUnstructuredGrid* output,
+  const StageRun& run)
+{
+  if (!controller || controller->GetNumberOfProcesses() < 2)
+  {
+    return run(input, output, false);
+  }
+  const int me = controller->GetLocalProcessId(), ranks = controller->GetNumberOfProcesses();
+  const vtkIdType n = input->GetNumberOfPoints();
+  // per node of this piece: where the run put it, and its MeshDisplacement
+  std::vector<double> moved(6 * static_cast<std::size_t>(n));
+  std::string fieldText;
+  int ok = 1;
+  if (me != 0)
+  {
+    SendText(controller, ToText(input), 0);
+    controller->Receive(moved.data(), static_cast<vtkIdType>(moved.size()), 0, kTextTag);
+    fieldText = ReceiveText(controller, 0);
+  }
+  else
+  {
+    std::vector<vtkSmartPointer<vtkUnstructuredGrid>> pieces{ input };
+    for (int r = 1; r < ranks; ++r)
+    {
+      pieces.push_back(FromText(ReceiveText(controller, r)));
+    }
+    std::vector<vtkSmartPointer<vtkUnstructuredGrid>> own; // without the ghost cells: their owner has them
+    std::vector<vtkUnstructuredGrid*> parts;
+    for (const auto& piece : pieces)
+    {
+      std::vector<vtkIdType> layer, rest; // (no layer: all of the piece's own cells)
+      SplitAtCut(piece, std::vector<char>(piece->GetNumberOfPoints(), 0), 0, layer, rest);
+      own.push_back(Extract(piece, rest));
+      parts.push_back(own.back());
+    }
+    vtkSmartPointer<vtkUnstructuredGrid> whole = Merge(parts);
+    vtkNew<vtkUnstructuredGrid> result;
+    ok = run(whole, result, false) ? 1 : 0;
+    fieldText = FieldText(WrittenArrays(whole->GetFieldData(), result->GetFieldData()));
+    // each piece's nodes by their coordinates in the whole mesh (bit for bit)
+    std::unordered_map<FaceKey, vtkIdType, FaceKeyHash> index;
+    for (vtkIdType v = 0; v < whole->GetNumberOfPoints(); ++v)
+    {
+      FaceKey k{};
+      whole->GetPoint(v, k.data());
+      index.emplace(k, v);
+    }
+    for (int r = 0; r < ranks; ++r)
+    {
+      vtkUnstructuredGrid* piece = pieces[r];
+      vtkDataArray* d = result->GetPointData()->GetArray("MeshDisplacement");
+      std::vector<double> where(6 * static_cast<std::size_t>(piece->GetNumberOfPoints()), 0.0);
+      for (vtkIdType v = 0; v < piece->GetNumberOfPoints(); ++v)
+      {
+        FaceKey k{};
+        piece->GetPoint(v, k.data());
+        const auto found = index.find(k);
+        if (found != index.end() && d)
+        {
+          result->GetPoint(found->second, k.data());
+          d->GetTuple(found->second, k.data() + 3);
+        }
+        std::copy(k.begin(), k.begin() + 6, where.begin() + 6 * v); // (a node of no cell stays)
+      }
+      if (r == 0)
+      {
+        moved = std::move(where);
+      }
+      else
+      {
+        controller->Send(where.data(), static_cast<vtkIdType>(where.size()), r, kTextTag);
+        SendText(controller, fieldText, r);
+      }
+    }
+  }
+  controller->Broadcast(&ok, 1, 0);
+  // the piece with its nodes where the whole run put them
+  output->ShallowCopy(input);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkDoubleArray> displacement;
+  displacement->SetName("MeshDisplacement");
+  displacement->SetNumberOfComponents(3);
+  displacement->SetNumberOfTuples(n);
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    points->SetPoint(v, &moved[6 * v]);
+    displacement->SetTuple(v, &moved[6 * v + 3]);
+  }
+  if (ok)
+  {
+    output->SetPoints(points);
+    output->GetPointData()->AddArray(displacement);
+    vtkSmartPointer<vtkFieldData> fd = FromText(fieldText)->GetFieldData();
+    for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
+    {
+      output->GetFieldData()->AddArray(fd->GetAbstractArray(a));
+    }
+  }
+  return ok == 1;
 }
 }

@@ -35,6 +35,17 @@ using StageRun = std::function<bool(vtkUnstructuredGrid* input, vtkUnstructuredG
 /// phases. Returns false on every rank when a run failed on any.
 bool RunOnPieces(vtkMultiProcessController* controller, int rings, vtkUnstructuredGrid* input,
   vtkUnstructuredGrid* output, const StageRun& run);
+
+/// For a stage that moves nodes and keeps the cells (Pseudo-Elastic Deform:
+/// one solve over all pieces): with more than one rank, `run` on the whole
+/// mesh, gathered on rank 0 (the pieces merged by their nodes' coordinates
+/// or global ids, ghost cells left to their owners); every rank gets its
+/// piece back with its nodes where that run put them, the point array
+/// MeshDisplacement (from the piece's input to there) and the run's field
+/// data. Not scalable with the mesh (one rank holds it all), but the motion
+/// is the serial one, and the cut's nodes move alike on every piece.
+bool RunOnWhole(vtkMultiProcessController* controller, vtkUnstructuredGrid* input, vtkUnstructuredGrid* output,
+  const StageRun& run);
 }
 
 #endif

@@ -2,6 +2,7 @@
 
 #include "vtkLocalRemeshConversion.h"
 #include "vtkLocalRemeshFieldData.h"
+#include "vtkLocalRemeshSeams.h"
 
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
@@ -36,32 +37,33 @@ vtkPseudoElasticDeform::vtkPseudoElasticDeform()
 int vtkPseudoElasticDeform::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // under MPI one solve over the whole mesh (vtkLocalRemeshSeams.h)
+  vtkLocalRemeshSeams::RunOnWhole(vtkMultiProcessController::GetGlobalController(),
+    vtkUnstructuredGrid::GetData(inputVector[0]), vtkUnstructuredGrid::GetData(outputVector),
+    [this](vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, bool) { return this->RunPiece(in, out); });
+  this->UpdateProgress(1.0);
+  return 1; // (errors pass the input through, so that a solver's loop goes on)
+}
+
+bool vtkPseudoElasticDeform::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output)
+{
   using namespace localremesh;
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
-  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   const auto start = std::chrono::steady_clock::now();
   output->ShallowCopy(input); // also what bad input gets: the input, unchanged
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  if (controller && controller->GetNumberOfProcesses() > 1 && controller->GetLocalProcessId() == 0)
-  {
-    // (one solve over the pieces is not written yet)
-    vtkWarningMacro("Under MPI each piece is deformed on its own: the nodes on the cut between pieces are "
-                    "boundary nodes of their pieces and take DisplacementArray's values there");
-  }
   if (input->GetNumberOfCells() == 0)
   {
-    return 1;
+    return true;
   }
   // Errors leave the input as the output, so a pipeline (or a solver's time
   // loop) continues with an unmoved mesh and the message says why.
   auto fail = [this, input, output](const std::string& what) {
     vtkErrorMacro(<< what << "; the input is passed through unchanged");
     output->ShallowCopy(input);
-    return 1;
+    return true;
   };
 
   int association = -1;
-  vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
+  vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
   vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
   const char* name = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
     ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
@@ -150,7 +152,7 @@ int vtkPseudoElasticDeform::RequestData(
   {
     vtkWarningMacro("Pseudo-Elastic Deform aborted; the input is passed through unchanged");
     output->ShallowCopy(input);
-    return 1;
+    return true;
   }
   if (!report.Solve.Converged)
   {
@@ -189,8 +191,7 @@ int vtkPseudoElasticDeform::RequestData(
     vtkWarningMacro(<< report.InvertedAfter << " inverted tets after the motion (" << report.InvertedBefore
                     << " before); Local Remesh untangles what flips can");
   }
-  this->UpdateProgress(1.0);
-  return 1;
+  return true;
 }
 
 void vtkPseudoElasticDeform::PrintSelf(ostream& os, vtkIndent indent)

@@ -69,6 +69,8 @@ protected:
   vtkPseudoElasticDeform();
   ~vtkPseudoElasticDeform() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// One serial run on one mesh.
+  bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
 
   int Solver = AUTOMATIC;
   double Tolerance = 1e-8;

@@ -33,15 +33,15 @@ def merged(path):
     return simple.CleantoGrid(Input=lrtest.producer(pieces))
 
 
-def run_ranks(folder, stage, rings, name):
-    """`stage` with SeamRings=`rings` on two ranks, written to <folder>/<name>.pvtu;
-    the field data of each rank."""
+def run_ranks(folder, stage, rings, name, properties=None):
+    """`stage` with SeamRings=`rings` (and `properties`) on two ranks, written to
+    <folder>/<name>.pvtu; the field data of each rank."""
     # pvpython is itself a singleton MPI process: its OpenMPI variables would
     # confuse the mpiexec started from it
     env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
     env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     result = subprocess.run(["mpiexec", "--oversubscribe", "-np", str(PIECES), "pvbatch", "--symmetric", SCRIPT,
-                             folder, stage, str(rings), name], capture_output=True, text=True, env=env, timeout=900)
+                             folder, stage, str(rings), name, json.dumps(properties or {})], capture_output=True, text=True, env=env, timeout=900)
     if result.returncode != 0:
         raise AssertionError(result.stdout + result.stderr)
     ranks = []
@@ -61,7 +61,11 @@ class DistributedStages(unittest.TestCase):
         shutil.rmtree(cls.folder, ignore_errors=True)
         os.makedirs(cls.folder)
         cls.points, cls.tets = lrtest.meshes.cube_mesh(0.06, "compress", lrtest.OUTPUT)
-        lrtest.meshes.write_pieces(cls.folder, cls.points, cls.tets)
+        # a displacement for Pseudo-Elastic Deform: the top face tilted (only
+        # the boundary's values are read)
+        cls.shift = np.zeros_like(cls.points)
+        cls.shift[:, 2] = 0.04 * cls.points[:, 0] * cls.points[:, 2] / cls.points[:, 2].max()
+        lrtest.meshes.write_pieces(cls.folder, cls.points, cls.tets, point_arrays={"Shift": cls.shift})
         cls.input = lrtest.producer(lrtest.meshes.to_unstructured_grid(cls.points, cls.tets))
 
     def run_stage(self, stage, rings):
@@ -128,6 +132,29 @@ class DistributedStages(unittest.TestCase):
             array = serial.GetArray(name)
             expected = [array.GetComponent(0, k) for k in range(array.GetNumberOfComponents())]
             np.testing.assert_allclose(ranks[0]["fields"][name], expected, rtol=1e-12, err_msg=name)
+
+    def test_deform_solves_over_the_whole_mesh(self):
+        ranks = run_ranks(self.folder, "PseudoElasticDeform", -1, "deform",
+                          {"DisplacementArray": ["POINTS", "Shift"]})
+        self.assertEqual(ranks[0]["fields"], ranks[1]["fields"])
+        grid = lrtest.meshes.to_unstructured_grid(self.points, self.tets)
+        lrtest.meshes.set_point_array(grid, "Shift", self.shift)
+        serial = lrtest.fetch(simple.PseudoElasticDeform(Input=lrtest.producer(grid),
+                                                         DisplacementArray=["POINTS", "Shift"]))
+        pieces = lrtest.fetch(simple.XMLPartitionedUnstructuredGridReader(
+            FileName=[os.path.join(self.folder, "deform.pvtu")]))
+        ids = lrtest.vtk_to_numpy(pieces.GetPointData().GetGlobalIds())
+        moved = lrtest.vtk_to_numpy(pieces.GetPoints().GetData())
+        expected = lrtest.vtk_to_numpy(serial.GetPoints().GetData())[ids]
+        # the serial motion (up to the solver's tolerance: another node order),
+        # the cut's copies of a node moved alike (bit for bit)
+        np.testing.assert_allclose(moved, expected, atol=1e-7)
+        self.assertGreater(np.abs(moved - self.points[ids]).max(), 0.01)
+        order = np.argsort(ids, kind="stable")
+        same = ids[order][1:] == ids[order][:-1]
+        self.assertGreater(np.count_nonzero(same), 0)
+        np.testing.assert_array_equal(moved[order][1:][same], moved[order][:-1][same])
+        self.assertEqual(ranks[0]["fields"]["DeformIterations"], [serial.GetFieldData().GetArray("DeformIterations").GetValue(0)])
 
 
 if __name__ == "__main__":
