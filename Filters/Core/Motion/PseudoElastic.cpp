@@ -48,6 +48,9 @@ std::string Text(double value)
 struct LinearSystem
 {
   SparseMatrix A;
+  /// Per free node, the free index times 3 of each column node of its three
+  /// rows (they share one list); node k's start at outer[3k] / 9.
+  std::vector<int> BlockColumns;
   Eigen::VectorXd b;
   std::vector<Index> FreeNodes; ///< node of free index k
   std::string Error;
@@ -126,6 +129,7 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, const std::ve
   system.b = Eigen::VectorXd::Zero(dofs);
   double* rhs = system.b.data();
   outer[dofs] = static_cast<int>(rowStart[free]);
+  system.BlockColumns.resize(static_cast<std::size_t>(rowStart[free] / 9));
 
   const double chi = options.StiffeningExponent;
   RunParallel(options.ParallelFor, free, [&](std::int64_t first, std::int64_t last) {
@@ -144,6 +148,10 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, const std::ve
       columns.insert(std::upper_bound(columns.begin(), columns.end(), v), v);
       const std::int64_t m = static_cast<std::int64_t>(columns.size());
       const std::int64_t base = rowStart[k];
+      for (std::int64_t p = 0; p < m; ++p)
+      {
+        system.BlockColumns[base / 9 + p] = 3 * freeIndex[columns[p]];
+      }
       for (int a = 0; a < 3; ++a)
       {
         outer[3 * k + a] = static_cast<int>(base + 3 * m * a);
@@ -227,25 +235,40 @@ double RelativeResidual(const LinearSystem& system, const Eigen::VectorXd& x)
   return bNorm > 0.0 ? rNorm / bNorm : rNorm;
 }
 
-// y = A x over rows in parallel. The matrix is symmetric, so its column-major
-// arrays read as rows; each row's sum runs in the same order on any number of
-// threads (the result does not depend on the backend).
-void Multiply(const SparseMatrix& A, const Eigen::VectorXd& x, Eigen::VectorXd& y, const PseudoElasticOptions& options)
+// y = A x, node by node in parallel: the three rows of a node share one list
+// of column nodes (BlockColumns), read once for the three instead of one
+// column index per entry (a third less memory traffic, which is what the
+// product is bound by). The matrix is symmetric, so its column-major arrays
+// read as rows; each row's sum runs in the order of its entries, as a
+// row-by-row product would, the same on any number of threads.
+void Multiply(const LinearSystem& system, const Eigen::VectorXd& x, Eigen::VectorXd& y,
+  const PseudoElasticOptions& options)
 {
+  const SparseMatrix& A = system.A;
   const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
   const double* values = A.valuePtr();
+  const int* columns = system.BlockColumns.data();
   const double* in = x.data();
   double* out = y.data();
-  RunParallel(options.ParallelFor, A.outerSize(), [=](std::int64_t first, std::int64_t last) {
-    for (std::int64_t r = first; r < last; ++r)
+  RunParallel(options.ParallelFor, A.outerSize() / 3, [=](std::int64_t first, std::int64_t last) {
+    for (std::int64_t k = first; k < last; ++k)
     {
-      double sum = 0.0;
-      for (int k = outer[r]; k < outer[r + 1]; ++k)
+      const std::int64_t base = outer[3 * k];
+      const std::int64_t m = (outer[3 * k + 1] - base) / 3;
+      const int* c = columns + base / 9;
+      for (int a = 0; a < 3; ++a)
       {
-        sum += values[k] * in[inner[k]];
+        const double* v = values + base + 3 * m * a;
+        double sum = 0.0;
+        for (std::int64_t p = 0; p < m; ++p)
+        {
+          const double* xj = in + c[p];
+          sum += v[3 * p] * xj[0];
+          sum += v[3 * p + 1] * xj[1];
+          sum += v[3 * p + 2] * xj[2];
+        }
+        out[3 * k + a] = sum;
       }
-      out[r] = sum;
     }
   });
 }
@@ -268,7 +291,7 @@ void SolveCG(const LinearSystem& system, Eigen::VectorXd& x, const PseudoElastic
   }
   const Eigen::Index n = system.A.rows();
   Eigen::VectorXd residual(n), p(n), z(n), tmp(n);
-  Multiply(system.A, x, tmp, options);
+  Multiply(system, x, tmp, options);
   residual = system.b - tmp;
   const double rhsNorm2 = system.b.squaredNorm();
   if (rhsNorm2 == 0.0)
@@ -292,7 +315,7 @@ void SolveCG(const LinearSystem& system, Eigen::VectorXd& x, const PseudoElastic
   double shown = 0.0;
   while (report.Iterations < most)
   {
-    Multiply(system.A, p, tmp, options);
+    Multiply(system, p, tmp, options);
     const double alpha = absNew / p.dot(tmp);
     x += alpha * p;
     residual -= alpha * tmp;
