@@ -96,7 +96,7 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
   }
   vtkLocalRemeshConversion::TetMeshInput in;
   std::string error;
-  if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error, false))
+  if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error))
   {
     vtkErrorMacro(<< error);
     return false;
@@ -119,32 +119,22 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
   // date around the repairs, for the Reconnect that follows
   std::vector<std::uint64_t> memory = vtkLocalRemeshConversion::ReadSweepMemory(input, in);
   options.Reconnection.Memory = &memory;
-  localremesh::DegenerateRemovalReport report;
-  // (a mesh with no degenerate tet, a loop's steady state, needs no adjacency)
-  const bool work = this->CompareRepairs || localremesh::HasDegenerateTets(in.Mesh, options, report);
-  if (work && !vtkLocalRemeshConversion::BuildAdjacency(in, error))
-  {
-    vtkErrorMacro(<< error);
-    return false;
-  }
   if (this->CompareRepairs)
   {
     WriteComparison(input, in, options, output);
     return true;
   }
-  if (work)
+  localremesh::DegenerateRemovalReport report;
+  vtkLocalRemeshConversion::NodeChanges nodes;
+  if (localremesh::HasDegenerateTets(in.Mesh, options, report))
   {
     report = localremesh::RemoveDegenerateTets(in.Mesh, in.Regions, in.NonTetFaces, origin, repair, options);
-  }
-
-  vtkLocalRemeshConversion::NodeChanges nodes;
-  if (work)
-  {
     nodes = vtkLocalRemeshConversion::WriteEditedMesh(
       input, in, origin, repair, report.Events, report.DeletedNodes, output, nullptr, &memory);
   }
   else
   {
+    // nothing to repair (a loop's steady state): no locks, no rebuilt output
     vtkLocalRemeshConversion::WriteUnchangedMesh(input, output);
   }
 

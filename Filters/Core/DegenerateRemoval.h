@@ -66,9 +66,8 @@ DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int
   const DegenerateRemovalOptions& options);
 
 /// Whether the mesh has a degenerate tet (Type I-IV) by the options'
-/// thresholds. Without one removal has nothing to do, and `report` is what
-/// RemoveDegenerateTets would give; `mesh` needs no adjacency (the steady
-/// state of a loop builds none).
+/// thresholds. Without one removal has nothing to do (no locks, no passes),
+/// and `report` is what RemoveDegenerateTets would give.
 bool HasDegenerateTets(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report);
 
 /// The value of `repair` for tets made by a reconnection pass.
