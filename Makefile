@@ -40,6 +40,7 @@ bench: deps build peers
 	pvpython bench/bench_steady.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 	pvpython bench/bench_slivers.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 	pvpython bench/bench_mpi.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
+	pvpython bench/bench_profile.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 	pvpython bench/bench_scale.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 
 clean:
