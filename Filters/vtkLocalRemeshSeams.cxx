@@ -12,6 +12,7 @@
 #include "vtkExtractCells.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
+#include "vtkLogger.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -540,8 +541,13 @@ bool RunOnPieces(vtkMultiProcessController* controller, int rings, vtkUnstructur
     return all == 1;
   };
   vtkNew<vtkUnstructuredGrid> piece;
-  if (!everywhere(run(input, piece, false)))
+  const bool mineOk = run(input, piece, false);
+  if (!everywhere(mineOk))
   {
+    if (mineOk)
+    {
+      vtkLog(ERROR, "rank " << me << ": the stage failed on another rank (its error says why); no output");
+    }
     output->Initialize();
     return false;
   }

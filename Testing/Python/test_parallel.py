@@ -13,6 +13,7 @@ import lrtest
 import numpy as np
 from lrtest import simple
 from vtkmodules.util.numpy_support import numpy_to_vtk
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
 
 from test_remove_degenerate import degenerate_count
 
@@ -48,6 +49,7 @@ def run_ranks(folder, stage, rings, name, properties=None):
     for rank in range(PIECES):
         with open(os.path.join(folder, "fields%d.json" % rank)) as f:
             ranks.append(json.load(f))
+            ranks[-1]["stderr"] = result.stderr
     return ranks
 
 
@@ -77,6 +79,7 @@ class DistributedStages(unittest.TestCase):
         for r in ranks:
             self.assertEqual(r["ranks"], PIECES)
             self.assertEqual(r["fields"], ranks[0]["fields"], "the ranks' field data differ")
+            self.assertNotIn("ERR|", r["stderr"])
         after = merged(os.path.join(self.folder, name + ".pvtu"))
         # output node -> input node: OriginalPointId holds global ids under MPI
         # (reconnection writes none: its nodes keep their own)
@@ -155,6 +158,25 @@ class DistributedStages(unittest.TestCase):
         self.assertGreater(np.count_nonzero(same), 0)
         np.testing.assert_array_equal(moved[order][1:][same], moved[order][:-1][same])
         self.assertEqual(ranks[0]["fields"]["DeformIterations"], [serial.GetFieldData().GetArray("DeformIterations").GetValue(0)])
+
+    def test_bad_input_on_one_rank_fails_every_rank_without_hanging(self):
+        folder = os.path.join(self.folder, "bad")
+        os.makedirs(folder, exist_ok=True)
+        lrtest.meshes.write_pieces(folder, self.points, self.tets)
+        reader = vtkXMLUnstructuredGridReader()
+        reader.SetFileName(os.path.join(folder, "cube_1.vtu"))
+        reader.Update()
+        piece = reader.GetOutput()
+        piece.GetPoints().SetPoint(5, float("nan"), 0.5, 0.1)
+        writer = vtkXMLUnstructuredGridWriter()
+        writer.SetFileName(os.path.join(folder, "cube_1.vtu"))
+        writer.SetInputData(piece)
+        writer.SetDataModeToBinary()
+        writer.Write()
+        ranks = run_ranks(folder, "RemoveDegenerateTets", -1, "bad")  # (a hang would time out)
+        self.assertEqual([r["cells"] for r in ranks], [0, 0])
+        self.assertIn("NaN or infinite coordinates", ranks[0]["stderr"])
+        self.assertIn("failed on another rank", ranks[0]["stderr"])
 
 
 if __name__ == "__main__":
