@@ -107,6 +107,11 @@ bool CheckConnectivity(vtkUnstructuredGrid* input, std::string& error)
   return true;
 }
 
+bool IsGhostCell(vtkUnsignedCharArray* ghosts, vtkIdType cell)
+{
+  return ghosts && (ghosts->GetValue(cell) & vtkDataSetAttributes::DUPLICATECELL);
+}
+
 bool ToTetMesh(vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput& out, std::string& error,
   bool adjacency)
 {
@@ -146,7 +151,7 @@ bool ToTetMesh(vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput
   for (vtkIdType c = 0; c < numberOfCells; ++c)
   {
     const int type = input->GetCellType(c);
-    const bool ghost = ghosts && (ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL);
+    const bool ghost = IsGhostCell(ghosts, c);
     if (type == VTK_TETRA && !ghost)
     {
       vtkIdType npts;

@@ -16,6 +16,7 @@
 
 class vtkAlgorithm;
 class vtkPointSet;
+class vtkUnsignedCharArray;
 class vtkUnstructuredGrid;
 
 namespace vtkLocalRemeshConversion
@@ -27,6 +28,10 @@ bool CopyPoints(vtkPointSet* input, std::vector<localremesh::Vec3>& points, std:
 /// Every cell's point ids are ids of the grid's points; otherwise false with
 /// a description in `error` (so that no filter reads outside the points).
 bool CheckConnectivity(vtkUnstructuredGrid* input, std::string& error);
+
+/// A cell another piece owns (pvbatch on several ranks): its ghost flag
+/// says it is a duplicate. `ghosts` may be null (no ghost array).
+bool IsGhostCell(vtkUnsignedCharArray* ghosts, vtkIdType cell);
 
 /// The tetrahedra of a grid as a core mesh, with what the locks need.
 struct TetMeshInput

@@ -1,5 +1,6 @@
 #include "vtkLocalRemeshSeams.h"
 
+#include "vtkLocalRemeshConversion.h"
 #include "vtkLocalRemeshFieldData.h"
 
 #include "vtkAppendFilter.h"
@@ -37,9 +38,26 @@ namespace
 constexpr int kTextTag = 48117;
 using Triangle = std::array<vtkIdType, 3>;
 
+using vtkLocalRemeshConversion::IsGhostCell;
+
 bool IsOwnTet(vtkUnstructuredGrid* grid, vtkUnsignedCharArray* ghosts, vtkIdType c)
 {
-  return grid->GetCellType(c) == VTK_TETRA && !(ghosts && ghosts->GetValue(c) != 0);
+  return grid->GetCellType(c) == VTK_TETRA && !IsGhostCell(ghosts, c);
+}
+
+/// The ids of the cells this piece owns.
+std::vector<vtkIdType> OwnCells(vtkUnstructuredGrid* grid)
+{
+  vtkUnsignedCharArray* ghosts = grid->GetCellGhostArray();
+  std::vector<vtkIdType> own;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    if (!IsGhostCell(ghosts, c))
+    {
+      own.push_back(c);
+    }
+  }
+  return own;
 }
 
 /// The faces of the piece's own tets that no other of them shares (sorted ids).
@@ -87,13 +105,13 @@ std::vector<Triangle> OpenFaces(vtkUnstructuredGrid* grid)
   return open;
 }
 
-/// A triangle by its corners' coordinates in lexicographic order: the same
-/// on two ranks exactly when both pieces have that face (the cut's nodes are
-/// copies of one node, bit for bit).
-using FaceKey = std::array<double, 9>;
-struct FaceKeyHash
+/// Coordinates as a key, bit for bit: the copies of a node on two pieces are
+/// equal (written from one node), so a point is the same on every rank, and
+/// a triangle by its corners in lexicographic order is the same face.
+template <std::size_t N>
+struct CoordinatesHash
 {
-  std::size_t operator()(const FaceKey& k) const
+  std::size_t operator()(const std::array<double, N>& k) const
   {
     std::size_t h = 1469598103934665603ull;
     for (double x : k)
@@ -105,6 +123,8 @@ struct FaceKeyHash
     return h;
   }
 };
+using PointKey = std::array<double, 3>;
+using FaceKey = std::array<double, 9>;
 
 FaceKey KeyOf(vtkPoints* points, const Triangle& f)
 {
@@ -127,40 +147,36 @@ FaceKey KeyOf(vtkPoints* points, const Triangle& f)
 vtkIdType MarkCut(vtkMultiProcessController* controller, vtkUnstructuredGrid* grid, std::vector<char>& cut)
 {
   const std::vector<Triangle> open = OpenFaces(grid);
-  std::vector<double> keys;
-  keys.reserve(9 * open.size());
+  std::vector<FaceKey> keys; // (contiguous: 9 doubles each)
+  keys.reserve(open.size());
   for (const Triangle& f : open)
   {
-    const FaceKey k = KeyOf(grid->GetPoints(), f);
-    keys.insert(keys.end(), k.begin(), k.end());
+    keys.push_back(KeyOf(grid->GetPoints(), f));
   }
   const int ranks = controller->GetNumberOfProcesses(), me = controller->GetLocalProcessId();
-  const vtkIdType mine = static_cast<vtkIdType>(keys.size());
+  const vtkIdType mine = static_cast<vtkIdType>(9 * keys.size());
   std::vector<vtkIdType> lengths(ranks), offsets(ranks, 0);
   controller->AllGather(&mine, lengths.data(), 1);
   for (int r = 1; r < ranks; ++r)
   {
     offsets[r] = offsets[r - 1] + lengths[r - 1];
   }
-  std::vector<double> all(static_cast<std::size_t>(offsets.back() + lengths.back()));
-  controller->AllGatherV(keys.data(), all.data(), mine, lengths.data(), offsets.data());
-  std::unordered_set<FaceKey, FaceKeyHash> others;
+  std::vector<FaceKey> all(static_cast<std::size_t>((offsets.back() + lengths.back()) / 9));
+  controller->AllGatherV(keys.empty() ? nullptr : keys.front().data(), all.empty() ? nullptr : all.front().data(), mine,
+    lengths.data(), offsets.data());
+  std::unordered_set<FaceKey, CoordinatesHash<9>> others;
   for (int r = 0; r < ranks; ++r)
   {
-    for (vtkIdType i = offsets[r]; r != me && i < offsets[r] + lengths[r]; i += 9)
+    if (r != me)
     {
-      FaceKey k;
-      std::copy(all.begin() + i, all.begin() + i + 9, k.begin());
-      others.insert(k);
+      others.insert(all.begin() + offsets[r] / 9, all.begin() + (offsets[r] + lengths[r]) / 9);
     }
   }
   cut.assign(grid->GetNumberOfPoints(), 0);
   vtkIdType faces = 0;
   for (std::size_t i = 0; i < open.size(); ++i)
   {
-    FaceKey k;
-    std::copy(keys.begin() + 9 * i, keys.begin() + 9 * i + 9, k.begin());
-    if (others.count(k))
+    if (others.count(keys[i]))
     {
       ++faces;
       for (vtkIdType v : open[i])
@@ -186,7 +202,7 @@ void SplitAtCut(vtkUnstructuredGrid* grid, std::vector<char> near, int rings, st
     std::vector<char> next = near;
     for (vtkIdType c = 0; c < cells; ++c)
     {
-      if (inLayer[c] || (ghosts && ghosts->GetValue(c) != 0))
+      if (inLayer[c] || IsGhostCell(ghosts, c))
       {
         continue;
       }
@@ -204,7 +220,7 @@ void SplitAtCut(vtkUnstructuredGrid* grid, std::vector<char> near, int rings, st
   }
   for (vtkIdType c = 0; c < cells; ++c)
   {
-    if (!(ghosts && ghosts->GetValue(c) != 0))
+    if (!IsGhostCell(ghosts, c))
     {
       (inLayer[c] ? layer : rest).push_back(c);
     }
@@ -657,9 +673,7 @@ bool RunOnWhole(vtkMultiProcessController* controller, vtkUnstructuredGrid* inpu
     std::vector<vtkUnstructuredGrid*> parts;
     for (const auto& piece : pieces)
     {
-      std::vector<vtkIdType> layer, rest; // (no layer: all of the piece's own cells)
-      SplitAtCut(piece, std::vector<char>(piece->GetNumberOfPoints(), 0), 0, layer, rest);
-      own.push_back(Extract(piece, rest));
+      own.push_back(Extract(piece, OwnCells(piece)));
       parts.push_back(own.back());
     }
     vtkSmartPointer<vtkUnstructuredGrid> whole = Merge(parts);
@@ -667,10 +681,10 @@ bool RunOnWhole(vtkMultiProcessController* controller, vtkUnstructuredGrid* inpu
     ok = run(whole, result, false) ? 1 : 0;
     fieldText = FieldText(WrittenArrays(whole->GetFieldData(), result->GetFieldData()));
     // each piece's nodes by their coordinates in the whole mesh (bit for bit)
-    std::unordered_map<FaceKey, vtkIdType, FaceKeyHash> index;
+    std::unordered_map<PointKey, vtkIdType, CoordinatesHash<3>> index;
     for (vtkIdType v = 0; v < whole->GetNumberOfPoints(); ++v)
     {
-      FaceKey k{};
+      PointKey k;
       whole->GetPoint(v, k.data());
       index.emplace(k, v);
     }
@@ -681,15 +695,16 @@ bool RunOnWhole(vtkMultiProcessController* controller, vtkUnstructuredGrid* inpu
       std::vector<double> where(6 * static_cast<std::size_t>(piece->GetNumberOfPoints()), 0.0);
       for (vtkIdType v = 0; v < piece->GetNumberOfPoints(); ++v)
       {
-        FaceKey k{};
+        PointKey k;
         piece->GetPoint(v, k.data());
         const auto found = index.find(k);
+        double* to = &where[6 * v]; // (a node of no cell stays, with no displacement)
+        std::copy(k.begin(), k.end(), to);
         if (found != index.end() && d)
         {
-          result->GetPoint(found->second, k.data());
-          d->GetTuple(found->second, k.data() + 3);
+          result->GetPoint(found->second, to);
+          d->GetTuple(found->second, to + 3);
         }
-        std::copy(k.begin(), k.begin() + 6, where.begin() + 6 * v); // (a node of no cell stays)
       }
       if (r == 0)
       {

@@ -101,7 +101,7 @@ bool vtkPseudoElasticDeform::RunPiece(vtkUnstructuredGrid* input, vtkUnstructure
   for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
   {
     const bool other = input->GetCellType(c) != VTK_TETRA ||
-      (ghosts && (ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL));
+      vtkLocalRemeshConversion::IsGhostCell(ghosts, c);
     vtkIdType npts;
     const vtkIdType* pts;
     input->GetCellPoints(c, npts, pts);

@@ -5,6 +5,7 @@
 #include "TetScoreCache.h"
 
 #include <algorithm>
+#include <atomic>
 #include <memory>
 #include <numeric>
 
@@ -464,19 +465,23 @@ DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int
 
 bool HasDegenerateTets(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report)
 {
-  std::vector<char> degenerate(mesh.NumberOfSlots(), 0);
+  // (stops at the first: the removal classifies every tet again anyway)
+  std::atomic<bool> found{ false };
   RunParallel(options.Reconnection.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t begin, std::int64_t end) {
-    for (Index t = Index(begin); t < Index(end); ++t)
+    for (Index t = Index(begin); t < Index(end) && !found.load(std::memory_order_relaxed); ++t)
     {
       if (mesh.IsAlive(t))
       {
         Vec3 p[4];
         mesh.GetTetPoints(t, p);
-        degenerate[t] = IsDegenerate(ClassifyTet(p, options.Thresholds));
+        if (IsDegenerate(ClassifyTet(p, options.Thresholds)))
+        {
+          found = true;
+        }
       }
     }
   });
-  if (std::find(degenerate.begin(), degenerate.end(), 1) != degenerate.end())
+  if (found)
   {
     return true;
   }

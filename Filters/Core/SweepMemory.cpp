@@ -3,6 +3,7 @@
 #include "Reconnection.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 
 namespace localremesh
@@ -101,30 +102,37 @@ bool NothingToGain(const TetMesh& mesh, const std::vector<std::int64_t>& region,
   {
     return false;
   }
+  // One pass rates every tet for the summaries, and stops early (a run whose
+  // mesh moved, every key changed) at a tet below the top threshold whose key
+  // does not hold.
+  const double top = *std::max_element(options.ThresholdSweep.begin(), options.ThresholdSweep.end());
+  const std::vector<std::uint64_t> keys = NeighbourhoodKeys(mesh, region, SweepOptionsKey(options), options.ParallelFor);
   std::vector<double> quality(slots, kInvalidTetQuality);
+  std::atomic<bool> lookAgain{ false };
   RunParallel(options.ParallelFor, slots, [&](std::int64_t begin, std::int64_t end) {
-    for (Index t = static_cast<Index>(begin); t < static_cast<Index>(end); ++t)
+    for (Index t = static_cast<Index>(begin); t < static_cast<Index>(end) && !lookAgain.load(std::memory_order_relaxed); ++t)
     {
-      const Tet& n = mesh.Nodes(t);
-      quality[t] = mesh.IsAlive(t)
-        ? TetObjective(options.Quality, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3]))
-        : quality[t];
+      if (mesh.IsAlive(t))
+      {
+        const Tet& n = mesh.Nodes(t);
+        quality[t] =
+          TetObjective(options.Quality, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3]));
+        if (quality[t] < top && memory[t] != keys[t])
+        {
+          lookAgain = true;
+        }
+      }
     }
   });
+  if (lookAgain)
+  {
+    return false;
+  }
   SummariseObjective(mesh, quality, options.ThresholdSweep, report.MinBefore, report.MeanBefore,
     report.InvertedBefore, report.BelowBefore);
   if (report.InvertedBefore > 0)
   {
     return false; // (a tangled mesh is swept whatever it remembers)
-  }
-  const double top = *std::max_element(options.ThresholdSweep.begin(), options.ThresholdSweep.end());
-  const std::vector<std::uint64_t> keys = NeighbourhoodKeys(mesh, region, SweepOptionsKey(options), options.ParallelFor);
-  for (Index t = 0; t < slots; ++t)
-  {
-    if (mesh.IsAlive(t) && quality[t] < top && memory[t] != keys[t])
-    {
-      return false;
-    }
   }
   report.EdgeRemovals.assign(options.MaxRingSize + 1, 0);
   report.FaceRemovals.assign(options.MaxFaces + 1, 0);

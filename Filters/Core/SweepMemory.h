@@ -34,9 +34,10 @@ std::vector<std::uint64_t> NeighbourhoodKeys(const TetMesh& mesh, const std::vec
 
 /// Whether a sweep with `options` would change nothing: no tet inverted or
 /// flat, and every tet below the top threshold remembered (`memory`, per
-/// slot) with the key it has now. Fills the report as that sweep would (the
-/// same before and after, no change); false as soon as one tet is not so.
-/// For skipping the adjacency and the rest of a run; `mesh` needs none.
+/// slot) with the key it has now. Then fills the report as that sweep would
+/// (the same before and after, no change); false as soon as one tet is not
+/// so (the report then unfilled). For skipping the adjacency and the rest of
+/// a run; `mesh` needs none.
 bool NothingToGain(const TetMesh& mesh, const std::vector<std::int64_t>& region,
   const std::vector<std::uint64_t>& memory, const ReconnectionOptions& options, ReconnectionReport& report);
 } // namespace localremesh
