@@ -173,6 +173,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   options.Reconnection.ThresholdSweep = this->Sweep;
   options.Reconnection.MinimumImprovement = this->MinimumImprovement;
   options.Reconnection.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
+  options.Reconnection.ParallelWidth = vtkLocalRemeshConversion::SMPParallelWidth();
   options.Removal.Thresholds = { this->SEThreshold, this->NEThreshold, this->EASThreshold, this->EEThreshold };
   options.Removal.Quality = options.Reconnection.Quality;
   options.Removal.TypeIBreakPoint = static_cast<localremesh::BreakPoint>(this->TypeIBreakPoint);

@@ -250,6 +250,11 @@ localremesh::ParallelForFunction SMPParallelFor()
   };
 }
 
+int SMPParallelWidth()
+{
+  return std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+}
+
 std::function<bool(double)> ProgressCallback(vtkAlgorithm* algorithm)
 {
   return [algorithm, reported = -1.0](double fraction) mutable {

@@ -69,6 +69,8 @@ void WriteSweepMemory(const std::vector<std::uint64_t>& memory, const std::vecto
 
 /// The core's parallel loop run by vtkSMPTools::For, with the user's SMP backend.
 localremesh::ParallelForFunction SMPParallelFor();
+/// How many bodies SMPParallelFor runs at once (vtkSMPTools' threads).
+int SMPParallelWidth();
 
 /// The core's progress callback for `algorithm`: the fraction done goes to
 /// UpdateProgress as 0-0.95 (the rest is writing the output), in whole percents

@@ -114,6 +114,7 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
   options.ReconnectBetweenPasses = this->ReconnectBetweenPasses;
   options.ReconnectEachRepair = this->ReconnectEachRepair;
   options.Reconnection.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
+  options.Reconnection.ParallelWidth = vtkLocalRemeshConversion::SMPParallelWidth();
   options.Progress = vtkLocalRemeshConversion::ProgressCallback(this);
   // the reconnection passes keep the sweep's memory (SweepMemory.h) up to
   // date around the repairs, for the Reconnect that follows

@@ -305,18 +305,34 @@ private:
       std::sort(lowering.begin(), lowering.end(),
         [](const auto& x, const auto& y) { return x.second.NewQuality > y.second.NewQuality; });
       lowering.resize(std::min<std::size_t>(lowering.size(), kMostReconnectedTries));
-      for (const auto& [plan, outcome] : lowering)
+      // As many at a time as run at once (each on its own copy), taken in
+      // order: the same repair as one by one.
+      const ReconnectionOptions& reconnection = this->Options.Reconnection;
+      const std::size_t width = std::max(1, reconnection.ParallelWidth);
+      std::vector<LocalResult> tries;
+      for (std::size_t first = 0; first < lowering.size(); first += width)
       {
-        LocalResult local = RepairWithReconnection(this->Mesh, plan, outcome, this->Region, this->Options.Quality,
-          this->Options.Reconnection, CopyReach::Neighbourhood);
-        if (local.Improved)
+        tries.assign(std::min(width, lowering.size() - first), LocalResult());
+        RunParallel(width > 1 ? reconnection.ParallelFor : nullptr, std::int64_t(tries.size()),
+          [&](std::int64_t begin, std::int64_t end) {
+            for (std::int64_t i = begin; i < end; ++i)
+            {
+              const auto& [plan, outcome] = lowering[first + i];
+              tries[i] = RepairWithReconnection(
+                this->Mesh, plan, outcome, this->Region, this->Options.Quality, reconnection, CopyReach::Neighbourhood);
+            }
+          });
+        for (std::size_t i = 0; i < tries.size() && (best.Added.empty() || this->Options.TryAllRepairs); ++i)
         {
-          consider({ plan, std::move(local.Removed), std::move(local.Added), std::move(local.Parents),
-            local.NewQuality });
-          if (!best.Added.empty() && !this->Options.TryAllRepairs)
+          if (tries[i].Improved)
           {
-            break;
+            consider({ lowering[first + i].first, std::move(tries[i].Removed), std::move(tries[i].Added),
+              std::move(tries[i].Parents), tries[i].NewQuality });
           }
+        }
+        if (!best.Added.empty() && !this->Options.TryAllRepairs)
+        {
+          break;
         }
       }
       lowering.clear();
@@ -338,14 +354,19 @@ private:
     // raises the minimum quality of the tets it changes, so they cannot cycle,
     // and the next pass may finish the repair.
     lastResort = false;
-    for (auto plans : { &SplitPlans, &RelocationPlans })
+    if (best.Added.empty())
     {
-      if (best.Added.empty())
+      for (const RepairPlan& plan :
+        SplitPlans(this->Mesh, t, locked, this->Options.Quality, this->Options.Reconnection.ParallelFor))
       {
-        for (const RepairPlan& plan : plans(this->Mesh, t, locked, this->Options.Quality))
-        {
-          evaluate(plan);
-        }
+        evaluate(plan);
+      }
+    }
+    if (best.Added.empty())
+    {
+      for (const RepairPlan& plan : RelocationPlans(this->Mesh, t, locked, this->Options.Quality))
+      {
+        evaluate(plan);
       }
     }
     reconnected();

@@ -255,20 +255,27 @@ bool PlaceCentre(const TetMesh& mesh, RepairPlan& plan, Objective objective)
 }
 } // namespace
 
-std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective)
+std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective,
+  const ParallelForFunction& parallelFor)
 {
-  std::vector<RepairPlan> plans;
+  std::array<RepairPlan, 6> edges; // from the midpoint to the best point
+  std::array<bool, 6> placed{};
   const Tet& n = mesh.Nodes(t);
+  // (one search per edge, each on its own: in parallel, kept in edge order)
+  RunParallel(parallelFor, 6, [&](std::int64_t begin, std::int64_t end) {
+    for (int e = int(begin); e < int(end); ++e)
+    {
+      placed[e] = !locked.IsLockedEdge(EdgeKey(n, e)) &&
+        PlanEdgeSplit(mesh, RepairKind::Insertion, n[kTetEdges[e][0]], n[kTetEdges[e][1]], t, edges[e]) &&
+        PlaceCentre(mesh, edges[e], objective);
+    }
+  });
+  std::vector<RepairPlan> plans;
   for (int e = 0; e < 6; ++e)
   {
-    RepairPlan plan; // from the midpoint to the best point
-    if (!locked.IsLockedEdge(EdgeKey(n, e)) &&
-      PlanEdgeSplit(mesh, RepairKind::Insertion, n[kTetEdges[e][0]], n[kTetEdges[e][1]], t, plan))
+    if (placed[e])
     {
-      if (PlaceCentre(mesh, plan, objective))
-      {
-        plans.push_back(std::move(plan));
-      }
+      plans.push_back(std::move(edges[e]));
     }
   }
   return plans;

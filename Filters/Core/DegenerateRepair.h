@@ -7,6 +7,7 @@
 #include "CavityStar.h"
 #include "DegenerateClassification.h"
 #include "MeshLocks.h"
+#include "ParallelFor.h"
 #include "PointSource.h"
 #include "QualityObjective.h"
 #include "TetQuality.h"
@@ -80,8 +81,10 @@ std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const Locked
 /// by locked faces around it (every collapse would remove one).
 /// Splits: each edge of the tet not on a locked face gets a new node, joined to
 /// the faces around the edge, at the point that maximises their minimum
-/// `objective` (NodePlacement.h; from the edge's midpoint).
-std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective);
+/// `objective` (NodePlacement.h; from the edge's midpoint); the edges' searches
+/// through `parallelFor` (optional; the same plans either way).
+std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective,
+  const ParallelForFunction& parallelFor = {});
 /// Moves: each free node of the tet goes part of the way along one of its edges
 /// (kRelocationSteps), or to the point that maximises the minimum `objective` of
 /// its tets, its connectivity kept (Kind Relocation). The steps are kept beside

@@ -52,8 +52,12 @@ EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3
           }
           continue;
         }
-        const double value = std::min(
-          sides, EdgeRemovalTriangleQuality(a, b, link[i], link[j], link[k], objective));
+        // (exact only between the best split so far and the sides: outside,
+        // the split loses, or the sides decide)
+        const double first = TetObjectiveWithin(objective, link[i], link[k], link[j], a, bestValue, sides);
+        const double value = first <= bestValue
+          ? bestValue
+          : TetObjectiveWithin(objective, link[i], link[j], link[k], b, bestValue, first);
         if (value > bestValue)
         {
           bestValue = value;

@@ -153,6 +153,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     auto start = std::chrono::steady_clock::now();
     DegenerateRemovalOptions removal = options.Removal;
     removal.Reconnection.ParallelFor = parallelFor;
+    removal.Reconnection.ParallelWidth = options.Reconnection.ParallelWidth;
     removal.Reconnection.Scores = &scores;
     removal.Locked = &locked;
     removal.MeasureMinimum = false; // (the summaries before and after are the driver's)

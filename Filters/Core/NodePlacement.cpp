@@ -33,7 +33,9 @@ struct StarFunction
       const std::size_t i = (first + k) % n;
       std::array<Vec3, 4>& p = this->Corners[i];
       p[this->Centre[i]] = x;
-      const double q = TetObjective(this->Objective, p[0], p[1], p[2], p[3]);
+      // (a tet at or above the minimum so far, or at or below floor, is not
+      // needed exactly)
+      const double q = TetObjectiveWithin(this->Objective, p[0], p[1], p[2], p[3], floor, minimum);
       if (q < minimum)
       {
         minimum = q;

@@ -21,4 +21,11 @@ constexpr double kInvalidTetQuality = -1.0;
 
 /// Objective value of tet (a, b, c, d); kInvalidTetQuality unless Orient3D > 0.
 double TetObjective(Objective objective, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+/// TetObjective clamped to [low, high] (low < high): where a search only asks
+/// whether a tet beats `low` or falls under `high`, the value outside the
+/// window does not matter. For EAS, a tet clearly outside it is told by a
+/// polynomial arctangent and costs no exact one; inside, the value is exact.
+double TetObjectiveWithin(Objective objective, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
+  double low, double high);
 } // namespace localremesh

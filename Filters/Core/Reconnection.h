@@ -40,6 +40,9 @@ struct ReconnectionOptions
   /// Runs body(begin, end) over [0, n), possibly in parallel (the VTK filters
   /// pass vtkSMPTools::For); unset: one call. The result does not depend on it.
   ParallelForFunction ParallelFor;
+  /// How many bodies ParallelFor runs at once (the VTK filters: vtkSMPTools'
+  /// threads): the repairs' last resorts try that many at a time.
+  int ParallelWidth = 1;
   /// When set, only the tets it accepts are looked at first; the others count
   /// as looked at with nothing to gain, until a change reaches one of their
   /// nodes (for a sweep after local edits of an already reconnected mesh).

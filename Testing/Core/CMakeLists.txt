@@ -10,6 +10,7 @@ add_executable(LocalRemeshCoreTests
   TestNodePlacement.cpp
   TestPredicates.cpp
   TestPseudoElastic.cpp
+  TestQualityObjective.cpp
   TestShapeMeasures.cpp
   TestSweepMemory.cpp
   TestTetMesh.cpp
