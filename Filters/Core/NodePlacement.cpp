@@ -11,8 +11,9 @@ namespace
 /// Runs of the simplex, each from the best point of the one before (the
 /// minimum is not smooth, and a simplex can stall on one of its ridges), and
 /// steps of each. On the §3.2 cubes, the gmsh cubes and the sphere in a duct,
-/// 1, 2, 4 and 8 runs gave the same results: two, for meshes where it matters.
-constexpr int kRuns = 2;
+/// 1, 2, 4 and 8 runs gave the same results; on the raw sliver mesh one run
+/// left fewer degenerate tets than two, in less time (bench/RESULTS-slivers.md).
+constexpr int kRuns = 1;
 constexpr int kSteps = 120;
 
 struct StarFunction

@@ -13,9 +13,9 @@
 namespace localremesh
 {
 /// `tets` each contain `centre` once (kNewNode or a node id); the other nodes
-/// stay at mesh.Point. Searches from `position` (a Nelder-Mead simplex on the
-/// minimum objective, restarted from its best point, since the minimum is not
-/// smooth) and leaves the best position found there. Returns the minimum
+/// stay at mesh.Point. Searches from `position` (Nelder-Mead simplices on the
+/// minimum objective, kRuns in NodePlacement.cpp) and leaves the best position
+/// found there. Returns the minimum
 /// objective at it; kInvalidTetQuality if no valid position was found.
 double BestPosition(const TetMesh& mesh, const std::vector<Tet>& tets, Index centre, Objective objective,
   Vec3& position);
