@@ -12,6 +12,7 @@ interior node, inverted) by Compute EE/NE Quality.
 import argparse
 import datetime
 import os
+import statistics
 import subprocess
 import sys
 
@@ -49,6 +50,8 @@ def main():
     parser.add_argument("--plugin", required=True)
     parser.add_argument("--output", default="bench-output")
     parser.add_argument("--backend", default="STDThread")
+    parser.add_argument("--repeat", type=int, default=5,
+                        help="runs of each, taken in turn (the seconds reported are the medians)")
     args = parser.parse_args()
     folder = os.path.join(args.output, "slivers")
     os.makedirs(folder, exist_ok=True)
@@ -58,12 +61,22 @@ def main():
     points, tets, t_raw = tetgen("pY", stl, folder)
     raw = meshes.to_unstructured_grid(points, tets)
     before = benchlib.quality_counts(raw)
-    reconnected, t_r = benchlib.timed(simple.ReconnectDPFlips, raw)
-    out, t_m = benchlib.timed(simple.RemoveDegenerateTets, reconnected)
+    # Both, in turn, several times: on a shared machine one run of either can
+    # take half again as long as the next (the results are the same each time).
+    runs = {"reconnect": [], "remove": [], "tetgen": []}
+    for _ in range(max(1, args.repeat)):
+        reconnected, t_r = benchlib.timed(simple.ReconnectDPFlips, raw)
+        out, t_m = benchlib.timed(simple.RemoveDegenerateTets, reconnected)
+        q_points, q_tets, t_q = tetgen("pq1.2", stl, folder)
+        runs["reconnect"].append(t_r)
+        runs["remove"].append(t_m)
+        runs["tetgen"].append(t_q)
+    t_r, t_m, t_q = (statistics.median(runs[k]) for k in ("reconnect", "remove", "tetgen"))
+    ours_runs = [r + m for r, m in zip(runs["reconnect"], runs["remove"])]
     ours = benchlib.quality_counts(out)
-    q_points, q_tets, t_q = tetgen("pq1.2", stl, folder)
     peer = benchlib.quality_counts(meshes.to_unstructured_grid(q_points, q_tets))
-    rows = [("raw tetrahedralisation (`tetgen -pY`)", before, t_raw), ("ours: Reconnect + Remove", ours, t_r + t_m),
+    rows = [("raw tetrahedralisation (`tetgen -pY`)", before, t_raw),
+            ("ours: Reconnect + Remove", ours, statistics.median(ours_runs)),
             ("TetGen anew (`tetgen -pq1.2`)", peer, t_q)]
     lines = ["# A raw tetrahedralisation of a CAD surface: repaired, or meshed anew", "",
              "Command: `pvpython bench/bench_slivers.py --plugin ... --output %s` (%s UTC, vtkSMPTools backend %s, "
@@ -75,10 +88,12 @@ def main():
         lines.append("| %s | %d | %d | %d | %d | %d | %.2f | %.2f |" % (
             name, m["tets"], m["interior_nodes"], m["typed"], m["typed_interior"], m["inverted"], m["min_dihedral"],
             seconds))
-    lines += ["", "Ours: Reconnect %.2f s + Remove Degenerate Tets %.2f s, %.1fx TetGen's time; TetGen: wall time of "
+    lines += ["", "Seconds: medians of %d runs of each, taken in turn (ours %.2f-%.2f s, TetGen %.2f-%.2f s). "
+              "Ours: Reconnect %.2f s + Remove Degenerate Tets %.2f s; both %.2fx TetGen's time; TetGen: wall time of "
               "its process (reading the surface and writing the mesh included). A degenerate tet with no interior "
               "node has every node locked on the boundary: it can only be reconnected or split." % (
-                  t_r, t_m, (t_r + t_m) / t_q)]
+                  len(ours_runs), min(ours_runs), max(ours_runs), min(runs["tetgen"]), max(runs["tetgen"]),
+                  t_r, t_m, statistics.median(ours_runs) / t_q)]
     benchlib.write_report(args.output, "bench_slivers.md", lines)
 
 
