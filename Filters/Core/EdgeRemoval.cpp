@@ -15,7 +15,7 @@ double EdgeRemovalTriangleQuality(const Vec3& a, const Vec3& b, const Vec3& li, 
 }
 
 EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3>& link,
-  Objective objective, double floor)
+  Objective objective, double floor, double bar)
 {
   const int m = static_cast<int>(link.size());
   EdgeRemoval result;
@@ -52,12 +52,13 @@ EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3
           }
           continue;
         }
-        // (exact only between the best split so far and the sides: outside,
-        // the split loses, or the sides decide)
-        const double first = TetObjectiveWithin(objective, link[i], link[k], link[j], a, bestValue, sides);
-        const double value = first <= bestValue
-          ? bestValue
-          : TetObjectiveWithin(objective, link[i], link[j], link[k], b, bestValue, first);
+        // (exact only between the best split so far, or the bar, and the
+        // sides: below, the split loses or cannot rise above the bar; above,
+        // the sides decide)
+        const double low = std::max(bestValue, bar);
+        const double first = TetObjectiveWithin(objective, link[i], link[k], link[j], a, low, sides);
+        const double value =
+          first <= low ? low : TetObjectiveWithin(objective, link[i], link[j], link[k], b, low, first);
         if (value > bestValue)
         {
           bestValue = value;

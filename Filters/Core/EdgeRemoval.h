@@ -22,9 +22,11 @@ struct EdgeRemoval
 /// (a, b, link[i], link[i+1]) positively oriented (TetMesh::GetEdgeRing's order).
 /// Only results above `floor` matter to the caller: triangles that cannot lift
 /// a sub-polygon above it are not evaluated, and a Quality <= floor is only
-/// known to be <= floor. The default floor makes the result exact.
+/// known to be <= floor. The default floor makes the result exact. Tets at or
+/// below `bar` (at most floor) are not rated exactly: whether the Quality is
+/// above bar is still told right.
 EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3>& link,
-  Objective objective, double floor = -2.0);
+  Objective objective, double floor = -2.0, double bar = -2.0);
 
 /// The tets replacing the ring: for triangle (i, j, k), (L_i, L_k, L_j, a) and
 /// (L_i, L_j, L_k, b).

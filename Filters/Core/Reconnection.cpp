@@ -389,9 +389,9 @@ private:
         link.push_back(this->Mesh.Point(v));
       }
       const double old = this->MinQuality(ring.Ring);
-      const double floor = std::max(old + this->Options.MinimumImprovement, best.Quality);
+      const double bar = old + this->Options.MinimumImprovement;
       const EdgeRemoval removal = BestEdgeRemoval(
-        this->Mesh.Point(a), this->Mesh.Point(b), link, this->Options.Quality, floor);
+        this->Mesh.Point(a), this->Mesh.Point(b), link, this->Options.Quality, std::max(bar, best.Quality), bar);
       if (removal.Quality <= old + this->Options.MinimumImprovement)
       {
         for (Index r : ring.Ring)

@@ -128,6 +128,20 @@ TEST(EdgeRemoval, DynamicProgrammeEqualsBruteForce)
         for (const Tet& t : EdgeRemovalTets(m, m + 1, ids, removal))
           worst = std::min(worst, TetObjective(objective, all[t[0]], all[t[1]], all[t[2]], all[t[3]]));
         ASSERT_EQ(worst, removal.Quality);
+        // with a bar (here also the floor), the rest of the programme is not
+        // rated exactly, but which side of the bar the best lies is told right,
+        // and the same triangulation above it
+        for (const double bar : { removal.Quality - 1e-3, removal.Quality - 1e-9, removal.Quality,
+               removal.Quality + 1e-9, 0.5 * removal.Quality })
+        {
+          const EdgeRemoval barred = BestEdgeRemoval(a, b, link, objective, bar, bar);
+          ASSERT_EQ(barred.Quality > bar, removal.Quality > bar) << "m " << m << " bar " << bar;
+          if (removal.Quality > bar)
+          {
+            ASSERT_EQ(barred.Quality, removal.Quality);
+            ASSERT_EQ(barred.Triangles, removal.Triangles);
+          }
+        }
       }
     }
   }
