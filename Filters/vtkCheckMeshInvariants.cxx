@@ -15,7 +15,7 @@
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "MeshInvariants.h"
+#include "Mesh/MeshInvariants.h"
 
 #include <sstream>
 

@@ -11,9 +11,9 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkLocalRemeshSeams.h"
 #include "vtkMultiProcessController.h"
-#include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPThreadLocalObject.h"
@@ -21,10 +21,10 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "DegenerateClassification.h"
-#include "Predicates.h"
-#include "RunningStatistics.h"
-#include "TetQuality.h"
+#include "Base/RunningStatistics.h"
+#include "Quality/DegenerateClassification.h"
+#include "Quality/Predicates.h"
+#include "Quality/TetQuality.h"
 
 #include <algorithm>
 #include <string>

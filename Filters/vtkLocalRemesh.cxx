@@ -14,9 +14,9 @@
 #include "vtkPointData.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "LocalRemesh.h"
+#include "Base/ThreadScratch.h"
+#include "Remesh/LocalRemesh.h"
 #include "Size/TargetSize.h"
-#include "ThreadScratch.h"
 
 #include <chrono>
 #include <cmath>

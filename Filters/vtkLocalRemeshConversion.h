@@ -2,11 +2,11 @@
 #ifndef vtkLocalRemeshConversion_h
 #define vtkLocalRemeshConversion_h
 
-#include "MeshLocks.h"
-#include "PointSource.h"
-#include "ParallelFor.h"
-#include "TetMesh.h"
-#include "Vec3.h"
+#include "Base/ParallelFor.h"
+#include "Base/Vec3.h"
+#include "Mesh/MeshLocks.h"
+#include "Mesh/PointSource.h"
+#include "Mesh/TetMesh.h"
 
 #include "vtkType.h"
 

@@ -8,15 +8,15 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMultiProcessController.h"
 #include "vtkIntArray.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "Reconnection.h"
-#include "SweepMemory.h"
-#include "ThreadScratch.h"
+#include "Base/ThreadScratch.h"
+#include "Reconnect/Reconnection.h"
+#include "Reconnect/SweepMemory.h"
 
 #include <chrono>
 #include <numeric>

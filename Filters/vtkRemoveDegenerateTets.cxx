@@ -12,8 +12,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "DegenerateRemoval.h"
-#include "ThreadScratch.h"
+#include "Base/ThreadScratch.h"
+#include "Repair/DegenerateRemoval.h"
 
 #include <chrono>
 #include <cmath>

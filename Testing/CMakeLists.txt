@@ -4,6 +4,12 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_subdirectory(Core)
 add_subdirectory(Cxx)
 
+# The repository's shape: Filters/Core's includes point down its tiers, and
+# nothing refers outside the repository.
+add_test(NAME Structure.TiersAndReferences
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check-structure.py")
+set_tests_properties(Structure.TiersAndReferences PROPERTIES PASS_REGULAR_EXPRESSION "structure: 0 violation")
+
 # pvpython and GUI tests run the built plugin in the real ParaView.
 set(LOCALREMESH_PLUGIN "$<TARGET_FILE:LocalRemesh>")
 set(LOCALREMESH_TEST_ENV

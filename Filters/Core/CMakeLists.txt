@@ -1,35 +1,38 @@
 # The VTK-free core. Built static with PIC and linked into the plugin, so the
-# plugin is one self-contained LocalRemesh.so.
+# plugin is one self-contained LocalRemesh.so. One folder per tier, lowest
+# first: Base, Quality, Mesh, then Motion and Reconnect, Repair, Size, Remesh;
+# a file includes only its own folder and lower tiers (scripts/check-tiers.py).
 add_library(LocalRemeshCore STATIC
-  CavityStar.cpp
-  DegenerateClassification.cpp
-  DegenerateRemoval.cpp
-  DegenerateRepair.cpp
-  LocalCopy.cpp
-  LocalRemesh.cpp
-  DistanceMeasures.cpp
-  EdgeRemoval.cpp
-  FaceRemoval.cpp
-  QualityObjective.cpp
-  Reconnection.cpp
-  SweepMemory.cpp
-  LockedSurface.cpp
-  MeshInvariants.cpp
-  MeshLocks.cpp
+  Base/ThreadScratch.cpp
+  Mesh/LockedSurface.cpp
+  Mesh/MeshInvariants.cpp
+  Mesh/MeshLocks.cpp
+  Mesh/PointSource.cpp
+  Mesh/TetLocation.cpp
+  Mesh/TetMesh.cpp
+  Mesh/TetScoreCache.cpp
   Motion/MeshMotion.cpp
   Motion/NodeGraph.cpp
   Motion/PseudoElastic.cpp
   Motion/RigidLayers.cpp
-  NodePlacement.cpp
-  PointSource.cpp
-  Predicates.cpp
-  ShapeMeasures.cpp
+  Quality/DegenerateClassification.cpp
+  Quality/DistanceMeasures.cpp
+  Quality/Predicates.cpp
+  Quality/QualityObjective.cpp
+  Quality/ShapeMeasures.cpp
+  Quality/TetQuality.cpp
+  Reconnect/EdgeRemoval.cpp
+  Reconnect/FaceRemoval.cpp
+  Reconnect/Reconnection.cpp
+  Reconnect/SweepMemory.cpp
+  Remesh/LocalRemesh.cpp
+  Repair/CavityStar.cpp
+  Repair/DegenerateRemoval.cpp
+  Repair/DegenerateRepair.cpp
+  Repair/LocalCopy.cpp
+  Repair/NodePlacement.cpp
   Size/EdgeSizing.cpp
-  Size/TargetSize.cpp
-  TetMesh.cpp
-  TetQuality.cpp
-  TetScoreCache.cpp
-  ThreadScratch.cpp)
+  Size/TargetSize.cpp)
 # Hidden symbols: inside LocalRemesh.so the core's calls are direct, not
 # through the PLT (measured: reconnection 25% slower with default visibility).
 set_target_properties(LocalRemeshCore PROPERTIES

@@ -1,20 +1,22 @@
+# One folder per tier of Filters/Core, as there.
 add_executable(LocalRemeshCoreTests
-  TestDegenerateClassification.cpp
-  TestDegenerateRemoval.cpp
-  TestDistanceMeasures.cpp
-  TestEdgeRemoval.cpp
-  TestFaceRemoval.cpp
-  TestReconnection.cpp
-  TestLocalRemesh.cpp
-  TestLockedSurface.cpp
-  TestNodePlacement.cpp
-  TestPredicates.cpp
-  TestPseudoElastic.cpp
-  TestQualityObjective.cpp
-  TestShapeMeasures.cpp
-  TestSweepMemory.cpp
-  TestTetMesh.cpp
-  TestTetScoreCache.cpp
-  TestThreadScratch.cpp)
+  Base/TestThreadScratch.cpp
+  Mesh/TestLockedSurface.cpp
+  Mesh/TestTetMesh.cpp
+  Mesh/TestTetScoreCache.cpp
+  Motion/TestPseudoElastic.cpp
+  Quality/TestDegenerateClassification.cpp
+  Quality/TestDistanceMeasures.cpp
+  Quality/TestPredicates.cpp
+  Quality/TestQualityObjective.cpp
+  Quality/TestShapeMeasures.cpp
+  Reconnect/TestEdgeRemoval.cpp
+  Reconnect/TestFaceRemoval.cpp
+  Reconnect/TestReconnection.cpp
+  Reconnect/TestSweepMemory.cpp
+  Remesh/TestLocalRemesh.cpp
+  Repair/TestDegenerateRemoval.cpp
+  Repair/TestNodePlacement.cpp)
+target_include_directories(LocalRemeshCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(LocalRemeshCoreTests PRIVATE LocalRemeshCore GTest::gtest GTest::gtest_main)
 gtest_discover_tests(LocalRemeshCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

@@ -1,8 +1,8 @@
 // Small conforming meshes for the core tests.
 #pragma once
 
-#include "Predicates.h"
-#include "TetMesh.h"
+#include "Mesh/TetMesh.h"
+#include "Quality/Predicates.h"
 
 #include <algorithm>
 #include <numeric>
@@ -111,7 +111,7 @@ inline std::vector<std::int64_t> HalfRegions(const TetMesh& mesh)
 }
 } // namespace localremesh::fixtures
 
-#include "MeshInvariants.h"
+#include "Mesh/MeshInvariants.h"
 
 namespace localremesh::fixtures
 {

@@ -2,7 +2,7 @@
 // construction (equilateral base of side 2, apex moved), giving Fig. 2's types.
 #pragma once
 
-#include "Vec3.h"
+#include "Base/Vec3.h"
 
 #include <cmath>
 

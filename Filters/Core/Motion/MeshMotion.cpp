@@ -1,7 +1,7 @@
 #include "Motion/MeshMotion.h"
 
 #include "Motion/NodeGraph.h"
-#include "Predicates.h"
+#include "Quality/Predicates.h"
 
 #include <atomic>
 

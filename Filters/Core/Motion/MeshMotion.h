@@ -2,7 +2,7 @@
 // pseudo-elastic solve for the rest, and what the motion did to the tets.
 #pragma once
 
-#include "MeshLocks.h"
+#include "Mesh/MeshLocks.h"
 #include "Motion/PseudoElastic.h"
 #include "Motion/RigidLayers.h"
 

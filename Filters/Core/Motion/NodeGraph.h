@@ -3,7 +3,7 @@
 // for the sparsity pattern and the breadth-first search of the rigid layers.
 #pragma once
 
-#include "TetMesh.h"
+#include "Mesh/TetMesh.h"
 
 #include <cstdint>
 #include <vector>

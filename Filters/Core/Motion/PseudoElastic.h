@@ -4,9 +4,9 @@
 // calls its solid model hyper-elastic; linear is what is implemented here.)
 #pragma once
 
+#include "Base/ParallelFor.h"
+#include "Mesh/TetMesh.h"
 #include "Motion/NodeGraph.h"
-#include "ParallelFor.h"
-#include "TetMesh.h"
 
 #include <functional>
 #include <string>

@@ -4,8 +4,8 @@
 // layer) elements.
 #pragma once
 
+#include "Mesh/TetMesh.h"
 #include "Motion/NodeGraph.h"
-#include "TetMesh.h"
 
 #include <array>
 #include <vector>

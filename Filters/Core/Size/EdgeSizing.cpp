@@ -1,9 +1,9 @@
-#include "EdgeSizing.h"
+#include "Size/EdgeSizing.h"
 
-#include "LocalCopy.h"
+#include "Repair/LocalCopy.h"
 
+#include "Base/TetTopology.h"
 #include "Size/TargetSize.h"
-#include "TetTopology.h"
 
 #include <algorithm>
 #include <cmath>

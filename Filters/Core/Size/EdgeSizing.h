@@ -9,9 +9,9 @@
 // are tried in batches, in parallel, with the same result for any thread count.
 #pragma once
 
-#include "DegenerateRepair.h"
-#include "MeshLocks.h"
-#include "Reconnection.h"
+#include "Mesh/MeshLocks.h"
+#include "Reconnect/Reconnection.h"
+#include "Repair/DegenerateRepair.h"
 
 #include <algorithm>
 #include <functional>

@@ -1,6 +1,6 @@
-#include "TargetSize.h"
+#include "Size/TargetSize.h"
 
-#include "TetTopology.h"
+#include "Base/TetTopology.h"
 
 namespace localremesh
 {

@@ -2,8 +2,8 @@
 // the steps of a loop (collapses remove nodes, stretching makes long edges).
 #pragma once
 
-#include "PointSource.h"
-#include "TetMesh.h"
+#include "Mesh/PointSource.h"
+#include "Mesh/TetMesh.h"
 
 #include <vector>
 

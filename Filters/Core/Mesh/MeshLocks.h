@@ -1,0 +1,61 @@
+// What no stage may change (§2.2): boundary faces, faces between regions,
+// faces next to non-tet cells, and every node on them.
+#pragma once
+
+#include "Mesh/TetMesh.h"
+
+#include <set>
+
+namespace localremesh
+{
+enum class FaceKind : std::uint8_t
+{
+  Interior = 0,        ///< free: two tets of the same region
+  Boundary = 1,        ///< one tet and nothing else behind it
+  RegionInterface = 2, ///< two tets of different region value
+  NonTetInterface = 3, ///< one tet, a non-tet cell behind it
+};
+
+using FaceSet = std::set<std::array<Index, 3>>;
+
+struct MeshLocks
+{
+  std::vector<FaceKind> Faces;     ///< 4 per tet slot, FaceKind of face f of tet t at 4t+f
+  std::vector<char> LockedPoints;  ///< per node
+  Index NumberOfLockedFaces[4] = { 0, 0, 0, 0 }; ///< by FaceKind; shared faces counted once
+
+  FaceKind Kind(Index t, int f) const { return this->Faces[4 * t + f]; }
+  bool IsLocked(Index t, int f) const { return this->Kind(t, f) != FaceKind::Interior; }
+  bool IsLockedPoint(Index v) const { return this->LockedPoints[v] != 0; }
+};
+
+/// The locked faces, their edges and nodes, by node ids: lock tests that stay
+/// right through local edits (tet slots change; the locked faces do not). Nodes
+/// added later are never locked.
+class LockedFaceSet
+{
+public:
+  LockedFaceSet(const TetMesh& mesh, const MeshLocks& locks);
+  bool IsLockedPoint(Index v) const { return v < Index(this->Points.size()) && this->Points[v]; }
+  bool IsLockedFace(const FaceKeyType& key) const
+  {
+    return std::binary_search(this->Faces.begin(), this->Faces.end(), key);
+  }
+  /// An edge of a locked face.
+  bool IsLockedEdge(const EdgeKeyType& key) const
+  {
+    return this->IsLockedPoint(key[0]) && this->IsLockedPoint(key[1]) &&
+      std::binary_search(this->Edges.begin(), this->Edges.end(), key);
+  }
+
+private:
+  std::vector<char> Points;
+  std::vector<FaceKeyType> Faces; ///< sorted
+  std::vector<EdgeKeyType> Edges; ///< sorted
+};
+
+/// `regions` (one value per tet slot) may be empty: no interfaces. `nonTetFaces`
+/// holds the triangle faces of the mesh's non-tet cells (FaceKey form).
+MeshLocks ComputeLocks(
+  const TetMesh& mesh, const std::vector<std::int64_t>& regions, const FaceSet& nonTetFaces);
+} // namespace localremesh

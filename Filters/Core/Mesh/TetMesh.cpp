@@ -1,0 +1,650 @@
+#include "Mesh/TetMesh.h"
+
+#include "Base/TetTopology.h"
+#include "Base/ThreadScratch.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <tuple>
+#include <unordered_map>
+
+namespace localremesh
+{
+namespace
+{
+int LocalIndex(const Tet& t, Index v)
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    if (t[i] == v)
+    {
+      return i;
+    }
+  }
+  return -1;
+}
+
+} // namespace
+
+
+TetMesh::TetMesh(std::vector<Vec3> points, std::vector<Tet> tets)
+  : Points(std::move(points))
+  , Tets(std::move(tets))
+{
+  this->Alive.assign(this->Tets.size(), 1);
+}
+
+TetMesh TetMesh::SubMesh(const std::vector<Index>& slots, std::vector<Index>& nodes) const
+{
+  static const ScratchSlot<std::vector<Index>> localSlot;
+  auto& local = localSlot.Get(); // all kNoIndex between uses
+  local.resize(this->Points.size(), kNoIndex);
+  nodes.clear();
+  TetMesh part;
+  part.Tets.reserve(slots.size());
+  for (Index t : slots)
+  {
+    Tet n = this->Tets[t];
+    for (Index& v : n)
+    {
+      if (local[v] == kNoIndex)
+      {
+        local[v] = static_cast<Index>(nodes.size());
+        nodes.push_back(v);
+      }
+      v = local[v];
+    }
+    part.Tets.push_back(n);
+  }
+  part.Alive.assign(slots.size(), 1);
+  part.Neighbors.assign(4 * slots.size(), kNoIndex);
+  part.VertexTet.assign(nodes.size(), kNoIndex);
+  for (std::size_t i = 0; i < slots.size(); ++i)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index n = this->Neighbors[4 * slots[i] + f];
+      const auto at = std::lower_bound(slots.begin(), slots.end(), n);
+      if (n != kNoIndex && at != slots.end() && *at == n)
+      {
+        part.Neighbors[4 * i + f] = static_cast<Index>(at - slots.begin());
+      }
+    }
+    for (Index v : part.Tets[i])
+    {
+      part.VertexTet[v] = static_cast<Index>(i);
+    }
+  }
+  part.Points.reserve(nodes.size());
+  for (Index v : nodes)
+  {
+    part.Points.push_back(this->Points[v]);
+    local[v] = kNoIndex;
+  }
+  return part;
+}
+
+void TetMesh::GetTetPoints(Index t, Vec3 (&p)[4]) const
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    p[i] = this->Points[this->Tets[t][i]];
+  }
+}
+
+std::string TetMesh::BuildAdjacency(const std::function<std::string(Index)>& tetName)
+{
+  auto name = [&tetName](Index t) { return tetName ? tetName(t) : "tet " + std::to_string(t); };
+  const Index np = this->NumberOfPoints();
+  const Index nt = this->NumberOfSlots();
+  this->Neighbors.assign(4 * nt, kNoIndex);
+  this->VertexTet.assign(np, kNoIndex);
+  this->FreeSlots.clear();
+
+  // Faces bucketed by their smallest node (counting sort), then matched by
+  // sorting each bucket (a few dozen faces) on the other two nodes: O(n).
+  std::vector<Index> offsets(np + 1, 0);
+  for (Index t = 0; t < nt; ++t)
+  {
+    if (!this->Alive[t])
+    {
+      this->FreeSlots.push_back(t);
+      continue;
+    }
+    const Tet& nodes = this->Tets[t];
+    for (int i = 0; i < 4; ++i)
+    {
+      if (nodes[i] < 0 || nodes[i] >= np)
+      {
+        return name(t) + " refers to node " + std::to_string(nodes[i]) +
+          ", outside the " + std::to_string(np) + " nodes";
+      }
+      for (int j = i + 1; j < 4; ++j)
+      {
+        if (nodes[i] == nodes[j])
+        {
+          return name(t) + " repeats node " + std::to_string(nodes[i]);
+        }
+      }
+      this->VertexTet[nodes[i]] = t;
+    }
+    for (int f = 0; f < 4; ++f)
+    {
+      ++offsets[FaceKey(nodes, f)[0] + 1];
+    }
+  }
+  for (Index v = 0; v < np; ++v)
+  {
+    offsets[v + 1] += offsets[v];
+  }
+  struct FaceEntry
+  {
+    Index B, C, T, F; // the face's other two nodes, its tet and face there
+    bool operator<(const FaceEntry& o) const
+    {
+      return std::tie(this->B, this->C, this->T, this->F) < std::tie(o.B, o.C, o.T, o.F);
+    }
+  };
+  std::vector<FaceEntry> faces(offsets[np]);
+  {
+    std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
+    for (Index t = 0; t < nt; ++t)
+    {
+      for (int f = 0; f < 4 && this->Alive[t]; ++f)
+      {
+        const auto k = FaceKey(this->Tets[t], f);
+        faces[fill[k[0]]++] = { k[1], k[2], t, f };
+      }
+    }
+  }
+  // a face of three or more tets: reported for the lowest tet slot (and face) that has one
+  Index badTet = kNoIndex, badFace = 0, badCount = 0;
+  for (Index v = 0; v < np; ++v)
+  {
+    const auto first = faces.begin() + offsets[v], last = faces.begin() + offsets[v + 1];
+    std::sort(first, last);
+    for (auto run = first; run != last;)
+    {
+      auto end = run + 1;
+      while (end != last && end->B == run->B && end->C == run->C)
+      {
+        ++end;
+      }
+      if (end - run == 2)
+      {
+        const FaceEntry &a = run[0], &b = run[1];
+        this->Neighbors[4 * a.T + a.F] = b.T;
+        this->Neighbors[4 * b.T + b.F] = a.T;
+      }
+      else if (end - run > 2 && (badTet == kNoIndex || std::tie(run->T, run->F) < std::tie(badTet, badFace)))
+      {
+        badTet = run->T; // (sorted: the lowest slot of the run)
+        badFace = run->F;
+        badCount = static_cast<Index>(end - run);
+      }
+      run = end;
+    }
+  }
+  if (badTet != kNoIndex)
+  {
+    const auto k = FaceKey(this->Tets[badTet], badFace);
+    return "face (" + std::to_string(k[0]) + ", " + std::to_string(k[1]) + ", " + std::to_string(k[2]) + ") of " +
+      name(badTet) + " is shared by " + std::to_string(badCount) + " tets (non-manifold or duplicate tets)";
+  }
+  for (Index t = 0; t < nt; ++t)
+  {
+    for (int f = 0; f < 4 && this->Alive[t]; ++f)
+    {
+      for (int g = f + 1; g < 4; ++g)
+      {
+        const Index n = this->Neighbors[4 * t + f];
+        if (n != kNoIndex && n == this->Neighbors[4 * t + g])
+        {
+          return name(t) + " and " + name(n) + " have the same four nodes (duplicate tets)";
+        }
+      }
+    }
+  }
+  return {};
+}
+
+void TetMesh::VertexStar(Index v, std::vector<Index>& star, std::vector<char>& mark) const
+{
+  star.clear();
+  const Index start = this->VertexTet[v];
+  if (start == kNoIndex)
+  {
+    return;
+  }
+  star.push_back(start);
+  mark[start] = 1;
+  for (std::size_t i = 0; i < star.size(); ++i)
+  {
+    const Index t = star[i];
+    const int lv = LocalIndex(this->Tets[t], v);
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index n = this->Neighbors[4 * t + f];
+      if (f != lv && n != kNoIndex && !mark[n])
+      {
+        mark[n] = 1;
+        star.push_back(n);
+      }
+    }
+  }
+  for (Index t : star)
+  {
+    mark[t] = 0;
+  }
+}
+
+std::vector<Index> TetMesh::VertexStar(Index v) const
+{
+  std::vector<Index> star;
+  std::vector<char> mark(this->NumberOfSlots(), 0);
+  this->VertexStar(v, star, mark);
+  return star;
+}
+
+bool TetMesh::GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const
+{
+  ring.Ring.clear(); // keep the capacity: rings are asked for in hot loops
+  ring.Link.clear();
+  ring.Closed = false;
+  const Tet& s = this->Tets[seed];
+  const int la = LocalIndex(s, a), lb = LocalIndex(s, b);
+  if (!this->Alive[seed] || la < 0 || lb < 0)
+  {
+    return false;
+  }
+  int others[2], n = 0;
+  for (int i = 0; i < 4; ++i)
+  {
+    if (i != la && i != lb)
+    {
+      others[n++] = i;
+    }
+  }
+  // Order the link so that (a, b, Link[i], Link[i+1]) has the orientation of
+  // the tets: an even permutation of the seed's local order keeps its sign.
+  const int order[4] = { la, lb, others[0], others[1] };
+  int inversions = 0;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i + 1; j < 4; ++j)
+    {
+      inversions += order[i] > order[j];
+    }
+  }
+  Index c = s[others[0]], d = s[others[1]];
+  if (inversions % 2)
+  {
+    std::swap(c, d);
+  }
+
+  // Walk across the face opposite `back` to the next tet and its new link node.
+  auto step = [this](Index t, Index back, Index& next, Index& newNode) {
+    next = this->Neighbors[4 * t + LocalIndex(this->Tets[t], back)];
+    if (next == kNoIndex)
+    {
+      return;
+    }
+    for (Index v : this->Tets[next])
+    {
+      if (v != this->Tets[t][0] && v != this->Tets[t][1] && v != this->Tets[t][2] &&
+        v != this->Tets[t][3])
+      {
+        newNode = v;
+      }
+    }
+  };
+
+  ring.Ring.push_back(seed);
+  ring.Link = { c, d };
+  Index t = seed, back = c;
+  // Around an edge of a valid mesh the walk closes or ends at the boundary; the
+  // bound and the new-node check keep a damaged mesh from looping forever.
+  const std::size_t limit = static_cast<std::size_t>(this->NumberOfSlots()) + 1;
+  while (true)
+  {
+    Index next, newNode = kNoIndex;
+    step(t, back, next, newNode);
+    if (next == kNoIndex)
+    {
+      break;
+    }
+    if (newNode == kNoIndex || ring.Ring.size() > limit)
+    {
+      return false;
+    }
+    if (next == seed)
+    {
+      ring.Closed = true;
+      ring.Link.pop_back(); // the last new node is Link[0] again
+      return true;
+    }
+    ring.Ring.push_back(next);
+    ring.Link.push_back(newNode);
+    back = ring.Link[ring.Link.size() - 2];
+    t = next;
+  }
+  // Open ring: walk the other way from the seed, prepending.
+  t = seed;
+  back = d;
+  while (true)
+  {
+    Index next, newNode = kNoIndex;
+    step(t, back, next, newNode);
+    if (next == kNoIndex)
+    {
+      break;
+    }
+    if (newNode == kNoIndex || next == seed || ring.Ring.size() > limit)
+    {
+      return false;
+    }
+    ring.Ring.insert(ring.Ring.begin(), next);
+    ring.Link.insert(ring.Link.begin(), newNode);
+    back = ring.Link[1];
+    t = next;
+  }
+  return true;
+}
+
+Index TetMesh::Locate(const Vec3& x, Index start) const
+{
+  Index t = start;
+  for (int step = 0; step < 10000; ++step)
+  {
+    const Tet& n = this->Tets[t];
+    const Vec3& p0 = this->Points[n[0]];
+    const Vec3 e1 = this->Points[n[1]] - p0, e2 = this->Points[n[2]] - p0, e3 = this->Points[n[3]] - p0;
+    const double det = Dot(e1, Cross(e2, e3));
+    if (det == 0.0)
+    {
+      return t;
+    }
+    // barycentric coordinates of x; leave through the face of the most negative
+    const Vec3 d = x - p0;
+    const double l1 = Dot(d, Cross(e2, e3)) / det;
+    const double l2 = Dot(e1, Cross(d, e3)) / det;
+    const double l3 = Dot(e1, Cross(e2, d)) / det;
+    const double lambda[4] = { 1.0 - l1 - l2 - l3, l1, l2, l3 };
+    const int f = static_cast<int>(std::min_element(lambda, lambda + 4) - lambda);
+    const Index next = this->Neighbors[4 * t + f];
+    if (lambda[f] >= -1e-12 || next == kNoIndex)
+    {
+      return t;
+    }
+    t = next;
+  }
+  return t;
+}
+
+void TetMesh::KeepTetsOnly()
+{
+  std::vector<Vec3>().swap(this->Points);
+  std::vector<Index>().swap(this->Neighbors);
+  std::vector<Index>().swap(this->VertexTet);
+}
+
+Index TetMesh::AddPoint(const Vec3& p)
+{
+  this->Points.push_back(p);
+  this->VertexTet.push_back(kNoIndex);
+  return this->NumberOfPoints() - 1;
+}
+
+Index TetMesh::AddTet(const Tet& nodes)
+{
+  Index t;
+  if (!this->FreeSlots.empty())
+  {
+    t = this->FreeSlots.back();
+    this->FreeSlots.pop_back();
+    this->Tets[t] = nodes;
+    this->Alive[t] = 1;
+  }
+  else
+  {
+    t = this->NumberOfSlots();
+    this->Tets.push_back(nodes);
+    this->Alive.push_back(1);
+    this->Neighbors.insert(this->Neighbors.end(), 4, kNoIndex);
+  }
+  std::fill_n(this->Neighbors.begin() + 4 * t, 4, kNoIndex);
+  return t;
+}
+
+void TetMesh::RemoveTet(Index t)
+{
+  this->Alive[t] = 0;
+  std::fill_n(this->Neighbors.begin() + 4 * t, 4, kNoIndex);
+  this->FreeSlots.push_back(t);
+}
+
+std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added,
+  bool untangled)
+{
+  using Key = std::array<Index, 3>;
+  // Sorted vectors, not hash maps: a cavity has a few dozen faces, and this
+  // runs for every change and every try of one.
+  auto inCavity = [&cavity](Index t) {
+    return std::find(cavity.begin(), cavity.end(), t) != cavity.end();
+  };
+  struct Scratch
+  {
+    std::vector<std::pair<Key, Index>> Outer, Faces;
+    std::vector<Key> Interior;
+    std::vector<Index> Star;
+    std::vector<char> Mark; ///< all 0 between uses
+  };
+  static const ScratchSlot<Scratch> slot;
+  Scratch& scratch = slot.Get();
+  // The cavity's outer faces and the tet behind each (kNoIndex: mesh boundary).
+  std::vector<std::pair<Key, Index>>& outer = scratch.Outer;
+  outer.clear();
+  for (Index t : cavity)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index n = this->Neighbors[4 * t + f];
+      if (n == kNoIndex || !inCavity(n))
+      {
+        outer.emplace_back(FaceKey(this->Tets[t], f), n);
+      }
+    }
+  }
+  std::sort(outer.begin(), outer.end());
+  auto outerFace = [&outer](const Key& key) {
+    const auto o = std::lower_bound(outer.begin(), outer.end(), std::pair<Key, Index>(key, kNoIndex - 1));
+    return o != outer.end() && o->first == key ? o : outer.end();
+  };
+  // Check before changing anything: every face of a new tet is an outer face
+  // (once) or shared by exactly two new tets, and every outer face is covered.
+  std::vector<std::pair<Key, Index>>& faces = scratch.Faces; // (face, 4 t + f) of the new tets, t counted in `added`
+  faces.clear();
+  for (std::size_t t = 0; t < added.size(); ++t)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      faces.emplace_back(FaceKey(added[t], f), static_cast<Index>(4 * t + f));
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  std::size_t covered = 0;
+  std::vector<Key>& interior = scratch.Interior;
+  interior.clear();
+  for (std::size_t i = 0; i < faces.size();)
+  {
+    std::size_t j = i;
+    while (j < faces.size() && faces[j].first == faces[i].first)
+    {
+      ++j;
+    }
+    const bool isOuter = outerFace(faces[i].first) != outer.end();
+    if (j - i != (isOuter ? 1u : 2u))
+    {
+      throw std::logic_error("ReplaceTets: the new tets do not fill the cavity conformingly");
+    }
+    covered += isOuter;
+    if (!isOuter)
+    {
+      interior.push_back(faces[i].first);
+    }
+    i = j;
+  }
+  if (covered != outer.size())
+  {
+    throw std::logic_error("ReplaceTets: the new tets do not cover the cavity boundary");
+  }
+  // Checks only a tangled mesh can fail, skipped when the caller knows it has none.
+  if (!untangled)
+  {
+    // A face shared by two new tets that the mesh has already outside the
+    // cavity (only in tangled meshes) would be shared by three tets. (Walked
+    // around its largest node: a node a split makes has no tets yet.)
+    std::vector<Index>& star = scratch.Star;
+    std::vector<char>& mark = scratch.Mark;
+    mark.resize(this->Tets.size(), 0);
+    for (const Key& key : interior)
+    {
+      this->VertexStar(key[2], star, mark);
+      for (Index t : star)
+      {
+        const Tet& n = this->Tets[t];
+        if (std::find(n.begin(), n.end(), key[0]) != n.end() && std::find(n.begin(), n.end(), key[1]) != n.end() &&
+          !inCavity(t))
+        {
+          throw std::logic_error("ReplaceTets: a new face is a face of a tet outside the cavity");
+        }
+      }
+    }
+    // Faces can match while whole tets repeat (only in tangled meshes): no new
+    // tet may have the nodes of another new tet or of a tet next to the cavity.
+    std::vector<Tet> sorted;
+    for (const Tet& nodes : added)
+    {
+      Tet k = nodes;
+      std::sort(k.begin(), k.end());
+      sorted.push_back(k);
+      for (int f = 0; f < 4; ++f)
+      {
+        const auto o = outerFace(FaceKey(nodes, f));
+        if (o != outer.end() && o->second != kNoIndex)
+        {
+          Tet m = this->Tets[o->second];
+          std::sort(m.begin(), m.end());
+          if (m == k)
+          {
+            throw std::logic_error("ReplaceTets: a new tet repeats a neighbouring tet");
+          }
+        }
+      }
+    }
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    {
+      throw std::logic_error("ReplaceTets: two new tets have the same nodes");
+    }
+  }
+
+  std::vector<Index> cavityNodes;
+  for (Index t : cavity)
+  {
+    cavityNodes.insert(cavityNodes.end(), this->Tets[t].begin(), this->Tets[t].end());
+    this->RemoveTet(t);
+  }
+  std::vector<Index> slots;
+  for (const Tet& nodes : added)
+  {
+    const Index t = this->AddTet(nodes);
+    slots.push_back(t);
+    for (Index v : nodes)
+    {
+      this->VertexTet[v] = t;
+    }
+  }
+  // Glue: an outer face to the tet behind it, an interior one to the other
+  // new tet with it (its neighbour in the sorted faces).
+  for (std::size_t i = 0; i < faces.size(); ++i)
+  {
+    const Index t = slots[faces[i].second / 4], f = faces[i].second % 4;
+    const auto o = outerFace(faces[i].first);
+    if (o != outer.end())
+    {
+      const Index n = o->second;
+      this->Neighbors[4 * t + f] = n;
+      if (n != kNoIndex)
+      {
+        for (int g = 0; g < 4; ++g)
+        {
+          if (FaceKey(this->Tets[n], g) == faces[i].first)
+          {
+            this->Neighbors[4 * n + g] = t;
+          }
+        }
+      }
+    }
+    else if (i + 1 < faces.size() && faces[i + 1].first == faces[i].first)
+    {
+      const Index u = slots[faces[i + 1].second / 4], g = faces[i + 1].second % 4;
+      this->Neighbors[4 * t + f] = u;
+      this->Neighbors[4 * u + g] = t;
+      ++i;
+    }
+  }
+  for (Index v : cavityNodes)
+  {
+    const Index t = this->VertexTet[v];
+    if (t != kNoIndex && (!this->Alive[t] || LocalIndex(this->Tets[t], v) < 0))
+    {
+      this->VertexTet[v] = kNoIndex; // no tet uses v any more
+    }
+  }
+  return slots;
+}
+
+std::string TetMesh::CheckAdjacency() const
+{
+  for (Index t = 0; t < this->NumberOfSlots(); ++t)
+  {
+    if (!this->Alive[t])
+    {
+      continue;
+    }
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index n = this->Neighbors[4 * t + f];
+      if (n == kNoIndex)
+      {
+        continue;
+      }
+      if (!this->Alive[n])
+      {
+        return "tet " + std::to_string(t) + " points to removed tet " + std::to_string(n);
+      }
+      const auto key = FaceKey(this->Tets[t], f);
+      bool back = false;
+      for (int g = 0; g < 4; ++g)
+      {
+        back |= FaceKey(this->Tets[n], g) == key && this->Neighbors[4 * n + g] == t;
+      }
+      if (!back)
+      {
+        return "tets " + std::to_string(t) + " and " + std::to_string(n) +
+          " are not mutual neighbours across a shared face";
+      }
+    }
+    for (Index v : this->Tets[t])
+    {
+      const Index vt = this->VertexTet[v];
+      if (vt == kNoIndex || !this->Alive[vt] || LocalIndex(this->Tets[vt], v) < 0)
+      {
+        return "node " + std::to_string(v) + " has no valid incident tet";
+      }
+    }
+  }
+  return {};
+}
+} // namespace localremesh

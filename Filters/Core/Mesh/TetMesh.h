@@ -1,0 +1,168 @@
+// The tetrahedral mesh every stage works on: flat arrays plus the adjacency
+// the local operations need (tet-to-tet across faces, one tet per vertex for
+// stars, edge rings), built in O(n). Tets live in slots; removed slots go to a
+// free list and are reused, so local edits never renumber the mesh.
+#pragma once
+
+#include "Base/TetTopology.h"
+#include "Base/Vec3.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace localremesh
+{
+/// 32-bit ids: half the memory and cache traffic of vtkIdType; 2^31 tets would need
+/// far more memory than any machine this runs on.
+using Index = std::int32_t;
+constexpr Index kNoIndex = -1;
+using Tet = std::array<Index, 4>;
+
+class TetMesh
+{
+public:
+  TetMesh() = default;
+  /// Takes the nodes and tets; call BuildAdjacency() before any query.
+  TetMesh(std::vector<Vec3> points, std::vector<Tet> tets);
+
+  /// Builds tet-to-tet adjacency in O(n) (faces bucketed by their smallest
+  /// vertex). Returns an empty string, or what is wrong with the input
+  /// (a face shared by three or more tets, an index out of range, a tet with
+  /// a repeated vertex, duplicate tets). `tetName` names a tet slot in that
+  /// message (default "tet <slot>"), so callers can speak of their own cells.
+  std::string BuildAdjacency(const std::function<std::string(Index)>& tetName = {});
+
+  Index NumberOfPoints() const { return static_cast<Index>(this->Points.size()); }
+  /// Slots, including free ones; iterate these and test IsAlive().
+  Index NumberOfSlots() const { return static_cast<Index>(this->Tets.size()); }
+  Index NumberOfTets() const { return this->NumberOfSlots() - static_cast<Index>(this->FreeSlots.size()); }
+  bool IsAlive(Index t) const { return this->Alive[t] != 0; }
+
+  const Vec3& Point(Index v) const { return this->Points[v]; }
+  const std::vector<Vec3>& GetPoints() const { return this->Points; }
+  const Tet& Nodes(Index t) const { return this->Tets[t]; }
+  void GetTetPoints(Index t, Vec3 (&p)[4]) const;
+
+  /// The tet across face f (the face opposite local vertex f), or kNoIndex.
+  Index Neighbor(Index t, int f) const { return this->Neighbors[4 * t + f]; }
+  /// Some live tet that has v as a node, or kNoIndex for an unused node.
+  Index IncidentTet(Index v) const { return this->VertexTet[v]; }
+  /// All live tets that have v as a node (walk across faces around v). O(slots)
+  /// for its scratch space: hot loops use the overload below.
+  std::vector<Index> VertexStar(Index v) const;
+  /// The same into `star`, in time linear in its size: `mark` (one entry per
+  /// slot, all 0) is the caller's scratch space and is all 0 again on return.
+  void VertexStar(Index v, std::vector<Index>& star, std::vector<char>& mark) const;
+
+  /// The tets around edge (a, b), in order around the edge, and the link: the
+  /// ring of nodes opposite the edge (Link[i] and Link[i+1] are the other two
+  /// nodes of Ring[i]). Closed rings have Link.size() == Ring.size(); a ring
+  /// that reaches the mesh boundary is open and has one node more.
+  struct EdgeRing
+  {
+    std::vector<Index> Ring;
+    std::vector<Index> Link;
+    bool Closed = false;
+  };
+  /// `seed` is any live tet with both a and b; returns false when it has not,
+  /// or when the tets around the edge do not form a proper ring or fan.
+  bool GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const;
+
+  /// The live tet containing x, walking across faces from `start` towards x
+  /// (floating-point barycentric coordinates; the walk stops at the mesh
+  /// boundary, or after a bounded number of steps where inverted tets make it
+  /// cycle, at the tet it reached).
+  Index Locate(const Vec3& x, Index start) const;
+
+  /// The local edit every later stage is made of: removes the cavity tets,
+  /// adds the new ones and glues them to each other and to the cavity's outer
+  /// neighbours. Returns the slots of the new tets. Throws std::logic_error,
+  /// leaving the mesh as it was, when the new tets do not fill the cavity
+  /// conformingly (topology only: orientation is the caller's to check).
+  /// `untangled`: the caller knows that no tet of the mesh is inverted or flat
+  /// and the new tets are positive; the checks only a tangled mesh can fail
+  /// (a new face or tet that exists outside the cavity) are skipped.
+  std::vector<Index> ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added,
+    bool untangled = false);
+  Index AddPoint(const Vec3& p);
+  /// Moves node v (the tets around it change shape: callers check them first).
+  void SetPoint(Index v, const Vec3& p) { this->Points[v] = p; }
+
+  /// The tets of `slots` (sorted, live) as a mesh of their own, with its
+  /// adjacency taken from this one's (a face to a tet outside is a boundary
+  /// face there): tet i is slots[i]; `nodes` gets the node of this mesh of
+  /// each node of the part.
+  TetMesh SubMesh(const std::vector<Index>& slots, std::vector<Index>& nodes) const;
+
+  /// Frees all but the tets (only NumberOfSlots/NumberOfTets/IsAlive/Nodes work
+  /// afterwards): for callers done with the mesh but for writing out its cells.
+  void KeepTetsOnly();
+
+  /// Consistency check of the adjacency (for tests and debug builds): empty or
+  /// the first problem found.
+  std::string CheckAdjacency() const;
+
+private:
+  Index AddTet(const Tet& nodes);
+  void RemoveTet(Index t);
+
+  std::vector<Vec3> Points;
+  std::vector<Tet> Tets;
+  std::vector<char> Alive;
+  std::vector<Index> Neighbors; ///< 4 per slot
+  std::vector<Index> VertexTet;
+  std::vector<Index> FreeSlots;
+};
+
+/// Tet slot t has a node v with nodes[v] set (nodes beyond the vector's end count as unset).
+inline bool HasNodeIn(const TetMesh& mesh, Index t, const std::vector<char>& nodes)
+{
+  const Tet& n = mesh.Nodes(t);
+  return std::any_of(n.begin(), n.end(), [&](Index v) { return v < Index(nodes.size()) && nodes[v]; });
+}
+
+using FaceKeyType = std::array<Index, 3>;
+using EdgeKeyType = std::array<Index, 2>;
+/// Sorted node triple of face f of tet nodes t: a key for matching faces.
+/// (Inline, like EdgeKey: every face and lock lookup makes one.)
+inline FaceKeyType FaceKey(const Tet& t, int f)
+{
+  // the nodes but f, in order, then a three-element sorting network
+  Index a = t[f == 0 ? 1 : 0], b = t[f <= 1 ? 2 : 1], c = t[f <= 2 ? 3 : 2];
+  if (a > b)
+    std::swap(a, b);
+  if (b > c)
+    std::swap(b, c);
+  if (a > b)
+    std::swap(a, b);
+  return { a, b, c };
+}
+/// Sorted node pair of edge e (kTetEdges) of tet nodes t.
+inline EdgeKeyType EdgeKey(const Tet& t, int e)
+{
+  const Index a = t[kTetEdges[e][0]], b = t[kTetEdges[e][1]];
+  return { std::min(a, b), std::max(a, b) };
+}
+
+/// Sorts keys and drops repeats (for binary_search over lists of keys).
+template <typename Key>
+void SortUnique(std::vector<Key>& keys)
+{
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+}
+struct FaceKeyHash
+{
+  std::size_t operator()(const FaceKeyType& k) const
+  {
+    std::size_t h = static_cast<std::size_t>(k[0]) * 0x9E3779B97F4A7C15ULL;
+    h ^= static_cast<std::size_t>(k[1]) + 0x7F4A7C159E3779B9ULL + (h << 6) + (h >> 2);
+    h ^= static_cast<std::size_t>(k[2]) + 0x94D049BB133111EBULL + (h << 6) + (h >> 2);
+    return h;
+  }
+};
+} // namespace localremesh

@@ -1,0 +1,22 @@
+// Every measure of the quality stage for one tetrahedron, in one pass.
+#pragma once
+
+#include "Quality/DistanceMeasures.h"
+#include "Quality/ShapeMeasures.h"
+
+namespace localremesh
+{
+struct TetQuality
+{
+  double SF = 0, NSR = 0, QS = 0, QSNormalized = 0, EAS = 0;
+  double MinDihedral = 0, MaxDihedral = 0; ///< degrees
+  /// EE, NE, SE, NF divided by the mean edge length (0 when all nodes coincide).
+  double EE = 0, NE = 0, SE = 0, NF = 0;
+  EdgeEdgeDistance EEDetail;   ///< absolute distance, which pair, crossing
+  NodeEdgeDistance NEDetail;   ///< absolute distance, which node and edge
+  NodeFaceDistance NFDetail;   ///< absolute distance, which node, "NF real"
+  int ShortestEdgeIndex = 0;
+};
+
+TetQuality ComputeTetQuality(const Vec3 (&p)[4]);
+} // namespace localremesh

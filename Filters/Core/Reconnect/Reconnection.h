@@ -1,0 +1,107 @@
+// The reconnection stage (§2.2, §3.1): sweeps the tets whose quality is below
+// a rising threshold and replaces their neighbourhoods by better connectivity
+// (edge removal, multi-face removal), never moving or adding a node, and only
+// where the local minimum quality rises.
+#pragma once
+
+#include "Base/ParallelFor.h"
+#include "Mesh/TetMesh.h"
+#include "Quality/QualityObjective.h"
+
+#include <functional>
+#include <numeric>
+#include <vector>
+
+namespace localremesh
+{
+class TetScoreCache;
+
+/// One change the sweep made (see ReconnectionOptions::ChangeMade).
+struct ReconnectionChange
+{
+  bool EdgeRemoval = true; ///< edge removal; false: multi-face removal
+  int Size = 0;            ///< ring size m of an edge removal, face count k of a multi-face removal
+  double QualityBefore = 0; ///< minimum objective of the cavity's tets before the change (-1: inverted or flat)
+  double QualityAfter = 0;  ///< ... and of the tets that replace them
+};
+
+struct ReconnectionOptions
+{
+  Objective Quality = Objective::EAS;
+  int MaxRingSize = 8;           ///< largest edge ring tried by edge removal (paper: up to 8)
+  bool MultiFaceRemoval = true;  ///< also remove sandwiched faces (2-3 flips and beyond)
+  int MaxFaces = 12;             ///< largest set of faces one multi-face removal considers
+  std::vector<double> ThresholdSweep = { 0.1, 0.2, 0.3, 0.4 }; ///< §3.1
+  double MinimumImprovement = 0.0; ///< a change must raise the local minimum by more than this
+  int MaxPassesPerThreshold = 20;
+  /// Called now and then with the fraction done; returning false aborts (the
+  /// mesh stays valid, with the changes made so far).
+  std::function<bool(double)> Progress;
+  /// Runs body(begin, end) over [0, n), possibly in parallel (the VTK filters
+  /// pass vtkSMPTools::For); unset: one call. The result does not depend on it.
+  ParallelForFunction ParallelFor;
+  /// How many bodies ParallelFor runs at once (the VTK filters: vtkSMPTools'
+  /// threads): the repairs' last resorts try that many at a time.
+  int ParallelWidth = 1;
+  /// When set, only the tets it accepts are looked at first; the others count
+  /// as looked at with nothing to gain, until a change reaches one of their
+  /// nodes (for a sweep after local edits of an already reconnected mesh).
+  std::function<bool(Index slot)> LookAt;
+  /// With LookAt: the tets it rejects are never looked at, even when a change
+  /// reaches their nodes; only those it accepts and the tets the sweep makes
+  /// are (for lifting the tets of one edit, LocalCopy.h).
+  bool LookAtNewTetsOnly = false;
+  /// The tets' objective as far as known from an earlier sweep over the same
+  /// mesh, kept up to date (optional; ignored when it is for another mesh or
+  /// objective).
+  TetScoreCache* Scores = nullptr;
+  /// Fill the report's minimum, mean, inverted and below-threshold counts (a
+  /// pass over every tet). Without them and without ParallelFor, tets are
+  /// rated only where the sweep reads them.
+  bool MeasureMesh = true;
+  /// The sweep's memory between runs (SweepMemory.h; optional). In: per slot,
+  /// the key an earlier run stored for a tet it left with nothing to gain (0:
+  /// none); such a tet whose neighbourhood still has that key is not looked at
+  /// until a change reaches it. Out, unless aborted: the same for the slots of
+  /// the mesh after this run.
+  std::vector<std::uint64_t>* Memory = nullptr;
+  /// Called with the slot of every tet a change makes (optional).
+  std::function<void(Index slot)> TetCreated;
+  /// Called once for every change made, after it is made, in the order they
+  /// are made (serially; the same order for every ParallelFor) (optional).
+  std::function<void(const ReconnectionChange&)> ChangeMade;
+};
+
+struct ReconnectionReport
+{
+  std::vector<std::int64_t> EdgeRemovals;  ///< by ring size m (index m); m = 3 is the 3-2 flip
+  std::vector<std::int64_t> FaceRemovals;  ///< by number of faces k (index k); k = 1 is the 2-3 flip
+  std::vector<std::int64_t> BelowBefore;   ///< tets below each sweep threshold before
+  std::vector<std::int64_t> BelowAfter;    ///< ... and after
+  double MinBefore = 0, MeanBefore = 0, MinAfter = 0, MeanAfter = 0; ///< objective
+  std::int64_t InvertedBefore = 0, InvertedAfter = 0;
+  bool Aborted = false;
+  /// All changes made: edge and multi-face removals.
+  std::int64_t Changes() const
+  {
+    return std::accumulate(this->EdgeRemovals.begin(), this->EdgeRemovals.end(), std::int64_t(0)) +
+      std::accumulate(this->FaceRemovals.begin(), this->FaceRemovals.end(), std::int64_t(0));
+  }
+};
+
+/// The faces ComputeLocks locks never change, nor their edges: the sweep
+/// reads them from the adjacency (a face with no tet behind it) and `region`
+/// (a face between two regions).
+/// Tet slots of `mesh` carry `region` (may be empty: one region) and `origin`
+/// (the input tet slot each tet inherits its data from); both are updated for
+/// new tets: a new tet inherits the origin of the tet of its cavity that
+/// contains its centroid (so, along a chain of changes, an input tet within
+/// about one edge length of it; tested).
+/// The summaries of a report from the objective of every slot: minimum and
+/// mean over the live tets, how many are inverted or flat, how many below each threshold.
+void SummariseObjective(const TetMesh& mesh, const std::vector<double>& quality, const std::vector<double>& thresholds,
+  double& minimum, double& mean, std::int64_t& inverted, std::vector<std::int64_t>& below);
+
+ReconnectionReport Reconnect(TetMesh& mesh, std::vector<std::int64_t>& region, std::vector<Index>& origin,
+  const ReconnectionOptions& options);
+} // namespace localremesh

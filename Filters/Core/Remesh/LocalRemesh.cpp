@@ -1,0 +1,225 @@
+#include "Remesh/LocalRemesh.h"
+
+#include "Mesh/TetScoreCache.h"
+#include "Quality/Predicates.h"
+#include "Quality/QualityObjective.h"
+#include "Size/TargetSize.h"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+
+namespace localremesh
+{
+MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective,
+  const ClassificationThresholds& thresholds, const ParallelForFunction& parallelFor)
+{
+  const Index n = mesh.NumberOfSlots();
+  std::vector<std::int8_t> type(n, NotATet);
+  std::vector<char> interior(n, 0);
+  std::vector<double> objectiveValue(n, 2.0), dihedral(n, 180.0);
+  std::vector<char> low(n, 0);
+  const auto body = [&](std::int64_t begin, std::int64_t end) {
+    for (Index t = Index(begin); t < Index(end); ++t)
+    {
+      if (!mesh.IsAlive(t))
+      {
+        continue;
+      }
+      Vec3 p[4];
+      mesh.GetTetPoints(t, p);
+      // (not ComputeTetQuality: the distance measures only where ClassifyTet needs them)
+      double eas;
+      type[t] = std::int8_t(ClassifyTet(p, thresholds, &eas, &dihedral[t]));
+      objectiveValue[t] = TetObjective(objective, p[0], p[1], p[2], p[3]);
+      const Tet& nodes = mesh.Nodes(t);
+      interior[t] = std::any_of(nodes.begin(), nodes.end(), [&](Index v) { return !locked.IsLockedPoint(v); });
+      low[t] = eas < thresholds.EAS;
+    }
+  };
+  RunParallel(parallelFor, n, body);
+  MeshSummary s;
+  s.MinObjective = 2.0;
+  s.MinDihedral = 180.0;
+  for (Index t = 0; t < n; ++t)
+  {
+    if (!mesh.IsAlive(t))
+    {
+      continue;
+    }
+    ++s.Types[type[t] + 1];
+    s.MinObjective = std::min(s.MinObjective, objectiveValue[t]);
+    s.MinDihedral = std::min(s.MinDihedral, dihedral[t]);
+    s.LowQualityInterior += low[t] && interior[t];
+    s.DegenerateInterior += interior[t] && type[t] >= TypeI && type[t] <= TypeIV;
+  }
+  return s;
+}
+
+namespace
+{
+double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The tets of a mesh at one moment, slot by slot, to tell what changed since.
+struct Snapshot
+{
+  std::vector<Tet> Tets;
+  std::vector<char> Alive;
+  Snapshot() = default;
+  explicit Snapshot(const TetMesh& mesh)
+    : Tets(mesh.NumberOfSlots())
+    , Alive(mesh.NumberOfSlots())
+  {
+    for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+    {
+      this->Tets[t] = mesh.Nodes(t);
+      this->Alive[t] = mesh.IsAlive(t);
+    }
+  }
+  /// The nodes of every live tet that is not as it was.
+  std::vector<char> ChangedNodes(const TetMesh& mesh) const
+  {
+    std::vector<char> changed(mesh.NumberOfPoints(), 0);
+    for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+    {
+      const bool same = t < Index(this->Tets.size()) && this->Alive[t] && this->Tets[t] == mesh.Nodes(t);
+      if (mesh.IsAlive(t) && !same)
+      {
+        for (Index v : mesh.Nodes(t))
+        {
+          changed[v] = 1;
+        }
+      }
+    }
+    return changed;
+  }
+};
+
+} // namespace
+
+LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& region, const FaceSet& nonTetFaces,
+  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
+  const LocalRemeshOptions& options)
+{
+  LocalRemeshReport report;
+  const LockedFaceSet locked(mesh, ComputeLocks(mesh, region, nonTetFaces));
+  const ClassificationThresholds& thresholds = options.Removal.Thresholds;
+  const ParallelForFunction& parallelFor = options.Reconnection.ParallelFor;
+  report.Before = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor);
+  // what every sweep and removal pass knows of the tets, handed on between them
+  TetScoreCache scores(mesh, options.Reconnection.Quality, thresholds);
+  repair.resize(mesh.NumberOfSlots(), 0);
+  size.resize(mesh.NumberOfPoints(), 0.0);
+
+  auto progress = [&](double fraction) {
+    if (options.Progress && !options.Progress(fraction))
+    {
+      report.Aborted = true;
+    }
+    return !report.Aborted;
+  };
+  auto reconnect = [&](std::function<bool(Index)> lookAt, double from, double to) {
+    const auto start = std::chrono::steady_clock::now();
+    ReconnectionOptions r = options.Reconnection;
+    r.LookAt = std::move(lookAt);
+    r.Scores = &scores;
+    r.Progress = [&](double f) { return progress(from + f * (to - from)); };
+    r.TetCreated = [&](Index s) {
+      repair.resize(mesh.NumberOfSlots(), 0);
+      repair[s] = kReconnected;
+    };
+    const ReconnectionReport rr = Reconnect(mesh, region, origin, r);
+    report.ReconnectSeconds += SecondsSince(start);
+    report.Aborted = report.Aborted || rr.Aborted;
+    const std::int64_t changes = rr.Changes();
+    report.Reconnections += changes;
+    return changes;
+  };
+
+  // The whole mesh once (the first stage of the workflow), then only where
+  // the other stages changed it: the rest counts as reconnected.
+  reconnect(nullptr, 0.0, 0.3);
+  const int iterations = std::max(options.MaxIterations, 1);
+  Snapshot sized; // the mesh after the last size pass (empty: none yet)
+  SizeMemory memory;
+  for (int it = 0; it < iterations && !report.Aborted; ++it)
+  {
+    const double from = 0.3 + 0.7 * it / iterations, span = 0.7 / iterations;
+    const Snapshot before(mesh);
+
+    auto start = std::chrono::steady_clock::now();
+    DegenerateRemovalOptions removal = options.Removal;
+    removal.Reconnection.ParallelFor = parallelFor;
+    removal.Reconnection.ParallelWidth = options.Reconnection.ParallelWidth;
+    removal.Reconnection.Scores = &scores;
+    removal.Locked = &locked;
+    removal.MeasureMinimum = false; // (the summaries before and after are the driver's)
+    removal.Progress = [&](double f) { return progress(from + 0.6 * span * f); };
+    const DegenerateRemovalReport rem =
+      RemoveDegenerateTets(mesh, region, nonTetFaces, origin, repair, removal);
+    report.RemoveSeconds += SecondsSince(start);
+    report.Aborted = report.Aborted || rem.Aborted;
+    if (it == 0)
+    {
+      report.Found = rem.Found;
+    }
+    for (int k = 0; k < 5; ++k)
+    {
+      report.Repaired[k] += rem.Repaired[k];
+    }
+    for (std::size_t k = 0; k < rem.RepairsMade.size(); ++k)
+    {
+      report.RepairsMade[k] += rem.RepairsMade[k];
+    }
+    report.Left = rem.Left;
+    report.LeftBecause = rem.LeftBecause;
+    report.Reconnections += rem.Reconnections;
+    const std::size_t firstEvent = report.Events.size();
+    report.Events.insert(report.Events.end(), rem.Events.begin(), rem.Events.end());
+    report.DeletedNodes.insert(report.DeletedNodes.end(), rem.DeletedNodes.begin(), rem.DeletedNodes.end());
+    ReplayEvents(size, mesh.NumberOfPoints(), report.Events, firstEvent);
+    std::int64_t changes = std::accumulate(rem.Repaired.begin(), rem.Repaired.end(), std::int64_t(0)) + rem.Reconnections;
+
+    if (options.KeepSize && !report.Aborted)
+    {
+      start = std::chrono::steady_clock::now();
+      SizeOptions sizing = options.Size;
+      sizing.Quality = options.Removal.Quality;
+      sizing.Thresholds = thresholds;
+      sizing.Reconnection = options.Reconnection;
+      // after the first pass only where the mesh changed since: the rest is in the band already
+      const std::vector<char> changed = sized.Tets.empty() ? std::vector<char>() : sized.ChangedNodes(mesh);
+      if (!sized.Tets.empty())
+      {
+        sizing.LookAt = [&](Index s) { return HasNodeIn(mesh, s, changed); };
+        memory.Changed(changed);
+      }
+      sizing.Memory = &memory;
+      sizing.CountLeft = false; // (once, after the loop)
+      const SizeReport s = AdaptSize(
+        mesh, locked, region, origin, repair, size, report.Events, report.DeletedNodes, sizing);
+      report.SizeSeconds += SecondsSince(start);
+      report.Size.Splits += s.Splits;
+      report.Size.Collapses += s.Collapses;
+      changes += s.Splits + s.Collapses;
+      sized = Snapshot(mesh);
+    }
+    report.Iterations = it + 1;
+    if (changes == 0 || report.Aborted)
+    {
+      break;
+    }
+    const std::vector<char> changed = before.ChangedNodes(mesh);
+    reconnect([&](Index s) { return HasNodeIn(mesh, s, changed); }, from + 0.6 * span, from + span);
+  }
+  if (options.KeepSize)
+  {
+    CountOutOfBand(mesh, locked, size, options.Size, report.Size);
+  }
+  report.After = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor);
+  return report;
+}
+} // namespace localremesh

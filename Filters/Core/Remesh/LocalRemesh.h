@@ -1,0 +1,65 @@
+// The driver of Local Remesh (§3.1 workflow, Fig. 11): reconnect the whole
+// mesh, then repeat "remove degenerate tets, keep the size, reconnect where
+// that changed the mesh" while anything changes. The stages share one mesh,
+// one adjacency and one set of locks.
+#pragma once
+
+#include "Repair/DegenerateRemoval.h"
+#include "Size/EdgeSizing.h"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace localremesh
+{
+struct LocalRemeshOptions
+{
+  ReconnectionOptions Reconnection;   ///< the Reconnect stage's (the first, whole-mesh sweep and the local ones)
+  DegenerateRemovalOptions Removal;   ///< the Remove Degenerate Tets stage's
+  bool KeepSize = true;               ///< split long and collapse short edges against the target size
+  SizeOptions Size;
+  int MaxIterations = 5;              ///< rounds of remove, size, reconnect
+  std::function<bool(double)> Progress; ///< fraction done; false aborts (the mesh stays valid)
+};
+
+/// Counts over the live tets of a mesh.
+struct MeshSummary
+{
+  /// By DegenerateType + 1: (NotATet, unused), Fine, Type I-IV, Inverted.
+  std::array<std::int64_t, 7> Types{};
+  double MinObjective = 0, MinDihedral = 0;
+  /// Tets with EAS below the classification's EAS threshold and a node not on
+  /// a locked face (typed or not): what a local change might still lift.
+  std::int64_t LowQualityInterior = 0;
+  /// Of those, the degenerate ones (Type I-IV).
+  std::int64_t DegenerateInterior = 0;
+};
+
+struct LocalRemeshReport
+{
+  MeshSummary Before, After;
+  int Iterations = 0;
+  std::int64_t Reconnections = 0;          ///< changes of every reconnection sweep (those inside removal too)
+  std::array<std::int64_t, 5> Found{};     ///< degenerate tets found by the first removal, by type
+  std::array<std::int64_t, 5> Repaired{};  ///< by all removals
+  std::array<std::int64_t, 5> Left{};      ///< by the last
+  std::array<std::array<std::int64_t, 6>, 5> LeftBecause{};
+  std::array<std::int64_t, 7> RepairsMade{};
+  SizeReport Size;                         ///< splits and collapses summed; Left* of the last sweep
+  double ReconnectSeconds = 0, RemoveSeconds = 0, SizeSeconds = 0;
+  std::vector<PointEvent> Events;          ///< nodes created or moved, in order
+  std::vector<Index> DeletedNodes;
+  bool Aborted = false;
+};
+
+MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective,
+  const ClassificationThresholds& thresholds, const ParallelForFunction& parallelFor);
+
+/// `region`, `origin`, `repair` as for RemoveDegenerateTets; `size` the target
+/// edge length per node (grown for new nodes: their edge's, interpolated).
+LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& region, const FaceSet& nonTetFaces,
+  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
+  const LocalRemeshOptions& options);
+} // namespace localremesh

@@ -1,0 +1,514 @@
+#include "Repair/DegenerateRemoval.h"
+
+#include "Mesh/TetScoreCache.h"
+#include "Quality/Predicates.h"
+#include "Repair/LocalCopy.h"
+
+#include <algorithm>
+#include <atomic>
+#include <memory>
+#include <numeric>
+
+namespace localremesh
+{
+namespace
+{
+/// Plans tried with their neighbourhood reconnected, per flat tet, at most (the
+/// most promising first; on the §3.2 cubes 8 left fewer than 2 or 4, in less time than 4).
+constexpr std::size_t kMostReconnectedTries = 8;
+
+bool IsDegenerate(int type)
+{
+  return type >= TypeI && type <= TypeIV;
+}
+
+// The type's own repair first, then the others, Type I's (the most robust in
+// Table 2) before II, IV and III.
+std::vector<RepairKind> RepairOrder(int type)
+{
+  std::vector<RepairKind> order = { RepairKind(type) };
+  for (RepairKind kind : { RepairKind::TypeI, RepairKind::TypeII, RepairKind::TypeIV, RepairKind::TypeIII })
+  {
+    if (kind != RepairKind(type))
+    {
+      order.push_back(kind);
+    }
+  }
+  return order;
+}
+
+/// The least objective over the live tets (2, above every objective, for none).
+double MinimumObjective(const TetMesh& mesh, Objective objective, const ParallelForFunction& parallelFor)
+{
+  std::vector<double> quality(mesh.NumberOfSlots(), 2.0);
+  RunParallel(parallelFor, mesh.NumberOfSlots(), [&](std::int64_t begin, std::int64_t end) {
+    for (Index t = Index(begin); t < Index(end); ++t)
+    {
+      if (mesh.IsAlive(t))
+      {
+        Vec3 p[4];
+        mesh.GetTetPoints(t, p);
+        quality[t] = TetObjective(objective, p[0], p[1], p[2], p[3]);
+      }
+    }
+  });
+  return quality.empty() ? 2.0 : *std::min_element(quality.begin(), quality.end());
+}
+
+class Remover
+{
+public:
+  Remover(TetMesh& mesh, std::vector<std::int64_t>& region, const FaceSet& nonTetFaces,
+    std::vector<Index>& origin, std::vector<std::uint8_t>& repair, const DegenerateRemovalOptions& options)
+    : Mesh(mesh)
+    , Region(region)
+    , NonTetFaces(nonTetFaces)
+    , Origin(origin)
+    , Repair(repair)
+    , Options(options)
+  {
+    this->Repair.resize(mesh.NumberOfSlots(), 0);
+  }
+
+  DegenerateRemovalReport Run()
+  {
+    DegenerateRemovalReport report;
+    report.MinBefore = this->Options.MeasureMinimum ? this->MinimumQuality() : 0.0;
+    // By node ids, so right through every edit: the locked faces never change.
+    const std::unique_ptr<LockedFaceSet> own = this->Options.Locked
+      ? nullptr
+      : std::make_unique<LockedFaceSet>(this->Mesh, ComputeLocks(this->Mesh, this->Region, this->NonTetFaces));
+    const LockedFaceSet& locked = this->Options.Locked ? *this->Options.Locked : *own;
+    // The degenerate tets of the mesh as it is, when a pass found them and
+    // changed nothing after (no second pass over every tet for the counts).
+    std::vector<std::pair<double, Index>> left;
+    bool leftCurrent = false, edited = false;
+    for (int pass = 0; pass < this->Options.MaxPasses; ++pass)
+    {
+      std::vector<std::pair<double, Index>> bad = this->Degenerate();
+      if (pass == 0)
+      {
+        for (const auto& entry : bad)
+        {
+          ++report.Found[this->Types[entry.second]];
+        }
+      }
+      if (bad.empty())
+      {
+        leftCurrent = true;
+        break;
+      }
+      report.Passes = pass + 1;
+      const std::uint32_t passStart = this->Stamp;
+      std::int64_t changes = 0;
+      for (std::size_t i = 0; i < bad.size(); ++i)
+      {
+        if (i % 256 == 0 && this->Options.Progress &&
+          !this->Options.Progress((pass + double(i) / bad.size()) / this->Options.MaxPasses))
+        {
+          report.Aborted = true;
+          break;
+        }
+        changes += this->RepairTet(bad[i].second, locked, report);
+      }
+      edited = edited || changes > 0;
+      if (changes == 0 || report.Aborted)
+      {
+        if (changes == 0)
+        {
+          left = std::move(bad);
+          leftCurrent = true;
+        }
+        break;
+      }
+      if (this->Options.ReconnectBetweenPasses)
+      {
+        ReconnectionOptions reconnection = this->Options.Reconnection;
+        reconnection.Progress = nullptr;
+        // only around this pass's repairs: the rest was reconnected before
+        reconnection.LookAt = [this, passStart](Index s) {
+          for (Index v : this->Mesh.Nodes(s))
+          {
+            if (v < Index(this->NodeStamp.size()) && this->NodeStamp[v] > passStart)
+            {
+              return true;
+            }
+          }
+          return false;
+        };
+        ++this->Stamp;
+        reconnection.TetCreated = [this](Index s) {
+          this->Repair.resize(this->Mesh.NumberOfSlots(), 0);
+          this->Repair[s] = kReconnected;
+          this->SetRefusal(s, RepairRefusal::None); // a new tet, not tried yet
+          this->Touched(s);
+        };
+        const ReconnectionReport r = Reconnect(this->Mesh, this->Region, this->Origin, reconnection);
+        report.Reconnections += r.Changes();
+      }
+    }
+    if (!leftCurrent)
+    {
+      left = this->Degenerate();
+    }
+    for (const auto& entry : left)
+    {
+      const int type = this->Types[entry.second];
+      ++report.Left[type];
+      ++report.LeftBecause[type][entry.second < Index(this->Refusal.size()) ? this->Refusal[entry.second] : 0];
+    }
+    report.MinAfter = !this->Options.MeasureMinimum ? 0.0 : edited ? this->MinimumQuality() : report.MinBefore;
+    return report;
+  }
+
+private:
+  // Every degenerate tet, worst EAS first; Types[t] gets every slot's type.
+  std::vector<std::pair<double, Index>> Degenerate()
+  {
+    const Index n = this->Mesh.NumberOfSlots();
+    this->Types.assign(n, Fine);
+    std::vector<double> eas(n, 0.0);
+    TetScoreCache* scores = this->Options.Reconnection.Scores;
+    scores = scores && scores->Serves(this->Mesh, this->Options.Thresholds) ? scores : nullptr;
+    if (scores)
+    {
+      scores->Sync();
+    }
+    const auto classify = [&](std::int64_t begin, std::int64_t end) {
+      for (Index t = Index(begin); t < Index(end); ++t)
+      {
+        if (!this->Mesh.IsAlive(t))
+        {
+          continue;
+        }
+        if (scores && scores->HasType(t))
+        {
+          this->Types[t] = scores->Type[t];
+          eas[t] = scores->EAS[t];
+          continue;
+        }
+        Vec3 p[4];
+        this->Mesh.GetTetPoints(t, p);
+        const DegenerateType type = ClassifyTet(p, this->Options.Thresholds, &eas[t]);
+        this->Types[t] = static_cast<std::int8_t>(type);
+        if (scores)
+        {
+          scores->SetType(t, type, eas[t]);
+        }
+      }
+    };
+    RunParallel(this->Options.Reconnection.ParallelFor, n, classify);
+    std::vector<std::pair<double, Index>> bad;
+    for (Index t = 0; t < n; ++t)
+    {
+      if (IsDegenerate(this->Types[t]))
+      {
+        bad.emplace_back(eas[t], t);
+      }
+    }
+    std::sort(bad.begin(), bad.end());
+    return bad;
+  }
+
+  DegenerateType Classify(Index t, TetQuality& q) const
+  {
+    Vec3 p[4];
+    this->Mesh.GetTetPoints(t, p);
+    q = ComputeTetQuality(p);
+    return localremesh::Classify(q, Orient3D(p[0], p[1], p[2], p[3]), this->Options.Thresholds);
+  }
+
+  double MinimumQuality() const
+  {
+    return MinimumObjective(this->Mesh, this->Options.Quality, this->Options.Reconnection.ParallelFor);
+  }
+
+  // A repair ready to be made: the plan, the tets it removes and adds, and
+  // the parent (a removed slot) of each added tet.
+  struct Edit
+  {
+    RepairPlan Plan;
+    std::vector<Index> Removed;
+    std::vector<Tet> Added;
+    std::vector<Index> Parents;
+    double Quality = kInvalidTetQuality;
+  };
+
+  // Repairs tet t if it is (still) degenerate; 1 when a repair was made.
+  int RepairTet(Index t, const LockedFaceSet& locked, DegenerateRemovalReport& report)
+  {
+    if (!this->Mesh.IsAlive(t))
+    {
+      return 0;
+    }
+    TetQuality q;
+    const int type = this->Classify(t, q);
+    if (!IsDegenerate(type) || this->NothingChangedSinceItFailed(t))
+    {
+      return 0;
+    }
+    Edit best;
+    RepairRefusal own = RepairRefusal::None; // why the type's own repair failed
+    // plans that fit but lower the cavity's quality: tried again with their
+    // neighbourhood reconnected when nothing else works
+    std::vector<std::pair<RepairPlan, RepairOutcome>> lowering;
+    // Beyond the paper's rule (the minimum quality must rise), a repair must
+    // also leave fewer degenerate tets than it removes: otherwise it may trade
+    // one flat tet for another (measured on the §3.2 cubes: fewer left, fewer
+    // nodes touched).
+    bool lastResort = false; // (then strictly fewer)
+    auto consider = [&](Edit candidate) {
+      if (candidate.Quality > best.Quality && this->FewerDegenerate(candidate, lastResort))
+      {
+        best = std::move(candidate);
+      }
+    };
+    auto evaluate = [&](const RepairPlan& plan) {
+      RepairOutcome outcome = EvaluateRepair(this->Mesh, plan, locked, this->Region, this->Options.Quality);
+      const RepairRefusal refusal = outcome.Refusal;
+      if (refusal == RepairRefusal::None)
+      {
+        consider({ plan, plan.Cavity, outcome.NewTets, outcome.Parents, outcome.NewQuality });
+      }
+      else if (refusal == RepairRefusal::LowersQuality)
+      {
+        lowering.emplace_back(plan, std::move(outcome));
+      }
+      return refusal;
+    };
+    for (RepairKind kind : RepairOrder(type))
+    {
+      RepairRefusal refusal = RepairRefusal::NotApplicable; // the furthest any plan got
+      for (const RepairPlan& plan :
+        PlanRepairs(this->Mesh, t, q, kind, this->Options.TypeIBreakPoint, locked))
+      {
+        const RepairRefusal r = evaluate(plan);
+        refusal = std::max(refusal, r == RepairRefusal::None ? refusal : r);
+      }
+      if (kind == RepairKind(type))
+      {
+        own = best.Added.empty() ? refusal : RepairRefusal::None;
+      }
+      if (!best.Added.empty() && !this->Options.TryAllRepairs)
+      {
+        break;
+      }
+    }
+    // Last resorts: any collapse of a free node of the tet toward a neighbour,
+    // then the plans that lower quality alone, with their neighbourhood reconnected.
+    auto reconnected = [&]() {
+      if (!best.Added.empty() || !this->Options.ReconnectEachRepair)
+      {
+        return;
+      }
+      // the most promising first, and only a few: each costs a reconnection sweep
+      std::sort(lowering.begin(), lowering.end(),
+        [](const auto& x, const auto& y) { return x.second.NewQuality > y.second.NewQuality; });
+      lowering.resize(std::min<std::size_t>(lowering.size(), kMostReconnectedTries));
+      // As many at a time as run at once (each on its own copy), taken in
+      // order: the same repair as one by one.
+      const ReconnectionOptions& reconnection = this->Options.Reconnection;
+      const std::size_t width = std::max(1, reconnection.ParallelWidth);
+      std::vector<LocalResult> tries;
+      for (std::size_t first = 0; first < lowering.size(); first += width)
+      {
+        tries.assign(std::min(width, lowering.size() - first), LocalResult());
+        RunParallel(width > 1 ? reconnection.ParallelFor : nullptr, std::int64_t(tries.size()),
+          [&](std::int64_t begin, std::int64_t end) {
+            for (std::int64_t i = begin; i < end; ++i)
+            {
+              const auto& [plan, outcome] = lowering[first + i];
+              tries[i] = RepairWithReconnection(
+                this->Mesh, plan, outcome, this->Region, this->Options.Quality, reconnection, CopyReach::Neighbourhood);
+            }
+          });
+        for (std::size_t i = 0; i < tries.size() && (best.Added.empty() || this->Options.TryAllRepairs); ++i)
+        {
+          if (tries[i].Improved)
+          {
+            consider({ lowering[first + i].first, std::move(tries[i].Removed), std::move(tries[i].Added),
+              std::move(tries[i].Parents), tries[i].NewQuality });
+          }
+        }
+        if (!best.Added.empty() && !this->Options.TryAllRepairs)
+        {
+          break;
+        }
+      }
+      lowering.clear();
+    };
+    lastResort = true;
+    if (best.Added.empty())
+    {
+      for (const RepairPlan& plan : CollapsePlans(this->Mesh, t, locked))
+      {
+        evaluate(plan);
+      }
+    }
+    reconnected();
+    // Beyond the paper, when no collapse works (a free node held by the
+    // boundary around it): a new node at the best point of an edge's ring, or
+    // else a free node moved (RelocationPlans), each alone, then with its
+    // neighbourhood reconnected. New nodes first: they leave every existing
+    // node where it is. As many degenerate tets as before will do here: each
+    // raises the minimum quality of the tets it changes, so they cannot cycle,
+    // and the next pass may finish the repair.
+    lastResort = false;
+    if (best.Added.empty())
+    {
+      for (const RepairPlan& plan :
+        SplitPlans(this->Mesh, t, locked, this->Options.Quality, this->Options.Reconnection.ParallelFor))
+      {
+        evaluate(plan);
+      }
+    }
+    if (best.Added.empty())
+    {
+      for (const RepairPlan& plan : RelocationPlans(this->Mesh, t, locked, this->Options.Quality))
+      {
+        evaluate(plan);
+      }
+    }
+    reconnected();
+    if (best.Added.empty())
+    {
+      this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), t + 1), 0);
+      this->FailedAt[t] = this->Stamp;
+      this->SetRefusal(t, own);
+      return 0;
+    }
+    return this->Make(best, type, report);
+  }
+
+  // The edit leaves no more degenerate tets than it removes (strictly fewer).
+  bool FewerDegenerate(const Edit& edit, bool strictly) const
+  {
+    const ClassificationThresholds& thresholds = this->Options.Thresholds;
+    const int after = CountDegenerate(this->Mesh, edit.Added, &edit.Plan, thresholds);
+    const int before = CountDegenerate(this->Mesh, edit.Removed, thresholds);
+    return strictly ? after < before : after <= before;
+  }
+
+  // Stamps: Stamp counts the edits, NodeStamp is the Stamp of the last edit at
+  // a node, FailedAt the Stamp when every repair of a slot's tet failed. While
+  // no node of the tets around its nodes changed, it is not tried again (the
+  // reconnection retries reach one ring further, so this may skip a repair that
+  // would now work; on the §3.2 cubes and the 110k-tet sheared cube the result
+  // was the same, in 20-35% less time).
+  void Touched(Index slot)
+  {
+    this->NodeStamp.resize(this->Mesh.NumberOfPoints(), 0);
+    this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), slot + 1), 0);
+    this->FailedAt[slot] = 0;
+    for (Index v : this->Mesh.Nodes(slot))
+    {
+      this->NodeStamp[v] = this->Stamp;
+    }
+  }
+
+  bool NothingChangedSinceItFailed(Index t)
+  {
+    if (t >= Index(this->FailedAt.size()) || this->FailedAt[t] == 0)
+    {
+      return false;
+    }
+    this->NodeStamp.resize(this->Mesh.NumberOfPoints(), 0);
+    this->Mark.resize(this->Mesh.NumberOfSlots(), 0);
+    for (Index v : this->Mesh.Nodes(t))
+    {
+      this->Mesh.VertexStar(v, this->Star, this->Mark);
+      for (Index s : this->Star)
+      {
+        for (Index w : this->Mesh.Nodes(s))
+        {
+          if (this->NodeStamp[w] > this->FailedAt[t])
+          {
+            return false;
+          }
+        }
+      }
+    }
+    return true;
+  }
+
+  int Make(const Edit& edit, int type, DegenerateRemovalReport& report)
+  {
+    Index centre = kNoIndex;
+    const std::vector<Index> slots = ApplyTrackedRepair(this->Mesh, edit.Plan, edit.Removed, edit.Added,
+      edit.Parents, this->Region, this->Origin, this->Repair, centre);
+    if (slots.empty())
+    {
+      return 0;
+    }
+    ++this->Stamp;
+    for (Index slot : slots)
+    {
+      this->Touched(slot);
+      this->SetRefusal(slot, RepairRefusal::None);
+    }
+    if (edit.Plan.Moves)
+    {
+      report.Events.push_back({ centre, edit.Plan.Source });
+    }
+    report.DeletedNodes.insert(report.DeletedNodes.end(), edit.Plan.Deleted.begin(), edit.Plan.Deleted.end());
+    ++report.Repaired[type];
+    ++report.RepairsMade[int(edit.Plan.Kind)];
+    return 1;
+  }
+
+  void SetRefusal(Index t, RepairRefusal refusal)
+  {
+    this->Refusal.resize(std::max<std::size_t>(this->Refusal.size(), t + 1), 0);
+    this->Refusal[t] = static_cast<std::uint8_t>(refusal);
+  }
+
+  TetMesh& Mesh;
+  std::vector<std::int64_t>& Region;
+  const FaceSet& NonTetFaces;
+  std::vector<Index>& Origin;
+  std::vector<std::uint8_t>& Repair;
+  const DegenerateRemovalOptions& Options;
+  std::vector<std::int8_t> Types;     ///< per slot, from the last classification
+  std::vector<std::uint8_t> Refusal;  ///< per slot: why its last repair failed
+  std::uint32_t Stamp = 1;            ///< see Touched
+  std::vector<std::uint32_t> NodeStamp, FailedAt;
+  std::vector<Index> Star;            ///< scratch space of VertexStar
+  std::vector<char> Mark;
+};
+} // namespace
+
+DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int64_t>& region,
+  const FaceSet& nonTetFaces, std::vector<Index>& origin, std::vector<std::uint8_t>& repair,
+  const DegenerateRemovalOptions& options)
+{
+  return Remover(mesh, region, nonTetFaces, origin, repair, options).Run();
+}
+
+bool HasDegenerateTets(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report)
+{
+  // (stops at the first: the removal classifies every tet again anyway)
+  std::atomic<bool> found{ false };
+  RunParallel(options.Reconnection.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t begin, std::int64_t end) {
+    for (Index t = Index(begin); t < Index(end) && !found.load(std::memory_order_relaxed); ++t)
+    {
+      if (mesh.IsAlive(t))
+      {
+        Vec3 p[4];
+        mesh.GetTetPoints(t, p);
+        if (IsDegenerate(ClassifyTet(p, options.Thresholds)))
+        {
+          found = true;
+        }
+      }
+    }
+  });
+  if (found)
+  {
+    return true;
+  }
+  report = DegenerateRemovalReport();
+  report.MinBefore = options.MeasureMinimum ? MinimumObjective(mesh, options.Quality, options.Reconnection.ParallelFor) : 0.0;
+  report.MinAfter = report.MinBefore;
+  return false;
+}
+} // namespace localremesh

@@ -1,0 +1,75 @@
+// The degenerate-removal stage (§2.3, §3.2): passes that classify every tet
+// (Type I-IV), repair each degenerate one by the repair of its type, or by
+// another when that fails, and reconnect between passes, until none is left
+// or a pass changes nothing. Locked faces and their nodes never change.
+#pragma once
+
+#include "Mesh/MeshLocks.h"
+#include "Quality/DegenerateClassification.h"
+#include "Reconnect/Reconnection.h"
+#include "Repair/DegenerateRepair.h"
+
+#include <array>
+#include <functional>
+#include <vector>
+
+namespace localremesh
+{
+struct DegenerateRemovalOptions
+{
+  ClassificationThresholds Thresholds;
+  Objective Quality = Objective::EAS; ///< what "the cavity's minimum quality rises" measures
+  BreakPoint TypeIBreakPoint = BreakPoint::Midpoint;
+  /// Try every applicable repair and make the best (the Table 2 experiment),
+  /// instead of the type's own, then the others in turn until one is made.
+  bool TryAllRepairs = false;
+  int MaxPasses = 10;
+  bool ReconnectBetweenPasses = true; ///< around each pass's repairs (ReconnectionOptions::LookAt)
+  /// When no repair of a tet raises its cavity's minimum quality, try those
+  /// that fit together with the reconnection of their neighbourhood (on a copy,
+  /// LocalCopy.h), and make the best that raises the minimum so.
+  bool ReconnectEachRepair = true;
+  /// For the passes between (its Progress is not used); its ParallelFor for
+  /// every pass over all tets, its Scores (when for this mesh and thresholds)
+  /// for the types of the tets.
+  ReconnectionOptions Reconnection;
+  /// The locked faces, when the caller has them already (Local Remesh's
+  /// driver); otherwise computed from the region and non-tet faces.
+  const LockedFaceSet* Locked = nullptr;
+  /// Measure the mesh's minimum objective before and after (MinBefore,
+  /// MinAfter: two passes over every tet; Local Remesh's driver has its own).
+  bool MeasureMinimum = true;
+  std::function<bool(double)> Progress; ///< fraction done; false aborts (the mesh stays valid)
+};
+
+struct DegenerateRemovalReport
+{
+  /// Index: Type I-IV (1-4; 0 unused). Found: in the first pass.
+  std::array<std::int64_t, 5> Found{}, Repaired{};
+  /// Left at the end, by type, and why the last try failed (RepairRefusal).
+  std::array<std::int64_t, 5> Left{};
+  std::array<std::array<std::int64_t, 6>, 5> LeftBecause{};
+  std::array<std::int64_t, 7> RepairsMade{}; ///< by the repair used (RepairKind)
+  std::int64_t Reconnections = 0; ///< changes made by the reconnection passes
+  int Passes = 0;
+  bool Aborted = false;
+  double MinBefore = 0, MinAfter = 0; ///< objective over the mesh (when MeasureMinimum)
+  std::vector<PointEvent> Events;
+  std::vector<Index> DeletedNodes;
+};
+
+/// `region` (per tet slot, may be empty), `origin` (the input tet each slot
+/// inherits cell data from) and `repair` (per slot: the RepairKind that made
+/// it, kReconnected for a reconnection pass, 0 untouched) are updated for new tets.
+DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int64_t>& region,
+  const FaceSet& nonTetFaces, std::vector<Index>& origin, std::vector<std::uint8_t>& repair,
+  const DegenerateRemovalOptions& options);
+
+/// Whether the mesh has a degenerate tet (Type I-IV) by the options'
+/// thresholds. Without one removal has nothing to do (no locks, no passes),
+/// and `report` is what RemoveDegenerateTets would give.
+bool HasDegenerateTets(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report);
+
+/// The value of `repair` for tets made by a reconnection pass.
+constexpr std::uint8_t kReconnected = 7;
+} // namespace localremesh

@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""The repository's shape, checked: every include in Filters/Core points to the
+file's own tier folder or a lower one, and no file refers outside the
+repository (to ../shared, which a clone does not have).
+
+    python3 scripts/check-structure.py      (exit status 1 and one line per violation)
+"""
+import os
+import re
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CORE = os.path.join(ROOT, "Filters", "Core")
+# Lowest first. Tiers of equal rank (Motion, Reconnect) do not include each other.
+RANK = {"Base": 0, "Quality": 1, "Mesh": 2, "Motion": 3, "Reconnect": 3, "Repair": 4, "Size": 5, "Remesh": 6}
+INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
+
+
+def tier_violations():
+    found = []
+    for tier in sorted(os.listdir(CORE)):
+        folder = os.path.join(CORE, tier)
+        if not os.path.isdir(folder):
+            continue
+        if tier not in RANK:
+            found.append("Filters/Core/%s: a folder that is not a tier (add it to RANK)" % tier)
+            continue
+        for name in sorted(os.listdir(folder)):
+            path = os.path.join(folder, name)
+            with open(path, encoding="utf-8") as f:
+                text = f.read()
+            for include in INCLUDE.findall(text):
+                other = include.split("/")[0] if "/" in include else None
+                where = "Filters/Core/%s/%s includes \"%s\"" % (tier, name, include)
+                if other is None:
+                    found.append(where + ": not by its tier folder")
+                elif other not in RANK:
+                    found.append(where + ": no such tier")
+                elif other != tier and RANK[other] >= RANK[tier]:
+                    found.append(where + ": %s is not below %s" % (other, tier))
+                elif not os.path.exists(os.path.join(CORE, include)):
+                    found.append(where + ": no such file")
+    loose = [n for n in os.listdir(CORE) if os.path.isfile(os.path.join(CORE, n)) and n != "CMakeLists.txt"]
+    found += ["Filters/Core/%s: outside every tier folder" % n for n in sorted(loose)]
+    return found
+
+
+def outside_references():
+    files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
+    found = []
+    for rel in files:
+        if rel == "scripts/check-structure.py":
+            continue
+        try:
+            with open(os.path.join(ROOT, rel), encoding="utf-8") as f:
+                lines = f.read().splitlines()
+        except (UnicodeDecodeError, FileNotFoundError, IsADirectoryError):
+            continue  # binary data, or deleted in the work tree
+        found += ["%s:%d refers outside the repository: %s" % (rel, i + 1, line.strip())
+                  for i, line in enumerate(lines) if "../shared" in line]
+    return found
+
+
+def main():
+    found = tier_violations() + outside_references()
+    for line in found:
+        print(line)
+    print("structure: %d violation(s)" % len(found))
+    return 1 if found else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
