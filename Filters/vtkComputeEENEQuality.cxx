@@ -88,6 +88,15 @@ bool vtkComputeEENEQuality::RunPiece(vtkUnstructuredGrid* input, vtkUnstructured
     output->Initialize();
     return false;
   }
+  // The quality of any cells can be rated, but the other stages refuse tets
+  // that do not form a mesh: say so here, where a user looks first.
+  const std::string problem =
+    this->CheckConformity ? vtkLocalRemeshConversion::ConformityProblem(input) : std::string();
+  if (!problem.empty())
+  {
+    vtkWarningMacro(<< "the tetrahedra do not form a valid mesh: " << problem
+                    << "; Reconnect, Remove Degenerate Tets and Local Remesh will refuse this input");
+  }
 
   vtkNew<vtkDoubleArray> measures[kNumberOfMeasures];
   for (int m = 0; m < kNumberOfMeasures; ++m)
@@ -226,4 +235,5 @@ void vtkComputeEENEQuality::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NEThreshold: " << this->NEThreshold << "\n";
   os << indent << "EASThreshold: " << this->EASThreshold << "\n";
   os << indent << "EEThreshold: " << this->EEThreshold << "\n";
+  os << indent << "CheckConformity: " << this->CheckConformity << "\n";
 }

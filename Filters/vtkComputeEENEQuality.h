@@ -35,6 +35,13 @@ public:
   vtkGetMacro(EASThreshold, double);
   vtkSetClampMacro(EEThreshold, double, 0.0, 10.0);
   vtkGetMacro(EEThreshold, double);
+  /// Warn when the tets do not form a conforming mesh (a face of three or more
+  /// tets), as the other stages refuse such input. On by default; off saves
+  /// matching every face (about a third of the pass) where the input is known
+  /// to be a mesh, such as another stage's output in a loop.
+  vtkSetMacro(CheckConformity, bool);
+  vtkGetMacro(CheckConformity, bool);
+  vtkBooleanMacro(CheckConformity, bool);
   ///@}
 
 protected:
@@ -48,6 +55,7 @@ protected:
   double NEThreshold = 0.21;
   double EASThreshold = 0.2;
   double EEThreshold = 0.18;
+  bool CheckConformity = true;
 
 private:
   vtkComputeEENEQuality(const vtkComputeEENEQuality&) = delete;

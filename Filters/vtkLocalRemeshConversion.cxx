@@ -1,5 +1,7 @@
 #include "vtkLocalRemeshConversion.h"
 
+#include "Mesh/Conformity.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkCell.h"
 #include "vtkCellArray.h"
@@ -193,6 +195,47 @@ bool ToTetMesh(vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput
   out.CellOfTet.shrink_to_fit();
   out.Mesh = localremesh::TetMesh(std::move(points), std::move(tets));
   return !adjacency || BuildAdjacency(out, error);
+}
+
+std::string ConformityProblem(vtkUnstructuredGrid* input)
+{
+  std::vector<localremesh::Tet> tets;
+  std::vector<vtkIdType> cellOfTet;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    if (input->GetCellType(c) != VTK_TETRA)
+    {
+      continue;
+    }
+    vtkIdType n;
+    const vtkIdType* p;
+    input->GetCellPoints(c, n, p, ids);
+    const localremesh::Tet t = { localremesh::Index(p[0]), localremesh::Index(p[1]), localremesh::Index(p[2]),
+      localremesh::Index(p[3]) };
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        if (t[i] == t[j])
+        {
+          return "cell " + std::to_string(c) + " repeats node " + std::to_string(t[i]);
+        }
+      }
+    }
+    tets.push_back(t);
+    cellOfTet.push_back(c);
+  }
+  const localremesh::OverSharedFaces over = localremesh::FindOverSharedFaces(
+    tets, localremesh::Index(input->GetNumberOfPoints()), SMPParallelFor());
+  if (over.Count == 0)
+  {
+    return {};
+  }
+  return std::to_string(over.Count) + " face(s) shared by three or more tets (non-manifold or duplicate tets; " +
+    "the first: nodes " + std::to_string(over.First[0]) + ", " + std::to_string(over.First[1]) + ", " +
+    std::to_string(over.First[2]) + " of cell " + std::to_string(cellOfTet[over.FirstTet]) + ", shared by " +
+    std::to_string(over.FirstShares) + ")";
 }
 
 bool BuildAdjacency(TetMeshInput& in, std::string& error)

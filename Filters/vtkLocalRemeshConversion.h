@@ -53,6 +53,11 @@ struct TetMeshInput
 /// that needs none).
 bool ToTetMesh(vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput& out, std::string& error,
   bool adjacency = true);
+/// Why the tets of `input` (connectivity checked) do not form a mesh at their
+/// faces, or empty: a tet with a repeated node, faces shared by three or more
+/// tets. Cheaper than ToTetMesh with its adjacency (no copy of the points, the
+/// faces matched in parallel), for a stage that needs no adjacency.
+std::string ConformityProblem(vtkUnstructuredGrid* input);
 /// The adjacency of a mesh ToTetMesh made without; false with a user-facing
 /// `error` for tets that do not form a mesh.
 bool BuildAdjacency(TetMeshInput& in, std::string& error);

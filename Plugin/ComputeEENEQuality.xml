@@ -48,6 +48,14 @@
           closest points lie inside both (quadrilateral footprint), closer than this fraction of the
           mean edge length (EE, Eq. 5). Checked last.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="CheckConformity" label="Check Conformity" command="SetCheckConformity"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Warn when the tetrahedra do not form a conforming mesh (a face shared by three or more
+          tets, a tet with a repeated node): the quality is computed anyway, but the other stages refuse such
+          input. Off saves matching every face (about a third of this filter's time) where the input is known
+          to be a mesh, such as another stage's output in a loop.</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Classification thresholds (fractions of the mean edge length)">
         <Property name="SEThreshold" />
         <Property name="NEThreshold" />

@@ -4,6 +4,7 @@
 # a file includes only its own folder and lower tiers (scripts/check-tiers.py).
 add_library(LocalRemeshCore STATIC
   Base/ThreadScratch.cpp
+  Mesh/Conformity.cpp
   Mesh/LockedSurface.cpp
   Mesh/MeshInvariants.cpp
   Mesh/MeshLocks.cpp

@@ -176,6 +176,33 @@ print("CELLS", out.GetNumberOfCells())
         self.assertIn("CELLS 0", text)
 
 
+    def test_a_face_of_three_tets_gives_a_warning(self):
+        code = """
+import lrtest
+from lrtest import simple
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid, VTK_TETRA
+g = vtkUnstructuredGrid()
+p = vtkPoints()
+for x in [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0.3, 0.3, 1), (0.3, 0.3, -1), (0.4, 0.2, 0.8)]:
+    p.InsertNextPoint(x)
+g.SetPoints(p)
+for t in [(0, 1, 2, 3), (0, 2, 1, 4), (0, 1, 2, 5)]:  # face (0, 1, 2) in all three
+    g.InsertNextCell(VTK_TETRA, 4, t)
+out = lrtest.fetch(simple.ComputeEENEQuality(Input=lrtest.producer(g), CheckConformity=CHECK))
+print("CELLS", out.GetNumberOfCells(), "EAS", out.GetCellData().GetArray("EAS").GetNumberOfTuples())
+"""
+        status, text = lrtest.run_pvpython(code.replace("CHECK", "1"))
+        self.assertEqual(status, 0, text)
+        self.assertIn("1 face(s) shared by three or more tets", text)
+        self.assertIn("the first: nodes 0, 1, 2 of cell 0, shared by 3", text)
+        self.assertIn("CELLS 3 EAS 3", text)  # rated all the same
+        status, text = lrtest.run_pvpython(code.replace("CHECK", "0"))
+        self.assertEqual(status, 0, text)
+        self.assertNotIn("shared by three", text)
+        self.assertIn("CELLS 3 EAS 3", text)
+
+
 class ParallelBackend(unittest.TestCase):
     def test_stdthread_gives_the_sequential_result(self):
         results = lrtest.results_per_backend(self, "quality", """
