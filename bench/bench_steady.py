@@ -34,7 +34,9 @@ def main():
     points, tets = meshes.cube_mesh(args.size, "shear", os.path.join(args.output, "cache"))
     deformed = meshes.to_unstructured_grid(points, tets)
 
-    quality = lambda s: simple.ComputeEENEQuality(Input=s)  # noqa: E731
+    # the yardstick: the quality pass itself, without the conformity check
+    # (added after issue 11 set the target; it matches every face)
+    quality = lambda s: simple.ComputeEENEQuality(Input=s, CheckConformity=0)  # noqa: E731
     reconnect = lambda s: simple.ReconnectDPFlips(Input=s)  # noqa: E731
     remove = lambda s: simple.RemoveDegenerateTets(Input=s)  # noqa: E731
     rows = []
