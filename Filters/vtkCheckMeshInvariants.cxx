@@ -22,6 +22,7 @@
 vtkStandardNewMacro(vtkCheckMeshInvariants);
 
 vtkCheckMeshInvariants::vtkCheckMeshInvariants()
+  : VolumeTolerance(localremesh::kDefaultVolumeTolerance)
 {
   this->SetNumberOfInputPorts(2);
 }

@@ -50,7 +50,7 @@ protected:
   std::string RegionArray;
   std::string OriginalPointIdArray = "OriginalPointId";
   bool AllowMovedNodes = false;
-  double VolumeTolerance = 1e-12;
+  double VolumeTolerance; // (default: the core's, set in the constructor)
 
 private:
   vtkCheckMeshInvariants(const vtkCheckMeshInvariants&) = delete;

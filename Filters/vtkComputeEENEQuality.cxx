@@ -58,7 +58,14 @@ constexpr int kNumberOfTypes = 7; // -1 .. 5
 
 vtkStandardNewMacro(vtkComputeEENEQuality);
 
-vtkComputeEENEQuality::vtkComputeEENEQuality() = default;
+vtkComputeEENEQuality::vtkComputeEENEQuality()
+{
+  const localremesh::ClassificationThresholds t;
+  this->SEThreshold = t.SE;
+  this->NEThreshold = t.NE;
+  this->EASThreshold = t.EAS;
+  this->EEThreshold = t.EE;
+}
 
 int vtkComputeEENEQuality::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)

@@ -51,10 +51,8 @@ protected:
   /// One serial run on one mesh.
   bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
 
-  double SEThreshold = 0.2;
-  double NEThreshold = 0.21;
-  double EASThreshold = 0.2;
-  double EEThreshold = 0.18;
+  // (defaults: the core's, set in the constructor)
+  double SEThreshold, NEThreshold, EASThreshold, EEThreshold;
   bool CheckConformity = true;
 
 private:

@@ -44,6 +44,8 @@ public:
   vtkGetMacro(Objective, int);
   void AddSweepThreshold(double value);
   void ClearSweepThresholds();
+  int GetNumberOfSweepThresholds() const { return static_cast<int>(this->Sweep.size()); }
+  double GetSweepThreshold(int i) const { return this->Sweep[i]; }
   vtkSetClampMacro(MaxRingSize, int, 3, 20);
   vtkGetMacro(MaxRingSize, int);
   vtkSetMacro(MultiFaceRemoval, bool);

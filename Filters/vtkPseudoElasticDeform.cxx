@@ -30,6 +30,13 @@ using vtkLocalRemeshFieldData::AddTuple;
 
 vtkPseudoElasticDeform::vtkPseudoElasticDeform()
 {
+  const localremesh::MeshMotionOptions o;
+  this->Solver = int(o.Solve.Solver);
+  this->Tolerance = o.Solve.Tolerance;
+  this->MaxIterations = o.Solve.MaxIterations;
+  this->WarmStart = o.Solve.WarmStart;
+  this->StiffeningExponent = o.Solve.StiffeningExponent;
+  this->RigidLayers = o.RigidLayers;
   // no default array: the user must say which one holds the displacement
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, static_cast<const char*>(nullptr));
 }

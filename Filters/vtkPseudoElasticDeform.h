@@ -72,12 +72,13 @@ protected:
   /// One serial run on one mesh.
   bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
 
-  int Solver = AUTOMATIC;
-  double Tolerance = 1e-8;
-  int MaxIterations = 10000;
-  bool WarmStart = false;
-  double StiffeningExponent = 0.0;
-  int RigidLayers = 2;
+  // (defaults: the core's, set in the constructor)
+  int Solver;
+  double Tolerance;
+  int MaxIterations;
+  bool WarmStart;
+  double StiffeningExponent;
+  int RigidLayers;
   std::string RegionArray;
 
 private:

@@ -26,7 +26,15 @@ vtkStandardNewMacro(vtkReconnectDPFlips);
 using vtkLocalRemeshFieldData::AddCounts;
 using vtkLocalRemeshFieldData::AddTuple;
 
-vtkReconnectDPFlips::vtkReconnectDPFlips() = default;
+vtkReconnectDPFlips::vtkReconnectDPFlips()
+{
+  const localremesh::ReconnectionOptions o;
+  this->Objective = int(o.Quality);
+  this->MaxRingSize = o.MaxRingSize;
+  this->MultiFaceRemoval = o.MultiFaceRemoval;
+  this->Sweep = o.ThresholdSweep;
+  this->MinimumImprovement = o.MinimumImprovement;
+}
 
 void vtkReconnectDPFlips::AddSweepThreshold(double value)
 {

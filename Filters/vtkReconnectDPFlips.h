@@ -53,6 +53,7 @@ public:
   void AddSweepThreshold(double value);
   void ClearSweepThresholds();
   int GetNumberOfSweepThresholds() const { return static_cast<int>(this->Sweep.size()); }
+  double GetSweepThreshold(int i) const { return this->Sweep[i]; }
   ///@}
 
   vtkSetClampMacro(MinimumImprovement, double, 0.0, 1.0);
@@ -86,11 +87,12 @@ protected:
   /// One serial run on one mesh.
   bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
 
-  int Objective = EAS;
-  int MaxRingSize = 8;
-  bool MultiFaceRemoval = true;
-  std::vector<double> Sweep = { 0.1, 0.2, 0.3, 0.4 };
-  double MinimumImprovement = 0.0;
+  // (defaults: the core's, set in the constructor)
+  int Objective;
+  int MaxRingSize;
+  bool MultiFaceRemoval;
+  std::vector<double> Sweep;
+  double MinimumImprovement;
   std::string RegionArray;
   int SeamRings = vtkLocalRemeshSeams::kDefaultRings;
   bool RecordChanges = false;

@@ -107,22 +107,20 @@ public:
   vtkGetMacro(SeamRings, int);
 
 protected:
-  vtkRemoveDegenerateTets() = default;
+  vtkRemoveDegenerateTets();
   ~vtkRemoveDegenerateTets() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// One serial run on one mesh.
   bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
 
-  double SEThreshold = 0.2;
-  double NEThreshold = 0.21;
-  double EASThreshold = 0.2;
-  double EEThreshold = 0.18;
-  int Objective = 0;
-  int TypeIBreakPoint = MIDPOINT;
-  bool TryAllRepairs = false;
-  int MaxPasses = 10;
-  bool ReconnectBetweenPasses = true;
-  bool ReconnectEachRepair = true;
+  // (defaults: the core's, set in the constructor)
+  double SEThreshold, NEThreshold, EASThreshold, EEThreshold;
+  int Objective;
+  int TypeIBreakPoint;
+  bool TryAllRepairs;
+  int MaxPasses;
+  bool ReconnectBetweenPasses;
+  bool ReconnectEachRepair;
   bool CompareRepairs = false;
   std::string RegionArray;
   int SeamRings = vtkLocalRemeshSeams::kDefaultRings;

@@ -33,7 +33,7 @@
         </DataTypeDomain>
         <Documentation>The mesh after the stage.</Documentation>
       </InputProperty>
-      <StringVectorProperty name="RegionArray" command="SetRegionArray" number_of_elements="1" default_values="(none)">
+      <StringVectorProperty name="RegionArray" label="Region Array" command="SetRegionArray" number_of_elements="1" default_values="(none)">
         <ArrayListDomain name="array_list" input_domain_name="cell_arrays" none_string="(none)">
           <RequiredProperties>
             <Property name="Input" function="Input" />
@@ -41,18 +41,24 @@
         </ArrayListDomain>
         <Documentation>Cell array of region ids whose interfaces must stay; (none) for none.</Documentation>
       </StringVectorProperty>
-      <StringVectorProperty name="OriginalPointIdArray" command="SetOriginalPointIdArray" number_of_elements="1" default_values="OriginalPointId">
+      <StringVectorProperty name="OriginalPointIdArray" label="Original Point Id Array" command="SetOriginalPointIdArray" number_of_elements="1" default_values="OriginalPointId">
         <Documentation>Point array of Result naming the input node each node is (-1 for a new node).
           Without it, node i of Result is node i of Input.</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="AllowMovedNodes" command="SetAllowMovedNodes" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="AllowMovedNodes" label="Allow Moved Nodes" command="SetAllowMovedNodes" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>Kept nodes may move (the Type I, II and IV repairs move nodes; reconnection
           never does).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="VolumeTolerance" command="SetVolumeTolerance" number_of_elements="1" default_values="1e-12">
+      <DoubleVectorProperty name="VolumeTolerance" label="Volume Tolerance" command="SetVolumeTolerance" number_of_elements="1" default_values="1e-12">
         <Documentation>Largest allowed relative change of the total volume.</Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Comparison">
+        <Property name="RegionArray" />
+        <Property name="OriginalPointIdArray" />
+        <Property name="AllowMovedNodes" />
+        <Property name="VolumeTolerance" />
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Local Remeshing" icon=":/LocalRemeshIcons/CheckMeshInvariants.svg" />
       </Hints>

@@ -35,7 +35,7 @@
         <Documentation>The tetrahedral mesh (other cells pass through and lock their faces).</Documentation>
       </InputProperty>
 
-      <IntVectorProperty name="Objective" command="SetObjective" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Objective" label="Objective" command="SetObjective" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="EAS" />
           <Entry value="1" text="SF" />
@@ -46,22 +46,22 @@
           over the tets it replaces: equi-angle skewness with dihedral angles (Eq. 4, the paper's choice),
           shape factor (Eq. 1), normalised shape ratio (Eq. 2), or the smallest sine of the dihedral angles.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="ThresholdSweep" command="AddSweepThreshold" clean_command="ClearSweepThresholds"
+      <DoubleVectorProperty name="ThresholdSweep" label="Threshold Sweep" command="AddSweepThreshold" clean_command="ClearSweepThresholds"
         repeat_command="1" number_of_elements_per_command="1" use_index="0"
         number_of_elements="4" default_values="0.1 0.2 0.3 0.4">
         <Documentation>Rising thresholds of the reconnection sweep (section 3.1): only tets whose Objective
           is below the current threshold are inspected, until nothing improves; then the next.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="MaxRingSize" command="SetMaxRingSize" number_of_elements="1" default_values="8">
+      <IntVectorProperty name="MaxRingSize" label="Max Ring Size" command="SetMaxRingSize" number_of_elements="1" default_values="8">
         <IntRangeDomain name="range" min="3" max="20" />
         <Documentation>Largest number of tets around an edge that edge removal tries (the paper: up to 8).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="MultiFaceRemoval" command="SetMultiFaceRemoval" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="MultiFaceRemoval" label="Multi Face Removal" command="SetMultiFaceRemoval" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>Also use Shewchuk's multi-face removal (2-3 flips and beyond). Off: edge removal only,
           as in the paper.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="MinimumImprovement" command="SetMinimumImprovement" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="MinimumImprovement" label="Minimum Improvement" command="SetMinimumImprovement" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>A reconnection must raise the local minimum quality by more than this (section 3.1
           discusses 0.2).</Documentation>
@@ -74,23 +74,23 @@
         <Property name="MinimumImprovement" />
       </PropertyGroup>
 
-      <DoubleVectorProperty name="SEThreshold" command="SetSEThreshold" number_of_elements="1" default_values="0.2">
+      <DoubleVectorProperty name="SEThreshold" label="SE Threshold" command="SetSEThreshold" number_of_elements="1" default_values="0.2">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Type IV: shortest edge below this fraction of the mean edge (section 3.2: 0.2).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="NEThreshold" command="SetNEThreshold" number_of_elements="1" default_values="0.21">
+      <DoubleVectorProperty name="NEThreshold" label="NE Threshold" command="SetNEThreshold" number_of_elements="1" default_values="0.21">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Type II: node-to-edge distance (Eq. 6) below this fraction of the mean edge (0.21).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="EASThreshold" command="SetEASThreshold" number_of_elements="1" default_values="0.2">
+      <DoubleVectorProperty name="EASThreshold" label="EAS Threshold" command="SetEASThreshold" number_of_elements="1" default_values="0.2">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Only tets with EAS below this are degenerate; Type III: "NF real" (0.2).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="EEThreshold" command="SetEEThreshold" number_of_elements="1" default_values="0.18">
+      <DoubleVectorProperty name="EEThreshold" label="EE Threshold" command="SetEEThreshold" number_of_elements="1" default_values="0.18">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Type I: crossing diagonals closer than this fraction of the mean edge (Eq. 5) (0.18).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="TypeIBreakPoint" command="SetTypeIBreakPoint" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="TypeIBreakPoint" label="Type I Break Point" command="SetTypeIBreakPoint" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Midpoint" />
           <Entry value="1" text="Nearest" />
@@ -98,20 +98,20 @@
         <Documentation>Where Type I breaks the crossing diagonals: midpoints (the paper's finding) or the
           points nearest each other.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="TryAllRepairs" command="SetTryAllRepairs" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="TryAllRepairs" label="Try All Repairs" command="SetTryAllRepairs" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>Try every repair on each degenerate tet and make the best. Off: the type's own
           repair, then the others (I, II, IV, III) until one is made.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="MaxPasses" command="SetMaxPasses" number_of_elements="1" default_values="10">
+      <IntVectorProperty name="MaxPasses" label="Max Passes" command="SetMaxPasses" number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="1" max="100" />
         <Documentation>Most classify-and-repair passes of each removal.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="ReconnectBetweenPasses" command="SetReconnectBetweenPasses" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="ReconnectBetweenPasses" label="Reconnect Between Passes" command="SetReconnectBetweenPasses" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>Reconnect around each removal pass's repairs before the next pass.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="ReconnectEachRepair" command="SetReconnectEachRepair" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="ReconnectEachRepair" label="Reconnect Each Repair" command="SetReconnectEachRepair" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>When no repair of a tet raises the minimum quality alone, try the repairs together with
           the reconnection of their neighbourhood (beyond the paper).</Documentation>
@@ -128,12 +128,12 @@
         <Property name="ReconnectEachRepair" />
       </PropertyGroup>
 
-      <IntVectorProperty name="KeepSize" command="SetKeepSize" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="KeepSize" label="Keep Size" command="SetKeepSize" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>Split long and collapse short edges against the target edge length, so that over the
           steps of a loop the mesh neither coarsens (collapses remove nodes) nor stretches.</Documentation>
       </IntVectorProperty>
-      <StringVectorProperty name="SizeArray" command="SetSizeArray" number_of_elements="1" default_values="(none)">
+      <StringVectorProperty name="SizeArray" label="Size Array" command="SetSizeArray" number_of_elements="1" default_values="(none)">
         <ArrayListDomain name="array_list" input_domain_name="point_arrays" none_string="(none)">
           <RequiredProperties>
             <Property name="Input" function="Input" />
@@ -142,13 +142,13 @@
         <Documentation>Point array of target edge lengths (TargetSize of the previous step). (none): computed
           from the input mesh, the mean length of the edges at each node.</Documentation>
       </StringVectorProperty>
-      <DoubleVectorProperty name="SplitAbove" command="SetSplitAbove" number_of_elements="1" default_values="1.7">
+      <DoubleVectorProperty name="SplitAbove" label="Split Above" command="SetSplitAbove" number_of_elements="1" default_values="1.7">
         <DoubleRangeDomain name="range" min="1" max="10" />
         <Documentation>Split an edge longer than this multiple of its target length (the mean of its ends'
           targets), at its midpoint. At least twice CollapseBelow. The default band, 1.7 / 0.65, kept the node count
           of the moving-sphere loop within 1% over 8 steps (1.5 / 0.5: +24%; 1.8 / 0.7: -8%).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="CollapseBelow" command="SetCollapseBelow" number_of_elements="1" default_values="0.65">
+      <DoubleVectorProperty name="CollapseBelow" label="Collapse Below" command="SetCollapseBelow" number_of_elements="1" default_values="0.65">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Collapse an edge shorter than this multiple of its target length toward one of its ends,
           which stays where it is (a locked end always stays).</Documentation>
@@ -160,12 +160,12 @@
         <Property name="CollapseBelow" />
       </PropertyGroup>
 
-      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="5">
+      <IntVectorProperty name="MaxIterations" label="Max Iterations" command="SetMaxIterations" number_of_elements="1" default_values="5">
         <IntRangeDomain name="range" min="1" max="20" />
         <Documentation>Most rounds of removal, size control and reconnection after the first reconnection;
           the rounds stop as soon as one changes nothing.</Documentation>
       </IntVectorProperty>
-      <StringVectorProperty name="RegionArray" command="SetRegionArray" number_of_elements="1" default_values="(none)">
+      <StringVectorProperty name="RegionArray" label="Region Array" command="SetRegionArray" number_of_elements="1" default_values="(none)">
         <ArrayListDomain name="array_list" input_domain_name="cell_arrays" none_string="(none)">
           <RequiredProperties>
             <Property name="Input" function="Input" />
@@ -174,7 +174,7 @@
         <Documentation>Cell array of region or material ids: faces between cells of different value are
           interfaces and never change, nor do their nodes. (none): no interfaces.</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="SeamRings" command="SetSeamRings" number_of_elements="1" default_values="2"
+      <IntVectorProperty name="SeamRings" label="Seam Rings" command="SetSeamRings" number_of_elements="1" default_values="2"
         panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="16" />
         <Documentation>Under MPI (a partitioned mesh, one piece per rank): each rank first repairs its

@@ -37,7 +37,7 @@
         <Documentation>The tetrahedral mesh, with a point array of prescribed displacements (other
           cells pass through unchanged: their nodes are prescribed too).</Documentation>
       </InputProperty>
-      <StringVectorProperty name="DisplacementArray" command="SetInputArrayToProcess" number_of_elements="5"
+      <StringVectorProperty name="DisplacementArray" label="Displacement Array" command="SetInputArrayToProcess" number_of_elements="5"
         element_types="0 0 0 0 2" animateable="0">
         <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="point_vectors">
           <RequiredProperties>
@@ -48,7 +48,7 @@
           boundary, region interfaces and faces next to non-tet cells; at the other nodes ignored (or,
           with WarmStart, where CG starts).</Documentation>
       </StringVectorProperty>
-      <StringVectorProperty name="RegionArray" command="SetRegionArray" number_of_elements="1" default_values="(none)">
+      <StringVectorProperty name="RegionArray" label="Region Array" command="SetRegionArray" number_of_elements="1" default_values="(none)">
         <ArrayListDomain name="array_list" input_domain_name="cell_arrays" none_string="(none)">
           <RequiredProperties>
             <Property name="Input" function="Input" />
@@ -57,7 +57,7 @@
         <Documentation>Cell array of region or material ids: the nodes on faces between cells of different
           value are prescribed, like the boundary's. (none): no interfaces.</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="RigidLayers" command="SetRigidLayers" number_of_elements="1" default_values="2">
+      <IntVectorProperty name="RigidLayers" label="Rigid Layers" command="SetRigidLayers" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="20" />
         <Documentation>The rigid region of section 2.4: nodes within this many element layers of a moving
           boundary (breadth-first over the mesh edges) move exactly with it, rigidly when the boundary
@@ -69,7 +69,7 @@
         <Property name="RegionArray" />
         <Property name="RigidLayers" />
       </PropertyGroup>
-      <IntVectorProperty name="Solver" command="SetSolver" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Solver" label="Solver" command="SetSolver" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Automatic" />
           <Entry value="1" text="ConjugateGradient" />
@@ -81,21 +81,21 @@
           ConjugateGradient: always CG (Tolerance, MaxIterations, WarmStart). Direct: always the
           direct solve (exact, but time and memory grow fast with the mesh).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1" default_values="1e-8">
+      <DoubleVectorProperty name="Tolerance" label="Tolerance" command="SetTolerance" number_of_elements="1" default_values="1e-8">
         <DoubleRangeDomain name="range" min="1e-14" max="0.1" />
         <Documentation>CG stops when the relative residual |b - Ax| / |b| falls below this.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="10000">
+      <IntVectorProperty name="MaxIterations" label="Max Iterations" command="SetMaxIterations" number_of_elements="1" default_values="10000">
         <IntRangeDomain name="range" min="1" max="100000" />
         <Documentation>Most CG iterations; a solve that reaches this above Tolerance is an error (the
           input is passed through).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="WarmStart" command="SetWarmStart" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="WarmStart" label="Warm Start" command="SetWarmStart" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>CG starts from the DisplacementArray's values at the free nodes (e.g. the previous
           time step's MeshDisplacement) instead of 0.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="StiffeningExponent" command="SetStiffeningExponent" number_of_elements="1"
+      <DoubleVectorProperty name="StiffeningExponent" label="Stiffening Exponent" command="SetStiffeningExponent" number_of_elements="1"
         default_values="0">
         <DoubleRangeDomain name="range" min="0" max="3" />
         <Documentation>Beyond the paper (a common choice in FSI): each element's stiffness is scaled by

@@ -33,19 +33,19 @@
         <InputArrayDomain name="cell_arrays" attribute_type="cell" number_of_components="1" optional="1" />
         <Documentation>The tetrahedral mesh (other cells pass through and lock their faces).</Documentation>
       </InputProperty>
-      <DoubleVectorProperty name="SEThreshold" command="SetSEThreshold" number_of_elements="1" default_values="0.2">
+      <DoubleVectorProperty name="SEThreshold" label="SE Threshold" command="SetSEThreshold" number_of_elements="1" default_values="0.2">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Type IV: shortest edge below this fraction of the mean edge (section 3.2: 0.2).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="NEThreshold" command="SetNEThreshold" number_of_elements="1" default_values="0.21">
+      <DoubleVectorProperty name="NEThreshold" label="NE Threshold" command="SetNEThreshold" number_of_elements="1" default_values="0.21">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Type II: node-to-edge distance (Eq. 6) below this fraction of the mean edge (0.21).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="EASThreshold" command="SetEASThreshold" number_of_elements="1" default_values="0.2">
+      <DoubleVectorProperty name="EASThreshold" label="EAS Threshold" command="SetEASThreshold" number_of_elements="1" default_values="0.2">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Only tets with EAS below this are degenerate; Type III: "NF real" (a node over its opposite face) (0.2).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="EEThreshold" command="SetEEThreshold" number_of_elements="1" default_values="0.18">
+      <DoubleVectorProperty name="EEThreshold" label="EE Threshold" command="SetEEThreshold" number_of_elements="1" default_values="0.18">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Type I: crossing diagonals closer than this fraction of the mean edge (Eq. 5) (0.18).</Documentation>
       </DoubleVectorProperty>
@@ -55,7 +55,7 @@
         <Property name="EASThreshold" />
         <Property name="EEThreshold" />
       </PropertyGroup>
-      <IntVectorProperty name="Objective" command="SetObjective" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Objective" label="Objective" command="SetObjective" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="EAS" />
           <Entry value="1" text="SF" />
@@ -64,7 +64,7 @@
         </EnumerationDomain>
         <Documentation>The quality whose minimum over the replaced tets a repair must raise.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="TypeIBreakPoint" command="SetTypeIBreakPoint" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="TypeIBreakPoint" label="Type I Break Point" command="SetTypeIBreakPoint" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Midpoint" />
           <Entry value="1" text="Nearest" />
@@ -73,27 +73,27 @@
           gives the better quality most often) or at their points nearest each other. The new node ends on
           one of the diagonals at its break point, the better of the two.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="TryAllRepairs" command="SetTryAllRepairs" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="TryAllRepairs" label="Try All Repairs" command="SetTryAllRepairs" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>Try every repair on each degenerate tet and make the best (as the Table 2 experiment
           did). Off: the type's own repair, then the others (I, II, IV, III) until one is made.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="MaxPasses" command="SetMaxPasses" number_of_elements="1" default_values="10">
+      <IntVectorProperty name="MaxPasses" label="Max Passes" command="SetMaxPasses" number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="1" max="100" />
         <Documentation>Most classify-and-repair passes.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="ReconnectEachRepair" command="SetReconnectEachRepair" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="ReconnectEachRepair" label="Reconnect Each Repair" command="SetReconnectEachRepair" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>When no repair of a tet raises the minimum quality of the tets it replaces, try the
           repairs again together with the reconnection of their neighbourhood (on a copy of it) and make the
           best that raises the minimum then (beyond the paper: the paper reconnects only between passes).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="ReconnectBetweenPasses" command="SetReconnectBetweenPasses" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="ReconnectBetweenPasses" label="Reconnect Between Passes" command="SetReconnectBetweenPasses" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>Run the reconnection stage (default properties) between passes, around the
           repairs of the pass (the rest of the mesh counts as reconnected already: apply Reconnect first).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="CompareRepairs" command="SetCompareRepairs" number_of_elements="1" default_values="0"
+      <IntVectorProperty name="CompareRepairs" label="Compare Repairs" command="SetCompareRepairs" number_of_elements="1" default_values="0"
         panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>Leave the mesh as it is and add, for every tet with EAS below EASThreshold, what each
@@ -101,7 +101,7 @@
           RepairQualityTypeI to TypeIV, the minimum Objective over the tets the repairs touch before and after
           each (NaN where a repair cannot be made).</Documentation>
       </IntVectorProperty>
-      <StringVectorProperty name="RegionArray" command="SetRegionArray" number_of_elements="1" default_values="(none)">
+      <StringVectorProperty name="RegionArray" label="Region Array" command="SetRegionArray" number_of_elements="1" default_values="(none)">
         <ArrayListDomain name="array_list" input_domain_name="cell_arrays" none_string="(none)">
           <RequiredProperties>
             <Property name="Input" function="Input" />
@@ -110,7 +110,7 @@
         <Documentation>Cell array of region or material ids: faces between cells of different value are
           interfaces and never change, nor do their nodes. (none): no interfaces.</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="SeamRings" command="SetSeamRings" number_of_elements="1" default_values="2"
+      <IntVectorProperty name="SeamRings" label="Seam Rings" command="SetSeamRings" number_of_elements="1" default_values="2"
         panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="16" />
         <Documentation>Under MPI (a partitioned mesh, one piece per rank): each rank first repairs its
@@ -118,6 +118,19 @@
           node rings of the cut are gathered on rank 0 and repaired as one mesh, so that nothing is
           left at the cut. 0: no second phase (the cut's faces stay). Serial runs ignore it.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Repairs">
+        <Property name="Objective" />
+        <Property name="TypeIBreakPoint" />
+        <Property name="TryAllRepairs" />
+        <Property name="MaxPasses" />
+        <Property name="ReconnectEachRepair" />
+        <Property name="ReconnectBetweenPasses" />
+      </PropertyGroup>
+      <PropertyGroup label="Regions and output">
+        <Property name="CompareRepairs" />
+        <Property name="RegionArray" />
+        <Property name="SeamRings" />
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Local Remeshing" icon=":/LocalRemeshIcons/RemoveDegenerateTets.svg" />
       </Hints>

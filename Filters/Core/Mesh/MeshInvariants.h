@@ -14,6 +14,9 @@
 
 namespace localremesh
 {
+/// Relative difference allowed between the volumes before and after.
+constexpr double kDefaultVolumeTolerance = 1e-12;
+
 /// A mesh as a stage sees it: tets (adjacency built), region per tet slot
 /// (may be empty) and the triangles of its non-tet cells.
 struct MeshWithLocks
@@ -36,5 +39,5 @@ struct InvariantReport
 /// new node); empty means output node i is input node i. A kept node whose
 /// coordinates changed counts as moved, a violation unless `allowMoved`.
 InvariantReport CheckInvariants(const MeshWithLocks& before, const MeshWithLocks& after,
-  const std::vector<Index>& originalPoint, bool allowMoved, double volumeTolerance = 1e-12);
+  const std::vector<Index>& originalPoint, bool allowMoved, double volumeTolerance = kDefaultVolumeTolerance);
 } // namespace localremesh
