@@ -5,7 +5,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 PLUGIN = $(BUILD_DIR)/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so
 
-.PHONY: deps configure build test demo bench peers clean
+.PHONY: deps configure build test sanitize demo bench peers clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -21,6 +21,11 @@ build: configure
 
 test: deps build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j 2
+
+# AddressSanitizer + UndefinedBehaviorSanitizer build of the core and VTK-level
+# tests, and a bounded libFuzzer run on the stages (scripts/sanitize.sh).
+sanitize: deps
+	bash scripts/sanitize.sh
 
 demo: deps build
 	xvfb-run -a -n 90 -s "-screen 0 1280x1024x24 -noreset" pvpython Examples/demo.py --plugin $(PLUGIN) --output $(BUILD_DIR)/demo

@@ -117,7 +117,7 @@ def to_unstructured_grid(points, tets):
 
 def write_vtu(grid, path):
     # Inline base64, not appended raw data: ParaView 5.11's reader fails on the
-    # latter with Debian's expat (see SETUP.md).
+    # latter with Debian's expat (see docs/setup.md).
     from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
     writer = vtkXMLUnstructuredGridWriter()
     writer.SetFileName(path)

@@ -3,6 +3,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 add_subdirectory(Core)
 add_subdirectory(Cxx)
+add_subdirectory(Fuzz)
 
 # The repository's shape: Filters/Core's includes point down its tiers, and
 # nothing refers outside the repository.

@@ -426,7 +426,7 @@ class Vtu(unittest.TestCase):
 
     def test_a_vtu_as_paraview_saves_it_by_default(self):
         """SaveData's default .vtu (appended raw data), which ParaView 5.11 itself cannot read back
-        with some Debian expat builds (SETUP.md); the command then reads it through meshio."""
+        with some Debian expat builds (docs/setup.md); the command then reads it through meshio."""
         source = os.path.join(OUT, "saved_default.vtu")
         simple.SaveData(source, proxy=lrtest.cube_source(0.1, "shear"))
         with open(source, "rb") as f:

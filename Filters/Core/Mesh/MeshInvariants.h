@@ -1,4 +1,4 @@
-// The promises every stage keeps (DESIGN.md, "Rules every stage keeps"),
+// The promises every stage keeps (docs/design.md, "Rules every stage keeps"),
 // checked between a stage's input and output: conforming, no tet inverted
 // that was not inverted before, volume kept, the locked surface (boundary,
 // interfaces, faces next to non-tet cells) identical, unchanged nodes

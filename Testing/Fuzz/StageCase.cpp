@@ -1,0 +1,153 @@
+#include "StageCase.h"
+
+#include "TestMeshes.h"
+
+#include "Mesh/TetMesh.h"
+#include "Quality/Predicates.h"
+#include "Reconnect/Reconnection.h"
+#include "Remesh/LocalRemesh.h"
+#include "Repair/DegenerateRemoval.h"
+#include "Size/TargetSize.h"
+
+#include <numeric>
+
+namespace localremesh::fuzz
+{
+namespace
+{
+/// Reads the bytes in turn; past the end, zeros.
+class Bytes
+{
+public:
+  Bytes(const std::uint8_t* data, std::size_t size)
+    : Data(data)
+    , Size(size)
+  {
+  }
+  std::uint8_t Next() { return this->At < this->Size ? this->Data[this->At++] : 0; }
+  double Unit() { return this->Next() / 255.0; } ///< in [0, 1]
+  bool Left() const { return this->At < this->Size; }
+
+private:
+  const std::uint8_t* Data;
+  std::size_t Size, At = 0;
+};
+
+bool OnCubeBoundary(const Vec3& p)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (p[k] == 0.0 || p[k] == 1.0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+} // namespace
+
+std::vector<std::string> RunStageCase(const std::uint8_t* data, std::size_t size)
+{
+  Bytes in(data, size);
+  const int n = 2 + in.Next() % 2; // 2-3 cells a side: 48-162 tets
+  const int stage = in.Next() % 4;
+  const double squash = 1.0 + in.Next() % 5; // z' = z / squash
+  const std::uint8_t flags = in.Next();
+  const bool tangled = flags & 1; // keep moves that invert tets
+  const TetMesh cube = fixtures::KuhnCube(n);
+  std::vector<Vec3> points = cube.GetPoints();
+  std::vector<Tet> tets;
+  for (Index t = 0; t < cube.NumberOfSlots(); ++t)
+  {
+    tets.push_back(cube.Nodes(t));
+  }
+  // interior nodes moved by up to half a cell, or halfway toward the plane of
+  // a face of one of their tets (flat tets of every type)
+  for (Index v = 0; v < cube.NumberOfPoints() && in.Left(); ++v)
+  {
+    if (OnCubeBoundary(points[v]))
+    {
+      continue;
+    }
+    const Vec3 old = points[v];
+    const std::uint8_t how = in.Next();
+    if (how % 3 == 0)
+    {
+      points[v] = { old[0] + (in.Unit() - 0.5) / n, old[1] + (in.Unit() - 0.5) / n, old[2] + (in.Unit() - 0.5) / n };
+    }
+    else if (how % 3 == 1)
+    {
+      const std::vector<Index> star = cube.VertexStar(v);
+      const Tet& t = tets[star[in.Next() % star.size()]];
+      Vec3 centre = { 0, 0, 0 };
+      for (Index w : t)
+      {
+        centre = centre + (w == v ? 0.0 : 1.0 / 3.0) * points[w];
+      }
+      const double f = in.Unit();
+      points[v] = (1.0 - f) * old + f * centre; // toward the opposite face's centroid
+    }
+    bool valid = true;
+    for (Index t : cube.VertexStar(v))
+    {
+      const Tet& k = tets[t];
+      valid = valid && Orient3D(points[k[0]], points[k[1]], points[k[2]], points[k[3]]) > 0;
+    }
+    if (!valid && !tangled)
+    {
+      points[v] = old;
+    }
+  }
+  for (Vec3& p : points)
+  {
+    p[2] /= squash;
+  }
+  TetMesh input(points, tets);
+  input.BuildAdjacency();
+  std::vector<std::int64_t> region;
+  if (flags & 2)
+  {
+    region = fixtures::HalfRegions(input);
+  }
+  else if (flags & 4)
+  {
+    for (Index t = 0; t < input.NumberOfSlots(); ++t)
+    {
+      region.push_back(in.Next() % 3);
+    }
+  }
+
+  TetMesh mesh = input;
+  std::vector<std::int64_t> outRegion = region;
+  std::vector<Index> origin(mesh.NumberOfSlots());
+  std::iota(origin.begin(), origin.end(), 0);
+  std::vector<std::uint8_t> repair;
+  switch (stage)
+  {
+    case 0:
+      Reconnect(mesh, outRegion, origin, {});
+      break;
+    case 1:
+      RemoveDegenerateTets(mesh, outRegion, {}, origin, repair, {});
+      break;
+    case 2:
+    {
+      std::vector<double> target = MeshEdgeLengths(fixtures::KuhnCube(n));
+      RunLocalRemesh(mesh, outRegion, {}, origin, repair, target, {});
+      break;
+    }
+    default:
+      Reconnect(mesh, outRegion, origin, {});
+      RemoveDegenerateTets(mesh, outRegion, {}, origin, repair, {});
+  }
+  TetMesh after;
+  std::vector<std::string> violations =
+    fixtures::CheckEdited(input, region, mesh, outRegion, after).Violations;
+  const std::string adjacency = mesh.CheckAdjacency();
+  if (!adjacency.empty())
+  {
+    violations.push_back("adjacency: " + adjacency);
+  }
+  return violations;
+}
+} // namespace localremesh::fuzz
