@@ -12,3 +12,5 @@ vtk_module_add_module(LocalRemesh::Filters
   SOURCES vtkLocalRemeshConversion.cxx vtkLocalRemeshFieldData.cxx vtkLocalRemeshSeams.cxx
   PRIVATE_HEADERS vtkLocalRemeshConversion.h vtkLocalRemeshFieldData.h vtkLocalRemeshSeams.h)
 vtk_module_link(LocalRemesh::Filters PRIVATE LocalRemeshCore)
+# the same warnings as the core
+vtk_module_compile_options(LocalRemesh::Filters PRIVATE -Wall -Wextra)

@@ -4,7 +4,6 @@
 #include "Base/ThreadScratch.h"
 
 #include <algorithm>
-#include <stdexcept>
 #include <tuple>
 #include <unordered_map>
 
@@ -351,36 +350,6 @@ bool TetMesh::GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const
   return true;
 }
 
-Index TetMesh::Locate(const Vec3& x, Index start) const
-{
-  Index t = start;
-  for (int step = 0; step < 10000; ++step)
-  {
-    const Tet& n = this->Tets[t];
-    const Vec3& p0 = this->Points[n[0]];
-    const Vec3 e1 = this->Points[n[1]] - p0, e2 = this->Points[n[2]] - p0, e3 = this->Points[n[3]] - p0;
-    const double det = Dot(e1, Cross(e2, e3));
-    if (det == 0.0)
-    {
-      return t;
-    }
-    // barycentric coordinates of x; leave through the face of the most negative
-    const Vec3 d = x - p0;
-    const double l1 = Dot(d, Cross(e2, e3)) / det;
-    const double l2 = Dot(e1, Cross(d, e3)) / det;
-    const double l3 = Dot(e1, Cross(e2, d)) / det;
-    const double lambda[4] = { 1.0 - l1 - l2 - l3, l1, l2, l3 };
-    const int f = static_cast<int>(std::min_element(lambda, lambda + 4) - lambda);
-    const Index next = this->Neighbors[4 * t + f];
-    if (lambda[f] >= -1e-12 || next == kNoIndex)
-    {
-      return t;
-    }
-    t = next;
-  }
-  return t;
-}
-
 void TetMesh::KeepTetsOnly()
 {
   std::vector<Vec3>().swap(this->Points);
@@ -424,8 +393,15 @@ void TetMesh::RemoveTet(Index t)
 }
 
 std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added,
-  bool untangled)
+  bool untangled, std::string* why)
 {
+  const auto refuse = [why](const char* reason) {
+    if (why)
+    {
+      *why = reason;
+    }
+    return std::vector<Index>();
+  };
   using Key = std::array<Index, 3>;
   // Sorted vectors, not hash maps: a cavity has a few dozen faces, and this
   // runs for every change and every try of one.
@@ -485,7 +461,7 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
     const bool isOuter = outerFace(faces[i].first) != outer.end();
     if (j - i != (isOuter ? 1u : 2u))
     {
-      throw std::logic_error("ReplaceTets: the new tets do not fill the cavity conformingly");
+      return refuse("the new tets do not fill the cavity conformingly");
     }
     covered += isOuter;
     if (!isOuter)
@@ -496,7 +472,7 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
   }
   if (covered != outer.size())
   {
-    throw std::logic_error("ReplaceTets: the new tets do not cover the cavity boundary");
+    return refuse("the new tets do not cover the cavity boundary");
   }
   // Checks only a tangled mesh can fail, skipped when the caller knows it has none.
   if (!untangled)
@@ -516,7 +492,7 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
         if (std::find(n.begin(), n.end(), key[0]) != n.end() && std::find(n.begin(), n.end(), key[1]) != n.end() &&
           !inCavity(t))
         {
-          throw std::logic_error("ReplaceTets: a new face is a face of a tet outside the cavity");
+          return refuse("a new face is a face of a tet outside the cavity");
         }
       }
     }
@@ -537,7 +513,7 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
           std::sort(m.begin(), m.end());
           if (m == k)
           {
-            throw std::logic_error("ReplaceTets: a new tet repeats a neighbouring tet");
+            return refuse("a new tet repeats a neighbouring tet");
           }
         }
       }
@@ -545,7 +521,7 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
     std::sort(sorted.begin(), sorted.end());
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
     {
-      throw std::logic_error("ReplaceTets: two new tets have the same nodes");
+      return refuse("two new tets have the same nodes");
     }
   }
 

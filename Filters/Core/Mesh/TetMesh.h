@@ -72,22 +72,17 @@ public:
   /// or when the tets around the edge do not form a proper ring or fan.
   bool GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const;
 
-  /// The live tet containing x, walking across faces from `start` towards x
-  /// (floating-point barycentric coordinates; the walk stops at the mesh
-  /// boundary, or after a bounded number of steps where inverted tets make it
-  /// cycle, at the tet it reached).
-  Index Locate(const Vec3& x, Index start) const;
-
   /// The local edit every later stage is made of: removes the cavity tets,
   /// adds the new ones and glues them to each other and to the cavity's outer
-  /// neighbours. Returns the slots of the new tets. Throws std::logic_error,
-  /// leaving the mesh as it was, when the new tets do not fill the cavity
-  /// conformingly (topology only: orientation is the caller's to check).
+  /// neighbours. Returns the slots of the new tets; none, with the mesh as it
+  /// was and the reason in `why` (when given), when the new tets do not fill
+  /// the cavity conformingly (topology only: orientation is the caller's to
+  /// check). Routine on tangled input: callers try something else.
   /// `untangled`: the caller knows that no tet of the mesh is inverted or flat
   /// and the new tets are positive; the checks only a tangled mesh can fail
   /// (a new face or tet that exists outside the cavity) are skipped.
   std::vector<Index> ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added,
-    bool untangled = false);
+    bool untangled = false, std::string* why = nullptr);
   Index AddPoint(const Vec3& p);
   /// Moves node v (the tets around it change shape: callers check them first).
   void SetPoint(Index v, const Vec3& p) { this->Points[v] = p; }

@@ -9,7 +9,6 @@
 #include "Reconnect/SweepMemory.h"
 
 #include <algorithm>
-#include <stdexcept>
 
 namespace localremesh
 {
@@ -508,12 +507,9 @@ private:
       oldOrigin.push_back(this->Origin[t]);
     }
     const std::int64_t region = this->RegionOf(change.Cavity.front());
-    std::vector<Index> slots;
-    try
-    {
-      slots = this->Mesh.ReplaceTets(change.Cavity, change.NewTets, !this->Lazy && this->InvalidTets == 0);
-    }
-    catch (const std::logic_error&)
+    const std::vector<Index> slots =
+      this->Mesh.ReplaceTets(change.Cavity, change.NewTets, !this->Lazy && this->InvalidTets == 0);
+    if (slots.empty())
     {
       return false; // not conforming: ReplaceTets left the mesh as it was
     }

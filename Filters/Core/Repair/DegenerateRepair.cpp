@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace localremesh
 {
@@ -470,12 +469,8 @@ std::vector<Index> ApplyRepair(TetMesh& mesh, const RepairPlan& plan, const std:
   {
     std::replace(t.begin(), t.end(), kNewNode, centre);
   }
-  std::vector<Index> slots;
-  try
-  {
-    slots = mesh.ReplaceTets(cavity, tets);
-  }
-  catch (const std::logic_error&)
+  const std::vector<Index> slots = mesh.ReplaceTets(cavity, tets);
+  if (slots.empty())
   {
     return {};
   }

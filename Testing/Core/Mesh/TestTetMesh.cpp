@@ -110,7 +110,11 @@ TEST(TetMesh, ReplaceTetsRejectsAHole)
 {
   TetMesh mesh = fixtures::KuhnCube(2);
   const Tet kept = mesh.Nodes(0);
-  EXPECT_THROW(mesh.ReplaceTets({ 0, 1 }, { kept }), std::logic_error);
+  std::string why;
+  EXPECT_TRUE(mesh.ReplaceTets({ 0, 1 }, { kept }, false, &why).empty());
+  EXPECT_EQ(why, "the new tets do not fill the cavity conformingly");
+  EXPECT_EQ(mesh.NumberOfTets(), 48); // left as it was
+  EXPECT_EQ(mesh.CheckAdjacency(), "");
 }
 
 TEST(TetMesh, BadInputIsReported)
@@ -169,7 +173,9 @@ TEST(TetMesh, ReplaceTetsRefusesAFaceATetOutsideTheCavityHas)
   const std::vector<Tet> flipped = { { s, t, p, q }, { s, t, q, r }, { s, t, r, p } };
   TetMesh tangled(points, { { p, q, r, s }, { p, q, r, t }, { s, t, p, u }, { p, q, t, u } });
   ASSERT_EQ(tangled.BuildAdjacency(), "");
-  EXPECT_THROW(tangled.ReplaceTets({ 0, 1 }, flipped), std::logic_error);
+  std::string why;
+  EXPECT_TRUE(tangled.ReplaceTets({ 0, 1 }, flipped, false, &why).empty());
+  EXPECT_EQ(why, "a new face is a face of a tet outside the cavity");
   EXPECT_EQ(tangled.NumberOfTets(), 4); // left as it was
   EXPECT_EQ(tangled.CheckAdjacency(), "");
   // without C the same flip is made
