@@ -7,7 +7,6 @@ repository (to ../shared, which a clone does not have).
 """
 import os
 import re
-import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -46,10 +45,18 @@ def tier_violations():
     return found
 
 
+def repository_files():
+    """The repository's own files (without git: a fresh machine may not have
+    it), leaving out build folders and what git keeps for itself."""
+    for folder, subfolders, names in os.walk(ROOT):
+        subfolders[:] = [d for d in subfolders if not d.startswith((".git", "build", "__pycache__"))]
+        for name in names:
+            yield os.path.relpath(os.path.join(folder, name), ROOT)
+
+
 def outside_references():
-    files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
     found = []
-    for rel in files:
+    for rel in sorted(repository_files()):
         if rel == "scripts/check-structure.py":
             continue
         try:
