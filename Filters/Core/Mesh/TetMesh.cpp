@@ -9,23 +9,6 @@
 
 namespace localremesh
 {
-namespace
-{
-int LocalIndex(const Tet& t, Index v)
-{
-  for (int i = 0; i < 4; ++i)
-  {
-    if (t[i] == v)
-    {
-      return i;
-    }
-  }
-  return -1;
-}
-
-} // namespace
-
-
 TetMesh::TetMesh(std::vector<Vec3> points, std::vector<Tet> tets)
   : Points(std::move(points))
   , Tets(std::move(tets))

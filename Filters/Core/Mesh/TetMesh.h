@@ -22,6 +22,19 @@ using Index = std::int32_t;
 constexpr Index kNoIndex = -1;
 using Tet = std::array<Index, 4>;
 
+/// Where node v is in tet t (0-3), or -1 when it is not.
+inline int LocalIndex(const Tet& t, Index v)
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    if (t[i] == v)
+    {
+      return i;
+    }
+  }
+  return -1;
+}
+
 class TetMesh
 {
 public:

@@ -19,6 +19,10 @@ enum class Objective : int
 /// that removes all inverted tets of a cavity always does.
 constexpr double kInvalidTetQuality = -1.0;
 
+/// Above every objective value (all are at most 1): the start of a minimum
+/// over tets, and the minimum over none.
+constexpr double kAboveEveryObjective = 2.0;
+
 /// Objective value of tet (a, b, c, d); kInvalidTetQuality unless Orient3D > 0.
 double TetObjective(Objective objective, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 

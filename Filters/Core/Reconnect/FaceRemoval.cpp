@@ -9,11 +9,6 @@ namespace localremesh
 {
 namespace
 {
-int LocalIndex(const Tet& t, Index v)
-{
-  return static_cast<int>(std::find(t.begin(), t.end(), v) - t.begin());
-}
-
 Index ApexOpposite(const TetMesh& mesh, Index t, const std::array<Index, 3>& face)
 {
   for (Index v : mesh.Nodes(t))
@@ -137,7 +132,7 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
   for (int n = static_cast<int>(nodes.size()) - 1; n >= 0; --n)
   {
     Node& node = nodes[n];
-    node.Value = 2.0; // above every objective
+    node.Value = kAboveEveryObjective;
     for (int i = 0; i < 3; ++i)
     {
       if (i == node.ParentEdge)

@@ -38,7 +38,7 @@ void SummariseObjective(const TetMesh& mesh, const std::vector<double>& quality,
   double& minimum, double& mean, std::int64_t& inverted, std::vector<std::int64_t>& below)
 {
   below.assign(thresholds.size(), 0);
-  minimum = 2.0;
+  minimum = kAboveEveryObjective;
   double sum = 0.0;
   std::int64_t count = 0;
   inverted = 0;
@@ -319,7 +319,7 @@ private:
 
   double MinQuality(const std::vector<Index>& tets) const
   {
-    double q = 2.0;
+    double q = kAboveEveryObjective;
     for (Index t : tets)
     {
       q = std::min(q, this->QualityOf(t));
@@ -424,7 +424,7 @@ private:
         FaceRemoval removal = BestMultiFaceRemoval(
           this->Mesh, t, f, this->Options.Quality, this->Options.MaxFaces, removable);
         const double old =
-          removal.Quality == kInvalidTetQuality ? 2.0 : this->MinQuality(removal.Cavity);
+          removal.Quality == kInvalidTetQuality ? kAboveEveryObjective : this->MinQuality(removal.Cavity);
         if (removal.Quality <= old + this->Options.MinimumImprovement)
         {
           continue;

@@ -39,7 +39,7 @@ MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Obje
   };
   RunParallel(parallelFor, n, body);
   MeshSummary s;
-  s.MinObjective = 2.0;
+  s.MinObjective = kAboveEveryObjective;
   s.MinDihedral = 180.0;
   for (Index t = 0; t < n; ++t)
   {

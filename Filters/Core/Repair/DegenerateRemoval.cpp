@@ -52,7 +52,7 @@ double MinimumObjective(const TetMesh& mesh, Objective objective, const Parallel
       }
     }
   });
-  return quality.empty() ? 2.0 : *std::min_element(quality.begin(), quality.end());
+  return quality.empty() ? kAboveEveryObjective : *std::min_element(quality.begin(), quality.end());
 }
 
 class Remover

@@ -335,14 +335,14 @@ RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const 
   auto point = [&](Index v) -> const Vec3& {
     return v == plan.Centre && plan.Moves ? plan.Position : mesh.Point(v);
   };
-  out.OldQuality = 2.0;
+  out.OldQuality = kAboveEveryObjective;
   for (Index t : plan.Cavity)
   {
     const Tet& n = mesh.Nodes(t);
     out.OldQuality = std::min(out.OldQuality,
       TetObjective(objective, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3])));
   }
-  out.NewQuality = 2.0;
+  out.NewQuality = kAboveEveryObjective;
   for (const Tet& n : out.NewTets)
   {
     for (Index v : n)
@@ -439,7 +439,7 @@ RepairComparison CompareRepairs(const TetMesh& mesh, Index t, const TetQuality& 
   all.push_back(t); // (so that Before is the tet's own quality when nothing fits)
   RepairComparison result;
   result.After.fill(std::numeric_limits<double>::quiet_NaN());
-  result.Before = 2.0;
+  result.Before = kAboveEveryObjective;
   for (Index s : all)
   {
     result.Before = std::min(result.Before, quality(s));

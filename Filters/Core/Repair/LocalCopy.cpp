@@ -128,7 +128,7 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
   // same nodes; what replaces them: the live tets made here.
   const bool moved = plan.Moves && plan.Centre != kNewNode;
   std::vector<Tet> removedNodes;
-  result.OldQuality = result.NewQuality = 2.0;
+  result.OldQuality = result.NewQuality = kAboveEveryObjective;
   for (std::size_t i = 0; i < around.size(); ++i)
   {
     const Tet& n = mesh.Nodes(around[i]);

@@ -27,7 +27,7 @@ struct StarFunction
   /// last time goes first: most points that lose, lose by it.
   double operator()(const Vec3& x, double floor = kInvalidTetQuality)
   {
-    double minimum = 2.0;
+    double minimum = kAboveEveryObjective;
     const std::size_t n = this->Corners.size(), first = this->Smallest;
     for (std::size_t k = 0; k < n && minimum > floor; ++k)
     {
