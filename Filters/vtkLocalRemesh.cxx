@@ -128,10 +128,9 @@ int vtkLocalRemesh::RequestData(
     vtkUnstructuredGrid::GetData(inputVector[0]), output,
     [this](vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, bool seam) { return this->RunPiece(in, out, seam); });
   // after the seams' phase: what is left in the whole mesh
-  const std::string left = vtkLocalRemeshFieldData::LeftWarning(output->GetFieldData());
-  if (ok && !left.empty() && (!controller || controller->GetLocalProcessId() == 0))
+  if (ok)
   {
-    vtkWarningMacro(<< left);
+    vtkLocalRemeshFieldData::WarnWhatIsLeft(this, output->GetFieldData(), controller);
   }
   this->UpdateProgress(1.0);
   return ok ? 1 : 0;

@@ -1,8 +1,10 @@
 #include "vtkLocalRemeshFieldData.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
@@ -257,6 +259,15 @@ void AddSeamLayer(vtkFieldData* whole, vtkFieldData* layer)
     whole->AddArray(copy);
   }
   Derive(whole);
+}
+
+void WarnWhatIsLeft(vtkAlgorithm* filter, vtkFieldData* fd, vtkMultiProcessController* controller)
+{
+  const std::string left = LeftWarning(fd);
+  if (!left.empty() && (!controller || controller->GetLocalProcessId() == 0))
+  {
+    vtkWarningWithObjectMacro(filter, << left);
+  }
 }
 
 std::string LeftWarning(vtkFieldData* fd)

@@ -8,7 +8,9 @@
 #include <initializer_list>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkFieldData;
+class vtkMultiProcessController;
 
 namespace vtkLocalRemeshFieldData
 {
@@ -25,6 +27,8 @@ void AddRemovalCounts(vtkFieldData* fd, const std::array<std::int64_t, 5>& found
   const std::array<std::array<std::int64_t, 6>, 5>& leftBecause, const std::array<std::int64_t, 7>& made);
 /// The warning to give when DegenerateLeft counts degenerate tets (empty when none).
 std::string LeftWarning(vtkFieldData* fd);
+/// That warning from `filter`, once for the whole mesh (on rank 0 under MPI).
+void WarnWhatIsLeft(vtkAlgorithm* filter, vtkFieldData* fd, vtkMultiProcessController* controller);
 
 /// The pieces' field data (the arrays their stage wrote) as the whole mesh's,
 /// each component by its meaning: counts summed, minima and maxima (times:

@@ -11,7 +11,10 @@ BUILD="${SANITIZE_BUILD_DIR:-build-sanitize}"
 FUZZ_SECONDS="${FUZZ_SECONDS:-90}"
 FLAGS="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 if [ ! -f "$BUILD/build.ninja" ]; then
+  # RelWithDebInfo without NDEBUG: the asserts and the mesh checks after
+  # every pass (CheckMeshInDebug) run too
   CC=clang-14 CXX=clang++-14 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" \
     -DBUILD_SHARED_LIBS=ON -DBUILD_TESTING=ON -DLOCALREMESH_FUZZ=ON \
     -DCMAKE_CXX_FLAGS="$FLAGS" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
     -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined"

@@ -4,6 +4,8 @@
 #include "Base/ThreadScratch.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <tuple>
 #include <unordered_map>
 
@@ -605,5 +607,17 @@ std::string TetMesh::CheckAdjacency() const
     }
   }
   return {};
+}
+
+void CheckMeshInDebug([[maybe_unused]] const TetMesh& mesh, [[maybe_unused]] const char* after)
+{
+#ifndef NDEBUG
+  const std::string problem = mesh.CheckAdjacency();
+  if (!problem.empty())
+  {
+    std::fprintf(stderr, "LocalRemesh: the mesh after %s is broken: %s\n", after, problem.c_str());
+    std::abort();
+  }
+#endif
 }
 } // namespace localremesh

@@ -173,4 +173,9 @@ struct FaceKeyHash
     return h;
   }
 };
+/// Debug builds (NDEBUG not defined: the sanitizer build among them) check,
+/// after every pass of a stage, that the mesh is still one, as CGAL's
+/// remeshing does under its debug macro: an adjacency that matches the tets.
+/// Release builds do nothing.
+void CheckMeshInDebug(const TetMesh& mesh, const char* after);
 } // namespace localremesh

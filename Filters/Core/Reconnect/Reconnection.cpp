@@ -226,6 +226,7 @@ public:
           break;
         }
       }
+      CheckMeshInDebug(this->Mesh, "a sweep level");
     }
     if (this->Options.MeasureMesh)
     {

@@ -148,6 +148,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
   for (int it = 0; it < iterations && !report.Aborted; ++it)
   {
     const double from = 0.3 + 0.7 * it / iterations, span = 0.7 / iterations;
+    CheckMeshInDebug(mesh, "a Local Remesh round");
     const Snapshot before(mesh);
 
     auto start = std::chrono::steady_clock::now();

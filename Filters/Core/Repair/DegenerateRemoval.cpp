@@ -112,6 +112,7 @@ public:
         changes += this->RepairTet(bad[i].second, locked, report);
       }
       edited = edited || changes > 0;
+      CheckMeshInDebug(this->Mesh, "a removal pass");
       if (changes == 0 || report.Aborted)
       {
         if (changes == 0)

@@ -115,6 +115,7 @@ public:
     std::function<bool(Index)> lookAt = this->Options.LookAt;
     for (int sweep = 0; sweep < this->Options.MaxSweeps; ++sweep)
     {
+      CheckMeshInDebug(this->Mesh, "a size sweep");
       std::vector<SizedEdge> longEdges, shortEdges;
       FindOutOfBand(this->Mesh, this->Locked, this->Size, this->Options, lookAt, longEdges, shortEdges);
       // longest first, then shortest first: the worst size errors get the first choice
