@@ -235,7 +235,30 @@ private:
     double Quality = kInvalidTetQuality;
   };
 
-  // Repairs tet t if it is (still) degenerate; 1 when a repair was made.
+  // The search for one tet's repair: the best edit found so far, and the
+  // plans that fit but lower the cavity's quality (tried again with their
+  // neighbourhood reconnected when nothing else works).
+  struct Search
+  {
+    Index Tet;
+    const LockedFaceSet& Locked;
+    Edit Best;
+    std::vector<std::pair<RepairPlan, RepairOutcome>> Lowering;
+    // Beyond the paper's rule (the minimum quality must rise), a repair must
+    // also leave fewer degenerate tets than it removes: otherwise it may trade
+    // one flat tet for another (measured on the §3.2 cubes: fewer left, fewer
+    // nodes touched); strictly fewer for the collapses of the last resorts.
+    bool StrictlyFewer = false;
+    RepairRefusal Own = RepairRefusal::None; ///< why the type's own repair failed
+    bool Found() const { return !this->Best.Added.empty(); }
+  };
+
+  // Repairs tet t if it is (still) degenerate; 1 when a repair was made. The
+  // attempts in turn, each only while nothing is found (TryAllRepairs: the
+  // best of the type repairs): the type's own repair and the others (§2.3);
+  // then, beyond the paper, any collapse of a free node and the plans that
+  // lower quality with their neighbourhood reconnected; then a new node on an
+  // edge or a free node moved, alone and reconnected.
   int RepairTet(Index t, const LockedFaceSet& locked, DegenerateRemovalReport& report)
   {
     if (!this->Mesh.IsAlive(t))
@@ -248,138 +271,141 @@ private:
     {
       return 0;
     }
-    Edit best;
-    RepairRefusal own = RepairRefusal::None; // why the type's own repair failed
-    // plans that fit but lower the cavity's quality: tried again with their
-    // neighbourhood reconnected when nothing else works
-    std::vector<std::pair<RepairPlan, RepairOutcome>> lowering;
-    // Beyond the paper's rule (the minimum quality must rise), a repair must
-    // also leave fewer degenerate tets than it removes: otherwise it may trade
-    // one flat tet for another (measured on the §3.2 cubes: fewer left, fewer
-    // nodes touched).
-    bool lastResort = false; // (then strictly fewer)
-    auto consider = [&](Edit candidate) {
-      if (candidate.Quality > best.Quality && this->FewerDegenerate(candidate, lastResort))
-      {
-        best = std::move(candidate);
-      }
-    };
-    auto evaluate = [&](const RepairPlan& plan) {
-      RepairOutcome outcome = EvaluateRepair(this->Mesh, plan, locked, this->Region, this->Options.Quality);
-      const RepairRefusal refusal = outcome.Refusal;
-      if (refusal == RepairRefusal::None)
-      {
-        consider({ plan, plan.Cavity, outcome.NewTets, outcome.Parents, outcome.NewQuality });
-      }
-      else if (refusal == RepairRefusal::LowersQuality)
-      {
-        lowering.emplace_back(plan, std::move(outcome));
-      }
-      return refusal;
-    };
+    Search search{ t, locked };
+    this->TryTypeRepairs(search, type, q);
+    search.StrictlyFewer = true;
+    if (!search.Found())
+    {
+      this->TryPlans(search, CollapsePlans(this->Mesh, t, locked));
+    }
+    this->TryReconnected(search);
+    // A free node held by the boundary around it, where no collapse works.
+    // New nodes first: they leave every existing node where it is. As many
+    // degenerate tets as before will do here: each raises the minimum quality
+    // of the tets it changes, so they cannot cycle, and the next pass may
+    // finish the repair.
+    search.StrictlyFewer = false;
+    if (!search.Found())
+    {
+      this->TryPlans(search,
+        SplitPlans(this->Mesh, t, locked, this->Options.Quality, this->Options.Reconnection.ParallelFor));
+    }
+    if (!search.Found())
+    {
+      this->TryPlans(search, RelocationPlans(this->Mesh, t, locked, this->Options.Quality));
+    }
+    this->TryReconnected(search);
+    if (!search.Found())
+    {
+      this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), t + 1), 0);
+      this->FailedAt[t] = this->Stamp;
+      this->SetRefusal(t, search.Own);
+      return 0;
+    }
+    return this->Make(search.Best, type, report);
+  }
+
+  void Consider(Search& search, Edit candidate) const
+  {
+    if (candidate.Quality > search.Best.Quality && this->FewerDegenerate(candidate, search.StrictlyFewer))
+    {
+      search.Best = std::move(candidate);
+    }
+  }
+
+  // Checks the plan on the mesh as it is: a candidate, or one to reconnect.
+  RepairRefusal Evaluate(Search& search, const RepairPlan& plan) const
+  {
+    RepairOutcome outcome = EvaluateRepair(this->Mesh, plan, search.Locked, this->Region, this->Options.Quality);
+    const RepairRefusal refusal = outcome.Refusal;
+    if (refusal == RepairRefusal::None)
+    {
+      this->Consider(search, { plan, plan.Cavity, outcome.NewTets, outcome.Parents, outcome.NewQuality });
+    }
+    else if (refusal == RepairRefusal::LowersQuality)
+    {
+      search.Lowering.emplace_back(plan, std::move(outcome));
+    }
+    return refusal;
+  }
+
+  void TryPlans(Search& search, const std::vector<RepairPlan>& plans) const
+  {
+    for (const RepairPlan& plan : plans)
+    {
+      this->Evaluate(search, plan);
+    }
+  }
+
+  // The type's own repair, then the others (RepairOrder); records why the own one failed.
+  void TryTypeRepairs(Search& search, int type, const TetQuality& q) const
+  {
     for (RepairKind kind : RepairOrder(type))
     {
       RepairRefusal refusal = RepairRefusal::NotApplicable; // the furthest any plan got
       for (const RepairPlan& plan :
-        PlanRepairs(this->Mesh, t, q, kind, this->Options.TypeIBreakPoint, locked))
+        PlanRepairs(this->Mesh, search.Tet, q, kind, this->Options.TypeIBreakPoint, search.Locked))
       {
-        const RepairRefusal r = evaluate(plan);
+        const RepairRefusal r = this->Evaluate(search, plan);
         refusal = std::max(refusal, r == RepairRefusal::None ? refusal : r);
       }
       if (kind == RepairKind(type))
       {
-        own = best.Added.empty() ? refusal : RepairRefusal::None;
+        search.Own = search.Found() ? RepairRefusal::None : refusal;
       }
-      if (!best.Added.empty() && !this->Options.TryAllRepairs)
+      if (search.Found() && !this->Options.TryAllRepairs)
       {
         break;
       }
     }
-    // Last resorts: any collapse of a free node of the tet toward a neighbour,
-    // then the plans that lower quality alone, with their neighbourhood reconnected.
-    auto reconnected = [&]() {
-      if (!best.Added.empty() || !this->Options.ReconnectEachRepair)
-      {
-        return;
-      }
-      // the most promising first, and only a few: each costs a reconnection sweep
-      std::sort(lowering.begin(), lowering.end(),
-        [](const auto& x, const auto& y) { return x.second.NewQuality > y.second.NewQuality; });
-      lowering.resize(std::min<std::size_t>(lowering.size(), kMostReconnectedTries));
-      // As many at a time as run at once (each on its own copy), taken in
-      // order: the same repair as one by one.
-      const ReconnectionOptions& reconnection = this->Options.Reconnection;
-      const std::size_t width = std::max(1, reconnection.ParallelWidth);
-      std::vector<LocalResult> tries;
-      for (std::size_t first = 0; first < lowering.size(); first += width)
-      {
-        tries.assign(std::min(width, lowering.size() - first), LocalResult());
-        RunParallel(width > 1 ? reconnection.ParallelFor : nullptr, std::int64_t(tries.size()),
-          [&](std::int64_t begin, std::int64_t end) {
-            for (std::int64_t i = begin; i < end; ++i)
-            {
-              const auto& [plan, outcome] = lowering[first + i];
-              tries[i] = RepairWithReconnection(
-                this->Mesh, plan, outcome, this->Region, this->Options.Quality, reconnection, CopyReach::Neighbourhood);
-            }
-          });
-        for (std::size_t i = 0; i < tries.size() && (best.Added.empty() || this->Options.TryAllRepairs); ++i)
-        {
-          if (tries[i].Improved)
-          {
-            consider({ lowering[first + i].first, std::move(tries[i].Removed), std::move(tries[i].Added),
-              std::move(tries[i].Parents), tries[i].NewQuality });
-          }
-        }
-        if (!best.Added.empty() && !this->Options.TryAllRepairs)
-        {
-          break;
-        }
-      }
-      lowering.clear();
-    };
-    lastResort = true;
-    if (best.Added.empty())
-    {
-      for (const RepairPlan& plan : CollapsePlans(this->Mesh, t, locked))
-      {
-        evaluate(plan);
-      }
-    }
-    reconnected();
-    // Beyond the paper, when no collapse works (a free node held by the
-    // boundary around it): a new node at the best point of an edge's ring, or
-    // else a free node moved (RelocationPlans), each alone, then with its
-    // neighbourhood reconnected. New nodes first: they leave every existing
-    // node where it is. As many degenerate tets as before will do here: each
-    // raises the minimum quality of the tets it changes, so they cannot cycle,
-    // and the next pass may finish the repair.
-    lastResort = false;
-    if (best.Added.empty())
-    {
-      for (const RepairPlan& plan :
-        SplitPlans(this->Mesh, t, locked, this->Options.Quality, this->Options.Reconnection.ParallelFor))
-      {
-        evaluate(plan);
-      }
-    }
-    if (best.Added.empty())
-    {
-      for (const RepairPlan& plan : RelocationPlans(this->Mesh, t, locked, this->Options.Quality))
-      {
-        evaluate(plan);
-      }
-    }
-    reconnected();
-    if (best.Added.empty())
-    {
-      this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), t + 1), 0);
-      this->FailedAt[t] = this->Stamp;
-      this->SetRefusal(t, own);
-      return 0;
-    }
-    return this->Make(best, type, report);
   }
+
+  // The plans that lower quality alone, each on a copy with its neighbourhood
+  // reconnected (LocalCopy.h): the most promising first, and only a few (each
+  // costs a reconnection sweep).
+  void TryReconnected(Search& search) const
+  {
+    auto& lowering = search.Lowering;
+    if (search.Found() || !this->Options.ReconnectEachRepair)
+    {
+      return;
+    }
+    std::sort(lowering.begin(), lowering.end(),
+      [](const auto& x, const auto& y) { return x.second.NewQuality > y.second.NewQuality; });
+    lowering.resize(std::min<std::size_t>(lowering.size(), kMostReconnectedTries));
+    // As many at a time as run at once (each on its own copy), taken in
+    // order: the same repair as one by one.
+    const ReconnectionOptions& reconnection = this->Options.Reconnection;
+    const std::size_t width = std::max(1, reconnection.ParallelWidth);
+    std::vector<LocalResult> tries;
+    for (std::size_t first = 0; first < lowering.size(); first += width)
+    {
+      tries.assign(std::min(width, lowering.size() - first), LocalResult());
+      RunParallel(width > 1 ? reconnection.ParallelFor : nullptr, std::int64_t(tries.size()),
+        [&](std::int64_t begin, std::int64_t end) {
+          for (std::int64_t i = begin; i < end; ++i)
+          {
+            const auto& [plan, outcome] = lowering[first + i];
+            tries[i] = RepairWithReconnection(
+              this->Mesh, plan, outcome, this->Region, this->Options.Quality, reconnection, CopyReach::Neighbourhood);
+          }
+        });
+      for (std::size_t i = 0; i < tries.size() && (!search.Found() || this->Options.TryAllRepairs); ++i)
+      {
+        if (tries[i].Improved)
+        {
+          this->Consider(search, { lowering[first + i].first, std::move(tries[i].Removed),
+            std::move(tries[i].Added), std::move(tries[i].Parents), tries[i].NewQuality });
+        }
+      }
+      if (search.Found() && !this->Options.TryAllRepairs)
+      {
+        break;
+      }
+    }
+    lowering.clear();
+  }
+
 
   // The edit leaves no more degenerate tets than it removes (strictly fewer).
   bool FewerDegenerate(const Edit& edit, bool strictly) const
