@@ -41,33 +41,14 @@ struct Scratch
   std::vector<std::pair<Index, Index>> Directed;
   std::vector<Index> Vertices;
 };
-}
 
-FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective objective,
-  int maxFaces, const std::function<bool(Index, int)>& removable)
+// The tree of faces sandwiched between u and w, grown breadth first from
+// `first` (at most maxFaces), into scratch.Nodes.
+void GrowSandwich(const TetMesh& mesh, const Node& first, Index u, Index w, int maxFaces,
+  const std::function<bool(Index, int)>& removable, Scratch& scratch)
 {
-  FaceRemoval result;
-  const Index tw = mesh.Neighbor(t, f);
-  if (tw == kNoIndex || !removable(t, f))
-  {
-    return result;
-  }
-  const Tet& root = mesh.Nodes(t);
-  const Index u = root[f];
-  // kTetFaces is ordered outward, so u lies on its negative side: reverse it.
-  Node first;
-  first.V = { root[kTetFaces[f][0]], root[kTetFaces[f][2]], root[kTetFaces[f][1]] };
-  first.TU = t;
-  first.TW = tw;
-  const Index w = ApexOpposite(mesh, tw, first.V);
-  // Scratch space kept per thread: this runs for every face of every bad tet.
-  static const ScratchSlot<Scratch> slot;
-  Scratch& scratch = slot.Get();
   std::vector<Node>& nodes = scratch.Nodes;
   std::vector<std::array<Index, 3>>& seen = scratch.Seen;
-  std::vector<int>& chosen = scratch.Chosen;
-  std::vector<std::pair<Index, Index>>& directed = scratch.Directed;
-  std::vector<Index>& vertices = scratch.Vertices;
   nodes.assign(1, first);
   seen.clear();
   // few faces: a linear search beats a set
@@ -85,7 +66,6 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
   };
   firstVisit(key(first.V));
 
-  // Grow the tree of sandwiched faces breadth first.
   for (std::size_t n = 0; n < nodes.size() && static_cast<int>(nodes.size()) < maxFaces; ++n)
   {
     for (int i = 0; i < 3 && static_cast<int>(nodes.size()) < maxFaces; ++i)
@@ -119,9 +99,13 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
       nodes.push_back(next);
     }
   }
+}
 
-  // Bottom-up dynamic programme: each edge of a taken face either stays a
-  // boundary edge (a new tet (w, u, x, y)) or hands over to the child face.
+// Bottom-up dynamic programme: each edge of a taken face either stays a
+// boundary edge (a new tet (w, u, x, y)) or hands over to the child face;
+// each node's Value is the best worst quality of its subtree's new tets.
+void RateSandwich(const TetMesh& mesh, Index u, Index w, Objective objective, std::vector<Node>& nodes)
+{
   auto edgeTet = [&](const Node& node, int i) {
     return Tet{ w, u, node.V[i], node.V[(i + 1) % 3] };
   };
@@ -148,9 +132,16 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
       node.Value = std::min(node.Value, value);
     }
   }
+}
 
-  // The chosen faces; they must form a disk with every vertex on its rim, or
-  // the new tets would not fill the cavity.
+// The new tets (w, u, x, y) over the rim of the faces the programme took;
+// none unless those faces form a disk with every vertex on its rim (or the
+// new tets would not fill the cavity).
+std::vector<Tet> ChosenDisk(const std::vector<Node>& nodes, Index u, Index w, Scratch& scratch)
+{
+  std::vector<int>& chosen = scratch.Chosen;
+  std::vector<std::pair<Index, Index>>& directed = scratch.Directed;
+  std::vector<Index>& vertices = scratch.Vertices;
   chosen.assign(1, 0);
   for (std::size_t c = 0; c < chosen.size(); ++c)
   {
@@ -183,22 +174,52 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
       newTets.push_back({ w, u, x, y });
     }
   }
-  const std::size_t faces = chosen.size();
-  if (newTets.size() != faces + 2 || vertices.size() != newTets.size())
+  if (newTets.size() != chosen.size() + 2 || vertices.size() != newTets.size())
+  {
+    newTets.clear();
+  }
+  return newTets;
+}
+} // namespace
+
+FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective objective,
+  int maxFaces, const std::function<bool(Index, int)>& removable)
+{
+  FaceRemoval result;
+  const Index tw = mesh.Neighbor(t, f);
+  if (tw == kNoIndex || !removable(t, f))
+  {
+    return result;
+  }
+  const Tet& root = mesh.Nodes(t);
+  const Index u = root[f];
+  // kTetFaces is ordered outward, so u lies on its negative side: reverse it.
+  Node first;
+  first.V = { root[kTetFaces[f][0]], root[kTetFaces[f][2]], root[kTetFaces[f][1]] };
+  first.TU = t;
+  first.TW = tw;
+  const Index w = ApexOpposite(mesh, tw, first.V);
+  // Scratch space kept per thread: this runs for every face of every bad tet.
+  static const ScratchSlot<Scratch> slot;
+  Scratch& scratch = slot.Get();
+  GrowSandwich(mesh, first, u, w, maxFaces, removable, scratch);
+  RateSandwich(mesh, u, w, objective, scratch.Nodes);
+  std::vector<Tet> newTets = ChosenDisk(scratch.Nodes, u, w, scratch);
+  if (newTets.empty())
   {
     return result;
   }
   // the root's value: the smallest quality over exactly these tets (each
   // boundary edge of the chosen faces is an edge tet the programme rated)
-  result.Quality = nodes[0].Value;
+  result.Quality = scratch.Nodes[0].Value;
   result.U = u;
   result.W = w;
   result.NewTets = std::move(newTets);
-  result.Faces = static_cast<int>(faces);
-  for (int n : chosen)
+  result.Faces = static_cast<int>(scratch.Chosen.size());
+  for (int n : scratch.Chosen)
   {
-    result.Cavity.push_back(nodes[n].TU);
-    result.Cavity.push_back(nodes[n].TW);
+    result.Cavity.push_back(scratch.Nodes[n].TU);
+    result.Cavity.push_back(scratch.Nodes[n].TW);
   }
   return result;
 }
