@@ -9,9 +9,11 @@
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
+#include <iterator>
 
 #include <sstream>
 #include <string>
+#include <tuple>
 
 namespace
 {
@@ -183,22 +185,23 @@ void AddCounts(vtkFieldData* fd, const char* name, const std::vector<std::int64_
   fd->AddArray(array);
 }
 
-void AddRemovalCounts(vtkFieldData* fd, const std::array<std::int64_t, 5>& found,
-  const std::array<std::int64_t, 5>& repaired, const std::array<std::int64_t, 5>& left,
-  const std::array<std::array<std::int64_t, 6>, 5>& leftBecause, const std::array<std::int64_t, 7>& made)
+void AddRemovalCounts(vtkFieldData* fd, const localremesh::TypeCounts& found, const localremesh::TypeCounts& repaired,
+  const localremesh::TypeCounts& left, const localremesh::RefusalCounts& leftBecause,
+  const localremesh::RepairCounts& made)
 {
-  auto byType = [](const std::array<std::int64_t, 5>& counts) {
+  auto byType = [](const localremesh::TypeCounts& counts) {
     return std::vector<std::int64_t>{ counts[1], counts[2], counts[3], counts[4] };
   };
   AddCounts(fd, "DegenerateFound", byType(found));
   AddCounts(fd, "DegenerateRepaired", byType(repaired));
   AddCounts(fd, "DegenerateLeft", byType(left));
   // in the order of RepairRefusal
-  const char* reasons[6] = { "LeftNotTried", "LeftNoRepairApplies", "LeftLocked", "LeftNotConforming",
+  const char* reasons[] = { "LeftNotTried", "LeftNoRepairApplies", "LeftLocked", "LeftNotConforming",
     "LeftWouldInvert", "LeftWouldLowerQuality" };
-  for (int why = 0; why < 6; ++why)
+  static_assert(std::size(reasons) == std::tuple_size<localremesh::RefusalCounts::value_type>::value);
+  for (std::size_t why = 0; why < std::size(reasons); ++why)
   {
-    std::array<std::int64_t, 5> counts{};
+    localremesh::TypeCounts counts{};
     for (int type = 1; type <= 4; ++type)
     {
       counts[type] = leftBecause[type][why];

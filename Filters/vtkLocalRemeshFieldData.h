@@ -2,6 +2,8 @@
 #ifndef vtkLocalRemeshFieldData_h
 #define vtkLocalRemeshFieldData_h
 
+#include "Repair/DegenerateRepair.h"
+
 #include <array>
 #include <cstdint>
 #include <string>
@@ -22,9 +24,9 @@ void AddCounts(vtkFieldData* fd, const char* name, const std::vector<std::int64_
 /// What degenerate removal did (arrays indexed by Type 1-4, RepairKind): the
 /// arrays DegenerateFound, DegenerateRepaired, DegenerateLeft (Type I-IV), the
 /// reasons Left* and RepairsByMethod.
-void AddRemovalCounts(vtkFieldData* fd, const std::array<std::int64_t, 5>& found,
-  const std::array<std::int64_t, 5>& repaired, const std::array<std::int64_t, 5>& left,
-  const std::array<std::array<std::int64_t, 6>, 5>& leftBecause, const std::array<std::int64_t, 7>& made);
+void AddRemovalCounts(vtkFieldData* fd, const localremesh::TypeCounts& found, const localremesh::TypeCounts& repaired,
+  const localremesh::TypeCounts& left, const localremesh::RefusalCounts& leftBecause,
+  const localremesh::RepairCounts& made);
 /// The warning to give when DegenerateLeft counts degenerate tets (empty when none).
 std::string LeftWarning(vtkFieldData* fd);
 /// That warning from `filter`, once for the whole mesh (on rank 0 under MPI).

@@ -42,11 +42,11 @@ struct LocalRemeshReport
   MeshSummary Before, After;
   int Iterations = 0;
   std::int64_t Reconnections = 0;          ///< changes of every reconnection sweep (those inside removal too)
-  std::array<std::int64_t, 5> Found{};     ///< degenerate tets found by the first removal, by type
-  std::array<std::int64_t, 5> Repaired{};  ///< by all removals
-  std::array<std::int64_t, 5> Left{};      ///< by the last
-  std::array<std::array<std::int64_t, 6>, 5> LeftBecause{};
-  std::array<std::int64_t, 7> RepairsMade{};
+  TypeCounts Found{};    ///< degenerate tets found by the first removal, by type
+  TypeCounts Repaired{}; ///< by all removals
+  TypeCounts Left{};     ///< by the last
+  RefusalCounts LeftBecause{};
+  RepairCounts RepairsMade{};
   SizeReport Size;                         ///< splits and collapses summed; Left* of the last sweep
   double ReconnectSeconds = 0, RemoveSeconds = 0, SizeSeconds = 0;
   std::vector<PointEvent> Events;          ///< nodes created or moved, in order

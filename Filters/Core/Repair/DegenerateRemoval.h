@@ -45,11 +45,11 @@ struct DegenerateRemovalOptions
 struct DegenerateRemovalReport
 {
   /// Index: Type I-IV (1-4; 0 unused). Found: in the first pass.
-  std::array<std::int64_t, 5> Found{}, Repaired{};
+  TypeCounts Found{}, Repaired{};
   /// Left at the end, by type, and why the last try failed (RepairRefusal).
-  std::array<std::int64_t, 5> Left{};
-  std::array<std::array<std::int64_t, 6>, 5> LeftBecause{};
-  std::array<std::int64_t, 7> RepairsMade{}; ///< by the repair used (RepairKind)
+  TypeCounts Left{};
+  RefusalCounts LeftBecause{};
+  RepairCounts RepairsMade{}; ///< by the repair used (RepairKind)
   std::int64_t Reconnections = 0; ///< changes made by the reconnection passes
   int Passes = 0;
   bool Aborted = false;
@@ -71,5 +71,5 @@ DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int
 bool HasDegenerateTets(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report);
 
 /// The value of `repair` for tets made by a reconnection pass.
-constexpr std::uint8_t kReconnected = 7;
+constexpr std::uint8_t kReconnected = std::uint8_t(RepairKind::Reconnected);
 } // namespace localremesh

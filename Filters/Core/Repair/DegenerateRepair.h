@@ -29,10 +29,14 @@ enum class RepairKind : int
   TypeIV = 4,  ///< collapse the shortest edge, the node left at its midpoint
   Relocation = 5, ///< beyond the paper: a free node of the tet moves, its connectivity kept
   Insertion = 6,  ///< beyond the paper: an edge of the tet split at the best point near it
-  // (7 is kReconnected, DegenerateRemoval.h: tets made by a reconnection pass)
+  Reconnected = 7, ///< not a repair: tets made by a reconnection pass (RepairType's value)
   SplitLong = 8,     ///< size control (Local Remesh): a long edge split at its midpoint (Fig. 4)
   CollapseShort = 9  ///< size control: a short edge collapsed toward its kept end (Fig. 5)
 };
+
+/// Counts by the repair made: None, Type I-IV's own, Relocation, Insertion
+/// (Remove Degenerate Tets' RepairsMade; index: RepairKind).
+using RepairCounts = std::array<std::int64_t, int(RepairKind::Insertion) + 1>;
 
 /// Where Type I breaks the diagonals: their midpoints (the paper's finding) or
 /// their closest points. Either way the node it leaves lies on one diagonal.
@@ -104,6 +108,11 @@ enum class RepairRefusal : int
   Inverted = 4,      ///< a new tet would not be positively oriented (exact test)
   LowersQuality = 5  ///< the cavity's minimum quality would not rise
 };
+
+/// Counts of degenerate tets by type (index 1-4: Type I-IV; 0 unused), and
+/// those by type and by why their last repair failed (RepairRefusal).
+using TypeCounts = std::array<std::int64_t, int(TypeIV) + 1>;
+using RefusalCounts = std::array<std::array<std::int64_t, int(RepairRefusal::LowersQuality) + 1>, int(TypeIV) + 1>;
 
 struct RepairOutcome
 {
