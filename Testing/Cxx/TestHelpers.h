@@ -2,12 +2,14 @@
 #pragma once
 
 #include "vtkAlgorithm.h"
+#include "vtkCheckMeshInvariants.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
+#include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <array>
@@ -120,5 +122,24 @@ double FieldSum(vtkFieldData* fd, const char* name)
     total += array->GetTuple1(i);
   }
   return total;
+}
+
+/// The shared checker (Check Mesh Invariants) between a stage's input and its
+/// output: the violations, empty when every invariant holds.
+std::string Violations(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool allowMoved = true)
+{
+  vtkNew<vtkCheckMeshInvariants> check;
+  check->SetInputData(0, input);
+  check->SetInputData(1, output);
+  check->SetAllowMovedNodes(allowMoved);
+  check->Update();
+  vtkFieldData* fd = check->GetOutput()->GetFieldData();
+  std::string text;
+  auto* violations = vtkStringArray::SafeDownCast(fd->GetAbstractArray("InvariantViolations"));
+  for (vtkIdType i = 0; violations && i < violations->GetNumberOfValues(); ++i)
+  {
+    text += violations->GetValue(i) + "; ";
+  }
+  return fd->GetArray("InvariantsPassed") && fd->GetArray("InvariantsPassed")->GetTuple1(0) == 1 ? "" : "failed: " + text;
 }
 }

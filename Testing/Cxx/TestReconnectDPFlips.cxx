@@ -56,4 +56,6 @@ TEST(vtkReconnectDPFlips, AbortKeepsTheChangesMadeSoFarAndWarns)
   EXPECT_GT(filter->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_GT(TotalFlips(filter), 0);
   EXPECT_LT(TotalFlips(filter), TotalFlips(full));
+  EXPECT_EQ(Violations(grid, filter->GetOutput(), false), ""); // no node moved, every invariant kept
+  EXPECT_NE(Violations(grid, JitteredBlock(8), false), ""); // (the check can fail: another mesh)
 }

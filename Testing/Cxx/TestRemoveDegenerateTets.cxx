@@ -36,4 +36,5 @@ TEST(vtkRemoveDegenerateTets, AbortLeavesAValidMeshAndWarns)
   EXPECT_NE(warnings.find("aborted"), std::string::npos) << warnings;
   EXPECT_GT(filter->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), grid->GetNumberOfPoints());
+  EXPECT_EQ(Violations(grid, filter->GetOutput()), ""); // what abort leaves keeps every invariant
 }
