@@ -1,9 +1,8 @@
 #include "Repair/DegenerateRepair.h"
 
-#include "Mesh/TetLocation.h"
-
 #include "Base/TetTopology.h"
 #include "Base/ThreadScratch.h"
+#include "Mesh/TetLocation.h"
 #include "Quality/Predicates.h"
 #include "Repair/NodePlacement.h"
 

@@ -1,8 +1,7 @@
 #include "Repair/LocalCopy.h"
 
-#include "Mesh/TetLocation.h"
-
 #include "Base/ThreadScratch.h"
+#include "Mesh/TetLocation.h"
 
 #include <algorithm>
 
