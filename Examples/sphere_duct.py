@@ -34,7 +34,6 @@ from paraview import simple  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid  # noqa: E402
 
-TYPES = ["NotATet", "Fine", "TypeI", "TypeII", "TypeIII", "TypeIV", "Inverted"]
 DIAMETER = 2.0 * meshes.SPHERE_RADIUS
 BLUE, ORANGE, GREEN = "#1f77b4", "#ff7f0e", "#2ca02c"
 
@@ -69,6 +68,11 @@ def run_filter(proxy, repeat=1):
     return copy, seconds
 
 
+def component_names(grid, name):
+    array = grid.GetFieldData().GetArray(name)
+    return [array.GetComponentName(k) for k in range(array.GetNumberOfComponents())]
+
+
 def field(grid, name, default=None):
     """The first tuple of a field array, as a tuple (default when absent)."""
     array = grid.GetFieldData().GetArray(name)
@@ -95,7 +99,7 @@ def quality(grid):
     counts = [int(c) for c in field(out, "DegenerateTypeCounts")]
     figures = {
         "nodes": int(out.GetNumberOfPoints()), "tets": int(out.GetNumberOfCells()),
-        "counts": dict(zip(TYPES, counts)),
+        "counts": dict(zip(component_names(out, "DegenerateTypeCounts"), counts)),
         "degenerate": int(sum(counts[2:6])), "inverted": counts[6],
         "degenerate_interior": int(np.count_nonzero((kind >= 1) & (kind <= 4) & with_interior)),
         "min_dihedral": field(out, "MinDihedralAngleStatistics")[0],
@@ -245,11 +249,11 @@ def format_report(args, records):
              "above %g, collapse below %g x the target edge length" % (
                  first["nodes"], first["tets"], first["min_dihedral"], first["min_eas"],
                  records[-1]["remesh"]["band"][0], records[-1]["remesh"]["band"][1]),
-             "types: NotATet Fine TypeI TypeII TypeIII TypeIV Inverted; 'interior' = with a node off the boundary",
+             "types: %s; 'interior' = with a node off the boundary" % " ".join(first["counts"]),
              ""]
     for rec in records[1:]:
         r, n, g = rec["remesh"], rec["noremesh"], rec.get("gmsh")
-        c = lambda f: " ".join("%d" % f["counts"][t] for t in TYPES)
+        c = lambda f: " ".join("%d" % n for n in f["counts"].values())
         lines += ["step %d: sphere centre x = %.4f (moved %.3g diameters)" % (rec["step"], rec["centre_x"],
                                                                              rec["travel"]),
                   "  local remesh: %d nodes (%.1f%% of start), %d tets; types %s; degenerate %d (interior %d), "

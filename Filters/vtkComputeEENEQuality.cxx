@@ -8,7 +8,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
-#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -21,39 +20,66 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "Base/RunningStatistics.h"
-#include "Quality/DegenerateClassification.h"
-#include "Quality/Predicates.h"
-#include "Quality/TetQuality.h"
+#include "Quality/QualitySummary.h"
 
 #include <algorithm>
 #include <string>
 
 namespace
 {
-using localremesh::TetQuality;
+using localremesh::kNumberOfQualityMeasures;
+using localremesh::kQualityMeasures;
 
-// The cell arrays written, in order, and where each comes from.
-struct MeasureColumn
+/// The cell arrays written: the measures (kQualityMeasures' order), the type,
+/// and the two flags of the distance measures.
+struct QualityArrays
 {
-  const char* Name;
-  double TetQuality::*Field;
+  vtkNew<vtkDoubleArray> Measures[kNumberOfQualityMeasures];
+  vtkNew<vtkIntArray> Types;
+  vtkNew<vtkUnsignedCharArray> NFReal;
+  vtkNew<vtkUnsignedCharArray> EECrossing; // the Type I criterion beside EE
+
+  explicit QualityArrays(vtkIdType cells)
+  {
+    for (int m = 0; m < kNumberOfQualityMeasures; ++m)
+    {
+      this->Measures[m]->SetName(kQualityMeasures[m].Name);
+      this->Measures[m]->SetNumberOfValues(cells);
+    }
+    this->Types->SetName("DegenerateType");
+    this->NFReal->SetName("NFReal");
+    this->EECrossing->SetName("EECrossing");
+    this->Types->SetNumberOfValues(cells);
+    this->NFReal->SetNumberOfValues(cells);
+    this->EECrossing->SetNumberOfValues(cells);
+  }
+  void Set(vtkIdType c, const localremesh::TetRating& r)
+  {
+    for (int m = 0; m < kNumberOfQualityMeasures; ++m)
+    {
+      this->Measures[m]->SetValue(c, r.Quality.*kQualityMeasures[m].Field);
+    }
+    this->Types->SetValue(c, r.Type);
+    this->NFReal->SetValue(c, r.Quality.NFDetail.ProjectsInside ? 1 : 0);
+    this->EECrossing->SetValue(c, r.Quality.EEDetail.Crossing ? 1 : 0);
+  }
+  void SetNonTet(vtkIdType c)
+  {
+    localremesh::TetRating none; // all measures 0
+    none.Type = localremesh::NotATet;
+    this->Set(c, none);
+  }
+  void AddTo(vtkCellData* cd)
+  {
+    for (auto& array : this->Measures)
+    {
+      cd->AddArray(array);
+    }
+    cd->AddArray(this->NFReal);
+    cd->AddArray(this->EECrossing);
+    cd->SetScalars(this->Types);
+  }
 };
-constexpr MeasureColumn kMeasures[] = {
-  { "SF", &TetQuality::SF },
-  { "NSR", &TetQuality::NSR },
-  { "QS", &TetQuality::QS },
-  { "QSNormalized", &TetQuality::QSNormalized },
-  { "EAS", &TetQuality::EAS },
-  { "MinDihedralAngle", &TetQuality::MinDihedral },
-  { "MaxDihedralAngle", &TetQuality::MaxDihedral },
-  { "EE", &TetQuality::EE },
-  { "NE", &TetQuality::NE },
-  { "SE", &TetQuality::SE },
-  { "NF", &TetQuality::NF },
-};
-constexpr int kNumberOfMeasures = sizeof(kMeasures) / sizeof(kMeasures[0]);
-constexpr int kNumberOfTypes = 7; // -1 .. 5
 }
 
 vtkStandardNewMacro(vtkComputeEENEQuality);
@@ -105,69 +131,29 @@ bool vtkComputeEENEQuality::RunPiece(vtkUnstructuredGrid* input, vtkUnstructured
                     << "; Reconnect, Remove Degenerate Tets and Local Remesh will refuse this input");
   }
 
-  vtkNew<vtkDoubleArray> measures[kNumberOfMeasures];
-  for (int m = 0; m < kNumberOfMeasures; ++m)
-  {
-    measures[m]->SetName(kMeasures[m].Name);
-    measures[m]->SetNumberOfValues(numberOfCells);
-  }
-  vtkNew<vtkIntArray> types;
-  types->SetName("DegenerateType");
-  types->SetNumberOfValues(numberOfCells);
-  vtkNew<vtkUnsignedCharArray> nfReal;
-  nfReal->SetName("NFReal");
-  nfReal->SetNumberOfValues(numberOfCells);
-  vtkNew<vtkUnsignedCharArray> eeCrossing; // the Type I criterion beside EE
-  eeCrossing->SetName("EECrossing");
-  eeCrossing->SetNumberOfValues(numberOfCells);
-
+  QualityArrays arrays(numberOfCells);
   const localremesh::ClassificationThresholds thresholds = { this->SEThreshold,
     this->NEThreshold, this->EASThreshold, this->EEThreshold };
-  // Statistics over the tetrahedra (non-tet cells are left out), per thread.
-  struct Summary
-  {
-    localremesh::RunningStatistics Measures[kNumberOfMeasures];
-    vtkIdType Counts[kNumberOfTypes] = {};
-  };
-  vtkSMPThreadLocal<Summary> summaries;
+  vtkSMPThreadLocal<localremesh::QualitySummary> summaries;
   vtkSMPThreadLocalObject<vtkIdList> cellPoints;
   auto computeRange = [&](vtkIdType begin, vtkIdType end) {
     vtkIdList* ids = cellPoints.Local();
-    Summary& summary = summaries.Local();
+    localremesh::QualitySummary& summary = summaries.Local();
     for (vtkIdType c = begin; c < end; ++c)
     {
+      if (input->GetCellType(c) != VTK_TETRA)
+      {
+        arrays.SetNonTet(c);
+        summary.AddNonTet();
+        continue;
+      }
       vtkIdType npts;
       const vtkIdType* pts;
       input->GetCellPoints(c, npts, pts, ids);
-      if (input->GetCellType(c) != VTK_TETRA)
-      {
-        for (auto& array : measures)
-        {
-          array->SetValue(c, 0.0);
-        }
-        types->SetValue(c, localremesh::NotATet);
-        nfReal->SetValue(c, 0);
-        eeCrossing->SetValue(c, 0);
-        ++summary.Counts[0];
-        continue;
-      }
-      localremesh::Vec3 p[4];
-      for (int i = 0; i < 4; ++i)
-      {
-        p[i] = points[pts[i]];
-      }
-      const TetQuality q = localremesh::ComputeTetQuality(p);
-      for (int m = 0; m < kNumberOfMeasures; ++m)
-      {
-        measures[m]->SetValue(c, q.*kMeasures[m].Field);
-        summary.Measures[m].Add(q.*kMeasures[m].Field);
-      }
-      const int orientation = localremesh::Orient3D(p[0], p[1], p[2], p[3]);
-      const int type = localremesh::Classify(q, orientation, thresholds);
-      types->SetValue(c, type);
-      ++summary.Counts[type + 1];
-      nfReal->SetValue(c, q.NFDetail.ProjectsInside ? 1 : 0);
-      eeCrossing->SetValue(c, q.EEDetail.Crossing ? 1 : 0);
+      const localremesh::Vec3 p[4] = { points[pts[0]], points[pts[1]], points[pts[2]], points[pts[3]] };
+      const localremesh::TetRating rating = localremesh::RateTet(p, thresholds);
+      arrays.Set(c, rating);
+      summary.Add(rating);
     }
   };
 
@@ -183,48 +169,20 @@ bool vtkComputeEENEQuality::RunPiece(vtkUnstructuredGrid* input, vtkUnstructured
     output->Initialize();
     return true;
   }
-
-  localremesh::RunningStatistics statistics[kNumberOfMeasures];
-  vtkIdType counts[kNumberOfTypes] = {};
-  for (const Summary& summary : summaries)
+  localremesh::QualitySummary whole;
+  for (const localremesh::QualitySummary& summary : summaries)
   {
-    for (int m = 0; m < kNumberOfMeasures; ++m)
-    {
-      statistics[m].Merge(summary.Measures[m]);
-    }
-    for (int i = 0; i < kNumberOfTypes; ++i)
-    {
-      counts[i] += summary.Counts[i];
-    }
+    whole.Merge(summary);
   }
 
-  vtkCellData* cd = output->GetCellData();
-  for (auto& array : measures)
-  {
-    cd->AddArray(array);
-  }
-  cd->AddArray(nfReal);
-  cd->AddArray(eeCrossing);
-  cd->SetScalars(types);
-
+  arrays.AddTo(output->GetCellData());
   vtkFieldData* fd = output->GetFieldData();
-  vtkNew<vtkIdTypeArray> countArray;
-  countArray->SetName("DegenerateTypeCounts");
-  countArray->SetNumberOfComponents(kNumberOfTypes);
-  const char* countNames[kNumberOfTypes] = { "NotATet", "Fine", "TypeI", "TypeII", "TypeIII",
-    "TypeIV", "Inverted" };
-  for (int i = 0; i < kNumberOfTypes; ++i)
+  vtkLocalRemeshFieldData::AddTypeCounts(fd, "DegenerateTypeCounts", whole.Counts);
+  for (int m = 0; m < kNumberOfQualityMeasures; ++m)
   {
-    countArray->SetComponentName(i, countNames[i]);
-  }
-  countArray->InsertNextTypedTuple(counts);
-  fd->AddArray(countArray);
-
-  for (int m = 0; m < kNumberOfMeasures; ++m)
-  {
-    const auto& st = statistics[m];
+    const auto& st = whole.Measures[m];
     const bool any = st.Count > 0;
-    vtkLocalRemeshFieldData::AddTuple(fd, (std::string(kMeasures[m].Name) + "Statistics").c_str(),
+    vtkLocalRemeshFieldData::AddTuple(fd, (std::string(kQualityMeasures[m].Name) + "Statistics").c_str(),
       { "Minimum", "Mean", "Maximum", "Count" },
       { any ? st.Min : 0.0, st.Mean(), any ? st.Max : 0.0, static_cast<double>(st.Count) });
   }

@@ -106,9 +106,9 @@ bool TargetSizes(vtkUnstructuredGrid* input, const std::string& name, const loca
 
 void AddTypeCounts(vtkFieldData* fd, const char* name, const localremesh::MeshSummary& s, vtkIdType nonTets)
 {
-  std::vector<double> values(s.Types.begin(), s.Types.end());
-  values[0] = double(nonTets);
-  AddTuple(fd, name, { "NotATet", "Fine", "TypeI", "TypeII", "TypeIII", "TypeIV", "Inverted" }, values);
+  localremesh::CountsByType counts = s.Types;
+  counts[0] = nonTets;
+  vtkLocalRemeshFieldData::AddTypeCounts(fd, name, counts);
 }
 
 std::int64_t Degenerate(const localremesh::MeshSummary& s)
@@ -166,7 +166,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   std::vector<std::uint8_t> repair;
 
   localremesh::LocalRemeshOptions options;
-  options.Reconnection.Quality = static_cast<localremesh::Objective>(this->Objective);
+  options.Reconnection.Quality = vtkLocalRemeshConversion::ObjectiveOf(this->Objective);
   options.Reconnection.MaxRingSize = this->MaxRingSize;
   options.Reconnection.MultiFaceRemoval = this->MultiFaceRemoval;
   options.Reconnection.ThresholdSweep = this->Sweep;

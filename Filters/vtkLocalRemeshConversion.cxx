@@ -280,6 +280,13 @@ void WriteSweepMemory(const std::vector<std::uint64_t>& memory, const std::vecto
   output->GetCellData()->AddArray(array);
 }
 
+localremesh::Objective ObjectiveOf(int property)
+{
+  static_assert(int(localremesh::Objective::EAS) == 0 && localremesh::kNumberOfObjectives == 4,
+    "the filters clamp Objective to 0-3");
+  return static_cast<localremesh::Objective>(property);
+}
+
 localremesh::ParallelForFunction SMPParallelFor()
 {
   return [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {

@@ -7,6 +7,7 @@
 #include "Mesh/MeshLocks.h"
 #include "Mesh/PointSource.h"
 #include "Mesh/TetMesh.h"
+#include "Quality/QualityObjective.h"
 
 #include "vtkType.h"
 
@@ -71,6 +72,11 @@ std::vector<std::uint64_t> ReadSweepMemory(vtkUnstructuredGrid* input, const Tet
 /// The memory per slot as the output's cell array (`cellSlots`: WriteCells').
 void WriteSweepMemory(const std::vector<std::uint64_t>& memory, const std::vector<localremesh::Index>& cellSlots,
   vtkUnstructuredGrid* output);
+
+/// The core's objective for the filters' Objective property (0 EAS, 1 SF, 2
+/// NSR, 3 min sine: the values of localremesh::Objective, which every filter
+/// header clamps to).
+localremesh::Objective ObjectiveOf(int property);
 
 /// The core's parallel loop run by vtkSMPTools::For, with the user's SMP backend.
 localremesh::ParallelForFunction SMPParallelFor();

@@ -174,6 +174,20 @@ void AddTuple(vtkFieldData* fd, const char* name, std::initializer_list<const ch
   fd->AddArray(array);
 }
 
+void AddTypeCounts(vtkFieldData* fd, const char* name, const localremesh::CountsByType& counts)
+{
+  vtkNew<vtkIdTypeArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(localremesh::kNumberOfDegenerateTypes);
+  for (int i = 0; i < localremesh::kNumberOfDegenerateTypes; ++i)
+  {
+    array->SetComponentName(i, localremesh::DegenerateTypeKey(localremesh::NotATet + i).c_str());
+  }
+  const std::vector<vtkIdType> values(counts.begin(), counts.end());
+  array->InsertNextTypedTuple(values.data());
+  fd->AddArray(array);
+}
+
 void AddCounts(vtkFieldData* fd, const char* name, const std::vector<std::int64_t>& values)
 {
   vtkNew<vtkIdTypeArray> array;

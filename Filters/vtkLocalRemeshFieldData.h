@@ -19,6 +19,9 @@ namespace vtkLocalRemeshFieldData
 /// One tuple with named components, e.g. ("Volume", {"Before", "After"}, {v0, v1}).
 void AddTuple(vtkFieldData* fd, const char* name, std::initializer_list<const char*> components,
   const std::vector<double>& values);
+/// The counts of a mesh's tets by DegenerateType as one tuple, components
+/// named by DegenerateTypeKey ("NotATet", "Fine", "TypeI", ...).
+void AddTypeCounts(vtkFieldData* fd, const char* name, const localremesh::CountsByType& counts);
 /// One integer per tuple (a histogram or a list of counts).
 void AddCounts(vtkFieldData* fd, const char* name, const std::vector<std::int64_t>& values);
 /// What degenerate removal did (arrays indexed by Type 1-4, RepairKind): the

@@ -81,7 +81,7 @@ bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGr
   }
 
   localremesh::ReconnectionOptions options;
-  options.Quality = static_cast<localremesh::Objective>(this->Objective);
+  options.Quality = vtkLocalRemeshConversion::ObjectiveOf(this->Objective);
   options.MaxRingSize = this->MaxRingSize;
   options.MultiFaceRemoval = this->MultiFaceRemoval;
   options.ThresholdSweep = this->Sweep;

@@ -31,14 +31,8 @@ public:
   vtkTypeMacro(vtkReconnectDPFlips, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum ObjectiveType
-  {
-    EAS = 0,
-    SF = 1,
-    NSR = 2,
-    MIN_SINE = 3
-  };
-  vtkSetClampMacro(Objective, int, EAS, MIN_SINE);
+  /// The quality the sweep raises (0 EAS, 1 SF, 2 NSR, 3 min sine).
+  vtkSetClampMacro(Objective, int, 0, 3);
   vtkGetMacro(Objective, int);
 
   vtkSetClampMacro(MaxRingSize, int, 3, 64);

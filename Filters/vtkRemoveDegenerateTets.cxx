@@ -47,12 +47,10 @@ void WriteComparison(vtkUnstructuredGrid* input, const vtkLocalRemeshConversion:
   const localremesh::DegenerateRemovalOptions& options, vtkUnstructuredGrid* output)
 {
   output->ShallowCopy(input);
-  const char* names[5] = { "RepairQualityBefore", "RepairQualityTypeI", "RepairQualityTypeII",
-    "RepairQualityTypeIII", "RepairQualityTypeIV" };
-  vtkNew<vtkDoubleArray> arrays[5];
+  vtkNew<vtkDoubleArray> arrays[5]; // before, then after each type's repair
   for (int k = 0; k < 5; ++k)
   {
-    arrays[k]->SetName(names[k]);
+    arrays[k]->SetName(("RepairQuality" + (k ? localremesh::DegenerateTypeKey(k) : "Before")).c_str());
     arrays[k]->SetNumberOfValues(input->GetNumberOfCells());
     arrays[k]->Fill(std::numeric_limits<double>::quiet_NaN());
   }
@@ -121,7 +119,7 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
 
   localremesh::DegenerateRemovalOptions options;
   options.Thresholds = { this->SEThreshold, this->NEThreshold, this->EASThreshold, this->EEThreshold };
-  options.Quality = static_cast<localremesh::Objective>(this->Objective);
+  options.Quality = vtkLocalRemeshConversion::ObjectiveOf(this->Objective);
   options.TypeIBreakPoint = static_cast<localremesh::BreakPoint>(this->TypeIBreakPoint);
   options.TryAllRepairs = this->TryAllRepairs;
   options.MaxPasses = this->MaxPasses;

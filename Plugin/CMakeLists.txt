@@ -12,5 +12,6 @@ paraview_add_plugin(LocalRemesh
   UI_RESOURCES "${CMAKE_CURRENT_SOURCE_DIR}/../Icons/LocalRemeshIcons.qrc"
   SOURCES
     LocalRemeshColorSettings.cxx)
-# The colour settings hook talks to ParaView's settings singleton.
-target_link_libraries(LocalRemesh PRIVATE ParaView::RemotingServerManager)
+# The colour settings hook talks to ParaView's settings singleton and names
+# the types as the core does.
+target_link_libraries(LocalRemesh PRIVATE ParaView::RemotingServerManager LocalRemeshCore)

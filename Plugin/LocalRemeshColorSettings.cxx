@@ -7,34 +7,32 @@
 // alike, at a priority below site and user settings so a user's choice wins.
 #include "vtkSMSettings.h"
 
+#include "Quality/DegenerateClassification.h"
+
+#include <string>
+
 namespace
 {
-const char* const kDegenerateTypeColors = R"json(
+// One colour per type, NotATet to Inverted (RGB).
+const char* const kTypeColors[localremesh::kNumberOfDegenerateTypes] = { "0.55, 0.55, 0.55",
+  "0.80, 0.84, 0.88", "0.12, 0.47, 0.71", "1.00, 0.50, 0.05", "0.17, 0.63, 0.17", "0.58, 0.40, 0.74",
+  "0.84, 0.15, 0.16" };
+
+std::string DegenerateTypeColors()
 {
-  "array_lookup_tables": {
-    "DegenerateType": {
-      "PVLookupTable": {
-        "IndexedLookup": 1,
-        "AnnotationsInitialized": 1,
-        "Annotations": [
-          "-1", "Not a tet", "0", "Fine", "1", "Type I", "2", "Type II",
-          "3", "Type III", "4", "Type IV", "5", "Inverted"
-        ],
-        "IndexedColors": [
-          0.55, 0.55, 0.55,
-          0.80, 0.84, 0.88,
-          0.12, 0.47, 0.71,
-          1.00, 0.50, 0.05,
-          0.17, 0.63, 0.17,
-          0.58, 0.40, 0.74,
-          0.84, 0.15, 0.16
-        ],
-        "IndexedOpacities": [1, 1, 1, 1, 1, 1, 1]
-      }
-    }
+  std::string annotations, colors, opacities;
+  for (int i = 0; i < localremesh::kNumberOfDegenerateTypes; ++i)
+  {
+    const int type = localremesh::NotATet + i;
+    const char* separator = i ? ", " : "";
+    annotations += separator + ("\"" + std::to_string(type) + "\", \"") + localremesh::DegenerateTypeName(type) + "\"";
+    colors += separator + std::string(kTypeColors[i]);
+    opacities += separator + std::string("1");
   }
+  return R"json({ "array_lookup_tables": { "DegenerateType": { "PVLookupTable": {
+    "IndexedLookup": 1, "AnnotationsInitialized": 1, "Annotations": [)json" +
+    annotations + "], \"IndexedColors\": [" + colors + "], \"IndexedOpacities\": [" + opacities + "] } } } }";
 }
-)json";
 
 struct RegisterDegenerateTypeColors
 {
@@ -42,7 +40,7 @@ struct RegisterDegenerateTypeColors
   {
     if (vtkSMSettings* settings = vtkSMSettings::GetInstance())
     {
-      settings->AddCollectionFromString(kDegenerateTypeColors, 0.5);
+      settings->AddCollectionFromString(DegenerateTypeColors(), 0.5);
     }
   }
 };

@@ -1,7 +1,7 @@
 # The VTK-free core. Built static with PIC and linked into the plugin, so the
 # plugin is one self-contained LocalRemesh.so. One folder per tier, lowest
 # first: Base, Quality, Mesh, then Motion and Reconnect, Repair, Size, Remesh;
-# a file includes only its own folder and lower tiers (scripts/check-tiers.py).
+# a file includes only its own folder and lower tiers (scripts/check-structure.py).
 add_library(LocalRemeshCore STATIC
   Base/ThreadScratch.cpp
   Mesh/Conformity.cpp
@@ -20,6 +20,7 @@ add_library(LocalRemeshCore STATIC
   Quality/DistanceMeasures.cpp
   Quality/Predicates.cpp
   Quality/QualityObjective.cpp
+  Quality/QualitySummary.cpp
   Quality/ShapeMeasures.cpp
   Quality/TetQuality.cpp
   Reconnect/EdgeRemoval.cpp

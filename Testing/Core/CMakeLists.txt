@@ -9,6 +9,7 @@ add_executable(LocalRemeshCoreTests
   Quality/TestDistanceMeasures.cpp
   Quality/TestPredicates.cpp
   Quality/TestQualityObjective.cpp
+  Quality/TestQualitySummary.cpp
   Quality/TestShapeMeasures.cpp
   Reconnect/TestEdgeRemoval.cpp
   Reconnect/TestFaceRemoval.cpp

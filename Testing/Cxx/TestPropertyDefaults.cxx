@@ -3,6 +3,7 @@
 // default (the filters read them from the core's option structs). And every
 // property's label, spaces removed, is its name: ParaView builds the pvpython
 // name from the label, so a label changes scripts unless it spells the name.
+// The Objective menus list the core's objectives by the core's names.
 #include "vtkCheckMeshInvariants.h"
 #include "vtkComputeEENEQuality.h"
 #include "vtkLocalRemesh.h"
@@ -13,6 +14,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkXMLDataElement.h"
 #include "vtkXMLUtilities.h"
+
+#include "Quality/QualityObjective.h"
 
 #include <gtest/gtest.h>
 
@@ -163,6 +166,18 @@ TEST(PropertyDefaults, XMLDefaultsAreTheFiltersAndTheCores)
         EXPECT_EQ(WithoutSpaces(label), pname) << name << "." << pname << ": the label changes the pvpython name";
       }
       EXPECT_TRUE(property->FindNestedElementWithName("Documentation")) << name << "." << pname << " is undocumented";
+      if (pname == "Objective")
+      {
+        vtkXMLDataElement* entries = property->FindNestedElementWithName("EnumerationDomain");
+        ASSERT_NE(entries, nullptr) << name << ".Objective has no menu";
+        EXPECT_EQ(entries->GetNumberOfNestedElements(), localremesh::kNumberOfObjectives) << name;
+        for (int e = 0; e < entries->GetNumberOfNestedElements(); ++e)
+        {
+          vtkXMLDataElement* entry = entries->GetNestedElement(e);
+          const auto objective = static_cast<localremesh::Objective>(std::stoi(entry->GetAttribute("value")));
+          EXPECT_STREQ(entry->GetAttribute("text"), localremesh::ObjectiveName(objective)) << name << ".Objective";
+        }
+      }
       if (tag == "StringVectorProperty")
       {
         continue; // array names: no numeric default to compare

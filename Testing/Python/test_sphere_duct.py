@@ -128,8 +128,9 @@ class SphereDuctLoop(unittest.TestCase):
             for name in ("Displacement", "MeshDisplacement"):
                 lrtest.point_array(grid, name)
             after = lrtest.field_tuple(grid, "DegenerateTypeCountsAfter")
-            counts = [step["figures"]["counts"][t] for t in sphere_duct.TYPES]
-            np.testing.assert_array_equal(after, counts, "step %d" % k)
+            counts = step["figures"]["counts"]
+            self.assertEqual(list(counts), ["NotATet", "Fine", "TypeI", "TypeII", "TypeIII", "TypeIV", "Inverted"])
+            np.testing.assert_array_equal(after, list(counts.values()), "step %d" % k)
             changes = lrtest.field_tuple(grid, "NodeChanges")
             self.assertEqual(changes[1], np.count_nonzero(origin == 1), "step %d: created" % k)
             self.assertEqual(changes[0], np.count_nonzero(origin == 2), "step %d: moved" % k)

@@ -2,6 +2,8 @@
 
 #include "Quality/Predicates.h"
 
+#include <cctype>
+
 namespace localremesh
 {
 DegenerateType Classify(
@@ -79,5 +81,22 @@ const char* DegenerateTypeName(int type)
     default:
       return "Unknown";
   }
+}
+
+std::string DegenerateTypeKey(int type)
+{
+  std::string key;
+  bool wordStart = true;
+  for (const char* c = DegenerateTypeName(type); *c; ++c)
+  {
+    if (*c == ' ')
+    {
+      wordStart = true;
+      continue;
+    }
+    key += wordStart ? char(std::toupper(static_cast<unsigned char>(*c))) : *c;
+    wordStart = false;
+  }
+  return key;
 }
 } // namespace localremesh

@@ -3,6 +3,10 @@
 
 #include "Quality/TetQuality.h"
 
+#include <array>
+#include <cstdint>
+#include <string>
+
 namespace localremesh
 {
 enum DegenerateType : int
@@ -38,6 +42,15 @@ DegenerateType Classify(
 DegenerateType ClassifyTet(const Vec3 (&p)[4], const ClassificationThresholds& thresholds, double* eas = nullptr,
   double* minDihedral = nullptr);
 
-/// Display name of a type ("Fine", "Type I", ..., "Inverted", "Not a tet").
+/// How many types there are, NotATet to Inverted: arrays of counts per type
+/// are indexed by type + 1.
+constexpr int kNumberOfDegenerateTypes = Inverted - NotATet + 1;
+using CountsByType = std::array<std::int64_t, kNumberOfDegenerateTypes>;
+
+/// Display name of a type ("Fine", "Type I", ..., "Inverted", "Not a tet"):
+/// the one place the names are written.
 const char* DegenerateTypeName(int type);
+/// The name without spaces, each word capitalised ("NotATet", "TypeIII"): the
+/// component and array names of the field data.
+std::string DegenerateTypeKey(int type);
 } // namespace localremesh

@@ -97,4 +97,19 @@ double TetObjectiveWithin(Objective objective, const Vec3& a, const Vec3& b, con
   DihedralAngleRange(g, smallest, largest);
   return std::clamp(EquiangleSkew(smallest, largest), low, high);
 }
+const char* ObjectiveName(Objective objective)
+{
+  switch (objective)
+  {
+    case Objective::EAS:
+      return "EAS";
+    case Objective::SF:
+      return "SF";
+    case Objective::NSR:
+      return "NSR";
+    case Objective::MinSine:
+      return "Min sine of dihedral angles";
+  }
+  return "Unknown";
+}
 } // namespace localremesh

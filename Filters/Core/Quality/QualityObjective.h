@@ -13,6 +13,10 @@ enum class Objective : int
   NSR = 2,    ///< normalised shape ratio 3r/R (Eq. 2)
   MinSine = 3 ///< smallest sine of the dihedral angles
 };
+constexpr int kNumberOfObjectives = int(Objective::MinSine) + 1;
+
+/// The name shown for an objective ("EAS", ..., "Min sine of dihedral angles").
+const char* ObjectiveName(Objective objective);
 
 /// Value of a tet that is not positively oriented (exact test): below every
 /// valid tet's value, so an operation that inverts a tet never wins, and one

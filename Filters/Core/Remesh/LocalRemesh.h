@@ -27,8 +27,8 @@ struct LocalRemeshOptions
 /// Counts over the live tets of a mesh.
 struct MeshSummary
 {
-  /// By DegenerateType + 1: (NotATet, unused), Fine, Type I-IV, Inverted.
-  std::array<std::int64_t, 7> Types{};
+  /// (NotATet unused)
+  CountsByType Types{};
   double MinObjective = 0, MinDihedral = 0;
   /// Tets with EAS below the classification's EAS threshold and a node not on
   /// a locked face (typed or not): what a local change might still lift.

@@ -271,7 +271,7 @@ private:
     {
       return 0;
     }
-    Search search{ t, locked };
+    Search search{ t, locked, {}, {} };
     this->TryTypeRepairs(search, type, q);
     search.StrictlyFewer = true;
     if (!search.Found())

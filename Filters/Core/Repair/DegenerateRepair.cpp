@@ -172,6 +172,7 @@ std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuali
     case RepairKind::Insertion:  // see SplitPlans
     case RepairKind::SplitLong:  // size control, EdgeSizing.h
     case RepairKind::CollapseShort:
+    case RepairKind::Reconnected: // RepairWithReconnection
       break;
   }
   for (RepairPlan& plan : plans)

@@ -56,4 +56,8 @@ TEST(DegenerateClassification, Names)
 {
   EXPECT_STREQ(DegenerateTypeName(TypeIII), "Type III");
   EXPECT_STREQ(DegenerateTypeName(NotATet), "Not a tet");
+  EXPECT_EQ(DegenerateTypeKey(NotATet), "NotATet");
+  EXPECT_EQ(DegenerateTypeKey(TypeIII), "TypeIII");
+  EXPECT_EQ(DegenerateTypeKey(Inverted), "Inverted");
+  EXPECT_EQ(kNumberOfDegenerateTypes, 7);
 }
