@@ -1,6 +1,7 @@
 #include "vtkLocalRemeshConversion.h"
 
 #include "Mesh/Conformity.h"
+#include "Quality/TetQuality.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCell.h"
@@ -27,6 +28,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <sstream>
 
 namespace
 {
@@ -69,6 +71,7 @@ bool CopyPoints(vtkPointSet* input, std::vector<localremesh::Vec3>& points, std:
   const vtkIdType n = input->GetNumberOfPoints();
   points.resize(n);
   vtkIdType bad = 0, firstBad = -1;
+  double largest = 0.0, low[3] = { 0, 0, 0 }, high[3] = { 0, 0, 0 };
   for (vtkIdType i = 0; i < n; ++i)
   {
     input->GetPoint(i, points[i].data());
@@ -79,12 +82,30 @@ bool CopyPoints(vtkPointSet* input, std::vector<localremesh::Vec3>& points, std:
       {
         firstBad = i;
       }
+      continue;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      low[c] = i ? std::min(low[c], points[i][c]) : points[i][c];
+      high[c] = i ? std::max(high[c], points[i][c]) : points[i][c];
+      largest = std::max(largest, std::abs(points[i][c]));
     }
   }
   if (bad)
   {
     error = std::to_string(bad) + " point(s) have NaN or infinite coordinates (the first is point " +
       std::to_string(firstBad) + "); fix the input mesh first";
+    return false;
+  }
+  const double extent = std::max({ high[0] - low[0], high[1] - low[1], high[2] - low[2] });
+  if (largest > localremesh::kLargestCoordinate || (n > 1 && extent < localremesh::kSmallestMeshExtent))
+  {
+    std::ostringstream text;
+    text << "the coordinates reach " << largest << " and the mesh spans " << extent
+         << ": the quality measures hold for coordinates up to " << localremesh::kLargestCoordinate
+         << " and meshes spanning at least " << localremesh::kSmallestMeshExtent
+         << "; scale the mesh (Transform) into that range";
+    error = text.str();
     return false;
   }
   return true;

@@ -289,20 +289,29 @@ void WarnWhatIsLeft(vtkAlgorithm* filter, vtkFieldData* fd, vtkMultiProcessContr
 
 std::string LeftWarning(vtkFieldData* fd)
 {
-  vtkDataArray* left = fd->GetArray("DegenerateLeft");
-  if (!left || left->GetNumberOfTuples() != 4)
-  {
-    return {};
-  }
-  const double total = left->GetTuple1(0) + left->GetTuple1(1) + left->GetTuple1(2) + left->GetTuple1(3);
-  if (total == 0)
-  {
-    return {};
-  }
   std::ostringstream text;
-  text << total << " degenerate tet(s) left (Type I-IV: " << left->GetTuple1(0) << ", " << left->GetTuple1(1)
-       << ", " << left->GetTuple1(2) << ", " << left->GetTuple1(3)
-       << "); why the last repair failed for each type is in the field data arrays Left*";
+  vtkDataArray* left = fd->GetArray("DegenerateLeft");
+  const double total = left && left->GetNumberOfTuples() == 4
+    ? left->GetTuple1(0) + left->GetTuple1(1) + left->GetTuple1(2) + left->GetTuple1(3)
+    : 0.0;
+  if (total > 0)
+  {
+    text << total << " degenerate tet(s) left (Type I-IV: " << left->GetTuple1(0) << ", " << left->GetTuple1(1)
+         << ", " << left->GetTuple1(2) << ", " << left->GetTuple1(3)
+         << "); why the last repair failed for each type is in the field data arrays Left*";
+  }
+  // Reconnect and Remove count them in InvertedTets, Local Remesh by type
+  vtkDataArray* inverted = fd->GetArray("InvertedTets");
+  vtkDataArray* types = fd->GetArray("DegenerateTypeCountsAfter");
+  const double invalid = inverted && inverted->GetNumberOfComponents() == 2 ? inverted->GetComponent(0, 1)
+    : types && types->GetNumberOfComponents() == localremesh::kNumberOfDegenerateTypes
+    ? types->GetComponent(0, localremesh::Inverted - localremesh::NotATet)
+    : 0.0;
+  if (invalid > 0)
+  {
+    text << (total > 0 ? "; " : "") << invalid
+         << " tet(s) left inverted or flat (not positive by the exact orientation test), which no change here could untangle";
+  }
   return text.str();
 }
 }

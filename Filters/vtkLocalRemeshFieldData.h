@@ -30,7 +30,9 @@ void AddCounts(vtkFieldData* fd, const char* name, const std::vector<std::int64_
 void AddRemovalCounts(vtkFieldData* fd, const localremesh::TypeCounts& found, const localremesh::TypeCounts& repaired,
   const localremesh::TypeCounts& left, const localremesh::RefusalCounts& leftBecause,
   const localremesh::RepairCounts& made);
-/// The warning to give when DegenerateLeft counts degenerate tets (empty when none).
+/// The warning to give when the field data counts degenerate tets left
+/// (DegenerateLeft) or tets that are not positive (InvertedTets' After, or
+/// DegenerateTypeCountsAfter's Inverted); empty when there are none.
 std::string LeftWarning(vtkFieldData* fd);
 /// That warning from `filter`, once for the whole mesh (on rank 0 under MPI).
 void WarnWhatIsLeft(vtkAlgorithm* filter, vtkFieldData* fd, vtkMultiProcessController* controller);

@@ -60,6 +60,10 @@ int vtkReconnectDPFlips::RequestData(
   const bool ok = vtkLocalRemeshSeams::RunOnPieces(controller, this->SeamRings,
     vtkUnstructuredGrid::GetData(inputVector[0]), output,
     [this](vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, bool) { return this->RunPiece(in, out); });
+  if (ok)
+  {
+    vtkLocalRemeshFieldData::WarnWhatIsLeft(this, output->GetFieldData(), controller);
+  }
   this->UpdateProgress(1.0);
   return ok ? 1 : 0;
 }

@@ -1,6 +1,6 @@
 add_executable(LocalRemeshFilterTests TestComputeEENEQuality.cxx TestLocalRemeshConversion.cxx
   TestReconnectDPFlips.cxx TestRemoveDegenerateTets.cxx
-  TestPseudoElasticDeform.cxx TestPropertyDefaults.cxx)
+  TestPseudoElasticDeform.cxx TestLocalRemesh.cxx TestPropertyDefaults.cxx TestBadInput.cxx)
 target_link_libraries(LocalRemeshFilterTests PRIVATE LocalRemesh::Filters GTest::gtest GTest::gtest_main)
 gtest_discover_tests(LocalRemeshFilterTests TEST_PREFIX "Cxx." DISCOVERY_TIMEOUT 60)
 # the conversion header is private to the module and includes the core
@@ -9,4 +9,5 @@ target_link_libraries(LocalRemeshFilterTests PRIVATE LocalRemeshCore)
 # TestPropertyDefaults reads the server-manager XML files
 target_link_libraries(LocalRemeshFilterTests PRIVATE VTK::IOXMLParser)
 target_compile_definitions(LocalRemeshFilterTests PRIVATE
-  LOCALREMESH_PLUGIN_XML_DIR="${PROJECT_SOURCE_DIR}/Plugin")
+  LOCALREMESH_PLUGIN_XML_DIR="${PROJECT_SOURCE_DIR}/Plugin"
+  LOCALREMESH_USER_GUIDE="${PROJECT_SOURCE_DIR}/docs/user-guide.md")

@@ -97,6 +97,17 @@ void RecordWarnings(vtkAlgorithm* filter, std::string& warnings)
   filter->AddObserver(vtkCommand::WarningEvent, observer);
 }
 
+/// The filter's errors go to `errors` (and not to the terminal).
+void RecordErrors(vtkAlgorithm* filter, std::string& errors)
+{
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&errors);
+  observer->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
+    *static_cast<std::string*>(client) += static_cast<const char*>(call);
+  });
+  filter->AddObserver(vtkCommand::ErrorEvent, observer);
+}
+
 /// Aborts the filter (as ParaView's abort does) at the first progress beyond `fraction`.
 void AbortAfter(vtkAlgorithm* filter, double fraction)
 {

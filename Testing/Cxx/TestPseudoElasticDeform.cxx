@@ -51,16 +51,6 @@ Block FloatBlock(int n)
   block.Grid->GetPointData()->AddArray(d);
   return block;
 }
-
-void RecordErrors(vtkAlgorithm* filter, std::string& errors)
-{
-  vtkNew<vtkCallbackCommand> observer;
-  observer->SetClientData(&errors);
-  observer->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-    *static_cast<std::string*>(client) += static_cast<const char*>(call);
-  });
-  filter->AddObserver(vtkCommand::ErrorEvent, observer);
-}
 }
 
 TEST(vtkPseudoElasticDeform, FloatInputPrescribedNodesLandExactlyAndInteriorNaNIsIgnored)

@@ -19,4 +19,11 @@ struct TetQuality
 };
 
 TetQuality ComputeTetQuality(const Vec3 (&p)[4]);
+
+/// The measures and objectives hold (to rounding) for coordinates and edge
+/// lengths within these bounds: they take up to the eighth power of a length,
+/// which leaves the doubles' normal range beyond about 1e38 and 1e-38. The
+/// stages refuse a mesh outside them (scaled by a power of ten, it fits).
+constexpr double kLargestCoordinate = 1e30;
+constexpr double kSmallestMeshExtent = 1e-30;
 } // namespace localremesh

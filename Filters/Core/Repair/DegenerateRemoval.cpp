@@ -8,6 +8,8 @@
 #include <atomic>
 #include <memory>
 #include <numeric>
+#include <tuple>
+#include <utility>
 
 namespace localremesh
 {
@@ -38,9 +40,12 @@ std::vector<RepairKind> RepairOrder(int type)
 }
 
 /// The least objective over the live tets (2, above every objective, for none).
-double MinimumObjective(const TetMesh& mesh, Objective objective, const ParallelForFunction& parallelFor)
+/// The objective's minimum over the mesh, and how many tets are not
+/// positive (inverted or flat: kInvalidTetQuality).
+std::pair<double, std::int64_t> MinimumObjective(
+  const TetMesh& mesh, Objective objective, const ParallelForFunction& parallelFor)
 {
-  std::vector<double> quality(mesh.NumberOfSlots(), 2.0);
+  std::vector<double> quality(mesh.NumberOfSlots(), kAboveEveryObjective);
   RunParallel(parallelFor, mesh.NumberOfSlots(), [&](std::int64_t begin, std::int64_t end) {
     for (Index t = Index(begin); t < Index(end); ++t)
     {
@@ -52,7 +57,8 @@ double MinimumObjective(const TetMesh& mesh, Objective objective, const Parallel
       }
     }
   });
-  return quality.empty() ? kAboveEveryObjective : *std::min_element(quality.begin(), quality.end());
+  return { quality.empty() ? kAboveEveryObjective : *std::min_element(quality.begin(), quality.end()),
+    std::count(quality.begin(), quality.end(), kInvalidTetQuality) };
 }
 
 class Remover
@@ -73,7 +79,10 @@ public:
   DegenerateRemovalReport Run()
   {
     DegenerateRemovalReport report;
-    report.MinBefore = this->Options.MeasureMinimum ? this->MinimumQuality() : 0.0;
+    if (this->Options.MeasureMinimum)
+    {
+      std::tie(report.MinBefore, report.InvertedBefore) = this->MinimumQuality();
+    }
     // By node ids, so right through every edit: the locked faces never change.
     const std::unique_ptr<LockedFaceSet> own = this->Options.Locked
       ? nullptr
@@ -158,7 +167,11 @@ public:
       ++report.Left[type];
       ++report.LeftBecause[type][entry.second < Index(this->Refusal.size()) ? this->Refusal[entry.second] : 0];
     }
-    report.MinAfter = !this->Options.MeasureMinimum ? 0.0 : edited ? this->MinimumQuality() : report.MinBefore;
+    if (this->Options.MeasureMinimum)
+    {
+      std::tie(report.MinAfter, report.InvertedAfter) =
+        edited ? this->MinimumQuality() : std::make_pair(report.MinBefore, report.InvertedBefore);
+    }
     return report;
   }
 
@@ -219,7 +232,7 @@ private:
     return localremesh::Classify(q, Orient3D(p[0], p[1], p[2], p[3]), this->Options.Thresholds);
   }
 
-  double MinimumQuality() const
+  std::pair<double, std::int64_t> MinimumQuality() const
   {
     return MinimumObjective(this->Mesh, this->Options.Quality, this->Options.Reconnection.ParallelFor);
   }
@@ -534,8 +547,13 @@ bool HasDegenerateTets(const TetMesh& mesh, const DegenerateRemovalOptions& opti
     return true;
   }
   report = DegenerateRemovalReport();
-  report.MinBefore = options.MeasureMinimum ? MinimumObjective(mesh, options.Quality, options.Reconnection.ParallelFor) : 0.0;
+  if (options.MeasureMinimum)
+  {
+    std::tie(report.MinBefore, report.InvertedBefore) =
+      MinimumObjective(mesh, options.Quality, options.Reconnection.ParallelFor);
+  }
   report.MinAfter = report.MinBefore;
+  report.InvertedAfter = report.InvertedBefore;
   return false;
 }
 } // namespace localremesh

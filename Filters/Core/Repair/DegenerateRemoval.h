@@ -54,6 +54,7 @@ struct DegenerateRemovalReport
   int Passes = 0;
   bool Aborted = false;
   double MinBefore = 0, MinAfter = 0; ///< objective over the mesh (when MeasureMinimum)
+  std::int64_t InvertedBefore = 0, InvertedAfter = 0; ///< tets not positive (when MeasureMinimum)
   std::vector<PointEvent> Events;
   std::vector<Index> DeletedNodes;
 };
