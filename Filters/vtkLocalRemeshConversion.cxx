@@ -1,6 +1,7 @@
 #include "vtkLocalRemeshConversion.h"
 
 #include "Mesh/Conformity.h"
+#include "Mesh/FaceBuckets.h"
 #include "Quality/TetQuality.h"
 
 #include "vtkAlgorithm.h"
@@ -234,15 +235,9 @@ std::string ConformityProblem(vtkUnstructuredGrid* input)
     input->GetCellPoints(c, n, p, ids);
     const localremesh::Tet t = { localremesh::Index(p[0]), localremesh::Index(p[1]), localremesh::Index(p[2]),
       localremesh::Index(p[3]) };
-    for (int i = 0; i < 4; ++i)
+    if (localremesh::RepeatedNode(t) != localremesh::kNoIndex)
     {
-      for (int j = i + 1; j < 4; ++j)
-      {
-        if (t[i] == t[j])
-        {
-          return "cell " + std::to_string(c) + " repeats node " + std::to_string(t[i]);
-        }
-      }
+      return localremesh::RepeatedNodeProblem("cell " + std::to_string(c), localremesh::RepeatedNode(t));
     }
     tets.push_back(t);
     cellOfTet.push_back(c);
@@ -253,10 +248,9 @@ std::string ConformityProblem(vtkUnstructuredGrid* input)
   {
     return {};
   }
-  return std::to_string(over.Count) + " face(s) shared by three or more tets (non-manifold or duplicate tets; " +
-    "the first: nodes " + std::to_string(over.First[0]) + ", " + std::to_string(over.First[1]) + ", " +
-    std::to_string(over.First[2]) + " of cell " + std::to_string(cellOfTet[over.FirstTet]) + ", shared by " +
-    std::to_string(over.FirstShares) + ")";
+  return std::to_string(over.Count) + " face(s) shared by three or more tets; the first: " +
+    localremesh::OverSharedFaceProblem(
+      over.First, "cell " + std::to_string(cellOfTet[over.FirstTet]), over.FirstShares);
 }
 
 bool BuildAdjacency(TetMeshInput& in, std::string& error)

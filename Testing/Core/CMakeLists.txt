@@ -1,6 +1,7 @@
 # One folder per tier of Filters/Core, as there.
 add_executable(LocalRemeshCoreTests
   Base/TestThreadScratch.cpp
+  Mesh/TestConformity.cpp
   Mesh/TestLockedSurface.cpp
   Mesh/TestTetMesh.cpp
   Mesh/TestTetScoreCache.cpp

@@ -47,6 +47,31 @@ inline TetMesh KuhnCube(int n)
   mesh.BuildAdjacency();
   return mesh;
 }
+
+/// A point on the boundary of the unit cube (KuhnCube's boundary nodes).
+inline bool OnUnitCubeBoundary(const Vec3& p)
+{
+  return std::any_of(p.begin(), p.end(), [](double x) { return x == 0.0 || x == 1.0; });
+}
+
+/// The tets of `cube` at node v are all positive with the nodes at `points`.
+inline bool StarIsPositive(const TetMesh& cube, const std::vector<Vec3>& points, Index v)
+{
+  const std::vector<Index> star = cube.VertexStar(v);
+  return std::all_of(star.begin(), star.end(), [&](Index t) {
+    const Tet& k = cube.Nodes(t);
+    return Orient3D(points[k[0]], points[k[1]], points[k[2]], points[k[3]]) > 0;
+  });
+}
+
+/// The tets of a mesh without free slots, as a list.
+inline std::vector<Tet> TetsOf(const TetMesh& mesh)
+{
+  std::vector<Tet> tets;
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+    tets.push_back(mesh.Nodes(t));
+  return tets;
+}
 } // namespace localremesh::fixtures
 
 #include <random>
@@ -60,35 +85,25 @@ inline TetMesh DeformedKuhnCube(int n, double jitter, unsigned seed, double squa
 {
   TetMesh cube = KuhnCube(n);
   std::vector<Vec3> points = cube.GetPoints();
-  std::vector<Tet> tets;
-  for (Index t = 0; t < cube.NumberOfSlots(); ++t)
-    tets.push_back(cube.Nodes(t));
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-jitter / n, jitter / n);
   for (Index v = 0; v < cube.NumberOfPoints(); ++v)
   {
     Vec3& p = points[v];
-    const bool boundary = p[0] == 0 || p[0] == 1 || p[1] == 0 || p[1] == 1 || p[2] == 0 || p[2] == 1;
-    if (boundary)
+    if (OnUnitCubeBoundary(p))
       continue;
     const Vec3 old = p;
     for (int attempt = 0; attempt < 20; ++attempt)
     {
       p = { old[0] + u(rng), old[1] + u(rng), old[2] + u(rng) };
-      bool valid = true;
-      for (Index t : cube.VertexStar(v))
-      {
-        const Tet& k = tets[t];
-        valid = valid && Orient3D(points[k[0]], points[k[1]], points[k[2]], points[k[3]]) > 0;
-      }
-      if (valid)
+      if (StarIsPositive(cube, points, v))
         break;
       p = old;
     }
   }
   for (Vec3& p : points)
     p[2] /= squash;
-  TetMesh mesh(points, tets);
+  TetMesh mesh(points, TetsOf(cube));
   mesh.BuildAdjacency();
   return mesh;
 }

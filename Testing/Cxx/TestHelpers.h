@@ -12,6 +12,10 @@
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
 #include <array>
 #include <string>
 #include <utility>
@@ -84,6 +88,19 @@ void RecordProgress(vtkAlgorithm* filter, std::vector<double>& progress)
     static_cast<std::vector<double>*>(client)->push_back(*static_cast<double*>(call));
   });
   filter->AddObserver(vtkCommand::ProgressEvent, observer);
+}
+
+/// Runs `filter` on `grid` and checks what it reports to ParaView's progress
+/// bar: at least `reports` values, rising, ending at 1.
+void ExpectProgressToTheEnd(vtkAlgorithm* filter, vtkDataObject* grid, std::size_t reports = 2)
+{
+  std::vector<double> progress;
+  RecordProgress(filter, progress);
+  filter->SetInputDataObject(grid);
+  filter->Update();
+  ASSERT_GE(progress.size(), reports);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
 }
 
 /// The filter's warnings go to `warnings`.

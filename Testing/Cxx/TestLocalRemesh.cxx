@@ -15,13 +15,7 @@ TEST(vtkLocalRemesh, ReportsProgressToTheEnd)
 {
   auto grid = JitteredBlock(8);
   vtkNew<vtkLocalRemesh> filter;
-  std::vector<double> progress;
-  RecordProgress(filter, progress);
-  filter->SetInputData(grid);
-  filter->Update();
-  ASSERT_GE(progress.size(), 2u);
-  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
-  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
+  ExpectProgressToTheEnd(filter, grid);
   EXPECT_EQ(Violations(grid, filter->GetOutput()), "");
 }
 
@@ -31,8 +25,6 @@ TEST(vtkLocalRemesh, AbortLeavesAValidMeshAndWarns)
   for (const double fraction : { -1.0, 0.5 }) // at the first progress report, and midway
   {
     vtkNew<vtkLocalRemesh> filter;
-    std::vector<double> progress;
-    RecordProgress(filter, progress);
     AbortAfter(filter, fraction);
     std::string warnings;
     RecordWarnings(filter, warnings);

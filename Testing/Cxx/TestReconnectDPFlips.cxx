@@ -24,13 +24,7 @@ TEST(vtkReconnectDPFlips, ReportsProgressToTheEnd)
 {
   auto grid = JitteredBlock(12);
   vtkNew<vtkReconnectDPFlips> filter;
-  std::vector<double> progress;
-  RecordProgress(filter, progress);
-  filter->SetInputData(grid);
-  filter->Update();
-  ASSERT_GE(progress.size(), 10u);
-  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
-  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
+  ExpectProgressToTheEnd(filter, grid, 10);
   EXPECT_GT(TotalFlips(filter), 100);
   // the block is valid input: no inverted tets before or after
   vtkDataArray* inverted = filter->GetOutput()->GetFieldData()->GetArray("InvertedTets");

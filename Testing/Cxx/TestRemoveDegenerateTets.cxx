@@ -14,13 +14,7 @@ TEST(vtkRemoveDegenerateTets, ReportsProgressToTheEnd)
 {
   auto grid = JitteredBlock(10);
   vtkNew<vtkRemoveDegenerateTets> filter;
-  std::vector<double> progress;
-  RecordProgress(filter, progress);
-  filter->SetInputData(grid);
-  filter->Update();
-  ASSERT_GE(progress.size(), 2u);
-  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
-  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
+  ExpectProgressToTheEnd(filter, grid);
   EXPECT_GT(FieldSum(filter->GetOutput()->GetFieldData(), "DegenerateRepaired"), 0);
 }
 

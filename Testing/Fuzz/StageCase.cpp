@@ -32,18 +32,6 @@ private:
   const std::uint8_t* Data;
   std::size_t Size, At = 0;
 };
-
-bool OnCubeBoundary(const Vec3& p)
-{
-  for (int k = 0; k < 3; ++k)
-  {
-    if (p[k] == 0.0 || p[k] == 1.0)
-    {
-      return true;
-    }
-  }
-  return false;
-}
 } // namespace
 
 std::vector<std::string> RunStageCase(const std::uint8_t* data, std::size_t size)
@@ -56,16 +44,12 @@ std::vector<std::string> RunStageCase(const std::uint8_t* data, std::size_t size
   const bool tangled = flags & 1; // keep moves that invert tets
   const TetMesh cube = fixtures::KuhnCube(n);
   std::vector<Vec3> points = cube.GetPoints();
-  std::vector<Tet> tets;
-  for (Index t = 0; t < cube.NumberOfSlots(); ++t)
-  {
-    tets.push_back(cube.Nodes(t));
-  }
+  const std::vector<Tet> tets = fixtures::TetsOf(cube);
   // interior nodes moved by up to half a cell, or halfway toward the plane of
   // a face of one of their tets (flat tets of every type)
   for (Index v = 0; v < cube.NumberOfPoints() && in.Left(); ++v)
   {
-    if (OnCubeBoundary(points[v]))
+    if (fixtures::OnUnitCubeBoundary(points[v]))
     {
       continue;
     }
@@ -87,13 +71,7 @@ std::vector<std::string> RunStageCase(const std::uint8_t* data, std::size_t size
       const double f = in.Unit();
       points[v] = (1.0 - f) * old + f * centre; // toward the opposite face's centroid
     }
-    bool valid = true;
-    for (Index t : cube.VertexStar(v))
-    {
-      const Tet& k = tets[t];
-      valid = valid && Orient3D(points[k[0]], points[k[1]], points[k[2]], points[k[3]]) > 0;
-    }
-    if (!valid && !tangled)
+    if (!tangled && !fixtures::StarIsPositive(cube, points, v))
     {
       points[v] = old;
     }

@@ -195,7 +195,7 @@ print("CELLS", out.GetNumberOfCells(), "EAS", out.GetCellData().GetArray("EAS").
         status, text = lrtest.run_pvpython(code.replace("CHECK", "1"))
         self.assertEqual(status, 0, text)
         self.assertIn("1 face(s) shared by three or more tets", text)
-        self.assertIn("the first: nodes 0, 1, 2 of cell 0, shared by 3", text)
+        self.assertIn("the first: face (0, 1, 2) of cell 0 is shared by 3 tets", text)
         self.assertIn("CELLS 3 EAS 3", text)  # rated all the same
         status, text = lrtest.run_pvpython(code.replace("CHECK", "0"))
         self.assertEqual(status, 0, text)

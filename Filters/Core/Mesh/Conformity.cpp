@@ -1,39 +1,32 @@
 #include "Mesh/Conformity.h"
 
+#include "Mesh/FaceBuckets.h"
+
 #include <algorithm>
 #include <mutex>
 
 namespace localremesh
 {
+std::string RepeatedNodeProblem(const std::string& tet, Index node)
+{
+  return tet + " repeats node " + std::to_string(node);
+}
+
+std::string OverSharedFaceProblem(const FaceKeyType& face, const std::string& tet, std::int64_t tets)
+{
+  return "face (" + std::to_string(face[0]) + ", " + std::to_string(face[1]) + ", " + std::to_string(face[2]) +
+    ") of " + tet + " is shared by " + std::to_string(tets) + " tets (non-manifold or duplicate tets)";
+}
+
 OverSharedFaces FindOverSharedFaces(
   const std::vector<Tet>& tets, Index numberOfPoints, const ParallelForFunction& parallelFor)
 {
-  // counting sort of the faces by their smallest node, the other two packed
-  // in one key: O(n), each bucket a few dozen keys
-  std::vector<std::int64_t> offsets(std::size_t(numberOfPoints) + 1, 0);
-  for (const Tet& t : tets)
-  {
-    for (int f = 0; f < 4; ++f)
-    {
-      ++offsets[FaceKey(t, f)[0] + 1];
-    }
-  }
-  for (Index v = 0; v < numberOfPoints; ++v)
-  {
-    offsets[v + 1] += offsets[v];
-  }
-  std::vector<std::uint64_t> faces(offsets.back());
-  {
-    std::vector<std::int64_t> fill(offsets.begin(), offsets.end() - 1);
-    for (const Tet& t : tets)
-    {
-      for (int f = 0; f < 4; ++f)
-      {
-        const FaceKeyType k = FaceKey(t, f);
-        faces[fill[k[0]]++] = (std::uint64_t(k[1]) << 32) | std::uint32_t(k[2]);
-      }
-    }
-  }
+  // each face's other two nodes packed in one key
+  FaceBuckets<std::uint64_t> buckets = BucketFaces<std::uint64_t>(
+    std::int64_t(tets.size()), numberOfPoints, [&tets](std::int64_t t) { return &tets[t]; },
+    [](std::int64_t, int, const FaceKeyType& k) { return (std::uint64_t(k[1]) << 32) | std::uint32_t(k[2]); });
+  const std::vector<std::int64_t>& offsets = buckets.Offsets;
+  std::vector<std::uint64_t>& faces = buckets.Entries;
   OverSharedFaces result;
   std::mutex merge;
   RunParallel(parallelFor, numberOfPoints, [&](std::int64_t begin, std::int64_t end) {

@@ -7,6 +7,7 @@
 #include "Mesh/TetMesh.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace localremesh
@@ -18,6 +19,11 @@ struct OverSharedFaces
   Index FirstTet = kNoIndex; ///< the lowest tet that has it
   int FirstShares = 0;       ///< how many tets share it
 };
+
+/// The words every stage uses for a tet that repeats a node and for a face of
+/// three or more tets (`tet`: how the user knows it, e.g. "cell 12").
+std::string RepeatedNodeProblem(const std::string& tet, Index node);
+std::string OverSharedFaceProblem(const FaceKeyType& face, const std::string& tet, std::int64_t tets);
 
 /// The faces of `tets` (node ids below numberOfPoints, four distinct each)
 /// shared by three or more of them: bucketed by their smallest node, each

@@ -2,6 +2,8 @@
 
 #include "Base/TetTopology.h"
 #include "Base/ThreadScratch.h"
+#include "Mesh/Conformity.h"
+#include "Mesh/FaceBuckets.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -85,9 +87,8 @@ std::string TetMesh::BuildAdjacency(const std::function<std::string(Index)>& tet
   this->VertexTet.assign(np, kNoIndex);
   this->FreeSlots.clear();
 
-  // Faces bucketed by their smallest node (counting sort), then matched by
-  // sorting each bucket (a few dozen faces) on the other two nodes: O(n).
-  std::vector<Index> offsets(np + 1, 0);
+  // Faces bucketed by their smallest node, each bucket matched by sorting it
+  // on the other two nodes (FaceBuckets.h).
   for (Index t = 0; t < nt; ++t)
   {
     if (!this->Alive[t])
@@ -103,23 +104,12 @@ std::string TetMesh::BuildAdjacency(const std::function<std::string(Index)>& tet
         return name(t) + " refers to node " + std::to_string(nodes[i]) +
           ", outside the " + std::to_string(np) + " nodes";
       }
-      for (int j = i + 1; j < 4; ++j)
-      {
-        if (nodes[i] == nodes[j])
-        {
-          return name(t) + " repeats node " + std::to_string(nodes[i]);
-        }
-      }
       this->VertexTet[nodes[i]] = t;
     }
-    for (int f = 0; f < 4; ++f)
+    if (RepeatedNode(nodes) != kNoIndex)
     {
-      ++offsets[FaceKey(nodes, f)[0] + 1];
+      return RepeatedNodeProblem(name(t), RepeatedNode(nodes));
     }
-  }
-  for (Index v = 0; v < np; ++v)
-  {
-    offsets[v + 1] += offsets[v];
   }
   struct FaceEntry
   {
@@ -129,18 +119,11 @@ std::string TetMesh::BuildAdjacency(const std::function<std::string(Index)>& tet
       return std::tie(this->B, this->C, this->T, this->F) < std::tie(o.B, o.C, o.T, o.F);
     }
   };
-  std::vector<FaceEntry> faces(offsets[np]);
-  {
-    std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
-    for (Index t = 0; t < nt; ++t)
-    {
-      for (int f = 0; f < 4 && this->Alive[t]; ++f)
-      {
-        const auto k = FaceKey(this->Tets[t], f);
-        faces[fill[k[0]]++] = { k[1], k[2], t, f };
-      }
-    }
-  }
+  FaceBuckets<FaceEntry> buckets = BucketFaces<FaceEntry>(
+    nt, np, [this](std::int64_t t) { return this->Alive[t] ? &this->Tets[t] : nullptr; },
+    [](std::int64_t t, int f, const FaceKeyType& k) { return FaceEntry{ k[1], k[2], Index(t), f }; });
+  const std::vector<std::int64_t>& offsets = buckets.Offsets;
+  std::vector<FaceEntry>& faces = buckets.Entries;
   // a face of three or more tets: reported for the lowest tet slot (and face) that has one
   Index badTet = kNoIndex, badFace = 0, badCount = 0;
   for (Index v = 0; v < np; ++v)
@@ -171,9 +154,7 @@ std::string TetMesh::BuildAdjacency(const std::function<std::string(Index)>& tet
   }
   if (badTet != kNoIndex)
   {
-    const auto k = FaceKey(this->Tets[badTet], badFace);
-    return "face (" + std::to_string(k[0]) + ", " + std::to_string(k[1]) + ", " + std::to_string(k[2]) + ") of " +
-      name(badTet) + " is shared by " + std::to_string(badCount) + " tets (non-manifold or duplicate tets)";
+    return OverSharedFaceProblem(FaceKey(this->Tets[badTet], badFace), name(badTet), badCount);
   }
   for (Index t = 0; t < nt; ++t)
   {
