@@ -41,6 +41,45 @@ void MissingArrays(vtkFieldData* from, vtkFieldData* to, const char* where, std:
     }
   }
 }
+
+/// The output's point array of input ids (empty: none), as core node ids.
+std::vector<localremesh::Index> OriginalIds(vtkUnstructuredGrid* after, const std::string& name)
+{
+  std::vector<localremesh::Index> original;
+  vtkDataArray* ids = name.empty() ? nullptr : after->GetPointData()->GetArray(name.c_str());
+  if (ids)
+  {
+    original.resize(after->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < after->GetNumberOfPoints(); ++i)
+    {
+      original[i] = static_cast<localremesh::Index>(ids->GetComponent(i, 0));
+    }
+  }
+  return original;
+}
+
+/// The verdict, the violations and the counts as field data.
+void RecordChecks(
+  vtkFieldData* fd, const std::vector<std::string>& violations, const localremesh::InvariantReport& report)
+{
+  vtkNew<vtkIntArray> passed;
+  passed->SetName("InvariantsPassed");
+  passed->InsertNextValue(violations.empty() ? 1 : 0);
+  fd->AddArray(passed);
+  vtkNew<vtkStringArray> text;
+  text->SetName("InvariantViolations");
+  for (const auto& v : violations)
+  {
+    text->InsertNextValue(v);
+  }
+  fd->AddArray(text);
+  vtkLocalRemeshFieldData::AddTuple(fd, "NodeChanges", { "Kept", "Moved", "Created", "Deleted" },
+    { double(report.PointsKept), double(report.PointsMoved), double(report.PointsCreated),
+      double(report.PointsDeleted) });
+  vtkLocalRemeshFieldData::AddTuple(fd, "Volume", { "Before", "After" }, { report.VolumeBefore, report.VolumeAfter });
+  vtkLocalRemeshFieldData::AddTuple(fd, "InvertedTets", { "Before", "After" },
+    { double(report.InvertedBefore), double(report.InvertedAfter) });
+}
 }
 
 int vtkCheckMeshInvariants::RequestData(
@@ -72,18 +111,7 @@ int vtkCheckMeshInvariants::RequestData(
   }
   else
   {
-    std::vector<localremesh::Index> original;
-    vtkDataArray* ids = this->OriginalPointIdArray.empty()
-      ? nullptr
-      : after->GetPointData()->GetArray(this->OriginalPointIdArray.c_str());
-    if (ids)
-    {
-      original.resize(after->GetNumberOfPoints());
-      for (vtkIdType i = 0; i < after->GetNumberOfPoints(); ++i)
-      {
-        original[i] = static_cast<localremesh::Index>(ids->GetComponent(i, 0));
-      }
-    }
+    const std::vector<localremesh::Index> original = OriginalIds(after, this->OriginalPointIdArray);
     report = localremesh::CheckInvariants({ &in.Mesh, in.Regions, in.NonTetFaces },
       { &out.Mesh, out.Regions, out.NonTetFaces }, original, this->AllowMovedNodes,
       this->VolumeTolerance);
@@ -92,24 +120,7 @@ int vtkCheckMeshInvariants::RequestData(
   MissingArrays(before->GetPointData(), after->GetPointData(), "point", violations);
   MissingArrays(before->GetCellData(), after->GetCellData(), "cell", violations);
 
-  vtkFieldData* fd = output->GetFieldData();
-  vtkNew<vtkIntArray> passed;
-  passed->SetName("InvariantsPassed");
-  passed->InsertNextValue(violations.empty() ? 1 : 0);
-  fd->AddArray(passed);
-  vtkNew<vtkStringArray> text;
-  text->SetName("InvariantViolations");
-  for (const auto& v : violations)
-  {
-    text->InsertNextValue(v);
-  }
-  fd->AddArray(text);
-  vtkLocalRemeshFieldData::AddTuple(fd, "NodeChanges", { "Kept", "Moved", "Created", "Deleted" },
-    { double(report.PointsKept), double(report.PointsMoved), double(report.PointsCreated),
-      double(report.PointsDeleted) });
-  vtkLocalRemeshFieldData::AddTuple(fd, "Volume", { "Before", "After" }, { report.VolumeBefore, report.VolumeAfter });
-  vtkLocalRemeshFieldData::AddTuple(fd, "InvertedTets", { "Before", "After" },
-    { double(report.InvertedBefore), double(report.InvertedAfter) });
+  RecordChecks(output->GetFieldData(), violations, report);
   if (!violations.empty())
   {
     std::ostringstream message;

@@ -80,6 +80,24 @@ struct QualityArrays
     cd->SetScalars(this->Types);
   }
 };
+
+/// The field data: the count of each type, each measure's statistics, the
+/// thresholds used.
+void RecordQuality(
+  vtkFieldData* fd, const localremesh::QualitySummary& whole, const localremesh::ClassificationThresholds& t)
+{
+  vtkLocalRemeshFieldData::AddTypeCounts(fd, "DegenerateTypeCounts", whole.Counts);
+  for (int m = 0; m < kNumberOfQualityMeasures; ++m)
+  {
+    const auto& st = whole.Measures[m];
+    const bool any = st.Count > 0;
+    vtkLocalRemeshFieldData::AddTuple(fd, (std::string(kQualityMeasures[m].Name) + "Statistics").c_str(),
+      { "Minimum", "Mean", "Maximum", "Count" },
+      { any ? st.Min : 0.0, st.Mean(), any ? st.Max : 0.0, static_cast<double>(st.Count) });
+  }
+  vtkLocalRemeshFieldData::AddTuple(
+    fd, "ClassificationThresholds", { "SE", "NE", "EAS", "EE" }, { t.SE, t.NE, t.EAS, t.EE });
+}
 }
 
 vtkStandardNewMacro(vtkComputeEENEQuality);
@@ -176,18 +194,7 @@ bool vtkComputeEENEQuality::RunPiece(vtkUnstructuredGrid* input, vtkUnstructured
   }
 
   arrays.AddTo(output->GetCellData());
-  vtkFieldData* fd = output->GetFieldData();
-  vtkLocalRemeshFieldData::AddTypeCounts(fd, "DegenerateTypeCounts", whole.Counts);
-  for (int m = 0; m < kNumberOfQualityMeasures; ++m)
-  {
-    const auto& st = whole.Measures[m];
-    const bool any = st.Count > 0;
-    vtkLocalRemeshFieldData::AddTuple(fd, (std::string(kQualityMeasures[m].Name) + "Statistics").c_str(),
-      { "Minimum", "Mean", "Maximum", "Count" },
-      { any ? st.Min : 0.0, st.Mean(), any ? st.Max : 0.0, static_cast<double>(st.Count) });
-  }
-  vtkLocalRemeshFieldData::AddTuple(fd, "ClassificationThresholds", { "SE", "NE", "EAS", "EE" },
-    { this->SEThreshold, this->NEThreshold, this->EASThreshold, this->EEThreshold });
+  RecordQuality(output->GetFieldData(), whole, thresholds);
 
   this->UpdateProgress(1.0);
   return true;

@@ -1,6 +1,7 @@
 #include "vtkLocalRemesh.h"
 
 #include "vtkLocalRemeshConversion.h"
+#include "vtkLocalRemeshOptions.h"
 #include "vtkLocalRemeshFieldData.h"
 
 #include "vtkDataArray.h"
@@ -116,6 +117,66 @@ std::int64_t Degenerate(const localremesh::MeshSummary& s)
   return s.Types[localremesh::TypeI + 1] + s.Types[localremesh::TypeII + 1] + s.Types[localremesh::TypeIII + 1] +
     s.Types[localremesh::TypeIV + 1];
 }
+
+/// The point array TargetSize of the output (`coreNodes`: WriteEditedMesh's),
+/// for the next step of a loop.
+void WriteTargetSizes(
+  const std::vector<double>& size, const std::vector<localremesh::Index>& coreNodes, vtkUnstructuredGrid* output)
+{
+  vtkNew<vtkDoubleArray> target;
+  target->SetName("TargetSize");
+  target->SetNumberOfValues(static_cast<vtkIdType>(coreNodes.size()));
+  for (std::size_t i = 0; i < coreNodes.size(); ++i)
+  {
+    target->SetValue(static_cast<vtkIdType>(i), size[coreNodes[i]]);
+  }
+  output->GetPointData()->RemoveArray("TargetSize"); // the input's, carried: ours replaces it
+  output->GetPointData()->AddArray(target);
+}
+
+/// The field data of a run: the mesh before and after, what the removal and
+/// the size control did, the nodes, the rounds and the time by stage.
+void RecordRemesh(vtkFieldData* fd, const localremesh::LocalRemeshReport& report,
+  const vtkLocalRemeshConversion::NodeChanges& nodes, vtkIdType nonTets, double seconds)
+{
+  AddTypeCounts(fd, "DegenerateTypeCountsBefore", report.Before, nonTets);
+  AddTypeCounts(fd, "DegenerateTypeCountsAfter", report.After, nonTets);
+  AddTuple(fd, "ObjectiveMinimum", { "Before", "After" }, { report.Before.MinObjective, report.After.MinObjective });
+  AddTuple(fd, "MinDihedralAngle", { "Before", "After" }, { report.Before.MinDihedral, report.After.MinDihedral });
+  AddTuple(fd, "LowQualityInterior", { "Before", "After" },
+    { double(report.Before.LowQualityInterior), double(report.After.LowQualityInterior) });
+  AddTuple(fd, "DegenerateInterior", { "Before", "After" },
+    { double(report.Before.DegenerateInterior), double(report.After.DegenerateInterior) });
+  vtkLocalRemeshFieldData::AddRemovalCounts(
+    fd, report.Found, report.Repaired, report.Left, report.LeftBecause, report.RepairsMade);
+  AddTuple(fd, "NodeChanges", { "Moved", "Created", "Deleted" },
+    { double(nodes.Moved), double(nodes.Created), double(nodes.Deleted) });
+  AddTuple(fd, "LargestNodeDisplacement", { "Distance" }, { nodes.LargestDisplacement });
+  AddTuple(fd, "SizeChanges", { "Splits", "Collapses", "LongLeft", "ShortLeft" },
+    { double(report.Size.Splits), double(report.Size.Collapses), double(report.Size.LongLeft),
+      double(report.Size.ShortLeft) });
+  AddTuple(fd, "LocalRemeshIterations", { "Iterations", "Reconnections" },
+    { double(report.Iterations), double(report.Reconnections) });
+  AddTuple(fd, "StageSeconds", { "Reconnect", "Remove", "Size", "Total" },
+    { report.ReconnectSeconds, report.RemoveSeconds, report.SizeSeconds, seconds });
+}
+
+/// The one line for ParaView's output messages.
+std::string Summary(
+  const localremesh::LocalRemeshReport& report, const vtkLocalRemeshConversion::NodeChanges& nodes, double seconds)
+{
+  std::ostringstream summary;
+  summary << "Local Remesh: degenerate tets " << Degenerate(report.Before) << " -> " << Degenerate(report.After)
+          << " (with an interior node: " << report.Before.DegenerateInterior << " -> "
+          << report.After.DegenerateInterior << "), inverted " << report.Before.Types[localremesh::Inverted + 1]
+          << " -> " << report.After.Types[localremesh::Inverted + 1] << ", min dihedral angle "
+          << report.Before.MinDihedral << " -> " << report.After.MinDihedral << " deg; nodes moved / created / deleted "
+          << nodes.Moved << " / " << nodes.Created << " / " << nodes.Deleted << "; " << report.Size.Splits
+          << " long edges split, " << report.Size.Collapses << " short collapsed; " << report.Iterations
+          << " iteration(s), " << seconds << " s (reconnect " << report.ReconnectSeconds << ", remove "
+          << report.RemoveSeconds << ", size " << report.SizeSeconds << ")\n";
+  return summary.str();
+}
 }
 
 int vtkLocalRemesh::RequestData(
@@ -166,21 +227,9 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   std::vector<std::uint8_t> repair;
 
   localremesh::LocalRemeshOptions options;
-  options.Reconnection.Quality = vtkLocalRemeshConversion::ObjectiveOf(this->Objective);
-  options.Reconnection.MaxRingSize = this->MaxRingSize;
-  options.Reconnection.MultiFaceRemoval = this->MultiFaceRemoval;
-  options.Reconnection.ThresholdSweep = this->Sweep;
-  options.Reconnection.MinimumImprovement = this->MinimumImprovement;
-  options.Reconnection.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
-  options.Reconnection.ParallelWidth = vtkLocalRemeshConversion::SMPParallelWidth();
-  options.Removal.Thresholds = { this->SEThreshold, this->NEThreshold, this->EASThreshold, this->EEThreshold };
-  options.Removal.Quality = options.Reconnection.Quality;
-  options.Removal.TypeIBreakPoint = static_cast<localremesh::BreakPoint>(this->TypeIBreakPoint);
-  options.Removal.TryAllRepairs = this->TryAllRepairs;
-  options.Removal.MaxPasses = this->MaxPasses;
-  options.Removal.ReconnectBetweenPasses = this->ReconnectBetweenPasses;
-  options.Removal.ReconnectEachRepair = this->ReconnectEachRepair;
-  options.Removal.Reconnection = options.Reconnection; // between passes: the same reconnection
+  options.Reconnection = vtkLocalRemeshOptions::Reconnection(this);
+  // between passes: the same reconnection
+  options.Removal = vtkLocalRemeshOptions::Removal(this, &options.Reconnection);
   options.KeepSize = this->KeepSize;
   options.Size.SplitAbove = this->SplitAbove;
   options.Size.CollapseBelow = this->CollapseBelow;
@@ -192,51 +241,12 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   std::vector<localremesh::Index> coreNodes;
   const vtkLocalRemeshConversion::NodeChanges nodes = vtkLocalRemeshConversion::WriteEditedMesh(
     input, in, origin, repair, report.Events, report.DeletedNodes, output, &coreNodes);
-  vtkNew<vtkDoubleArray> target;
-  target->SetName("TargetSize");
-  target->SetNumberOfValues(static_cast<vtkIdType>(coreNodes.size()));
-  for (std::size_t i = 0; i < coreNodes.size(); ++i)
-  {
-    target->SetValue(static_cast<vtkIdType>(i), size[coreNodes[i]]);
-  }
-  output->GetPointData()->RemoveArray("TargetSize"); // the input's, carried: ours replaces it
-  output->GetPointData()->AddArray(target);
+  WriteTargetSizes(size, coreNodes, output);
 
-  vtkFieldData* fd = output->GetFieldData();
   const vtkIdType nonTets = input->GetNumberOfCells() - static_cast<vtkIdType>(in.CellOfTet.size());
-  AddTypeCounts(fd, "DegenerateTypeCountsBefore", report.Before, nonTets);
-  AddTypeCounts(fd, "DegenerateTypeCountsAfter", report.After, nonTets);
-  AddTuple(fd, "ObjectiveMinimum", { "Before", "After" }, { report.Before.MinObjective, report.After.MinObjective });
-  AddTuple(fd, "MinDihedralAngle", { "Before", "After" }, { report.Before.MinDihedral, report.After.MinDihedral });
-  AddTuple(fd, "LowQualityInterior", { "Before", "After" },
-    { double(report.Before.LowQualityInterior), double(report.After.LowQualityInterior) });
-  AddTuple(fd, "DegenerateInterior", { "Before", "After" },
-    { double(report.Before.DegenerateInterior), double(report.After.DegenerateInterior) });
-  vtkLocalRemeshFieldData::AddRemovalCounts(
-    fd, report.Found, report.Repaired, report.Left, report.LeftBecause, report.RepairsMade);
-  AddTuple(fd, "NodeChanges", { "Moved", "Created", "Deleted" },
-    { double(nodes.Moved), double(nodes.Created), double(nodes.Deleted) });
-  AddTuple(fd, "LargestNodeDisplacement", { "Distance" }, { nodes.LargestDisplacement });
-  AddTuple(fd, "SizeChanges", { "Splits", "Collapses", "LongLeft", "ShortLeft" },
-    { double(report.Size.Splits), double(report.Size.Collapses), double(report.Size.LongLeft),
-      double(report.Size.ShortLeft) });
-  AddTuple(fd, "LocalRemeshIterations", { "Iterations", "Reconnections" },
-    { double(report.Iterations), double(report.Reconnections) });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  AddTuple(fd, "StageSeconds", { "Reconnect", "Remove", "Size", "Total" },
-    { report.ReconnectSeconds, report.RemoveSeconds, report.SizeSeconds, seconds });
-
-  std::ostringstream summary;
-  summary << "Local Remesh: degenerate tets " << Degenerate(report.Before) << " -> " << Degenerate(report.After)
-          << " (with an interior node: " << report.Before.DegenerateInterior << " -> "
-          << report.After.DegenerateInterior << "), inverted " << report.Before.Types[localremesh::Inverted + 1]
-          << " -> " << report.After.Types[localremesh::Inverted + 1] << ", min dihedral angle "
-          << report.Before.MinDihedral << " -> " << report.After.MinDihedral << " deg; nodes moved / created / deleted "
-          << nodes.Moved << " / " << nodes.Created << " / " << nodes.Deleted << "; " << report.Size.Splits
-          << " long edges split, " << report.Size.Collapses << " short collapsed; " << report.Iterations
-          << " iteration(s), " << seconds << " s (reconnect " << report.ReconnectSeconds << ", remove "
-          << report.RemoveSeconds << ", size " << report.SizeSeconds << ")\n";
-  vtkOutputWindowDisplayText(summary.str().c_str());
+  RecordRemesh(output->GetFieldData(), report, nodes, nonTets, seconds);
+  vtkOutputWindowDisplayText(Summary(report, nodes, seconds).c_str());
   if (report.Aborted)
   {
     vtkWarningMacro("Local Remesh aborted; the output has the changes made until then.");

@@ -71,6 +71,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// One serial run on one mesh.
   bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
+  /// The chosen DisplacementArray: a 3-component point array, or null with `error`.
+  vtkDataArray* DisplacementArray(vtkUnstructuredGrid* input, std::string& error);
 
   // (defaults: the core's, set in the constructor)
   int Solver;

@@ -1,6 +1,7 @@
 #include "vtkReconnectDPFlips.h"
 
 #include "vtkLocalRemeshConversion.h"
+#include "vtkLocalRemeshOptions.h"
 #include "vtkLocalRemeshFieldData.h"
 
 #include "vtkDoubleArray.h"
@@ -25,6 +26,62 @@ vtkStandardNewMacro(vtkReconnectDPFlips);
 
 using vtkLocalRemeshFieldData::AddCounts;
 using vtkLocalRemeshFieldData::AddTuple;
+
+namespace
+{
+/// RecordChanges' arrays: one value per change made, in order.
+struct ChangeRecord
+{
+  vtkNew<vtkIntArray> Operation, Size;
+  vtkNew<vtkDoubleArray> Before, After;
+
+  void Add(const localremesh::ReconnectionChange& change)
+  {
+    this->Operation->InsertNextValue(change.EdgeRemoval ? 0 : 1);
+    this->Size->InsertNextValue(change.Size);
+    this->Before->InsertNextValue(change.QualityBefore);
+    this->After->InsertNextValue(change.QualityAfter);
+  }
+  void AddTo(vtkFieldData* fd)
+  {
+    this->Operation->SetName("ChangeOperation");
+    this->Size->SetName("ChangeSize");
+    this->Before->SetName("ChangeQualityBefore");
+    this->After->SetName("ChangeQualityAfter");
+    fd->AddArray(this->Operation);
+    fd->AddArray(this->Size);
+    fd->AddArray(this->Before);
+    fd->AddArray(this->After);
+  }
+};
+
+/// The field data of a run: the changes by size, the paper's Fig. 9 counts
+/// per threshold of `sweep`, the objective and inverted tets before and after.
+void RecordReconnection(
+  vtkFieldData* fd, const localremesh::ReconnectionReport& report, const std::vector<double>& sweep, double seconds)
+{
+  AddCounts(fd, "EdgeRemovalsByRingSize", report.EdgeRemovals);
+  AddCounts(fd, "FaceRemovalsByFaceCount", report.FaceRemovals);
+  AddCounts(fd, "TetsBelowThresholdBefore", report.BelowBefore);
+  AddCounts(fd, "TetsBelowThresholdAfter", report.BelowAfter);
+  vtkNew<vtkDoubleArray> thresholds, removed;
+  thresholds->SetName("SweepThresholds");
+  removed->SetName("PercentRemovedBelowThreshold");
+  for (std::size_t i = 0; i < sweep.size(); ++i)
+  {
+    thresholds->InsertNextValue(sweep[i]);
+    const auto before = report.BelowBefore[i];
+    removed->InsertNextValue(before ? 100.0 * double(before - report.BelowAfter[i]) / double(before) : 0.0);
+  }
+  fd->AddArray(thresholds);
+  fd->AddArray(removed);
+  AddTuple(fd, "ObjectiveBefore", { "Minimum", "Mean" }, { report.MinBefore, report.MeanBefore });
+  AddTuple(fd, "ObjectiveAfter", { "Minimum", "Mean" }, { report.MinAfter, report.MeanAfter });
+  AddTuple(fd, "InvertedTets", { "Before", "After" }, { double(report.InvertedBefore), double(report.InvertedAfter) });
+  AddTuple(fd, "NodeChanges", { "Moved", "Created", "Deleted" }, { 0.0, 0.0, 0.0 });
+  AddTuple(fd, "ReconnectSeconds", { "Seconds" }, { seconds });
+}
+}
 
 vtkReconnectDPFlips::vtkReconnectDPFlips()
 {
@@ -84,26 +141,13 @@ bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGr
     return false;
   }
 
-  localremesh::ReconnectionOptions options;
-  options.Quality = vtkLocalRemeshConversion::ObjectiveOf(this->Objective);
-  options.MaxRingSize = this->MaxRingSize;
-  options.MultiFaceRemoval = this->MultiFaceRemoval;
-  options.ThresholdSweep = this->Sweep;
-  options.MinimumImprovement = this->MinimumImprovement;
-  options.Progress = vtkLocalRemeshConversion::ProgressCallback(this);
   // Candidate changes are searched for in parallel with the SMP backend the
   // user chose; the result is the same for any backend.
-  options.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
-  vtkNew<vtkIntArray> changeOperation, changeSize;
-  vtkNew<vtkDoubleArray> changeBefore, changeAfter;
+  localremesh::ReconnectionOptions options = vtkLocalRemeshOptions::Reconnection(this);
+  ChangeRecord changes;
   if (this->RecordChanges)
   {
-    options.ChangeMade = [&](const localremesh::ReconnectionChange& change) {
-      changeOperation->InsertNextValue(change.EdgeRemoval ? 0 : 1);
-      changeSize->InsertNextValue(change.Size);
-      changeBefore->InsertNextValue(change.QualityBefore);
-      changeAfter->InsertNextValue(change.QualityAfter);
-    };
+    options.ChangeMade = [&changes](const localremesh::ReconnectionChange& change) { changes.Add(change); };
   }
   std::vector<std::uint64_t> memory = vtkLocalRemeshConversion::ReadSweepMemory(input, in);
   options.Memory = &memory;
@@ -137,42 +181,12 @@ bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGr
     vtkLocalRemeshConversion::WriteSweepMemory(memory, cellSlots, output);
   }
 
-  vtkFieldData* fd = output->GetFieldData();
-  AddCounts(fd, "EdgeRemovalsByRingSize", report.EdgeRemovals);
-  AddCounts(fd, "FaceRemovalsByFaceCount", report.FaceRemovals);
-  AddCounts(fd, "TetsBelowThresholdBefore", report.BelowBefore);
-  AddCounts(fd, "TetsBelowThresholdAfter", report.BelowAfter);
-  vtkNew<vtkDoubleArray> sweep, removed;
-  sweep->SetName("SweepThresholds");
-  removed->SetName("PercentRemovedBelowThreshold");
-  for (std::size_t i = 0; i < this->Sweep.size(); ++i)
-  {
-    sweep->InsertNextValue(this->Sweep[i]);
-    const auto before = report.BelowBefore[i];
-    removed->InsertNextValue(
-      before ? 100.0 * double(before - report.BelowAfter[i]) / double(before) : 0.0);
-  }
-  fd->AddArray(sweep);
-  fd->AddArray(removed);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  RecordReconnection(output->GetFieldData(), report, options.ThresholdSweep, seconds);
   if (this->RecordChanges)
   {
-    changeOperation->SetName("ChangeOperation");
-    changeSize->SetName("ChangeSize");
-    changeBefore->SetName("ChangeQualityBefore");
-    changeAfter->SetName("ChangeQualityAfter");
-    fd->AddArray(changeOperation);
-    fd->AddArray(changeSize);
-    fd->AddArray(changeBefore);
-    fd->AddArray(changeAfter);
+    changes.AddTo(output->GetFieldData());
   }
-  AddTuple(fd, "ObjectiveBefore", { "Minimum", "Mean" }, { report.MinBefore, report.MeanBefore });
-  AddTuple(fd, "ObjectiveAfter", { "Minimum", "Mean" }, { report.MinAfter, report.MeanAfter });
-  AddTuple(fd, "InvertedTets", { "Before", "After" },
-    { double(report.InvertedBefore), double(report.InvertedAfter) });
-  AddTuple(fd, "NodeChanges", { "Moved", "Created", "Deleted" }, { 0.0, 0.0, 0.0 });
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  AddTuple(fd, "ReconnectSeconds", { "Seconds" }, { seconds });
   if (report.Aborted)
   {
     vtkWarningMacro("Reconnection aborted; the output has the changes made until then.");

@@ -1,6 +1,7 @@
 #include "vtkRemoveDegenerateTets.h"
 
 #include "vtkLocalRemeshConversion.h"
+#include "vtkLocalRemeshOptions.h"
 #include "vtkLocalRemeshFieldData.h"
 
 #include "vtkCellData.h"
@@ -117,17 +118,7 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
   std::iota(origin.begin(), origin.end(), 0);
   std::vector<std::uint8_t> repair;
 
-  localremesh::DegenerateRemovalOptions options;
-  options.Thresholds = { this->SEThreshold, this->NEThreshold, this->EASThreshold, this->EEThreshold };
-  options.Quality = vtkLocalRemeshConversion::ObjectiveOf(this->Objective);
-  options.TypeIBreakPoint = static_cast<localremesh::BreakPoint>(this->TypeIBreakPoint);
-  options.TryAllRepairs = this->TryAllRepairs;
-  options.MaxPasses = this->MaxPasses;
-  options.ReconnectBetweenPasses = this->ReconnectBetweenPasses;
-  options.ReconnectEachRepair = this->ReconnectEachRepair;
-  options.Reconnection.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
-  options.Reconnection.ParallelWidth = vtkLocalRemeshConversion::SMPParallelWidth();
-  options.Progress = vtkLocalRemeshConversion::ProgressCallback(this);
+  localremesh::DegenerateRemovalOptions options = vtkLocalRemeshOptions::Removal(this);
   // the reconnection passes keep the sweep's memory (SweepMemory.h) up to
   // date around the repairs, for the Reconnect that follows
   std::vector<std::uint64_t> memory = vtkLocalRemeshConversion::ReadSweepMemory(input, in);

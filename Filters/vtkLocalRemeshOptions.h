@@ -1,0 +1,63 @@
+// The filters' properties as the core's options, in one place for the
+// properties several filters share (Reconnect's are Local Remesh's, Remove
+// Degenerate Tets' too): a template over any filter with those getters.
+#ifndef vtkLocalRemeshOptions_h
+#define vtkLocalRemeshOptions_h
+
+#include "vtkLocalRemeshConversion.h"
+
+#include "Reconnect/Reconnection.h"
+#include "Repair/DegenerateRemoval.h"
+
+#include "vtkAlgorithm.h"
+
+namespace vtkLocalRemeshOptions
+{
+/// Objective, ThresholdSweep, MaxRingSize, MultiFaceRemoval, MinimumImprovement,
+/// and the SMP backend's loop and width, and the filter's progress.
+template <typename Filter>
+localremesh::ReconnectionOptions Reconnection(Filter* f)
+{
+  localremesh::ReconnectionOptions o;
+  o.Quality = vtkLocalRemeshConversion::ObjectiveOf(f->GetObjective());
+  o.MaxRingSize = f->GetMaxRingSize();
+  o.MultiFaceRemoval = f->GetMultiFaceRemoval();
+  o.ThresholdSweep.clear();
+  for (int i = 0; i < f->GetNumberOfSweepThresholds(); ++i)
+  {
+    o.ThresholdSweep.push_back(f->GetSweepThreshold(i));
+  }
+  o.MinimumImprovement = f->GetMinimumImprovement();
+  o.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
+  o.ParallelWidth = vtkLocalRemeshConversion::SMPParallelWidth();
+  o.Progress = vtkLocalRemeshConversion::ProgressCallback(f);
+  return o;
+}
+
+/// The four thresholds, Objective, TypeIBreakPoint, TryAllRepairs, MaxPasses,
+/// ReconnectBetweenPasses, ReconnectEachRepair; the reconnection between
+/// passes: the SMP backend's, with `reconnection`'s settings when given.
+template <typename Filter>
+localremesh::DegenerateRemovalOptions Removal(
+  Filter* f, const localremesh::ReconnectionOptions* reconnection = nullptr)
+{
+  localremesh::DegenerateRemovalOptions o;
+  o.Thresholds = { f->GetSEThreshold(), f->GetNEThreshold(), f->GetEASThreshold(), f->GetEEThreshold() };
+  o.Quality = vtkLocalRemeshConversion::ObjectiveOf(f->GetObjective());
+  o.TypeIBreakPoint = static_cast<localremesh::BreakPoint>(f->GetTypeIBreakPoint());
+  o.TryAllRepairs = f->GetTryAllRepairs();
+  o.MaxPasses = f->GetMaxPasses();
+  o.ReconnectBetweenPasses = f->GetReconnectBetweenPasses();
+  o.ReconnectEachRepair = f->GetReconnectEachRepair();
+  if (reconnection)
+  {
+    o.Reconnection = *reconnection;
+  }
+  o.Reconnection.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
+  o.Reconnection.ParallelWidth = vtkLocalRemeshConversion::SMPParallelWidth();
+  o.Progress = vtkLocalRemeshConversion::ProgressCallback(f);
+  return o;
+}
+}
+
+#endif
