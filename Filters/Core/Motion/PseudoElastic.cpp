@@ -277,7 +277,7 @@ void Multiply(const LinearSystem& system, const Eigen::VectorXd& x, Eigen::Vecto
 // same stopping test |r| < Tolerance |b|, same preconditioners), written out
 // so that progress and abort are checked between iterations and the product
 // runs in parallel. Calling Eigen's solver in chunks instead restarts the
-// recurrence each time: 7-13% more iterations at 100 per chunk (measured).
+// recurrence each time, which costs iterations.
 template <typename Preconditioner>
 void SolveCG(const LinearSystem& system, Eigen::VectorXd& x, const PseudoElasticOptions& options,
   PseudoElasticReport& report)

@@ -30,16 +30,14 @@ enum class CGPreconditioner : int
 struct PseudoElasticOptions
 {
   ElasticSolver Solver = ElasticSolver::Automatic;
-  /// Automatic picks Direct for fewer free nodes than this. Measured
-  /// (TestPseudoElastic's DISABLED_SolverTimings, jittered Kuhn cubes): the
-  /// direct solve was never faster than Jacobi CG (27 free nodes: 0.2 ms
-  /// against 0.1 ms; 1,331: 132 ms against 10 ms; Eigen's simplicial LDL^T
-  /// fills in badly in 3D), so it is used only where both take under a
-  /// millisecond and its answer is exact.
+  /// Automatic picks Direct for fewer free nodes than this. The direct solve
+  /// was never faster than Jacobi CG (Eigen's simplicial LDL^T fills in badly
+  /// in 3D), so it is used only where both take under a millisecond and its
+  /// answer is exact. Figures: TestPseudoElastic's DISABLED_SolverTimings, in
+  /// docs/user-guide.md (Pseudo-Elastic Deform).
   Index DirectBelow = 100;
   /// Jacobi: fewer operations per iteration win over IC's fewer iterations at
-  /// every size measured (1,331 free nodes: 10 ms against 21 ms; 29,791: 1.5 s
-  /// against 1.9 s; 59,319: 3.5 s against 4.6 s).
+  /// every size measured (the same figures).
   CGPreconditioner Preconditioner = CGPreconditioner::Diagonal;
   double Tolerance = 1e-8;  ///< CG: relative residual |b - Ax| / |b|
   int MaxIterations = 10000;

@@ -434,7 +434,7 @@ private:
   // no node of the tets around its nodes changed, it is not tried again (the
   // reconnection retries reach one ring further, so this may skip a repair that
   // would now work; on the §3.2 cubes and the 110k-tet sheared cube the result
-  // was the same, in 20-35% less time).
+  // was the same, in less time).
   void Touched(Index slot)
   {
     this->NodeStamp.resize(this->Mesh.NumberOfPoints(), 0);

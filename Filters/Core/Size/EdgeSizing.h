@@ -55,10 +55,10 @@ struct SizeOptions
 {
   /// Split an edge longer than this multiple of its target length, collapse
   /// one shorter than this one. Beyond the paper (which gives no bounds),
-  /// chosen by measurement on the moving sphere (bench/RESULTS-loop.md): the
-  /// node count after 8 steps was 124% of the start with 1.5 / 0.5, 108% with
-  /// 1.6 / 0.6, 99.8% with 1.7 / 0.65 and 92% with 1.8 / 0.7, every step valid.
-  /// (Collapses fail more often than splits, hence a band that leans that way.)
+  /// chosen by measurement on the moving sphere: the band that keeps the node
+  /// count closest to the start's over the loop (figures: docs/user-guide.md,
+  /// Local Remesh). Collapses fail more often than splits, hence a band that
+  /// leans that way.
   double SplitAbove = 1.7;
   double CollapseBelow = 0.65;
   Objective Quality = Objective::EAS;
