@@ -1,8 +1,8 @@
 #include "vtkLocalRemesh.h"
 
 #include "vtkLocalRemeshConversion.h"
-#include "vtkLocalRemeshOptions.h"
 #include "vtkLocalRemeshFieldData.h"
+#include "vtkLocalRemeshOptions.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"

@@ -1,8 +1,8 @@
 #include "vtkReconnectDPFlips.h"
 
 #include "vtkLocalRemeshConversion.h"
-#include "vtkLocalRemeshOptions.h"
 #include "vtkLocalRemeshFieldData.h"
+#include "vtkLocalRemeshOptions.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"

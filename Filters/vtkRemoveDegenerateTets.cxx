@@ -1,8 +1,8 @@
 #include "vtkRemoveDegenerateTets.h"
 
 #include "vtkLocalRemeshConversion.h"
-#include "vtkLocalRemeshOptions.h"
 #include "vtkLocalRemeshFieldData.h"
+#include "vtkLocalRemeshOptions.h"
 
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"

@@ -39,9 +39,8 @@ std::vector<RepairKind> RepairOrder(int type)
   return order;
 }
 
-/// The least objective over the live tets (2, above every objective, for none).
-/// The objective's minimum over the mesh, and how many tets are not
-/// positive (inverted or flat: kInvalidTetQuality).
+/// The least objective over the live tets (kAboveEveryObjective for none), and
+/// how many are not positive (inverted or flat: kInvalidTetQuality).
 std::pair<double, std::int64_t> MinimumObjective(
   const TetMesh& mesh, Objective objective, const ParallelForFunction& parallelFor)
 {
