@@ -32,21 +32,8 @@ using vtkLocalRemeshFieldData::AddTuple;
 vtkLocalRemesh::vtkLocalRemesh()
 {
   const localremesh::LocalRemeshOptions o;
-  this->Objective = int(o.Reconnection.Quality);
-  this->Sweep = o.Reconnection.ThresholdSweep;
-  this->MaxRingSize = o.Reconnection.MaxRingSize;
-  this->MultiFaceRemoval = o.Reconnection.MultiFaceRemoval;
-  this->MinimumImprovement = o.Reconnection.MinimumImprovement;
-  const localremesh::ClassificationThresholds& t = o.Removal.Thresholds;
-  this->SEThreshold = t.SE;
-  this->NEThreshold = t.NE;
-  this->EASThreshold = t.EAS;
-  this->EEThreshold = t.EE;
-  this->TypeIBreakPoint = int(o.Removal.TypeIBreakPoint);
-  this->TryAllRepairs = o.Removal.TryAllRepairs;
-  this->MaxPasses = o.Removal.MaxPasses;
-  this->ReconnectBetweenPasses = o.Removal.ReconnectBetweenPasses;
-  this->ReconnectEachRepair = o.Removal.ReconnectEachRepair;
+  vtkLocalRemeshOptions::SetRemovalProperties(this, o.Removal);
+  vtkLocalRemeshOptions::SetReconnectionProperties(this, o.Reconnection); // (its Objective last)
   this->KeepSize = o.KeepSize;
   this->SplitAbove = o.Size.SplitAbove;
   this->CollapseBelow = o.Size.CollapseBelow;

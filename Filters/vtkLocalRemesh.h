@@ -113,17 +113,18 @@ protected:
   /// One serial run on one mesh; `seam`: on the layer of vtkLocalRemeshSeams.
   bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam);
 
-  int Objective;
+  // (defaults: the core's, set in the constructor; zero until then)
+  int Objective{};
   std::vector<double> Sweep;
-  int MaxRingSize;
-  bool MultiFaceRemoval;
-  double MinimumImprovement;
-  double SEThreshold, NEThreshold, EASThreshold, EEThreshold;
-  int TypeIBreakPoint;
-  bool TryAllRepairs;
-  int MaxPasses;
-  bool ReconnectBetweenPasses;
-  bool ReconnectEachRepair;
+  int MaxRingSize{};
+  bool MultiFaceRemoval{};
+  double MinimumImprovement{};
+  double SEThreshold{}, NEThreshold{}, EASThreshold{}, EEThreshold{};
+  int TypeIBreakPoint{};
+  bool TryAllRepairs{};
+  int MaxPasses{};
+  bool ReconnectBetweenPasses{};
+  bool ReconnectEachRepair{};
   bool KeepSize;
   std::string SizeArray;
   double SplitAbove, CollapseBelow;

@@ -1,6 +1,7 @@
-// The filters' properties as the core's options, in one place for the
-// properties several filters share (Reconnect's are Local Remesh's, Remove
-// Degenerate Tets' too): a template over any filter with those getters.
+// The filters' properties as the core's options and back (the constructors
+// take their defaults from the core's), in one place for the properties
+// several filters share (Reconnect's are Local Remesh's, Remove Degenerate
+// Tets' too): templates over any filter with those getters and setters.
 #ifndef vtkLocalRemeshOptions_h
 #define vtkLocalRemeshOptions_h
 
@@ -34,6 +35,21 @@ localremesh::ReconnectionOptions Reconnection(Filter* f)
   return o;
 }
 
+/// The inverse: the reconnection properties set to `o`'s values.
+template <typename Filter>
+void SetReconnectionProperties(Filter* f, const localremesh::ReconnectionOptions& o)
+{
+  f->SetObjective(int(o.Quality));
+  f->ClearSweepThresholds();
+  for (const double threshold : o.ThresholdSweep)
+  {
+    f->AddSweepThreshold(threshold);
+  }
+  f->SetMaxRingSize(o.MaxRingSize);
+  f->SetMultiFaceRemoval(o.MultiFaceRemoval);
+  f->SetMinimumImprovement(o.MinimumImprovement);
+}
+
 /// The four thresholds, Objective, TypeIBreakPoint, TryAllRepairs, MaxPasses,
 /// ReconnectBetweenPasses, ReconnectEachRepair; the reconnection between
 /// passes: the SMP backend's, with `reconnection`'s settings when given.
@@ -57,6 +73,22 @@ localremesh::DegenerateRemovalOptions Removal(
   o.Reconnection.ParallelWidth = vtkLocalRemeshConversion::SMPParallelWidth();
   o.Progress = vtkLocalRemeshConversion::ProgressCallback(f);
   return o;
+}
+
+/// The inverse: the removal properties set to `o`'s values.
+template <typename Filter>
+void SetRemovalProperties(Filter* f, const localremesh::DegenerateRemovalOptions& o)
+{
+  f->SetSEThreshold(o.Thresholds.SE);
+  f->SetNEThreshold(o.Thresholds.NE);
+  f->SetEASThreshold(o.Thresholds.EAS);
+  f->SetEEThreshold(o.Thresholds.EE);
+  f->SetObjective(int(o.Quality));
+  f->SetTypeIBreakPoint(int(o.TypeIBreakPoint));
+  f->SetTryAllRepairs(o.TryAllRepairs);
+  f->SetMaxPasses(o.MaxPasses);
+  f->SetReconnectBetweenPasses(o.ReconnectBetweenPasses);
+  f->SetReconnectEachRepair(o.ReconnectEachRepair);
 }
 }
 

@@ -85,12 +85,7 @@ void RecordReconnection(
 
 vtkReconnectDPFlips::vtkReconnectDPFlips()
 {
-  const localremesh::ReconnectionOptions o;
-  this->Objective = int(o.Quality);
-  this->MaxRingSize = o.MaxRingSize;
-  this->MultiFaceRemoval = o.MultiFaceRemoval;
-  this->Sweep = o.ThresholdSweep;
-  this->MinimumImprovement = o.MinimumImprovement;
+  vtkLocalRemeshOptions::SetReconnectionProperties(this, localremesh::ReconnectionOptions());
 }
 
 void vtkReconnectDPFlips::AddSweepThreshold(double value)

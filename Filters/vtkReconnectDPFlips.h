@@ -81,12 +81,12 @@ protected:
   /// One serial run on one mesh.
   bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
 
-  // (defaults: the core's, set in the constructor)
-  int Objective;
-  int MaxRingSize;
-  bool MultiFaceRemoval;
+  // (defaults: the core's, set in the constructor; zero until then)
+  int Objective{};
+  int MaxRingSize{};
+  bool MultiFaceRemoval{};
   std::vector<double> Sweep;
-  double MinimumImprovement;
+  double MinimumImprovement{};
   std::string RegionArray;
   int SeamRings = vtkLocalRemeshSeams::kDefaultRings;
   bool RecordChanges = false;

@@ -25,17 +25,7 @@ vtkStandardNewMacro(vtkRemoveDegenerateTets);
 
 vtkRemoveDegenerateTets::vtkRemoveDegenerateTets()
 {
-  const localremesh::DegenerateRemovalOptions o;
-  this->SEThreshold = o.Thresholds.SE;
-  this->NEThreshold = o.Thresholds.NE;
-  this->EASThreshold = o.Thresholds.EAS;
-  this->EEThreshold = o.Thresholds.EE;
-  this->Objective = int(o.Quality);
-  this->TypeIBreakPoint = int(o.TypeIBreakPoint);
-  this->TryAllRepairs = o.TryAllRepairs;
-  this->MaxPasses = o.MaxPasses;
-  this->ReconnectBetweenPasses = o.ReconnectBetweenPasses;
-  this->ReconnectEachRepair = o.ReconnectEachRepair;
+  vtkLocalRemeshOptions::SetRemovalProperties(this, localremesh::DegenerateRemovalOptions());
 }
 
 using vtkLocalRemeshFieldData::AddTuple;

@@ -113,14 +113,14 @@ protected:
   /// One serial run on one mesh.
   bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
 
-  // (defaults: the core's, set in the constructor)
-  double SEThreshold, NEThreshold, EASThreshold, EEThreshold;
-  int Objective;
-  int TypeIBreakPoint;
-  bool TryAllRepairs;
-  int MaxPasses;
-  bool ReconnectBetweenPasses;
-  bool ReconnectEachRepair;
+  // (defaults: the core's, set in the constructor; zero until then)
+  double SEThreshold{}, NEThreshold{}, EASThreshold{}, EEThreshold{};
+  int Objective{};
+  int TypeIBreakPoint{};
+  bool TryAllRepairs{};
+  int MaxPasses{};
+  bool ReconnectBetweenPasses{};
+  bool ReconnectEachRepair{};
   bool CompareRepairs = false;
   std::string RegionArray;
   int SeamRings = vtkLocalRemeshSeams::kDefaultRings;
