@@ -44,6 +44,18 @@ struct Input
   bool Mesh = true; ///< a conforming mesh: a valid result keeps every invariant
 };
 
+/// A double array of `components` per tuple, every value `value`, added to `data`.
+vtkDataArray* AddArray(vtkDataSetAttributes* data, const char* name, int components, vtkIdType tuples, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  array->Fill(value);
+  data->AddArray(array);
+  return array;
+}
+
 /// JitteredBlock(2) (48 tets, double coordinates) with a zero displacement
 /// and a region array.
 Input Block()
@@ -54,12 +66,7 @@ Input Block()
   points->SetDataTypeToDouble();
   points->DeepCopy(in.Grid->GetPoints());
   in.Grid->SetPoints(points);
-  vtkNew<vtkDoubleArray> d;
-  d->SetName("Displacement");
-  d->SetNumberOfComponents(3);
-  d->SetNumberOfTuples(in.Grid->GetNumberOfPoints());
-  d->Fill(0.0);
-  in.Grid->GetPointData()->AddArray(d);
+  AddArray(in.Grid->GetPointData(), "Displacement", 3, in.Grid->GetNumberOfPoints(), 0.0);
   vtkNew<vtkIntArray> region;
   region->SetName("Region");
   for (vtkIdType c = 0; c < in.Grid->GetNumberOfCells(); ++c)
@@ -163,12 +170,7 @@ const std::map<std::string, std::function<Input()>>& Cases()
         in.Grid->SetPoints(points);
         const vtkIdType hex[8] = { 0, 1, 3, 2, 4, 5, 7, 6 };
         in.Grid->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
-        vtkNew<vtkDoubleArray> d;
-        d->SetName("Displacement");
-        d->SetNumberOfComponents(3);
-        d->SetNumberOfTuples(8);
-        d->Fill(0.0);
-        in.Grid->GetPointData()->AddArray(d);
+        AddArray(in.Grid->GetPointData(), "Displacement", 3, 8, 0.0);
         return in;
       } },
     { "tets with triangles and quadratic tets",
@@ -257,23 +259,14 @@ const std::map<std::string, std::function<Input()>>& Cases()
     { "RegionArray a point array",
       [] {
         Input in = Block();
-        vtkNew<vtkIntArray> pointRegion;
-        pointRegion->SetName("PointRegion");
-        pointRegion->SetNumberOfTuples(in.Grid->GetNumberOfPoints());
-        pointRegion->Fill(1);
-        in.Grid->GetPointData()->AddArray(pointRegion);
+        AddArray(in.Grid->GetPointData(), "PointRegion", 1, in.Grid->GetNumberOfPoints(), 1.0);
         in.RegionArray = "PointRegion";
         return in;
       } },
     { "RegionArray with 3 components",
       [] {
         Input in = Block();
-        vtkNew<vtkDoubleArray> vectors;
-        vectors->SetName("CellVectors");
-        vectors->SetNumberOfComponents(3);
-        vectors->SetNumberOfTuples(in.Grid->GetNumberOfCells());
-        vectors->Fill(1.0);
-        in.Grid->GetCellData()->AddArray(vectors);
+        AddArray(in.Grid->GetCellData(), "CellVectors", 3, in.Grid->GetNumberOfCells(), 1.0);
         in.RegionArray = "CellVectors";
         return in;
       } },
@@ -292,12 +285,7 @@ const std::map<std::string, std::function<Input()>>& Cases()
     { "SizeArray not positive",
       [] {
         Input in = Block();
-        vtkNew<vtkDoubleArray> size;
-        size->SetName("Size");
-        size->SetNumberOfTuples(in.Grid->GetNumberOfPoints());
-        size->Fill(1.0);
-        size->SetValue(5, -1.0);
-        in.Grid->GetPointData()->AddArray(size);
+        AddArray(in.Grid->GetPointData(), "Size", 1, in.Grid->GetNumberOfPoints(), 1.0)->SetTuple1(5, -1.0);
         in.SizeArray = "Size";
         return in;
       } },
