@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The repository's shape, checked: every include in Filters/Core points to the
 file's own tier folder or a lower one, and no file refers outside the
-repository (to ../shared, which a clone does not have).
+repository (to the reference folder beside it, which a clone does not have).
 
     python3 scripts/check-structure.py      (exit status 1 and one line per violation)
 """
@@ -13,6 +13,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CORE = os.path.join(ROOT, "Filters", "Core")
 # Lowest first. Tiers of equal rank (Motion, Reconnect) do not include each other.
 RANK = {"Base": 0, "Quality": 1, "Mesh": 2, "Motion": 3, "Reconnect": 3, "Repair": 4, "Size": 5, "Remesh": 6}
+# (written in two parts, so that this file does not match the search itself)
+OUTSIDE = ".." + "/shared"
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
 
@@ -57,15 +59,13 @@ def repository_files():
 def outside_references():
     found = []
     for rel in sorted(repository_files()):
-        if rel == "scripts/check-structure.py":
-            continue
         try:
             with open(os.path.join(ROOT, rel), encoding="utf-8") as f:
                 lines = f.read().splitlines()
         except (UnicodeDecodeError, FileNotFoundError, IsADirectoryError):
             continue  # binary data, or deleted in the work tree
         found += ["%s:%d refers outside the repository: %s" % (rel, i + 1, line.strip())
-                  for i, line in enumerate(lines) if "../shared" in line]
+                  for i, line in enumerate(lines) if OUTSIDE in line]
     return found
 
 
