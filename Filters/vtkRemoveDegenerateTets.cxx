@@ -120,7 +120,7 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
   }
   localremesh::DegenerateRemovalReport report;
   vtkLocalRemeshConversion::NodeChanges nodes;
-  if (localremesh::HasDegenerateTets(in.Mesh, options, report))
+  if (localremesh::HasTetsToRepair(in.Mesh, options, report))
   {
     report = localremesh::RemoveDegenerateTets(in.Mesh, in.Regions, in.NonTetFaces, origin, repair, options);
     nodes = vtkLocalRemeshConversion::WriteEditedMesh(

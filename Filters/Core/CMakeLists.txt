@@ -33,6 +33,8 @@ add_library(LocalRemeshCore STATIC
   Repair/DegenerateRepair.cpp
   Repair/LocalCopy.cpp
   Repair/NodePlacement.cpp
+  Repair/StarKernel.cpp
+  Repair/Untangling.cpp
   Size/EdgeSizing.cpp
   Size/TargetSize.cpp)
 # Hidden symbols: inside LocalRemesh.so the core's calls are direct, not

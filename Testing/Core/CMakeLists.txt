@@ -18,7 +18,8 @@ add_executable(LocalRemeshCoreTests
   Reconnect/TestSweepMemory.cpp
   Remesh/TestLocalRemesh.cpp
   Repair/TestDegenerateRemoval.cpp
-  Repair/TestNodePlacement.cpp)
+  Repair/TestNodePlacement.cpp
+  Repair/TestUntangling.cpp)
 target_include_directories(LocalRemeshCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(LocalRemeshCoreTests PRIVATE LocalRemeshCore GTest::gtest GTest::gtest_main)
 gtest_discover_tests(LocalRemeshCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

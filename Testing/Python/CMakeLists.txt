@@ -1,6 +1,6 @@
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
 
-foreach (name IN ITEMS compute_quality reconnect remove_degenerate parallel record_changes membrane local_remesh pseudo_elastic sphere_duct)
+foreach (name IN ITEMS compute_quality reconnect remove_degenerate parallel record_changes membrane local_remesh pseudo_elastic sphere_duct long_loop)
   add_test(NAME Python.${name}
     COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py" -v)
   # ParaView's harness counts a deprecation warning as a failure; so do we.

@@ -158,6 +158,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     removal.Reconnection.Scores = &scores;
     removal.Locked = &locked;
     removal.MeasureMinimum = false; // (the summaries before and after are the driver's)
+    removal.FlipTangledFirst = false; // (the sweep before did)
     removal.Progress = [&](double f) { return progress(from + 0.6 * span * f); };
     const DegenerateRemovalReport rem =
       RemoveDegenerateTets(mesh, region, nonTetFaces, origin, repair, removal);
@@ -167,7 +168,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     {
       report.Found = rem.Found;
     }
-    for (int k = 0; k < 5; ++k)
+    for (std::size_t k = 0; k < rem.Repaired.size(); ++k)
     {
       report.Repaired[k] += rem.Repaired[k];
     }
@@ -177,12 +178,15 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     }
     report.Left = rem.Left;
     report.LeftBecause = rem.LeftBecause;
+    report.Untangled += rem.Untangled;
+    report.TangledLeft = rem.TangledLeft;
     report.Reconnections += rem.Reconnections;
     const std::size_t firstEvent = report.Events.size();
     report.Events.insert(report.Events.end(), rem.Events.begin(), rem.Events.end());
     report.DeletedNodes.insert(report.DeletedNodes.end(), rem.DeletedNodes.begin(), rem.DeletedNodes.end());
     ReplayEvents(size, mesh.NumberOfPoints(), report.Events, firstEvent);
-    std::int64_t changes = std::accumulate(rem.Repaired.begin(), rem.Repaired.end(), std::int64_t(0)) + rem.Reconnections;
+    std::int64_t changes =
+      std::accumulate(rem.Repaired.begin(), rem.Repaired.end(), std::int64_t(0)) + rem.Reconnections + rem.Untangled;
 
     if (options.KeepSize && !report.Aborted)
     {

@@ -47,6 +47,8 @@ struct LocalRemeshReport
   TypeCounts Left{};     ///< by the last
   RefusalCounts LeftBecause{};
   RepairCounts RepairsMade{};
+  std::int64_t Untangled = 0;   ///< by all removals (DegenerateRemovalReport::Untangled)
+  TangledCounts TangledLeft{};  ///< by the last
   SizeReport Size;                         ///< splits and collapses summed; Left* of the last sweep
   double ReconnectSeconds = 0, RemoveSeconds = 0, SizeSeconds = 0;
   std::vector<PointEvent> Events;          ///< nodes created or moved, in order

@@ -3,6 +3,7 @@
 #include "Mesh/TetScoreCache.h"
 #include "Quality/Predicates.h"
 #include "Repair/LocalCopy.h"
+#include "Repair/Untangling.h"
 
 #include <algorithm>
 #include <atomic>
@@ -94,6 +95,24 @@ public:
     for (int pass = 0; pass < this->Options.MaxPasses; ++pass)
     {
       std::vector<std::pair<double, Index>> bad = this->Degenerate();
+      if (pass == 0 && !this->Tangled.empty() && this->Options.FlipTangledFirst)
+      {
+        // flips first, the cheapest untangling (and no node moves)
+        std::vector<char> tangledNode(this->Mesh.NumberOfPoints(), 0);
+        for (Index t : this->Tangled)
+        {
+          for (Index v : this->Mesh.Nodes(t))
+          {
+            tangledNode[v] = 1;
+          }
+        }
+        if (const std::int64_t flips =
+              this->ReconnectWhere([&](Index s) { return HasNodeIn(this->Mesh, s, tangledNode); }))
+        {
+          report.Reconnections += flips;
+          bad = this->Degenerate();
+        }
+      }
       if (pass == 0)
       {
         for (const auto& entry : bad)
@@ -101,14 +120,15 @@ public:
           ++report.Found[this->Types[entry.second]];
         }
       }
-      if (bad.empty())
+      if (bad.empty() && this->Tangled.empty())
       {
         leftCurrent = true;
         break;
       }
       report.Passes = pass + 1;
       const std::uint32_t passStart = this->Stamp;
-      std::int64_t changes = 0;
+      // untangled first: a repair's cavity must be positive to be made
+      std::int64_t changes = this->Untangle(locked, report);
       for (std::size_t i = 0; i < bad.size(); ++i)
       {
         if (i % 256 == 0 && this->Options.Progress &&
@@ -132,28 +152,12 @@ public:
       }
       if (this->Options.ReconnectBetweenPasses)
       {
-        ReconnectionOptions reconnection = this->Options.Reconnection;
-        reconnection.Progress = nullptr;
         // only around this pass's repairs: the rest was reconnected before
-        reconnection.LookAt = [this, passStart](Index s) {
-          for (Index v : this->Mesh.Nodes(s))
-          {
-            if (v < Index(this->NodeStamp.size()) && this->NodeStamp[v] > passStart)
-            {
-              return true;
-            }
-          }
-          return false;
-        };
-        ++this->Stamp;
-        reconnection.TetCreated = [this](Index s) {
-          this->Repair.resize(this->Mesh.NumberOfSlots(), 0);
-          this->Repair[s] = kReconnected;
-          this->SetRefusal(s, RepairRefusal::None); // a new tet, not tried yet
-          this->Touched(s);
-        };
-        const ReconnectionReport r = Reconnect(this->Mesh, this->Region, this->Origin, reconnection);
-        report.Reconnections += r.Changes();
+        report.Reconnections += this->ReconnectWhere([this, passStart](Index s) {
+          const Tet& n = this->Mesh.Nodes(s);
+          return std::any_of(n.begin(), n.end(),
+            [&](Index v) { return v < Index(this->NodeStamp.size()) && this->NodeStamp[v] > passStart; });
+        });
       }
     }
     if (!leftCurrent)
@@ -166,6 +170,13 @@ public:
       ++report.Left[type];
       ++report.LeftBecause[type][entry.second < Index(this->Refusal.size()) ? this->Refusal[entry.second] : 0];
     }
+    for (Index t : this->Tangled)
+    {
+      if (this->Mesh.IsAlive(t) && !this->IsPositive(t))
+      {
+        ++report.TangledLeft[int(this->Untangleable(t, locked))];
+      }
+    }
     if (this->Options.MeasureMinimum)
     {
       std::tie(report.MinAfter, report.InvertedAfter) =
@@ -175,7 +186,8 @@ public:
   }
 
 private:
-  // Every degenerate tet, worst EAS first; Types[t] gets every slot's type.
+  // Every degenerate tet, worst EAS first; Types[t] gets every slot's type,
+  // Tangled the inverted and flat tets.
   std::vector<std::pair<double, Index>> Degenerate()
   {
     const Index n = this->Mesh.NumberOfSlots();
@@ -212,11 +224,16 @@ private:
     };
     RunParallel(this->Options.Reconnection.ParallelFor, n, classify);
     std::vector<std::pair<double, Index>> bad;
+    this->Tangled.clear();
     for (Index t = 0; t < n; ++t)
     {
       if (IsDegenerate(this->Types[t]))
       {
         bad.emplace_back(eas[t], t);
+      }
+      else if (this->Mesh.IsAlive(t) && this->Types[t] == Inverted)
+      {
+        this->Tangled.push_back(t);
       }
     }
     std::sort(bad.begin(), bad.end());
@@ -309,12 +326,100 @@ private:
     this->TryReconnected(search);
     if (!search.Found())
     {
-      this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), t + 1), 0);
-      this->FailedAt[t] = this->Stamp;
+      this->MarkFailed(t);
       this->SetRefusal(t, search.Own);
       return 0;
     }
-    return this->Make(search.Best, type, report);
+    if (!this->Apply(search.Best, report))
+    {
+      return 0;
+    }
+    ++report.Repaired[type];
+    return 1;
+  }
+
+  void MarkFailed(Index t)
+  {
+    this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), t + 1), 0);
+    this->FailedAt[t] = this->Stamp;
+  }
+
+  // A reconnection sweep over the tets lookAt accepts; its changes.
+  std::int64_t ReconnectWhere(std::function<bool(Index)> lookAt)
+  {
+    ReconnectionOptions reconnection = this->Options.Reconnection;
+    reconnection.Progress = nullptr;
+    reconnection.LookAt = std::move(lookAt);
+    ++this->Stamp;
+    reconnection.TetCreated = [this](Index s) {
+      this->Repair.resize(this->Mesh.NumberOfSlots(), 0);
+      this->Repair[s] = kReconnected;
+      this->SetRefusal(s, RepairRefusal::None); // a new tet, not tried yet
+      this->Touched(s);
+    };
+    return Reconnect(this->Mesh, this->Region, this->Origin, reconnection).Changes();
+  }
+
+  // Untangles each inverted or flat tet of Tangled that is still so
+  // (Untangling.h): the best single-node move into its star's kernel, else
+  // several nodes moved together. Returns the edits made; Tangled keeps those
+  // left.
+  std::int64_t Untangle(const LockedFaceSet& locked, DegenerateRemovalReport& report)
+  {
+    std::int64_t changes = 0;
+    std::vector<Index> left;
+    for (Index t : this->Tangled)
+    {
+      if (!this->Mesh.IsAlive(t) || this->IsPositive(t))
+      {
+        continue;
+      }
+      if (this->NothingChangedSinceItFailed(t))
+      {
+        left.push_back(t);
+        continue;
+      }
+      Edit best;
+      for (const RepairPlan& plan : UntanglePlans(this->Mesh, t, locked, this->Options.Quality))
+      {
+        const RepairOutcome o = EvaluateRepair(this->Mesh, plan, locked, this->Region, this->Options.Quality);
+        if (o.Refusal == RepairRefusal::None && o.NewQuality > best.Quality)
+        {
+          best = { plan, plan.Cavity, o.NewTets, o.Parents, o.NewQuality };
+        }
+      }
+      NodeMoves moves;
+      const bool made = (!best.Added.empty() && this->Apply(best, report)) ||
+        (PlanClusterUntangle(this->Mesh, t, locked, this->Options.Quality, moves) && this->Apply(moves, report));
+      if (made)
+      {
+        ++changes;
+        ++report.Untangled;
+      }
+      else
+      {
+        this->MarkFailed(t);
+        left.push_back(t);
+      }
+    }
+    this->Tangled = std::move(left);
+    return changes;
+  }
+
+  bool IsPositive(Index t) const
+  {
+    Vec3 p[4];
+    this->Mesh.GetTetPoints(t, p);
+    return Orient3D(p[0], p[1], p[2], p[3]) > 0;
+  }
+
+  // Why a tangled tet is left: every node locked, or no move found.
+  TangledReason Untangleable(Index t, const LockedFaceSet& locked) const
+  {
+    const Tet& n = this->Mesh.Nodes(t);
+    return std::all_of(n.begin(), n.end(), [&](Index v) { return locked.IsLockedPoint(v); })
+      ? TangledReason::AllNodesLocked
+      : TangledReason::NoMoveFound;
   }
 
   void Consider(Search& search, Edit candidate) const
@@ -470,29 +575,54 @@ private:
     return true;
   }
 
-  int Make(const Edit& edit, int type, DegenerateRemovalReport& report)
+  // Makes a checked edit; false when the mesh refuses it.
+  bool Apply(const Edit& edit, DegenerateRemovalReport& report)
   {
     Index centre = kNoIndex;
     const std::vector<Index> slots = ApplyTrackedRepair(this->Mesh, edit.Plan, edit.Removed, edit.Added,
       edit.Parents, this->Region, this->Origin, this->Repair, centre);
     if (slots.empty())
     {
-      return 0;
+      return false;
     }
+    this->Made(slots);
+    if (edit.Plan.Moves)
+    {
+      report.Events.push_back({ centre, edit.Plan.Source });
+    }
+    report.DeletedNodes.insert(report.DeletedNodes.end(), edit.Plan.Deleted.begin(), edit.Plan.Deleted.end());
+    ++report.RepairsMade[int(edit.Plan.Kind)];
+    return true;
+  }
+
+  // Makes planned node moves (each counts as a node move); false when the mesh refuses them.
+  bool Apply(const NodeMoves& moves, DegenerateRemovalReport& report)
+  {
+    const SlotInheritance inherited(moves.Cavity, this->Region, this->Origin);
+    const std::vector<Index> slots = ApplyNodeMoves(this->Mesh, moves);
+    if (slots.empty())
+    {
+      return false;
+    }
+    inherited.Pass(this->Mesh, slots, RepairKind::Relocation, this->Region, this->Origin, this->Repair);
+    this->Made(slots);
+    for (std::size_t i = 0; i < moves.Nodes.size(); ++i)
+    {
+      report.Events.push_back({ moves.Nodes[i], moves.Sources[i] });
+    }
+    report.RepairsMade[int(RepairKind::Relocation)] += std::int64_t(moves.Nodes.size());
+    return true;
+  }
+
+  // The bookkeeping of an edit made: a new stamp for its tets' nodes.
+  void Made(const std::vector<Index>& slots)
+  {
     ++this->Stamp;
     for (Index slot : slots)
     {
       this->Touched(slot);
       this->SetRefusal(slot, RepairRefusal::None);
     }
-    if (edit.Plan.Moves)
-    {
-      report.Events.push_back({ centre, edit.Plan.Source });
-    }
-    report.DeletedNodes.insert(report.DeletedNodes.end(), edit.Plan.Deleted.begin(), edit.Plan.Deleted.end());
-    ++report.Repaired[type];
-    ++report.RepairsMade[int(edit.Plan.Kind)];
-    return 1;
   }
 
   void SetRefusal(Index t, RepairRefusal refusal)
@@ -508,6 +638,7 @@ private:
   std::vector<std::uint8_t>& Repair;
   const DegenerateRemovalOptions& Options;
   std::vector<std::int8_t> Types;     ///< per slot, from the last classification
+  std::vector<Index> Tangled;         ///< inverted or flat slots, from it (and those left untangled)
   std::vector<std::uint8_t> Refusal;  ///< per slot: why its last repair failed
   std::uint32_t Stamp = 1;            ///< see Touched
   std::vector<std::uint32_t> NodeStamp, FailedAt;
@@ -523,7 +654,7 @@ DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int
   return Remover(mesh, region, nonTetFaces, origin, repair, options).Run();
 }
 
-bool HasDegenerateTets(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report)
+bool HasTetsToRepair(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report)
 {
   // (stops at the first: the removal classifies every tet again anyway)
   std::atomic<bool> found{ false };
@@ -534,7 +665,8 @@ bool HasDegenerateTets(const TetMesh& mesh, const DegenerateRemovalOptions& opti
       {
         Vec3 p[4];
         mesh.GetTetPoints(t, p);
-        if (IsDegenerate(ClassifyTet(p, options.Thresholds)))
+        const int type = ClassifyTet(p, options.Thresholds);
+        if (IsDegenerate(type) || type == Inverted)
         {
           found = true;
         }

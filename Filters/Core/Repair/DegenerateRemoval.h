@@ -29,6 +29,10 @@ struct DegenerateRemovalOptions
   /// that fit together with the reconnection of their neighbourhood (on a copy,
   /// LocalCopy.h), and make the best that raises the minimum so.
   bool ReconnectEachRepair = true;
+  /// Before the first pass, reconnect around the inverted and flat tets (when
+  /// ReconnectBetweenPasses): flips untangle without moving a node. Off where
+  /// the caller has just reconnected the mesh (Local Remesh).
+  bool FlipTangledFirst = true;
   /// For the passes between (its Progress is not used); its ParallelFor for
   /// every pass over all tets, its Scores (when for this mesh and thresholds)
   /// for the types of the tets.
@@ -42,6 +46,14 @@ struct DegenerateRemovalOptions
   std::function<bool(double)> Progress; ///< fraction done; false aborts (the mesh stays valid)
 };
 
+/// Why an inverted or flat tet is left (Untangling.h).
+enum class TangledReason : int
+{
+  AllNodesLocked = 0, ///< no node of it may move
+  NoMoveFound = 1     ///< no flip, and no move of its free nodes, untangles it
+};
+using TangledCounts = std::array<std::int64_t, int(TangledReason::NoMoveFound) + 1>;
+
 struct DegenerateRemovalReport
 {
   /// Index: Type I-IV (1-4; 0 unused). Found: in the first pass.
@@ -50,6 +62,8 @@ struct DegenerateRemovalReport
   TypeCounts Left{};
   RefusalCounts LeftBecause{};
   RepairCounts RepairsMade{}; ///< by the repair used (RepairKind)
+  std::int64_t Untangled = 0; ///< inverted or flat tets untangled by moving nodes (each move counts in RepairsMade)
+  TangledCounts TangledLeft{}; ///< inverted or flat tets left, by TangledReason
   std::int64_t Reconnections = 0; ///< changes made by the reconnection passes
   int Passes = 0;
   bool Aborted = false;
@@ -67,9 +81,9 @@ DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int
   const DegenerateRemovalOptions& options);
 
 /// Whether the mesh has a degenerate tet (Type I-IV) by the options'
-/// thresholds. Without one removal has nothing to do (no locks, no passes),
-/// and `report` is what RemoveDegenerateTets would give.
-bool HasDegenerateTets(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report);
+/// thresholds, or an inverted or flat one. Without one removal has nothing to
+/// do (no locks, no passes), and `report` is what RemoveDegenerateTets would give.
+bool HasTetsToRepair(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report);
 
 /// The value of `repair` for tets made by a reconnection pass.
 constexpr std::uint8_t kReconnected = std::uint8_t(RepairKind::Reconnected);

@@ -484,13 +484,25 @@ std::vector<Index> ApplyTrackedRepair(TetMesh& mesh, const RepairPlan& plan, con
   const std::vector<Tet>& tets, const std::vector<Index>& parents, std::vector<std::int64_t>& region,
   std::vector<Index>& origin, std::vector<std::uint8_t>& repair, Index& centre)
 {
-  std::vector<Index> parentOrigin;
+  SlotInheritance inherited(parents, region, origin);
+  const std::vector<Index> slots = ApplyRepair(mesh, plan, cavity, tets, centre);
+  inherited.Pass(mesh, slots, plan.Kind, region, origin, repair);
+  return slots;
+}
+
+SlotInheritance::SlotInheritance(const std::vector<Index>& parents, const std::vector<std::int64_t>& region,
+  const std::vector<Index>& origin)
+  : Region(region.empty() || parents.empty() ? 0 : region[parents.front()])
+{
   for (Index parent : parents)
   {
-    parentOrigin.push_back(origin[parent]);
+    this->Origin.push_back(origin[parent]);
   }
-  const std::int64_t cavityRegion = region.empty() ? 0 : region[cavity.front()];
-  const std::vector<Index> slots = ApplyRepair(mesh, plan, cavity, tets, centre);
+}
+
+void SlotInheritance::Pass(const TetMesh& mesh, const std::vector<Index>& slots, RepairKind kind,
+  std::vector<std::int64_t>& region, std::vector<Index>& origin, std::vector<std::uint8_t>& repair) const
+{
   const Index n = mesh.NumberOfSlots();
   origin.resize(n);
   repair.resize(n, 0);
@@ -500,14 +512,13 @@ std::vector<Index> ApplyTrackedRepair(TetMesh& mesh, const RepairPlan& plan, con
   }
   for (std::size_t i = 0; i < slots.size(); ++i)
   {
-    origin[slots[i]] = parentOrigin[i];
-    repair[slots[i]] = static_cast<std::uint8_t>(plan.Kind);
+    origin[slots[i]] = this->Origin[i];
+    repair[slots[i]] = static_cast<std::uint8_t>(kind);
     if (!region.empty())
     {
-      region[slots[i]] = cavityRegion;
+      region[slots[i]] = this->Region;
     }
   }
-  return slots;
 }
 
 int CountDegenerate(const TetMesh& mesh, const std::vector<Tet>& tets, const RepairPlan* plan,

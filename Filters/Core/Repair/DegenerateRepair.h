@@ -156,6 +156,23 @@ std::vector<Index> ApplyTrackedRepair(TetMesh& mesh, const RepairPlan& plan, con
   const std::vector<Tet>& tets, const std::vector<Index>& parents, std::vector<std::int64_t>& region,
   std::vector<Index>& origin, std::vector<std::uint8_t>& repair, Index& centre);
 
+/// What new tets inherit from the slots they replace (read before the edit
+/// frees those slots): each its parent's `origin`, and the cavity's `region`
+/// (one region: the edits never join two). Pass() writes them, and the
+/// repair's kind, for the new slots (slot i from parents[i]).
+class SlotInheritance
+{
+public:
+  SlotInheritance(const std::vector<Index>& parents, const std::vector<std::int64_t>& region,
+    const std::vector<Index>& origin);
+  void Pass(const TetMesh& mesh, const std::vector<Index>& slots, RepairKind kind,
+    std::vector<std::int64_t>& region, std::vector<Index>& origin, std::vector<std::uint8_t>& repair) const;
+
+private:
+  std::int64_t Region;
+  std::vector<Index> Origin;
+};
+
 /// How many of `tets` are degenerate (Type I-IV) by `thresholds`; with a plan
 /// whose centre moves, at the centre's planned position (for new tets, kNewNode
 /// being the plan's centre).

@@ -53,35 +53,29 @@ struct StarFunction
 double BestPosition(const TetMesh& mesh, const std::vector<Tet>& tets, Index centre, Objective objective,
   Vec3& position)
 {
-  StarFunction f;
-  f.Objective = objective;
-  double scale = 0.0;
-  for (const Tet& n : tets)
-  {
-    std::array<Vec3, 4> p;
-    int at = -1;
-    for (int k = 0; k < 4; ++k)
-    {
-      if (n[k] == centre)
-      {
-        at = k;
-        continue;
-      }
-      p[k] = mesh.Point(n[k]);
-      scale += Norm(p[k] - position);
-    }
-    if (at < 0)
-    {
-      return kInvalidTetQuality;
-    }
-    f.Corners.push_back(p);
-    f.Centre.push_back(at);
-  }
-  if (tets.empty())
+  StarCorners star;
+  return star.Gather(mesh, tets, centre) ? BestPosition(star, objective, position) : kInvalidTetQuality;
+}
+
+double BestPosition(const StarCorners& star, Objective objective, Vec3& position)
+{
+  if (star.Empty())
   {
     return kInvalidTetQuality;
   }
-  scale *= 0.1 / (3.0 * tets.size()); // a tenth of the mean edge length at the centre
+  StarFunction f;
+  f.Objective = objective;
+  f.Corners = star.Corners;
+  f.Centre = star.Centre;
+  double scale = 0.0;
+  for (std::size_t i = 0; i < star.Corners.size(); ++i)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      scale += k == star.Centre[i] ? 0.0 : Norm(star.Corners[i][k] - position);
+    }
+  }
+  scale *= 0.1 / (3.0 * star.Corners.size()); // a tenth of the mean edge length at the centre
 
   // Nelder-Mead, maximising: reflection 1, expansion 2, contraction and shrink 1/2.
   Vec3 best = position;

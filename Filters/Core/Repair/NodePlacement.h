@@ -7,6 +7,7 @@
 
 #include "Mesh/TetMesh.h"
 #include "Quality/QualityObjective.h"
+#include "Repair/StarCorners.h"
 
 #include <vector>
 
@@ -19,4 +20,6 @@ namespace localremesh
 /// objective at it; kInvalidTetQuality if no valid position was found.
 double BestPosition(const TetMesh& mesh, const std::vector<Tet>& tets, Index centre, Objective objective,
   Vec3& position);
+/// The same over a star's corners (the other nodes where the caller has them).
+double BestPosition(const StarCorners& star, Objective objective, Vec3& position);
 } // namespace localremesh

@@ -1,0 +1,50 @@
+// Beyond the paper: a tet the motion turned inside out (inverted or flat) that
+// no flip untangles is untangled by moving free nodes, cheapest first (the
+// removal pass calls these after the reconnection, before the type repairs):
+//   1. one free node of the tet moved into the kernel of its star (the points
+//      where every tet around it is positive, StarKernel.h), to the point of
+//      the kernel where the least quality of its tets is highest;
+//   2. where no single node can, the free nodes of the tangled region and of
+//      its ring moved in turn, each to the deepest point of its own star
+//      (Freitag & Plassmann's untangling sweep: every move raises the least
+//      distance of its star's tets to their planes), then placed for quality.
+// Locked nodes never move; the tets keep their connectivity.
+#pragma once
+
+#include "Mesh/MeshLocks.h"
+#include "Repair/DegenerateRepair.h"
+
+#include <vector>
+
+namespace localremesh
+{
+/// One plan per free node of tet t whose star has a kernel: the node moved to
+/// the point of the kernel that maximises its tets' least `objective`, searched
+/// from the kernel's deepest point (Kind Relocation, its Source the tet the new
+/// position was in; EvaluateRepair checks it).
+std::vector<RepairPlan> UntanglePlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective);
+
+/// Several free nodes moved together, and the tets they change.
+struct NodeMoves
+{
+  std::vector<Index> Nodes;
+  std::vector<Vec3> Positions;
+  std::vector<PointSource> Sources; ///< each node's point data, from the mesh before the moves
+  std::vector<Index> Cavity;        ///< sorted: every live tet with a moved node
+  int InvertedBefore = 0, InvertedAfter = 0; ///< tets of the cavity not positive (exact test)
+};
+
+/// Step 2 for tet t: the region is the inverted tets reached from t through
+/// shared free nodes (at most kMostTangledTets); its free nodes are swept
+/// first (at most kUntangleSweeps times, until the region is untangled or a
+/// sweep gains nothing), then, if tets are still inverted, with the free nodes
+/// sharing an edge with them. False when the moves would not leave fewer tets
+/// inverted or flat in the cavity than before.
+bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective,
+  NodeMoves& moves);
+
+/// Makes the moves: the cavity's tets replaced by themselves (new slots, as
+/// every edit gives, so caches and per-slot arrays learn of them) and the nodes
+/// moved. Returns the new slots, slot i with the nodes of moves.Cavity[i].
+std::vector<Index> ApplyNodeMoves(TetMesh& mesh, const NodeMoves& moves);
+} // namespace localremesh

@@ -1,0 +1,61 @@
+"""pvpython test of a long moving-mesh loop (Examples/oscillating.py): the sphere
+oscillating along the duct, 10 periods of 20 steps, every step Pseudo-Elastic
+Deform then Local Remesh, at a small size (edge 0.3: 3,492 tets). At every
+step after Local Remesh: no inverted tet (by the filter and by signed
+volumes), no Type I-IV tet with an interior node, node count within 5% of the
+start. Nothing here is timed."""
+import os
+import sys
+import unittest
+
+import lrtest
+import numpy as np
+
+sys.path.insert(0, os.path.join(lrtest.SOURCE_DIR, "Examples"))
+import oscillating  # noqa: E402
+
+meshes = lrtest.meshes
+SIZE, PERIODS, STEPS, AMPLITUDE = 0.3, 10, 20, 4.0  # amplitude 1.2 (4 edges), 0.5 clear of inlet and outlet
+
+
+class LongOscillatingLoop(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.records = list(oscillating.oscillate(SIZE, PERIODS, STEPS, AMPLITUDE, lrtest.OUTPUT, compare=False))
+        cls.start = cls.records[0]["remesh"]["nodes"]
+
+    def failing(self, bad):
+        """Fails when a step is in bad: [(step, what)], naming the first ones."""
+        if bad:
+            self.fail("%d of %d steps; the first: %s" % (len(bad), len(self.records) - 1, bad[:10]))
+
+    def test_every_step_ran_and_the_sphere_came_back(self):
+        self.assertEqual(len(self.records), PERIODS * STEPS + 1)
+        self.assertAlmostEqual(self.records[-1]["centre_x"], oscillating.CENTRE_X, delta=1e-12)
+
+    def test_no_inverted_tet_after_local_remesh(self):
+        self.failing([(r["step"], "%d inverted (signed volumes: %d)" % (r["remesh"]["inverted"],
+                                                                       r["remesh"]["inverted_volume"]))
+                      for r in self.records[1:] if r["remesh"]["inverted"] or r["remesh"]["inverted_volume"]])
+
+    def test_no_degenerate_tet_with_an_interior_node(self):
+        self.failing([(r["step"], r["remesh"]["degenerate_interior"]) for r in self.records[1:]
+                      if r["remesh"]["degenerate_interior"]])
+
+    def test_node_count_within_five_percent(self):
+        self.failing([(r["step"], r["remesh"]["nodes"]) for r in self.records[1:]
+                      if abs(r["remesh"]["nodes"] - self.start) > 0.05 * self.start])
+
+    def test_the_counts_see_an_inverted_tet(self):
+        # The checks above can fail: one tet turned inside out (two nodes
+        # swapped) is counted by the filter and by the signed volumes.
+        points, tets = meshes.sphere_duct_mesh(SIZE, oscillating.CENTRE_X, lrtest.OUTPUT)
+        tets = tets.copy()
+        tets[0, [0, 1]] = tets[0, [1, 0]]
+        f = oscillating.figures(meshes.to_unstructured_grid(points, tets))
+        self.assertEqual((f["inverted"], f["inverted_volume"]), (1, 1))
+        self.assertNotEqual(oscillating.invalid(dict(remesh=f)), "")
+
+
+if __name__ == "__main__":
+    unittest.main()
