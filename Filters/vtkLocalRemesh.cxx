@@ -57,6 +57,9 @@ void vtkLocalRemesh::ClearSweepThresholds()
 
 namespace
 {
+/// The point array of target edge lengths Local Remesh writes for the next step.
+const char* const kTargetSize = "TargetSize";
+
 bool IsNone(const std::string& name)
 {
   return name.empty() || name == "(none)";
@@ -111,13 +114,13 @@ void WriteTargetSizes(
   const std::vector<double>& size, const std::vector<localremesh::Index>& coreNodes, vtkUnstructuredGrid* output)
 {
   vtkNew<vtkDoubleArray> target;
-  target->SetName("TargetSize");
+  target->SetName(kTargetSize);
   target->SetNumberOfValues(static_cast<vtkIdType>(coreNodes.size()));
   for (std::size_t i = 0; i < coreNodes.size(); ++i)
   {
     target->SetValue(static_cast<vtkIdType>(i), size[coreNodes[i]]);
   }
-  output->GetPointData()->RemoveArray("TargetSize"); // the input's, carried: ours replaces it
+  output->GetPointData()->RemoveArray(kTargetSize); // the input's, carried: ours replaces it
   output->GetPointData()->AddArray(target);
 }
 
@@ -136,6 +139,10 @@ void RecordRemesh(vtkFieldData* fd, const localremesh::LocalRemeshReport& report
     { double(report.Before.DegenerateInterior), double(report.After.DegenerateInterior) });
   vtkLocalRemeshFieldData::AddRemovalCounts(
     fd, report.Found, report.Repaired, report.Left, report.LeftBecause, report.RepairsMade);
+  vtkLocalRemeshFieldData::AddUntangling(fd, report.Untangled, report.TangledLeft);
+  const int inverted = localremesh::Inverted + 1; // (Types' index)
+  AddTuple(fd, "InvertedTets", { "Before", "After" },
+    { double(report.Before.Types[inverted]), double(report.After.Types[inverted]) });
   AddTuple(fd, "NodeChanges", { "Moved", "Created", "Deleted" },
     { double(nodes.Moved), double(nodes.Created), double(nodes.Deleted) });
   AddTuple(fd, "LargestNodeDisplacement", { "Distance" }, { nodes.LargestDisplacement });
@@ -184,6 +191,14 @@ int vtkLocalRemesh::RequestData(
   return ok ? 1 : 0;
 }
 
+std::string vtkLocalRemesh::SizeArrayFor(vtkUnstructuredGrid* input) const
+{
+  vtkDataArray* carried = input->GetPointData()->GetArray(kTargetSize);
+  const bool useCarried = IsNone(this->SizeArray) && !this->SizeFromMesh && carried &&
+    carried->GetNumberOfComponents() == 1;
+  return useCarried ? kTargetSize : this->SizeArray;
+}
+
 bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -204,7 +219,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error) ||
     // the layer's targets: those of its nodes in the pieces (at the layer's
     // boundary its own edge lengths would miss the edges beyond)
-    !TargetSizes(input, seam ? std::string("TargetSize") : this->SizeArray, in.Mesh, size, error))
+    !TargetSizes(input, seam ? kTargetSize : this->SizeArrayFor(input), in.Mesh, size, error))
   {
     vtkErrorMacro(<< error);
     return false;
@@ -262,6 +277,7 @@ void vtkLocalRemesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ReconnectEachRepair: " << this->ReconnectEachRepair << "\n";
   os << indent << "KeepSize: " << this->KeepSize << "\n";
   os << indent << "SizeArray: " << this->SizeArray << "\n";
+  os << indent << "SizeFromMesh: " << this->SizeFromMesh << "\n";
   os << indent << "SplitAbove: " << this->SplitAbove << "\n";
   os << indent << "CollapseBelow: " << this->CollapseBelow << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";

@@ -83,6 +83,9 @@ public:
   /// twice CollapseBelow, so that the halves of a split edge are not collapsed).
   vtkSetMacro(KeepSize, bool);
   vtkGetMacro(KeepSize, bool);
+  /// With SizeArray (none): the targets from the mesh even when the input has TargetSize.
+  vtkSetMacro(SizeFromMesh, bool);
+  vtkGetMacro(SizeFromMesh, bool);
   vtkSetStdStringFromCharMacro(SizeArray);
   vtkGetCharFromStdStringMacro(SizeArray);
   vtkSetClampMacro(SplitAbove, double, 1.0, 100.0);
@@ -112,6 +115,9 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// One serial run on one mesh; `seam`: on the layer of vtkLocalRemeshSeams.
   bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam);
+  /// The size array to read: SizeArray, or with (none) the input's TargetSize
+  /// unless SizeFromMesh (none: from the mesh).
+  std::string SizeArrayFor(vtkUnstructuredGrid* input) const;
 
   // (defaults: the core's, set in the constructor; zero until then)
   int Objective{};
@@ -126,6 +132,7 @@ protected:
   bool ReconnectBetweenPasses{};
   bool ReconnectEachRepair{};
   bool KeepSize;
+  bool SizeFromMesh = false;
   std::string SizeArray;
   double SplitAbove, CollapseBelow;
   int MaxIterations;

@@ -1,5 +1,7 @@
 #include "vtkLocalRemeshConversion.h"
 
+#include "vtkLocalRemeshFieldData.h"
+
 #include "Mesh/Conformity.h"
 #include "Mesh/FaceBuckets.h"
 #include "Quality/TetQuality.h"
@@ -495,7 +497,7 @@ NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
   }
   outPD->AddArray(nodeOrigin);
   outPD->AddArray(originalId);
-  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  vtkLocalRemeshFieldData::CarryUpstream(input->GetFieldData(), output->GetFieldData());
 
   std::vector<localremesh::Index> cellSlots;
   WriteCells(input, in, origin, output, &pointMap, &cellSlots);

@@ -8,9 +8,11 @@
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
-#include <algorithm>
-#include <iterator>
+#include "Quality/QualitySummary.h"
 
+#include <algorithm>
+#include <cassert>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -159,9 +161,64 @@ void AddChange(vtkFieldData* whole, vtkFieldData* layer, const char* after, cons
 
 namespace vtkLocalRemeshFieldData
 {
+bool IsStageRecord(const std::string& name)
+{
+  // every stage's, in the order of the user guide's sections
+  static const char* const records[] = { "DegenerateTypeCounts", "ClassificationThresholds",
+    "ObjectiveBefore", "ObjectiveAfter", "TetsBelowThresholdBefore", "TetsBelowThresholdAfter",
+    "PercentRemovedBelowThreshold", "SweepThresholds", "EdgeRemovalsByRingSize", "FaceRemovalsByFaceCount",
+    "ReconnectSeconds", "ChangeOperation", "ChangeSize", "ChangeQualityBefore", "ChangeQualityAfter",
+    "DegenerateFound", "DegenerateRepaired", "DegenerateLeft", "LeftNotTried", "LeftNoRepairApplies",
+    "LeftLocked", "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality", "RepairsByMethod",
+    "Untangled", "InvertedLeft", "NodeChanges", "LargestNodeDisplacement", "ObjectiveMinimum", "InvertedTets",
+    "RemovalPasses", "RemoveSeconds", "DeformSolver", "DeformIterations", "DeformResidual", "DeformSeconds",
+    "RigidNodes", "DegenerateTypeCountsBefore", "DegenerateTypeCountsAfter", "MinDihedralAngle",
+    "LowQualityInterior", "DegenerateInterior", "SizeChanges", "LocalRemeshIterations", "StageSeconds",
+    "InvariantsPassed", "InvariantViolations", "Volume", "PieceSeams" };
+  const std::string seam = "Seam";
+  if (name.size() > seam.size() && name.compare(0, seam.size(), seam) == 0)
+  {
+    return IsStageRecord(name.substr(seam.size()));
+  }
+  for (const auto& measure : localremesh::kQualityMeasures)
+  {
+    if (name == std::string(measure.Name) + "Statistics")
+    {
+      return true;
+    }
+  }
+  return std::find(std::begin(records), std::end(records), name) != std::end(records);
+}
+
+void CarryUpstream(vtkFieldData* input, vtkFieldData* output)
+{
+  if (input == output)
+  {
+    return;
+  }
+  output->Initialize();
+  for (int a = 0; input && a < input->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = input->GetAbstractArray(a);
+    if (!array->GetName() || !IsStageRecord(array->GetName()))
+    {
+      output->AddArray(array);
+    }
+  }
+}
+
+void AddUntangling(vtkFieldData* fd, std::int64_t untangled, const localremesh::TangledCounts& left)
+{
+  using localremesh::TangledReason;
+  AddTuple(fd, "Untangled", { "Tets" }, { double(untangled) });
+  AddTuple(fd, "InvertedLeft", { "AllNodesLocked", "NoMoveFound" },
+    { double(left[int(TangledReason::AllNodesLocked)]), double(left[int(TangledReason::NoMoveFound)]) });
+}
+
 void AddTuple(vtkFieldData* fd, const char* name, std::initializer_list<const char*> components,
   const std::vector<double>& values)
 {
+  assert(IsStageRecord(name));
   vtkNew<vtkDoubleArray> array;
   array->SetName(name);
   array->SetNumberOfComponents(static_cast<int>(components.size()));
@@ -176,6 +233,7 @@ void AddTuple(vtkFieldData* fd, const char* name, std::initializer_list<const ch
 
 void AddTypeCounts(vtkFieldData* fd, const char* name, const localremesh::CountsByType& counts)
 {
+  assert(IsStageRecord(name));
   vtkNew<vtkIdTypeArray> array;
   array->SetName(name);
   array->SetNumberOfComponents(localremesh::kNumberOfDegenerateTypes);
@@ -190,6 +248,7 @@ void AddTypeCounts(vtkFieldData* fd, const char* name, const localremesh::Counts
 
 void AddCounts(vtkFieldData* fd, const char* name, const std::vector<std::int64_t>& values)
 {
+  assert(IsStageRecord(name));
   vtkNew<vtkIdTypeArray> array;
   array->SetName(name);
   for (auto v : values)
@@ -311,6 +370,12 @@ std::string LeftWarning(vtkFieldData* fd)
   {
     text << (total > 0 ? "; " : "") << invalid
          << " tet(s) left inverted or flat (not positive by the exact orientation test), which no change here could untangle";
+    vtkDataArray* why = fd->GetArray("InvertedLeft");
+    if (why && why->GetNumberOfComponents() == 2)
+    {
+      text << " (every node locked: " << why->GetComponent(0, 0)
+           << "; no flip or move of their free nodes found: " << why->GetComponent(0, 1) << ")";
+    }
   }
   return text.str();
 }

@@ -2,7 +2,7 @@
 #ifndef vtkLocalRemeshFieldData_h
 #define vtkLocalRemeshFieldData_h
 
-#include "Repair/DegenerateRepair.h"
+#include "Repair/DegenerateRemoval.h"
 
 #include <array>
 #include <cstdint>
@@ -30,6 +30,17 @@ void AddCounts(vtkFieldData* fd, const char* name, const std::vector<std::int64_
 void AddRemovalCounts(vtkFieldData* fd, const localremesh::TypeCounts& found, const localremesh::TypeCounts& repaired,
   const localremesh::TypeCounts& left, const localremesh::RefusalCounts& leftBecause,
   const localremesh::RepairCounts& made);
+/// Whether `name` is a field array one of the stages writes about its own
+/// output (the figures of its run: counts, minima, seconds, its changes, the
+/// Seam* of its second phase). Every writer here asserts it of its arrays.
+bool IsStageRecord(const std::string& name);
+/// The output's field data from the input's: every array but the stage
+/// records of the stages upstream, which describe a mesh this stage changed
+/// (the stage writes its own after).
+void CarryUpstream(vtkFieldData* input, vtkFieldData* output);
+/// The arrays Untangled (inverted or flat tets untangled by moving nodes) and
+/// InvertedLeft (AllNodesLocked, NoMoveFound: those left, by why).
+void AddUntangling(vtkFieldData* fd, std::int64_t untangled, const localremesh::TangledCounts& left);
 /// The warning to give when the field data counts degenerate tets left
 /// (DegenerateLeft) or tets that are not positive (InvertedTets' After, or
 /// DegenerateTypeCountsAfter's Inverted); empty when there are none.

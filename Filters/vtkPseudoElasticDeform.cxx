@@ -218,6 +218,7 @@ bool vtkPseudoElasticDeform::RunPiece(vtkUnstructuredGrid* input, vtkUnstructure
   }
 
   WriteMovedPoints(mesh, displacement, output);
+  vtkLocalRemeshFieldData::CarryUpstream(input->GetFieldData(), output->GetFieldData());
   RecordMotion(output->GetFieldData(), report,
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   if (report.Solve.FlatTets > 0)

@@ -170,7 +170,7 @@ bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGr
     // Same points, same point data: not one node moves.
     output->SetPoints(input->GetPoints());
     output->GetPointData()->ShallowCopy(input->GetPointData());
-    output->GetFieldData()->ShallowCopy(input->GetFieldData());
+    vtkLocalRemeshFieldData::CarryUpstream(input->GetFieldData(), output->GetFieldData());
     std::vector<localremesh::Index> cellSlots;
     vtkLocalRemeshConversion::WriteCells(input, in, origin, output, nullptr, &cellSlots);
     vtkLocalRemeshConversion::WriteSweepMemory(memory, cellSlots, output);

@@ -140,6 +140,7 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
   AddTuple(fd, "LargestNodeDisplacement", { "Distance" }, { nodes.LargestDisplacement });
   AddTuple(fd, "ObjectiveMinimum", { "Before", "After" }, { report.MinBefore, report.MinAfter });
   AddTuple(fd, "InvertedTets", { "Before", "After" }, { double(report.InvertedBefore), double(report.InvertedAfter) });
+  vtkLocalRemeshFieldData::AddUntangling(fd, report.Untangled, report.TangledLeft);
   AddTuple(fd, "RemovalPasses", { "Passes", "Reconnections" }, { double(report.Passes), double(report.Reconnections) });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   AddTuple(fd, "RemoveSeconds", { "Seconds" }, { seconds });

@@ -139,9 +139,15 @@
             <Property name="Input" function="Input" />
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>Point array of target edge lengths (TargetSize of the previous step). (none): computed
-          from the input mesh, the mean length of the edges at each node.</Documentation>
+        <Documentation>Point array of target edge lengths. (none): the input's TargetSize when it has one
+          (the previous step's output does, so a loop keeps its size without wiring it back), otherwise
+          computed from the input mesh, the mean length of the edges at each node.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="SizeFromMesh" label="Size From Mesh" command="SetSizeFromMesh" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>With SizeArray (none), compute the target edge lengths from the input mesh even when it
+          carries TargetSize (a new target for a mesh that was remeshed or refined elsewhere).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="SplitAbove" label="Split Above" command="SetSplitAbove" number_of_elements="1" default_values="1.7">
         <DoubleRangeDomain name="range" min="1" max="10" />
         <Documentation>Split an edge longer than this multiple of its target length (the mean of its ends'
@@ -156,6 +162,7 @@
       <PropertyGroup label="Mesh size">
         <Property name="KeepSize" />
         <Property name="SizeArray" />
+        <Property name="SizeFromMesh" />
         <Property name="SplitAbove" />
         <Property name="CollapseBelow" />
       </PropertyGroup>

@@ -1,13 +1,23 @@
 // VTK-level tests of vtkLocalRemesh: progress to the end, and abort (what
 // ParaView's abort does) at the start and midway, each leaving a mesh that
-// keeps every invariant and a warning.
+// keeps every invariant and a warning; field data and warnings that describe
+// the output, not an upstream stage's; the carried TargetSize used by default.
 #include "vtkLocalRemesh.h"
 
+#include "vtkComputeEENEQuality.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkIntArray.h"
+#include "vtkPointData.h"
+#include "vtkPseudoElasticDeform.h"
+
+#include "Quality/DegenerateClassification.h"
 #include "TestHelpers.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -34,4 +44,127 @@ TEST(vtkLocalRemesh, AbortLeavesAValidMeshAndWarns)
     EXPECT_GT(filter->GetOutput()->GetNumberOfCells(), 0) << fraction;
     EXPECT_EQ(Violations(grid, filter->GetOutput()), "") << fraction;
   }
+}
+
+namespace
+{
+/// Inverted tets of a grid, counted by Compute EE/NE Quality (exact test).
+double InvertedIn(vtkUnstructuredGrid* grid)
+{
+  vtkNew<vtkComputeEENEQuality> quality;
+  quality->SetInputData(grid);
+  quality->Update();
+  vtkDataArray* counts = quality->GetOutput()->GetFieldData()->GetArray("DegenerateTypeCounts");
+  return counts->GetComponent(0, localremesh::Inverted - localremesh::NotATet);
+}
+
+void AddFieldTuple(vtkUnstructuredGrid* grid, const char* name, std::vector<double> values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(int(values.size()));
+  array->InsertNextTuple(values.data());
+  grid->GetFieldData()->AddArray(array);
+}
+} // namespace
+
+TEST(vtkLocalRemesh, FieldDataDescribesItsOwnOutput)
+{
+  // An upstream stage's records (as Pseudo-Elastic Deform writes them after a
+  // motion that inverted tets) and a user's own array on a valid mesh.
+  auto grid = JitteredBlock(6);
+  AddFieldTuple(grid, "InvertedTets", { 0.0, 5.0 });
+  AddFieldTuple(grid, "DeformSeconds", { 1.0 });
+  AddFieldTuple(grid, "TimeValue", { 0.25 });
+  vtkNew<vtkLocalRemesh> filter;
+  std::string warnings;
+  RecordWarnings(filter, warnings);
+  filter->SetInputData(grid);
+  filter->Update();
+  vtkFieldData* fd = filter->GetOutput()->GetFieldData();
+  EXPECT_EQ(warnings.find("inverted"), std::string::npos) << warnings;
+  ASSERT_NE(fd->GetArray("InvertedTets"), nullptr);
+  EXPECT_EQ(fd->GetArray("InvertedTets")->GetComponent(0, 1), InvertedIn(filter->GetOutput()));
+  EXPECT_EQ(fd->GetArray("InvertedTets")->GetComponent(0, 1), 0.0);
+  EXPECT_EQ(fd->GetArray("DeformSeconds"), nullptr); // another stage's record, about the mesh before
+  ASSERT_NE(fd->GetArray("TimeValue"), nullptr);      // not a stage's: carried
+  EXPECT_EQ(fd->GetArray("TimeValue")->GetTuple1(0), 0.25);
+  EXPECT_NE(fd->GetArray("Untangled"), nullptr);
+  EXPECT_NE(fd->GetArray("InvertedLeft"), nullptr);
+}
+
+TEST(vtkLocalRemesh, AfterADeformThatInvertsItCountsItsOwnOutput)
+{
+  // The middle of the block's interface (x = 3) pushed 1.3 cells along x, the
+  // walls held: Pseudo-Elastic Deform inverts 16 tets, Local Remesh untangles.
+  auto grid = JitteredBlock(6);
+  vtkNew<vtkIntArray> region;
+  region->SetName("Material");
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    double centre[3] = { 0, 0, 0 }, x[3];
+    vtkIdType n;
+    const vtkIdType* ids;
+    grid->GetCellPoints(c, n, ids);
+    for (int k = 0; k < 4; ++k)
+    {
+      grid->GetPoint(ids[k], x);
+      centre[0] += x[0] / 4;
+    }
+    region->InsertNextValue(centre[0] < 3.0 ? 0 : 1);
+  }
+  grid->GetCellData()->AddArray(region);
+  vtkNew<vtkDoubleArray> d;
+  d->SetName("Displacement");
+  d->SetNumberOfComponents(3);
+  for (vtkIdType v = 0; v < grid->GetNumberOfPoints(); ++v)
+  {
+    double x[3];
+    grid->GetPoint(v, x);
+    const bool middle = std::abs(x[0] - 3.0) < 0.3 && x[1] > 1.5 && x[1] < 4.5 && x[2] > 0.5 && x[2] < 1.5;
+    d->InsertNextTuple3(middle ? 1.3 : 0.0, 0.0, 0.0);
+  }
+  grid->GetPointData()->AddArray(d);
+  vtkNew<vtkPseudoElasticDeform> deform;
+  deform->SetInputData(grid);
+  deform->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Displacement");
+  deform->SetRegionArray("Material");
+  deform->SetRigidLayers(0);
+  vtkNew<vtkLocalRemesh> filter;
+  filter->SetInputConnection(deform->GetOutputPort());
+  filter->SetRegionArray("Material");
+  std::string warnings;
+  RecordWarnings(filter, warnings);
+  filter->Update();
+  vtkUnstructuredGrid* out = filter->GetOutput();
+  EXPECT_GT(InvertedIn(deform->GetOutput()), 0.0);
+  const double inverted = InvertedIn(out);
+  EXPECT_EQ(out->GetFieldData()->GetArray("InvertedTets")->GetComponent(0, 1), inverted);
+  EXPECT_EQ(out->GetFieldData()->GetArray("InvertedTets")->GetComponent(0, 0),
+    deform->GetOutput()->GetFieldData()->GetArray("InvertedTets")->GetComponent(0, 1));
+  EXPECT_EQ(inverted, 0.0);
+  EXPECT_EQ(warnings.find("inverted"), std::string::npos) << warnings;
+  EXPECT_EQ(Violations(deform->GetOutput(), out), "");
+}
+
+TEST(vtkLocalRemesh, UsesTheCarriedTargetSizeUnlessToldOtherwise)
+{
+  // A TargetSize of twice every edge: used, the mesh coarsens; SizeFromMesh: not.
+  auto grid = JitteredBlock(5);
+  vtkNew<vtkDoubleArray> size;
+  size->SetName("TargetSize");
+  size->SetNumberOfValues(grid->GetNumberOfPoints());
+  size->Fill(2.0);
+  grid->GetPointData()->AddArray(size);
+  vtkIdType points[2];
+  for (const bool fromMesh : { false, true })
+  {
+    vtkNew<vtkLocalRemesh> filter;
+    filter->SetInputData(grid);
+    filter->SetSizeFromMesh(fromMesh);
+    filter->Update();
+    points[fromMesh] = filter->GetOutput()->GetNumberOfPoints();
+    EXPECT_EQ(Violations(grid, filter->GetOutput()), "");
+  }
+  EXPECT_LT(points[0], points[1]);
 }

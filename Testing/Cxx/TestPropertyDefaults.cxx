@@ -122,6 +122,7 @@ TEST(PropertyDefaults, XMLDefaultsAreTheFiltersAndTheCores)
     { "LocalRemesh",
       merged({ thresholds(rm), repairs(rm), sweep(rm),
         { { "KeepSize", [rm] { return One(rm->GetKeepSize()); } },
+          { "SizeFromMesh", [rm] { return One(rm->GetSizeFromMesh()); } },
           { "SplitAbove", [rm] { return One(rm->GetSplitAbove()); } },
           { "CollapseBelow", [rm] { return One(rm->GetCollapseBelow()); } },
           { "MaxIterations", [rm] { return One(rm->GetMaxIterations()); } },

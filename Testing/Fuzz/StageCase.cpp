@@ -7,6 +7,7 @@
 #include "Reconnect/Reconnection.h"
 #include "Remesh/LocalRemesh.h"
 #include "Repair/DegenerateRemoval.h"
+#include "Repair/StarKernel.h"
 #include "Size/TargetSize.h"
 
 #include <numeric>
@@ -32,6 +33,21 @@ private:
   const std::uint8_t* Data;
   std::size_t Size, At = 0;
 };
+
+/// Node v's star has a kernel (a point where every tet of it is positive).
+bool HasKernel(const TetMesh& mesh, Index v)
+{
+  std::vector<Tet> tets;
+  for (Index s : mesh.VertexStar(v))
+  {
+    tets.push_back(mesh.Nodes(s));
+  }
+  StarCorners star;
+  star.Gather(mesh, tets, v);
+  Vec3 x;
+  const double reach = star.Reach(mesh.Point(v));
+  return DeepestKernelPoint(star, mesh.Point(v), reach, x) > 1e-6 * reach;
+}
 } // namespace
 
 std::vector<std::string> RunStageCase(const std::uint8_t* data, std::size_t size)
@@ -45,8 +61,10 @@ std::vector<std::string> RunStageCase(const std::uint8_t* data, std::size_t size
   const TetMesh cube = fixtures::KuhnCube(n);
   std::vector<Vec3> points = cube.GetPoints();
   const std::vector<Tet> tets = fixtures::TetsOf(cube);
-  // interior nodes moved by up to half a cell, or halfway toward the plane of
-  // a face of one of their tets (flat tets of every type)
+  // interior nodes moved by up to half a cell, or toward the centroid of the
+  // face opposite them in one of their tets (flat tets of every type), or, in
+  // tangled cases, through it (an interior face, or next to the boundary a
+  // locked one: inverted tets to untangle)
   for (Index v = 0; v < cube.NumberOfPoints() && in.Left(); ++v)
   {
     if (fixtures::OnUnitCubeBoundary(points[v]))
@@ -68,8 +86,8 @@ std::vector<std::string> RunStageCase(const std::uint8_t* data, std::size_t size
       {
         centre = centre + (w == v ? 0.0 : 1.0 / 3.0) * points[w];
       }
-      const double f = in.Unit();
-      points[v] = (1.0 - f) * old + f * centre; // toward the opposite face's centroid
+      const double f = tangled && (how & 0x80) ? 1.0 + 0.6 * in.Unit() : in.Unit();
+      points[v] = (1.0 - f) * old + f * centre;
     }
     if (!tangled && !fixtures::StarIsPositive(cube, points, v))
     {
@@ -121,6 +139,27 @@ std::vector<std::string> RunStageCase(const std::uint8_t* data, std::size_t size
   TetMesh after;
   std::vector<std::string> violations =
     fixtures::CheckEdited(input, region, mesh, outRegion, after).Violations;
+  if (stage != 0)
+  {
+    // the removal untangles every inverted tet with a free node whose star has a kernel
+    const LockedFaceSet locked(mesh, ComputeLocks(mesh, outRegion, {}));
+    for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+    {
+      Vec3 p[4];
+      mesh.GetTetPoints(t, p);
+      if (mesh.IsAlive(t) && Orient3D(p[0], p[1], p[2], p[3]) <= 0)
+      {
+        for (Index v : mesh.Nodes(t))
+        {
+          if (!locked.IsLockedPoint(v) && HasKernel(mesh, v))
+          {
+            violations.push_back("inverted tet " + std::to_string(t) + " left, its free node " + std::to_string(v) +
+              " with a non-empty star kernel");
+          }
+        }
+      }
+    }
+  }
   const std::string adjacency = mesh.CheckAdjacency();
   if (!adjacency.empty())
   {

@@ -202,12 +202,15 @@ bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& lock
     moves.Cavity.insert(moves.Cavity.end(), starOf(v).begin(), starOf(v).end());
   }
   SortUnique(moves.Cavity);
+  bool creates = false; // a positive tet made inverted or flat: never
   for (Index s : moves.Cavity)
   {
-    moves.InvertedBefore += !positive(mesh.Nodes(s), meshPoint);
+    const bool before = positive(mesh.Nodes(s), meshPoint), after = positive(mesh.Nodes(s), point);
+    moves.InvertedBefore += !before;
+    moves.InvertedAfter += !after;
+    creates = creates || (before && !after);
   }
-  moves.InvertedAfter = inverted(movedNodes);
-  if (moves.InvertedAfter >= moves.InvertedBefore)
+  if (creates || moves.InvertedAfter >= moves.InvertedBefore)
   {
     return false;
   }

@@ -39,7 +39,7 @@ struct NodeMoves
 /// first (at most kUntangleSweeps times, until the region is untangled or a
 /// sweep gains nothing), then, if tets are still inverted, with the free nodes
 /// sharing an edge with them. False when the moves would not leave fewer tets
-/// inverted or flat in the cavity than before.
+/// inverted or flat in the cavity than before, or would invert one that is not.
 bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective,
   NodeMoves& moves);
 
