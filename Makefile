@@ -47,6 +47,7 @@ bench: deps build peers
 	pvpython bench/bench_mpi.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 	pvpython bench/bench_profile.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 	pvpython bench/bench_scale.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
+	pvpython bench/bench_long.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 
 clean:
 	rm -rf $(BUILD_DIR)

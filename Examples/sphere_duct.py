@@ -113,13 +113,15 @@ class SphereDuctLoop:
     """The loop's state: the current (remeshed) mesh, the original one, and for
     every current node its id in the original mesh (-1: created by remeshing)."""
 
-    def __init__(self, size, steps, travel, cache_dir, deform_properties=None, remesh_properties=None, repeat=1):
+    def __init__(self, size, steps, travel, cache_dir, deform_properties=None, remesh_properties=None, repeat=1,
+                 centre_x=meshes.SPHERE_CENTRE[0]):
         self.size, self.steps, self.repeat = size, steps, repeat
         self.shift = np.array([travel * DIAMETER / steps, 0.0, 0.0])
-        self.centre = meshes.SPHERE_CENTRE.astype(np.float64).copy()
+        self.start_centre = np.array([centre_x, meshes.SPHERE_CENTRE[1], meshes.SPHERE_CENTRE[2]], dtype=np.float64)
+        self.centre = self.start_centre.copy()
         self.deform_properties = dict(RigidLayers=2) if deform_properties is None else deform_properties
         self.remesh_properties = {} if remesh_properties is None else remesh_properties
-        points, tets = meshes.sphere_duct_mesh(size, meshes.SPHERE_CENTRE[0], cache_dir)
+        points, tets = meshes.sphere_duct_mesh(size, centre_x, cache_dir)
         self.original = meshes.to_unstructured_grid(points, tets)
         self.original_points = points
         self.current = self.original
@@ -154,18 +156,20 @@ class SphereDuctLoop:
         delete(repaired, source)
         return out, seconds
 
-    def advance(self):
-        """One step: deform the current mesh by the step's shift, then Local
-        Remesh. Returns a dict with the grids (input with its Displacement,
-        deformed, remeshed) and the sphere-node mask of the input."""
+    def advance(self, shift=None):
+        """One step: deform the current mesh by the step's shift (self.shift
+        unless given: a loop with a varying motion), then Local Remesh. Returns a
+        dict with the grids (input with its Displacement, deformed, remeshed) and
+        the sphere-node mask of the input."""
+        shift = self.shift if shift is None else np.asarray(shift, dtype=np.float64)
         self.step += 1
-        start, sphere_before = self.displaced(self.current, self.centre, self.shift)
+        start, sphere_before = self.displaced(self.current, self.centre, shift)
         deformed, deform_seconds = self.deform(start)
         remeshed, remesh_seconds = self.remesh(deformed)
         original_id = vtk_to_numpy(remeshed.GetPointData().GetArray("OriginalPointId")).astype(np.int64)
         previous_root = self.root
         self.root = np.where(original_id >= 0, previous_root[np.maximum(original_id, 0)], -1)
-        self.centre = self.centre + self.shift
+        self.centre = self.centre + shift
         self.current = remeshed
         return dict(step=self.step, input=start, sphere=sphere_before, previous_root=previous_root,
                     deformed=deformed, remeshed=remeshed, deform_seconds=deform_seconds,
@@ -182,10 +186,12 @@ class SphereDuctLoop:
         texts = [violations.GetValue(i) for i in range(violations.GetNumberOfValues())] if violations else []
         return bool(field(out, "InvariantsPassed", (0,))[0]), texts
 
-    def without_remeshing(self):
-        """The original mesh moved by the total shift so far, by Pseudo-Elastic
-        Deform alone (same topology): (deformed grid, seconds)."""
-        start, _ = self.displaced(self.original, meshes.SPHERE_CENTRE, self.shift * self.step)
+    def without_remeshing(self, total=None):
+        """The original mesh moved by the total shift so far (self.shift times
+        the steps unless given), by Pseudo-Elastic Deform alone (same topology):
+        (deformed grid, seconds)."""
+        total = self.shift * self.step if total is None else total
+        start, _ = self.displaced(self.original, self.start_centre, total)
         return self.deform(start)
 
 

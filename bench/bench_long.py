@@ -1,0 +1,98 @@
+"""The long oscillating benchmark (issue 21, item 4): Examples/oscillating.py at
+the bench size (gmsh edge 0.157: ~20k tets), the sphere oscillating along the
+duct at 5 element sizes, 10 periods at 20 and at 40 steps a period (200 and
+400 steps), in one run. Every step Pseudo-Elastic Deform + Local Remesh of the
+current mesh, the same motion without remeshing beside it. The claim checked:
+every step valid (no inverted tet, by the filter and by signed volumes, and no
+Type I-IV tet with an interior node). Reported: the drift of the last period
+against the first (min dihedral, mean EAS, seconds a step) and the node count.
+Writes bench_long.md (a markdown table for bench/RESULTS-long.md) and
+bench_long.json to --output; exit status 1 when the claim fails.
+
+    pvpython bench/bench_long.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output build/bench
+"""
+import argparse
+import datetime
+import json
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
+sys.path.insert(0, HERE)
+import benchlib  # noqa: E402
+import oscillating  # noqa: E402
+
+
+def row(steps_per_period, records, d, seconds):
+    bad = d["invalid_steps"]
+    worst = lambda key: max(r["remesh"][key] for r in records[1:])
+    return ("| %d | %d | **%s** | %s | %d / %d | %d | %.2f -> %.2f (%.3f) | %.4f -> %.4f (%+.4f) | %d (%+.2f%%; "
+            "%+.1f .. %+.1f%%) | %.3f | %.3f | %.2f | %.2f / %d | %.0f |" % (
+                steps_per_period, len(records) - 1, "yes" if not bad else "NO: %d steps" % len(bad),
+                bad[0] if bad else "-", worst("inverted"), worst("inverted_volume"), worst("degenerate_interior"),
+                d["min_dihedral_first"], d["min_dihedral_last"], d["min_dihedral_ratio"], d["mean_eas_first"],
+                d["mean_eas_last"], d["mean_eas_difference"], d["nodes_end"], d["nodes_change_percent"],
+                d["nodes_range_percent"][0], d["nodes_range_percent"][1], d["step_seconds_first"],
+                d["step_seconds_last"], d["step_seconds_ratio"], d["noremesh_min_dihedral_last"],
+                d["noremesh_worst_inverted"], seconds))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--plugin", required=True)
+    parser.add_argument("--output", default="bench-output")
+    parser.add_argument("--size", type=float, default=0.157, help="gmsh edge (0.157: ~20k tets)")
+    parser.add_argument("--periods", type=int, default=10)
+    parser.add_argument("--steps-per-period", default="20,40", help="one run for each, comma separated")
+    parser.add_argument("--amplitude", type=float, default=5.0, help="in element sizes")
+    parser.add_argument("--backend", default="STDThread")
+    args = parser.parse_args()
+    from vtkmodules.vtkCommonCore import vtkSMPTools
+    vtkSMPTools.SetBackend(args.backend)
+    runs, rows = {}, []
+    for steps in [int(s) for s in args.steps_per_period.split(",")]:
+        run_args = oscillating.parser().parse_args(
+            ["--plugin", args.plugin, "--output", os.path.join(args.output, "long_%d" % steps), "--size",
+             repr(args.size), "--periods", str(args.periods), "--steps-per-period", str(steps),
+             "--amplitude", repr(args.amplitude)])
+        start = time.perf_counter()
+        records, d = oscillating.run(run_args)
+        seconds = time.perf_counter() - start
+        runs[steps] = dict(drift=d, steps=records, seconds=seconds)
+        rows.append(row(steps, records, d, seconds))
+    s = records[0]["remesh"]
+    lines = ["# Long oscillating loop: sphere in a duct, 10 periods, Deform + Local Remesh every step", "",
+             "Command: `pvpython bench/bench_long.py --plugin ... --size %g --periods %d --steps-per-period %s "
+             "--amplitude %g` (%s UTC, vtkSMPTools backend %s, %d cores)" % (
+                 args.size, args.periods, args.steps_per_period, args.amplitude,
+                 datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), vtkSMPTools.GetBackend(), os.cpu_count()),
+             "", "Start: %d nodes, %d tets, min dihedral %.2f, mean EAS %.3f. Sphere centre x = %g + %.4g "
+             "sin(2 pi step / steps a period) (%g element sizes; %.1f element sizes clear of the inlet and outlet)." % (
+                 s["nodes"], s["tets"], s["min_dihedral"], s["mean_eas"], oscillating.CENTRE_X,
+                 args.amplitude * args.size, args.amplitude,
+                 (oscillating.INLET_GAP - args.amplitude * args.size) / args.size),
+             "",
+             "| steps a period | steps | every step valid | first invalid step | inverted at worst (filter / "
+             "signed volumes) | Type I-IV with an interior node at worst | min dihedral, first -> last period (ratio) "
+             "| mean EAS, first -> last period (difference) | nodes at the end (change; range over the run) "
+             "| s a step, first period | s a step, last period | last / first | no remeshing, last period: min "
+             "dihedral / inverted at worst | run s |",
+             "|" + "---|" * 14] + rows + [
+             "", "Per period: min dihedral the least of its steps, mean EAS the mean of its steps' means, seconds a "
+             "step the mean of Pseudo-Elastic Deform + Local Remesh (wall time of each filter's update in this "
+             "pvpython process, conversion included; one run each). Quality by Compute EE/NE Quality; inverted "
+             "recounted by numpy (signed volume <= 0). No remeshing: Pseudo-Elastic Deform of the original mesh by "
+             "the total displacement at that step. Run s: the whole run, quality and the no-remeshing branch "
+             "included. Per-step tables: long_<steps>/report.txt, plots long_<steps>/long.png."]
+    os.makedirs(args.output, exist_ok=True)
+    benchlib.write_report(args.output, "bench_long.md", lines)
+    with open(os.path.join(args.output, "bench_long.json"), "w") as f:
+        json.dump(runs, f, indent=1, default=float)
+    print("wrote", os.path.join(args.output, "bench_long.md"))
+    sys.exit(0 if all(not r["drift"]["invalid_steps"] for r in runs.values()) else 1)
+
+
+if __name__ == "__main__":
+    main()
