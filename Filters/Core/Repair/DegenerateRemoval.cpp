@@ -398,6 +398,11 @@ private:
       }
       else
       {
+        // the region's other tets would gather the same region: not again this pass
+        for (Index s : moves.Region)
+        {
+          this->MarkFailed(s);
+        }
         this->MarkFailed(t);
         left.push_back(t);
       }

@@ -18,6 +18,13 @@ namespace
 constexpr std::size_t kMostTangledTets = 64;
 /// Sweeps over the region's nodes, at most, for each of the two node sets.
 constexpr int kUntangleSweeps = 8;
+/// Nodes swept, at most (the region's first, then its ring), and kernel
+/// programmes solved for one region, at most: a region this budget cannot
+/// untangle is left to the passes after (whose flips and repairs change it),
+/// instead of costing minutes (seen: a step of a fast oscillation, over 9
+/// minutes in these programmes before the budget).
+constexpr std::size_t kMostSweptNodes = 48;
+constexpr int kMostKernelSolves = 256;
 /// A kernel thinner than this, relative to its star's reach, counts as empty:
 /// the exact orientation test would be at the mercy of rounding there.
 constexpr double kThinnestKernel = 1e-9;
@@ -85,12 +92,15 @@ bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& lock
   NodeMoves& moves)
 {
   moves = NodeMoves();
+  int solves = 0;
   const auto positive = [&mesh](const Tet& n, const auto& point) {
     return Orient3D(point(n[0]), point(n[1]), point(n[2]), point(n[3])) > 0;
   };
   const auto meshPoint = [&mesh](Index v) -> const Vec3& { return mesh.Point(v); };
   // The region: inverted tets reached from t through their free nodes.
-  std::vector<Index> region = { t }, tangled;
+  std::vector<Index>& region = moves.Region;
+  region = { t };
+  std::vector<Index> tangled;
   for (std::size_t i = 0; i < region.size() && region.size() < kMostTangledTets; ++i)
   {
     for (Index v : mesh.Nodes(region[i]))
@@ -145,7 +155,7 @@ bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& lock
         const Vec3 from = point(v);
         const double now = KernelDepth(star, from);
         Vec3 x;
-        if (now <= 0.0 && DeepestKernelPoint(star, from, star.Reach(from), x) > now)
+        if (now <= 0.0 && solves++ < kMostKernelSolves && DeepestKernelPoint(star, from, star.Reach(from), x) > now)
         {
           moved[v] = x;
           gained = true;
@@ -168,7 +178,8 @@ bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& lock
       {
         for (Index w : mesh.Nodes(s))
         {
-          if (!locked.IsLockedPoint(w) && std::find(nodes.begin(), nodes.end(), w) == nodes.end())
+          if (nodes.size() < kMostSweptNodes && !locked.IsLockedPoint(w) &&
+            std::find(nodes.begin(), nodes.end(), w) == nodes.end())
           {
             nodes.push_back(w);
           }

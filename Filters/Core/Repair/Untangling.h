@@ -31,6 +31,7 @@ struct NodeMoves
   std::vector<Vec3> Positions;
   std::vector<PointSource> Sources; ///< each node's point data, from the mesh before the moves
   std::vector<Index> Cavity;        ///< sorted: every live tet with a moved node
+  std::vector<Index> Region;        ///< the inverted tets gathered (also when no moves are planned)
   int InvertedBefore = 0, InvertedAfter = 0; ///< tets of the cavity not positive (exact test)
 };
 
@@ -38,7 +39,7 @@ struct NodeMoves
 /// shared free nodes (at most kMostTangledTets); its free nodes are swept
 /// first (at most kUntangleSweeps times, until the region is untangled or a
 /// sweep gains nothing), then, if tets are still inverted, with the free nodes
-/// sharing an edge with them. False when the moves would not leave fewer tets
+/// sharing an edge with them (within a budget of nodes and programmes). False when the moves would not leave fewer tets
 /// inverted or flat in the cavity than before, or would invert one that is not.
 bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective,
   NodeMoves& moves);
