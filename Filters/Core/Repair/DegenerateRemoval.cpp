@@ -174,7 +174,7 @@ public:
     {
       if (this->Mesh.IsAlive(t) && !this->IsPositive(t))
       {
-        ++report.TangledLeft[int(this->Untangleable(t, locked))];
+        ++report.TangledLeft[int(this->WhyTangled(t, locked))];
       }
     }
     if (this->Options.MeasureMinimum)
@@ -419,7 +419,7 @@ private:
   }
 
   // Why a tangled tet is left: every node locked, or no move found.
-  TangledReason Untangleable(Index t, const LockedFaceSet& locked) const
+  TangledReason WhyTangled(Index t, const LockedFaceSet& locked) const
   {
     const Tet& n = this->Mesh.Nodes(t);
     return std::all_of(n.begin(), n.end(), [&](Index v) { return locked.IsLockedPoint(v); })
