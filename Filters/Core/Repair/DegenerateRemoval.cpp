@@ -10,6 +10,7 @@
 #include <memory>
 #include <numeric>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 namespace localremesh
@@ -19,6 +20,8 @@ namespace
 /// Plans tried with their neighbourhood reconnected, per flat tet, at most (the
 /// most promising first; on the §3.2 cubes 8 left fewer than 2 or 4, in less time than 4).
 constexpr std::size_t kMostReconnectedTries = 8;
+/// Several-node untanglings of one tangled region tried in a pass, at most.
+constexpr int kUntangleTriesPerRegion = 3;
 
 bool IsDegenerate(int type)
 {
@@ -335,6 +338,7 @@ private:
       return 0;
     }
     ++report.Repaired[type];
+    ++report.RepairsMade[int(search.Best.Plan.Kind)];
     return 1;
   }
 
@@ -362,12 +366,13 @@ private:
 
   // Untangles each inverted or flat tet of Tangled that is still so
   // (Untangling.h): the best single-node move into its star's kernel, else
-  // several nodes moved together. Returns the edits made; Tangled keeps those
-  // left.
+  // several nodes moved together, else the best refill of the tangled cavity.
+  // Returns the edits made; Tangled keeps those left.
   std::int64_t Untangle(const LockedFaceSet& locked, DegenerateRemovalReport& report)
   {
     std::int64_t changes = 0;
     std::vector<Index> left;
+    std::unordered_map<Index, int> tries; // by region (its smallest slot)
     for (Index t : this->Tangled)
     {
       if (!this->Mesh.IsAlive(t) || this->IsPositive(t))
@@ -382,15 +387,20 @@ private:
       Edit best;
       for (const RepairPlan& plan : UntanglePlans(this->Mesh, t, locked, this->Options.Quality))
       {
-        const RepairOutcome o = EvaluateRepair(this->Mesh, plan, locked, this->Region, this->Options.Quality);
-        if (o.Refusal == RepairRefusal::None && o.NewQuality > best.Quality)
-        {
-          best = { plan, plan.Cavity, o.NewTets, o.Parents, o.NewQuality };
-        }
+        this->ConsiderUntangling(plan, locked, best);
       }
       NodeMoves moves;
-      const bool made = (!best.Added.empty() && this->Apply(best, report)) ||
+      bool made = (!best.Added.empty() && this->Apply(best, report)) ||
         (PlanClusterUntangle(this->Mesh, t, locked, this->Options.Quality, moves) && this->Apply(moves, report));
+      if (!made)
+      {
+        best = Edit();
+        for (const RepairPlan& plan : RefillPlans(this->Mesh, t, locked, this->Options.Quality))
+        {
+          this->ConsiderUntangling(plan, locked, best);
+        }
+        made = !best.Added.empty() && this->Apply(best, report);
+      }
       if (made)
       {
         ++changes;
@@ -398,10 +408,16 @@ private:
       }
       else
       {
-        // the region's other tets would gather the same region: not again this pass
-        for (Index s : moves.Region)
+        // The region's other tets gather the same region, but the nodes in
+        // another order (the result may differ): a few tries, then not again
+        // this pass.
+        const Index key = moves.Region.empty() ? t : *std::min_element(moves.Region.begin(), moves.Region.end());
+        if (++tries[key] >= kUntangleTriesPerRegion)
         {
-          this->MarkFailed(s);
+          for (Index s : moves.Region)
+          {
+            this->MarkFailed(s);
+          }
         }
         this->MarkFailed(t);
         left.push_back(t);
@@ -409,6 +425,16 @@ private:
     }
     this->Tangled = std::move(left);
     return changes;
+  }
+
+  // An untangling plan that checks becomes `best` when its tets are better.
+  void ConsiderUntangling(const RepairPlan& plan, const LockedFaceSet& locked, Edit& best) const
+  {
+    const RepairOutcome o = EvaluateRepair(this->Mesh, plan, locked, this->Region, this->Options.Quality);
+    if (o.Refusal == RepairRefusal::None && o.NewQuality > best.Quality)
+    {
+      best = { plan, plan.Cavity, o.NewTets, o.Parents, o.NewQuality };
+    }
   }
 
   bool IsPositive(Index t) const
@@ -596,11 +622,10 @@ private:
       report.Events.push_back({ centre, edit.Plan.Source });
     }
     report.DeletedNodes.insert(report.DeletedNodes.end(), edit.Plan.Deleted.begin(), edit.Plan.Deleted.end());
-    ++report.RepairsMade[int(edit.Plan.Kind)];
     return true;
   }
 
-  // Makes planned node moves (each counts as a node move); false when the mesh refuses them.
+  // Makes planned node moves; false when the mesh refuses them.
   bool Apply(const NodeMoves& moves, DegenerateRemovalReport& report)
   {
     const SlotInheritance inherited(moves.Cavity, this->Region, this->Origin);
@@ -615,7 +640,6 @@ private:
     {
       report.Events.push_back({ moves.Nodes[i], moves.Sources[i] });
     }
-    report.RepairsMade[int(RepairKind::Relocation)] += std::int64_t(moves.Nodes.size());
     return true;
   }
 

@@ -62,7 +62,7 @@ struct DegenerateRemovalReport
   TypeCounts Left{};
   RefusalCounts LeftBecause{};
   RepairCounts RepairsMade{}; ///< by the repair used (RepairKind)
-  std::int64_t Untangled = 0; ///< inverted or flat tets untangled by moving nodes (each move counts in RepairsMade)
+  std::int64_t Untangled = 0; ///< inverted or flat tets untangled by moving nodes or refilling (Untangling.h)
   TangledCounts TangledLeft{}; ///< inverted or flat tets left, by TangledReason
   std::int64_t Reconnections = 0; ///< changes made by the reconnection passes
   int Passes = 0;

@@ -173,6 +173,7 @@ std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuali
     case RepairKind::SplitLong:  // size control, EdgeSizing.h
     case RepairKind::CollapseShort:
     case RepairKind::Reconnected: // RepairWithReconnection
+    case RepairKind::Refilled:    // Untangling.h
       break;
   }
   for (RepairPlan& plan : plans)

@@ -31,7 +31,8 @@ enum class RepairKind : int
   Insertion = 6,  ///< beyond the paper: an edge of the tet split at the best point near it
   Reconnected = 7, ///< not a repair: tets made by a reconnection pass (RepairType's value)
   SplitLong = 8,     ///< size control (Local Remesh): a long edge split at its midpoint (Fig. 4)
-  CollapseShort = 9  ///< size control: a short edge collapsed toward its kept end (Fig. 5)
+  CollapseShort = 9, ///< size control: a short edge collapsed toward its kept end (Fig. 5)
+  Refilled = 10      ///< beyond the paper: a tangled cavity refilled from a new node (Untangling.h)
 };
 
 /// Counts by the repair made: None, Type I-IV's own, Relocation, Insertion

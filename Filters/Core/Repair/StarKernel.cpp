@@ -4,6 +4,8 @@
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace localremesh
@@ -54,14 +56,18 @@ double DeepestKernelPoint(const StarCorners& star, const Vec3& from, double reac
   {
     return -reach;
   }
-  // Variables u (the point is from + reach u, |u_i| <= 1) and s (the least
-  // distance over reach, at most 1): maximise s subject to, for each plane,
-  // n.u - s >= -(n.from + c) / reach. Scaled so that every number is of order
-  // one whatever the mesh's units.
-  using Program = CGAL::Quadratic_program<double>;
-  Program lp(CGAL::LARGER, true, -1.0, true, 1.0);
-  lp.set_l(3, false);
-  lp.set_c(3, -1.0); // (the solver minimises)
+  // The programme P in y = (u, s), the point from + reach u, |u_i| <= 1, and
+  // s the least distance over reach (at most 1; scaled so that every number
+  // is of order one whatever the mesh's units): maximise s subject to rows
+  // g.y >= h, one per plane (n.u - s >= -(n.from + c) / reach) and one per
+  // bound. It has 4 variables and many rows, and the solver's basis grows
+  // with the rows (seen: one exact solve of a 12-tet tangle's star taking
+  // minutes), so it solves the dual D instead, 4 equations in a variable per
+  // row: minimise -h.l subject to sum_r l_r g_r = -(0, 0, 0, 1), l >= 0.
+  // D's optimality certificate is y (CGAL's sign convention for this form:
+  // its last entry is D's optimal value, the largest s; tested against a grid).
+  std::vector<std::array<double, 4>> g;
+  std::vector<double> h;
   for (std::size_t i = 0; i < star.Corners.size(); ++i)
   {
     Vec3 n;
@@ -70,26 +76,53 @@ double DeepestKernelPoint(const StarCorners& star, const Vec3& from, double reac
     {
       return -reach;
     }
-    const int row = int(i);
-    for (int j = 0; j < 3; ++j)
-    {
-      lp.set_a(j, row, n[j]);
-    }
-    lp.set_a(3, row, -1.0);
-    lp.set_b(row, -(Dot(n, from) + c) / reach);
+    g.push_back({ n[0], n[1], n[2], -1.0 });
+    h.push_back(-(Dot(n, from) + c) / reach);
   }
-  const CGAL::Quadratic_program_solution<CGAL::Gmpzf> solution = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
+  for (int j = 0; j < 3; ++j)
+  {
+    std::array<double, 4> low{}, high{};
+    low[j] = 1.0;   // u_j >= -1
+    high[j] = -1.0; // -u_j >= -1
+    g.push_back(low);
+    h.push_back(-1.0);
+    g.push_back(high);
+    h.push_back(-1.0);
+  }
+  g.push_back({ 0.0, 0.0, 0.0, -1.0 }); // -s >= -1
+  h.push_back(-1.0);
+
+  using Program = CGAL::Quadratic_program<double>;
+  Program dual(CGAL::EQUAL, true, 0.0, false, 0.0);
+  for (std::size_t r = 0; r < g.size(); ++r)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      if (g[r][k] != 0.0)
+      {
+        dual.set_a(int(r), k, g[r][k]);
+      }
+    }
+    dual.set_c(int(r), -h[r]);
+  }
+  dual.set_b(3, -1.0);
+  const CGAL::Quadratic_program_solution<CGAL::Gmpzf> solution = CGAL::solve_linear_program(dual, CGAL::Gmpzf());
   if (!solution.is_optimal())
   {
     return -reach;
   }
-  double value[4];
-  auto v = solution.variable_values_begin();
-  for (int j = 0; j < 4; ++j, ++v)
+  std::array<double, 4> y{};
+  auto lambda = solution.optimality_certificate_begin();
+  for (int k = 0; k < 4; ++k, ++lambda)
   {
-    value[j] = CGAL::to_double(*v);
+    y[k] = CGAL::to_double(*lambda);
   }
-  position = from + reach * Vec3{ value[0], value[1], value[2] };
-  return reach * value[3];
+  Vec3 u = { y[0], y[1], y[2] };
+  for (double& x : u)
+  {
+    x = std::clamp(x, -1.0, 1.0); // (rounding of the exact values)
+  }
+  position = from + reach * u;
+  return KernelDepth(star, position);
 }
 } // namespace localremesh

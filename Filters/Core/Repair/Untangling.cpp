@@ -1,12 +1,15 @@
 #include "Repair/Untangling.h"
 
 #include "Base/ThreadScratch.h"
+#include "Repair/CavityStar.h"
 #include "Mesh/TetLocation.h"
 #include "Quality/Predicates.h"
 #include "Repair/NodePlacement.h"
 #include "Repair/StarKernel.h"
 
 #include <algorithm>
+#include <iterator>
+#include <limits>
 #include <unordered_map>
 
 namespace localremesh
@@ -19,12 +22,15 @@ constexpr std::size_t kMostTangledTets = 64;
 /// Sweeps over the region's nodes, at most, for each of the two node sets.
 constexpr int kUntangleSweeps = 8;
 /// Nodes swept, at most (the region's first, then its ring), and kernel
-/// programmes solved for one region, at most: a region this budget cannot
+/// programmes solved for one order of them, at most: a region this budget cannot
 /// untangle is left to the passes after (whose flips and repairs change it),
 /// instead of costing minutes (seen: a step of a fast oscillation, over 9
 /// minutes in these programmes before the budget).
-constexpr std::size_t kMostSweptNodes = 48;
+constexpr std::size_t kMostSweptNodes = 128;
 constexpr int kMostKernelSolves = 256;
+/// Orders of the region's nodes swept (each from the mesh as it is): rotated
+/// and reversed.
+constexpr int kSweepOrders = 6;
 /// A kernel thinner than this, relative to its star's reach, counts as empty:
 /// the exact orientation test would be at the mercy of rounding there.
 constexpr double kThinnestKernel = 1e-9;
@@ -57,7 +63,147 @@ PointSource SourceIn(const TetMesh& mesh, const std::vector<Tet>& tets, const Ve
 {
   return InTet(mesh, tets[ContainingTet(mesh, tets, x)], x);
 }
+
+bool Positive(const TetMesh& mesh, Index t)
+{
+  Vec3 p[4];
+  mesh.GetTetPoints(t, p);
+  return Orient3D(p[0], p[1], p[2], p[3]) > 0;
+}
+
+/// The tangled region of tet t: the inverted tets reached from it through
+/// their free nodes (at most kMostTangledTets), and those nodes (`free`).
+std::vector<Index> TangledRegion(const TetMesh& mesh, Index t, const LockedFaceSet& locked, std::vector<Index>& free)
+{
+  std::vector<Index> region = { t };
+  free.clear();
+  for (std::size_t i = 0; i < region.size() && region.size() < kMostTangledTets; ++i)
+  {
+    for (Index v : mesh.Nodes(region[i]))
+    {
+      if (locked.IsLockedPoint(v) || std::find(free.begin(), free.end(), v) != free.end())
+      {
+        continue;
+      }
+      free.push_back(v);
+      for (Index s : StarOf(mesh, v))
+      {
+        if (!Positive(mesh, s) && std::find(region.begin(), region.end(), s) == region.end())
+        {
+          region.push_back(s);
+        }
+      }
+    }
+  }
+  return region;
+}
+
+/// `nodes` and the free nodes that share an edge with them (at most kMostSweptNodes).
+std::vector<Index> WithRing(const TetMesh& mesh, const std::vector<Index>& nodes, const LockedFaceSet& locked)
+{
+  std::vector<Index> ring = nodes;
+  for (Index v : nodes)
+  {
+    for (Index s : StarOf(mesh, v))
+    {
+      for (Index w : mesh.Nodes(s))
+      {
+        if (ring.size() < kMostSweptNodes && !locked.IsLockedPoint(w) &&
+          std::find(ring.begin(), ring.end(), w) == ring.end())
+        {
+          ring.push_back(w);
+        }
+      }
+    }
+  }
+  return ring;
+}
+
+/// The refill of the tets around `nodes` (sorted, the cavity) from a new node
+/// at the best point of its boundary's kernel; false when a locked face lies
+/// inside the cavity, a node inside it is locked, or the kernel is empty.
+bool PlanRefill(const TetMesh& mesh, const std::vector<Index>& nodes, const LockedFaceSet& locked,
+  Objective objective, RepairPlan& plan)
+{
+  plan = RepairPlan();
+  plan.Kind = RepairKind::Refilled;
+  plan.Moves = true;
+  for (Index v : nodes)
+  {
+    const std::vector<Index> star = StarOf(mesh, v);
+    plan.Cavity.insert(plan.Cavity.end(), star.begin(), star.end());
+  }
+  SortUnique(plan.Cavity);
+  std::vector<Index> boundaryNodes, cavityNodes;
+  for (Index s : plan.Cavity)
+  {
+    const Tet& n = mesh.Nodes(s);
+    cavityNodes.insert(cavityNodes.end(), n.begin(), n.end());
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index across = mesh.Neighbor(s, f);
+      const bool inside = across != kNoIndex && std::binary_search(plan.Cavity.begin(), plan.Cavity.end(), across);
+      if (inside && locked.IsLockedFace(FaceKey(n, f)))
+      {
+        return false;
+      }
+      for (int k = 0; k < 4 && !inside; ++k)
+      {
+        if (k != f)
+        {
+          boundaryNodes.push_back(n[k]);
+        }
+      }
+    }
+  }
+  SortUnique(boundaryNodes);
+  SortUnique(cavityNodes);
+  // the nodes inside the cavity go (every one of them: none may stay unused)
+  std::set_difference(cavityNodes.begin(), cavityNodes.end(), boundaryNodes.begin(), boundaryNodes.end(),
+    std::back_inserter(plan.Deleted));
+  if (std::any_of(plan.Deleted.begin(), plan.Deleted.end(), [&](Index v) { return locked.IsLockedPoint(v); }))
+  {
+    return false;
+  }
+  std::vector<Tet> tets;
+  std::vector<Index> parents;
+  std::vector<CavityFace> dropped;
+  StarTets(mesh, CavityBoundary(mesh, plan.Cavity), kNewNode, tets, parents, dropped);
+  StarCorners star;
+  star.Gather(mesh, tets, kNewNode);
+  Vec3 from = { 0, 0, 0 };
+  for (Index v : boundaryNodes)
+  {
+    from = from + (1.0 / boundaryNodes.size()) * mesh.Point(v);
+  }
+  const double reach = star.Reach(from);
+  if (DeepestKernelPoint(star, from, reach, plan.Position) <= kThinnestKernel * reach ||
+    BestPosition(star, objective, plan.Position) == kInvalidTetQuality)
+  {
+    return false;
+  }
+  plan.Source = SourceIn(mesh, NodesOf(mesh, plan.Cavity), plan.Position);
+  return true;
+}
 } // namespace
+
+std::vector<RepairPlan> RefillPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective)
+{
+  std::vector<Index> free;
+  TangledRegion(mesh, t, locked, free);
+  std::vector<RepairPlan> plans;
+  RepairPlan plan;
+  if (!free.empty() && PlanRefill(mesh, free, locked, objective, plan))
+  {
+    plans.push_back(std::move(plan));
+  }
+  // with the ring: a larger cavity, whose boundary lies further from the tangle
+  if (!free.empty() && PlanRefill(mesh, WithRing(mesh, free, locked), locked, objective, plan))
+  {
+    plans.push_back(std::move(plan));
+  }
+  return plans;
+}
 
 std::vector<RepairPlan> UntanglePlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective)
 {
@@ -92,33 +238,8 @@ bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& lock
   NodeMoves& moves)
 {
   moves = NodeMoves();
-  int solves = 0;
-  const auto positive = [&mesh](const Tet& n, const auto& point) {
-    return Orient3D(point(n[0]), point(n[1]), point(n[2]), point(n[3])) > 0;
-  };
-  const auto meshPoint = [&mesh](Index v) -> const Vec3& { return mesh.Point(v); };
-  // The region: inverted tets reached from t through their free nodes.
-  std::vector<Index>& region = moves.Region;
-  region = { t };
   std::vector<Index> tangled;
-  for (std::size_t i = 0; i < region.size() && region.size() < kMostTangledTets; ++i)
-  {
-    for (Index v : mesh.Nodes(region[i]))
-    {
-      if (locked.IsLockedPoint(v) || std::find(tangled.begin(), tangled.end(), v) != tangled.end())
-      {
-        continue;
-      }
-      tangled.push_back(v);
-      for (Index s : StarOf(mesh, v))
-      {
-        if (!positive(mesh.Nodes(s), meshPoint) && std::find(region.begin(), region.end(), s) == region.end())
-        {
-          region.push_back(s);
-        }
-      }
-    }
-  }
+  moves.Region = TangledRegion(mesh, t, locked, tangled);
   if (tangled.empty())
   {
     return false;
@@ -134,19 +255,37 @@ bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& lock
     auto at = stars.find(v);
     return at != stars.end() ? at->second : stars.emplace(v, StarOf(mesh, v)).first->second;
   };
-  const auto inverted = [&](const std::vector<Index>& nodes) {
+  // A state's score over the tets around `nodes`: how many are not positive,
+  // or kRefused when one that was positive is not (never made).
+  constexpr int kRefused = std::numeric_limits<int>::max();
+  const auto score = [&](const std::vector<Index>& nodes) {
     std::vector<Index> cavity;
     for (Index v : nodes)
     {
       cavity.insert(cavity.end(), starOf(v).begin(), starOf(v).end());
     }
     SortUnique(cavity);
-    return int(std::count_if(
-      cavity.begin(), cavity.end(), [&](Index s) { return !positive(mesh.Nodes(s), point); }));
+    int count = 0;
+    for (Index s : cavity)
+    {
+      const Tet& n = mesh.Nodes(s);
+      const bool now = Orient3D(point(n[0]), point(n[1]), point(n[2]), point(n[3])) > 0;
+      if (!now && Positive(mesh, s))
+      {
+        return kRefused;
+      }
+      count += !now;
+    }
+    return count;
   };
   StarCorners star;
+  int solves = 0;
+  // Sweeps keep the best state seen: raising each star's least distance in
+  // turn does not lower the count at every sweep.
   const auto sweep = [&](const std::vector<Index>& nodes) {
-    for (int pass = 0; pass < kUntangleSweeps && inverted(nodes) > 0; ++pass)
+    int fewest = score(nodes);
+    std::unordered_map<Index, Vec3> best = moved;
+    for (int pass = 0; pass < kUntangleSweeps && fewest > 0; ++pass)
     {
       bool gained = false;
       for (Index v : nodes)
@@ -161,33 +300,49 @@ bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& lock
           gained = true;
         }
       }
+      const int count = score(nodes);
+      if (count < fewest)
+      {
+        fewest = count;
+        best = moved;
+      }
       if (!gained)
       {
         break;
       }
     }
+    moved = std::move(best);
+    return fewest;
   };
-  std::vector<Index> nodes = tangled;
-  sweep(nodes);
-  if (inverted(nodes) > 0)
+  // The order of the sweep matters (seen: a 12-tet tangle left with 0 or with
+  // 9 by the order its nodes were gathered in): a few orders, the best kept.
+  std::unordered_map<Index, Vec3> chosen;
+  int fewest = kRefused;
+  const std::vector<Index> ring = WithRing(mesh, tangled, locked);
+  for (int order = 0; order < kSweepOrders && fewest > 0; ++order)
   {
-    // the ring: free nodes sharing an edge with the region's, swept with them
-    for (Index v : tangled)
+    moved.clear();
+    solves = 0;
+    std::vector<Index> nodes = tangled;
+    std::rotate(nodes.begin(), nodes.begin() + order / 2 * 2 * nodes.size() / kSweepOrders, nodes.end());
+    if (order % 2)
     {
-      for (Index s : starOf(v))
-      {
-        for (Index w : mesh.Nodes(s))
-        {
-          if (nodes.size() < kMostSweptNodes && !locked.IsLockedPoint(w) &&
-            std::find(nodes.begin(), nodes.end(), w) == nodes.end())
-          {
-            nodes.push_back(w);
-          }
-        }
-      }
+      std::reverse(nodes.begin(), nodes.end());
     }
-    sweep(nodes);
+    if (sweep(nodes) > 0)
+    {
+      // with the ring: the free nodes sharing an edge with the region's
+      nodes.insert(nodes.end(), ring.begin() + tangled.size(), ring.end());
+      sweep(nodes);
+    }
+    const int left = score(ring); // (one measure for every order)
+    if (!moved.empty() && left < fewest)
+    {
+      fewest = left;
+      chosen = moved;
+    }
   }
+  moved = std::move(chosen);
   if (moved.empty())
   {
     return false;
@@ -213,15 +368,13 @@ bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& lock
     moves.Cavity.insert(moves.Cavity.end(), starOf(v).begin(), starOf(v).end());
   }
   SortUnique(moves.Cavity);
-  bool creates = false; // a positive tet made inverted or flat: never
   for (Index s : moves.Cavity)
   {
-    const bool before = positive(mesh.Nodes(s), meshPoint), after = positive(mesh.Nodes(s), point);
-    moves.InvertedBefore += !before;
-    moves.InvertedAfter += !after;
-    creates = creates || (before && !after);
+    const Tet& n = mesh.Nodes(s);
+    moves.InvertedBefore += !Positive(mesh, s);
+    moves.InvertedAfter += Orient3D(point(n[0]), point(n[1]), point(n[2]), point(n[3])) <= 0;
   }
-  if (creates || moves.InvertedAfter >= moves.InvertedBefore)
+  if (score(movedNodes) == kRefused || moves.InvertedAfter >= moves.InvertedBefore)
   {
     return false;
   }

@@ -7,8 +7,11 @@
 //   2. where no single node can, the free nodes of the tangled region and of
 //      its ring moved in turn, each to the deepest point of its own star
 //      (Freitag & Plassmann's untangling sweep: every move raises the least
-//      distance of its star's tets to their planes), then placed for quality.
-// Locked nodes never move; the tets keep their connectivity.
+//      distance of its star's tets to their planes), then placed for quality;
+//   3. where moves cannot, the tets around the region's free nodes removed
+//      and the cavity refilled from one new node in the kernel of its boundary.
+// Locked nodes never move and are never deleted; 1 and 2 keep the tets'
+// connectivity.
 #pragma once
 
 #include "Mesh/MeshLocks.h"
@@ -43,6 +46,14 @@ struct NodeMoves
 /// inverted or flat in the cavity than before, or would invert one that is not.
 bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective,
   NodeMoves& moves);
+
+/// Step 3 for tet t: the tets around the free nodes of its tangled region (and
+/// then with the free nodes around them too) as one cavity, refilled by a new
+/// node joined to the cavity's boundary at the point of its kernel where the
+/// least `objective` is highest; the nodes inside the cavity are deleted (Kind
+/// Refilled; EvaluateRepair checks it). None where a locked face or node lies
+/// inside the cavity, or its boundary has no kernel.
+std::vector<RepairPlan> RefillPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective);
 
 /// Makes the moves: the cavity's tets replaced by themselves (new slots, as
 /// every edit gives, so caches and per-slot arrays learn of them) and the nodes

@@ -123,6 +123,30 @@ TEST(StarKernel, DeepestPointOfAStarIsInside)
   }
 }
 
+TEST(StarKernel, DeepestPointBeatsEveryPointOfAGrid)
+{
+  // a jittered star, from a point outside its kernel: no grid point is deeper
+  const TetMesh cube = fixtures::DeformedKuhnCube(2, 0.3, 7, 1.0);
+  const Index centre = 13;
+  StarCorners star;
+  ASSERT_TRUE(star.Gather(cube, StarTetsOf(cube, centre), centre));
+  const Vec3 from = { 0.8, 0.2, 0.7 };
+  const double reach = star.Reach(from);
+  Vec3 x;
+  const double depth = DeepestKernelPoint(star, from, reach, x);
+  double best = -1e300;
+  for (int i = 0; i <= 40; ++i)
+    for (int j = 0; j <= 40; ++j)
+      for (int k = 0; k <= 40; ++k)
+      {
+        const Vec3 p = { i / 40.0, j / 40.0, k / 40.0 };
+        best = std::max(best, KernelDepth(star, p));
+      }
+  EXPECT_GT(depth, 0.0);
+  EXPECT_GE(depth, best - 1e-12);
+  EXPECT_LT(depth, best + 0.05); // (the grid's spacing bounds the gap)
+}
+
 TEST(StarKernel, EmptyKernelIsNotPositive)
 {
   // two tets on one face with their apexes on the same side: no position of the
@@ -187,6 +211,51 @@ TEST(Untangling, ClusterMovesUntangleTwoPushedNodes)
     EXPECT_EQ(moved.CheckAdjacency(), "");
     EXPECT_EQ(CountInverted(moved), CountInverted(mesh) - moves.InvertedBefore + moves.InvertedAfter);
   }
+}
+
+TEST(Untangling, RefillReplacesATangledCavity)
+{
+  // the third rung alone: the tets around the tangled free nodes refilled from
+  // one new node; the free nodes inside go, no locked node does
+  const TetMesh mesh = TwoPushedNodes();
+  const LockedFaceSet locked(mesh, ComputeLocks(mesh, {}, {}));
+  int refilled = 0;
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    Vec3 p[4];
+    mesh.GetTetPoints(t, p);
+    if (Orient3D(p[0], p[1], p[2], p[3]) > 0)
+    {
+      continue;
+    }
+    for (const RepairPlan& plan : RefillPlans(mesh, t, locked, Objective::EAS))
+    {
+      EXPECT_EQ(plan.Kind, RepairKind::Refilled);
+      EXPECT_EQ(plan.Centre, kNewNode);
+      for (Index v : plan.Deleted)
+      {
+        EXPECT_FALSE(locked.IsLockedPoint(v));
+      }
+      const RepairOutcome outcome = EvaluateRepair(mesh, plan, locked, {}, Objective::EAS);
+      if (outcome.Refusal != RepairRefusal::None)
+      {
+        continue;
+      }
+      TetMesh refill = mesh;
+      Index centre = kNoIndex;
+      ASSERT_FALSE(ApplyRepair(refill, plan, plan.Cavity, outcome.NewTets, centre).empty());
+      EXPECT_EQ(refill.CheckAdjacency(), "");
+      int invertedInCavity = 0;
+      for (Index s : plan.Cavity)
+      {
+        mesh.GetTetPoints(s, p);
+        invertedInCavity += Orient3D(p[0], p[1], p[2], p[3]) <= 0;
+      }
+      EXPECT_EQ(CountInverted(refill), CountInverted(mesh) - invertedInCavity);
+      ++refilled;
+    }
+  }
+  EXPECT_GT(refilled, 0);
 }
 
 TEST(Untangling, PlansMoveOnlyFreeNodes)
