@@ -11,6 +11,11 @@ carried from step 2 on), Compute EE/NE Quality measures it; inverted tets are
 counted by the filter and again by numpy signed volumes. Beside it (unless
 --no-remesh-compare) the same motion without remeshing: Pseudo-Elastic Deform
 of the original mesh by the total displacement at that step.
+--stiffening X is Pseudo-Elastic Deform's StiffeningExponent (RigidLayers 2
+as ever); --substeps K applies each step's displacement in K equal parts, each
+a full Deform + Local Remesh, the step recorded after the last part (its
+seconds the parts' sum, its inverted_after_deform the most Deform left in any
+part, before Local Remesh).
 Writes to --output: steps.json, report.txt (a table per step and the drift of
 the last period against the first) and long.png. Exit code 0; the last line
 says "valid: every step" or the first invalid step.
@@ -65,22 +70,31 @@ def invalid(rec):
     return ", ".join(why)
 
 
-def oscillate(size, periods, steps_per_period, amplitude, cache_dir, compare=True):
+def oscillate(size, periods, steps_per_period, amplitude, cache_dir, compare=True, stiffening=0.0, substeps=1):
     """The loop, amplitude in element sizes: yields one record per step, step 0
-    (the gmsh mesh) first."""
+    (the gmsh mesh) first. A step is `substeps` equal parts, each Deform (with
+    StiffeningExponent `stiffening`) + Local Remesh."""
     a = amplitude * size
     if a >= INLET_GAP:
         raise SystemExit("ERROR: amplitude %g (%g element sizes) reaches the inlet (%g away)" % (a, amplitude,
                                                                                                  INLET_GAP))
-    loop = sphere_duct.SphereDuctLoop(size, periods * steps_per_period, 0.0, cache_dir, centre_x=CENTRE_X)
-    start = dict(figures(loop.original), deform_seconds=0.0, remesh_seconds=0.0)
+    loop = sphere_duct.SphereDuctLoop(size, periods * steps_per_period, 0.0, cache_dir, centre_x=CENTRE_X,
+                                      deform_properties=dict(RigidLayers=2, StiffeningExponent=stiffening))
+    start = dict(figures(loop.original), deform_seconds=0.0, remesh_seconds=0.0, inverted_after_deform=0)
     yield dict(step=0, period=0, centre_x=CENTRE_X, remesh=start, noremesh=dict(start) if compare else None)
     for step in range(1, periods * steps_per_period + 1):
         shift = position(step, steps_per_period, a) - position(step - 1, steps_per_period, a)
-        result = loop.advance([shift, 0.0, 0.0])
+        seconds, inverted_after_deform = dict(deform_seconds=0.0, remesh_seconds=0.0), 0
+        for _ in range(substeps):
+            result = loop.advance([shift / substeps, 0.0, 0.0])
+            for key in seconds:
+                seconds[key] += result[key]
+            # Deform's InvertedTets (before, after the motion): what Local Remesh was given.
+            inverted_after_deform = max(inverted_after_deform,
+                                        int(sphere_duct.field(result["deformed"], "InvertedTets", (0,))[-1]))
         rec = dict(step=step, period=(step - 1) // steps_per_period + 1, centre_x=float(loop.centre[0]),
-                   remesh=dict(figures(result["remeshed"]), deform_seconds=result["deform_seconds"],
-                               remesh_seconds=result["remesh_seconds"]), noremesh=None)
+                   remesh=dict(figures(result["remeshed"]), inverted_after_deform=inverted_after_deform,
+                               **seconds), noremesh=None)
         del result  # its grids are not kept while the caller holds the record
         if compare:
             # The total displacement the sphere nodes got, summed as the loop summed it.
@@ -89,8 +103,8 @@ def oscillate(size, periods, steps_per_period, amplitude, cache_dir, compare=Tru
         yield rec
 
 
-def drift(records):
-    """The last period against the first."""
+def drift(records, stiffening=0.0, substeps=1):
+    """The last period against the first (and the options the run used)."""
     first = [r for r in records if r["period"] == 1]
     last = [r for r in records if r["period"] == records[-1]["period"]]
     start = records[0]["remesh"]["nodes"]
@@ -98,7 +112,9 @@ def drift(records):
     period_min = lambda p, b: min(r[b]["min_dihedral"] for r in p)
     period_eas = lambda p, b: float(np.mean([r[b]["mean_eas"] for r in p]))
     cost = lambda p: float(np.mean([r["remesh"]["deform_seconds"] + r["remesh"]["remesh_seconds"] for r in p]))
-    d = dict(min_dihedral_first=period_min(first, "remesh"), min_dihedral_last=period_min(last, "remesh"),
+    d = dict(substeps=substeps, stiffening=stiffening,
+             worst_inverted_after_deform=max(r["remesh"]["inverted_after_deform"] for r in records[1:]),
+             min_dihedral_first=period_min(first, "remesh"), min_dihedral_last=period_min(last, "remesh"),
              mean_eas_first=period_eas(first, "remesh"), mean_eas_last=period_eas(last, "remesh"),
              nodes_start=start, nodes_end=int(nodes[-1]), nodes_change_percent=100.0 * (nodes[-1] - start) / start,
              nodes_range_percent=[100.0 * (nodes.min() - start) / start, 100.0 * (nodes.max() - start) / start],
@@ -127,20 +143,24 @@ def format_report(args, records, d):
     s = records[0]["remesh"]
     a = args.amplitude * args.size
     lines = ["Oscillating sphere in the duct: edge %g, %d periods x %d steps, x = %g + %.4g sin(2 pi step / %d) "
-             "(amplitude %g element sizes; %.2f element sizes clear of the inlet and outlet at the extremes)" % (
+             "(amplitude %g element sizes; %.2f element sizes clear of the inlet and outlet at the extremes); "
+             "%d substep%s a step (Deform + Local Remesh each), stiffening exponent %g" % (
                  args.size, args.periods, args.steps_per_period, CENTRE_X, a, args.steps_per_period,
-                 args.amplitude, (INLET_GAP - a) / args.size),
+                 args.amplitude, (INLET_GAP - a) / args.size, args.substeps, "" if args.substeps == 1 else "s",
+                 args.stiffening),
              "start: %d nodes, %d tets, min dihedral %.2f, mean EAS %.3f; 'interior' = with a node off the boundary; "
              "inverted: Compute EE/NE Quality / numpy signed volumes" % (s["nodes"], s["tets"], s["min_dihedral"],
                                                                           s["mean_eas"]),
              "",
-             "| step | centre x | nodes (% start) | tets | inverted | Type I-IV (interior) | min dihedral | mean EAS "
-             "| deform s | remesh s | no remeshing: inverted | Type I-IV (interior) | min dihedral | mean EAS |",
-             "|" + "---|" * 14]
+             "| step | centre x | nodes (% start) | tets | inverted after Deform | inverted | Type I-IV (interior) "
+             "| min dihedral | mean EAS | deform s | remesh s | no remeshing: inverted | Type I-IV (interior) "
+             "| min dihedral | mean EAS |",
+             "|" + "---|" * 15]
     for rec in records[1:]:
         r, n = rec["remesh"], rec["noremesh"]
-        lines.append("| %d | %.4f | %d (%.1f%%) | %d | %d / %d | %d (%d) | %.2f | %.3f | %.3f | %.3f | %s |%s" % (
-            rec["step"], rec["centre_x"], r["nodes"], 100.0 * r["nodes"] / s["nodes"], r["tets"], r["inverted"],
+        lines.append("| %d | %.4f | %d (%.1f%%) | %d | %d | %d / %d | %d (%d) | %.2f | %.3f | %.3f | %.3f | %s |%s" % (
+            rec["step"], rec["centre_x"], r["nodes"], 100.0 * r["nodes"] / s["nodes"], r["tets"],
+            r["inverted_after_deform"], r["inverted"],
             r["inverted_volume"], r["degenerate"], r["degenerate_interior"], r["min_dihedral"], r["mean_eas"],
             r["deform_seconds"], r["remesh_seconds"],
             "%d | %d (%d) | %.2f | %.3f" % (n["inverted"], n["degenerate"], n["degenerate_interior"],
@@ -150,7 +170,10 @@ def format_report(args, records, d):
 
 
 def summary(d):
-    lines = ["drift, last period against the first:",
+    lines = ["options: %d substep%s a step, stiffening exponent %g; at most %d inverted after Deform "
+             "(before Local Remesh)" % (d["substeps"], "" if d["substeps"] == 1 else "s", d["stiffening"],
+                                        d["worst_inverted_after_deform"]),
+             "drift, last period against the first:",
              "  min dihedral %.2f -> %.2f deg (ratio %.3f)" % (d["min_dihedral_first"], d["min_dihedral_last"],
                                                               d["min_dihedral_ratio"]),
              "  mean EAS %.4f -> %.4f (difference %+.4f)" % (d["mean_eas_first"], d["mean_eas_last"],
@@ -187,6 +210,8 @@ def plot(records, png, steps_per_period):
     ax = axes[0, 0]
     ax.plot(steps, get("remesh", "inverted"), "-", color=blue, label="Local Remesh: inverted")
     ax.plot(steps, get("remesh", "degenerate_interior"), ":", color=blue, label="Local Remesh: Type I-IV, interior")
+    ax.plot(steps, get("remesh", "inverted_after_deform"), "--", color=sphere_duct.GREEN,
+            label="inverted after Deform (before Local Remesh)")
     if compare:
         ax.plot(steps, get("noremesh", "inverted"), "-", color=orange, label="no remeshing: inverted")
         ax.plot(steps, get("noremesh", "degenerate_interior"), ":", color=orange,
@@ -241,21 +266,25 @@ def plot(records, png, steps_per_period):
 
 
 def run(args):
+    if args.substeps < 1:
+        raise SystemExit("ERROR: --substeps %d: at least 1" % args.substeps)
     os.makedirs(args.output, exist_ok=True)
     sphere_duct.load_plugin(args.plugin)
     records = []
     for rec in oscillate(args.size, args.periods, args.steps_per_period, args.amplitude,
-                         os.path.join(args.output, "gmsh"), not args.no_remesh_compare):
+                         os.path.join(args.output, "gmsh"), not args.no_remesh_compare, args.stiffening,
+                         args.substeps):
         records.append(rec)
         r, n = rec["remesh"], rec["noremesh"]
-        print("step %d: x %.4f, %d nodes, inverted %d/%d, Type I-IV %d (interior %d), min dihedral %.2f, "
-              "mean EAS %.3f, %.2f + %.2f s%s%s" % (
-                  rec["step"], rec["centre_x"], r["nodes"], r["inverted"], r["inverted_volume"], r["degenerate"],
-                  r["degenerate_interior"], r["min_dihedral"], r["mean_eas"], r["deform_seconds"],
+        print("step %d: x %.4f, %d nodes, inverted after Deform %d, inverted %d/%d, Type I-IV %d (interior %d), "
+              "min dihedral %.2f, mean EAS %.3f, %.2f + %.2f s%s%s" % (
+                  rec["step"], rec["centre_x"], r["nodes"], r["inverted_after_deform"], r["inverted"],
+                  r["inverted_volume"], r["degenerate"], r["degenerate_interior"], r["min_dihedral"], r["mean_eas"],
+                  r["deform_seconds"],
                   r["remesh_seconds"], " | no remeshing: inverted %d, interior degenerate %d, min dihedral %.2f" % (
                       n["inverted"], n["degenerate_interior"], n["min_dihedral"]) if n and rec["step"] else "",
                   " INVALID" if rec["step"] and invalid(rec) else ""), flush=True)
-    d = drift(records)
+    d = drift(records, args.stiffening, args.substeps)
     lines = format_report(args, records, d) + [verdict(records)]
     with open(os.path.join(args.output, "report.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -276,6 +305,10 @@ def parser():
     p.add_argument("--periods", type=int, default=10)
     p.add_argument("--steps-per-period", type=int, default=20)
     p.add_argument("--amplitude", type=float, default=5.0, help="in element sizes (--size)")
+    p.add_argument("--stiffening", type=float, default=0.0,
+                   help="Pseudo-Elastic Deform's StiffeningExponent (0: off, up to 3)")
+    p.add_argument("--substeps", type=int, default=1,
+                   help="each step's displacement in this many equal parts, each a Deform + Local Remesh")
     p.add_argument("--no-remesh-compare", action="store_true",
                    help="skip the same motion without remeshing (Deform of the original mesh)")
     return p
