@@ -26,7 +26,9 @@
  * cell they replace. Added arrays: NodeOrigin (point: 0 kept, 1 created,
  * 2 moved), OriginalPointId (point: input id, -1 for created) and RepairType
  * (cell: 1-4 the repair that made it, 5 a node of it moved, 6 an edge split at
- * the best point (the last resorts), 7 a reconnection pass, 0 untouched).
+ * the best point (the last resorts), 7 a reconnection pass, 10 a tangled
+ * cavity refilled, 0 untouched). Inverted and flat tets are untangled first
+ * (Core/Repair/Untangling.h).
  */
 #ifndef vtkRemoveDegenerateTets_h
 #define vtkRemoveDegenerateTets_h

@@ -14,12 +14,14 @@
         the tet, and last (beyond the paper) splitting an edge of the tet with a new node at the
         point that maximises the minimum quality around it, or else moving a free node of the tet
         along one of its edges or to the point that maximises the minimum quality of its tets.
-        Passes repeat, with a reconnection
+        Inverted and flat tets are untangled first in every pass: flips, then a free node moved into
+        the kernel of its star (the points where all its tets are positive), then several free nodes
+        moved together, then the tangled cavity refilled from one new node. Passes repeat, with a reconnection
         pass between them, until none is left or a pass changes nothing. Boundary faces, region
         interfaces and faces next to non-tet cells never change, nor do their nodes. Point data of
         new and moved nodes is interpolated along their edge, or in the tet they were placed in; new cells inherit the cell data of the
         cell they replace. Adds NodeOrigin (0 kept, 1 created, 2 moved), OriginalPointId and
-        RepairType (1-4 the repair that made the cell, 5 a node of it moved, 6 an edge split at the best point, 7 a reconnection pass, 0 untouched); field
+        RepairType (1-4 the repair that made the cell, 5 a node of it moved, 6 an edge split at the best point, 7 a reconnection pass, 10 a tangled cavity refilled, 0 untouched); field
         data: found, repaired and left per type and why, node changes, largest displacement, seconds.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
