@@ -64,6 +64,15 @@ inline bool StarIsPositive(const TetMesh& cube, const std::vector<Vec3>& points,
   });
 }
 
+/// The nodes of the tets around node v.
+inline std::vector<Tet> StarTetsOf(const TetMesh& mesh, Index v)
+{
+  std::vector<Tet> tets;
+  for (Index t : mesh.VertexStar(v))
+    tets.push_back(mesh.Nodes(t));
+  return tets;
+}
+
 /// The tets of a mesh without free slots, as a list.
 inline std::vector<Tet> TetsOf(const TetMesh& mesh)
 {

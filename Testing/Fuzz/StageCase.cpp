@@ -37,13 +37,8 @@ private:
 /// Node v's star has a kernel (a point where every tet of it is positive).
 bool HasKernel(const TetMesh& mesh, Index v)
 {
-  std::vector<Tet> tets;
-  for (Index s : mesh.VertexStar(v))
-  {
-    tets.push_back(mesh.Nodes(s));
-  }
   StarCorners star;
-  star.Gather(mesh, tets, v);
+  star.Gather(mesh, fixtures::StarTetsOf(mesh, v), v);
   Vec3 x;
   const double reach = star.Reach(mesh.Point(v));
   return DeepestKernelPoint(star, mesh.Point(v), reach, x) > 1e-6 * reach;

@@ -5,6 +5,7 @@
 #include <CGAL/QP_models.h>
 
 #include <algorithm>
+#include <exception>
 #include <cmath>
 #include <limits>
 
@@ -106,16 +107,29 @@ double DeepestKernelPoint(const StarCorners& star, const Vec3& from, double reac
     dual.set_c(int(r), -h[r]);
   }
   dual.set_b(3, -1.0);
-  const CGAL::Quadratic_program_solution<CGAL::Gmpzf> solution = CGAL::solve_linear_program(dual, CGAL::Gmpzf());
-  if (!solution.is_optimal())
-  {
-    return -reach;
-  }
+  // Full (filtered) pricing: the default partial pricing fails one of its
+  // own preconditions on some of these programmes (seen in the fuzz cases'
+  // debug build), which would throw.
+  CGAL::Quadratic_program_options options;
+  options.set_pricing_strategy(CGAL::QP_FILTERED_DANTZIG);
   std::array<double, 4> y{};
-  auto lambda = solution.optimality_certificate_begin();
-  for (int k = 0; k < 4; ++k, ++lambda)
+  try
   {
-    y[k] = CGAL::to_double(*lambda);
+    const CGAL::Quadratic_program_solution<CGAL::Gmpzf> solution =
+      CGAL::solve_linear_program(dual, CGAL::Gmpzf(), options);
+    if (!solution.is_optimal())
+    {
+      return -reach;
+    }
+    auto lambda = solution.optimality_certificate_begin();
+    for (int k = 0; k < 4; ++k, ++lambda)
+    {
+      y[k] = CGAL::to_double(*lambda);
+    }
+  }
+  catch (const std::exception&)
+  {
+    return -reach; // (a failed check of CGAL's: no point found, never a crash)
   }
   Vec3 u = { y[0], y[1], y[2] };
   for (double& x : u)

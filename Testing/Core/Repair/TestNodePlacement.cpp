@@ -26,16 +26,6 @@ double StarMinimum(const TetMesh& mesh, Index v)
   return minimum;
 }
 
-std::vector<Tet> StarOf(const TetMesh& mesh, Index v)
-{
-  std::vector<Tet> tets;
-  for (Index t : mesh.VertexStar(v))
-  {
-    tets.push_back(mesh.Nodes(t));
-  }
-  return tets;
-}
-
 Vec3 FromSource(const TetMesh& mesh, const PointSource& source)
 {
   Vec3 x = { 0, 0, 0 };
@@ -58,7 +48,7 @@ TEST(NodePlacement, BestPositionLiftsAFlattenedStar)
   ASSERT_LT(flattened, 0.5 * original);
 
   Vec3 x = mesh.Point(kCentre);
-  const double best = BestPosition(mesh, StarOf(mesh, kCentre), kCentre, Objective::EAS, x);
+  const double best = BestPosition(mesh, fixtures::StarTetsOf(mesh, kCentre), kCentre, Objective::EAS, x);
   mesh.SetPoint(kCentre, x);
   EXPECT_DOUBLE_EQ(best, StarMinimum(mesh, kCentre)); // what it says is what it gives
   EXPECT_GT(best, 0.95 * original); // back near the cell centre, the best there is

@@ -32,16 +32,6 @@ int CountInverted(const TetMesh& mesh)
   return count;
 }
 
-std::vector<Tet> StarTetsOf(const TetMesh& mesh, Index v)
-{
-  std::vector<Tet> tets;
-  for (Index t : mesh.VertexStar(v))
-  {
-    tets.push_back(mesh.Nodes(t));
-  }
-  return tets;
-}
-
 /// The cube with the given nodes moved, its adjacency built.
 TetMesh Pushed(const std::vector<std::pair<Index, Vec3>>& moves)
 {
@@ -102,7 +92,7 @@ TEST(StarKernel, DeepestPointOfAStarIsInside)
   const TetMesh cube = fixtures::KuhnCube(2);
   const Index centre = 13; // (0.5, 0.5, 0.5)
   StarCorners star;
-  ASSERT_TRUE(star.Gather(cube, StarTetsOf(cube, centre), centre));
+  ASSERT_TRUE(star.Gather(cube, fixtures::StarTetsOf(cube, centre), centre));
   Vec3 x;
   const Vec3 from = { 0.9, 0.1, 0.3 }; // outside the kernel: some tets inverted there
   EXPECT_LT(KernelDepth(star, from), 0.0);
@@ -112,7 +102,7 @@ TEST(StarKernel, DeepestPointOfAStarIsInside)
   EXPECT_GT(depth, 0.0);
   EXPECT_NEAR(depth, KernelDepth(star, x), 1e-12);
   EXPECT_GE(depth, KernelDepth(star, { 0.5, 0.5, 0.5 }) - 1e-12);
-  for (const Tet& n : StarTetsOf(cube, centre))
+  for (const Tet& n : fixtures::StarTetsOf(cube, centre))
   {
     Vec3 p[4];
     for (int k = 0; k < 4; ++k)
@@ -129,7 +119,7 @@ TEST(StarKernel, DeepestPointBeatsEveryPointOfAGrid)
   const TetMesh cube = fixtures::DeformedKuhnCube(2, 0.3, 7, 1.0);
   const Index centre = 13;
   StarCorners star;
-  ASSERT_TRUE(star.Gather(cube, StarTetsOf(cube, centre), centre));
+  ASSERT_TRUE(star.Gather(cube, fixtures::StarTetsOf(cube, centre), centre));
   const Vec3 from = { 0.8, 0.2, 0.7 };
   const double reach = star.Reach(from);
   Vec3 x;
