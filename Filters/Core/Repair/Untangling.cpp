@@ -1,9 +1,9 @@
 #include "Repair/Untangling.h"
 
 #include "Base/ThreadScratch.h"
-#include "Repair/CavityStar.h"
 #include "Mesh/TetLocation.h"
 #include "Quality/Predicates.h"
+#include "Repair/CavityStar.h"
 #include "Repair/NodePlacement.h"
 #include "Repair/StarKernel.h"
 
@@ -22,10 +22,9 @@ constexpr std::size_t kMostTangledTets = 64;
 /// Sweeps over the region's nodes, at most, for each of the two node sets.
 constexpr int kUntangleSweeps = 8;
 /// Nodes swept, at most (the region's first, then its ring), and kernel
-/// programmes solved for one order of them, at most: a region this budget cannot
-/// untangle is left to the passes after (whose flips and repairs change it),
-/// instead of costing minutes (seen: a step of a fast oscillation, over 9
-/// minutes in these programmes before the budget).
+/// programmes solved for one order of them, at most: a region this budget
+/// cannot untangle is left to the passes after (whose flips and repairs change
+/// it) and to the refill, so that a hopeless tangle costs seconds.
 constexpr std::size_t kMostSweptNodes = 128;
 constexpr int kMostKernelSolves = 256;
 /// Orders of the region's nodes swept (each from the mesh as it is): rotated
