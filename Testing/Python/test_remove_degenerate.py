@@ -189,5 +189,52 @@ print("CELLS", out.GetNumberOfCells())
         self.assertIn("CELLS 0", text)
 
 
+def pushed_through(points, tets, pushes):
+    """The mesh with `pushes` interior nodes each pushed through the face opposite it
+    in one of its tets (1.4 times its distance to the face's centroid): inverted tets."""
+    on_boundary = np.zeros(len(points), bool)
+    faces = np.sort(tets[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
+    unique, count = np.unique(faces, axis=0, return_counts=True)
+    on_boundary[np.unique(unique[count == 1])] = True
+    moved = points.copy()
+    interior = np.flatnonzero(~on_boundary)
+    for v in interior[np.linspace(0, len(interior) - 1, pushes).astype(int)]:
+        tet = tets[np.flatnonzero((tets == v).any(axis=1))[0]]
+        centre = points[tet[tet != v]].mean(axis=0)
+        moved[v] = points[v] + 1.4 * (centre - points[v])
+    return moved
+
+
+def inverted(points, tets):
+    p = points[tets]
+    return int(np.count_nonzero(np.einsum("ij,ij->i", p[:, 1] - p[:, 0],
+                                          np.cross(p[:, 2] - p[:, 0], p[:, 3] - p[:, 0])) <= 0))
+
+
+class UntangleInvertedTets(unittest.TestCase):
+    """Nodes pushed through a face (what a large motion does): Remove Degenerate
+    Tets and Local Remesh leave no inverted tet, say so in their field data, and
+    keep every invariant."""
+
+    def test_pushed_nodes_are_untangled(self):
+        points, tets = lrtest.meshes.cube_mesh(0.1, "none", lrtest.OUTPUT)
+        moved = pushed_through(points, tets, 12)
+        self.assertGreater(inverted(moved, tets), 0)
+        source = lrtest.producer(with_arrays(moved, tets))
+        for stage in (simple.RemoveDegenerateTets, simple.LocalRemesh):
+            out_proxy = stage(Input=source)
+            out = lrtest.fetch(out_proxy)
+            name = out_proxy.GetXMLLabel()
+            self.assertEqual(lrtest.field_tuple(out, "InvertedTets")[0], inverted(moved, tets), name)
+            self.assertEqual(lrtest.field_tuple(out, "InvertedTets")[1], 0, name)
+            self.assertGreater(lrtest.field_tuple(out, "Untangled")[0], 0, name)
+            self.assertEqual(sum(lrtest.field_tuple(out, "InvertedLeft")), 0, name)
+            result = lrtest.vtk_to_numpy(out.GetPoints().GetData()).astype(float)
+            conn = lrtest.vtk_to_numpy(out.GetCells().GetConnectivityArray()).reshape(-1, 4)
+            self.assertEqual(inverted(result, conn), 0, name)
+            passed, violations, _ = invariants(source, out_proxy, AllowMovedNodes=1)
+            self.assertTrue(passed, (name, violations))
+
+
 if __name__ == "__main__":
     unittest.main()
