@@ -1,5 +1,6 @@
 #include "Repair/DegenerateRemoval.h"
 
+#include "Mesh/TetOrientation.h"
 #include "Mesh/TetScoreCache.h"
 #include "Quality/Predicates.h"
 #include "Repair/LocalCopy.h"
@@ -175,7 +176,7 @@ public:
     }
     for (Index t : this->Tangled)
     {
-      if (this->Mesh.IsAlive(t) && !this->IsPositive(t))
+      if (this->Mesh.IsAlive(t) && !IsPositiveTet(this->Mesh, t))
       {
         ++report.TangledLeft[int(this->WhyTangled(t, locked))];
       }
@@ -375,7 +376,7 @@ private:
     std::unordered_map<Index, int> tries; // by region (its smallest slot)
     for (Index t : this->Tangled)
     {
-      if (!this->Mesh.IsAlive(t) || this->IsPositive(t))
+      if (!this->Mesh.IsAlive(t) || IsPositiveTet(this->Mesh, t))
       {
         continue;
       }
@@ -435,13 +436,6 @@ private:
     {
       best = { plan, plan.Cavity, o.NewTets, o.Parents, o.NewQuality };
     }
-  }
-
-  bool IsPositive(Index t) const
-  {
-    Vec3 p[4];
-    this->Mesh.GetTetPoints(t, p);
-    return Orient3D(p[0], p[1], p[2], p[3]) > 0;
   }
 
   // Why a tangled tet is left: every node locked, or no move found.

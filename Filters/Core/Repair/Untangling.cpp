@@ -2,6 +2,7 @@
 
 #include "Base/ThreadScratch.h"
 #include "Mesh/TetLocation.h"
+#include "Mesh/TetOrientation.h"
 #include "Quality/Predicates.h"
 #include "Repair/CavityStar.h"
 #include "Repair/NodePlacement.h"
@@ -63,13 +64,6 @@ PointSource SourceIn(const TetMesh& mesh, const std::vector<Tet>& tets, const Ve
   return InTet(mesh, tets[ContainingTet(mesh, tets, x)], x);
 }
 
-bool Positive(const TetMesh& mesh, Index t)
-{
-  Vec3 p[4];
-  mesh.GetTetPoints(t, p);
-  return Orient3D(p[0], p[1], p[2], p[3]) > 0;
-}
-
 /// The tangled region of tet t: the inverted tets reached from it through
 /// their free nodes (at most kMostTangledTets), and those nodes (`free`).
 std::vector<Index> TangledRegion(const TetMesh& mesh, Index t, const LockedFaceSet& locked, std::vector<Index>& free)
@@ -87,7 +81,7 @@ std::vector<Index> TangledRegion(const TetMesh& mesh, Index t, const LockedFaceS
       free.push_back(v);
       for (Index s : StarOf(mesh, v))
       {
-        if (!Positive(mesh, s) && std::find(region.begin(), region.end(), s) == region.end())
+        if (!IsPositiveTet(mesh, s) && std::find(region.begin(), region.end(), s) == region.end())
         {
           region.push_back(s);
         }
@@ -269,7 +263,7 @@ bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& lock
     {
       const Tet& n = mesh.Nodes(s);
       const bool now = Orient3D(point(n[0]), point(n[1]), point(n[2]), point(n[3])) > 0;
-      if (!now && Positive(mesh, s))
+      if (!now && IsPositiveTet(mesh, s))
       {
         return kRefused;
       }
@@ -370,7 +364,7 @@ bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& lock
   for (Index s : moves.Cavity)
   {
     const Tet& n = mesh.Nodes(s);
-    moves.InvertedBefore += !Positive(mesh, s);
+    moves.InvertedBefore += !IsPositiveTet(mesh, s);
     moves.InvertedAfter += Orient3D(point(n[0]), point(n[1]), point(n[2]), point(n[3])) <= 0;
   }
   if (score(movedNodes) == kRefused || moves.InvertedAfter >= moves.InvertedBefore)
