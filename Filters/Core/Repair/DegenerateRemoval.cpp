@@ -99,7 +99,8 @@ public:
     for (int pass = 0; pass < this->Options.MaxPasses; ++pass)
     {
       std::vector<std::pair<double, Index>> bad = this->Degenerate();
-      if (pass == 0 && !this->Tangled.empty() && this->Options.FlipTangledFirst)
+      if (pass == 0 && !this->Tangled.empty() && this->Options.FlipTangledFirst &&
+        this->Options.ReconnectBetweenPasses)
       {
         // flips first, the cheapest untangling (and no node moves)
         std::vector<char> tangledNode(this->Mesh.NumberOfPoints(), 0);
