@@ -112,9 +112,9 @@ std::vector<Index> WithRing(const TetMesh& mesh, const std::vector<Index>& nodes
   return ring;
 }
 
-/// The refill of the tets around `nodes` (sorted, the cavity) from a new node
-/// at the best point of its boundary's kernel; false when a locked face lies
-/// inside the cavity, a node inside it is locked, or the kernel is empty.
+/// The refill of the tets around `nodes` (the cavity) from a new node at the
+/// best point of its boundary's kernel; false when a locked face lies inside
+/// the cavity, a node inside it is locked, or the kernel is empty.
 bool PlanRefill(const TetMesh& mesh, const std::vector<Index>& nodes, const LockedFaceSet& locked,
   Objective objective, RepairPlan& plan)
 {
