@@ -12,10 +12,11 @@ counted by the filter and again by numpy signed volumes. Beside it (unless
 --no-remesh-compare) the same motion without remeshing: Pseudo-Elastic Deform
 of the original mesh by the total displacement at that step.
 --stiffening X is Pseudo-Elastic Deform's StiffeningExponent (RigidLayers 2
-as ever); --substeps K applies each step's displacement in K equal parts, each
-a full Deform + Local Remesh, the step recorded after the last part (its
-seconds the parts' sum, its inverted_after_deform the most Deform left in any
-part, before Local Remesh).
+as ever). --substeps off (the default) makes a step two stages, Pseudo-Elastic
+Deform and then Local Remesh; --substeps auto or K makes it one, Local Remesh
+with the motion inside (DisplacementArray `Displacement`, Substeps 0 or K:
+the step's motion in parts, Local Remesh after each; its inverted_after_deform
+the tets the parts' moves inverted before their remeshing, summed).
 Writes to --output: steps.json, report.txt (a table per step and the drift of
 the last period against the first) and long.png. Exit code 0; the last line
 says "valid: every step" or the first invalid step.
@@ -70,31 +71,31 @@ def invalid(rec):
     return ", ".join(why)
 
 
-def oscillate(size, periods, steps_per_period, amplitude, cache_dir, compare=True, stiffening=0.0, substeps=1):
+def oscillate(size, periods, steps_per_period, amplitude, cache_dir, compare=True, stiffening=0.0, substeps=None):
     """The loop, amplitude in element sizes: yields one record per step, step 0
-    (the gmsh mesh) first. A step is `substeps` equal parts, each Deform (with
-    StiffeningExponent `stiffening`) + Local Remesh."""
+    (the gmsh mesh) first. A step is Deform (with StiffeningExponent
+    `stiffening`) + Local Remesh, or with `substeps` (0: automatic) Local
+    Remesh with the motion inside."""
     a = amplitude * size
     if a >= INLET_GAP:
         raise SystemExit("ERROR: amplitude %g (%g element sizes) reaches the inlet (%g away)" % (a, amplitude,
                                                                                                  INLET_GAP))
     loop = sphere_duct.SphereDuctLoop(size, periods * steps_per_period, 0.0, cache_dir, centre_x=CENTRE_X,
-                                      deform_properties=dict(RigidLayers=2, StiffeningExponent=stiffening))
+                                      deform_properties=dict(RigidLayers=2, StiffeningExponent=stiffening),
+                                      substeps=substeps)
     start = dict(figures(loop.original), deform_seconds=0.0, remesh_seconds=0.0, inverted_after_deform=0)
     yield dict(step=0, period=0, centre_x=CENTRE_X, remesh=start, noremesh=dict(start) if compare else None)
     for step in range(1, periods * steps_per_period + 1):
         shift = position(step, steps_per_period, a) - position(step - 1, steps_per_period, a)
-        seconds, inverted_after_deform = dict(deform_seconds=0.0, remesh_seconds=0.0), 0
-        for _ in range(substeps):
-            result = loop.advance([shift / substeps, 0.0, 0.0])
-            for key in seconds:
-                seconds[key] += result[key]
-            # Deform's InvertedTets (before, after the motion): what Local Remesh was given.
-            inverted_after_deform = max(inverted_after_deform,
-                                        int(sphere_duct.field(result["deformed"], "InvertedTets", (0,))[-1]))
+        result = loop.advance([shift, 0.0, 0.0])
+        if substeps is None:  # Deform's InvertedTets (before, after the motion): what Local Remesh was given
+            inverted_after_deform, parts = int(sphere_duct.field(result["deformed"], "InvertedTets", (0,))[-1]), 1
+        else:
+            parts, inverted_after_deform = (int(v) for v in sphere_duct.field(result["remeshed"], "Substeps"))
         rec = dict(step=step, period=(step - 1) // steps_per_period + 1, centre_x=float(loop.centre[0]),
-                   remesh=dict(figures(result["remeshed"]), inverted_after_deform=inverted_after_deform,
-                               **seconds), noremesh=None)
+                   remesh=dict(figures(result["remeshed"]), inverted_after_deform=inverted_after_deform, parts=parts,
+                               deform_seconds=result["deform_seconds"], remesh_seconds=result["remesh_seconds"]),
+                   noremesh=None)
         del result  # its grids are not kept while the caller holds the record
         if compare:
             # The total displacement the sphere nodes got, summed as the loop summed it.
@@ -103,7 +104,13 @@ def oscillate(size, periods, steps_per_period, amplitude, cache_dir, compare=Tru
         yield rec
 
 
-def drift(records, stiffening=0.0, substeps=1):
+def motion_label(substeps):
+    if substeps is None:
+        return "Pseudo-Elastic Deform, then Local Remesh"
+    return "Local Remesh with the motion inside, Substeps %s" % ("automatic" if substeps == 0 else substeps)
+
+
+def drift(records, stiffening=0.0, substeps=None):
     """The last period against the first (and the options the run used)."""
     first = [r for r in records if r["period"] == 1]
     last = [r for r in records if r["period"] == records[-1]["period"]]
@@ -114,6 +121,8 @@ def drift(records, stiffening=0.0, substeps=1):
     cost = lambda p: float(np.mean([r["remesh"]["deform_seconds"] + r["remesh"]["remesh_seconds"] for r in p]))
     d = dict(substeps=substeps, stiffening=stiffening,
              worst_inverted_after_deform=max(r["remesh"]["inverted_after_deform"] for r in records[1:]),
+             most_parts=max(r["remesh"]["parts"] for r in records[1:]),
+             mean_parts=float(np.mean([r["remesh"]["parts"] for r in records[1:]])),
              min_dihedral_first=period_min(first, "remesh"), min_dihedral_last=period_min(last, "remesh"),
              mean_eas_first=period_eas(first, "remesh"), mean_eas_last=period_eas(last, "remesh"),
              nodes_start=start, nodes_end=int(nodes[-1]), nodes_change_percent=100.0 * (nodes[-1] - start) / start,
@@ -144,10 +153,9 @@ def format_report(args, records, d):
     a = args.amplitude * args.size
     lines = ["Oscillating sphere in the duct: edge %g, %d periods x %d steps, x = %g + %.4g sin(2 pi step / %d) "
              "(amplitude %g element sizes; %.2f element sizes clear of the inlet and outlet at the extremes); "
-             "%d substep%s a step (Deform + Local Remesh each), stiffening exponent %g" % (
+             "a step: %s, stiffening exponent %g" % (
                  args.size, args.periods, args.steps_per_period, CENTRE_X, a, args.steps_per_period,
-                 args.amplitude, (INLET_GAP - a) / args.size, args.substeps, "" if args.substeps == 1 else "s",
-                 args.stiffening),
+                 args.amplitude, (INLET_GAP - a) / args.size, motion_label(args.substeps), args.stiffening),
              "start: %d nodes, %d tets, min dihedral %.2f, mean EAS %.3f; 'interior' = with a node off the boundary; "
              "inverted: Compute EE/NE Quality / numpy signed volumes" % (s["nodes"], s["tets"], s["min_dihedral"],
                                                                           s["mean_eas"]),
@@ -170,9 +178,10 @@ def format_report(args, records, d):
 
 
 def summary(d):
-    lines = ["options: %d substep%s a step, stiffening exponent %g; at most %d inverted after Deform "
-             "(before Local Remesh)" % (d["substeps"], "" if d["substeps"] == 1 else "s", d["stiffening"],
-                                        d["worst_inverted_after_deform"]),
+    lines = ["options: %s, stiffening exponent %g; at most %d inverted by the motion (before Local Remesh); "
+             "parts a step: mean %.2f, most %d" % (motion_label(d["substeps"]), d["stiffening"],
+                                                   d["worst_inverted_after_deform"], d["mean_parts"],
+                                                   d["most_parts"]),
              "drift, last period against the first:",
              "  min dihedral %.2f -> %.2f deg (ratio %.3f)" % (d["min_dihedral_first"], d["min_dihedral_last"],
                                                               d["min_dihedral_ratio"]),
@@ -266,8 +275,6 @@ def plot(records, png, steps_per_period):
 
 
 def run(args):
-    if args.substeps < 1:
-        raise SystemExit("ERROR: --substeps %d: at least 1" % args.substeps)
     os.makedirs(args.output, exist_ok=True)
     sphere_duct.load_plugin(args.plugin)
     records = []
@@ -297,6 +304,17 @@ def run(args):
     return records, d
 
 
+def substeps_argument(text):
+    """--substeps: None (off), 0 (auto) or K."""
+    if text == "off":
+        return None
+    if text == "auto":
+        return 0
+    if text.isdigit() and 1 <= int(text) <= 16:
+        return int(text)
+    raise argparse.ArgumentTypeError("off, auto or 1-16, not %r" % text)
+
+
 def parser():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--plugin", required=True, help="path of LocalRemesh.so")
@@ -307,8 +325,9 @@ def parser():
     p.add_argument("--amplitude", type=float, default=5.0, help="in element sizes (--size)")
     p.add_argument("--stiffening", type=float, default=0.0,
                    help="Pseudo-Elastic Deform's StiffeningExponent (0: off, up to 3)")
-    p.add_argument("--substeps", type=int, default=1,
-                   help="each step's displacement in this many equal parts, each a Deform + Local Remesh")
+    p.add_argument("--substeps", type=substeps_argument, default=None,
+                   help="off (default): Deform, then Local Remesh; auto or K (1-16): Local Remesh with the "
+                        "motion inside, in automatic or K parts")
     p.add_argument("--no-remesh-compare", action="store_true",
                    help="skip the same motion without remeshing (Deform of the original mesh)")
     return p

@@ -114,13 +114,16 @@ class SphereDuctLoop:
     every current node its id in the original mesh (-1: created by remeshing)."""
 
     def __init__(self, size, steps, travel, cache_dir, deform_properties=None, remesh_properties=None, repeat=1,
-                 centre_x=meshes.SPHERE_CENTRE[0]):
+                 centre_x=meshes.SPHERE_CENTRE[0], substeps=None):
         self.size, self.steps, self.repeat = size, steps, repeat
         self.shift = np.array([travel * DIAMETER / steps, 0.0, 0.0])
         self.start_centre = np.array([centre_x, meshes.SPHERE_CENTRE[1], meshes.SPHERE_CENTRE[2]], dtype=np.float64)
         self.centre = self.start_centre.copy()
         self.deform_properties = dict(RigidLayers=2) if deform_properties is None else deform_properties
         self.remesh_properties = {} if remesh_properties is None else remesh_properties
+        # None: a step is Pseudo-Elastic Deform, then Local Remesh; k: Local Remesh alone with the
+        # motion inside (DisplacementArray, Substeps k, 0 automatic)
+        self.substeps = substeps
         points, tets = meshes.sphere_duct_mesh(size, centre_x, cache_dir)
         self.original = meshes.to_unstructured_grid(points, tets)
         self.original_points = points
@@ -145,9 +148,9 @@ class SphereDuctLoop:
         delete(moved, source)
         return out, seconds
 
-    def remesh(self, grid):
+    def remesh(self, grid, **motion):
         source = producer(grid)
-        repaired = simple.LocalRemesh(Input=source, **self.remesh_properties)
+        repaired = simple.LocalRemesh(Input=source, **dict(self.remesh_properties, **motion))
         self.band = (repaired.SplitAbove, repaired.CollapseBelow)  # the size band in use
         if grid.GetPointData().GetArray("TargetSize") is not None:  # carried from the last step
             single = repaired.GetProperty("SizeArray").GetNumberOfElements() == 1
@@ -159,13 +162,19 @@ class SphereDuctLoop:
     def advance(self, shift=None):
         """One step: deform the current mesh by the step's shift (self.shift
         unless given: a loop with a varying motion), then Local Remesh. Returns a
-        dict with the grids (input with its Displacement, deformed, remeshed) and
-        the sphere-node mask of the input."""
+        dict with the grids (input with its Displacement, deformed (the input when
+        the motion is Local Remesh's), remeshed) and the sphere-node mask of the input."""
         shift = self.shift if shift is None else np.asarray(shift, dtype=np.float64)
         self.step += 1
         start, sphere_before = self.displaced(self.current, self.centre, shift)
-        deformed, deform_seconds = self.deform(start)
-        remeshed, remesh_seconds = self.remesh(deformed)
+        if self.substeps is None:
+            deformed, deform_seconds = self.deform(start)
+            remeshed, remesh_seconds = self.remesh(deformed)
+        else:
+            remeshed, seconds = self.remesh(start, DisplacementArray="Displacement", Substeps=self.substeps,
+                                            RigidLayers=self.deform_properties.get("RigidLayers", 2))
+            deformed, deform_seconds = start, float(field(remeshed, "DeformSeconds", (0,))[0])
+            remesh_seconds = seconds - deform_seconds
         original_id = vtk_to_numpy(remeshed.GetPointData().GetArray("OriginalPointId")).astype(np.int64)
         previous_root = self.root
         self.root = np.where(original_id >= 0, previous_root[np.maximum(original_id, 0)], -1)

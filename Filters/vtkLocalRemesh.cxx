@@ -17,6 +17,7 @@
 
 #include "Base/ThreadScratch.h"
 #include "Remesh/LocalRemesh.h"
+#include "Remesh/MoveAndRemesh.h"
 #include "Size/TargetSize.h"
 
 #include <chrono>
@@ -25,6 +26,9 @@
 #include <sstream>
 
 vtkStandardNewMacro(vtkLocalRemesh);
+
+// the header's clamp of Substeps
+static_assert(localremesh::kAutomaticSubsteps == 0 && localremesh::kMostSubsteps == 16, "vtkLocalRemesh::SetSubsteps");
 
 using vtkLocalRemeshFieldData::AddTuple;
 
@@ -38,6 +42,9 @@ vtkLocalRemesh::vtkLocalRemesh()
   this->SplitAbove = o.Size.SplitAbove;
   this->CollapseBelow = o.Size.CollapseBelow;
   this->MaxIterations = o.MaxIterations;
+  const localremesh::MoveAndRemeshOptions step;
+  this->Substeps = step.Substeps;
+  this->RigidLayers = step.Motion.RigidLayers;
 }
 
 void vtkLocalRemesh::AddSweepThreshold(double value)
@@ -155,6 +162,40 @@ void RecordRemesh(vtkFieldData* fd, const localremesh::LocalRemeshReport& report
     { report.ReconnectSeconds, report.RemoveSeconds, report.SizeSeconds, seconds });
 }
 
+/// The motion of the point array `name` in parts, Local Remesh after each
+/// (`options` without the remeshing's, which is `remesh`); false with `error`
+/// for a bad array or a solve that fails.
+bool MoveAndRemesh(vtkUnstructuredGrid* input, const std::string& name, vtkLocalRemeshConversion::TetMeshInput& in,
+  std::vector<localremesh::Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
+  localremesh::MoveAndRemeshOptions options, const localremesh::LocalRemeshOptions& remesh,
+  localremesh::MoveAndRemeshReport& step, std::string& error)
+{
+  vtkDataArray* array = input->GetPointData()->GetArray(name.c_str());
+  std::vector<char> prescribed;
+  std::vector<localremesh::Vec3> displacement;
+  if (!array)
+  {
+    error = "The input has no point array '" + name + "' (DisplacementArray)";
+  }
+  if (!array ||
+    !vtkLocalRemeshConversion::IsDisplacementArray(
+      array, vtkDataObject::FIELD_ASSOCIATION_POINTS, "DisplacementArray", error) ||
+    !vtkLocalRemeshConversion::ReadPrescribedMotion(input, in, array, prescribed, displacement, error))
+  {
+    return false;
+  }
+  options.Remesh = remesh;
+  options.Motion.Solve.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
+  step = localremesh::MoveAndRemesh(
+    in.Mesh, in.Regions, in.NonTetFaces, origin, repair, size, prescribed, displacement, options);
+  if (!step.Solve.Converged && !step.Solve.Aborted)
+  {
+    error = "The pseudo-elastic solve of part " + std::to_string(step.Substeps + 1) + " failed: " + step.Solve.Error;
+    return false;
+  }
+  return true;
+}
+
 /// The one line for ParaView's output messages.
 std::string Summary(
   const localremesh::LocalRemeshReport& report, const vtkLocalRemeshConversion::NodeChanges& nodes, double seconds)
@@ -179,6 +220,12 @@ int vtkLocalRemesh::RequestData(
   const localremesh::ScratchRun scratch; // (freed when the run ends)
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  if (!IsNone(this->DisplacementArray) && controller && controller->GetNumberOfProcesses() > 1)
+  {
+    // (the motion is one solve over the whole mesh, the remeshing piece by piece)
+    vtkErrorMacro(<< "DisplacementArray runs on one process; under MPI use Pseudo-Elastic Deform, then Local Remesh");
+    return 0;
+  }
   const bool ok = vtkLocalRemeshSeams::RunOnPieces(controller, this->SeamRings,
     vtkUnstructuredGrid::GetData(inputVector[0]), output,
     [this](vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, bool seam) { return this->RunPiece(in, out, seam); });
@@ -237,8 +284,22 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   options.Size.CollapseBelow = this->CollapseBelow;
   options.MaxIterations = this->MaxIterations;
   options.Progress = vtkLocalRemeshConversion::ProgressCallback(this);
-  const localremesh::LocalRemeshReport report =
-    localremesh::RunLocalRemesh(in.Mesh, in.Regions, in.NonTetFaces, origin, repair, size, options);
+  const bool moving = !IsNone(this->DisplacementArray) && !seam;
+  localremesh::MoveAndRemeshReport step; // (with the motion)
+  if (moving)
+  {
+    localremesh::MoveAndRemeshOptions motion;
+    motion.Substeps = this->Substeps;
+    motion.Motion.RigidLayers = this->RigidLayers;
+    if (!MoveAndRemesh(input, this->DisplacementArray, in, origin, repair, size, motion, options, step, error))
+    {
+      vtkErrorMacro(<< error);
+      return false;
+    }
+  }
+  const localremesh::LocalRemeshReport& report = moving
+    ? step.Remesh
+    : (step.Remesh = localremesh::RunLocalRemesh(in.Mesh, in.Regions, in.NonTetFaces, origin, repair, size, options));
 
   std::vector<localremesh::Index> coreNodes;
   const vtkLocalRemeshConversion::NodeChanges nodes = vtkLocalRemeshConversion::WriteEditedMesh(
@@ -248,7 +309,16 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   const vtkIdType nonTets = input->GetNumberOfCells() - static_cast<vtkIdType>(in.CellOfTet.size());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   RecordRemesh(output->GetFieldData(), report, nodes, nonTets, seconds);
-  vtkOutputWindowDisplayText(Summary(report, nodes, seconds).c_str());
+  std::string summary = Summary(report, nodes, seconds);
+  if (moving)
+  {
+    vtkLocalRemeshFieldData::AddMotion(output->GetFieldData(), step.Solve, step.RigidNodes, step.MotionSeconds);
+    AddTuple(output->GetFieldData(), "Substeps", { "Parts", "InvertedByMotion" },
+      { double(step.Substeps), double(step.InvertedByMotion) });
+    summary.insert(summary.size() - 1, "; the motion in " + std::to_string(step.Substeps) + " part(s), " +
+        std::to_string(step.MotionSeconds) + " s");
+  }
+  vtkOutputWindowDisplayText(summary.c_str());
   if (report.Aborted)
   {
     vtkWarningMacro("Local Remesh aborted; the output has the changes made until then.");
@@ -281,5 +351,8 @@ void vtkLocalRemesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SplitAbove: " << this->SplitAbove << "\n";
   os << indent << "CollapseBelow: " << this->CollapseBelow << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "DisplacementArray: " << this->DisplacementArray << "\n";
+  os << indent << "Substeps: " << this->Substeps << "\n";
+  os << indent << "RigidLayers: " << this->RigidLayers << "\n";
   os << indent << "RegionArray: " << this->RegionArray << "\n";
 }

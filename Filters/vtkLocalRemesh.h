@@ -94,6 +94,22 @@ public:
   vtkGetMacro(CollapseBelow, double);
   ///@}
 
+  ///@{
+  /// The motion inside the step (empty or "(none)": none, the input is the
+  /// moved mesh): a point array of 3 components that prescribes each boundary
+  /// and interface node's displacement (as Pseudo-Elastic Deform's
+  /// DisplacementArray), applied in Substeps parts (0: automatic, as many as
+  /// keep each part's motion from inverting tets, up to 16) with the
+  /// pseudo-elastic motion (RigidLayers as Pseudo-Elastic Deform's, the
+  /// solver's defaults) and Local Remesh after each. One process only.
+  vtkSetStdStringFromCharMacro(DisplacementArray);
+  vtkGetCharFromStdStringMacro(DisplacementArray);
+  vtkSetClampMacro(Substeps, int, 0, 16); // (kAutomaticSubsteps, kMostSubsteps: asserted)
+  vtkGetMacro(Substeps, int);
+  vtkSetClampMacro(RigidLayers, int, 0, 1000);
+  vtkGetMacro(RigidLayers, int);
+  ///@}
+
   /// Most rounds of remove, size, reconnect.
   vtkSetClampMacro(MaxIterations, int, 1, 100);
   vtkGetMacro(MaxIterations, int);
@@ -136,6 +152,8 @@ protected:
   std::string SizeArray;
   double SplitAbove, CollapseBelow;
   int MaxIterations;
+  std::string DisplacementArray;
+  int Substeps, RigidLayers;
   std::string RegionArray;
   int SeamRings = vtkLocalRemeshSeams::kDefaultRings;
 

@@ -4,6 +4,7 @@
 
 #include "Mesh/Conformity.h"
 #include "Mesh/FaceBuckets.h"
+#include "Motion/MeshMotion.h"
 #include "Quality/TetQuality.h"
 
 #include "vtkAlgorithm.h"
@@ -11,6 +12,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
+#include "vtkDataObject.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkFieldData.h"
@@ -541,5 +543,81 @@ void WriteUnchangedMesh(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output)
   output->GetPointData()->AddArray(nodeOrigin);
   output->GetPointData()->AddArray(originalId);
   output->GetCellData()->AddArray(repairType);
+}
+
+bool IsDisplacementArray(vtkDataArray* array, int association, const char* property, std::string& error)
+{
+  const std::string name = array->GetName() ? array->GetName() : "";
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    error = std::string(property) + " '" + name + "' is not a point array";
+  }
+  else if (array->GetNumberOfComponents() != 3)
+  {
+    error = std::string(property) + " '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) +
+      " component(s); a displacement needs 3";
+  }
+  return error.empty();
+}
+
+/// Marks the nodes of any cell in `used`, and those of non-tet and ghost cells
+/// (which pass through unchanged) in `prescribed`.
+static void MarkCellNodes(vtkUnstructuredGrid* input, std::vector<char>& prescribed, std::vector<char>& used)
+{
+  vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    const bool other = input->GetCellType(c) != VTK_TETRA || IsGhostCell(ghosts, c);
+    vtkIdType npts;
+    const vtkIdType* pts;
+    input->GetCellPoints(c, npts, pts);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      used[pts[k]] = 1;
+      prescribed[pts[k]] = prescribed[pts[k]] || other;
+    }
+  }
+}
+
+/// The array's displacements; false with `error` when a prescribed node of a
+/// cell has a non-finite one (the free nodes' values are only a start).
+static bool ReadDisplacements(vtkDataArray* array, const std::vector<char>& prescribed, const std::vector<char>& used,
+  std::vector<localremesh::Vec3>& displacement, std::string& error)
+{
+  vtkIdType bad = 0, firstBad = -1;
+  for (std::size_t v = 0; v < displacement.size(); ++v)
+  {
+    localremesh::Vec3& d = displacement[v];
+    array->GetTuple(vtkIdType(v), d.data());
+    const bool finite = std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2]);
+    if (prescribed[v] && !finite)
+    {
+      if (!used[v])
+      {
+        d = { 0, 0, 0 }; // a point of no cell: nothing to move
+      }
+      else if (bad++ == 0)
+      {
+        firstBad = vtkIdType(v);
+      }
+    }
+  }
+  if (bad)
+  {
+    error = std::to_string(bad) + " prescribed node(s) have NaN or infinite values in DisplacementArray '" +
+      array->GetName() + "' (the first is point " + std::to_string(firstBad) + ")";
+  }
+  return bad == 0;
+}
+
+bool ReadPrescribedMotion(vtkUnstructuredGrid* input, const TetMeshInput& in, vtkDataArray* array,
+  std::vector<char>& prescribed, std::vector<localremesh::Vec3>& displacement, std::string& error)
+{
+  const localremesh::TetMesh& mesh = in.Mesh;
+  prescribed = localremesh::PrescribedNodes(mesh, localremesh::ComputeLocks(mesh, in.Regions, in.NonTetFaces));
+  std::vector<char> used(mesh.NumberOfPoints(), 0);
+  MarkCellNodes(input, prescribed, used);
+  displacement.assign(mesh.NumberOfPoints(), localremesh::Vec3{ 0, 0, 0 });
+  return ReadDisplacements(array, prescribed, used, displacement, error);
 }
 }

@@ -16,6 +16,7 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkDataArray;
 class vtkPointSet;
 class vtkUnsignedCharArray;
 class vtkUnstructuredGrid;
@@ -62,6 +63,17 @@ std::string ConformityProblem(vtkUnstructuredGrid* input);
 /// The adjacency of a mesh ToTetMesh made without; false with a user-facing
 /// `error` for tets that do not form a mesh.
 bool BuildAdjacency(TetMeshInput& in, std::string& error);
+
+/// `array` (named by the property `property`) as a displacement: a point
+/// array of 3 components, or false with a user-facing `error`.
+bool IsDisplacementArray(vtkDataArray* array, int association, const char* property, std::string& error);
+/// The motion a displacement array gives: `prescribed` gets the nodes whose
+/// motion it prescribes (localremesh::PrescribedNodes, and the nodes of
+/// non-tet and ghost cells, which pass through as they are), `displacement`
+/// every node's value (the free nodes' only a start). False with `error` when
+/// a prescribed node of a cell has a NaN or infinite value.
+bool ReadPrescribedMotion(vtkUnstructuredGrid* input, const TetMeshInput& in, vtkDataArray* array,
+  std::vector<char>& prescribed, std::vector<localremesh::Vec3>& displacement, std::string& error);
 
 /// The cell array of the reconnection sweep's memory (SweepMemory.h): per
 /// cell, the key of the tet's neighbourhood when a sweep left it with nothing

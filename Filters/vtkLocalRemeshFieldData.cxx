@@ -172,7 +172,7 @@ bool IsStageRecord(const std::string& name)
     "LeftLocked", "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality", "RepairsByMethod",
     "Untangled", "InvertedLeft", "NodeChanges", "LargestNodeDisplacement", "ObjectiveMinimum", "InvertedTets",
     "RemovalPasses", "RemoveSeconds", "DeformSolver", "DeformIterations", "DeformResidual", "DeformSeconds",
-    "RigidNodes", "DegenerateTypeCountsBefore", "DegenerateTypeCountsAfter", "MinDihedralAngle",
+    "RigidNodes", "Substeps", "DegenerateTypeCountsBefore", "DegenerateTypeCountsAfter", "MinDihedralAngle",
     "LowQualityInterior", "DegenerateInterior", "SizeChanges", "LocalRemeshIterations", "StageSeconds",
     "InvariantsPassed", "InvariantViolations", "Volume", "PieceSeams" };
   const std::string seam = "Seam";
@@ -205,6 +205,16 @@ void CarryUpstream(vtkFieldData* input, vtkFieldData* output)
       output->AddArray(array);
     }
   }
+}
+
+void AddMotion(vtkFieldData* fd, const localremesh::PseudoElasticReport& solve, localremesh::Index rigidNodes,
+  double seconds)
+{
+  AddTuple(fd, "DeformIterations", { "Iterations" }, { double(solve.Iterations) });
+  AddTuple(fd, "DeformResidual", { "RelativeResidual" }, { solve.Residual });
+  AddTuple(fd, "DeformSolver", { "Solver" }, { double(static_cast<int>(solve.Used)) });
+  AddTuple(fd, "RigidNodes", { "Nodes" }, { double(rigidNodes) });
+  AddTuple(fd, "DeformSeconds", { "Seconds" }, { seconds });
 }
 
 void AddUntangling(vtkFieldData* fd, std::int64_t untangled, const localremesh::TangledCounts& left)

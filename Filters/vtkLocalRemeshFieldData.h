@@ -2,6 +2,7 @@
 #ifndef vtkLocalRemeshFieldData_h
 #define vtkLocalRemeshFieldData_h
 
+#include "Motion/PseudoElastic.h"
 #include "Repair/DegenerateRemoval.h"
 
 #include <array>
@@ -41,6 +42,11 @@ void CarryUpstream(vtkFieldData* input, vtkFieldData* output);
 /// The arrays Untangled (inverted or flat tets untangled by moving nodes) and
 /// InvertedLeft (AllNodesLocked, NoMoveFound: those left, by why).
 void AddUntangling(vtkFieldData* fd, std::int64_t untangled, const localremesh::TangledCounts& left);
+
+/// The records of a pseudo-elastic motion: DeformIterations, DeformResidual,
+/// DeformSolver, RigidNodes, DeformSeconds.
+void AddMotion(vtkFieldData* fd, const localremesh::PseudoElasticReport& solve, localremesh::Index rigidNodes,
+  double seconds);
 /// The warning to give when the field data counts degenerate tets left
 /// (DegenerateLeft) or tets that are not positive (InvertedTets' After, or
 /// DegenerateTypeCountsAfter's Inverted); empty when there are none.

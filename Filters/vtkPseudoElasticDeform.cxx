@@ -56,56 +56,6 @@ namespace
 {
 using namespace localremesh;
 
-/// Marks the nodes of any cell in `used`, and those of non-tet and ghost cells
-/// (which pass through unchanged) in `prescribed`.
-void MarkCellNodes(vtkUnstructuredGrid* input, std::vector<char>& prescribed, std::vector<char>& used)
-{
-  vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-  {
-    const bool other = input->GetCellType(c) != VTK_TETRA || vtkLocalRemeshConversion::IsGhostCell(ghosts, c);
-    vtkIdType npts;
-    const vtkIdType* pts;
-    input->GetCellPoints(c, npts, pts);
-    for (vtkIdType k = 0; k < npts; ++k)
-    {
-      used[pts[k]] = 1;
-      prescribed[pts[k]] = prescribed[pts[k]] || other;
-    }
-  }
-}
-
-/// The array's displacements; false with `error` when a prescribed node of a
-/// cell has a non-finite one (the free nodes' values are only a start).
-bool ReadDisplacements(vtkDataArray* array, const std::vector<char>& prescribed, const std::vector<char>& used,
-  std::vector<Vec3>& displacement, std::string& error)
-{
-  vtkIdType bad = 0, firstBad = -1;
-  for (std::size_t v = 0; v < displacement.size(); ++v)
-  {
-    Vec3& d = displacement[v];
-    array->GetTuple(vtkIdType(v), d.data());
-    const bool finite = std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2]);
-    if (prescribed[v] && !finite)
-    {
-      if (!used[v])
-      {
-        d = { 0, 0, 0 }; // a point of no cell: nothing to move
-      }
-      else if (bad++ == 0)
-      {
-        firstBad = vtkIdType(v);
-      }
-    }
-  }
-  if (bad)
-  {
-    error = std::to_string(bad) + " prescribed node(s) have NaN or infinite values in DisplacementArray '" +
-      array->GetName() + "' (the first is point " + std::to_string(firstBad) + ")";
-  }
-  return bad == 0;
-}
-
 /// The moved nodes (double precision) and the point array MeshDisplacement.
 void WriteMovedPoints(const TetMesh& mesh, const std::vector<Vec3>& displacement, vtkUnstructuredGrid* output)
 {
@@ -127,12 +77,8 @@ void WriteMovedPoints(const TetMesh& mesh, const std::vector<Vec3>& displacement
 
 void RecordMotion(vtkFieldData* fd, const MeshMotionReport& report, double seconds)
 {
-  AddTuple(fd, "DeformIterations", { "Iterations" }, { double(report.Solve.Iterations) });
-  AddTuple(fd, "DeformResidual", { "RelativeResidual" }, { report.Solve.Residual });
-  AddTuple(fd, "DeformSolver", { "Solver" }, { double(static_cast<int>(report.Solve.Used)) });
-  AddTuple(fd, "RigidNodes", { "Nodes" }, { double(report.Layers.LayerNodes) });
+  vtkLocalRemeshFieldData::AddMotion(fd, report.Solve, report.Layers.LayerNodes, seconds);
   AddTuple(fd, "InvertedTets", { "Before", "After" }, { double(report.InvertedBefore), double(report.InvertedAfter) });
-  AddTuple(fd, "DeformSeconds", { "Seconds" }, { seconds });
 }
 }
 
@@ -144,23 +90,15 @@ vtkDataArray* vtkPseudoElasticDeform::DisplacementArray(vtkUnstructuredGrid* inp
   const char* name = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
     ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
     : nullptr;
-  const std::string arrayName = array && array->GetName() ? array->GetName() : "";
   if (!array)
   {
     error = name && *name
       ? std::string("The input has no point array '") + name + "' (DisplacementArray)"
       : std::string("No DisplacementArray chosen: pick the point array of prescribed displacements");
+    return nullptr;
   }
-  else if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    error = "DisplacementArray '" + arrayName + "' is not a point array";
-  }
-  else if (array->GetNumberOfComponents() != 3)
-  {
-    error = "DisplacementArray '" + arrayName + "' has " + std::to_string(array->GetNumberOfComponents()) +
-      " component(s); a displacement needs 3";
-  }
-  return error.empty() ? array : nullptr;
+  return vtkLocalRemeshConversion::IsDisplacementArray(array, association, "DisplacementArray", error) ? array
+                                                                                                      : nullptr;
 }
 
 bool vtkPseudoElasticDeform::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output)
@@ -186,11 +124,9 @@ bool vtkPseudoElasticDeform::RunPiece(vtkUnstructuredGrid* input, vtkUnstructure
     return fail(error);
   }
   const TetMesh& mesh = in.Mesh;
-  std::vector<char> prescribed = PrescribedNodes(mesh, ComputeLocks(mesh, in.Regions, in.NonTetFaces));
-  std::vector<char> used(mesh.NumberOfPoints(), 0);
-  MarkCellNodes(input, prescribed, used);
-  std::vector<Vec3> displacement(mesh.NumberOfPoints());
-  if (!ReadDisplacements(array, prescribed, used, displacement, error))
+  std::vector<char> prescribed;
+  std::vector<Vec3> displacement;
+  if (!vtkLocalRemeshConversion::ReadPrescribedMotion(input, in, array, prescribed, displacement, error))
   {
     return fail(error);
   }

@@ -32,6 +32,7 @@
         </DataTypeDomain>
         <InputArrayDomain name="cell_arrays" attribute_type="cell" number_of_components="1" optional="1" />
         <InputArrayDomain name="point_arrays" attribute_type="point" number_of_components="1" optional="1" />
+        <InputArrayDomain name="point_vectors" attribute_type="point" number_of_components="3" optional="1" />
         <Documentation>The tetrahedral mesh (other cells pass through and lock their faces).</Documentation>
       </InputProperty>
 
@@ -172,6 +173,34 @@
         <Documentation>Most rounds of removal, size control and reconnection after the first reconnection;
           the rounds stop as soon as one changes nothing.</Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="DisplacementArray" label="Displacement Array" command="SetDisplacementArray" number_of_elements="1" default_values="(none)">
+        <ArrayListDomain name="array_list" input_domain_name="point_vectors" none_string="(none)">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The motion inside the step: a point array (3 components) of displacements, prescribed
+          at the nodes on the boundary, region interfaces and faces next to non-tet cells (as Pseudo-Elastic
+          Deform's DisplacementArray; the other nodes' values are ignored). The step's motion is applied in
+          Substeps parts, each the pseudo-elastic motion of Pseudo-Elastic Deform (RigidLayers, its solver's
+          defaults) and then the remeshing, so a large step never moves the mesh further than it can go
+          without inverting tets. Moved nodes are NodeOrigin 2; the prescribed nodes end exactly at x + d.
+          Adds the field data of Pseudo-Elastic Deform (DeformIterations summed, DeformResidual, DeformSolver,
+          RigidNodes, DeformSeconds) and Substeps (parts, tets the moves inverted before the remeshing).
+          One process only (under MPI: Pseudo-Elastic Deform, then Local Remesh). (none): the input is
+          the moved mesh.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Substeps" label="Substeps" command="SetSubsteps" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="16" />
+        <Documentation>With DisplacementArray: the parts of the step's motion. 0 (automatic): the rest of the
+          step is solved for, and the part taken is the largest of all, 1/2, 1/4 ... of it (in sixteenths of
+          the step) whose motion inverts no tet, then remeshed; k: k equal parts.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RigidLayers" label="Rigid Layers" command="SetRigidLayers" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="20" />
+        <Documentation>With DisplacementArray: Pseudo-Elastic Deform's RigidLayers (element layers that move
+          with each moving boundary; 0: off).</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="RegionArray" label="Region Array" command="SetRegionArray" number_of_elements="1" default_values="(none)">
         <ArrayListDomain name="array_list" input_domain_name="cell_arrays" none_string="(none)">
           <RequiredProperties>
@@ -193,6 +222,11 @@
         <Property name="MaxIterations" />
         <Property name="RegionArray" />
         <Property name="SeamRings" />
+      </PropertyGroup>
+      <PropertyGroup label="Motion">
+        <Property name="DisplacementArray" />
+        <Property name="Substeps" />
+        <Property name="RigidLayers" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Local Remeshing" icon=":/LocalRemeshIcons/LocalRemesh.svg" />

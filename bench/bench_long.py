@@ -1,8 +1,9 @@
 """The long oscillating benchmark (issue 21, item 4): Examples/oscillating.py at
 the bench size (gmsh edge 0.157: ~20k tets), the sphere oscillating along the
 duct at 5 element sizes, 10 periods at 20 and at 40 steps a period (200 and
-400 steps), in one run. Every step Pseudo-Elastic Deform + Local Remesh of the
-current mesh, the same motion without remeshing beside it. The claim checked:
+400 steps), in one run, for each way of making a step (--substeps): "off",
+Pseudo-Elastic Deform then Local Remesh, and "auto", Local Remesh with the
+motion inside in automatic parts; the same motion without remeshing beside it. The claim checked:
 every step valid (no inverted tet, by the filter and by signed volumes, and no
 Type I-IV tet with an interior node). Reported: the drift of the last period
 against the first (min dihedral, mean EAS, seconds a step) and the node count.
@@ -25,12 +26,13 @@ import benchlib  # noqa: E402
 import oscillating  # noqa: E402
 
 
-def row(steps_per_period, records, d, seconds):
+def row(steps_per_period, substeps, records, d, seconds):
     bad = d["invalid_steps"]
     worst = lambda key: max(r["remesh"][key] for r in records[1:])
-    return ("| %d | %d | **%s** | %s | %d / %d | %d | %.2f -> %.2f (%.3f) | %.4f -> %.4f (%+.4f) | %d (%+.2f%%; "
+    return ("| %d | %s | %.2f / %d | %d | **%s** | %s | %d / %d | %d | %.2f -> %.2f (%.3f) | %.4f -> %.4f (%+.4f) | %d (%+.2f%%; "
             "%+.1f .. %+.1f%%) | %.3f | %.3f | %.2f | %.2f / %d | %.0f |" % (
-                steps_per_period, len(records) - 1, "yes" if not bad else "NO: %d steps" % len(bad),
+                steps_per_period, substeps, d["mean_parts"], d["most_parts"], len(records) - 1,
+                "yes" if not bad else "NO: %d steps" % len(bad),
                 bad[0] if bad else "-", worst("inverted"), worst("inverted_volume"), worst("degenerate_interior"),
                 d["min_dihedral_first"], d["min_dihedral_last"], d["min_dihedral_ratio"], d["mean_eas_first"],
                 d["mean_eas_last"], d["mean_eas_difference"], d["nodes_end"], d["nodes_change_percent"],
@@ -47,26 +49,30 @@ def main():
     parser.add_argument("--periods", type=int, default=10)
     parser.add_argument("--steps-per-period", default="20,40", help="one run for each, comma separated")
     parser.add_argument("--amplitude", type=float, default=5.0, help="in element sizes")
+    parser.add_argument("--substeps", default="off,auto",
+                        help="Examples/oscillating.py's --substeps, one run for each, comma separated")
     parser.add_argument("--backend", default="STDThread")
     args = parser.parse_args()
     from vtkmodules.vtkCommonCore import vtkSMPTools
     vtkSMPTools.SetBackend(args.backend)
     runs, rows = {}, []
     for steps in [int(s) for s in args.steps_per_period.split(",")]:
-        run_args = oscillating.parser().parse_args(
-            ["--plugin", args.plugin, "--output", os.path.join(args.output, "long_%d" % steps), "--size",
-             repr(args.size), "--periods", str(args.periods), "--steps-per-period", str(steps),
-             "--amplitude", repr(args.amplitude)])
-        start = time.perf_counter()
-        records, d = oscillating.run(run_args)
-        seconds = time.perf_counter() - start
-        runs[steps] = dict(drift=d, steps=records, seconds=seconds)
-        rows.append(row(steps, records, d, seconds))
+        for substeps in args.substeps.split(","):
+            name = "long_%d" % steps if substeps == "off" else "long_%d_%s" % (steps, substeps)
+            run_args = oscillating.parser().parse_args(
+                ["--plugin", args.plugin, "--output", os.path.join(args.output, name), "--size",
+                 repr(args.size), "--periods", str(args.periods), "--steps-per-period", str(steps),
+                 "--amplitude", repr(args.amplitude), "--substeps", substeps])
+            start = time.perf_counter()
+            records, d = oscillating.run(run_args)
+            seconds = time.perf_counter() - start
+            runs[name] = dict(drift=d, steps=records, seconds=seconds)
+            rows.append(row(steps, substeps, records, d, seconds))
     s = records[0]["remesh"]
-    lines = ["# Long oscillating loop: sphere in a duct, 10 periods, Deform + Local Remesh every step", "",
+    lines = ["# Long oscillating loop: sphere in a duct, 10 periods, the mesh moved and remeshed every step", "",
              "Command: `pvpython bench/bench_long.py --plugin ... --size %g --periods %d --steps-per-period %s "
-             "--amplitude %g` (%s UTC, vtkSMPTools backend %s, %d cores)" % (
-                 args.size, args.periods, args.steps_per_period, args.amplitude,
+             "--amplitude %g --substeps %s` (%s UTC, vtkSMPTools backend %s, %d cores)" % (
+                 args.size, args.periods, args.steps_per_period, args.amplitude, args.substeps,
                  datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), vtkSMPTools.GetBackend(), os.cpu_count()),
              "", "Start: %d nodes, %d tets, min dihedral %.2f, mean EAS %.3f. Sphere centre x = %g + %.4g "
              "sin(2 pi step / steps a period) (%g element sizes; %.1f element sizes clear of the inlet and outlet)." % (
@@ -74,14 +80,15 @@ def main():
                  args.amplitude * args.size, args.amplitude,
                  (oscillating.INLET_GAP - args.amplitude * args.size) / args.size),
              "",
-             "| steps a period | steps | every step valid | first invalid step | inverted at worst (filter / "
+             "| steps a period | substeps | parts a step (mean / most) | steps | every step valid | first invalid step | inverted at worst (filter / "
              "signed volumes) | Type I-IV with an interior node at worst | min dihedral, first -> last period (ratio) "
              "| mean EAS, first -> last period (difference) | nodes at the end (change; range over the run) "
              "| s a step, first period | s a step, last period | last / first | no remeshing, last period: min "
              "dihedral / inverted at worst | run s |",
-             "|" + "---|" * 14] + rows + [
+             "|" + "---|" * 16] + rows + [
              "", "Per period: min dihedral the least of its steps, mean EAS the mean of its steps' means, seconds a "
-             "step the mean of Pseudo-Elastic Deform + Local Remesh (wall time of each filter's update in this "
+             "step the mean of Pseudo-Elastic Deform + Local Remesh (substeps off: two stages; auto: Local Remesh with "
+             "DisplacementArray, the motion in parts with Local Remesh after each, one stage; wall time of each filter's update in this "
              "pvpython process, conversion included; one run each). Quality by Compute EE/NE Quality; inverted "
              "recounted by numpy (signed volume <= 0). No remeshing: Pseudo-Elastic Deform of the original mesh by "
              "the total displacement at that step. Run s: the whole run, quality and the no-remeshing branch "

@@ -28,6 +28,7 @@ add_library(LocalRemeshCore STATIC
   Reconnect/Reconnection.cpp
   Reconnect/SweepMemory.cpp
   Remesh/LocalRemesh.cpp
+  Remesh/MoveAndRemesh.cpp
   Repair/CavityStar.cpp
   Repair/DegenerateRemoval.cpp
   Repair/DegenerateRepair.cpp

@@ -17,6 +17,7 @@ add_executable(LocalRemeshCoreTests
   Reconnect/TestReconnection.cpp
   Reconnect/TestSweepMemory.cpp
   Remesh/TestLocalRemesh.cpp
+  Remesh/TestMoveAndRemesh.cpp
   Repair/TestDegenerateRemoval.cpp
   Repair/TestNodePlacement.cpp
   Repair/TestUntangling.cpp)

@@ -1,0 +1,171 @@
+#include "Remesh/MoveAndRemesh.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace localremesh
+{
+namespace
+{
+// The step's motion as parts of it: where a node is after `done` of `total`
+// parts. Prescribed nodes go straight from their start x0 to x0 + d done/total
+// (x0 + d exactly at the end, as Pseudo-Elastic Deform puts them); nodes in no
+// tet stay; free nodes take `scale` of a solved motion `rest`.
+struct StepParts
+{
+  const TetMesh& Mesh;
+  const std::vector<char>& Prescribed;
+  const std::vector<Vec3>& Start;
+  const std::vector<Vec3>& Displacement;
+  int Total;
+
+  bool IsPrescribed(Index v) const { return v < Index(this->Prescribed.size()) && this->Prescribed[v]; }
+  bool IsFixed(Index v) const { return this->IsPrescribed(v) || this->Mesh.IncidentTet(v) == kNoIndex; }
+
+  Vec3 FixedAt(Index v, int done) const
+  {
+    if (!this->IsPrescribed(v))
+    {
+      return this->Mesh.Point(v);
+    }
+    const Vec3& x0 = this->Start[v];
+    const Vec3& d = this->Displacement[v];
+    return done == this->Total ? x0 + d : x0 + (double(done) / double(this->Total)) * d;
+  }
+
+  /// Every node's motion from part `from` to part `to` (`rest` empty: the
+  /// free nodes' zero). A prescribed node's is (to - from) / Total of its d:
+  /// all of d in one part, bit for bit.
+  std::vector<Vec3> Motion(const std::vector<Vec3>& rest, double scale, int from, int to) const
+  {
+    std::vector<Vec3> motion(this->Mesh.NumberOfPoints(), Vec3{ 0, 0, 0 });
+    for (Index v = 0; v < this->Mesh.NumberOfPoints(); ++v)
+    {
+      if (this->IsPrescribed(v))
+      {
+        motion[v] = (double(to - from) / double(this->Total)) * this->Displacement[v];
+      }
+      else if (!this->IsFixed(v) && !rest.empty())
+      {
+        motion[v] = scale * rest[v];
+      }
+    }
+    return motion;
+  }
+};
+
+void Add(LocalRemeshReport& sum, LocalRemeshReport&& part, bool first)
+{
+  if (first)
+  {
+    sum.Before = part.Before;
+    sum.Found = part.Found;
+  }
+  sum.After = part.After;
+  sum.Iterations += part.Iterations;
+  sum.Reconnections += part.Reconnections;
+  for (std::size_t k = 0; k < part.Repaired.size(); ++k)
+  {
+    sum.Repaired[k] += part.Repaired[k];
+  }
+  for (std::size_t k = 0; k < part.RepairsMade.size(); ++k)
+  {
+    sum.RepairsMade[k] += part.RepairsMade[k];
+  }
+  sum.Left = part.Left;
+  sum.LeftBecause = part.LeftBecause;
+  sum.Untangled += part.Untangled;
+  sum.TangledLeft = part.TangledLeft;
+  sum.Size.Splits += part.Size.Splits;
+  sum.Size.Collapses += part.Size.Collapses;
+  sum.Size.LongLeft = part.Size.LongLeft;
+  sum.Size.ShortLeft = part.Size.ShortLeft;
+  sum.ReconnectSeconds += part.ReconnectSeconds;
+  sum.RemoveSeconds += part.RemoveSeconds;
+  sum.SizeSeconds += part.SizeSeconds;
+  sum.Events.insert(sum.Events.end(), part.Events.begin(), part.Events.end());
+  sum.DeletedNodes.insert(sum.DeletedNodes.end(), part.DeletedNodes.begin(), part.DeletedNodes.end());
+  sum.Aborted = sum.Aborted || part.Aborted;
+}
+} // namespace
+
+MoveAndRemeshReport MoveAndRemesh(TetMesh& mesh, std::vector<std::int64_t>& region, const FaceSet& nonTetFaces,
+  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
+  const std::vector<char>& prescribed, const std::vector<Vec3>& displacement, const MoveAndRemeshOptions& options)
+{
+  MoveAndRemeshReport report;
+  const Index inputNodes = mesh.NumberOfPoints();
+  const std::vector<Vec3> start = mesh.GetPoints();
+  const bool automatic = options.Substeps == kAutomaticSubsteps;
+  const int total = automatic ? kMostSubsteps : std::clamp(options.Substeps, 1, kMostSubsteps);
+  const ParallelForFunction& parallelFor = options.Motion.Solve.ParallelFor;
+  const StepParts parts{ mesh, prescribed, start, displacement, total };
+  int iterations = 0;
+  for (int done = 0; done < total && !report.Remesh.Aborted;)
+  {
+    const auto motionStart = std::chrono::steady_clock::now();
+    // the rest of the step (automatic) or the next part, solved on the mesh as it is now
+    int part = automatic ? total - done : 1;
+    std::vector<char> fixed(mesh.NumberOfPoints());
+    for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      fixed[v] = parts.IsFixed(v);
+    }
+    std::vector<Vec3> rest = parts.Motion({}, 0.0, done, done + part);
+    const MeshMotionReport motion = MoveMesh(mesh, fixed, rest, options.Motion);
+    iterations += motion.Solve.Iterations;
+    report.Solve = motion.Solve;
+    report.Solve.Iterations = iterations;
+    if (report.Substeps == 0)
+    {
+      report.RigidNodes = motion.Layers.LayerNodes;
+    }
+    if (!motion.Solve.Converged || motion.Solve.Aborted)
+    {
+      report.Remesh.Aborted = motion.Solve.Aborted;
+      break;
+    }
+    // Linear elasticity on a fixed mesh: a fraction of the boundary motion
+    // moves every node by that fraction of the solution.
+    std::vector<Vec3> move = parts.Motion(rest, 1.0, done, done + part);
+    Index inverted = motion.InvertedAfter;
+    while (automatic && part > 1 && inverted > motion.InvertedBefore)
+    {
+      part = (part + 1) / 2;
+      move = parts.Motion(rest, double(part) / double(total - done), done, done + part);
+      inverted = CountInvertedTets(mesh, &move, parallelFor);
+    }
+    for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      mesh.SetPoint(v, fixed[v] ? parts.FixedAt(v, done + part) : MovedPoint(mesh, move, v));
+    }
+    report.InvertedByMotion += std::max<Index>(inverted - motion.InvertedBefore, 0);
+    report.MotionSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - motionStart).count();
+
+    LocalRemeshOptions remesh = options.Remesh;
+    const double from = double(done) / total, span = double(part) / total;
+    if (options.Remesh.Progress)
+    {
+      remesh.Progress = [&](double f) { return options.Remesh.Progress(from + span * f); };
+    }
+    Add(report.Remesh, RunLocalRemesh(mesh, region, nonTetFaces, origin, repair, size, remesh), report.Substeps == 0);
+    done += part;
+    ++report.Substeps;
+  }
+  // every input node the motion moved (and no repair deleted) counts as moved
+  std::vector<PointEvent> moved;
+  for (Index v = 0; v < inputNodes; ++v)
+  {
+    if (mesh.Point(v) != start[v])
+    {
+      PointEvent e{ v, {} };
+      e.Source.Nodes[0] = v;
+      e.Source.Weights[0] = 1.0;
+      e.Source.Size = 1;
+      moved.push_back(e);
+    }
+  }
+  report.Remesh.Events.insert(report.Remesh.Events.begin(), moved.begin(), moved.end());
+  return report;
+}
+} // namespace localremesh

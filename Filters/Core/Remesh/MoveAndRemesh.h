@@ -1,0 +1,52 @@
+// One step of the loop with the motion inside (issue 21's sub-stepping): the
+// step's boundary displacement applied in parts, the pseudo-elastic motion of
+// §2.4 and then Local Remesh after each, so that a large step never has to
+// move the mesh further than it can go without inverting tets.
+#pragma once
+
+#include "Motion/MeshMotion.h"
+#include "Remesh/LocalRemesh.h"
+
+namespace localremesh
+{
+/// Substeps: the parts are chosen as the step goes (below).
+constexpr int kAutomaticSubsteps = 0;
+/// The finest automatic part is 1/kMostSubsteps of the step; a fixed Substeps
+/// may not exceed it either.
+constexpr int kMostSubsteps = 16;
+
+struct MoveAndRemeshOptions
+{
+  MeshMotionOptions Motion;
+  LocalRemeshOptions Remesh;
+  /// k > 0: k equal parts. kAutomaticSubsteps: the rest of the step solved
+  /// for, and the part taken the largest of 1, 1/2, 1/4 ... of it (in
+  /// sixteenths of the step) whose motion inverts no tet; measured on the
+  /// oscillating sphere (docs/figures.md), where a fixed 1 loses steps at
+  /// fast motion and a fixed 2 costs twice at slow motion.
+  int Substeps = kAutomaticSubsteps;
+};
+
+struct MoveAndRemeshReport
+{
+  LocalRemeshReport Remesh; ///< summed over the parts; Before: after the first move, After: the end
+  int Substeps = 0;         ///< parts taken
+  PseudoElasticReport Solve; ///< the last solve's, with Iterations summed over the parts
+  Index RigidNodes = 0;      ///< of the first part's motion
+  Index InvertedByMotion = 0; ///< tets the parts' moves inverted, summed (Local Remesh then untangles them)
+  double MotionSeconds = 0;
+};
+
+/// Moves every `prescribed` node (per node; nodes the remeshing creates are
+/// free) by `displacement` (per node, the step's whole motion; the free
+/// nodes' values are ignored) and remeshes after each part. The prescribed
+/// nodes are locked (boundaries and interfaces), so they are never deleted
+/// and end exactly at Point + displacement. `region`, `origin`, `repair`,
+/// `size` as for RunLocalRemesh; the report's Events start with an identity
+/// event (a node's own data) for every input node the motion moved, so that
+/// they count as moved. A solve that fails stops the step: Solve says why and
+/// the mesh is as the last part left it.
+MoveAndRemeshReport MoveAndRemesh(TetMesh& mesh, std::vector<std::int64_t>& region, const FaceSet& nonTetFaces,
+  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
+  const std::vector<char>& prescribed, const std::vector<Vec3>& displacement, const MoveAndRemeshOptions& options);
+} // namespace localremesh

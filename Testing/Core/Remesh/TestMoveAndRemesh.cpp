@@ -1,0 +1,179 @@
+// One loop step with the motion inside (MoveAndRemesh): one part is the
+// motion then Local Remesh; automatic parts keep a step that would invert
+// tets valid; the boundary lands exactly where it was sent.
+#include "Mesh/MeshInvariants.h"
+#include "Mesh/MeshLocks.h"
+#include "Remesh/MoveAndRemesh.h"
+#include "Size/TargetSize.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+using namespace localremesh;
+
+namespace
+{
+// The Kuhn cube of n^3 cells without the cells of the central cube [lo, hi]^3:
+// its hole's surface is the moving boundary.
+TetMesh CubeWithHole(int n, double lo, double hi)
+{
+  const TetMesh cube = fixtures::KuhnCube(n);
+  std::vector<Tet> tets;
+  for (Index t = 0; t < cube.NumberOfSlots(); ++t)
+  {
+    Vec3 c = { 0, 0, 0 };
+    for (Index v : cube.Nodes(t))
+      c = c + 0.25 * cube.Point(v);
+    if (!(c[0] > lo && c[0] < hi && c[1] > lo && c[1] < hi && c[2] > lo && c[2] < hi))
+      tets.push_back(cube.Nodes(t));
+  }
+  TetMesh mesh(cube.GetPoints(), tets);
+  mesh.BuildAdjacency();
+  return mesh;
+}
+
+bool OnOuterBox(const Vec3& p)
+{
+  return p[0] == 0 || p[0] == 1 || p[1] == 0 || p[1] == 1 || p[2] == 0 || p[2] == 1;
+}
+
+// The hole's nodes moved by `shift` along x, the outer box fixed.
+struct HoleMotion
+{
+  TetMesh Mesh;
+  std::vector<char> Prescribed;
+  std::vector<Vec3> Displacement;
+};
+
+HoleMotion MoveHole(double shift)
+{
+  HoleMotion m{ CubeWithHole(8, 0.375, 0.625), {}, {} };
+  m.Prescribed = PrescribedNodes(m.Mesh, ComputeLocks(m.Mesh, {}, {}));
+  m.Displacement.assign(m.Mesh.NumberOfPoints(), Vec3{ 0, 0, 0 });
+  for (Index v = 0; v < m.Mesh.NumberOfPoints(); ++v)
+  {
+    if (m.Prescribed[v] && !OnOuterBox(m.Mesh.Point(v)))
+    {
+      m.Displacement[v] = { shift, 0, 0 };
+    }
+  }
+  return m;
+}
+
+struct Stepped
+{
+  TetMesh Mesh;
+  MoveAndRemeshReport Report;
+  std::vector<std::int64_t> Region;
+};
+
+Stepped Step(const HoleMotion& m, int substeps)
+{
+  Stepped s{ m.Mesh, {}, {} };
+  std::vector<Index> origin(s.Mesh.NumberOfSlots());
+  std::iota(origin.begin(), origin.end(), 0);
+  std::vector<std::uint8_t> repair;
+  std::vector<double> size = MeshEdgeLengths(s.Mesh);
+  MoveAndRemeshOptions options;
+  options.Substeps = substeps;
+  s.Report = MoveAndRemesh(s.Mesh, s.Region, {}, origin, repair, size, m.Prescribed, m.Displacement, options);
+  return s;
+}
+} // namespace
+
+TEST(MoveAndRemesh, OnePartIsTheMotionThenLocalRemesh)
+{
+  const HoleMotion m = MoveHole(0.05);
+  const Stepped stepped = Step(m, 1);
+  ASSERT_TRUE(stepped.Report.Solve.Converged);
+  EXPECT_EQ(stepped.Report.Substeps, 1);
+
+  TetMesh mesh = m.Mesh;
+  std::vector<Vec3> displacement = m.Displacement;
+  ASSERT_TRUE(MoveMesh(mesh, m.Prescribed, displacement, MeshMotionOptions()).Solve.Converged);
+  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    mesh.SetPoint(v, MovedPoint(mesh, displacement, v));
+  }
+  std::vector<std::int64_t> region;
+  std::vector<Index> origin(mesh.NumberOfSlots());
+  std::iota(origin.begin(), origin.end(), 0);
+  std::vector<std::uint8_t> repair;
+  std::vector<double> size = MeshEdgeLengths(m.Mesh);
+  const LocalRemeshReport report = RunLocalRemesh(mesh, region, {}, origin, repair, size, LocalRemeshOptions());
+
+  ASSERT_EQ(mesh.NumberOfPoints(), stepped.Mesh.NumberOfPoints());
+  ASSERT_EQ(mesh.NumberOfSlots(), stepped.Mesh.NumberOfSlots());
+  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    EXPECT_EQ(mesh.Point(v), stepped.Mesh.Point(v)) << v; // bit for bit
+  }
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    EXPECT_EQ(mesh.IsAlive(t), stepped.Mesh.IsAlive(t));
+    EXPECT_EQ(mesh.Nodes(t), stepped.Mesh.Nodes(t));
+  }
+  // the same edits, after one identity event for each node the motion moved
+  const std::vector<PointEvent>& events = stepped.Report.Remesh.Events;
+  ASSERT_GE(events.size(), report.Events.size());
+  const std::size_t moved = events.size() - report.Events.size();
+  EXPECT_GT(moved, 0u);
+  for (std::size_t i = 0; i < moved; ++i)
+  {
+    EXPECT_EQ(events[i].Source.Size, 1);
+    EXPECT_EQ(events[i].Source.Nodes[0], events[i].Node);
+    EXPECT_NE(m.Mesh.Point(events[i].Node), stepped.Mesh.Point(events[i].Node));
+  }
+}
+
+TEST(MoveAndRemesh, AutomaticPartsKeepALargeStepValid)
+{
+  // 2.4 cells toward a wall 3 cells away: one move inverts tets
+  const HoleMotion m = MoveHole(0.3);
+  {
+    TetMesh mesh = m.Mesh;
+    std::vector<Vec3> displacement = m.Displacement;
+    const MeshMotionReport once = MoveMesh(mesh, m.Prescribed, displacement, MeshMotionOptions());
+    ASSERT_TRUE(once.Solve.Converged);
+    ASSERT_GT(once.InvertedAfter, 0) << "the case must need parts";
+  }
+  const Stepped stepped = Step(m, kAutomaticSubsteps);
+  ASSERT_TRUE(stepped.Report.Solve.Converged);
+  EXPECT_GT(stepped.Report.Substeps, 1);
+  EXPECT_LE(stepped.Report.Substeps, kMostSubsteps);
+  EXPECT_EQ(stepped.Report.InvertedByMotion, 0);
+  EXPECT_EQ(CountInvertedTets(stepped.Mesh, nullptr), 0);
+  EXPECT_EQ(stepped.Report.Remesh.After.Types[Inverted + 1], 0);
+  for (Index v = 0; v < m.Mesh.NumberOfPoints(); ++v)
+  {
+    if (m.Prescribed[v] && m.Mesh.IncidentTet(v) != kNoIndex) // (the hole's inner nodes are in no tet)
+    {
+      const Vec3 target = m.Mesh.Point(v) + m.Displacement[v];
+      EXPECT_EQ(stepped.Mesh.Point(v), target) << v; // exactly where it was sent
+      EXPECT_NE(stepped.Mesh.IncidentTet(v), kNoIndex) << v; // never deleted
+    }
+  }
+  // against the input with its boundary moved: a conforming mesh of the same
+  // domain with the same boundary surface
+  std::vector<Vec3> moved = m.Mesh.GetPoints();
+  for (Index v = 0; v < m.Mesh.NumberOfPoints(); ++v)
+  {
+    moved[v] = moved[v] + m.Displacement[v];
+  }
+  TetMesh reference(moved, fixtures::TetsOf(m.Mesh));
+  reference.BuildAdjacency();
+  TetMesh after;
+  const InvariantReport invariants = fixtures::CheckEdited(reference, {}, stepped.Mesh, stepped.Region, after);
+  EXPECT_TRUE(invariants.Passed()) << invariants.Violations.front();
+
+}
+
+TEST(MoveAndRemesh, EqualPartsAreTaken)
+{
+  const Stepped stepped = Step(MoveHole(0.05), 3);
+  ASSERT_TRUE(stepped.Report.Solve.Converged);
+  EXPECT_EQ(stepped.Report.Substeps, 3);
+  EXPECT_EQ(CountInvertedTets(stepped.Mesh, nullptr), 0);
+}
