@@ -303,7 +303,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
 
   std::vector<localremesh::Index> coreNodes;
   const vtkLocalRemeshConversion::NodeChanges nodes = vtkLocalRemeshConversion::WriteEditedMesh(
-    input, in, origin, repair, report.Events, report.DeletedNodes, output, &coreNodes);
+    input, in, origin, repair, report.Events, report.DeletedNodes, output, &coreNodes, nullptr, moving);
   WriteTargetSizes(size, coreNodes, output);
 
   const vtkIdType nonTets = input->GetNumberOfCells() - static_cast<vtkIdType>(in.CellOfTet.size());

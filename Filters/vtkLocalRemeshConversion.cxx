@@ -415,7 +415,8 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
 NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
   const std::vector<localremesh::Index>& origin, const std::vector<std::uint8_t>& repair,
   const std::vector<localremesh::PointEvent>& events, const std::vector<localremesh::Index>& deleted,
-  vtkUnstructuredGrid* output, std::vector<localremesh::Index>* coreNodes, const std::vector<std::uint64_t>* memory)
+  vtkUnstructuredGrid* output, std::vector<localremesh::Index>* coreNodes, const std::vector<std::uint64_t>* memory,
+  bool doublePoints)
 {
   const localremesh::TetMesh& mesh = in.Mesh;
   const vtkIdType inputPoints = input->GetNumberOfPoints();
@@ -430,7 +431,7 @@ NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
   }
   std::vector<vtkIdType> pointMap(mesh.NumberOfPoints(), -1);
   vtkNew<vtkPoints> points;
-  points->SetDataType(input->GetPoints()->GetDataType());
+  points->SetDataType(doublePoints ? VTK_DOUBLE : input->GetPoints()->GetDataType());
   vtkNew<vtkUnsignedCharArray> nodeOrigin;
   nodeOrigin->SetName("NodeOrigin");
   vtkNew<vtkIdTypeArray> originalId;

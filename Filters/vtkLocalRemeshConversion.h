@@ -125,11 +125,13 @@ struct NodeChanges
 /// array RepairType from `repair` (per tet slot; 0 for untouched and non-tet
 /// cells). `coreNodes` (optional) gets the core node of each output point;
 /// `memory` (optional, per slot) is written as the cell array kSweepMemory.
+/// The points have the input's type, or double with `doublePoints` (a stage
+/// that moves the mesh: its nodes land where the motion put them).
 NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
   const std::vector<localremesh::Index>& origin, const std::vector<std::uint8_t>& repair,
   const std::vector<localremesh::PointEvent>& events, const std::vector<localremesh::Index>& deleted,
   vtkUnstructuredGrid* output, std::vector<localremesh::Index>* coreNodes = nullptr,
-  const std::vector<std::uint64_t>* memory = nullptr);
+  const std::vector<std::uint64_t>* memory = nullptr, bool doublePoints = false);
 
 /// What WriteEditedMesh writes for an edit that changed nothing, without
 /// rebuilding anything: the input as it is, and the arrays NodeOrigin (all

@@ -38,7 +38,7 @@ struct Input
 {
   vtkSmartPointer<vtkUnstructuredGrid> Grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
   std::string RegionArray;                          ///< for the stages that have one
-  std::string DisplacementArray = "Displacement";   ///< Pseudo-Elastic Deform's
+  std::string DisplacementArray = "Displacement";   ///< Pseudo-Elastic Deform's and Local Remesh's
   std::string SizeArray;                            ///< Local Remesh's
   double SplitAbove = 0.0, CollapseBelow = 0.0;     ///< Local Remesh's band (0: default)
   bool Mesh = true; ///< a conforming mesh: a valid result keeps every invariant
@@ -356,6 +356,20 @@ const std::map<std::string, std::function<Outcome(const Input&)>>& Filters()
         return Run(f.Get(), in, [&] {
           f->SetRegionArray(in.RegionArray.c_str());
           f->SetSizeArray(in.SizeArray.c_str());
+          if (in.SplitAbove > 0)
+          {
+            f->SetSplitAbove(in.SplitAbove);
+            f->SetCollapseBelow(in.CollapseBelow);
+          }
+        });
+      } },
+    { "Local Remesh with DisplacementArray",
+      [](const Input& in) {
+        vtkNew<vtkLocalRemesh> f;
+        return Run(f.Get(), in, [&] {
+          f->SetRegionArray(in.RegionArray.c_str());
+          f->SetSizeArray(in.SizeArray.c_str());
+          f->SetDisplacementArray(in.DisplacementArray.c_str());
           if (in.SplitAbove > 0)
           {
             f->SetSplitAbove(in.SplitAbove);

@@ -93,10 +93,14 @@ TEST(vtkLocalRemesh, FieldDataDescribesItsOwnOutput)
   EXPECT_NE(fd->GetArray("InvertedLeft"), nullptr);
 }
 
-TEST(vtkLocalRemesh, AfterADeformThatInvertsItCountsItsOwnOutput)
+namespace
 {
-  // The middle of the block's interface (x = 3) pushed 1.3 cells along x, the
-  // walls held: Pseudo-Elastic Deform inverts 16 tets, Local Remesh untangles.
+// JitteredBlock(6) with regions either side of x = 3 (cell array Material)
+// and the point array Displacement: the middle of the interface pushed 1.3
+// cells along x, the walls held. Pseudo-Elastic Deform (RigidLayers 0)
+// inverts 16 tets.
+vtkSmartPointer<vtkUnstructuredGrid> PushedInterfaceBlock()
+{
   auto grid = JitteredBlock(6);
   vtkNew<vtkIntArray> region;
   region->SetName("Material");
@@ -125,6 +129,13 @@ TEST(vtkLocalRemesh, AfterADeformThatInvertsItCountsItsOwnOutput)
     d->InsertNextTuple3(middle ? 1.3 : 0.0, 0.0, 0.0);
   }
   grid->GetPointData()->AddArray(d);
+  return grid;
+}
+} // namespace
+
+TEST(vtkLocalRemesh, AfterADeformThatInvertsItCountsItsOwnOutput)
+{
+  auto grid = PushedInterfaceBlock();
   vtkNew<vtkPseudoElasticDeform> deform;
   deform->SetInputData(grid);
   deform->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Displacement");
@@ -145,6 +156,117 @@ TEST(vtkLocalRemesh, AfterADeformThatInvertsItCountsItsOwnOutput)
   EXPECT_EQ(inverted, 0.0);
   EXPECT_EQ(warnings.find("inverted"), std::string::npos) << warnings;
   EXPECT_EQ(Violations(deform->GetOutput(), out), "");
+}
+
+namespace
+{
+/// Local Remesh of the pushed block with the motion inside, in `substeps` parts.
+vtkSmartPointer<vtkUnstructuredGrid> MoveAndRemesh(vtkUnstructuredGrid* grid, int substeps, std::string& warnings)
+{
+  vtkNew<vtkLocalRemesh> filter;
+  filter->SetInputData(grid);
+  filter->SetRegionArray("Material");
+  filter->SetDisplacementArray("Displacement");
+  filter->SetRigidLayers(0);
+  filter->SetSubsteps(substeps);
+  RecordWarnings(filter, warnings);
+  filter->Update();
+  return filter->GetOutput();
+}
+
+/// The pushed block moved by Pseudo-Elastic Deform alone (RigidLayers 0).
+vtkSmartPointer<vtkUnstructuredGrid> Deformed(vtkUnstructuredGrid* grid)
+{
+  vtkNew<vtkPseudoElasticDeform> deform;
+  deform->SetInputData(grid);
+  deform->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Displacement");
+  deform->SetRegionArray("Material");
+  deform->SetRigidLayers(0);
+  deform->Update();
+  return deform->GetOutput();
+}
+} // namespace
+
+TEST(vtkLocalRemesh, TheMotionInsideInOnePartIsDeformThenLocalRemesh)
+{
+  auto grid = PushedInterfaceBlock();
+  // the same targets for both (else each takes its input's edges: the moved
+  // mesh's after Deform, the unmoved one's with the motion inside)
+  vtkNew<vtkDoubleArray> target;
+  target->SetName("TargetSize");
+  target->SetNumberOfValues(grid->GetNumberOfPoints());
+  target->Fill(1.0);
+  grid->GetPointData()->AddArray(target);
+  auto deformed = Deformed(grid);
+  vtkNew<vtkLocalRemesh> twoStages;
+  twoStages->SetInputData(deformed);
+  twoStages->SetRegionArray("Material");
+  twoStages->Update();
+  vtkUnstructuredGrid* expected = twoStages->GetOutput();
+  std::string warnings;
+  auto out = MoveAndRemesh(grid, 1, warnings);
+  ASSERT_EQ(out->GetNumberOfPoints(), expected->GetNumberOfPoints());
+  ASSERT_EQ(out->GetNumberOfCells(), expected->GetNumberOfCells());
+  for (vtkIdType v = 0; v < out->GetNumberOfPoints(); ++v)
+  {
+    double a[3], b[3];
+    out->GetPoint(v, a);
+    expected->GetPoint(v, b);
+    ASSERT_TRUE(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) << "point " << v; // bit for bit
+  }
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    vtkIdType na, nb;
+    const vtkIdType *a, *b;
+    out->GetCellPoints(c, na, a);
+    expected->GetCellPoints(c, nb, b);
+    ASSERT_TRUE(na == nb && std::equal(a, a + na, b)) << "cell " << c;
+  }
+  vtkFieldData* fd = out->GetFieldData();
+  ASSERT_NE(fd->GetArray("Substeps"), nullptr);
+  EXPECT_EQ(fd->GetArray("Substeps")->GetComponent(0, 0), 1.0);
+  EXPECT_EQ(fd->GetArray("Substeps")->GetComponent(0, 1), InvertedIn(deformed)); // what the move inverted
+  EXPECT_EQ(fd->GetArray("DeformIterations")->GetTuple1(0),
+    deformed->GetFieldData()->GetArray("DeformIterations")->GetTuple1(0));
+  EXPECT_EQ(InvertedIn(out), 0.0);
+}
+
+TEST(vtkLocalRemesh, TheMotionInsideInAutomaticPartsInvertsNothing)
+{
+  auto grid = PushedInterfaceBlock();
+  std::string warnings;
+  auto out = MoveAndRemesh(grid, 0, warnings);
+  vtkFieldData* fd = out->GetFieldData();
+  ASSERT_NE(fd->GetArray("Substeps"), nullptr);
+  EXPECT_GT(fd->GetArray("Substeps")->GetComponent(0, 0), 1.0);
+  EXPECT_EQ(fd->GetArray("Substeps")->GetComponent(0, 1), 0.0);
+  EXPECT_EQ(InvertedIn(out), 0.0);
+  EXPECT_EQ(fd->GetArray("InvertedTets")->GetComponent(0, 1), 0.0);
+  EXPECT_TRUE(warnings.empty()) << warnings;
+  // the boundary and interfaces where Deform puts them, every invariant kept
+  // (against Deform's output without its own MeshDisplacement)
+  auto reference = Deformed(grid);
+  reference->GetPointData()->RemoveArray("MeshDisplacement");
+  EXPECT_EQ(Violations(reference, out), "");
+  // a node that did not move is NodeOrigin 0, bit for bit; the moved ones 2
+  vtkDataArray* origin = out->GetPointData()->GetArray("NodeOrigin");
+  vtkDataArray* ids = out->GetPointData()->GetArray("OriginalPointId");
+  int moved = 0;
+  for (vtkIdType v = 0; v < out->GetNumberOfPoints(); ++v)
+  {
+    const vtkIdType id = static_cast<vtkIdType>(ids->GetTuple1(v));
+    if (id < 0)
+    {
+      continue;
+    }
+    double a[3], b[3];
+    out->GetPoint(v, a);
+    grid->GetPoint(id, b);
+    const bool same = a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+    EXPECT_EQ(origin->GetTuple1(v), same ? 0.0 : 2.0) << v;
+    moved += !same;
+  }
+  EXPECT_GT(moved, 0);
 }
 
 TEST(vtkLocalRemesh, UsesTheCarriedTargetSizeUnlessToldOtherwise)

@@ -126,6 +126,8 @@ TEST(PropertyDefaults, XMLDefaultsAreTheFiltersAndTheCores)
           { "SplitAbove", [rm] { return One(rm->GetSplitAbove()); } },
           { "CollapseBelow", [rm] { return One(rm->GetCollapseBelow()); } },
           { "MaxIterations", [rm] { return One(rm->GetMaxIterations()); } },
+          { "Substeps", [rm] { return One(rm->GetSubsteps()); } },
+          { "RigidLayers", [rm] { return One(rm->GetRigidLayers()); } },
           { "SeamRings", [rm] { return One(rm->GetSeamRings()); } } } }) },
     { "PseudoElasticDeform",
       { { "RigidLayers", [df] { return One(df->GetRigidLayers()); } },
