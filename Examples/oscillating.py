@@ -71,18 +71,20 @@ def invalid(rec):
     return ", ".join(why)
 
 
-def oscillate(size, periods, steps_per_period, amplitude, cache_dir, compare=True, stiffening=0.0, substeps=None):
+def oscillate(size, periods, steps_per_period, amplitude, cache_dir, compare=True, stiffening=0.0, substeps=None,
+              remesh_properties=None):
     """The loop, amplitude in element sizes: yields one record per step, step 0
     (the gmsh mesh) first. A step is Deform (with StiffeningExponent
     `stiffening`) + Local Remesh, or with `substeps` (0: automatic) Local
-    Remesh with the motion inside."""
+    Remesh with the motion inside; `remesh_properties`: Local Remesh's, besides
+    its defaults."""
     a = amplitude * size
     if a >= INLET_GAP:
         raise SystemExit("ERROR: amplitude %g (%g element sizes) reaches the inlet (%g away)" % (a, amplitude,
                                                                                                  INLET_GAP))
     loop = sphere_duct.SphereDuctLoop(size, periods * steps_per_period, 0.0, cache_dir, centre_x=CENTRE_X,
                                       deform_properties=dict(RigidLayers=2, StiffeningExponent=stiffening),
-                                      substeps=substeps)
+                                      substeps=substeps, remesh_properties=remesh_properties)
     start = dict(figures(loop.original), deform_seconds=0.0, remesh_seconds=0.0, inverted_after_deform=0)
     yield dict(step=0, period=0, centre_x=CENTRE_X, remesh=start, noremesh=dict(start) if compare else None)
     for step in range(1, periods * steps_per_period + 1):
@@ -90,10 +92,14 @@ def oscillate(size, periods, steps_per_period, amplitude, cache_dir, compare=Tru
         result = loop.advance([shift, 0.0, 0.0])
         if substeps is None:  # Deform's InvertedTets (before, after the motion): what Local Remesh was given
             inverted_after_deform, parts = int(sphere_duct.field(result["deformed"], "InvertedTets", (0,))[-1]), 1
+            motion = result["deformed"]
         else:
             parts, inverted_after_deform = (int(v) for v in sphere_duct.field(result["remeshed"], "Substeps"))
+            motion = result["remeshed"]
+        relaxed = int(sphere_duct.field(motion, "RelaxedNodes", (0, 0))[1])
         rec = dict(step=step, period=(step - 1) // steps_per_period + 1, centre_x=float(loop.centre[0]),
                    remesh=dict(figures(result["remeshed"]), inverted_after_deform=inverted_after_deform, parts=parts,
+                               relaxed=relaxed,
                                deform_seconds=result["deform_seconds"], remesh_seconds=result["remesh_seconds"]),
                    noremesh=None)
         del result  # its grids are not kept while the caller holds the record

@@ -45,6 +45,7 @@ vtkLocalRemesh::vtkLocalRemesh()
   const localremesh::MoveAndRemeshOptions step;
   this->Substeps = step.Substeps;
   this->RigidLayers = step.Motion.RigidLayers;
+  this->RelaxBelow = step.Motion.Relaxation.Below;
 }
 
 void vtkLocalRemesh::AddSweepThreshold(double value)
@@ -291,6 +292,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
     localremesh::MoveAndRemeshOptions motion;
     motion.Substeps = this->Substeps;
     motion.Motion.RigidLayers = this->RigidLayers;
+    motion.Motion.Relaxation.Below = this->RelaxBelow;
     if (!MoveAndRemesh(input, this->DisplacementArray, in, origin, repair, size, motion, options, step, error))
     {
       vtkErrorMacro(<< error);
@@ -312,7 +314,8 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   std::string summary = Summary(report, nodes, seconds);
   if (moving)
   {
-    vtkLocalRemeshFieldData::AddMotion(output->GetFieldData(), step.Solve, step.RigidNodes, step.MotionSeconds);
+    vtkLocalRemeshFieldData::AddMotion(
+      output->GetFieldData(), step.Solve, step.RigidNodes, step.Relaxation, step.MotionSeconds);
     AddTuple(output->GetFieldData(), "Substeps", { "Parts", "InvertedByMotion" },
       { double(step.Substeps), double(step.InvertedByMotion) });
     summary.insert(summary.size() - 1, "; the motion in " + std::to_string(step.Substeps) + " part(s), " +
@@ -354,5 +357,6 @@ void vtkLocalRemesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DisplacementArray: " << this->DisplacementArray << "\n";
   os << indent << "Substeps: " << this->Substeps << "\n";
   os << indent << "RigidLayers: " << this->RigidLayers << "\n";
+  os << indent << "RelaxBelow: " << this->RelaxBelow << "\n";
   os << indent << "RegionArray: " << this->RegionArray << "\n";
 }

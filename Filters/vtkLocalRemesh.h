@@ -100,14 +100,16 @@ public:
   /// and interface node's displacement (as Pseudo-Elastic Deform's
   /// DisplacementArray), applied in Substeps parts (0: automatic, as many as
   /// keep each part's motion from inverting tets, up to 16) with the
-  /// pseudo-elastic motion (RigidLayers as Pseudo-Elastic Deform's, the
-  /// solver's defaults) and Local Remesh after each. One process only.
+  /// pseudo-elastic motion (RigidLayers and RelaxBelow as Pseudo-Elastic
+  /// Deform's, the solver's defaults) and Local Remesh after each. One process only.
   vtkSetStdStringFromCharMacro(DisplacementArray);
   vtkGetCharFromStdStringMacro(DisplacementArray);
   vtkSetClampMacro(Substeps, int, 0, 16); // (kAutomaticSubsteps, kMostSubsteps: asserted)
   vtkGetMacro(Substeps, int);
   vtkSetClampMacro(RigidLayers, int, 0, 1000);
   vtkGetMacro(RigidLayers, int);
+  vtkSetClampMacro(RelaxBelow, double, 0.0, 1.0);
+  vtkGetMacro(RelaxBelow, double);
   ///@}
 
   /// Most rounds of remove, size, reconnect.
@@ -154,6 +156,7 @@ protected:
   int MaxIterations;
   std::string DisplacementArray;
   int Substeps, RigidLayers;
+  double RelaxBelow;
   std::string RegionArray;
   int SeamRings = vtkLocalRemeshSeams::kDefaultRings;
 

@@ -172,7 +172,7 @@ bool IsStageRecord(const std::string& name)
     "LeftLocked", "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality", "RepairsByMethod",
     "Untangled", "InvertedLeft", "NodeChanges", "LargestNodeDisplacement", "ObjectiveMinimum", "InvertedTets",
     "RemovalPasses", "RemoveSeconds", "DeformSolver", "DeformIterations", "DeformResidual", "DeformSeconds",
-    "RigidNodes", "Substeps", "DegenerateTypeCountsBefore", "DegenerateTypeCountsAfter", "MinDihedralAngle",
+    "RigidNodes", "RelaxedNodes", "Substeps", "DegenerateTypeCountsBefore", "DegenerateTypeCountsAfter", "MinDihedralAngle",
     "LowQualityInterior", "DegenerateInterior", "SizeChanges", "LocalRemeshIterations", "StageSeconds",
     "InvariantsPassed", "InvariantViolations", "Volume", "PieceSeams" };
   const std::string seam = "Seam";
@@ -208,12 +208,13 @@ void CarryUpstream(vtkFieldData* input, vtkFieldData* output)
 }
 
 void AddMotion(vtkFieldData* fd, const localremesh::PseudoElasticReport& solve, localremesh::Index rigidNodes,
-  double seconds)
+  const localremesh::RelaxationReport& relaxation, double seconds)
 {
   AddTuple(fd, "DeformIterations", { "Iterations" }, { double(solve.Iterations) });
   AddTuple(fd, "DeformResidual", { "RelativeResidual" }, { solve.Residual });
   AddTuple(fd, "DeformSolver", { "Solver" }, { double(static_cast<int>(solve.Used)) });
   AddTuple(fd, "RigidNodes", { "Nodes" }, { double(rigidNodes) });
+  AddTuple(fd, "RelaxedNodes", { "Candidates", "Moved" }, { double(relaxation.Candidates), double(relaxation.Moved) });
   AddTuple(fd, "DeformSeconds", { "Seconds" }, { seconds });
 }
 

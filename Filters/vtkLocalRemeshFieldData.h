@@ -3,6 +3,7 @@
 #define vtkLocalRemeshFieldData_h
 
 #include "Motion/PseudoElastic.h"
+#include "Motion/Relaxation.h"
 #include "Repair/DegenerateRemoval.h"
 
 #include <array>
@@ -44,9 +45,9 @@ void CarryUpstream(vtkFieldData* input, vtkFieldData* output);
 void AddUntangling(vtkFieldData* fd, std::int64_t untangled, const localremesh::TangledCounts& left);
 
 /// The records of a pseudo-elastic motion: DeformIterations, DeformResidual,
-/// DeformSolver, RigidNodes, DeformSeconds.
+/// DeformSolver, RigidNodes, RelaxedNodes, DeformSeconds.
 void AddMotion(vtkFieldData* fd, const localremesh::PseudoElasticReport& solve, localremesh::Index rigidNodes,
-  double seconds);
+  const localremesh::RelaxationReport& relaxation, double seconds);
 /// The warning to give when the field data counts degenerate tets left
 /// (DegenerateLeft) or tets that are not positive (InvertedTets' After, or
 /// DegenerateTypeCountsAfter's Inverted); empty when there are none.

@@ -37,6 +37,7 @@ vtkPseudoElasticDeform::vtkPseudoElasticDeform()
   this->WarmStart = o.Solve.WarmStart;
   this->StiffeningExponent = o.Solve.StiffeningExponent;
   this->RigidLayers = o.RigidLayers;
+  this->RelaxBelow = o.Relaxation.Below;
   // no default array: the user must say which one holds the displacement
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, static_cast<const char*>(nullptr));
 }
@@ -77,7 +78,7 @@ void WriteMovedPoints(const TetMesh& mesh, const std::vector<Vec3>& displacement
 
 void RecordMotion(vtkFieldData* fd, const MeshMotionReport& report, double seconds)
 {
-  vtkLocalRemeshFieldData::AddMotion(fd, report.Solve, report.Layers.LayerNodes, seconds);
+  vtkLocalRemeshFieldData::AddMotion(fd, report.Solve, report.Layers.LayerNodes, report.Relaxation, seconds);
   AddTuple(fd, "InvertedTets", { "Before", "After" }, { double(report.InvertedBefore), double(report.InvertedAfter) });
 }
 }
@@ -133,6 +134,7 @@ bool vtkPseudoElasticDeform::RunPiece(vtkUnstructuredGrid* input, vtkUnstructure
 
   MeshMotionOptions options;
   options.RigidLayers = this->RigidLayers;
+  options.Relaxation.Below = this->RelaxBelow;
   PseudoElasticOptions& solve = options.Solve;
   solve.Solver = static_cast<ElasticSolver>(this->Solver);
   solve.Tolerance = this->Tolerance;
@@ -178,5 +180,6 @@ void vtkPseudoElasticDeform::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "WarmStart: " << this->WarmStart << "\n";
   os << indent << "StiffeningExponent: " << this->StiffeningExponent << "\n";
   os << indent << "RigidLayers: " << this->RigidLayers << "\n";
+  os << indent << "RelaxBelow: " << this->RelaxBelow << "\n";
   os << indent << "RegionArray: " << this->RegionArray << "\n";
 }

@@ -61,6 +61,13 @@ public:
   vtkSetClampMacro(RigidLayers, int, 0, 1000);
   vtkGetMacro(RigidLayers, int);
 
+  /// Beyond the paper: after the solve, each free node (outside the rigid
+  /// layers) at a tet the motion lowered below this EAS moves to the mean of
+  /// its neighbours where that raises the tets' mean EAS and keeps their least
+  /// (0: off).
+  vtkSetClampMacro(RelaxBelow, double, 0.0, 1.0);
+  vtkGetMacro(RelaxBelow, double);
+
   /// Cell array whose value changes across region interfaces; empty or "(none)" for none.
   vtkSetStdStringFromCharMacro(RegionArray);
   vtkGetCharFromStdStringMacro(RegionArray);
@@ -81,6 +88,7 @@ protected:
   bool WarmStart;
   double StiffeningExponent;
   int RigidLayers;
+  double RelaxBelow;
   std::string RegionArray;
 
 private:

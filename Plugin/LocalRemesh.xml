@@ -201,6 +201,11 @@
         <Documentation>With DisplacementArray: Pseudo-Elastic Deform's RigidLayers (element layers that move
           with each moving boundary; 0: off).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="RelaxBelow" label="Relax Below" command="SetRelaxBelow" number_of_elements="1" default_values="0.7">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>With DisplacementArray: Pseudo-Elastic Deform's RelaxBelow (the relaxation of the free
+          nodes at tets the motion degraded; 0: off).</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="RegionArray" label="Region Array" command="SetRegionArray" number_of_elements="1" default_values="(none)">
         <ArrayListDomain name="array_list" input_domain_name="cell_arrays" none_string="(none)">
           <RequiredProperties>
@@ -227,6 +232,7 @@
         <Property name="DisplacementArray" />
         <Property name="Substeps" />
         <Property name="RigidLayers" />
+        <Property name="RelaxBelow" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Local Remeshing" icon=":/LocalRemeshIcons/LocalRemesh.svg" />

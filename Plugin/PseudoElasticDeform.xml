@@ -64,10 +64,20 @@
           patch's motion is rigid, else with the distance-weighted mean of their neighbours' in the patch and
           the layers before; never a node no nearer the moving boundary than a fixed one. 0: off.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="RelaxBelow" label="Relax Below" command="SetRelaxBelow" number_of_elements="1" default_values="0.7">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Beyond the paper: after the elastic solve, each free node outside the rigid layers at a
+          tet whose EAS the motion lowered below this moves to the mean of its neighbours, where every tet at
+          it stays positive, their mean EAS rises and their least does not fall (a smart Laplacian; tets the
+          motion did not degrade stay as they were). Over a long back-and-forth run it keeps the quality
+          the incremental motion and the repairs otherwise lose period after period; 0.7 by measurement
+          (the user guide). 0: the elastic motion alone. Field data RelaxedNodes (candidates, moved).</Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Motion">
         <Property name="DisplacementArray" />
         <Property name="RegionArray" />
         <Property name="RigidLayers" />
+        <Property name="RelaxBelow" />
       </PropertyGroup>
       <IntVectorProperty name="Solver" label="Solver" command="SetSolver" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

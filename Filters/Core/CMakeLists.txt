@@ -15,6 +15,7 @@ add_library(LocalRemeshCore STATIC
   Motion/MeshMotion.cpp
   Motion/NodeGraph.cpp
   Motion/PseudoElastic.cpp
+  Motion/Relaxation.cpp
   Motion/RigidLayers.cpp
   Quality/DegenerateClassification.cpp
   Quality/DistanceMeasures.cpp

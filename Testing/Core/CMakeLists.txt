@@ -6,6 +6,7 @@ add_executable(LocalRemeshCoreTests
   Mesh/TestTetMesh.cpp
   Mesh/TestTetScoreCache.cpp
   Motion/TestPseudoElastic.cpp
+  Motion/TestRelaxation.cpp
   Quality/TestDegenerateClassification.cpp
   Quality/TestDistanceMeasures.cpp
   Quality/TestPredicates.cpp

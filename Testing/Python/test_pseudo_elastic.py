@@ -54,12 +54,18 @@ def points_of(data):
     return lrtest.vtk_to_numpy(data.GetPoints().GetData())
 
 
+def cell_eas(source):
+    """Compute EE/NE Quality's EAS of every cell of a pipeline object."""
+    return lrtest.vtk_to_numpy(lrtest.fetch(simple.ComputeEENEQuality(Input=source)).GetCellData().GetArray("EAS"))
+
+
 class DeformTheDuct(unittest.TestCase):
+    """The elastic motion (RelaxBelow 0), and beside it the default, relaxed."""
     @classmethod
     def setUpClass(cls):
         grid, cls.points, cls.tets, cls.boundary, cls.sphere, cls.d = duct_grid(SMALL)
         cls.source = lrtest.producer(grid)
-        cls.deform = simple.PseudoElasticDeform(Input=cls.source, DisplacementArray=["POINTS", "Displacement"])
+        cls.deform = simple.PseudoElasticDeform(Input=cls.source, DisplacementArray=["POINTS", "Displacement"], RelaxBelow=0)
         cls.out = lrtest.fetch(cls.deform)
         cls.xyz = points_of(cls.out)
 
@@ -99,6 +105,29 @@ class DeformTheDuct(unittest.TestCase):
         self.assertGreater(lrtest.field_tuple(self.out, "RigidNodes")[0], 0)
         np.testing.assert_array_equal(lrtest.field_tuple(self.out, "InvertedTets"), [0, 0])
 
+    def test_relaxation_moves_only_free_nodes_at_tets_the_motion_degraded(self):
+        relaxed = simple.PseudoElasticDeform(Input=self.source, DisplacementArray=["POINTS", "Displacement"])
+        self.assertEqual(relaxed.RelaxBelow, 0.7)
+        out = lrtest.fetch(relaxed)
+        moved = np.any(points_of(out) != self.xyz, axis=1)
+        self.assertGreater(np.count_nonzero(moved), 0)
+        self.assertEqual(lrtest.field_tuple(out, "RelaxedNodes")[1], np.count_nonzero(moved))
+        self.assertFalse(np.any(moved & self.boundary))
+        distance = layers_from(self.tets, self.sphere, self.boundary, 3)
+        to_walls = layers_from(self.tets, self.boundary & ~self.sphere, self.boundary, 3)
+        layers = (distance >= 1) & (distance <= 2) & ((to_walls < 0) | (distance < to_walls))
+        self.assertFalse(np.any(moved & layers))  # the rigid layers stay rigid
+        # every relaxed node is at a tet the elastic motion lowered below 0.7
+        before, elastic, after = cell_eas(self.source), cell_eas(self.deform), cell_eas(relaxed)
+        degraded = (elastic < 0.7 + 1e-4) & (elastic < before + 1e-4)
+        at_degraded = np.zeros(len(self.xyz), bool)
+        at_degraded[np.unique(self.tets[degraded])] = True
+        self.assertFalse(np.any(moved & ~at_degraded))
+        # better on the whole, never worse at the worst, nothing inverted
+        self.assertGreater(after.mean(), elastic.mean())
+        self.assertGreaterEqual(after.min(), elastic.min() - 1e-9)
+        np.testing.assert_array_equal(lrtest.field_tuple(out, "InvertedTets"), [0, 0])
+
     def test_rigid_layers_move_exactly_with_the_sphere(self):
         moved = lrtest.point_array(self.out, "MeshDisplacement")
         distance = layers_from(self.tets, self.sphere, self.boundary, 3)
@@ -113,7 +142,7 @@ class DeformTheDuct(unittest.TestCase):
         self.assertGreater(np.count_nonzero(third), 0)
         self.assertTrue(np.all(np.linalg.norm(moved[third], axis=1) < 0.1))
         # without the layers only the sphere itself moves by the full shift
-        out = lrtest.fetch(simple.PseudoElasticDeform(Input=self.source, DisplacementArray=["POINTS", "Displacement"],
+        out = lrtest.fetch(simple.PseudoElasticDeform(Input=self.source, DisplacementArray=["POINTS", "Displacement"], RelaxBelow=0,
                                                       RigidLayers=0))
         self.assertEqual(lrtest.field_tuple(out, "RigidNodes")[0], 0)
         self.assertFalse(np.any(np.all(lrtest.point_array(out, "MeshDisplacement")[within] == SMALL, axis=1)))
@@ -134,11 +163,11 @@ class DeformTheDuct(unittest.TestCase):
     def test_interior_values_are_ignored(self):
         grid = duct_grid(SMALL, interior=-7.5)[0]
         out = lrtest.fetch(simple.PseudoElasticDeform(Input=lrtest.producer(grid),
-                                                      DisplacementArray=["POINTS", "Displacement"]))
+                                                      DisplacementArray=["POINTS", "Displacement"], RelaxBelow=0))
         self.assertTrue(np.array_equal(points_of(out), self.xyz))
 
     def test_solvers_agree_and_warm_start_needs_no_iterations(self):
-        direct = lrtest.fetch(simple.PseudoElasticDeform(Input=self.source, DisplacementArray=["POINTS", "Displacement"],
+        direct = lrtest.fetch(simple.PseudoElasticDeform(Input=self.source, DisplacementArray=["POINTS", "Displacement"], RelaxBelow=0,
                                                          Solver="Direct"))
         self.assertEqual(lrtest.field_tuple(direct, "DeformSolver")[0], 2)
         np.testing.assert_allclose(points_of(direct), self.xyz, rtol=0, atol=1e-7)
@@ -147,15 +176,15 @@ class DeformTheDuct(unittest.TestCase):
         start = numpy_to_vtk(lrtest.point_array(direct, "MeshDisplacement").copy(), deep=True)
         start.SetName("Displacement")
         grid.GetPointData().AddArray(start)
-        warm = lrtest.fetch(simple.PseudoElasticDeform(Input=lrtest.producer(grid), DisplacementArray=["POINTS", "Displacement"],
+        warm = lrtest.fetch(simple.PseudoElasticDeform(Input=lrtest.producer(grid), DisplacementArray=["POINTS", "Displacement"], RelaxBelow=0,
                                                        Solver="ConjugateGradient", WarmStart=1))
         self.assertLessEqual(lrtest.field_tuple(warm, "DeformIterations")[0], 1)
         self.assertGreater(lrtest.field_tuple(self.out, "DeformIterations")[0], 10)
 
     def test_stiffening_changes_the_interior_only(self):
-        out = lrtest.fetch(simple.PseudoElasticDeform(Input=self.source, DisplacementArray=["POINTS", "Displacement"],
+        out = lrtest.fetch(simple.PseudoElasticDeform(Input=self.source, DisplacementArray=["POINTS", "Displacement"], RelaxBelow=0,
                                                       StiffeningExponent=1.0, RigidLayers=0))
-        plain = lrtest.fetch(simple.PseudoElasticDeform(Input=self.source, DisplacementArray=["POINTS", "Displacement"],
+        plain = lrtest.fetch(simple.PseudoElasticDeform(Input=self.source, DisplacementArray=["POINTS", "Displacement"], RelaxBelow=0,
                                                         RigidLayers=0))
         a, b = points_of(out), points_of(plain)
         self.assertTrue(np.array_equal(a[self.boundary], b[self.boundary]))
@@ -174,7 +203,7 @@ class DeformTheDuct(unittest.TestCase):
             on[side][np.unique(tets[regions == side])] = True
         interface = on[0] & on[1] & ~boundary
         d2[interface] = (0.0, 0.0, 0.01)  # prescribed: these values are used
-        out = lrtest.fetch(simple.PseudoElasticDeform(Input=lrtest.producer(grid), DisplacementArray=["POINTS", "Displacement"],
+        out = lrtest.fetch(simple.PseudoElasticDeform(Input=lrtest.producer(grid), DisplacementArray=["POINTS", "Displacement"], RelaxBelow=0,
                                                       RegionArray="Material"))
         self.assertGreater(np.count_nonzero(interface), 10)
         self.assertTrue(np.array_equal(points_of(out)[interface], points[interface] + d2[interface]))
@@ -197,7 +226,7 @@ class DeformTheDuct(unittest.TestCase):
         array.SetName("Displacement")
         grid.GetPointData().AddArray(array)
         out = lrtest.fetch(simple.PseudoElasticDeform(Input=lrtest.producer(grid),
-                                                      DisplacementArray=["POINTS", "Displacement"]))
+                                                      DisplacementArray=["POINTS", "Displacement"], RelaxBelow=0))
         moved = points_of(out)
         fixed = boundary.copy()
         fixed[len(points):] = True
@@ -216,7 +245,7 @@ class DeformTheDuct(unittest.TestCase):
         array = numpy_to_vtk(d, deep=True)
         array.SetName("Displacement")
         grid.GetPointData().AddArray(array)
-        deform = simple.PseudoElasticDeform(Input=lrtest.producer(grid), DisplacementArray=["POINTS", "Displacement"],
+        deform = simple.PseudoElasticDeform(Input=lrtest.producer(grid), DisplacementArray=["POINTS", "Displacement"], RelaxBelow=0,
                                             Solver="ConjugateGradient", Tolerance=1e-13, RigidLayers=0)
         shown = lrtest.progress_shown(deform)
         self.assertTrue(any(0 < value < 100 for value in shown), shown)
@@ -232,7 +261,7 @@ class BadInput(unittest.TestCase):
 import lrtest, test_pseudo_elastic as t
 from lrtest import simple
 grid = t.duct_grid(t.HUGE)[0]
-out = lrtest.fetch(simple.PseudoElasticDeform(Input=lrtest.producer(grid), DisplacementArray=["POINTS", "Displacement"]))
+out = lrtest.fetch(simple.PseudoElasticDeform(Input=lrtest.producer(grid), DisplacementArray=["POINTS", "Displacement"], RelaxBelow=0))
 print("INVERTED", int(lrtest.field_tuple(out, "InvertedTets")[1]))
 """
         status, text = lrtest.run_pvpython(code)

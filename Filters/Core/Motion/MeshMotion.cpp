@@ -62,6 +62,24 @@ MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed,
     report.Layers = AddRigidLayers(mesh, graph.Neighbours, options.RigidLayers, prescribed, displacement);
   }
   report.Solve = SolvePseudoElastic(mesh, graph, prescribed, displacement, options.Solve);
+  if (report.Solve.Converged && options.Relaxation.Below > 0.0)
+  {
+    std::vector<Vec3> position(mesh.NumberOfPoints());
+    for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      position[v] = MovedPoint(mesh, displacement, v);
+    }
+    RelaxationOptions relaxation = options.Relaxation;
+    relaxation.ParallelFor = options.Solve.ParallelFor;
+    report.Relaxation = RelaxPoorNodes(mesh, graph.Neighbours, prescribed, position, relaxation);
+    for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      if (position[v] != MovedPoint(mesh, displacement, v))
+      {
+        displacement[v] = position[v] - mesh.Point(v);
+      }
+    }
+  }
   if (report.Solve.Converged)
   {
     report.InvertedAfter = CountInvertedTets(mesh, &displacement, options.Solve.ParallelFor);

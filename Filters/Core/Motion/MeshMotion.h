@@ -4,6 +4,7 @@
 
 #include "Mesh/MeshLocks.h"
 #include "Motion/PseudoElastic.h"
+#include "Motion/Relaxation.h"
 #include "Motion/RigidLayers.h"
 
 namespace localremesh
@@ -12,12 +13,14 @@ struct MeshMotionOptions
 {
   int RigidLayers = 2; ///< element layers moving with each moving boundary (0: none)
   PseudoElasticOptions Solve;
+  RelaxationOptions Relaxation; ///< after the solve, of the free nodes outside the rigid layers
 };
 
 struct MeshMotionReport
 {
   RigidLayersReport Layers;
   PseudoElasticReport Solve;
+  RelaxationReport Relaxation;
   Index InvertedBefore = 0, InvertedAfter = 0; ///< tets with Orient3D <= 0
 };
 

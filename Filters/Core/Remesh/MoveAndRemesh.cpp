@@ -120,13 +120,16 @@ MoveAndRemeshReport MoveAndRemesh(TetMesh& mesh, std::vector<std::int64_t>& regi
     {
       report.RigidNodes = motion.Layers.LayerNodes;
     }
+    report.Relaxation.Candidates += motion.Relaxation.Candidates;
+    report.Relaxation.Moved += motion.Relaxation.Moved;
     if (!motion.Solve.Converged || motion.Solve.Aborted)
     {
       report.Remesh.Aborted = motion.Solve.Aborted;
       break;
     }
     // Linear elasticity on a fixed mesh: a fraction of the boundary motion
-    // moves every node by that fraction of the solution.
+    // moves every node by that fraction of the solution (and of the
+    // relaxation, which is not linear: the inversion test below is exact).
     std::vector<Vec3> move = parts.Motion(rest, 1.0, done, done + part);
     Index inverted = motion.InvertedAfter;
     while (automatic && part > 1 && inverted > motion.InvertedBefore)

@@ -33,6 +33,7 @@ struct MoveAndRemeshReport
   int Substeps = 0;         ///< parts taken
   PseudoElasticReport Solve; ///< the last solve's, with Iterations summed over the parts
   Index RigidNodes = 0;      ///< of the first part's motion
+  RelaxationReport Relaxation; ///< summed over the parts
   Index InvertedByMotion = 0; ///< tets the parts' moves inverted, summed (Local Remesh then untangles them)
   double MotionSeconds = 0;
 };

@@ -102,6 +102,7 @@ MeshMotionOptions Options(int layers, ElasticSolver solver = ElasticSolver::Conj
   options.RigidLayers = layers;
   options.Solve.Solver = solver;
   options.Solve.Tolerance = 1e-12;
+  options.Relaxation.Below = 0.0; // (the elastic motion: the relaxation is tested on its own)
   return options;
 }
 

@@ -1,0 +1,109 @@
+#include "Motion/Relaxation.h"
+
+#include "Quality/Predicates.h"
+#include "Quality/QualityObjective.h"
+
+#include <algorithm>
+
+namespace localremesh
+{
+namespace
+{
+// The tets of a star with node v at x: their summed and least EAS, false when
+// one is not positive.
+bool StarQuality(const TetMesh& mesh, const std::vector<Vec3>& position, const std::vector<Index>& star, Index v,
+  const Vec3& x, double& sum, double& least)
+{
+  sum = 0.0;
+  least = kAboveEveryObjective;
+  for (Index t : star)
+  {
+    Vec3 p[4];
+    const Tet& n = mesh.Nodes(t);
+    for (int k = 0; k < 4; ++k)
+    {
+      p[k] = n[k] == v ? x : position[n[k]];
+    }
+    if (Orient3D(p[0], p[1], p[2], p[3]) <= 0)
+    {
+      return false;
+    }
+    const double q = TetObjective(Objective::EAS, p[0], p[1], p[2], p[3]);
+    sum += q;
+    least = std::min(least, q);
+  }
+  return true;
+}
+} // namespace
+
+RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeLists& neighbours, const std::vector<char>& fixed,
+  std::vector<Vec3>& position, const RelaxationOptions& options)
+{
+  RelaxationReport report;
+  if (options.Below <= 0.0)
+  {
+    return report;
+  }
+  std::vector<Index> star;
+  std::vector<char> mark(mesh.NumberOfSlots(), 0);
+  for (int sweep = 0; sweep < options.Sweeps; ++sweep)
+  {
+    // the nodes at a tet the motion left poor, found in parallel
+    std::vector<char> poor(mesh.NumberOfSlots(), 0);
+    RunParallel(options.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t first, std::int64_t last) {
+      for (Index t = Index(first); t < Index(last); ++t)
+      {
+        if (mesh.IsAlive(t))
+        {
+          const Tet& n = mesh.Nodes(t);
+          const double now =
+            TetObjective(Objective::EAS, position[n[0]], position[n[1]], position[n[2]], position[n[3]]);
+          // (a tet the motion did not degrade, a boundary layer's anisotropic
+          // one at a fixed wall say, is as its mesher made it)
+          poor[t] = now < options.Below &&
+            now < TetObjective(Objective::EAS, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3]));
+        }
+      }
+    });
+    std::vector<char> candidate(mesh.NumberOfPoints(), 0);
+    for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+    {
+      for (int k = 0; k < 4 && poor[t]; ++k)
+      {
+        const Index v = mesh.Nodes(t)[k];
+        candidate[v] = !fixed[v];
+      }
+    }
+    Index moved = 0;
+    for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      if (!candidate[v] || neighbours.Size(v) == 0)
+      {
+        continue;
+      }
+      ++report.Candidates;
+      Vec3 mean = { 0, 0, 0 };
+      for (const Index* u = neighbours.begin(v); u != neighbours.end(v); ++u)
+      {
+        mean = mean + position[*u];
+      }
+      mean = (1.0 / neighbours.Size(v)) * mean;
+      mesh.VertexStar(v, star, mark);
+      double sumBefore, leastBefore, sumAfter, leastAfter;
+      const bool valid = StarQuality(mesh, position, star, v, position[v], sumBefore, leastBefore);
+      if (StarQuality(mesh, position, star, v, mean, sumAfter, leastAfter) &&
+        (!valid || (sumAfter > sumBefore && leastAfter >= leastBefore)))
+      {
+        position[v] = mean;
+        ++moved;
+      }
+    }
+    report.Moved += moved;
+    if (moved == 0)
+    {
+      break;
+    }
+  }
+  return report;
+}
+} // namespace localremesh
