@@ -18,7 +18,9 @@
  * then new ones; NodeOrigin, OriginalPointId, RepairType: 1-7 as there, 8 a long
  * edge split, 9 a short edge collapsed), plus TargetSize; field data sums up
  * before and after (counts per type, minimum quality, node changes, seconds per
- * stage), also shown in ParaView's output messages.
+ * stage), also shown in ParaView's output messages. With DisplacementArray it
+ * is the whole loop step: the motion of Pseudo-Elastic Deform in Substeps
+ * parts, remeshed after each (Remesh/MoveAndRemesh.h).
  */
 #ifndef vtkLocalRemesh_h
 #define vtkLocalRemesh_h

@@ -13,7 +13,8 @@
  * points (double precision; prescribed nodes exactly at x + d), connectivity
  * and every array unchanged, plus the point array MeshDisplacement and field
  * data DeformIterations, DeformResidual, DeformSeconds, DeformSolver,
- * RigidNodes and InvertedTets (before, after). Bad input or a solve that does
+ * RigidNodes, RelaxedNodes and InvertedTets (before, after). Beyond the paper,
+ * RelaxBelow relaxes the free nodes at tets the motion degraded (Motion/Relaxation.h). Bad input or a solve that does
  * not converge: an error, and the input passed through unchanged.
  */
 #ifndef vtkPseudoElasticDeform_h

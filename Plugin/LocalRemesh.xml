@@ -155,7 +155,7 @@
           targets), at its midpoint. At least twice CollapseBelow. The default band, 1.7 / 0.65, kept the node count
           of the moving-sphere loop within 1% over 8 steps (1.5 / 0.5: +24%; 1.8 / 0.7: -8%).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="CollapseBelow" label="Collapse Below" command="SetCollapseBelow" number_of_elements="1" default_values="0.65">
+      <DoubleVectorProperty name="CollapseBelow" label="Collapse Below" command="SetCollapseBelow" number_of_elements="1" default_values="0.62">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Collapse an edge shorter than this multiple of its target length toward one of its ends,
           which stays where it is (a locked end always stays).</Documentation>

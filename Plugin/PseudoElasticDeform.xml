@@ -18,7 +18,7 @@
         volume, where the repairs of Local Remesh act. The output is the input with the nodes moved
         (double precision; prescribed nodes land exactly on x + d), connectivity and every array
         unchanged, plus the point array MeshDisplacement and field data DeformIterations,
-        DeformResidual, DeformSolver (1 CG, 2 direct, 0 nothing to solve), DeformSeconds, RigidNodes and InvertedTets
+        DeformResidual, DeformSolver (1 CG, 2 direct, 0 nothing to solve), DeformSeconds, RigidNodes, RelaxedNodes and InvertedTets
         (before, after; tets with non-positive volume by the exact orientation test; a warning when
         the motion inverts tets). Bad input (no or not a 3-component displacement array, NaN or
         infinite prescribed values, NaN coordinates) or a solve that does not converge gives an

@@ -48,6 +48,26 @@ inline TetMesh KuhnCube(int n)
   return mesh;
 }
 
+/// KuhnCube(n) without the tets whose centroid lies in [lo, hi]^3: a cube with
+/// a cubic hole, whose surface is an inner boundary.
+inline TetMesh CubeWithHole(int n, double lo, double hi)
+{
+  const TetMesh cube = fixtures::KuhnCube(n);
+  std::vector<Tet> tets;
+  for (Index t = 0; t < cube.NumberOfSlots(); ++t)
+  {
+    Vec3 c = { 0, 0, 0 };
+    for (Index v : cube.Nodes(t))
+      c = c + 0.25 * cube.Point(v);
+    const bool inside = c[0] > lo && c[0] < hi && c[1] > lo && c[1] < hi && c[2] > lo && c[2] < hi;
+    if (!inside)
+      tets.push_back(cube.Nodes(t));
+  }
+  TetMesh mesh(cube.GetPoints(), tets);
+  mesh.BuildAdjacency();
+  return mesh;
+}
+
 /// A point on the boundary of the unit cube (KuhnCube's boundary nodes).
 inline bool OnUnitCubeBoundary(const Vec3& p)
 {

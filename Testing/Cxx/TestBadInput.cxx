@@ -323,6 +323,25 @@ Outcome Run(F* filter, const Input& in, const std::function<void()>& set = {})
   return out;
 }
 
+/// Local Remesh with the input's arrays and band, and with `moving` its motion inside.
+Outcome RunLocalRemesh(const Input& in, bool moving)
+{
+  vtkNew<vtkLocalRemesh> f;
+  return Run(f.Get(), in, [&] {
+    f->SetRegionArray(in.RegionArray.c_str());
+    f->SetSizeArray(in.SizeArray.c_str());
+    if (moving)
+    {
+      f->SetDisplacementArray(in.DisplacementArray.c_str());
+    }
+    if (in.SplitAbove > 0)
+    {
+      f->SetSplitAbove(in.SplitAbove);
+      f->SetCollapseBelow(in.CollapseBelow);
+    }
+  });
+}
+
 const std::map<std::string, std::function<Outcome(const Input&)>>& Filters()
 {
   static const std::map<std::string, std::function<Outcome(const Input&)>> filters = {
@@ -350,33 +369,8 @@ const std::map<std::string, std::function<Outcome(const Input&)>>& Filters()
             0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, in.DisplacementArray.c_str());
         });
       } },
-    { "Local Remesh",
-      [](const Input& in) {
-        vtkNew<vtkLocalRemesh> f;
-        return Run(f.Get(), in, [&] {
-          f->SetRegionArray(in.RegionArray.c_str());
-          f->SetSizeArray(in.SizeArray.c_str());
-          if (in.SplitAbove > 0)
-          {
-            f->SetSplitAbove(in.SplitAbove);
-            f->SetCollapseBelow(in.CollapseBelow);
-          }
-        });
-      } },
-    { "Local Remesh with DisplacementArray",
-      [](const Input& in) {
-        vtkNew<vtkLocalRemesh> f;
-        return Run(f.Get(), in, [&] {
-          f->SetRegionArray(in.RegionArray.c_str());
-          f->SetSizeArray(in.SizeArray.c_str());
-          f->SetDisplacementArray(in.DisplacementArray.c_str());
-          if (in.SplitAbove > 0)
-          {
-            f->SetSplitAbove(in.SplitAbove);
-            f->SetCollapseBelow(in.CollapseBelow);
-          }
-        });
-      } },
+    { "Local Remesh", [](const Input& in) { return RunLocalRemesh(in, false); } },
+    { "Local Remesh with DisplacementArray", [](const Input& in) { return RunLocalRemesh(in, true); } },
     { "Check Mesh Invariants",
       [](const Input& in) {
         vtkNew<vtkCheckMeshInvariants> f;

@@ -60,7 +60,7 @@ struct SizeOptions
   /// Local Remesh). Collapses fail more often than splits, hence a band that
   /// leans that way.
   double SplitAbove = 1.7;
-  double CollapseBelow = 0.65;
+  double CollapseBelow = 0.62;
   Objective Quality = Objective::EAS;
   ClassificationThresholds Thresholds;
   /// A split or collapse that fits but lowers the local minimum alone is

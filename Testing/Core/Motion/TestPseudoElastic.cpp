@@ -28,26 +28,6 @@ TetMesh JitteredCube(int n, double jitter)
   return fixtures::DeformedKuhnCube(n, jitter, 7, 1.0);
 }
 
-// KuhnCube(n) without the tets whose centroid lies in [lo, hi]^3: a cube with
-// a cubic hole, whose surface is an inner boundary.
-TetMesh CubeWithHole(int n, double lo, double hi)
-{
-  const TetMesh cube = fixtures::KuhnCube(n);
-  std::vector<Tet> tets;
-  for (Index t = 0; t < cube.NumberOfSlots(); ++t)
-  {
-    Vec3 c = { 0, 0, 0 };
-    for (Index v : cube.Nodes(t))
-      c = c + 0.25 * cube.Point(v);
-    const bool inside = c[0] > lo && c[0] < hi && c[1] > lo && c[1] < hi && c[2] > lo && c[2] < hi;
-    if (!inside)
-      tets.push_back(cube.Nodes(t));
-  }
-  TetMesh mesh(cube.GetPoints(), tets);
-  mesh.BuildAdjacency();
-  return mesh;
-}
-
 std::vector<char> Boundary(const TetMesh& mesh)
 {
   return PrescribedNodes(mesh, ComputeLocks(mesh, {}, {}));
@@ -304,7 +284,7 @@ TEST(PseudoElastic, StiffeningChangesTheInteriorButNotThePrescribedNodes)
 
 TEST(PseudoElastic, RigidLayersMoveExactlyWithATranslatedInnerBoundary)
 {
-  const TetMesh mesh = CubeWithHole(12, 5.0 / 12, 7.0 / 12);
+  const TetMesh mesh = fixtures::CubeWithHole(12, 5.0 / 12, 7.0 / 12);
   const std::vector<char> prescribed = Boundary(mesh);
   std::vector<char> inner(mesh.NumberOfPoints(), 0);
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
@@ -348,7 +328,7 @@ TEST(PseudoElastic, RigidLayersMoveExactlyWithATranslatedInnerBoundary)
 
 TEST(PseudoElastic, RigidLayersFollowARotatedBoundaryAndElseItsShape)
 {
-  const TetMesh mesh = CubeWithHole(12, 5.0 / 12, 7.0 / 12);
+  const TetMesh mesh = fixtures::CubeWithHole(12, 5.0 / 12, 7.0 / 12);
   const std::vector<char> prescribed = Boundary(mesh);
   std::vector<char> inner(mesh.NumberOfPoints(), 0);
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
@@ -472,7 +452,7 @@ TEST(PseudoElastic, FailuresAreReportedNotHidden)
 
 TEST(PseudoElastic, AHugeMotionInvertsTetsAndIsCounted)
 {
-  const TetMesh mesh = CubeWithHole(12, 5.0 / 12, 7.0 / 12);
+  const TetMesh mesh = fixtures::CubeWithHole(12, 5.0 / 12, 7.0 / 12);
   const std::vector<char> prescribed = Boundary(mesh);
   std::vector<Vec3> d(mesh.NumberOfPoints(), { 0, 0, 0 });
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)

@@ -15,25 +15,6 @@ using namespace localremesh;
 
 namespace
 {
-// The Kuhn cube of n^3 cells without the cells of the central cube [lo, hi]^3:
-// its hole's surface is the moving boundary.
-TetMesh CubeWithHole(int n, double lo, double hi)
-{
-  const TetMesh cube = fixtures::KuhnCube(n);
-  std::vector<Tet> tets;
-  for (Index t = 0; t < cube.NumberOfSlots(); ++t)
-  {
-    Vec3 c = { 0, 0, 0 };
-    for (Index v : cube.Nodes(t))
-      c = c + 0.25 * cube.Point(v);
-    if (!(c[0] > lo && c[0] < hi && c[1] > lo && c[1] < hi && c[2] > lo && c[2] < hi))
-      tets.push_back(cube.Nodes(t));
-  }
-  TetMesh mesh(cube.GetPoints(), tets);
-  mesh.BuildAdjacency();
-  return mesh;
-}
-
 bool OnOuterBox(const Vec3& p)
 {
   return p[0] == 0 || p[0] == 1 || p[1] == 0 || p[1] == 1 || p[2] == 0 || p[2] == 1;
@@ -49,7 +30,7 @@ struct HoleMotion
 
 HoleMotion MoveHole(double shift)
 {
-  HoleMotion m{ CubeWithHole(8, 0.375, 0.625), {}, {} };
+  HoleMotion m{ fixtures::CubeWithHole(8, 0.375, 0.625), {}, {} };
   m.Prescribed = PrescribedNodes(m.Mesh, ComputeLocks(m.Mesh, {}, {}));
   m.Displacement.assign(m.Mesh.NumberOfPoints(), Vec3{ 0, 0, 0 });
   for (Index v = 0; v < m.Mesh.NumberOfPoints(); ++v)
