@@ -152,8 +152,9 @@
       <DoubleVectorProperty name="SplitAbove" label="Split Above" command="SetSplitAbove" number_of_elements="1" default_values="1.7">
         <DoubleRangeDomain name="range" min="1" max="10" />
         <Documentation>Split an edge longer than this multiple of its target length (the mean of its ends'
-          targets), at its midpoint. At least twice CollapseBelow. The default band, 1.7 / 0.65, kept the node count
-          of the moving-sphere loop within 1% over 8 steps (1.5 / 0.5: +24%; 1.8 / 0.7: -8%).</Documentation>
+          targets), at its midpoint. At least twice CollapseBelow. The default band, 1.7 / 0.62, keeps the node count
+          of the oscillating sphere within 4% over 10 periods and of the one-way loop within 1.3% over 8
+          steps (1.5 / 0.5: +24%; 1.8 / 0.7: -8%; the user guide).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CollapseBelow" label="Collapse Below" command="SetCollapseBelow" number_of_elements="1" default_values="0.62">
         <DoubleRangeDomain name="range" min="0" max="1" />
