@@ -163,13 +163,11 @@ void RecordRemesh(vtkFieldData* fd, const localremesh::LocalRemeshReport& report
     { report.ReconnectSeconds, report.RemoveSeconds, report.SizeSeconds, seconds });
 }
 
-/// The motion of the point array `name` in parts, Local Remesh after each
-/// (`options` without the remeshing's, which is `remesh`); false with `error`
-/// for a bad array or a solve that fails.
+/// The motion of the point array `name` in parts, Local Remesh after each;
+/// false with `error` for a bad array or a solve that fails.
 bool MoveAndRemesh(vtkUnstructuredGrid* input, const std::string& name, vtkLocalRemeshConversion::TetMeshInput& in,
   std::vector<localremesh::Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
-  localremesh::MoveAndRemeshOptions options, const localremesh::LocalRemeshOptions& remesh,
-  localremesh::MoveAndRemeshReport& step, std::string& error)
+  localremesh::MoveAndRemeshOptions options, localremesh::MoveAndRemeshReport& step, std::string& error)
 {
   vtkDataArray* array = input->GetPointData()->GetArray(name.c_str());
   std::vector<char> prescribed;
@@ -179,13 +177,11 @@ bool MoveAndRemesh(vtkUnstructuredGrid* input, const std::string& name, vtkLocal
     error = "The input has no point array '" + name + "' (DisplacementArray)";
   }
   if (!array ||
-    !vtkLocalRemeshConversion::IsDisplacementArray(
-      array, vtkDataObject::FIELD_ASSOCIATION_POINTS, "DisplacementArray", error) ||
+    !vtkLocalRemeshConversion::IsDisplacementArray(array, vtkDataObject::FIELD_ASSOCIATION_POINTS, error) ||
     !vtkLocalRemeshConversion::ReadPrescribedMotion(input, in, array, prescribed, displacement, error))
   {
     return false;
   }
-  options.Remesh = remesh;
   options.Motion.Solve.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
   step = localremesh::MoveAndRemesh(
     in.Mesh, in.Regions, in.NonTetFaces, origin, repair, size, prescribed, displacement, options);
@@ -286,22 +282,25 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   options.MaxIterations = this->MaxIterations;
   options.Progress = vtkLocalRemeshConversion::ProgressCallback(this);
   const bool moving = !IsNone(this->DisplacementArray) && !seam;
-  localremesh::MoveAndRemeshReport step; // (with the motion)
+  localremesh::MoveAndRemeshReport step; // (without the motion, only its Remesh)
   if (moving)
   {
     localremesh::MoveAndRemeshOptions motion;
+    motion.Remesh = options;
     motion.Substeps = this->Substeps;
     motion.Motion.RigidLayers = this->RigidLayers;
     motion.Motion.Relaxation.Below = this->RelaxBelow;
-    if (!MoveAndRemesh(input, this->DisplacementArray, in, origin, repair, size, motion, options, step, error))
+    if (!MoveAndRemesh(input, this->DisplacementArray, in, origin, repair, size, motion, step, error))
     {
       vtkErrorMacro(<< error);
       return false;
     }
   }
-  const localremesh::LocalRemeshReport& report = moving
-    ? step.Remesh
-    : (step.Remesh = localremesh::RunLocalRemesh(in.Mesh, in.Regions, in.NonTetFaces, origin, repair, size, options));
+  else
+  {
+    step.Remesh = localremesh::RunLocalRemesh(in.Mesh, in.Regions, in.NonTetFaces, origin, repair, size, options);
+  }
+  const localremesh::LocalRemeshReport& report = step.Remesh;
 
   std::vector<localremesh::Index> coreNodes;
   const vtkLocalRemeshConversion::NodeChanges nodes = vtkLocalRemeshConversion::WriteEditedMesh(

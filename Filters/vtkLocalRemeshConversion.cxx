@@ -546,16 +546,16 @@ void WriteUnchangedMesh(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output)
   output->GetCellData()->AddArray(repairType);
 }
 
-bool IsDisplacementArray(vtkDataArray* array, int association, const char* property, std::string& error)
+bool IsDisplacementArray(vtkDataArray* array, int association, std::string& error)
 {
   const std::string name = array->GetName() ? array->GetName() : "";
   if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
   {
-    error = std::string(property) + " '" + name + "' is not a point array";
+    error = "DisplacementArray '" + name + "' is not a point array";
   }
   else if (array->GetNumberOfComponents() != 3)
   {
-    error = std::string(property) + " '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) +
+    error = "DisplacementArray '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) +
       " component(s); a displacement needs 3";
   }
   return error.empty();

@@ -64,9 +64,9 @@ std::string ConformityProblem(vtkUnstructuredGrid* input);
 /// `error` for tets that do not form a mesh.
 bool BuildAdjacency(TetMeshInput& in, std::string& error);
 
-/// `array` (named by the property `property`) as a displacement: a point
-/// array of 3 components, or false with a user-facing `error`.
-bool IsDisplacementArray(vtkDataArray* array, int association, const char* property, std::string& error);
+/// `array` as a DisplacementArray: a point array of 3 components, or false
+/// with a user-facing `error`.
+bool IsDisplacementArray(vtkDataArray* array, int association, std::string& error);
 /// The motion a displacement array gives: `prescribed` gets the nodes whose
 /// motion it prescribes (localremesh::PrescribedNodes, and the nodes of
 /// non-tet and ghost cells, which pass through as they are), `displacement`

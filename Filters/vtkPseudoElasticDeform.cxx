@@ -4,9 +4,7 @@
 #include "vtkLocalRemeshFieldData.h"
 #include "vtkLocalRemeshSeams.h"
 
-#include "vtkCellType.h"
 #include "vtkDataArray.h"
-#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -15,13 +13,11 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include "Motion/MeshMotion.h"
 
 #include <chrono>
-#include <cmath>
 #include <sstream>
 
 vtkStandardNewMacro(vtkPseudoElasticDeform);
@@ -98,7 +94,7 @@ vtkDataArray* vtkPseudoElasticDeform::DisplacementArray(vtkUnstructuredGrid* inp
       : std::string("No DisplacementArray chosen: pick the point array of prescribed displacements");
     return nullptr;
   }
-  return vtkLocalRemeshConversion::IsDisplacementArray(array, association, "DisplacementArray", error) ? array
+  return vtkLocalRemeshConversion::IsDisplacementArray(array, association, error) ? array
                                                                                                       : nullptr;
 }
 

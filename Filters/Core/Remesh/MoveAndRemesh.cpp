@@ -155,7 +155,8 @@ MoveAndRemeshReport MoveAndRemesh(TetMesh& mesh, std::vector<std::int64_t>& regi
     done += part;
     ++report.Substeps;
   }
-  // every input node the motion moved (and no repair deleted) counts as moved
+  // every input node the motion moved counts as moved (the writer skips the
+  // ones a repair deleted since)
   std::vector<PointEvent> moved;
   for (Index v = 0; v < inputNodes; ++v)
   {
