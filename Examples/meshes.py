@@ -209,13 +209,15 @@ def sphere_in_duct(size, shift, cache_dir=None):
     return moved, tets
 
 
-def gmsh_sphere_duct(size, centre_x, msh_path, geo=SPHERE_DUCT_GEO):
+def gmsh_sphere_duct(size, centre_x, msh_path, geo=SPHERE_DUCT_GEO, hxt=False):
     """Meshes Data/sphere_duct.geo with gmsh (3D, one thread: the same numbers
-    give the same mesh) at edge length `size`, the sphere centred at
-    (centre_x, 1, 1); writes msh_path (ASCII 2.2). Returns gmsh's wall time in
-    seconds (the subprocess, writing the file included)."""
+    give the same mesh; with `hxt` its parallel HXT mesher on every core, the
+    global remesh a user would pick) at edge length `size`, the sphere centred
+    at (centre_x, 1, 1); writes msh_path (ASCII 2.2). Returns gmsh's wall time
+    in seconds (the subprocess, writing the file included)."""
     import time
-    command = ["gmsh", "-3", "-nt", "1", "-v", "1", "-format", "msh2",
+    mesher = ["-setnumber", "Mesh.Algorithm3D", "10", "-nt", str(os.cpu_count())] if hxt else ["-nt", "1"]
+    command = ["gmsh", "-3"] + mesher + ["-v", "1", "-format", "msh2",
                "-setnumber", "lc", repr(float(size)), "-setnumber", "cx", repr(float(centre_x)),
                "-o", msh_path, geo]
     start = time.perf_counter()

@@ -204,11 +204,29 @@ class SphereDuctLoop:
         return self.deform(start)
 
 
-def gmsh_remesh(size, centre_x, folder, repeat=1):
+def transfer_solution(source, target, repeat=1):
+    """The other half of a global remesh: the solution (every point array of
+    `source`, the mesh before) interpolated onto `target`, the new mesh, by
+    vtkProbeFilter (a cell locator and barycentric weights). Returns the least
+    seconds of `repeat` runs."""
+    from vtkmodules.vtkFiltersCore import vtkProbeFilter
+    best = float("inf")
+    for _ in range(repeat):
+        probe = vtkProbeFilter()
+        probe.SetInputData(target)
+        probe.SetSourceData(source)
+        start = time.perf_counter()
+        probe.Update()
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def gmsh_remesh(size, centre_x, folder, repeat=1, hxt=False):
     """The global alternative: gmsh meshes the whole domain with the sphere at
-    centre_x. Returns (grid, gmsh wall seconds: the least of `repeat` runs)."""
-    msh = os.path.join(folder, "gmsh_%r.msh" % float(centre_x))
-    seconds = min(meshes.gmsh_sphere_duct(size, centre_x, msh) for _ in range(repeat))
+    centre_x (with `hxt`: its parallel HXT mesher on every core). Returns
+    (grid, gmsh wall seconds: the least of `repeat` runs)."""
+    msh = os.path.join(folder, "gmsh_%r%s.msh" % (float(centre_x), "_hxt" if hxt else ""))
+    seconds = min(meshes.gmsh_sphere_duct(size, centre_x, msh, hxt=hxt) for _ in range(repeat))
     points, tets = meshes.read_msh2_tets(msh)
     os.unlink(msh)
     return meshes.to_unstructured_grid(points, tets), seconds
@@ -512,6 +530,10 @@ def run(args):
         if not args.no_gmsh:
             g, seconds = gmsh_remesh(args.size, loop.centre[0], cache, args.repeat)
             rec["gmsh"] = dict(quality(g)[1], gmsh_seconds=seconds)
+            if args.hxt:
+                h, seconds = gmsh_remesh(args.size, loop.centre[0], cache, args.repeat, hxt=True)
+                rec["hxt"] = dict(quality(h)[1], gmsh_seconds=seconds,
+                                  transfer_seconds=transfer_solution(result["deformed"], h, args.repeat))
         if args.write_series:
             for branch, grid in (("remesh", remeshed_q), ("noremesh", still_q)):
                 name = "%s/step_%04d.vtu" % (branch, loop.step)
@@ -569,6 +591,9 @@ def parser():
     p.add_argument("--repeat", type=int, default=1,
                    help="time each step's Deform, Local Remesh and gmsh remesh as the least of this many runs")
     p.add_argument("--no-gmsh", action="store_true", help="skip the global gmsh remesh beside each step")
+    p.add_argument("--hxt", action="store_true",
+                   help="beside it gmsh's parallel HXT mesher on every core, and the solution's transfer onto its "
+                        "mesh (vtkProbeFilter)")
     p.add_argument("--no-pictures", action="store_true", help="no screenshots (no X server needed)")
     p.add_argument("--no-series", dest="write_series", action="store_false", help="do not write the .pvd series")
     return p

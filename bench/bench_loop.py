@@ -2,8 +2,10 @@
 sphere in the 4 x 2 x 2 duct (gmsh edge 0.157: ~20k tets) travels 2.4 diameters
 in 8 steps; every step Pseudo-Elastic Deform + Local Remesh of the current mesh
 (Examples/sphere_duct.py's loop), against a global gmsh remesh of the same
-domain with the sphere at the same place (gmsh -3 -nt 1 writing a .msh: wall
-time of the subprocess), in one run; both measured by Compute EE/NE Quality,
+domain with the sphere at the same place (gmsh -3 -nt 1, and gmsh's parallel
+HXT on every core plus the solution's transfer onto its mesh by vtkProbeFilter:
+the peer a user picks; gmsh's time is the wall time of the subprocess writing a
+.msh), in one run; both measured by Compute EE/NE Quality,
 and the same motion without remeshing beside them. The claim checked: every
 step valid (no inverted tet, no degenerate tet with an interior node), node
 count within 10% of the start, Check Mesh Invariants kept. Writes bench_loop.md (a markdown table) and
@@ -25,7 +27,7 @@ import sphere_duct  # noqa: E402
 
 def table(records, args, backend):
     first = records[0]["remesh"]
-    lines = ["# Moving mesh: sphere in a duct, Deform + Local Remesh vs global gmsh remesh", "",
+    lines = ["# Moving mesh: sphere in a duct, Deform + Local Remesh vs global gmsh remesh (-nt 1, and HXT)", "",
              "Command: `pvpython bench/bench_loop.py --plugin ... --size %g --steps %d --travel %g --split-above %g "
              "--collapse-below %g --max-iterations %d --repeat %d` (%s UTC, vtkSMPTools backend %s, %d cores; Local "
              "Remesh's size band %g / %g)" % (
@@ -40,18 +42,22 @@ def table(records, args, backend):
              "",
              "| step | travel (D) | ours: nodes (% start) | tets | moved / created / deleted | Type I-IV (interior) "
              "| inverted | min dihedral | min / mean EAS | deform s | remesh s | ours s | gmsh: tets | Type I-IV | inverted "
-             "| min dihedral | min / mean EAS | gmsh s | ours / gmsh | no remeshing: Type I-IV | inverted | min dihedral |",
-             "|" + "---|" * 22]
+             "| min dihedral | min / mean EAS | gmsh s | ours / gmsh | HXT: min dihedral | HXT s | transfer s "
+             "| ours / (HXT + transfer) | no remeshing: Type I-IV | inverted | min dihedral |",
+             "|" + "---|" * 26]
     for rec in records[1:]:
-        r, g, n = rec["remesh"], rec["gmsh"], rec["noremesh"]
+        r, g, h, n = rec["remesh"], rec["gmsh"], rec["hxt"], rec["noremesh"]
         ours = r["deform_seconds"] + r["remesh_seconds"]
         lines.append("| %d | %.2f | %d (%.1f%%) | %d | %d / %d / %d | %d (%d) | %d | %.2f | %.3f / %.3f | %.3f | "
-                     "%.3f | **%.3f** | %d | %d | %d | %.2f | %.3f / %.3f | **%.3f** | **%.2f** | %d | %d | %.2f |" % (
+                     "%.3f | **%.3f** | %d | %d | %d | %.2f | %.3f / %.3f | **%.3f** | %.2f | %.2f | **%.3f** | %.3f "
+                     "| **%.2f** | %d | %d | %.2f |" % (
                          rec["step"], rec["travel"], r["nodes"], 100.0 * r["nodes"] / first["nodes"], r["tets"],
                          r["moved"], r["created"], r["deleted"], r["degenerate"], r["degenerate_interior"],
                          r["inverted"], r["min_dihedral"], r["min_eas"], r["mean_eas"], r["deform_seconds"],
                          r["remesh_seconds"], ours, g["tets"], g["degenerate"], g["inverted"], g["min_dihedral"],
-                         g["min_eas"], g["mean_eas"], g["gmsh_seconds"], ours / g["gmsh_seconds"], n["degenerate"],
+                         g["min_eas"], g["mean_eas"], g["gmsh_seconds"], ours / g["gmsh_seconds"],
+                         h["min_dihedral"], h["gmsh_seconds"], h["transfer_seconds"],
+                         ours / (h["gmsh_seconds"] + h["transfer_seconds"]), n["degenerate"],
                          n["inverted"], n["min_dihedral"]))
     lines += ["", "Local Remesh per step: seconds by stage (inside the filter) and its size control "
               "(SplitAbove x / CollapseBelow x the target edge length):", "",
@@ -66,25 +72,30 @@ def table(records, args, backend):
             r["long_left"], r["short_left"], r["deform_iterations"], r["inverted_after_deform"]))
     ours = sum(rec["remesh"]["deform_seconds"] + rec["remesh"]["remesh_seconds"] for rec in records[1:])
     gmsh = sum(rec["gmsh"]["gmsh_seconds"] for rec in records[1:])
+    hxt = sum(rec["hxt"]["gmsh_seconds"] + rec["hxt"]["transfer_seconds"] for rec in records[1:])
     valid = all(rec["remesh"]["inverted"] == 0 and rec["remesh"]["degenerate_interior"] == 0
                 for rec in records[1:])
     counts = all(abs(rec["remesh"]["nodes"] - first["nodes"]) <= 0.1 * first["nodes"] for rec in records[1:])
     kept = all(rec["remesh"].get("invariants") == "all kept" for rec in records[1:])
     touched = [100.0 * rec["remesh"]["touched"] / rec["remesh"]["nodes"] for rec in records[1:]]
-    lines += ["", "Total over %d steps: ours (deform + local remesh) %.2f s, gmsh %.2f s, ours / gmsh %.2f. "
-              "Nodes touched by Local Remesh per step: %.1f-%.1f%%." % (
-                  len(records) - 1, ours, gmsh, ours / gmsh, min(touched), max(touched)),
+    lines += ["", "Total over %d steps: ours (deform + local remesh) %.2f s, gmsh -nt 1 %.2f s (ours / gmsh %.2f), "
+              "gmsh HXT on %d threads + the solution's transfer %.2f s (**ours / HXT %.2f**). Nodes touched by "
+              "Local Remesh per step: %.1f-%.1f%%." % (
+                  len(records) - 1, ours, gmsh, ours / gmsh, os.cpu_count(), hxt, ours / hxt, min(touched),
+                  max(touched)),
               "Every step valid (no inverted tet, no Type I-IV tet with an interior node): **%s**; node count "
               "within 10%% of the start: **%s** (%d -> %d); Check Mesh Invariants on every Local Remesh step: "
               "**%s**." % ("yes" if valid else "NO", "yes" if counts else "NO", first["nodes"],
                            records[-1]["remesh"]["nodes"], "all kept" if kept else "BROKEN"),
               "", "Ours: wall time of each filter's update in this pvpython process (conversion to and from VTK "
               "included); gmsh: wall time of `gmsh -3 -nt 1` writing the .msh (Debian gmsh 4.8), its start-up "
-              "included; each the least of %d runs of the step (same input, same output), so that a moment's load "
+              "included, and of `gmsh -3 -setnumber Mesh.Algorithm3D 10 -nt %d` (HXT, the parallel mesher a user "
+              "who remeshes globally picks); transfer: vtkProbeFilter of the step's deformed mesh, every point "
+              "array (the solution a global remesh must move), onto HXT's mesh; each the least of %d runs of the step (same input, same output), so that a moment's load "
               "on the machine does not decide a step. Quality of both by Compute EE/NE Quality (degenerate: "
               "EAS < 0.2, typed I-IV); Check Mesh Invariants (deformed mesh -> Local Remesh's output, moved nodes "
               "allowed) outside the timings. No remeshing: Pseudo-Elastic Deform of the original mesh by the total "
-              "shift." % args.repeat]
+              "shift." % (os.cpu_count(), args.repeat)]
     return lines, valid and counts and kept
 
 
@@ -110,7 +121,7 @@ def main():
         ["--plugin", args.plugin, "--output", folder, "--size", repr(args.size), "--steps", str(args.steps),
          "--travel", repr(args.travel), "--split-above", repr(args.split_above),
          "--collapse-below", repr(args.collapse_below), "--max-iterations", str(args.max_iterations),
-         "--no-pictures", "--no-series", "--check", "--repeat", str(args.repeat)])
+         "--no-pictures", "--no-series", "--check", "--hxt", "--repeat", str(args.repeat)])
     start = time.perf_counter()
     records = sphere_duct.run(loop_args)
     lines, ok = table(records, args, vtkSMPTools.GetBackend())
