@@ -127,6 +127,9 @@ class DeformTheDuct(unittest.TestCase):
         self.assertGreater(after.mean(), elastic.mean())
         self.assertGreaterEqual(after.min(), elastic.min() - 1e-9)
         np.testing.assert_array_equal(lrtest.field_tuple(out, "InvertedTets"), [0, 0])
+        # every invariant against the elastic motion (same boundary): conforming, volume, arrays
+        passed, violations, _ = invariants(self.deform, relaxed, AllowMovedNodes=1)
+        self.assertTrue(passed, violations)
 
     def test_rigid_layers_move_exactly_with_the_sphere(self):
         moved = lrtest.point_array(self.out, "MeshDisplacement")
