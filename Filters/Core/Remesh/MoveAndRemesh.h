@@ -22,8 +22,9 @@ struct MoveAndRemeshOptions
   /// k > 0: k equal parts. kAutomaticSubsteps: the rest of the step solved
   /// for, and the part taken the largest of 1, 1/2, 1/4 ... of it (in
   /// sixteenths of the step) whose motion inverts no tet; measured on the
-  /// oscillating sphere (docs/figures.md), where a fixed 1 loses steps at
-  /// fast motion and a fixed 2 costs twice at slow motion.
+  /// oscillating sphere (docs/figures.md): at fast motion one part hands the
+  /// remeshing hundreds of inverted tets (4x the cost, the node count
+  /// drifting), and at slow motion automatic takes one part anyway.
   int Substeps = kAutomaticSubsteps;
 };
 
