@@ -13,6 +13,18 @@ find_package(ParaView 5.11 REQUIRED)
 find_package(OpenMesh REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# hypre's BoomerAMG preconditions the elastic solve; Debian's libhypre-dev is
+# built on MPI and ships no CMake package.
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre)
+find_library(HYPRE_LIBRARY HYPRE)
+if (NOT HYPRE_INCLUDE_DIR OR NOT HYPRE_LIBRARY)
+  message(FATAL_ERROR "hypre not found (Debian: libhypre-dev; scripts/install-deps.sh installs it)")
+endif ()
+add_library(HYPRE::HYPRE INTERFACE IMPORTED)
+set_target_properties(HYPRE::HYPRE PROPERTIES
+  INTERFACE_INCLUDE_DIRECTORIES "${HYPRE_INCLUDE_DIR}"
+  INTERFACE_LINK_LIBRARIES "${HYPRE_LIBRARY};MPI::MPI_CXX")
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")

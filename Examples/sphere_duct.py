@@ -132,9 +132,15 @@ class SphereDuctLoop:
         self.step = 0
 
     def displaced(self, grid, centre, shift):
-        """A copy of grid with the prescribed Displacement for the sphere at centre."""
+        """A copy of grid with the prescribed Displacement for the sphere at centre
+        (with Deform's WarmStart, the free nodes' values are the last step's
+        MeshDisplacement, carried through Local Remesh: where CG starts)."""
         points, tets = meshes.grid_arrays(grid)
         displacement, sphere = meshes.sphere_displacement(points, tets, centre, shift)
+        last = grid.GetPointData().GetArray("MeshDisplacement")
+        if self.deform_properties.get("WarmStart") and last is not None:
+            boundary = meshes.boundary_node_mask(tets, len(points))
+            displacement[~boundary] = vtk_to_numpy(last)[~boundary]
         copy = vtkUnstructuredGrid()
         copy.ShallowCopy(grid)
         meshes.set_point_array(copy, "Displacement", displacement)
@@ -243,6 +249,8 @@ def remesh_figures(loop, result, quality_figures):
         "deform_filter_seconds": field(d, "DeformSeconds", (float("nan"),))[0],
         "deform_iterations": field(d, "DeformIterations", (0,))[0],
         "deform_residual": field(d, "DeformResidual", (float("nan"),))[0],
+        "deform_preconditioner": field(d, "DeformPreconditioner", (float("nan"),))[0],
+        "deform_stage_seconds": field(d, "DeformStageSeconds"),
         "rigid_nodes": field(d, "RigidNodes", (0,))[0],
         "inverted_after_deform": field(d, "InvertedTets", (0,))[-1],  # (Before, After) the motion
         "stage_seconds": field(r, "StageSeconds"),
@@ -497,7 +505,8 @@ def run(args):
     if args.max_iterations:
         remesh_properties["MaxIterations"] = args.max_iterations
     loop = SphereDuctLoop(args.size, args.steps, args.travel, cache,
-                          dict(RigidLayers=args.rigid_layers, StiffeningExponent=args.stiffening), remesh_properties,
+                          dict(RigidLayers=args.rigid_layers, StiffeningExponent=args.stiffening,
+                               WarmStart=int(args.warm_start), MotionReach=args.motion_reach), remesh_properties,
                           args.repeat)
     for branch in ("remesh", "noremesh"):
         os.makedirs(os.path.join(args.output, branch), exist_ok=True)
@@ -579,6 +588,9 @@ def parser():
     p.add_argument("--travel", type=float, default=2.4, help="total sphere travel, in sphere diameters")
     p.add_argument("--rigid-layers", type=int, default=2, help="Pseudo-Elastic Deform's RigidLayers")
     p.add_argument("--stiffening", type=float, default=0.0, help="Pseudo-Elastic Deform's StiffeningExponent")
+    p.add_argument("--cold-start", dest="warm_start", action="store_false",
+                   help="CG from zero; by default from the last step's MeshDisplacement (Deform's WarmStart)")
+    p.add_argument("--motion-reach", type=float, default=0.0, help="Pseudo-Elastic Deform's MotionReach (0: whole domain)")
     # Local Remesh's size band (the filter's defaults unless given; bench/RESULTS-loop.md
     # has the node counts other bands give on this case).
     p.add_argument("--split-above", type=float, default=0.0,

@@ -46,6 +46,7 @@ vtkLocalRemesh::vtkLocalRemesh()
   this->Substeps = step.Substeps;
   this->RigidLayers = step.Motion.RigidLayers;
   this->RelaxBelow = step.Motion.Relaxation.Below;
+  this->MotionReach = step.Motion.Reach;
 }
 
 void vtkLocalRemesh::AddSweepThreshold(double value)
@@ -185,9 +186,9 @@ bool MoveAndRemesh(vtkUnstructuredGrid* input, const std::string& name, vtkLocal
   options.Motion.Solve.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
   step = localremesh::MoveAndRemesh(
     in.Mesh, in.Regions, in.NonTetFaces, origin, repair, size, prescribed, displacement, options);
-  if (!step.Solve.Converged && !step.Solve.Aborted)
+  if (!step.Motion.Solve.Converged && !step.Motion.Solve.Aborted)
   {
-    error = "The pseudo-elastic solve of part " + std::to_string(step.Substeps + 1) + " failed: " + step.Solve.Error;
+    error = "The pseudo-elastic solve of part " + std::to_string(step.Substeps + 1) + " failed: " + step.Motion.Solve.Error;
     return false;
   }
   return true;
@@ -290,6 +291,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
     motion.Substeps = this->Substeps;
     motion.Motion.RigidLayers = this->RigidLayers;
     motion.Motion.Relaxation.Below = this->RelaxBelow;
+    motion.Motion.Reach = this->MotionReach;
     if (!MoveAndRemesh(input, this->DisplacementArray, in, origin, repair, size, motion, step, error))
     {
       vtkErrorMacro(<< error);
@@ -313,8 +315,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   std::string summary = Summary(report, nodes, seconds);
   if (moving)
   {
-    vtkLocalRemeshFieldData::AddMotion(
-      output->GetFieldData(), step.Solve, step.RigidNodes, step.Relaxation, step.MotionSeconds);
+    vtkLocalRemeshFieldData::AddMotion(output->GetFieldData(), step.Motion, step.MotionSeconds);
     AddTuple(output->GetFieldData(), "Substeps", { "Parts", "InvertedByMotion" },
       { double(step.Substeps), double(step.InvertedByMotion) });
     summary.insert(summary.size() - 1, "; the motion in " + std::to_string(step.Substeps) + " part(s), " +
@@ -357,5 +358,6 @@ void vtkLocalRemesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Substeps: " << this->Substeps << "\n";
   os << indent << "RigidLayers: " << this->RigidLayers << "\n";
   os << indent << "RelaxBelow: " << this->RelaxBelow << "\n";
+  os << indent << "MotionReach: " << this->MotionReach << "\n";
   os << indent << "RegionArray: " << this->RegionArray << "\n";
 }

@@ -102,7 +102,7 @@ public:
   /// and interface node's displacement (as Pseudo-Elastic Deform's
   /// DisplacementArray), applied in Substeps parts (0: automatic, as many as
   /// keep each part's motion from inverting tets, up to 16) with the
-  /// pseudo-elastic motion (RigidLayers and RelaxBelow as Pseudo-Elastic
+  /// pseudo-elastic motion (RigidLayers, RelaxBelow and MotionReach as Pseudo-Elastic
   /// Deform's, the solver's defaults) and Local Remesh after each. One process only.
   vtkSetStdStringFromCharMacro(DisplacementArray);
   vtkGetCharFromStdStringMacro(DisplacementArray);
@@ -112,6 +112,8 @@ public:
   vtkGetMacro(RigidLayers, int);
   vtkSetClampMacro(RelaxBelow, double, 0.0, 1.0);
   vtkGetMacro(RelaxBelow, double);
+  vtkSetClampMacro(MotionReach, double, 0.0, 1000.0);
+  vtkGetMacro(MotionReach, double);
   ///@}
 
   /// Most rounds of remove, size, reconnect.
@@ -158,7 +160,7 @@ protected:
   int MaxIterations;
   std::string DisplacementArray;
   int Substeps, RigidLayers;
-  double RelaxBelow;
+  double RelaxBelow, MotionReach;
   std::string RegionArray;
   int SeamRings = vtkLocalRemeshSeams::kDefaultRings;
 

@@ -172,6 +172,7 @@ bool IsStageRecord(const std::string& name)
     "LeftLocked", "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality", "RepairsByMethod",
     "Untangled", "InvertedLeft", "NodeChanges", "LargestNodeDisplacement", "ObjectiveMinimum", "InvertedTets",
     "RemovalPasses", "RemoveSeconds", "DeformSolver", "DeformIterations", "DeformResidual", "DeformSeconds",
+    "DeformPreconditioner", "DeformStageSeconds", "MotionReach",
     "RigidNodes", "RelaxedNodes", "Substeps", "DegenerateTypeCountsBefore", "DegenerateTypeCountsAfter", "MinDihedralAngle",
     "LowQualityInterior", "DegenerateInterior", "SizeChanges", "LocalRemeshIterations", "StageSeconds",
     "InvariantsPassed", "InvariantViolations", "Volume", "PieceSeams" };
@@ -207,15 +208,22 @@ void CarryUpstream(vtkFieldData* input, vtkFieldData* output)
   }
 }
 
-void AddMotion(vtkFieldData* fd, const localremesh::PseudoElasticReport& solve, localremesh::Index rigidNodes,
-  const localremesh::RelaxationReport& relaxation, double seconds)
+void AddMotion(vtkFieldData* fd, const localremesh::MeshMotionReport& motion, double seconds)
 {
+  const localremesh::PseudoElasticReport& solve = motion.Solve;
   AddTuple(fd, "DeformIterations", { "Iterations" }, { double(solve.Iterations) });
   AddTuple(fd, "DeformResidual", { "RelativeResidual" }, { solve.Residual });
   AddTuple(fd, "DeformSolver", { "Solver" }, { double(static_cast<int>(solve.Used)) });
-  AddTuple(fd, "RigidNodes", { "Nodes" }, { double(rigidNodes) });
-  AddTuple(fd, "RelaxedNodes", { "Candidates", "Moved" }, { double(relaxation.Candidates), double(relaxation.Moved) });
+  AddTuple(fd, "DeformPreconditioner", { "Preconditioner" }, { double(static_cast<int>(solve.Preconditioner)) });
+  AddTuple(fd, "RigidNodes", { "Nodes" }, { double(motion.Layers.LayerNodes) });
+  AddTuple(fd, "RelaxedNodes", { "Candidates", "Moved" },
+    { double(motion.Relaxation.Candidates), double(motion.Relaxation.Moved) });
+  AddTuple(fd, "MotionReach", { "Distance", "HeldNodes" }, { motion.Reach.Distance, double(motion.Reach.Held) });
   AddTuple(fd, "DeformSeconds", { "Seconds" }, { seconds });
+  AddTuple(fd, "DeformStageSeconds",
+    { "Graph", "RigidLayers", "Assembly", "Setup", "Solve", "Relaxation", "InversionChecks" },
+    { motion.GraphSeconds, motion.LayersSeconds, solve.AssemblySeconds, solve.SetupSeconds, solve.SolveSeconds,
+      motion.RelaxationSeconds, motion.CheckSeconds });
 }
 
 void AddUntangling(vtkFieldData* fd, std::int64_t untangled, const localremesh::TangledCounts& left)

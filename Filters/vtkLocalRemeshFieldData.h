@@ -2,8 +2,7 @@
 #ifndef vtkLocalRemeshFieldData_h
 #define vtkLocalRemeshFieldData_h
 
-#include "Motion/PseudoElastic.h"
-#include "Motion/Relaxation.h"
+#include "Motion/MeshMotion.h"
 #include "Repair/DegenerateRemoval.h"
 
 #include <array>
@@ -45,9 +44,9 @@ void CarryUpstream(vtkFieldData* input, vtkFieldData* output);
 void AddUntangling(vtkFieldData* fd, std::int64_t untangled, const localremesh::TangledCounts& left);
 
 /// The records of a pseudo-elastic motion: DeformIterations, DeformResidual,
-/// DeformSolver, RigidNodes, RelaxedNodes, DeformSeconds.
-void AddMotion(vtkFieldData* fd, const localremesh::PseudoElasticReport& solve, localremesh::Index rigidNodes,
-  const localremesh::RelaxationReport& relaxation, double seconds);
+/// DeformSolver, DeformPreconditioner, RigidNodes, RelaxedNodes, MotionReach, DeformSeconds
+/// (all of it, `seconds`) and DeformStageSeconds (its parts). Deform adds InvertedTets.
+void AddMotion(vtkFieldData* fd, const localremesh::MeshMotionReport& motion, double seconds);
 /// The warning to give when the field data counts degenerate tets left
 /// (DegenerateLeft) or tets that are not positive (InvertedTets' After, or
 /// DegenerateTypeCountsAfter's Inverted); empty when there are none.

@@ -34,6 +34,8 @@ vtkPseudoElasticDeform::vtkPseudoElasticDeform()
   this->StiffeningExponent = o.Solve.StiffeningExponent;
   this->RigidLayers = o.RigidLayers;
   this->RelaxBelow = o.Relaxation.Below;
+  this->MotionReach = o.Reach;
+  this->Preconditioner = int(o.Solve.Preconditioner);
   // no default array: the user must say which one holds the displacement
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, static_cast<const char*>(nullptr));
 }
@@ -72,11 +74,6 @@ void WriteMovedPoints(const TetMesh& mesh, const std::vector<Vec3>& displacement
   output->GetPointData()->AddArray(moved);
 }
 
-void RecordMotion(vtkFieldData* fd, const MeshMotionReport& report, double seconds)
-{
-  vtkLocalRemeshFieldData::AddMotion(fd, report.Solve, report.Layers.LayerNodes, report.Relaxation, seconds);
-  AddTuple(fd, "InvertedTets", { "Before", "After" }, { double(report.InvertedBefore), double(report.InvertedAfter) });
-}
 }
 
 vtkDataArray* vtkPseudoElasticDeform::DisplacementArray(vtkUnstructuredGrid* input, std::string& error)
@@ -131,12 +128,14 @@ bool vtkPseudoElasticDeform::RunPiece(vtkUnstructuredGrid* input, vtkUnstructure
   MeshMotionOptions options;
   options.RigidLayers = this->RigidLayers;
   options.Relaxation.Below = this->RelaxBelow;
+  options.Reach = this->MotionReach;
   PseudoElasticOptions& solve = options.Solve;
   solve.Solver = static_cast<ElasticSolver>(this->Solver);
   solve.Tolerance = this->Tolerance;
   solve.MaxIterations = this->MaxIterations;
   solve.WarmStart = this->WarmStart;
   solve.StiffeningExponent = this->StiffeningExponent;
+  solve.Preconditioner = static_cast<CGPreconditioner>(this->Preconditioner);
   solve.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
   solve.Progress = vtkLocalRemeshConversion::ProgressCallback(this);
   const MeshMotionReport report = MoveMesh(mesh, prescribed, displacement, options);
@@ -153,8 +152,10 @@ bool vtkPseudoElasticDeform::RunPiece(vtkUnstructuredGrid* input, vtkUnstructure
 
   WriteMovedPoints(mesh, displacement, output);
   vtkLocalRemeshFieldData::CarryUpstream(input->GetFieldData(), output->GetFieldData());
-  RecordMotion(output->GetFieldData(), report,
+  vtkLocalRemeshFieldData::AddMotion(output->GetFieldData(), report,
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  AddTuple(output->GetFieldData(), "InvertedTets", { "Before", "After" },
+    { double(report.InvertedBefore), double(report.InvertedAfter) });
   if (report.Solve.FlatTets > 0)
   {
     vtkWarningMacro(<< report.Solve.FlatTets << " flat (zero-volume) tets have no stiffness: the motion ignores them");
@@ -173,6 +174,8 @@ void vtkPseudoElasticDeform::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Solver: " << this->Solver << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "MotionReach: " << this->MotionReach << "\n";
+  os << indent << "Preconditioner: " << this->Preconditioner << "\n";
   os << indent << "WarmStart: " << this->WarmStart << "\n";
   os << indent << "StiffeningExponent: " << this->StiffeningExponent << "\n";
   os << indent << "RigidLayers: " << this->RigidLayers << "\n";

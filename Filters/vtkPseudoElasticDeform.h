@@ -69,6 +69,16 @@ public:
   vtkSetClampMacro(RelaxBelow, double, 0.0, 1.0);
   vtkGetMacro(RelaxBelow, double);
 
+  /// Beyond the paper: the solve covers the nodes within this many times the
+  /// moving boundary's extent of it and holds the rest still (0: the whole
+  /// domain, as §2.4). Motion/MotionReach.h.
+  vtkSetClampMacro(MotionReach, double, 0.0, 1000.0);
+  vtkGetMacro(MotionReach, double);
+
+  /// CG's preconditioner: localremesh::CGPreconditioner (3: automatic).
+  vtkSetClampMacro(Preconditioner, int, 0, 3);
+  vtkGetMacro(Preconditioner, int);
+
   /// Cell array whose value changes across region interfaces; empty or "(none)" for none.
   vtkSetStdStringFromCharMacro(RegionArray);
   vtkGetCharFromStdStringMacro(RegionArray);
@@ -90,6 +100,8 @@ protected:
   double StiffeningExponent;
   int RigidLayers;
   double RelaxBelow;
+  double MotionReach;
+  int Preconditioner;
   std::string RegionArray;
 
 private:

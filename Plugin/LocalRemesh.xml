@@ -207,6 +207,11 @@
         <Documentation>With DisplacementArray: Pseudo-Elastic Deform's RelaxBelow (the relaxation of the free
           nodes at tets the motion degraded; 0: off).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MotionReach" label="Motion Reach" command="SetMotionReach" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>With DisplacementArray: Pseudo-Elastic Deform's MotionReach (the solve within this many
+          times the moving boundary's extent of it; 0: the whole domain).</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="RegionArray" label="Region Array" command="SetRegionArray" number_of_elements="1" default_values="(none)">
         <ArrayListDomain name="array_list" input_domain_name="cell_arrays" none_string="(none)">
           <RequiredProperties>
@@ -234,6 +239,7 @@
         <Property name="Substeps" />
         <Property name="RigidLayers" />
         <Property name="RelaxBelow" />
+        <Property name="MotionReach" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Local Remeshing" icon=":/LocalRemeshIcons/LocalRemesh.svg" />

@@ -73,11 +73,20 @@
           the incremental motion and the repairs otherwise lose period after period; 0.7 by measurement
           (the user guide). 0: the elastic motion alone. Field data RelaxedNodes (candidates, moved).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MotionReach" label="Motion Reach" command="SetMotionReach" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>Beyond the paper: the elastic solve covers only the nodes within this many times the
+          moving boundary's extent (the diagonal of its bounding box) of it, and holds the nodes past that
+          still, as a wall would: the solve's cost follows the moving boundary instead of the domain. 0: the
+          whole domain (section 2.4). What the truncation costs in quality: the user guide. Field data
+          MotionReach (distance, nodes held).</Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Motion">
         <Property name="DisplacementArray" />
         <Property name="RegionArray" />
         <Property name="RigidLayers" />
         <Property name="RelaxBelow" />
+        <Property name="MotionReach" />
       </PropertyGroup>
       <IntVectorProperty name="Solver" label="Solver" command="SetSolver" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -90,6 +99,17 @@
           faster, and its cost grows quickly in 3D: 0.13 s against CG's 0.01 s at 1,331 free nodes).
           ConjugateGradient: always CG (Tolerance, MaxIterations, WarmStart). Direct: always the
           direct solve (exact, but time and memory grow fast with the mesh).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Preconditioner" label="Preconditioner" command="SetPreconditioner" number_of_elements="1" default_values="3">
+        <EnumerationDomain name="enum">
+          <Entry value="3" text="Automatic" />
+          <Entry value="1" text="Jacobi" />
+          <Entry value="0" text="IncompleteCholesky" />
+          <Entry value="2" text="AlgebraicMultigrid" />
+        </EnumerationDomain>
+        <Documentation>CG's preconditioner. Automatic: Jacobi up to 100,000 free nodes, hypre's BoomerAMG
+          (one V-cycle) above, where its nearly constant iteration count beats Jacobi's growing one
+          (measured: the user guide). Field data DeformPreconditioner.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Tolerance" label="Tolerance" command="SetTolerance" number_of_elements="1" default_values="1e-8">
         <DoubleRangeDomain name="range" min="1e-14" max="0.1" />
@@ -113,6 +133,7 @@
       </DoubleVectorProperty>
       <PropertyGroup label="Solver">
         <Property name="Solver" />
+        <Property name="Preconditioner" />
         <Property name="Tolerance" />
         <Property name="MaxIterations" />
         <Property name="WarmStart" />

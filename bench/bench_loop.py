@@ -12,6 +12,10 @@ count within 10% of the start, Check Mesh Invariants kept. Writes bench_loop.md 
 bench_loop.json to --output; exit status 1 when the claim fails.
 
     pvpython bench/bench_loop.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output build/bench
+
+With --sizes, one run per mesh size in turn (size[:steps[:repeat]], e.g. 0.157,0.08:8:1,0.0426:3:1 for
+~20k, ~140k and ~1M tets), each with its table, then a summary of the step's cost against the mesh size
+(ours and HXT + transfer, per step) and its plot, bench_loop_scale.png.
 """
 import argparse
 import datetime
@@ -62,14 +66,18 @@ def table(records, args, backend):
     lines += ["", "Local Remesh per step: seconds by stage (inside the filter) and its size control "
               "(SplitAbove x / CollapseBelow x the target edge length):", "",
               "| step | Reconnect s | Remove s | Size s | Total s | iterations | splits | collapses | long edges left "
-              "| short edges left | Pseudo-Elastic Deform: solver iterations | inverted after the motion |",
-              "|" + "---|" * 12]
+              "| short edges left | Pseudo-Elastic Deform: solver iterations | inverted after the motion "
+              "| Deform: graph / assembly / set-up / solve / relaxation s |",
+              "|" + "---|" * 13]
     for rec in records[1:]:
         r = rec["remesh"]
         stages = r["stage_seconds"] or (float("nan"),) * 4
-        lines.append("| %d | %.3f | %.3f | %.3f | %.3f | %d | %d | %d | %d | %d | %d | %d |" % (
+        motion = r.get("deform_stage_seconds") or (float("nan"),) * 7
+        lines.append("| %d | %.3f | %.3f | %.3f | %.3f | %d | %d | %d | %d | %d | %d (%s) | %d | %s |" % (
             rec["step"], stages[0], stages[1], stages[2], stages[3], r["iterations"], r["splits"], r["collapses"],
-            r["long_left"], r["short_left"], r["deform_iterations"], r["inverted_after_deform"]))
+            r["long_left"], r["short_left"], r["deform_iterations"],
+            "AMG" if r.get("deform_preconditioner") == 2 else "Jacobi", r["inverted_after_deform"],
+            " / ".join("%.2f" % motion[k] for k in (0, 2, 3, 4, 5))))
     ours = sum(rec["remesh"]["deform_seconds"] + rec["remesh"]["remesh_seconds"] for rec in records[1:])
     gmsh = sum(rec["gmsh"]["gmsh_seconds"] for rec in records[1:])
     hxt = sum(rec["hxt"]["gmsh_seconds"] + rec["hxt"]["transfer_seconds"] for rec in records[1:])
@@ -99,6 +107,61 @@ def table(records, args, backend):
     return lines, valid and counts and kept
 
 
+def scale_summary(runs):
+    """The per-size summary: a step's cost for ours and for the peers, and the
+    ratios to HXT + transfer (worst step and the whole run)."""
+    lines = ["", "## A step's cost against the mesh size (ours: Deform + Local Remesh; the peer: gmsh HXT on %d "
+             "threads + the solution's transfer)" % os.cpu_count(), "",
+             "| gmsh edge | tets | steps | ours s per step (least-most) | of it Deform s | HXT s | transfer s "
+             "| gmsh -nt 1 s | ours / (HXT + transfer) per step (least-most) | over the run | every step valid |",
+             "|" + "---|" * 11]
+    for size, records, ok in runs:
+        steps = records[1:]
+        ours = [r["remesh"]["deform_seconds"] + r["remesh"]["remesh_seconds"] for r in steps]
+        peer = [r["hxt"]["gmsh_seconds"] + r["hxt"]["transfer_seconds"] for r in steps]
+        ratios = [a / b for a, b in zip(ours, peer)]
+        mean = lambda xs: sum(xs) / len(xs)  # noqa: E731
+        lines.append("| %g | %d | %d | %.2f-%.2f | %.2f | %.2f | %.2f | %.2f | %.2f-%.2f | **%.2f** | %s |" % (
+            size, records[0]["remesh"]["tets"], len(steps), min(ours), max(ours),
+            mean([r["remesh"]["deform_seconds"] for r in steps]), mean([r["hxt"]["gmsh_seconds"] for r in steps]),
+            mean([r["hxt"]["transfer_seconds"] for r in steps]), mean([r["gmsh"]["gmsh_seconds"] for r in steps]),
+            min(ratios), max(ratios), sum(ours) / sum(peer), "yes" if ok else "NO"))
+    return lines
+
+
+def plot_scale(runs, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 5))
+    series = [("ours: Deform + Local Remesh", lambda r: r["remesh"]["deform_seconds"] + r["remesh"]["remesh_seconds"],
+               "o", "#1f77b4"),
+              ("of it Deform", lambda r: r["remesh"]["deform_seconds"], ".", "#aec7e8"),
+              ("gmsh HXT + transfer", lambda r: r["hxt"]["gmsh_seconds"] + r["hxt"]["transfer_seconds"], "s", "#d62728"),
+              ("gmsh HXT alone", lambda r: r["hxt"]["gmsh_seconds"], "^", "#ff9896"),
+              ("gmsh -nt 1", lambda r: r["gmsh"]["gmsh_seconds"], "v", "#7f7f7f")]
+    for label, value, marker, colour in series:
+        xs, ys, means = [], [], []
+        for _, records, _ in runs:
+            tets = records[0]["remesh"]["tets"]
+            values = [value(r) for r in records[1:]]
+            xs += [tets] * len(values)
+            ys += values
+            means.append((tets, sum(values) / len(values)))
+        ax.plot(xs, ys, marker, color=colour, alpha=0.5)
+        ax.plot([m[0] for m in means], [m[1] for m in means], "-" + marker, color=colour, label=label)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("tets")
+    ax.set_ylabel("seconds per step (dots: each step; line: mean)")
+    ax.set_title("Sphere in a duct: a loop step against a global remesh")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--plugin", required=True)
@@ -113,27 +176,46 @@ def main():
     parser.add_argument("--max-iterations", type=int, default=0, help="Local Remesh's MaxIterations (0: its default)")
     parser.add_argument("--repeat", type=int, default=3,
                         help="seconds of each step, for ours and gmsh alike: the least of this many runs")
+    parser.add_argument("--sizes", default="",
+                        help="one run per size[:steps[:repeat]], comma-separated (default: --size --steps --repeat)")
     args = parser.parse_args()
     from vtkmodules.vtkCommonCore import vtkSMPTools
     vtkSMPTools.SetBackend(args.backend)
-    folder = os.path.join(args.output, "loop")
-    loop_args = sphere_duct.parser().parse_args(
-        ["--plugin", args.plugin, "--output", folder, "--size", repr(args.size), "--steps", str(args.steps),
-         "--travel", repr(args.travel), "--split-above", repr(args.split_above),
-         "--collapse-below", repr(args.collapse_below), "--max-iterations", str(args.max_iterations),
-         "--no-pictures", "--no-series", "--check", "--hxt", "--repeat", str(args.repeat)])
-    start = time.perf_counter()
-    records = sphere_duct.run(loop_args)
-    lines, ok = table(records, args, vtkSMPTools.GetBackend())
-    lines.append("Whole run (with the no-remeshing branch, quality and gmsh): %.1f s." % (time.perf_counter() - start))
+    runs_asked = []
+    for spec in filter(None, args.sizes.split(",")):
+        parts = spec.split(":")
+        runs_asked.append((float(parts[0]), int(parts[1]) if len(parts) > 1 else args.steps,
+                           int(parts[2]) if len(parts) > 2 else args.repeat))
+    runs_asked = runs_asked or [(args.size, args.steps, args.repeat)]
+    lines, runs, all_ok = [], [], True
+    for size, steps, repeat in runs_asked:
+        run_args = argparse.Namespace(**dict(vars(args), size=size, steps=steps, repeat=repeat))
+        folder = os.path.join(args.output, "loop" if len(runs_asked) == 1 else "loop_%g" % size)
+        loop_args = sphere_duct.parser().parse_args(
+            ["--plugin", args.plugin, "--output", folder, "--size", repr(size), "--steps", str(steps),
+             "--travel", repr(args.travel), "--split-above", repr(args.split_above),
+             "--collapse-below", repr(args.collapse_below), "--max-iterations", str(args.max_iterations),
+             "--no-pictures", "--no-series", "--check", "--hxt", "--repeat", str(repeat)])
+        start = time.perf_counter()
+        records = sphere_duct.run(loop_args)
+        run_lines, ok = table(records, run_args, vtkSMPTools.GetBackend())
+        run_lines.append("Whole run (with the no-remeshing branch, quality and gmsh): %.1f s."
+                         % (time.perf_counter() - start))
+        lines += run_lines + [""]
+        runs.append((size, records, ok))
+        all_ok = all_ok and ok
     os.makedirs(args.output, exist_ok=True)
+    lines += scale_summary(runs)
+    if len(runs) > 1:
+        plot_scale(runs, os.path.join(args.output, "bench_loop_scale.png"))
+        lines += ["", "Plot: bench_loop_scale.png."]
     with open(os.path.join(args.output, "bench_loop.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     with open(os.path.join(args.output, "bench_loop.json"), "w") as f:
-        json.dump(records, f, indent=1, default=float)
+        json.dump([dict(size=size, records=records) for size, records, _ in runs], f, indent=1, default=float)
     print("\n".join(lines))
     print("wrote", os.path.join(args.output, "bench_loop.md"))
-    sys.exit(0 if ok else 1)
+    sys.exit(0 if all_ok else 1)
 
 
 if __name__ == "__main__":

@@ -12,7 +12,9 @@ add_library(LocalRemeshCore STATIC
   Mesh/TetLocation.cpp
   Mesh/TetMesh.cpp
   Mesh/TetScoreCache.cpp
+  Motion/AlgebraicMultigrid.cpp
   Motion/MeshMotion.cpp
+  Motion/MotionReach.cpp
   Motion/NodeGraph.cpp
   Motion/PseudoElastic.cpp
   Motion/Relaxation.cpp
@@ -49,5 +51,5 @@ target_include_directories(LocalRemeshCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(LocalRemeshCore PUBLIC _USE_MATH_DEFINES)
 target_link_libraries(LocalRemeshCore
   PUBLIC OpenMeshCore
-  PRIVATE CGAL::CGAL Eigen3::Eigen)
+  PRIVATE CGAL::CGAL Eigen3::Eigen HYPRE::HYPRE)
 target_compile_options(LocalRemeshCore PRIVATE -Wall -Wextra)

@@ -5,6 +5,7 @@ add_executable(LocalRemeshCoreTests
   Mesh/TestLockedSurface.cpp
   Mesh/TestTetMesh.cpp
   Mesh/TestTetScoreCache.cpp
+  Motion/TestMotionReach.cpp
   Motion/TestPseudoElastic.cpp
   Motion/TestRelaxation.cpp
   Quality/TestDegenerateClassification.cpp

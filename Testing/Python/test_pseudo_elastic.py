@@ -102,6 +102,12 @@ class DeformTheDuct(unittest.TestCase):
         self.assertLess(lrtest.field_tuple(self.out, "DeformResidual")[0], 1e-7)
         self.assertGreaterEqual(lrtest.field_tuple(self.out, "DeformSeconds")[0], 0.0)
         self.assertEqual(lrtest.field_tuple(self.out, "DeformSolver")[0], 1)  # CG at this size
+        self.assertEqual(lrtest.field_tuple(self.out, "DeformPreconditioner")[0], 1)  # Jacobi at this size
+        stages = lrtest.field_tuple(self.out, "DeformStageSeconds")
+        self.assertEqual(len(stages), 7)
+        self.assertTrue(all(s >= 0 for s in stages))
+        self.assertLessEqual(sum(stages), lrtest.field_tuple(self.out, "DeformSeconds")[0])
+        np.testing.assert_array_equal(lrtest.field_tuple(self.out, "MotionReach"), [0, 0])  # the whole domain
         self.assertGreater(lrtest.field_tuple(self.out, "RigidNodes")[0], 0)
         np.testing.assert_array_equal(lrtest.field_tuple(self.out, "InvertedTets"), [0, 0])
 
@@ -129,6 +135,33 @@ class DeformTheDuct(unittest.TestCase):
         np.testing.assert_array_equal(lrtest.field_tuple(out, "InvertedTets"), [0, 0])
         # every invariant against the elastic motion (same boundary): conforming, volume, arrays
         passed, violations, _ = invariants(self.deform, relaxed, AllowMovedNodes=1)
+        self.assertTrue(passed, violations)
+
+    def test_multigrid_gives_the_jacobi_motion(self):
+        amg = lrtest.fetch(simple.PseudoElasticDeform(Input=self.source, DisplacementArray=["POINTS", "Displacement"],
+                                                      Preconditioner=2, RelaxBelow=0))
+        self.assertEqual(lrtest.field_tuple(amg, "DeformPreconditioner")[0], 2)
+        self.assertLess(lrtest.field_tuple(amg, "DeformIterations")[0],
+                        lrtest.field_tuple(self.out, "DeformIterations")[0] / 2)
+        scale = np.abs(lrtest.point_array(self.out, "MeshDisplacement")).max()
+        np.testing.assert_allclose(lrtest.point_array(amg, "MeshDisplacement"),
+                                   lrtest.point_array(self.out, "MeshDisplacement"), atol=1e-5 * scale)
+
+    def test_motion_reach_holds_the_far_nodes_still(self):
+        reached = simple.PseudoElasticDeform(Input=self.source, DisplacementArray=["POINTS", "Displacement"],
+                                             MotionReach=0.25)
+        out = lrtest.fetch(reached)
+        distance, held = lrtest.field_tuple(out, "MotionReach")
+        self.assertGreater(held, 0)
+        moved = np.any(points_of(out) != self.points, axis=1)
+        # the sphere's extent is the diagonal of its nodes' bounding box
+        box = self.points[self.sphere]
+        self.assertAlmostEqual(distance, 0.25 * np.linalg.norm(box.max(axis=0) - box.min(axis=0)), places=9)
+        nearest = np.min(np.linalg.norm(self.points[:, None, :] - box[None, :, :], axis=2), axis=1)
+        self.assertFalse(np.any(moved & (nearest > distance)))
+        self.assertGreater(np.count_nonzero(moved & ~self.boundary), 0)
+        np.testing.assert_array_equal(lrtest.field_tuple(out, "InvertedTets"), [0, 0])
+        passed, violations, _ = invariants(self.deform, reached, AllowMovedNodes=1)
         self.assertTrue(passed, violations)
 
     def test_rigid_layers_move_exactly_with_the_sphere(self):

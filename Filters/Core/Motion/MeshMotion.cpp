@@ -1,5 +1,6 @@
 #include "Motion/MeshMotion.h"
 
+#include "Base/Stopwatch.h"
 #include "Motion/NodeGraph.h"
 #include "Quality/Predicates.h"
 
@@ -16,6 +17,23 @@ std::vector<char> PrescribedNodes(const TetMesh& mesh, const MeshLocks& locks)
     prescribed[v] = prescribed[v] || mesh.IncidentTet(v) == kNoIndex;
   }
   return prescribed;
+}
+
+void Accumulate(MeshMotionReport& sum, const MeshMotionReport& part)
+{
+  const PseudoElasticReport earlier = sum.Solve;
+  sum.Solve = part.Solve;
+  sum.Solve.Iterations += earlier.Iterations;
+  sum.Solve.AssemblySeconds += earlier.AssemblySeconds;
+  sum.Solve.SetupSeconds += earlier.SetupSeconds;
+  sum.Solve.SolveSeconds += earlier.SolveSeconds;
+  sum.Relaxation.Candidates += part.Relaxation.Candidates;
+  sum.Relaxation.Moved += part.Relaxation.Moved;
+  sum.InvertedAfter = part.InvertedAfter;
+  sum.GraphSeconds += part.GraphSeconds;
+  sum.LayersSeconds += part.LayersSeconds;
+  sum.RelaxationSeconds += part.RelaxationSeconds;
+  sum.CheckSeconds += part.CheckSeconds;
 }
 
 Vec3 MovedPoint(const TetMesh& mesh, const std::vector<Vec3>& displacement, Index v)
@@ -55,13 +73,19 @@ MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed,
   std::vector<Vec3>& displacement, const MeshMotionOptions& options)
 {
   MeshMotionReport report;
+  Stopwatch clock;
   report.InvertedBefore = CountInvertedTets(mesh, nullptr, options.Solve.ParallelFor);
+  report.CheckSeconds = clock.Lap();
   const NodeGraph graph(mesh);
+  report.GraphSeconds = clock.Lap();
   if (options.RigidLayers > 0)
   {
     report.Layers = AddRigidLayers(mesh, graph.Neighbours, options.RigidLayers, prescribed, displacement);
   }
+  report.Reach = HoldBeyondReach(mesh, graph.Neighbours, options.Reach, prescribed, displacement);
+  report.LayersSeconds = clock.Lap();
   report.Solve = SolvePseudoElastic(mesh, graph, prescribed, displacement, options.Solve);
+  clock.Lap();
   if (report.Solve.Converged && options.Relaxation.Below > 0.0)
   {
     std::vector<Vec3> position(mesh.NumberOfPoints());
@@ -80,10 +104,12 @@ MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed,
       }
     }
   }
+  report.RelaxationSeconds = clock.Lap();
   if (report.Solve.Converged)
   {
     report.InvertedAfter = CountInvertedTets(mesh, &displacement, options.Solve.ParallelFor);
   }
+  report.CheckSeconds += clock.Lap();
   return report;
 }
 } // namespace localremesh

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "Mesh/MeshLocks.h"
+#include "Motion/MotionReach.h"
 #include "Motion/PseudoElastic.h"
 #include "Motion/Relaxation.h"
 #include "Motion/RigidLayers.h"
@@ -12,6 +13,8 @@ namespace localremesh
 struct MeshMotionOptions
 {
   int RigidLayers = 2; ///< element layers moving with each moving boundary (0: none)
+  /// The solve's reach, times the moving boundary's extent (Motion/MotionReach.h; 0: the whole domain).
+  double Reach = 0.0;
   PseudoElasticOptions Solve;
   RelaxationOptions Relaxation; ///< after the solve, of the free nodes outside the rigid layers
 };
@@ -19,9 +22,13 @@ struct MeshMotionOptions
 struct MeshMotionReport
 {
   RigidLayersReport Layers;
+  MotionReachReport Reach;
   PseudoElasticReport Solve;
   RelaxationReport Relaxation;
   Index InvertedBefore = 0, InvertedAfter = 0; ///< tets with Orient3D <= 0
+  /// Wall-clock seconds of the node graph, the rigid layers, the relaxation
+  /// and the two inversion counts (the solve's are in Solve).
+  double GraphSeconds = 0.0, LayersSeconds = 0.0, RelaxationSeconds = 0.0, CheckSeconds = 0.0;
 };
 
 /// The nodes whose motion is given: those on locked faces (boundary, region
@@ -33,6 +40,11 @@ std::vector<char> PrescribedNodes(const TetMesh& mesh, const MeshLocks& locks);
 /// not changed: the moved node v is at Point(v) + displacement[v].
 MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed,
   std::vector<Vec3>& displacement, const MeshMotionOptions& options);
+
+/// Adds a later motion's report to `sum` (a step's motion in parts): the
+/// first part's layers and InvertedBefore stay, the later part's solve
+/// outcome and InvertedAfter replace; counts and seconds add up.
+void Accumulate(MeshMotionReport& sum, const MeshMotionReport& part);
 
 /// Point(v) + displacement[v], component by component in double (prescribed
 /// nodes land exactly on their target).

@@ -1,5 +1,7 @@
 #include "Motion/PseudoElastic.h"
 
+#include "Motion/AlgebraicMultigrid.h"
+#include "Base/Stopwatch.h"
 #include "Motion/NodeGraph.h"
 
 #include <Eigen/IterativeLinearSolvers>
@@ -282,8 +284,10 @@ template <typename Preconditioner>
 void SolveCG(const LinearSystem& system, Eigen::VectorXd& x, const PseudoElasticOptions& options,
   PseudoElasticReport& report)
 {
+  const Stopwatch clock;
   Preconditioner precond;
   precond.compute(system.A);
+  report.SetupSeconds = clock.Seconds();
   if (precond.info() != Eigen::Success)
   {
     report.Error = "the CG preconditioner could not be computed";
@@ -363,7 +367,9 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& gra
   const std::vector<char>& prescribed, std::vector<Vec3>& displacement, const PseudoElasticOptions& options)
 {
   PseudoElasticReport report;
+  Stopwatch clock;
   LinearSystem system = Assemble(mesh, graph, prescribed, displacement, options, report.FlatTets);
+  report.AssemblySeconds = clock.Lap();
   report.FreeNodes = static_cast<Index>(system.FreeNodes.size());
   if (!system.Error.empty())
   {
@@ -401,12 +407,14 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& gra
   if (report.Used == ElasticSolver::Direct)
   {
     const Eigen::SimplicialLDLT<SparseMatrix> ldlt(system.A);
+    report.SetupSeconds = clock.Lap();
     if (ldlt.info() != Eigen::Success)
     {
       report.Error = "the direct solver's factorisation failed (the stiffness matrix is singular)";
       return report;
     }
     x = ldlt.solve(system.b);
+    report.SolveSeconds = clock.Lap();
     report.Residual = x.allFinite() ? RelativeResidual(system, x) : std::numeric_limits<double>::quiet_NaN();
     // a numerically singular system gives a finite but wrong answer
     report.Converged = report.Residual <= std::max(options.Tolerance, 1e-6);
@@ -417,14 +425,25 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& gra
   }
   else
   {
-    if (options.Preconditioner == CGPreconditioner::Diagonal)
+    report.Preconditioner = options.Preconditioner;
+    if (report.Preconditioner == CGPreconditioner::Automatic)
     {
-      SolveCG<Eigen::DiagonalPreconditioner<double>>(system, x, options, report);
+      report.Preconditioner = report.FreeNodes > options.MultigridAbove ? CGPreconditioner::Multigrid
+                                                                        : CGPreconditioner::Diagonal;
     }
-    else
+    clock.Lap();
+    switch (report.Preconditioner)
     {
-      SolveCG<Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>(system, x, options, report);
+      case CGPreconditioner::Multigrid:
+        SolveCG<AlgebraicMultigrid>(system, x, options, report);
+        break;
+      case CGPreconditioner::IncompleteCholesky:
+        SolveCG<Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>(system, x, options, report);
+        break;
+      default:
+        SolveCG<Eigen::DiagonalPreconditioner<double>>(system, x, options, report);
     }
+    report.SolveSeconds = clock.Lap() - report.SetupSeconds;
     report.Residual = x.allFinite() ? RelativeResidual(system, x) : std::numeric_limits<double>::quiet_NaN();
     if (report.Aborted)
     {

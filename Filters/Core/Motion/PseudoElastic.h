@@ -25,6 +25,8 @@ enum class CGPreconditioner : int
 {
   IncompleteCholesky = 0, ///< Eigen's IncompleteCholesky (AMD ordering)
   Diagonal = 1,           ///< Jacobi
+  Multigrid = 2,          ///< one BoomerAMG V-cycle (Motion/AlgebraicMultigrid.h)
+  Automatic = 3,          ///< Multigrid above MultigridAbove free nodes, else Diagonal
 };
 
 struct PseudoElasticOptions
@@ -36,9 +38,14 @@ struct PseudoElasticOptions
   /// answer is exact. Figures: TestPseudoElastic's DISABLED_SolverTimings, in
   /// docs/user-guide.md (Pseudo-Elastic Deform).
   Index DirectBelow = 100;
-  /// Jacobi: fewer operations per iteration win over IC's fewer iterations at
-  /// every size measured (the same figures).
-  CGPreconditioner Preconditioner = CGPreconditioner::Diagonal;
+  /// Jacobi's fewer operations per iteration win over IC's fewer iterations at
+  /// every size measured. Multigrid's V-cycle keeps its iterations at 13-16
+  /// where Jacobi's grow (224 at the 1M-tet duct), but hypre's cycle runs on
+  /// one thread where Jacobi's CG runs on all, and its set-up and hierarchy
+  /// cost time and memory: it wins past about 100k free nodes on 2 cores
+  /// (the same figures).
+  CGPreconditioner Preconditioner = CGPreconditioner::Automatic;
+  Index MultigridAbove = 100000;
   double Tolerance = 1e-8;  ///< CG: relative residual |b - Ax| / |b|
   int MaxIterations = 10000;
   /// CG starts from the free nodes' given displacements (else from 0).
@@ -59,10 +66,14 @@ struct PseudoElasticReport
   bool Aborted = false;
   std::string Error;           ///< why not converged, for the user
   ElasticSolver Used = ElasticSolver::Automatic; ///< Automatic: nothing to solve
+  CGPreconditioner Preconditioner = CGPreconditioner::Automatic; ///< CG's (Automatic: no CG)
   int Iterations = 0;          ///< CG iterations (0 for Direct)
   double Residual = 0.0;       ///< true relative residual |b - Ax| / |b| of the result
   Index FreeNodes = 0;
   Index FlatTets = 0;          ///< zero-volume tets left out of the stiffness
+  /// Wall-clock seconds: the stiffness, the preconditioner's (or the
+  /// factorisation's) set-up, and the iterations (or the direct solve).
+  double AssemblySeconds = 0.0, SetupSeconds = 0.0, SolveSeconds = 0.0;
 };
 
 /// Solves for the displacement of every node that is not `prescribed` and has

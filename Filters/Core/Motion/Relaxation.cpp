@@ -53,15 +53,20 @@ RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeLists& neighbours
     RunParallel(options.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t first, std::int64_t last) {
       for (Index t = Index(first); t < Index(last); ++t)
       {
-        if (mesh.IsAlive(t))
+        const Tet& n = mesh.Nodes(t);
+        // (a tet the motion left where it was is not worth its two EAS: most of
+        // them, where the motion is truncated)
+        if (mesh.IsAlive(t) &&
+          (position[n[0]] != mesh.Point(n[0]) || position[n[1]] != mesh.Point(n[1]) ||
+            position[n[2]] != mesh.Point(n[2]) || position[n[3]] != mesh.Point(n[3])))
         {
-          const Tet& n = mesh.Nodes(t);
           const double now =
             TetObjective(Objective::EAS, position[n[0]], position[n[1]], position[n[2]], position[n[3]]);
           // (a tet the motion did not degrade, a boundary layer's anisotropic
           // one at a fixed wall say, is as its mesher made it)
           poor[t] = now < options.Below &&
-            now < TetObjective(Objective::EAS, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3]));
+            now + options.Drop <
+              TetObjective(Objective::EAS, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3]));
         }
       }
     });

@@ -1,12 +1,12 @@
 #include "Remesh/LocalRemesh.h"
 
+#include "Base/Stopwatch.h"
 #include "Mesh/TetScoreCache.h"
 #include "Quality/Predicates.h"
 #include "Quality/QualityObjective.h"
 #include "Size/TargetSize.h"
 
 #include <algorithm>
-#include <chrono>
 #include <numeric>
 
 namespace localremesh
@@ -58,11 +58,6 @@ MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Obje
 
 namespace
 {
-double SecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // The tets of a mesh at one moment, slot by slot, to tell what changed since.
 struct Snapshot
 {
@@ -122,7 +117,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     return !report.Aborted;
   };
   auto reconnect = [&](std::function<bool(Index)> lookAt, double from, double to) {
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     ReconnectionOptions r = options.Reconnection;
     r.LookAt = std::move(lookAt);
     r.Scores = &scores;
@@ -132,7 +127,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
       repair[s] = kReconnected;
     };
     const ReconnectionReport rr = Reconnect(mesh, region, origin, r);
-    report.ReconnectSeconds += SecondsSince(start);
+    report.ReconnectSeconds += clock.Seconds();
     report.Aborted = report.Aborted || rr.Aborted;
     const std::int64_t changes = rr.Changes();
     report.Reconnections += changes;
@@ -151,7 +146,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     CheckMeshInDebug(mesh, "a Local Remesh round");
     const Snapshot before(mesh);
 
-    auto start = std::chrono::steady_clock::now();
+    Stopwatch clock;
     DegenerateRemovalOptions removal = options.Removal;
     removal.Reconnection.ParallelFor = parallelFor;
     removal.Reconnection.ParallelWidth = options.Reconnection.ParallelWidth;
@@ -162,7 +157,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     removal.Progress = [&](double f) { return progress(from + 0.6 * span * f); };
     const DegenerateRemovalReport rem =
       RemoveDegenerateTets(mesh, region, nonTetFaces, origin, repair, removal);
-    report.RemoveSeconds += SecondsSince(start);
+    report.RemoveSeconds += clock.Lap();
     report.Aborted = report.Aborted || rem.Aborted;
     if (it == 0)
     {
@@ -190,7 +185,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
 
     if (options.KeepSize && !report.Aborted)
     {
-      start = std::chrono::steady_clock::now();
+      clock.Lap();
       SizeOptions sizing = options.Size;
       sizing.Quality = options.Removal.Quality;
       sizing.Thresholds = thresholds;
@@ -206,7 +201,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
       sizing.CountLeft = false; // (once, after the loop)
       const SizeReport s = AdaptSize(
         mesh, locked, region, origin, repair, size, report.Events, report.DeletedNodes, sizing);
-      report.SizeSeconds += SecondsSince(start);
+      report.SizeSeconds += clock.Seconds();
       report.Size.Splits += s.Splits;
       report.Size.Collapses += s.Collapses;
       changes += s.Splits + s.Collapses;

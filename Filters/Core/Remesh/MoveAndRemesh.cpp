@@ -1,7 +1,8 @@
 #include "Remesh/MoveAndRemesh.h"
 
+#include "Base/Stopwatch.h"
+
 #include <algorithm>
-#include <chrono>
 
 namespace localremesh
 {
@@ -100,10 +101,9 @@ MoveAndRemeshReport MoveAndRemesh(TetMesh& mesh, std::vector<std::int64_t>& regi
   const int total = automatic ? kMostSubsteps : std::clamp(options.Substeps, 1, kMostSubsteps);
   const ParallelForFunction& parallelFor = options.Motion.Solve.ParallelFor;
   const StepParts parts{ mesh, prescribed, start, displacement, total };
-  int iterations = 0;
   for (int done = 0; done < total && !report.Remesh.Aborted;)
   {
-    const auto motionStart = std::chrono::steady_clock::now();
+    const Stopwatch motionClock;
     // the rest of the step (automatic) or the next part, solved on the mesh as it is now
     int part = automatic ? total - done : 1;
     std::vector<char> fixed(mesh.NumberOfPoints());
@@ -113,15 +113,14 @@ MoveAndRemeshReport MoveAndRemesh(TetMesh& mesh, std::vector<std::int64_t>& regi
     }
     std::vector<Vec3> rest = parts.Motion({}, 0.0, done, done + part);
     const MeshMotionReport motion = MoveMesh(mesh, fixed, rest, options.Motion);
-    iterations += motion.Solve.Iterations;
-    report.Solve = motion.Solve;
-    report.Solve.Iterations = iterations;
     if (report.Substeps == 0)
     {
-      report.RigidNodes = motion.Layers.LayerNodes;
+      report.Motion = motion;
     }
-    report.Relaxation.Candidates += motion.Relaxation.Candidates;
-    report.Relaxation.Moved += motion.Relaxation.Moved;
+    else
+    {
+      Accumulate(report.Motion, motion);
+    }
     if (!motion.Solve.Converged || motion.Solve.Aborted)
     {
       report.Remesh.Aborted = motion.Solve.Aborted;
@@ -143,7 +142,7 @@ MoveAndRemeshReport MoveAndRemesh(TetMesh& mesh, std::vector<std::int64_t>& regi
       mesh.SetPoint(v, fixed[v] ? parts.FixedAt(v, done + part) : MovedPoint(mesh, move, v));
     }
     report.InvertedByMotion += std::max<Index>(inverted - motion.InvertedBefore, 0);
-    report.MotionSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - motionStart).count();
+    report.MotionSeconds += motionClock.Seconds();
 
     LocalRemeshOptions remesh = options.Remesh;
     const double from = double(done) / total, span = double(part) / total;

@@ -32,9 +32,10 @@ struct MoveAndRemeshReport
 {
   LocalRemeshReport Remesh; ///< summed over the parts; Before: after the first move, After: the end
   int Substeps = 0;         ///< parts taken
-  PseudoElasticReport Solve; ///< the last solve's, with Iterations summed over the parts
-  Index RigidNodes = 0;      ///< of the first part's motion
-  RelaxationReport Relaxation; ///< summed over the parts
+  /// The first part's rigid layers and inversion count before, the last
+  /// solve's convergence and residual; iterations, relaxed nodes and seconds
+  /// summed over the parts.
+  MeshMotionReport Motion;
   Index InvertedByMotion = 0; ///< tets the parts' moves inverted, summed (Local Remesh then untangles them)
   double MotionSeconds = 0;
 };

@@ -184,13 +184,18 @@ TEST(PseudoElastic, ConjugateGradientAndDirectAgree)
 {
   const TetMesh mesh = JitteredCube(6, 0.25);
   const std::vector<char> prescribed = Boundary(mesh);
-  std::vector<Vec3> cg = Prescribe(mesh, prescribed, kBump), direct = cg, ic = cg;
+  std::vector<Vec3> cg = Prescribe(mesh, prescribed, kBump), direct = cg, ic = cg, amg = cg;
   MeshMotionOptions options = Options(0);
   const MeshMotionReport a = MoveMesh(mesh, prescribed, cg, options);
   options.Solve.Preconditioner = CGPreconditioner::IncompleteCholesky;
   const MeshMotionReport c = MoveMesh(mesh, prescribed, ic, options);
+  options.Solve.Preconditioner = CGPreconditioner::Multigrid;
+  const MeshMotionReport m = MoveMesh(mesh, prescribed, amg, options);
   const MeshMotionReport b = MoveMesh(mesh, prescribed, direct, Options(0, ElasticSolver::Direct));
-  ASSERT_TRUE(a.Solve.Converged && b.Solve.Converged && c.Solve.Converged);
+  ASSERT_TRUE(a.Solve.Converged && b.Solve.Converged && c.Solve.Converged && m.Solve.Converged);
+  EXPECT_EQ(a.Solve.Preconditioner, CGPreconditioner::Diagonal); // (automatic, a small mesh)
+  EXPECT_EQ(m.Solve.Preconditioner, CGPreconditioner::Multigrid);
+  EXPECT_LT(m.Solve.Iterations, a.Solve.Iterations / 2); // the point of multigrid
   EXPECT_GT(a.Solve.Iterations, 0);
   EXPECT_EQ(b.Solve.Iterations, 0);
   EXPECT_LT(b.Solve.Residual, 1e-12);
@@ -198,12 +203,28 @@ TEST(PseudoElastic, ConjugateGradientAndDirectAgree)
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
   {
     scale = std::max(scale, Norm(direct[v]));
-    differs = std::max({ differs, Norm(cg[v] - direct[v]), Norm(ic[v] - direct[v]) });
+    differs = std::max({ differs, Norm(cg[v] - direct[v]), Norm(ic[v] - direct[v]), Norm(amg[v] - direct[v]) });
     if (prescribed[v])
       EXPECT_EQ(cg[v], kBump(mesh.Point(v)));
   }
   EXPECT_GT(scale, 0.01);
   EXPECT_LT(differs, 1e-9 * scale);
+}
+
+TEST(PseudoElastic, AutomaticPreconditionerIsMultigridAboveItsSize)
+{
+  const TetMesh mesh = JitteredCube(8, 0.2); // 343 free nodes
+  const std::vector<char> prescribed = Boundary(mesh);
+  for (Index above : { Index(342), Index(343) })
+  {
+    std::vector<Vec3> d = Prescribe(mesh, prescribed, kBump);
+    MeshMotionOptions options = Options(0);
+    options.Solve.MultigridAbove = above;
+    const MeshMotionReport report = MoveMesh(mesh, prescribed, d, options);
+    ASSERT_TRUE(report.Solve.Converged) << report.Solve.Error;
+    EXPECT_EQ(report.Solve.Preconditioner, above < 343 ? CGPreconditioner::Multigrid : CGPreconditioner::Diagonal);
+    EXPECT_LT(report.Solve.Residual, 1e-11);
+  }
 }
 
 TEST(PseudoElastic, AutomaticSolvesSmallSystemsDirectly)
@@ -470,13 +491,13 @@ TEST(PseudoElastic, AHugeMotionInvertsTetsAndIsCounted)
 //   build-motion/bin/LocalRemeshCoreTests --gtest_also_run_disabled_tests --gtest_filter='*SolverTimings*'
 TEST(PseudoElastic, DISABLED_SolverTimings)
 {
-  std::printf("| cube n | tets | free nodes | Direct s | CG+IC s (its) | CG+diagonal s (its) | CG+IC 2 threads s | CG+diagonal 2 threads s |\n");
+  std::printf("| cube n | tets | free nodes | Direct s | CG+IC s (its) | CG+diagonal s (its) | CG+AMG s (its) | CG+IC 2 threads s | CG+diagonal 2 threads s | CG+AMG 2 threads s |\n");
   const ParallelForFunction twoThreads = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
     std::thread other(body, n / 2, n);
     body(0, n / 2);
     other.join();
   };
-  for (int n : { 4, 5, 6, 7, 8, 10, 12, 16, 24, 32, 40 })
+  for (int n : { 4, 6, 8, 10, 12, 16, 20, 24, 32, 40, 56 })
   {
     const TetMesh mesh = JitteredCube(n, 0.2);
     const std::vector<char> prescribed = Boundary(mesh);
@@ -498,14 +519,17 @@ TEST(PseudoElastic, DISABLED_SolverTimings)
       }
       return best;
     };
-    int itsIC = 0, itsDiag = 0, none = 0;
+    int itsIC = 0, itsDiag = 0, itsAMG = 0, none = 0;
     const double direct = n <= 12 ? time(ElasticSolver::Direct, CGPreconditioner::IncompleteCholesky, false, none) : NAN;
-    const double ic = time(ElasticSolver::ConjugateGradient, CGPreconditioner::IncompleteCholesky, false, itsIC);
+    const double ic = n <= 40 ? time(ElasticSolver::ConjugateGradient, CGPreconditioner::IncompleteCholesky, false, itsIC) : NAN;
     const double diag = time(ElasticSolver::ConjugateGradient, CGPreconditioner::Diagonal, false, itsDiag);
-    const double ic2 = time(ElasticSolver::ConjugateGradient, CGPreconditioner::IncompleteCholesky, true, none);
+    const double amg = time(ElasticSolver::ConjugateGradient, CGPreconditioner::Multigrid, false, itsAMG);
+    const double ic2 = n <= 40 ? time(ElasticSolver::ConjugateGradient, CGPreconditioner::IncompleteCholesky, true, none) : NAN;
     const double diag2 = time(ElasticSolver::ConjugateGradient, CGPreconditioner::Diagonal, true, none);
-    std::printf("| %d | %d | %d | %.4f | %.4f (%d) | %.4f (%d) | %.4f | %.4f |\n", n, mesh.NumberOfTets(),
-      (n - 1) * (n - 1) * (n - 1), direct, ic, itsIC, diag, itsDiag, ic2, diag2);
+    const double amg2 = time(ElasticSolver::ConjugateGradient, CGPreconditioner::Multigrid, true, none);
+    std::printf("| %d | %d | %d | %.4f | %.4f (%d) | %.4f (%d) | %.4f (%d) | %.4f | %.4f | %.4f |\n", n,
+      mesh.NumberOfTets(), (n - 1) * (n - 1) * (n - 1), direct, ic, itsIC, diag, itsDiag, amg, itsAMG, ic2, diag2, amg2);
     std::fflush(stdout);
   }
 }
+

@@ -68,7 +68,7 @@ TEST(MoveAndRemesh, OnePartIsTheMotionThenLocalRemesh)
 {
   const HoleMotion m = MoveHole(0.05);
   const Stepped stepped = Step(m, 1);
-  ASSERT_TRUE(stepped.Report.Solve.Converged);
+  ASSERT_TRUE(stepped.Report.Motion.Solve.Converged);
   EXPECT_EQ(stepped.Report.Substeps, 1);
 
   TetMesh mesh = m.Mesh;
@@ -121,7 +121,7 @@ TEST(MoveAndRemesh, AutomaticPartsKeepALargeStepValid)
     ASSERT_GT(once.InvertedAfter, 0) << "the case must need parts";
   }
   const Stepped stepped = Step(m, kAutomaticSubsteps);
-  ASSERT_TRUE(stepped.Report.Solve.Converged);
+  ASSERT_TRUE(stepped.Report.Motion.Solve.Converged);
   EXPECT_GT(stepped.Report.Substeps, 1);
   EXPECT_LE(stepped.Report.Substeps, kMostSubsteps);
   EXPECT_EQ(stepped.Report.InvertedByMotion, 0);
@@ -154,7 +154,7 @@ TEST(MoveAndRemesh, AutomaticPartsKeepALargeStepValid)
 TEST(MoveAndRemesh, EqualPartsAreTaken)
 {
   const Stepped stepped = Step(MoveHole(0.05), 3);
-  ASSERT_TRUE(stepped.Report.Solve.Converged);
+  ASSERT_TRUE(stepped.Report.Motion.Solve.Converged);
   EXPECT_EQ(stepped.Report.Substeps, 3);
   EXPECT_EQ(CountInvertedTets(stepped.Mesh, nullptr), 0);
 }
