@@ -78,11 +78,12 @@ MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed,
   report.CheckSeconds = clock.Lap();
   const NodeGraph graph(mesh);
   report.GraphSeconds = clock.Lap();
+  // the reach from the moving boundary itself (its rigid layers would widen its extent)
+  report.Reach = HoldBeyondReach(mesh, graph.Neighbours, options.Reach, prescribed, displacement);
   if (options.RigidLayers > 0)
   {
     report.Layers = AddRigidLayers(mesh, graph.Neighbours, options.RigidLayers, prescribed, displacement);
   }
-  report.Reach = HoldBeyondReach(mesh, graph.Neighbours, options.Reach, prescribed, displacement);
   report.LayersSeconds = clock.Lap();
   report.Solve = SolvePseudoElastic(mesh, graph, prescribed, displacement, options.Solve);
   clock.Lap();
