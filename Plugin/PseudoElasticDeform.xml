@@ -111,7 +111,7 @@
           (one V-cycle) above, where its nearly constant iteration count beats Jacobi's growing one
           (measured: the user guide). Field data DeformPreconditioner.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="Tolerance" label="Tolerance" command="SetTolerance" number_of_elements="1" default_values="1e-8">
+      <DoubleVectorProperty name="Tolerance" label="Tolerance" command="SetTolerance" number_of_elements="1" default_values="1e-6">
         <DoubleRangeDomain name="range" min="1e-14" max="0.1" />
         <Documentation>CG stops when the relative residual |b - Ax| / |b| falls below this.</Documentation>
       </DoubleVectorProperty>

@@ -99,7 +99,7 @@ class DeformTheDuct(unittest.TestCase):
     def test_field_data(self):
         iterations = lrtest.field_tuple(self.out, "DeformIterations")[0]
         self.assertGreater(iterations, 0)
-        self.assertLess(lrtest.field_tuple(self.out, "DeformResidual")[0], 1e-7)
+        self.assertLess(lrtest.field_tuple(self.out, "DeformResidual")[0], 1e-6)  # the default Tolerance
         self.assertGreaterEqual(lrtest.field_tuple(self.out, "DeformSeconds")[0], 0.0)
         self.assertEqual(lrtest.field_tuple(self.out, "DeformSolver")[0], 1)  # CG at this size
         self.assertEqual(lrtest.field_tuple(self.out, "DeformPreconditioner")[0], 1)  # Jacobi at this size

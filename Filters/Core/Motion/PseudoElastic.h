@@ -46,7 +46,11 @@ struct PseudoElasticOptions
   /// (the same figures).
   CGPreconditioner Preconditioner = CGPreconditioner::Automatic;
   Index MultigridAbove = 100000;
-  double Tolerance = 1e-8;  ///< CG: relative residual |b - Ax| / |b|
+  /// CG: relative residual |b - Ax| / |b|. 1e-6 by measurement on the duct
+  /// (140k and 1M tets): every node within 1e-5 of its edge length of the
+  /// 1e-10 solution (1e-8: 3e-8), 30% fewer iterations than 1e-8, the same
+  /// quality to 5 digits; at 1e-4 nodes were off by 0.2 edge lengths.
+  double Tolerance = 1e-6;
   int MaxIterations = 10000;
   /// CG starts from the free nodes' given displacements (else from 0).
   bool WarmStart = false;
