@@ -14,7 +14,7 @@ bench_loop.json to --output; exit status 1 when the claim fails.
     pvpython bench/bench_loop.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output build/bench
 
 With --sizes, one run per mesh size in turn (size[:steps[:repeat]], e.g. 0.157,0.08:8:1,0.0426:3:1 for
-~20k, ~140k and ~1M tets), each with its table, then a summary of the step's cost against the mesh size
+~20k, ~140k and ~1M tets), the sphere moving --travel / --steps a step in each, each with its table, then a summary of the step's cost against the mesh size
 (ours and HXT + transfer, per step) and its plot, bench_loop_scale.png.
 """
 import argparse
@@ -189,11 +189,12 @@ def main():
     runs_asked = runs_asked or [(args.size, args.steps, args.repeat)]
     lines, runs, all_ok = [], [], True
     for size, steps, repeat in runs_asked:
-        run_args = argparse.Namespace(**dict(vars(args), size=size, steps=steps, repeat=repeat))
+        travel = args.travel * steps / args.steps  # the same step in every run
+        run_args = argparse.Namespace(**dict(vars(args), size=size, steps=steps, repeat=repeat, travel=travel))
         folder = os.path.join(args.output, "loop" if len(runs_asked) == 1 else "loop_%g" % size)
         loop_args = sphere_duct.parser().parse_args(
             ["--plugin", args.plugin, "--output", folder, "--size", repr(size), "--steps", str(steps),
-             "--travel", repr(args.travel), "--split-above", repr(args.split_above),
+             "--travel", repr(travel), "--split-above", repr(args.split_above),
              "--collapse-below", repr(args.collapse_below), "--max-iterations", str(args.max_iterations),
              "--no-pictures", "--no-series", "--check", "--hxt", "--repeat", str(repeat)])
         start = time.perf_counter()

@@ -9,6 +9,7 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -47,6 +48,13 @@ std::string Text(double value)
   return text.str();
 }
 
+struct ElementGradients
+{
+  std::array<Vec3, 4> G; ///< of the shape functions of the tet's four nodes
+  double Weight = 0.0;   ///< mu V times the stiffening factor; 0: flat (or dead)
+  bool Alive = false;
+};
+
 struct LinearSystem
 {
   SparseMatrix A;
@@ -81,28 +89,45 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, const std::ve
   }
   const Index free = static_cast<Index>(system.FreeNodes.size());
 
+  // Each live tet's shape-function gradients and weight, once (a row would
+  // otherwise compute those of each of its tets, every tet four times).
+  std::vector<ElementGradients> elements(static_cast<std::size_t>(mesh.NumberOfSlots()));
+  RunParallel(options.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t first, std::int64_t last) {
+    for (Index t = static_cast<Index>(first); t < static_cast<Index>(last); ++t)
+    {
+      Vec3 g[4];
+      double volume;
+      ElementGradients& e = elements[t];
+      e.Alive = mesh.IsAlive(t);
+      if (e.Alive && Gradients(mesh, t, g, volume))
+      {
+        e.G = { g[0], g[1], g[2], g[3] };
+        e.Weight = std::abs(volume);
+      }
+    }
+  });
   double meanVolume = 0.0;
   Index volumes = 0;
   flatTets = 0;
-  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  for (const ElementGradients& e : elements)
   {
-    Vec3 g[4];
-    double volume;
-    if (!mesh.IsAlive(t))
-    {
-      continue;
-    }
-    if (Gradients(mesh, t, g, volume))
-    {
-      meanVolume += std::abs(volume);
-      ++volumes;
-    }
-    else
-    {
-      ++flatTets;
-    }
+    meanVolume += e.Weight;
+    volumes += e.Weight > 0.0;
+    flatTets += e.Alive && !(e.Weight > 0.0);
   }
   meanVolume = volumes ? meanVolume / volumes : 0.0;
+  const double chi = options.StiffeningExponent;
+  if (chi != 0.0)
+  {
+    for (ElementGradients& e : elements)
+    {
+      if (e.Weight > 0.0)
+      {
+        // capped, so that a nearly flat tet cannot overflow the weight
+        e.Weight *= std::pow(std::min(meanVolume / e.Weight, 1e8), chi);
+      }
+    }
+  }
 
   // Row k's columns: its free neighbours and itself, in node order (= free
   // index order), three scalar columns each.
@@ -133,7 +158,6 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, const std::ve
   outer[dofs] = static_cast<int>(rowStart[free]);
   system.BlockColumns.resize(static_cast<std::size_t>(rowStart[free] / 9));
 
-  const double chi = options.StiffeningExponent;
   RunParallel(options.ParallelFor, free, [&](std::int64_t first, std::int64_t last) {
     std::vector<Index> columns; // node ids, sorted
     for (Index k = static_cast<Index>(first); k < static_cast<Index>(last); ++k)
@@ -168,18 +192,13 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, const std::ve
       }
       for (const Index* t = tets.begin(v); t != tets.end(v); ++t)
       {
-        Vec3 g[4];
-        double volume;
-        if (!Gradients(mesh, *t, g, volume))
+        const ElementGradients& e = elements[*t];
+        if (!(e.Weight > 0.0))
         {
           continue;
         }
-        double weight = std::abs(volume);
-        if (chi != 0.0)
-        {
-          // capped, so that a nearly flat tet cannot overflow the weight
-          weight *= std::pow(std::min(meanVolume / std::abs(volume), 1e8), chi);
-        }
+        const double weight = e.Weight;
+        const std::array<Vec3, 4>& g = e.G;
         const Tet& nodes = mesh.Nodes(*t);
         const int i = static_cast<int>(std::find(nodes.begin(), nodes.end(), v) - nodes.begin());
         for (int j = 0; j < 4; ++j)

@@ -1,5 +1,6 @@
 #include "Motion/Relaxation.h"
 
+#include "Base/ThreadScratch.h"
 #include "Quality/Predicates.h"
 #include "Quality/QualityObjective.h"
 
@@ -34,6 +35,26 @@ bool StarQuality(const TetMesh& mesh, const std::vector<Vec3>& position, const s
   }
   return true;
 }
+// Whether node v goes to its neighbours' mean (`to`): every tet at it stays
+// positive and, unless one was not, their mean EAS rises and their least
+// does not fall.
+bool Relaxed(const TetMesh& mesh, const NodeLists& neighbours, const std::vector<Vec3>& position, Index v, Vec3& to)
+{
+  static const ScratchSlot<std::pair<std::vector<Index>, std::vector<char>>> scratch;
+  auto& [star, mark] = scratch.Get(); // (mark: all 0 between uses)
+  mark.resize(mesh.NumberOfSlots(), 0);
+  to = { 0, 0, 0 };
+  for (const Index* u = neighbours.begin(v); u != neighbours.end(v); ++u)
+  {
+    to = to + position[*u];
+  }
+  to = (1.0 / neighbours.Size(v)) * to;
+  mesh.VertexStar(v, star, mark);
+  double sumBefore, leastBefore, sumAfter, leastAfter;
+  const bool valid = StarQuality(mesh, position, star, v, position[v], sumBefore, leastBefore);
+  return StarQuality(mesh, position, star, v, to, sumAfter, leastAfter) &&
+    (!valid || (sumAfter > sumBefore && leastAfter >= leastBefore));
+}
 } // namespace
 
 RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeLists& neighbours, const std::vector<char>& fixed,
@@ -44,8 +65,6 @@ RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeLists& neighbours
   {
     return report;
   }
-  std::vector<Index> star;
-  std::vector<char> mark(mesh.NumberOfSlots(), 0);
   for (int sweep = 0; sweep < options.Sweeps; ++sweep)
   {
     // the nodes at a tet the motion left poor, found in parallel
@@ -79,27 +98,46 @@ RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeLists& neighbours
         candidate[v] = !fixed[v];
       }
     }
-    Index moved = 0;
+    std::vector<Index> nodes;
     for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
     {
-      if (!candidate[v] || neighbours.Size(v) == 0)
+      if (candidate[v] && neighbours.Size(v) > 0)
       {
-        continue;
+        nodes.push_back(v);
       }
-      ++report.Candidates;
-      Vec3 mean = { 0, 0, 0 };
-      for (const Index* u = neighbours.begin(v); u != neighbours.end(v); ++u)
+    }
+    report.Candidates += static_cast<Index>(nodes.size());
+    // Each candidate's move decided in parallel on the positions before the
+    // sweep, then applied in node order; a node with a neighbour that moved
+    // before it is decided again there. Its star is its neighbours' (and its
+    // own) positions, so this is the node-order pass exactly, on any number of
+    // threads.
+    std::vector<Vec3> target(nodes.size());
+    std::vector<char> decided(nodes.size(), 0);
+    RunParallel(options.ParallelFor, static_cast<std::int64_t>(nodes.size()), [&](std::int64_t first, std::int64_t last) {
+      for (std::int64_t k = first; k < last; ++k)
       {
-        mean = mean + position[*u];
+        decided[k] = Relaxed(mesh, neighbours, position, nodes[k], target[k]);
       }
-      mean = (1.0 / neighbours.Size(v)) * mean;
-      mesh.VertexStar(v, star, mark);
-      double sumBefore, leastBefore, sumAfter, leastAfter;
-      const bool valid = StarQuality(mesh, position, star, v, position[v], sumBefore, leastBefore);
-      if (StarQuality(mesh, position, star, v, mean, sumAfter, leastAfter) &&
-        (!valid || (sumAfter > sumBefore && leastAfter >= leastBefore)))
+    });
+    std::vector<char> movedNow(mesh.NumberOfPoints(), 0);
+    Index moved = 0;
+    for (std::size_t k = 0; k < nodes.size(); ++k)
+    {
+      const Index v = nodes[k];
+      bool stale = false;
+      for (const Index* u = neighbours.begin(v); u != neighbours.end(v) && !stale; ++u)
       {
-        position[v] = mean;
+        stale = movedNow[*u];
+      }
+      if (stale)
+      {
+        decided[k] = Relaxed(mesh, neighbours, position, v, target[k]);
+      }
+      if (decided[k])
+      {
+        position[v] = target[k];
+        movedNow[v] = 1;
         ++moved;
       }
     }

@@ -7,7 +7,11 @@
 #include "Quality/QualityObjective.h"
 #include "TestMeshes.h"
 
+#include "Quality/Predicates.h"
+
 #include <gtest/gtest.h>
+
+#include <thread>
 
 using namespace localremesh;
 
@@ -94,4 +98,73 @@ TEST(Relaxation, OffLeavesTheMotionAsItIs)
   off.Below = 0.0;
   EXPECT_EQ(RelaxPoorNodes(cube, graph.Neighbours, BoundaryNodes(cube), position, off).Moved, 0);
   EXPECT_EQ(position, moved);
+}
+
+TEST(Relaxation, DecidedInParallelItIsTheNodeOrderPassExactly)
+{
+  // The reference: one node at a time in node order, each deciding on the
+  // positions its predecessors left (what the relaxation documents).
+  const TetMesh cube = fixtures::KuhnCube(7);
+  const TetMesh jittered = fixtures::DeformedKuhnCube(7, 0.35, 11, 1.0);
+  const NodeGraph graph(cube);
+  const std::vector<char> fixed = BoundaryNodes(cube);
+  const RelaxationOptions options;
+  std::vector<Vec3> reference = jittered.GetPoints();
+  std::vector<char> candidate(cube.NumberOfPoints(), 0);
+  for (Index t = 0; t < cube.NumberOfSlots(); ++t)
+  {
+    const Tet& n = cube.Nodes(t);
+    const double now = TetObjective(Objective::EAS, reference[n[0]], reference[n[1]], reference[n[2]], reference[n[3]]);
+    const double was = TetObjective(Objective::EAS, cube.Point(n[0]), cube.Point(n[1]), cube.Point(n[2]), cube.Point(n[3]));
+    for (Index v : n)
+      candidate[v] = candidate[v] || (now < options.Below && now + options.Drop < was && !fixed[v]);
+  }
+  auto star = [&](Index v, const Vec3& x, double& sum, double& least) {
+    sum = 0;
+    least = kAboveEveryObjective;
+    for (Index t : cube.VertexStar(v))
+    {
+      Vec3 p[4];
+      for (int k = 0; k < 4; ++k)
+        p[k] = cube.Nodes(t)[k] == v ? x : reference[cube.Nodes(t)[k]];
+      if (Orient3D(p[0], p[1], p[2], p[3]) <= 0)
+        return false;
+      const double q = TetObjective(Objective::EAS, p[0], p[1], p[2], p[3]);
+      sum += q;
+      least = std::min(least, q);
+    }
+    return true;
+  };
+  Index moved = 0;
+  for (Index v = 0; v < cube.NumberOfPoints(); ++v)
+  {
+    if (!candidate[v])
+      continue;
+    Vec3 mean{ 0, 0, 0 };
+    for (const Index* u = graph.Neighbours.begin(v); u != graph.Neighbours.end(v); ++u)
+      mean = mean + reference[*u];
+    mean = (1.0 / graph.Neighbours.Size(v)) * mean;
+    double s0, l0, s1, l1;
+    const bool valid = star(v, reference[v], s0, l0);
+    if (star(v, mean, s1, l1) && (!valid || (s1 > s0 && l1 >= l0)))
+    {
+      reference[v] = mean;
+      ++moved;
+    }
+  }
+  ASSERT_GT(moved, 10);
+  for (int threads : { 1, 2 })
+  {
+    std::vector<Vec3> position = jittered.GetPoints();
+    RelaxationOptions parallel = options;
+    if (threads == 2)
+      parallel.ParallelFor = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
+        std::thread other(body, n / 2, n);
+        body(0, n / 2);
+        other.join();
+      };
+    const RelaxationReport report = RelaxPoorNodes(cube, graph.Neighbours, fixed, position, parallel);
+    EXPECT_EQ(report.Moved, moved);
+    EXPECT_EQ(position, reference) << threads << " thread(s)";
+  }
 }
