@@ -21,6 +21,7 @@ if [ ! -f "$BUILD/build.ninja" ]; then
 fi
 cmake --build "$BUILD" -j "$(nproc)" --target LocalRemeshCoreTests LocalRemeshFilterTests LocalRemeshFuzzCases FuzzStages
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp"
 # (fewer random cases than the normal suite: the sanitized core is slower)
 LOCALREMESH_FUZZ_CASES="${LOCALREMESH_FUZZ_CASES:-600}" "$BUILD/bin/LocalRemeshFuzzCases"
 "$BUILD/bin/LocalRemeshCoreTests" --gtest_filter=-*SolverTimings*

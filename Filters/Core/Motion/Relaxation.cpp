@@ -84,8 +84,7 @@ RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeLists& neighbours
           // (a tet the motion did not degrade, a boundary layer's anisotropic
           // one at a fixed wall say, is as its mesher made it)
           poor[t] = now < options.Below &&
-            now + options.Drop <
-              TetObjective(Objective::EAS, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3]));
+            now < TetObjective(Objective::EAS, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3]));
         }
       }
     });

@@ -21,10 +21,6 @@ struct RelaxationOptions
   /// below this (0: off). 0.7 by measurement on the oscillating sphere
   /// (docs/figures.md: 0.5 kept less of the quality, 0.9 no more).
   double Below = 0.7;
-  /// ... by more than this: far from a moving boundary every tet changes a
-  /// little, half of them for the worse, and relaxing those is most of the
-  /// work for nothing (at 1M tets, 1.9 s of a 14 s motion with any drop).
-  double Drop = 0.01;
   int Sweeps = 1; ///< passes over the nodes (2 and 3 measured: no better)
   ParallelForFunction ParallelFor;
 };
@@ -36,8 +32,7 @@ struct RelaxationReport
 };
 
 /// Relaxes `position` (one per node: where the motion moved mesh.Point) of
-/// the nodes not `fixed` at a tet the motion left poor (below Below, and
-/// more than Drop below where it was), one at a time in node
+/// the nodes not `fixed` at a tet the motion left poor, one at a time in node
 /// order (the same result on any number of threads): to the mean of its
 /// `neighbours` when there every tet at it is positive (exact test) and, unless
 /// it was tangled, their mean EAS rises and their least EAS does not fall.

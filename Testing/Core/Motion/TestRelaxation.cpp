@@ -117,7 +117,7 @@ TEST(Relaxation, DecidedInParallelItIsTheNodeOrderPassExactly)
     const double now = TetObjective(Objective::EAS, reference[n[0]], reference[n[1]], reference[n[2]], reference[n[3]]);
     const double was = TetObjective(Objective::EAS, cube.Point(n[0]), cube.Point(n[1]), cube.Point(n[2]), cube.Point(n[3]));
     for (Index v : n)
-      candidate[v] = candidate[v] || (now < options.Below && now + options.Drop < was && !fixed[v]);
+      candidate[v] = candidate[v] || (now < options.Below && now < was && !fixed[v]);
   }
   auto star = [&](Index v, const Vec3& x, double& sum, double& least) {
     sum = 0;
