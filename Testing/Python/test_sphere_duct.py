@@ -145,5 +145,32 @@ class SphereDuctLoop(unittest.TestCase):
         self.assertLess(self.still_figures["min_dihedral"], last["min_dihedral"])
 
 
+class WarmStart(unittest.TestCase):
+    """The loop's warm start: CG starts from the last step's MeshDisplacement
+    (carried through Local Remesh) and gets the cold start's motion in fewer
+    iterations."""
+
+    def test_the_last_steps_motion_starts_the_solve(self):
+        runs = {}
+        for warm in (0, 1):
+            loop = sphere_duct.SphereDuctLoop(SIZE, STEPS, TRAVEL, lrtest.OUTPUT,
+                                              deform_properties=dict(RigidLayers=2, WarmStart=warm))
+            loop.advance()
+            start, _ = loop.displaced(loop.current, loop.centre, loop.shift)
+            interior = ~meshes.boundary_node_mask(meshes.grid_arrays(start)[1], start.GetNumberOfPoints())
+            given = lrtest.point_array(start, "Displacement")[interior]
+            carried = lrtest.point_array(loop.current, "MeshDisplacement")[interior]
+            if warm:
+                np.testing.assert_array_equal(given, carried)  # the free nodes' start
+            else:
+                self.assertFalse(np.any(given))
+            deformed, _ = loop.deform(start)
+            runs[warm] = (sphere_duct.field(deformed, "DeformIterations")[0],
+                          lrtest.point_array(deformed, "MeshDisplacement"))
+        self.assertLess(runs[1][0], runs[0][0])
+        scale = np.abs(runs[0][1]).max()
+        np.testing.assert_allclose(runs[1][1], runs[0][1], atol=1e-4 * scale)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -106,40 +106,56 @@ RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeLists& neighbours
       }
     }
     report.Candidates += static_cast<Index>(nodes.size());
-    // Each candidate's move decided in parallel on the positions before the
-    // sweep, then applied in node order; a node with a neighbour that moved
-    // before it is decided again there. Its star is its neighbours' (and its
-    // own) positions, so this is the node-order pass exactly, on any number of
-    // threads.
-    std::vector<Vec3> target(nodes.size());
-    std::vector<char> decided(nodes.size(), 0);
-    RunParallel(options.ParallelFor, static_cast<std::int64_t>(nodes.size()), [&](std::int64_t first, std::int64_t last) {
-      for (std::int64_t k = first; k < last; ++k)
-      {
-        decided[k] = Relaxed(mesh, neighbours, position, nodes[k], target[k]);
-      }
-    });
-    std::vector<char> movedNow(mesh.NumberOfPoints(), 0);
-    Index moved = 0;
-    for (std::size_t k = 0; k < nodes.size(); ++k)
+    // The node-order pass (each node decides on the positions its
+    // predecessors left), run as waves: a candidate's wave is one past the
+    // latest of its lower-numbered candidate neighbours'. Neighbours are never
+    // in one wave, a node's lower-numbered neighbours are all in earlier waves
+    // and its higher-numbered ones in later ones, so each wave runs in
+    // parallel and the result is the node-order pass's exactly, on any
+    // number of threads.
+    std::vector<int> wave(mesh.NumberOfPoints(), -1);
+    int waves = 0;
+    for (Index v : nodes)
     {
-      const Index v = nodes[k];
-      bool stale = false;
-      for (const Index* u = neighbours.begin(v); u != neighbours.end(v) && !stale; ++u)
+      int w = 0;
+      for (const Index* u = neighbours.begin(v); u != neighbours.end(v) && *u < v; ++u)
       {
-        stale = movedNow[*u];
+        w = std::max(w, wave[*u] + 1);
       }
-      if (stale)
-      {
-        decided[k] = Relaxed(mesh, neighbours, position, v, target[k]);
-      }
-      if (decided[k])
-      {
-        position[v] = target[k];
-        movedNow[v] = 1;
-        ++moved;
-      }
+      wave[v] = w;
+      waves = std::max(waves, w + 1);
     }
+    std::vector<std::int64_t> start(static_cast<std::size_t>(waves) + 1, 0);
+    for (Index v : nodes)
+    {
+      ++start[wave[v] + 1];
+    }
+    for (int w = 0; w < waves; ++w)
+    {
+      start[w + 1] += start[w];
+    }
+    std::vector<Index> byWave(nodes.size());
+    std::vector<std::int64_t> next(start.begin(), start.end() - 1);
+    for (Index v : nodes)
+    {
+      byWave[next[wave[v]]++] = v;
+    }
+    std::vector<char> relaxed(nodes.size(), 0);
+    for (int w = 0; w < waves; ++w)
+    {
+      RunParallel(options.ParallelFor, start[w + 1] - start[w], [&](std::int64_t first, std::int64_t last) {
+        for (std::int64_t k = start[w] + first; k < start[w] + last; ++k)
+        {
+          Vec3 to;
+          if (Relaxed(mesh, neighbours, position, byWave[k], to))
+          {
+            position[byWave[k]] = to;
+            relaxed[k] = 1;
+          }
+        }
+      });
+    }
+    const Index moved = static_cast<Index>(std::count(relaxed.begin(), relaxed.end(), 1));
     report.Moved += moved;
     if (moved == 0)
     {
