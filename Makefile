@@ -41,7 +41,7 @@ bench: deps build peers
 	pvpython bench/bench_quality.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 	pvpython bench/bench_reconnect.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 	pvpython bench/bench_remove.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
-	pvpython bench/bench_loop.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
+	pvpython bench/bench_loop.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench --sizes 0.157,0.08:8:1,0.0426:3:1
 	pvpython bench/bench_steady.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 	pvpython bench/bench_slivers.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
 	pvpython bench/bench_mpi.py --plugin $(PLUGIN) --output $(BUILD_DIR)/bench
