@@ -1,7 +1,7 @@
 #include "Motion/PseudoElastic.h"
 
-#include "Motion/AlgebraicMultigrid.h"
 #include "Base/Stopwatch.h"
+#include "Motion/AlgebraicMultigrid.h"
 #include "Motion/NodeGraph.h"
 
 #include <Eigen/IterativeLinearSolvers>

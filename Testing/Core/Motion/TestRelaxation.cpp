@@ -100,7 +100,7 @@ TEST(Relaxation, OffLeavesTheMotionAsItIs)
   EXPECT_EQ(position, moved);
 }
 
-TEST(Relaxation, DecidedInParallelItIsTheNodeOrderPassExactly)
+TEST(Relaxation, InParallelWavesItIsTheNodeOrderPassExactly)
 {
   // The reference: one node at a time in node order, each deciding on the
   // positions its predecessors left (what the relaxation documents).
