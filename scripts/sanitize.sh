@@ -21,10 +21,13 @@ if [ ! -f "$BUILD/build.ninja" ]; then
 fi
 cmake --build "$BUILD" -j "$(nproc)" --target LocalRemeshCoreTests LocalRemeshFilterTests LocalRemeshFuzzCases FuzzStages
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp"
 # (fewer random cases than the normal suite: the sanitized core is slower)
 LOCALREMESH_FUZZ_CASES="${LOCALREMESH_FUZZ_CASES:-600}" "$BUILD/bin/LocalRemeshFuzzCases"
-"$BUILD/bin/LocalRemeshCoreTests" --gtest_filter=-*SolverTimings*
+"$BUILD/bin/LocalRemeshCoreTests" --gtest_filter=-*SolverTimings*:*Multigrid*
+# hypre's multigrid starts Open MPI, whose allocations left at exit (from its
+# unloaded components, so no suppression can name them) LeakSanitizer would
+# report: those tests with every check but the leaks
+ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" "$BUILD/bin/LocalRemeshCoreTests" --gtest_filter=*Multigrid*
 "$BUILD/bin/LocalRemeshFilterTests"
 # New inputs the fuzzer finds go to a scratch folder; the corpus in the
 # repository is only read (copy a crashing input there to keep it as a test).

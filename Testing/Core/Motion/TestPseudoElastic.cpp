@@ -184,18 +184,14 @@ TEST(PseudoElastic, ConjugateGradientAndDirectAgree)
 {
   const TetMesh mesh = JitteredCube(6, 0.25);
   const std::vector<char> prescribed = Boundary(mesh);
-  std::vector<Vec3> cg = Prescribe(mesh, prescribed, kBump), direct = cg, ic = cg, amg = cg;
+  std::vector<Vec3> cg = Prescribe(mesh, prescribed, kBump), direct = cg, ic = cg;
   MeshMotionOptions options = Options(0);
   const MeshMotionReport a = MoveMesh(mesh, prescribed, cg, options);
   options.Solve.Preconditioner = CGPreconditioner::IncompleteCholesky;
   const MeshMotionReport c = MoveMesh(mesh, prescribed, ic, options);
-  options.Solve.Preconditioner = CGPreconditioner::Multigrid;
-  const MeshMotionReport m = MoveMesh(mesh, prescribed, amg, options);
   const MeshMotionReport b = MoveMesh(mesh, prescribed, direct, Options(0, ElasticSolver::Direct));
-  ASSERT_TRUE(a.Solve.Converged && b.Solve.Converged && c.Solve.Converged && m.Solve.Converged);
+  ASSERT_TRUE(a.Solve.Converged && b.Solve.Converged && c.Solve.Converged);
   EXPECT_EQ(a.Solve.Preconditioner, CGPreconditioner::Diagonal); // (automatic, a small mesh)
-  EXPECT_EQ(m.Solve.Preconditioner, CGPreconditioner::Multigrid);
-  EXPECT_LT(m.Solve.Iterations, a.Solve.Iterations / 2); // the point of multigrid
   EXPECT_GT(a.Solve.Iterations, 0);
   EXPECT_EQ(b.Solve.Iterations, 0);
   EXPECT_LT(b.Solve.Residual, 1e-12);
@@ -203,9 +199,34 @@ TEST(PseudoElastic, ConjugateGradientAndDirectAgree)
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
   {
     scale = std::max(scale, Norm(direct[v]));
-    differs = std::max({ differs, Norm(cg[v] - direct[v]), Norm(ic[v] - direct[v]), Norm(amg[v] - direct[v]) });
+    differs = std::max({ differs, Norm(cg[v] - direct[v]), Norm(ic[v] - direct[v]) });
     if (prescribed[v])
       EXPECT_EQ(cg[v], kBump(mesh.Point(v)));
+  }
+  EXPECT_GT(scale, 0.01);
+  EXPECT_LT(differs, 1e-9 * scale);
+}
+
+// (the tests with multigrid in their name start Open MPI: make sanitize runs
+// them without LeakSanitizer, scripts/sanitize.sh)
+TEST(PseudoElastic, MultigridAndJacobiAgreeWithDirect)
+{
+  const TetMesh mesh = JitteredCube(6, 0.25);
+  const std::vector<char> prescribed = Boundary(mesh);
+  std::vector<Vec3> cg = Prescribe(mesh, prescribed, kBump), direct = cg, amg = cg;
+  MeshMotionOptions options = Options(0);
+  const MeshMotionReport a = MoveMesh(mesh, prescribed, cg, options);
+  options.Solve.Preconditioner = CGPreconditioner::Multigrid;
+  const MeshMotionReport m = MoveMesh(mesh, prescribed, amg, options);
+  const MeshMotionReport b = MoveMesh(mesh, prescribed, direct, Options(0, ElasticSolver::Direct));
+  ASSERT_TRUE(a.Solve.Converged && b.Solve.Converged && m.Solve.Converged);
+  EXPECT_EQ(m.Solve.Preconditioner, CGPreconditioner::Multigrid);
+  EXPECT_LT(m.Solve.Iterations, a.Solve.Iterations / 2); // the point of multigrid
+  double scale = 0, differs = 0;
+  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    scale = std::max(scale, Norm(direct[v]));
+    differs = std::max(differs, Norm(amg[v] - direct[v]));
   }
   EXPECT_GT(scale, 0.01);
   EXPECT_LT(differs, 1e-9 * scale);
