@@ -52,7 +52,6 @@ struct ElementGradients
 {
   std::array<Vec3, 4> G; ///< of the shape functions of the tet's four nodes
   double Weight = 0.0;   ///< mu V times the stiffening factor; 0: flat (or dead)
-  bool Alive = false;
 };
 
 struct LinearSystem
@@ -97,23 +96,21 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, const std::ve
     {
       Vec3 g[4];
       double volume;
-      ElementGradients& e = elements[t];
-      e.Alive = mesh.IsAlive(t);
-      if (e.Alive && Gradients(mesh, t, g, volume))
+      if (mesh.IsAlive(t) && Gradients(mesh, t, g, volume))
       {
-        e.G = { g[0], g[1], g[2], g[3] };
-        e.Weight = std::abs(volume);
+        elements[t] = { { g[0], g[1], g[2], g[3] }, std::abs(volume) };
       }
     }
   });
   double meanVolume = 0.0;
   Index volumes = 0;
   flatTets = 0;
-  for (const ElementGradients& e : elements)
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
   {
-    meanVolume += e.Weight;
-    volumes += e.Weight > 0.0;
-    flatTets += e.Alive && !(e.Weight > 0.0);
+    const double weight = elements[t].Weight;
+    meanVolume += weight;
+    volumes += weight > 0.0;
+    flatTets += mesh.IsAlive(t) && !(weight > 0.0);
   }
   meanVolume = volumes ? meanVolume / volumes : 0.0;
   const double chi = options.StiffeningExponent;

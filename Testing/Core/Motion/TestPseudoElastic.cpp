@@ -67,6 +67,20 @@ std::vector<Vec3> Prescribe(const TetMesh& mesh, const std::vector<char>& prescr
   return d;
 }
 
+// The largest node distance between two motions, and the largest motion.
+double LargestDifference(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
+{
+  double worst = 0;
+  for (std::size_t v = 0; v < a.size(); ++v)
+    worst = std::max(worst, Norm(a[v] - b[v]));
+  return worst;
+}
+
+double Largest(const std::vector<Vec3>& d)
+{
+  return LargestDifference(d, std::vector<Vec3>(d.size(), Vec3{ 0, 0, 0 }));
+}
+
 double LargestError(const TetMesh& mesh, const std::vector<Vec3>& d, const Field& field)
 {
   double worst = 0;
@@ -195,16 +209,12 @@ TEST(PseudoElastic, ConjugateGradientAndDirectAgree)
   EXPECT_GT(a.Solve.Iterations, 0);
   EXPECT_EQ(b.Solve.Iterations, 0);
   EXPECT_LT(b.Solve.Residual, 1e-12);
-  double scale = 0, differs = 0;
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
-  {
-    scale = std::max(scale, Norm(direct[v]));
-    differs = std::max({ differs, Norm(cg[v] - direct[v]), Norm(ic[v] - direct[v]) });
     if (prescribed[v])
       EXPECT_EQ(cg[v], kBump(mesh.Point(v)));
-  }
+  const double scale = Largest(direct);
   EXPECT_GT(scale, 0.01);
-  EXPECT_LT(differs, 1e-9 * scale);
+  EXPECT_LT(std::max(LargestDifference(cg, direct), LargestDifference(ic, direct)), 1e-9 * scale);
 }
 
 // (the tests with multigrid in their name start Open MPI: make sanitize runs
@@ -222,14 +232,9 @@ TEST(PseudoElastic, MultigridAndJacobiAgreeWithDirect)
   ASSERT_TRUE(a.Solve.Converged && b.Solve.Converged && m.Solve.Converged);
   EXPECT_EQ(m.Solve.Preconditioner, CGPreconditioner::Multigrid);
   EXPECT_LT(m.Solve.Iterations, a.Solve.Iterations / 2); // the point of multigrid
-  double scale = 0, differs = 0;
-  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
-  {
-    scale = std::max(scale, Norm(direct[v]));
-    differs = std::max(differs, Norm(amg[v] - direct[v]));
-  }
+  const double scale = Largest(direct);
   EXPECT_GT(scale, 0.01);
-  EXPECT_LT(differs, 1e-9 * scale);
+  EXPECT_LT(LargestDifference(amg, direct), 1e-9 * scale);
 }
 
 TEST(PseudoElastic, AutomaticPreconditionerIsMultigridAboveItsSize)
