@@ -29,6 +29,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <limits>
 
 #include <cmath>
@@ -317,6 +318,21 @@ localremesh::ParallelForFunction SMPParallelFor()
       body(begin, end);
     });
   };
+}
+
+bool WithEveryCore(const std::function<bool()>& stage)
+{
+#if VTK_SMP_ENABLE_STDTHREAD
+  static const bool lift =
+    !std::getenv("VTK_SMP_BACKEND_IN_USE") && std::string(vtkSMPTools::GetBackend()) == "Sequential";
+  if (lift)
+  {
+    bool ok = false;
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ std::string("STDThread") }, [&] { ok = stage(); });
+    return ok;
+  }
+#endif
+  return stage();
 }
 
 int SMPParallelWidth()

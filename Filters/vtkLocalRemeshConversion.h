@@ -92,6 +92,12 @@ localremesh::Objective ObjectiveOf(int property);
 
 /// The core's parallel loop run by vtkSMPTools::For, with the user's SMP backend.
 localremesh::ParallelForFunction SMPParallelFor();
+/// `stage` with vtkSMPTools' STDThread backend on every core when the
+/// backend is the build's Sequential default (ParaView's Debian build: a
+/// stage would otherwise run on one core), else with the user's backend. A
+/// backend chosen by VTK_SMP_BACKEND_IN_USE is kept, Sequential too. (The
+/// results are the same on any backend; tested.)
+bool WithEveryCore(const std::function<bool()>& stage);
 /// How many bodies SMPParallelFor runs at once (vtkSMPTools' threads).
 int SMPParallelWidth();
 

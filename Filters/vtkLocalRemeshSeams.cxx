@@ -542,9 +542,21 @@ vtkSmartPointer<vtkFieldData> ReduceAcrossRanks(vtkMultiProcessController* contr
 
 namespace vtkLocalRemeshSeams
 {
-bool RunOnPieces(vtkMultiProcessController* controller, int rings, vtkUnstructuredGrid* input,
-  vtkUnstructuredGrid* output, const StageRun& run)
+namespace
 {
+// every run of a stage with the SMP backend that uses the cores
+StageRun OnEveryCore(const StageRun& stage)
+{
+  return [&stage](vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam) {
+    return vtkLocalRemeshConversion::WithEveryCore([&] { return stage(input, output, seam); });
+  };
+}
+}
+
+bool RunOnPieces(vtkMultiProcessController* controller, int rings, vtkUnstructuredGrid* input,
+  vtkUnstructuredGrid* output, const StageRun& stage)
+{
+  const StageRun run = OnEveryCore(stage);
   if (!controller || controller->GetNumberOfProcesses() < 2)
   {
     return run(input, output, false);
@@ -644,8 +656,9 @@ bool RunOnPieces(vtkMultiProcessController* controller, int rings, vtkUnstructur
 }
 
 bool RunOnWhole(vtkMultiProcessController* controller, vtkUnstructuredGrid* input, vtkUnstructuredGrid* output,
-  const StageRun& run)
+  const StageRun& stage)
 {
+  const StageRun run = OnEveryCore(stage);
   if (!controller || controller->GetNumberOfProcesses() < 2)
   {
     return run(input, output, false);

@@ -13,6 +13,7 @@ add_library(LocalRemeshCore STATIC
   Mesh/TetMesh.cpp
   Mesh/TetScoreCache.cpp
   Motion/AlgebraicMultigrid.cpp
+  Motion/CompactStiffness.cpp
   Motion/MeshMotion.cpp
   Motion/MotionReach.cpp
   Motion/NodeGraph.cpp

@@ -2,6 +2,7 @@
 
 #include "Base/Stopwatch.h"
 #include "Motion/AlgebraicMultigrid.h"
+#include "Motion/CompactStiffness.h"
 #include "Motion/NodeGraph.h"
 
 #include <Eigen/IterativeLinearSolvers>
@@ -56,37 +57,48 @@ struct ElementGradients
 
 struct LinearSystem
 {
-  SparseMatrix A;
-  /// Per free node, the free index times 3 of each column node of its three
-  /// rows (they share one list); node k's start at outer[3k] / 9.
-  std::vector<int> BlockColumns;
+  SparseMatrix A;           ///< only for the direct solve and the preconditioners that factor it
+  CompactStiffness Compact; ///< only for CG: its operator
+  std::vector<double> Diagonal;
   Eigen::VectorXd b;
   std::vector<Index> FreeNodes; ///< node of free index k
   std::string Error;
 };
+
+// The free nodes: not prescribed, with a tet.
+std::vector<Index> FindFreeNodes(const NodeGraph& graph, const std::vector<char>& prescribed)
+{
+  std::vector<Index> free;
+  for (Index v = 0; v < static_cast<Index>(prescribed.size()); ++v)
+  {
+    if (!prescribed[v] && graph.Tets.Size(v) > 0)
+    {
+      free.push_back(v);
+    }
+  }
+  return free;
+}
 
 // K_(ia),(jb) = mu V [ (g_i . g_j) delta_ab + g_i[b] g_j[a] ] (lambda = 0),
 // mu = 1 times the stiffening factor. Assembled row by row (one free node's
 // three rows at a time, from the tets around it): no two threads write the
 // same entry, and no element matrices or triplets are stored (for a 1M-tet
 // mesh those would take 2 GB); the prescribed columns go to the right side.
-LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, const std::vector<char>& prescribed,
-  const std::vector<Vec3>& displacement, const PseudoElasticOptions& options, Index& flatTets)
+// Into A (`full`) and/or the CG's compact operator (`compact`).
+LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, std::vector<Index> freeNodes,
+  const std::vector<Vec3>& displacement, const PseudoElasticOptions& options, bool full, bool compact,
+  Index& flatTets)
 {
   LinearSystem system;
-  const Index n = mesh.NumberOfPoints();
+  system.FreeNodes = std::move(freeNodes);
   const NodeLists& tets = graph.Tets;
   const NodeLists& neighbours = graph.Neighbours;
-  std::vector<Index> freeIndex(n, kNoIndex);
-  for (Index v = 0; v < n; ++v)
-  {
-    if (!prescribed[v] && tets.Size(v) > 0)
-    {
-      freeIndex[v] = static_cast<Index>(system.FreeNodes.size());
-      system.FreeNodes.push_back(v);
-    }
-  }
   const Index free = static_cast<Index>(system.FreeNodes.size());
+  std::vector<Index> freeIndex(mesh.NumberOfPoints(), kNoIndex);
+  for (Index k = 0; k < free; ++k)
+  {
+    freeIndex[system.FreeNodes[k]] = k;
+  }
 
   // Each live tet's shape-function gradients and weight, once (a row would
   // otherwise compute those of each of its tets, every tet four times).
@@ -139,24 +151,44 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, const std::ve
     }
     rowStart[k + 1] = rowStart[k] + 9 * static_cast<std::int64_t>(m);
   }
-  if (rowStart[free] > std::numeric_limits<int>::max() || 3 * static_cast<std::int64_t>(free) > std::numeric_limits<int>::max())
+  if ((full && rowStart[free] > std::numeric_limits<int>::max()) ||
+    3 * static_cast<std::int64_t>(free) > std::numeric_limits<int>::max())
   {
     system.Error = "the stiffness matrix would have more than 2^31 entries";
     return system;
   }
   const int dofs = 3 * free;
-  system.A.resize(dofs, dofs);
-  system.A.resizeNonZeros(static_cast<Eigen::Index>(rowStart[free]));
-  int* outer = system.A.outerIndexPtr();
-  int* inner = system.A.innerIndexPtr();
-  double* values = system.A.valuePtr();
+  int* outer = nullptr;
+  int* inner = nullptr;
+  double* values = nullptr;
+  if (full)
+  {
+    system.A.resize(dofs, dofs);
+    system.A.resizeNonZeros(static_cast<Eigen::Index>(rowStart[free]));
+    outer = system.A.outerIndexPtr();
+    inner = system.A.innerIndexPtr();
+    values = system.A.valuePtr();
+    outer[dofs] = static_cast<int>(rowStart[free]);
+  }
+  CompactStiffness& op = system.Compact;
+  if (compact)
+  {
+    op.Start.resize(static_cast<std::size_t>(free) + 1);
+    for (Index k = 0; k <= free; ++k)
+    {
+      op.Start[k] = rowStart[k] / 9 - k; // (less the node itself)
+    }
+    op.Columns.resize(static_cast<std::size_t>(op.Start[free]));
+    op.Blocks.resize(9 * static_cast<std::size_t>(op.Start[free]));
+    op.Sums.resize(9 * static_cast<std::size_t>(free));
+  }
+  system.Diagonal.resize(static_cast<std::size_t>(dofs));
   system.b = Eigen::VectorXd::Zero(dofs);
   double* rhs = system.b.data();
-  outer[dofs] = static_cast<int>(rowStart[free]);
-  system.BlockColumns.resize(static_cast<std::size_t>(rowStart[free] / 9));
 
   RunParallel(options.ParallelFor, free, [&](std::int64_t first, std::int64_t last) {
     std::vector<Index> columns; // node ids, sorted
+    std::vector<double> row;    // per column node its 3x3 block, row-major
     for (Index k = static_cast<Index>(first); k < static_cast<Index>(last); ++k)
     {
       const Index v = system.FreeNodes[k];
@@ -168,25 +200,11 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, const std::ve
           columns.push_back(*w);
         }
       }
-      columns.insert(std::upper_bound(columns.begin(), columns.end(), v), v);
+      const auto own = std::upper_bound(columns.begin(), columns.end(), v);
+      const std::int64_t self = own - columns.begin();
+      columns.insert(own, v);
       const std::int64_t m = static_cast<std::int64_t>(columns.size());
-      const std::int64_t base = rowStart[k];
-      for (std::int64_t p = 0; p < m; ++p)
-      {
-        system.BlockColumns[base / 9 + p] = 3 * freeIndex[columns[p]];
-      }
-      for (int a = 0; a < 3; ++a)
-      {
-        outer[3 * k + a] = static_cast<int>(base + 3 * m * a);
-        for (std::int64_t p = 0; p < m; ++p)
-        {
-          for (int b = 0; b < 3; ++b)
-          {
-            inner[base + 3 * m * a + 3 * p + b] = 3 * freeIndex[columns[p]] + b;
-            values[base + 3 * m * a + 3 * p + b] = 0.0;
-          }
-        }
-      }
+      row.assign(static_cast<std::size_t>(9 * m), 0.0);
       for (const Index* t = tets.begin(v); t != tets.end(v); ++t)
       {
         const ElementGradients& e = elements[*t];
@@ -212,12 +230,12 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, const std::ve
           const Index w = nodes[j];
           if (freeIndex[w] != kNoIndex)
           {
-            const std::int64_t p = std::lower_bound(columns.begin(), columns.end(), w) - columns.begin();
+            double* block = row.data() + 9 * (std::lower_bound(columns.begin(), columns.end(), w) - columns.begin());
             for (int a = 0; a < 3; ++a)
             {
               for (int b = 0; b < 3; ++b)
               {
-                values[base + 3 * m * a + 3 * p + b] += K[a][b];
+                block[3 * a + b] += K[a][b];
               }
             }
           }
@@ -230,13 +248,50 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, const std::ve
           }
         }
       }
+      for (int a = 0; a < 3; ++a)
+      {
+        system.Diagonal[3 * k + a] = row[9 * self + 4 * a];
+      }
+      if (full)
+      {
+        const std::int64_t base = rowStart[k];
+        for (int a = 0; a < 3; ++a)
+        {
+          outer[3 * k + a] = static_cast<int>(base + 3 * m * a);
+          for (std::int64_t p = 0; p < m; ++p)
+          {
+            for (int b = 0; b < 3; ++b)
+            {
+              inner[base + 3 * m * a + 3 * p + b] = 3 * freeIndex[columns[p]] + b;
+              values[base + 3 * m * a + 3 * p + b] = row[9 * p + 3 * a + b];
+            }
+          }
+        }
+      }
+      if (compact)
+      {
+        std::int64_t q = op.Start[k];
+        double* sums = op.Sums.data() + 9 * k;
+        for (std::int64_t p = 0; p < m; ++p)
+        {
+          for (int c = 0; c < 9; ++c)
+          {
+            sums[c] += row[9 * p + c];
+          }
+          if (p != self)
+          {
+            op.Columns[q] = 3 * freeIndex[columns[p]];
+            std::copy(row.begin() + 9 * p, row.begin() + 9 * p + 9, op.Blocks.begin() + 9 * q);
+            ++q;
+          }
+        }
+      }
     }
   });
   // A node whose tets are all flat has no stiffness: no solver can place it.
-  const Eigen::VectorXd diagonal = system.A.diagonal();
   for (int r = 0; r < dofs; ++r)
   {
-    if (!(diagonal[r] > 0.0))
+    if (!(system.Diagonal[r] > 0.0))
     {
       system.Error = "node " + std::to_string(system.FreeNodes[r / 3]) +
         " has no stiffness (all its tets are flat): it cannot be solved for";
@@ -246,74 +301,57 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, const std::ve
   return system;
 }
 
-double RelativeResidual(const LinearSystem& system, const Eigen::VectorXd& x)
-{
-  const double bNorm = system.b.norm();
-  const double rNorm = (system.b - system.A * x).norm();
-  return bNorm > 0.0 ? rNorm / bNorm : rNorm;
-}
+using Precondition = std::function<void(const Eigen::VectorXd& r, Eigen::VectorXd& z)>;
 
-// y = A x, node by node in parallel: the three rows of a node share one list
-// of column nodes (BlockColumns), read once for the three instead of one
-// column index per entry (a third less memory traffic, which is what the
-// product is bound by). The matrix is symmetric, so its column-major arrays
-// read as rows; each row's sum runs in the order of its entries, as a
-// row-by-row product would, the same on any number of threads.
-void Multiply(const LinearSystem& system, const Eigen::VectorXd& x, Eigen::VectorXd& y,
-  const PseudoElasticOptions& options)
+// Preconditioned CG (Eigen's ConjugateGradient's updates and stopping test
+// |r| < Tolerance |b|), written out so that progress and abort are checked
+// between iterations and every vector operation runs in parallel, fused into
+// three passes an iteration (the product, p.Ap, the update with Jacobi's
+// z = D^-1 r and the two dots, and p's), with sums the same on any number of
+// threads. `precondition` empty: Jacobi. (Calling Eigen's solver in chunks
+// instead restarts the recurrence each time, which costs iterations.)
+void SolveCG(const LinearSystem& system, const Precondition& precondition, Eigen::VectorXd& x,
+  const PseudoElasticOptions& options, PseudoElasticReport& report)
 {
-  const SparseMatrix& A = system.A;
-  const int* outer = A.outerIndexPtr();
-  const double* values = A.valuePtr();
-  const int* columns = system.BlockColumns.data();
-  const double* in = x.data();
-  double* out = y.data();
-  RunParallel(options.ParallelFor, A.outerSize() / 3, [=](std::int64_t first, std::int64_t last) {
-    for (std::int64_t k = first; k < last; ++k)
-    {
-      const std::int64_t base = outer[3 * k];
-      const std::int64_t m = (outer[3 * k + 1] - base) / 3;
-      const int* c = columns + base / 9;
-      for (int a = 0; a < 3; ++a)
+  const ParallelForFunction& parallelFor = options.ParallelFor;
+  const std::int64_t n = system.Compact.Rows();
+  Eigen::VectorXd r(n), p(n), z(n), q(n);
+  system.Compact.Multiply(x.data(), q.data(), parallelFor);
+  r = system.b - q;
+  const double* d = system.Diagonal.data();
+  // x += alpha p, r -= alpha q; r.r, and with Jacobi z = D^-1 r and r.z
+  const auto update = [&](double alpha) {
+    return ParallelSums<2>(parallelFor, n, [&, alpha](std::int64_t first, std::int64_t last) {
+      std::array<double, 2> sums{};
+      for (std::int64_t i = first; i < last; ++i)
       {
-        const double* v = values + base + 3 * m * a;
-        double sum = 0.0;
-        for (std::int64_t p = 0; p < m; ++p)
+        x[i] += alpha * p[i];
+        r[i] -= alpha * q[i];
+        sums[0] += r[i] * r[i];
+        if (!precondition)
         {
-          const double* xj = in + c[p];
-          sum += v[3 * p] * xj[0];
-          sum += v[3 * p + 1] * xj[1];
-          sum += v[3 * p + 2] * xj[2];
+          z[i] = r[i] / d[i];
+          sums[1] += r[i] * z[i];
         }
-        out[3 * k + a] = sum;
       }
+      return sums;
+    });
+  };
+  const auto dot = [&](const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+    return ParallelSums<1>(parallelFor, n, [&](std::int64_t first, std::int64_t last) {
+      return std::array<double, 1>{ u.segment(first, last - first).dot(v.segment(first, last - first)) };
+    })[0];
+  };
+  // z = M^-1 r; returns r.r and r.z
+  const auto precondition_ = [&](std::array<double, 2> sums) {
+    if (precondition)
+    {
+      precondition(r, z);
+      sums[1] = dot(r, z);
     }
-  });
-}
-
-// Preconditioned CG: Eigen's ConjugateGradient step for step (same updates,
-// same stopping test |r| < Tolerance |b|, same preconditioners), written out
-// so that progress and abort are checked between iterations and the product
-// runs in parallel. Calling Eigen's solver in chunks instead restarts the
-// recurrence each time, which costs iterations.
-template <typename Preconditioner>
-void SolveCG(const LinearSystem& system, Eigen::VectorXd& x, const PseudoElasticOptions& options,
-  PseudoElasticReport& report)
-{
-  const Stopwatch clock;
-  Preconditioner precond;
-  precond.compute(system.A);
-  report.SetupSeconds = clock.Seconds();
-  if (precond.info() != Eigen::Success)
-  {
-    report.Error = "the CG preconditioner could not be computed";
-    return;
-  }
-  const Eigen::Index n = system.A.rows();
-  Eigen::VectorXd residual(n), p(n), z(n), tmp(n);
-  Multiply(system, x, tmp, options);
-  residual = system.b - tmp;
-  const double rhsNorm2 = system.b.squaredNorm();
+    return sums;
+  };
+  const double rhsNorm2 = dot(system.b, system.b);
   if (rhsNorm2 == 0.0)
   {
     x.setZero(); // no motion prescribed: none
@@ -321,44 +359,45 @@ void SolveCG(const LinearSystem& system, Eigen::VectorXd& x, const PseudoElastic
     return;
   }
   const double threshold = std::max(options.Tolerance * options.Tolerance * rhsNorm2, std::numeric_limits<double>::min());
-  double residualNorm2 = residual.squaredNorm();
-  const double start = std::sqrt(residualNorm2 / rhsNorm2);
-  if (residualNorm2 < threshold)
+  p.setZero();
+  std::array<double, 2> sums = precondition_(update(0.0));
+  const double start = std::sqrt(sums[0] / rhsNorm2);
+  if (sums[0] < threshold)
   {
     report.Converged = true;
     return;
   }
-  p = precond.solve(residual);
-  double absNew = residual.dot(p);
+  p = z;
+  double rz = sums[1];
   const int most = std::max(1, options.MaxIterations);
   const int chunk = std::max(1, options.ChunkIterations);
   double shown = 0.0;
   while (report.Iterations < most)
   {
-    Multiply(system, p, tmp, options);
-    const double alpha = absNew / p.dot(tmp);
-    x += alpha * p;
-    residual -= alpha * tmp;
+    system.Compact.Multiply(p.data(), q.data(), parallelFor);
+    const double alpha = rz / dot(p, q);
+    sums = update(alpha);
     ++report.Iterations;
-    residualNorm2 = residual.squaredNorm();
-    if (residualNorm2 < threshold)
+    if (sums[0] < threshold)
     {
       report.Converged = true;
       return;
     }
-    if (!std::isfinite(residualNorm2))
+    if (!std::isfinite(sums[0]))
     {
       report.Error = "CG broke down (the stiffness matrix is not positive definite)";
       return;
     }
-    z = precond.solve(residual);
-    const double absOld = absNew;
-    absNew = residual.dot(z);
-    p = z + (absNew / absOld) * p;
+    sums = precondition_(sums);
+    const double beta = sums[1] / rz;
+    rz = sums[1];
+    RunParallel(parallelFor, n, [&, beta](std::int64_t first, std::int64_t last) {
+      p.segment(first, last - first) = z.segment(first, last - first) + beta * p.segment(first, last - first);
+    });
     if (report.Iterations % chunk == 0 && options.Progress)
     {
       // progress: the share of the residual's decades to go that are done
-      const double now = std::sqrt(residualNorm2 / rhsNorm2);
+      const double now = std::sqrt(sums[0] / rhsNorm2);
       if (start > options.Tolerance && now > 0.0)
       {
         shown = std::max(shown, std::min(1.0, std::log(start / now) / std::log(start / options.Tolerance)));
@@ -370,6 +409,39 @@ void SolveCG(const LinearSystem& system, Eigen::VectorXd& x, const PseudoElastic
       }
     }
   }
+}
+
+// The preconditioner P's set-up from A, then CG with it.
+template <typename P>
+void SolveCGWith(const LinearSystem& system, Eigen::VectorXd& x, const PseudoElasticOptions& options,
+  PseudoElasticReport& report)
+{
+  const Stopwatch clock;
+  P preconditioner;
+  preconditioner.compute(system.A);
+  report.SetupSeconds = clock.Seconds();
+  if (preconditioner.info() != Eigen::Success)
+  {
+    report.Error = "the CG preconditioner could not be computed";
+    return;
+  }
+  SolveCG(system, [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z = preconditioner.solve(r); }, x, options, report);
+}
+
+double RelativeResidual(const LinearSystem& system, const Eigen::VectorXd& x, const ParallelForFunction& parallelFor)
+{
+  Eigen::VectorXd ax(x.size());
+  if (system.Compact.Start.empty())
+  {
+    ax = system.A * x;
+  }
+  else
+  {
+    system.Compact.Multiply(x.data(), ax.data(), parallelFor);
+  }
+  const double bNorm = system.b.norm();
+  const double rNorm = (system.b - ax).norm();
+  return bNorm > 0.0 ? rNorm / bNorm : rNorm;
 }
 }
 
@@ -384,9 +456,28 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& gra
 {
   PseudoElasticReport report;
   Stopwatch clock;
-  LinearSystem system = Assemble(mesh, graph, prescribed, displacement, options, report.FlatTets);
+  std::vector<Index> freeNodes = FindFreeNodes(graph, prescribed);
+  report.FreeNodes = static_cast<Index>(freeNodes.size());
+  report.Used = options.Solver;
+  if (report.Used == ElasticSolver::Automatic)
+  {
+    report.Used = report.FreeNodes < options.DirectBelow ? ElasticSolver::Direct : ElasticSolver::ConjugateGradient;
+  }
+  const bool direct = report.Used == ElasticSolver::Direct;
+  if (!direct)
+  {
+    report.Preconditioner = options.Preconditioner;
+    if (report.Preconditioner == CGPreconditioner::Automatic)
+    {
+      report.Preconditioner = report.FreeNodes > options.MultigridAbove ? CGPreconditioner::Multigrid
+                                                                        : CGPreconditioner::Diagonal;
+    }
+  }
+  // A itself only for what factors it
+  const bool full = direct || report.Preconditioner != CGPreconditioner::Diagonal;
+  LinearSystem system =
+    Assemble(mesh, graph, std::move(freeNodes), displacement, options, full, !direct, report.FlatTets);
   report.AssemblySeconds = clock.Lap();
-  report.FreeNodes = static_cast<Index>(system.FreeNodes.size());
   if (!system.Error.empty())
   {
     report.Error = system.Error;
@@ -395,6 +486,8 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& gra
   if (system.FreeNodes.empty())
   {
     report.Converged = true; // nothing to solve
+    report.Used = ElasticSolver::Automatic;
+    report.Preconditioner = CGPreconditioner::Automatic;
     return report;
   }
   if (options.Progress && !options.Progress(0.2))
@@ -402,11 +495,6 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& gra
     report.Aborted = true;
     report.Error = "aborted";
     return report;
-  }
-  report.Used = options.Solver;
-  if (report.Used == ElasticSolver::Automatic)
-  {
-    report.Used = report.FreeNodes < options.DirectBelow ? ElasticSolver::Direct : ElasticSolver::ConjugateGradient;
   }
   Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * report.FreeNodes);
   if (options.WarmStart)
@@ -420,7 +508,7 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& gra
       }
     }
   }
-  if (report.Used == ElasticSolver::Direct)
+  if (direct)
   {
     const Eigen::SimplicialLDLT<SparseMatrix> ldlt(system.A);
     report.SetupSeconds = clock.Lap();
@@ -431,7 +519,8 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& gra
     }
     x = ldlt.solve(system.b);
     report.SolveSeconds = clock.Lap();
-    report.Residual = x.allFinite() ? RelativeResidual(system, x) : std::numeric_limits<double>::quiet_NaN();
+    report.Residual =
+      x.allFinite() ? RelativeResidual(system, x, options.ParallelFor) : std::numeric_limits<double>::quiet_NaN();
     // a numerically singular system gives a finite but wrong answer
     report.Converged = report.Residual <= std::max(options.Tolerance, 1e-6);
     if (!report.Converged)
@@ -441,26 +530,20 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& gra
   }
   else
   {
-    report.Preconditioner = options.Preconditioner;
-    if (report.Preconditioner == CGPreconditioner::Automatic)
-    {
-      report.Preconditioner = report.FreeNodes > options.MultigridAbove ? CGPreconditioner::Multigrid
-                                                                        : CGPreconditioner::Diagonal;
-    }
-    clock.Lap();
     switch (report.Preconditioner)
     {
       case CGPreconditioner::Multigrid:
-        SolveCG<AlgebraicMultigrid>(system, x, options, report);
+        SolveCGWith<AlgebraicMultigrid>(system, x, options, report);
         break;
       case CGPreconditioner::IncompleteCholesky:
-        SolveCG<Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>(system, x, options, report);
+        SolveCGWith<Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>(system, x, options, report);
         break;
       default:
-        SolveCG<Eigen::DiagonalPreconditioner<double>>(system, x, options, report);
+        SolveCG(system, nullptr, x, options, report);
     }
     report.SolveSeconds = clock.Lap() - report.SetupSeconds;
-    report.Residual = x.allFinite() ? RelativeResidual(system, x) : std::numeric_limits<double>::quiet_NaN();
+    report.Residual =
+      x.allFinite() ? RelativeResidual(system, x, options.ParallelFor) : std::numeric_limits<double>::quiet_NaN();
     if (report.Aborted)
     {
       report.Error = "aborted";

@@ -21,6 +21,11 @@ using namespace localremesh;
 
 namespace
 {
+// How closely CG's answer (Tolerance 1e-12) meets the exact one, relative to
+// the motion: its operator's off-diagonal blocks are single precision
+// (Motion/CompactStiffness.h); measured 1.5e-9 at most.
+constexpr double kCGAgreement = 1e-8;
+
 // The Kuhn cube with its interior nodes moved at random by up to `jitter`
 // cell widths, every tet positive: tets of many sizes.
 TetMesh JitteredCube(int n, double jitter)
@@ -155,7 +160,7 @@ TEST(PseudoElastic, RigidTranslationAndRotationMoveEveryNodeRigidly)
       std::vector<Vec3> d = Prescribe(mesh, prescribed, field, { 9, 9, 9 });
       const MeshMotionReport report = MoveMesh(mesh, prescribed, d, Options(layers));
       ASSERT_TRUE(report.Solve.Converged) << report.Solve.Error;
-      EXPECT_LT(LargestError(mesh, d, field), 1e-10) << "layers " << layers;
+      EXPECT_LT(LargestError(mesh, d, field), kCGAgreement) << "layers " << layers;
       EXPECT_EQ(report.InvertedAfter, 0);
       if (layers > 0)
       {
@@ -182,7 +187,7 @@ TEST(PseudoElastic, AnAffineBoundaryMotionIsReproducedInside)
     ASSERT_TRUE(report.Solve.Converged) << report.Solve.Error;
     EXPECT_EQ(report.Solve.Used, solver);
     EXPECT_GT(report.Solve.FreeNodes, 100);
-    EXPECT_LT(LargestError(mesh, d, affine), 1e-10);
+    EXPECT_LT(LargestError(mesh, d, affine), kCGAgreement);
   }
 }
 
@@ -214,7 +219,7 @@ TEST(PseudoElastic, ConjugateGradientAndDirectAgree)
       EXPECT_EQ(cg[v], kBump(mesh.Point(v)));
   const double scale = Largest(direct);
   EXPECT_GT(scale, 0.01);
-  EXPECT_LT(std::max(LargestDifference(cg, direct), LargestDifference(ic, direct)), 1e-9 * scale);
+  EXPECT_LT(std::max(LargestDifference(cg, direct), LargestDifference(ic, direct)), kCGAgreement * scale);
 }
 
 // (the tests with multigrid in their name start Open MPI: make sanitize runs
@@ -234,7 +239,7 @@ TEST(PseudoElastic, MultigridAndJacobiAgreeWithDirect)
   EXPECT_LT(m.Solve.Iterations, a.Solve.Iterations / 2); // the point of multigrid
   const double scale = Largest(direct);
   EXPECT_GT(scale, 0.01);
-  EXPECT_LT(LargestDifference(amg, direct), 1e-9 * scale);
+  EXPECT_LT(LargestDifference(amg, direct), kCGAgreement * scale);
 }
 
 TEST(PseudoElastic, AutomaticPreconditionerIsMultigridAboveItsSize)
