@@ -17,6 +17,7 @@ add_library(LocalRemeshCore STATIC
   Motion/MeshMotion.cpp
   Motion/MotionReach.cpp
   Motion/NodeGraph.cpp
+  Motion/NodeOrdering.cpp
   Motion/PseudoElastic.cpp
   Motion/Relaxation.cpp
   Motion/RigidLayers.cpp

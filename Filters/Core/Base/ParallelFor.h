@@ -36,19 +36,23 @@ inline void RunParallel(const ParallelForFunction& parallelFor, std::int64_t n,
 }
 
 /// K sums over [0, n) of part(begin, end) (which returns the K sums of its
-/// range), in parallel and in fixed blocks: each block's in order, then the
-/// blocks' in order, so the same on any number of threads.
+/// range), in fixed blocks: each block's in order, then the blocks' in order,
+/// so the same on any number of threads; in parallel from `parallelMinimum`.
 template <std::size_t K, typename Part>
-std::array<double, K> ParallelSums(const ParallelForFunction& parallelFor, std::int64_t n, const Part& part)
+std::array<double, K> ParallelSums(
+  const ParallelForFunction& parallelFor, std::int64_t n, const Part& part, std::int64_t parallelMinimum = 1)
 {
   constexpr std::int64_t block = 4096;
   std::vector<std::array<double, K>> sums(static_cast<std::size_t>((n + block - 1) / block));
-  RunParallel(parallelFor, static_cast<std::int64_t>(sums.size()), [&](std::int64_t first, std::int64_t last) {
-    for (std::int64_t b = first; b < last; ++b)
-    {
-      sums[b] = part(b * block, std::min(n, (b + 1) * block));
-    }
-  });
+  RunParallel(
+    parallelFor, static_cast<std::int64_t>(sums.size()),
+    [&](std::int64_t first, std::int64_t last) {
+      for (std::int64_t b = first; b < last; ++b)
+      {
+        sums[b] = part(b * block, std::min(n, (b + 1) * block));
+      }
+    },
+    (parallelMinimum + block - 1) / block);
   std::array<double, K> total{};
   for (const std::array<double, K>& s : sums)
   {

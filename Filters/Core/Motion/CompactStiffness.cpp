@@ -2,9 +2,11 @@
 
 namespace localremesh
 {
-void CompactStiffness::Multiply(const double* x, double* y, const ParallelForFunction& parallelFor) const
+void CompactStiffness::Multiply(
+  const double* x, double* y, const ParallelForFunction& parallelFor, std::int64_t parallelMinimum) const
 {
-  RunParallel(parallelFor, static_cast<std::int64_t>(this->Start.size()) - 1, [&](std::int64_t first, std::int64_t last) {
+  const std::int64_t nodes = static_cast<std::int64_t>(this->Start.size()) - 1;
+  RunParallel(parallelFor, nodes, [&](std::int64_t first, std::int64_t last) {
     for (std::int64_t k = first; k < last; ++k)
     {
       const double* own = x + 3 * k;
@@ -28,6 +30,6 @@ void CompactStiffness::Multiply(const double* x, double* y, const ParallelForFun
       y[3 * k + 1] = sum[1];
       y[3 * k + 2] = sum[2];
     }
-  });
+  }, parallelMinimum);
 }
 } // namespace localremesh

@@ -28,8 +28,8 @@ struct CompactStiffness
   std::vector<double> Diagonal;    ///< 3 per node: A's own diagonal (Jacobi)
 
   std::int64_t Rows() const { return 3 * (static_cast<std::int64_t>(this->Start.size()) - 1); }
-  /// y = A x, node by node in parallel (each row's sum in the order of its
-  /// entries: the same on any number of threads).
-  void Multiply(const double* x, double* y, const ParallelForFunction& parallelFor) const;
+  /// y = A x, node by node, in parallel from `parallelMinimum` nodes (each
+  /// row's sum in the order of its entries: the same on any number of threads).
+  void Multiply(const double* x, double* y, const ParallelForFunction& parallelFor, std::int64_t parallelMinimum) const;
 };
 } // namespace localremesh

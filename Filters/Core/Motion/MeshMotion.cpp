@@ -96,7 +96,7 @@ MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed,
     }
     RelaxationOptions relaxation = options.Relaxation;
     relaxation.ParallelFor = options.Solve.ParallelFor;
-    report.Relaxation = RelaxPoorNodes(mesh, graph.Neighbours, prescribed, position, relaxation);
+    report.Relaxation = RelaxPoorNodes(mesh, graph, prescribed, position, relaxation);
     for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
     {
       if (position[v] != MovedPoint(mesh, displacement, v))

@@ -4,6 +4,7 @@
 #include "Motion/AlgebraicMultigrid.h"
 #include "Motion/CompactStiffness.h"
 #include "Motion/NodeGraph.h"
+#include "Motion/NodeOrdering.h"
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
@@ -65,18 +66,15 @@ struct LinearSystem
   std::string Error;
 };
 
-// The free nodes: not prescribed, with a tet.
+// The free nodes (not prescribed, with a tet), in the order of the unknowns.
 std::vector<Index> FindFreeNodes(const NodeGraph& graph, const std::vector<char>& prescribed)
 {
-  std::vector<Index> free;
+  std::vector<char> free(prescribed.size(), 0);
   for (Index v = 0; v < static_cast<Index>(prescribed.size()); ++v)
   {
-    if (!prescribed[v] && graph.Tets.Size(v) > 0)
-    {
-      free.push_back(v);
-    }
+    free[v] = !prescribed[v] && graph.Tets.Size(v) > 0;
   }
-  return free;
+  return ReverseCuthillMcKee(graph.Neighbours, free);
 }
 
 // K_(ia),(jb) = mu V [ (g_i . g_j) delta_ab + g_i[b] g_j[a] ] (lambda = 0),
@@ -138,8 +136,8 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, std::vector<I
     }
   }
 
-  // Row k's columns: its free neighbours and itself, in node order (= free
-  // index order), three scalar columns each.
+  // Row k's columns: its free neighbours and itself, by free index (the
+  // order of A's compressed columns), three scalar columns each.
   std::vector<std::int64_t> rowStart(static_cast<std::size_t>(free) + 1, 0);
   for (Index k = 0; k < free; ++k)
   {
@@ -187,7 +185,7 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, std::vector<I
   double* rhs = system.b.data();
 
   RunParallel(options.ParallelFor, free, [&](std::int64_t first, std::int64_t last) {
-    std::vector<Index> columns; // node ids, sorted
+    std::vector<Index> columns; // free indices, sorted
     std::vector<double> row;    // per column node its 3x3 block, row-major
     for (Index k = static_cast<Index>(first); k < static_cast<Index>(last); ++k)
     {
@@ -197,12 +195,13 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, std::vector<I
       {
         if (freeIndex[*w] != kNoIndex)
         {
-          columns.push_back(*w);
+          columns.push_back(freeIndex[*w]);
         }
       }
-      const auto own = std::upper_bound(columns.begin(), columns.end(), v);
+      std::sort(columns.begin(), columns.end());
+      const auto own = std::upper_bound(columns.begin(), columns.end(), k);
       const std::int64_t self = own - columns.begin();
-      columns.insert(own, v);
+      columns.insert(own, k);
       const std::int64_t m = static_cast<std::int64_t>(columns.size());
       row.assign(static_cast<std::size_t>(9 * m), 0.0);
       for (const Index* t = tets.begin(v); t != tets.end(v); ++t)
@@ -230,7 +229,7 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, std::vector<I
           const Index w = nodes[j];
           if (freeIndex[w] != kNoIndex)
           {
-            double* block = row.data() + 9 * (std::lower_bound(columns.begin(), columns.end(), w) - columns.begin());
+            double* block = row.data() + 9 * (std::lower_bound(columns.begin(), columns.end(), freeIndex[w]) - columns.begin());
             for (int a = 0; a < 3; ++a)
             {
               for (int b = 0; b < 3; ++b)
@@ -262,7 +261,7 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, std::vector<I
           {
             for (int b = 0; b < 3; ++b)
             {
-              inner[base + 3 * m * a + 3 * p + b] = 3 * freeIndex[columns[p]] + b;
+              inner[base + 3 * m * a + 3 * p + b] = 3 * columns[p] + b;
               values[base + 3 * m * a + 3 * p + b] = row[9 * p + 3 * a + b];
             }
           }
@@ -280,7 +279,7 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, std::vector<I
           }
           if (p != self)
           {
-            op.Columns[q] = 3 * freeIndex[columns[p]];
+            op.Columns[q] = 3 * columns[p];
             std::copy(row.begin() + 9 * p, row.begin() + 9 * p + 9, op.Blocks.begin() + 9 * q);
             ++q;
           }
@@ -301,6 +300,14 @@ LinearSystem Assemble(const TetMesh& mesh, const NodeGraph& graph, std::vector<I
   return system;
 }
 
+// vtkSMPTools' STDThread backend (VTK 9.2) starts its threads in every loop,
+// about 0.1 ms (measured: a vtkSMPTools::For over 20k entries took 130 us on
+// 2 threads, 37 us on one), and a CG iteration runs four loops: the short
+// ones run on the calling thread. (The 140k-tet duct's 24k free nodes: the
+// solve 0.14-0.17 s with the product on two threads, 0.17-0.19 s on one.)
+constexpr std::int64_t kParallelNodes = 8192;
+constexpr std::int64_t kParallelEntries = 1 << 18;
+
 using Precondition = std::function<void(const Eigen::VectorXd& r, Eigen::VectorXd& z)>;
 
 // Preconditioned CG (Eigen's ConjugateGradient's updates and stopping test
@@ -316,7 +323,7 @@ void SolveCG(const LinearSystem& system, const Precondition& precondition, Eigen
   const ParallelForFunction& parallelFor = options.ParallelFor;
   const std::int64_t n = system.Compact.Rows();
   Eigen::VectorXd r(n), p(n), z(n), q(n);
-  system.Compact.Multiply(x.data(), q.data(), parallelFor);
+  system.Compact.Multiply(x.data(), q.data(), parallelFor, kParallelNodes);
   r = system.b - q;
   const double* d = system.Diagonal.data();
   // x += alpha p, r -= alpha q; r.r, and with Jacobi z = D^-1 r and r.z
@@ -335,12 +342,12 @@ void SolveCG(const LinearSystem& system, const Precondition& precondition, Eigen
         }
       }
       return sums;
-    });
+    }, kParallelEntries);
   };
   const auto dot = [&](const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
     return ParallelSums<1>(parallelFor, n, [&](std::int64_t first, std::int64_t last) {
       return std::array<double, 1>{ u.segment(first, last - first).dot(v.segment(first, last - first)) };
-    })[0];
+    }, kParallelEntries)[0];
   };
   // z = M^-1 r; returns r.r and r.z
   const auto precondition_ = [&](std::array<double, 2> sums) {
@@ -374,7 +381,7 @@ void SolveCG(const LinearSystem& system, const Precondition& precondition, Eigen
   double shown = 0.0;
   while (report.Iterations < most)
   {
-    system.Compact.Multiply(p.data(), q.data(), parallelFor);
+    system.Compact.Multiply(p.data(), q.data(), parallelFor, kParallelNodes);
     const double alpha = rz / dot(p, q);
     sums = update(alpha);
     ++report.Iterations;
@@ -393,7 +400,7 @@ void SolveCG(const LinearSystem& system, const Precondition& precondition, Eigen
     rz = sums[1];
     RunParallel(parallelFor, n, [&, beta](std::int64_t first, std::int64_t last) {
       p.segment(first, last - first) = z.segment(first, last - first) + beta * p.segment(first, last - first);
-    });
+    }, kParallelEntries);
     if (report.Iterations % chunk == 0 && options.Progress)
     {
       // progress: the share of the residual's decades to go that are done
@@ -437,7 +444,7 @@ double RelativeResidual(const LinearSystem& system, const Eigen::VectorXd& x, co
   }
   else
   {
-    system.Compact.Multiply(x.data(), ax.data(), parallelFor);
+    system.Compact.Multiply(x.data(), ax.data(), parallelFor, kParallelNodes);
   }
   const double bNorm = system.b.norm();
   const double rNorm = (system.b - ax).norm();

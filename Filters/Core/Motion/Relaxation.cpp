@@ -10,56 +10,60 @@ namespace localremesh
 {
 namespace
 {
-// The tets of a star with node v at x: their summed and least EAS, false when
-// one is not positive.
-bool StarQuality(const TetMesh& mesh, const std::vector<Vec3>& position, const std::vector<Index>& star, Index v,
-  const Vec3& x, double& sum, double& least)
+/// In `rated`: a tet's EAS at `position` not computed yet.
+constexpr double kNotRated = -2.0;
+
+// The EAS of the tet with node v at x (kInvalidTetQuality: not positive).
+double Rate(const TetMesh& mesh, const std::vector<Vec3>& position, Index t, Index v, const Vec3& x)
 {
-  sum = 0.0;
-  least = kAboveEveryObjective;
-  for (Index t : star)
+  Vec3 p[4];
+  const Tet& n = mesh.Nodes(t);
+  for (int k = 0; k < 4; ++k)
   {
-    Vec3 p[4];
-    const Tet& n = mesh.Nodes(t);
-    for (int k = 0; k < 4; ++k)
-    {
-      p[k] = n[k] == v ? x : position[n[k]];
-    }
-    if (Orient3D(p[0], p[1], p[2], p[3]) <= 0)
-    {
-      return false;
-    }
-    const double q = TetObjective(Objective::EAS, p[0], p[1], p[2], p[3]);
-    sum += q;
-    least = std::min(least, q);
+    p[k] = n[k] == v ? x : position[n[k]];
   }
-  return true;
+  return TetObjective(Objective::EAS, p[0], p[1], p[2], p[3]);
 }
+
 // Whether node v goes to its neighbours' mean (`to`): every tet at it stays
 // positive and, unless one was not, their mean EAS rises and their least
-// does not fall.
-bool Relaxed(const TetMesh& mesh, const NodeLists& neighbours, const std::vector<Vec3>& position, Index v, Vec3& to)
+// does not fall. `rated` holds the EAS of tets at `position` where known;
+// `after` gets those of v's tets at `to`.
+bool Relaxed(const TetMesh& mesh, const NodeGraph& graph, const std::vector<Vec3>& position,
+  const std::vector<double>& rated, Index v, Vec3& to, std::vector<double>& after)
 {
-  static const ScratchSlot<std::pair<std::vector<Index>, std::vector<char>>> scratch;
-  auto& [star, mark] = scratch.Get(); // (mark: all 0 between uses)
-  mark.resize(mesh.NumberOfSlots(), 0);
   to = { 0, 0, 0 };
-  for (const Index* u = neighbours.begin(v); u != neighbours.end(v); ++u)
+  for (const Index* u = graph.Neighbours.begin(v); u != graph.Neighbours.end(v); ++u)
   {
     to = to + position[*u];
   }
-  to = (1.0 / neighbours.Size(v)) * to;
-  mesh.VertexStar(v, star, mark);
-  double sumBefore, leastBefore, sumAfter, leastAfter;
-  const bool valid = StarQuality(mesh, position, star, v, position[v], sumBefore, leastBefore);
-  return StarQuality(mesh, position, star, v, to, sumAfter, leastAfter) &&
-    (!valid || (sumAfter > sumBefore && leastAfter >= leastBefore));
+  to = (1.0 / graph.Neighbours.Size(v)) * to;
+  double sumBefore = 0.0, leastBefore = kAboveEveryObjective, sumAfter = 0.0, leastAfter = kAboveEveryObjective;
+  bool valid = true;
+  after.clear();
+  for (const Index* t = graph.Tets.begin(v); t != graph.Tets.end(v); ++t)
+  {
+    const double q = Rate(mesh, position, *t, v, to);
+    if (q == kInvalidTetQuality)
+    {
+      return false;
+    }
+    after.push_back(q);
+    sumAfter += q;
+    leastAfter = std::min(leastAfter, q);
+    const double was = rated[*t] != kNotRated ? rated[*t] : Rate(mesh, position, *t, v, position[v]);
+    valid = valid && was != kInvalidTetQuality;
+    sumBefore += was;
+    leastBefore = std::min(leastBefore, was);
+  }
+  return !valid || (sumAfter > sumBefore && leastAfter >= leastBefore);
 }
 } // namespace
 
-RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeLists& neighbours, const std::vector<char>& fixed,
+RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeGraph& graph, const std::vector<char>& fixed,
   std::vector<Vec3>& position, const RelaxationOptions& options)
 {
+  const NodeLists& neighbours = graph.Neighbours;
   RelaxationReport report;
   if (options.Below <= 0.0)
   {
@@ -69,6 +73,9 @@ RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeLists& neighbours
   {
     // the nodes at a tet the motion left poor, found in parallel
     std::vector<char> poor(mesh.NumberOfSlots(), 0);
+    // each tet's EAS at `position` once, kept up to date as nodes move: a
+    // node's tets then cost one rating each, at its new place only
+    std::vector<double> rated(mesh.NumberOfSlots(), kNotRated);
     RunParallel(options.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t first, std::int64_t last) {
       for (Index t = Index(first); t < Index(last); ++t)
       {
@@ -81,6 +88,7 @@ RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeLists& neighbours
         {
           const double now =
             TetObjective(Objective::EAS, position[n[0]], position[n[1]], position[n[2]], position[n[3]]);
+          rated[t] = now;
           // (a tet the motion did not degrade, a boundary layer's anisotropic
           // one at a fixed wall say, is as its mesher made it)
           poor[t] = now < options.Below &&
@@ -144,13 +152,21 @@ RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeLists& neighbours
     for (int w = 0; w < waves; ++w)
     {
       RunParallel(options.ParallelFor, start[w + 1] - start[w], [&](std::int64_t first, std::int64_t last) {
+        static const ScratchSlot<std::vector<double>> scratch;
+        std::vector<double>& after = scratch.Get();
         for (std::int64_t k = start[w] + first; k < start[w] + last; ++k)
         {
+          const Index v = byWave[k];
           Vec3 to;
-          if (Relaxed(mesh, neighbours, position, byWave[k], to))
+          if (Relaxed(mesh, graph, position, rated, v, to, after))
           {
-            position[byWave[k]] = to;
+            position[v] = to;
             relaxed[k] = 1;
+            const Index* t = graph.Tets.begin(v);
+            for (std::size_t i = 0; i < after.size(); ++i)
+            {
+              rated[t[i]] = after[i];
+            }
           }
         }
       });

@@ -34,8 +34,8 @@ struct RelaxationReport
 /// Relaxes `position` (one per node: where the motion moved mesh.Point) of
 /// the nodes not `fixed` at a tet the motion left poor, one at a time in node
 /// order (the same result on any number of threads): to the mean of its
-/// `neighbours` when there every tet at it is positive (exact test) and, unless
+/// neighbours (`graph`) when there every tet at it is positive (exact test) and, unless
 /// it was tangled, their mean EAS rises and their least EAS does not fall.
-RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeLists& neighbours, const std::vector<char>& fixed,
+RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeGraph& graph, const std::vector<char>& fixed,
   std::vector<Vec3>& position, const RelaxationOptions& options);
 } // namespace localremesh
