@@ -6,6 +6,7 @@ add_executable(LocalRemeshCoreTests
   Mesh/TestTetMesh.cpp
   Mesh/TestTetScoreCache.cpp
   Motion/TestMotionReach.cpp
+  Motion/TestNodeOrdering.cpp
   Motion/TestPseudoElastic.cpp
   Motion/TestRelaxation.cpp
   Quality/TestDegenerateClassification.cpp

@@ -76,7 +76,7 @@ MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed,
   Stopwatch clock;
   report.InvertedBefore = CountInvertedTets(mesh, nullptr, options.Solve.ParallelFor);
   report.CheckSeconds = clock.Lap();
-  const NodeGraph graph(mesh);
+  const NodeGraph graph(mesh, options.Solve.ParallelFor);
   report.GraphSeconds = clock.Lap();
   // the reach from the moving boundary itself (its rigid layers would widen its extent)
   report.Reach = HoldBeyondReach(mesh, graph.Neighbours, options.Reach, prescribed, displacement);

@@ -38,32 +38,57 @@ NodeLists NodeTets(const TetMesh& mesh)
   return lists;
 }
 
-NodeLists NodeNeighbours(const TetMesh& mesh, const NodeLists& tets)
+NodeLists NodeNeighbours(const TetMesh& mesh, const NodeLists& tets, const ParallelForFunction& parallelFor)
 {
-  NodeLists lists;
+  // in fixed chunks of nodes, each its own list (the same on any number of
+  // threads), then joined
+  constexpr Index chunk = 4096;
   const Index n = mesh.NumberOfPoints();
-  lists.Offsets.assign(static_cast<std::size_t>(n) + 1, 0);
-  lists.Items.reserve(static_cast<std::size_t>(tets.Items.size()));
-  std::vector<Index> scratch;
-  for (Index v = 0; v < n; ++v)
-  {
-    scratch.clear();
-    for (const Index* t = tets.begin(v); t != tets.end(v); ++t)
+  std::vector<NodeLists> parts(static_cast<std::size_t>((n + chunk - 1) / chunk));
+  RunParallel(parallelFor, static_cast<std::int64_t>(parts.size()), [&](std::int64_t first, std::int64_t last) {
+    std::vector<Index> scratch;
+    for (std::int64_t c = first; c < last; ++c)
     {
-      for (Index w : mesh.Nodes(*t))
+      NodeLists& part = parts[c];
+      part.Offsets.push_back(0);
+      for (Index v = static_cast<Index>(c * chunk); v < std::min(n, static_cast<Index>((c + 1) * chunk)); ++v)
       {
-        if (w != v)
+        scratch.clear();
+        for (const Index* t = tets.begin(v); t != tets.end(v); ++t)
         {
-          scratch.push_back(w);
+          for (Index w : mesh.Nodes(*t))
+          {
+            if (w != v)
+            {
+              scratch.push_back(w);
+            }
+          }
         }
+        std::sort(scratch.begin(), scratch.end());
+        scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+        part.Items.insert(part.Items.end(), scratch.begin(), scratch.end());
+        part.Offsets.push_back(static_cast<std::int64_t>(part.Items.size()));
       }
     }
-    std::sort(scratch.begin(), scratch.end());
-    scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
-    lists.Items.insert(lists.Items.end(), scratch.begin(), scratch.end());
-    lists.Offsets[v + 1] = static_cast<std::int64_t>(lists.Items.size());
+  });
+  NodeLists lists;
+  lists.Offsets.reserve(static_cast<std::size_t>(n) + 1);
+  lists.Offsets.push_back(0);
+  std::size_t items = 0;
+  for (const NodeLists& part : parts)
+  {
+    items += part.Items.size();
   }
-  lists.Items.shrink_to_fit();
+  lists.Items.reserve(items);
+  for (const NodeLists& part : parts)
+  {
+    const std::int64_t base = static_cast<std::int64_t>(lists.Items.size());
+    lists.Items.insert(lists.Items.end(), part.Items.begin(), part.Items.end());
+    for (std::size_t k = 1; k < part.Offsets.size(); ++k)
+    {
+      lists.Offsets.push_back(base + part.Offsets[k]);
+    }
+  }
   return lists;
 }
 } // namespace localremesh

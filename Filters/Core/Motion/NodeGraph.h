@@ -3,6 +3,7 @@
 // for the sparsity pattern and the breadth-first search of the rigid layers.
 #pragma once
 
+#include "Base/ParallelFor.h"
 #include "Mesh/TetMesh.h"
 
 #include <cstdint>
@@ -29,15 +30,15 @@ NodeLists NodeTets(const TetMesh& mesh);
 
 /// The nodes sharing a tet (hence an edge) with each node, sorted, without the
 /// node itself.
-NodeLists NodeNeighbours(const TetMesh& mesh, const NodeLists& tets);
+NodeLists NodeNeighbours(const TetMesh& mesh, const NodeLists& tets, const ParallelForFunction& parallelFor = {});
 
 /// Both lists, built once for the motion's two uses of them (rigid layers, assembly).
 struct NodeGraph
 {
   NodeLists Tets, Neighbours;
-  explicit NodeGraph(const TetMesh& mesh)
+  explicit NodeGraph(const TetMesh& mesh, const ParallelForFunction& parallelFor = {})
     : Tets(NodeTets(mesh))
-    , Neighbours(NodeNeighbours(mesh, this->Tets))
+    , Neighbours(NodeNeighbours(mesh, this->Tets, parallelFor))
   {
   }
 };
