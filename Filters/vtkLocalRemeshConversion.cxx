@@ -323,9 +323,8 @@ localremesh::ParallelForFunction SMPParallelFor()
 bool WithEveryCore(const std::function<bool()>& stage)
 {
 #if VTK_SMP_ENABLE_STDTHREAD
-  static const bool lift =
-    !std::getenv("VTK_SMP_BACKEND_IN_USE") && std::string(vtkSMPTools::GetBackend()) == "Sequential";
-  if (lift)
+  // (asked each time: a script may choose a backend between runs)
+  if (!std::getenv("VTK_SMP_BACKEND_IN_USE") && std::string(vtkSMPTools::GetBackend()) == "Sequential")
   {
     bool ok = false;
     vtkSMPTools::LocalScope(vtkSMPTools::Config{ std::string("STDThread") }, [&] { ok = stage(); });

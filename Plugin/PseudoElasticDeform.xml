@@ -107,7 +107,7 @@
           <Entry value="0" text="IncompleteCholesky" />
           <Entry value="2" text="AlgebraicMultigrid" />
         </EnumerationDomain>
-        <Documentation>CG's preconditioner. Automatic: Jacobi up to 200,000 free nodes, hypre's BoomerAMG
+        <Documentation>CG's preconditioner. Automatic: Jacobi up to 500,000 free nodes, hypre's BoomerAMG
           (one V-cycle) above, where its nearly constant iteration count beats Jacobi's growing one
           (measured: the user guide). Field data DeformPreconditioner.</Documentation>
       </IntVectorProperty>

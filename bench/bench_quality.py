@@ -70,6 +70,8 @@ def main():
                "seconds": {}, "memory_mib": {}}
     for backend in ["Sequential", "STDThread"]:
         vtkSMPTools.SetBackend(backend)
+        # chosen, so that our filters keep it (they take every core on the Sequential default)
+        os.environ["VTK_SMP_BACKEND_IN_USE"] = backend
         # rounds interleave the filters, so that a noisy neighbour on the
         # machine slows all of them alike; the best round of each is kept
         times = {name: [] for name in PEERS}

@@ -39,14 +39,15 @@ struct PseudoElasticOptions
   /// docs/user-guide.md (Pseudo-Elastic Deform).
   Index DirectBelow = 100;
   /// Jacobi's fewer operations per iteration win over IC's fewer iterations at
-  /// every size measured. Multigrid's V-cycle keeps its iterations at 11-17
-  /// where Jacobi's grow with the mesh (160 at the 1M-tet duct, 1e-6), but
-  /// hypre's cycle runs on one thread where Jacobi's CG runs on all, and its
-  /// set-up and hierarchy cost time and memory (400 MB at 1M tets): on 2
-  /// cores the two tie at about 160k free nodes (the 1M-tet duct and cube),
-  /// beyond which Jacobi's iterations keep growing (the same figures).
+  /// every size measured. Multigrid's V-cycle keeps its iterations at 13-14
+  /// where Jacobi's grow with the mesh (306 at 166k free nodes, 433 at 493k,
+  /// 1e-8), but hypre's cycle runs on one thread where Jacobi's CG runs on
+  /// all, and its set-up and hierarchy cost time and memory (400 MB at 1M
+  /// tets): on 2 cores Jacobi wins at 166k free nodes (6.7 s against 8.9 s)
+  /// and the two about tie at 493k (25.8 s against 26.0-31.3 s). Figures:
+  /// TestPseudoElastic's DISABLED_SolverTimings, in docs/user-guide.md.
   CGPreconditioner Preconditioner = CGPreconditioner::Automatic;
-  Index MultigridAbove = 200000;
+  Index MultigridAbove = 500000;
   /// CG: relative residual |b - Ax| / |b|. 1e-6 by measurement on the duct
   /// (140k and 1M tets): every node within 1e-5 of its edge length of the
   /// 1e-10 solution (1e-8: 3e-8), 30% fewer iterations than 1e-8, the same
