@@ -12,9 +12,17 @@
 namespace localremesh
 {
 MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective,
-  const ClassificationThresholds& thresholds, const ParallelForFunction& parallelFor)
+  const ClassificationThresholds& thresholds, const ParallelForFunction& parallelFor, TetScoreCache* scores)
 {
   const Index n = mesh.NumberOfSlots();
+  // what it computes of each tet, handed on where the cache is for the same
+  // objective and thresholds (the first sweep would compute it again)
+  const bool seedsObjective = scores && scores->Serves(mesh, objective);
+  const bool seedsTypes = scores && scores->Serves(mesh, thresholds);
+  if (seedsObjective || seedsTypes)
+  {
+    scores->Sync();
+  }
   std::vector<std::int8_t> type(n, NotATet);
   std::vector<char> interior(n, 0);
   std::vector<double> objectiveValue(n, 2.0), dihedral(n, 180.0);
@@ -30,8 +38,17 @@ MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Obje
       mesh.GetTetPoints(t, p);
       // (not ComputeTetQuality: the distance measures only where ClassifyTet needs them)
       double eas;
-      type[t] = std::int8_t(ClassifyTet(p, thresholds, &eas, &dihedral[t]));
+      const DegenerateType kind = ClassifyTet(p, thresholds, &eas, &dihedral[t]);
+      type[t] = std::int8_t(kind);
       objectiveValue[t] = TetObjective(objective, p[0], p[1], p[2], p[3]);
+      if (seedsObjective)
+      {
+        scores->SetObjective(t, objectiveValue[t]);
+      }
+      if (seedsTypes)
+      {
+        scores->SetType(t, kind, eas);
+      }
       const Tet& nodes = mesh.Nodes(t);
       interior[t] = std::any_of(nodes.begin(), nodes.end(), [&](Index v) { return !locked.IsLockedPoint(v); });
       low[t] = eas < thresholds.EAS;
@@ -103,9 +120,9 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
   const LockedFaceSet locked(mesh, ComputeLocks(mesh, region, nonTetFaces));
   const ClassificationThresholds& thresholds = options.Removal.Thresholds;
   const ParallelForFunction& parallelFor = options.Reconnection.ParallelFor;
-  report.Before = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor);
   // what every sweep and removal pass knows of the tets, handed on between them
   TetScoreCache scores(mesh, options.Reconnection.Quality, thresholds);
+  report.Before = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor, &scores);
   repair.resize(mesh.NumberOfSlots(), 0);
   size.resize(mesh.NumberOfPoints(), 0.0);
 

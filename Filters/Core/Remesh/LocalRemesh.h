@@ -4,6 +4,7 @@
 // one adjacency and one set of locks.
 #pragma once
 
+#include "Mesh/TetScoreCache.h"
 #include "Repair/DegenerateRemoval.h"
 #include "Size/EdgeSizing.h"
 
@@ -56,8 +57,10 @@ struct LocalRemeshReport
   bool Aborted = false;
 };
 
+/// `scores` (optional) gets the objective and types it computes, where it
+/// serves them.
 MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective,
-  const ClassificationThresholds& thresholds, const ParallelForFunction& parallelFor);
+  const ClassificationThresholds& thresholds, const ParallelForFunction& parallelFor, TetScoreCache* scores = nullptr);
 
 /// `region`, `origin`, `repair` as for RemoveDegenerateTets; `size` the target
 /// edge length per node (grown for new nodes: their edge's, interpolated).

@@ -57,36 +57,49 @@ struct SizeChange
 
 // Every free edge out of the band (of the tets lookAt accepts), sorted by
 // ratio (each once, with a tet that has it). An edge of a locked face never
-// changes; a collapse needs a free end.
+// changes; a collapse needs a free end. The tets are scanned in parallel, in
+// fixed chunks whose finds are joined in order (the same on any number of
+// threads).
 void FindOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::vector<double>& size,
   const SizeOptions& options, const std::function<bool(Index)>& lookAt, std::vector<SizedEdge>& longEdges,
   std::vector<SizedEdge>& shortEdges)
 {
+  constexpr Index chunk = 16384;
+  std::vector<std::vector<SizedEdge>> found(static_cast<std::size_t>((mesh.NumberOfSlots() + chunk - 1) / chunk));
+  RunParallel(options.Reconnection.ParallelFor, static_cast<std::int64_t>(found.size()), [&](std::int64_t first, std::int64_t last) {
+    for (std::int64_t c = first; c < last; ++c)
+    {
+      for (Index t = static_cast<Index>(c * chunk); t < std::min(mesh.NumberOfSlots(), static_cast<Index>((c + 1) * chunk)); ++t)
+      {
+        if (!mesh.IsAlive(t) || (lookAt && !lookAt(t)))
+        {
+          continue;
+        }
+        const Tet& n = mesh.Nodes(t);
+        for (int e = 0; e < 6; ++e)
+        {
+          const EdgeKeyType key = EdgeKey(n, e);
+          const double target = EdgeTarget(size, key[0], key[1]);
+          if (target <= 0.0)
+          {
+            continue;
+          }
+          const double ratio = Norm(mesh.Point(key[0]) - mesh.Point(key[1])) / target;
+          const bool isLong = ratio > options.SplitAbove && !locked.IsLockedEdge(key);
+          const bool isShort = ratio < options.CollapseBelow &&
+            !(locked.IsLockedPoint(key[0]) && locked.IsLockedPoint(key[1]));
+          if (isLong || isShort)
+          {
+            found[c].push_back({ ratio, key[0], key[1], t });
+          }
+        }
+      }
+    }
+  });
   std::vector<SizedEdge> all;
-  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  for (const std::vector<SizedEdge>& part : found)
   {
-    if (!mesh.IsAlive(t) || (lookAt && !lookAt(t)))
-    {
-      continue;
-    }
-    const Tet& n = mesh.Nodes(t);
-    for (int e = 0; e < 6; ++e)
-    {
-      const EdgeKeyType key = EdgeKey(n, e);
-      const double target = EdgeTarget(size, key[0], key[1]);
-      if (target <= 0.0)
-      {
-        continue;
-      }
-      const double ratio = Norm(mesh.Point(key[0]) - mesh.Point(key[1])) / target;
-      const bool isLong = ratio > options.SplitAbove && !locked.IsLockedEdge(key);
-      const bool isShort = ratio < options.CollapseBelow &&
-        !(locked.IsLockedPoint(key[0]) && locked.IsLockedPoint(key[1]));
-      if (isLong || isShort)
-      {
-        all.push_back({ ratio, key[0], key[1], t });
-      }
-    }
+    all.insert(all.end(), part.begin(), part.end());
   }
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end(),
