@@ -22,6 +22,7 @@ void TetScoreCache::Resize(Index slots)
     this->Nodes.resize(slots, Tet{ kNoIndex, kNoIndex, kNoIndex, kNoIndex });
     this->Type.resize(slots, NotATet);
     this->EAS.resize(slots, 0.0);
+    this->Dihedral.resize(slots, 0.0);
   }
 }
 

@@ -42,6 +42,7 @@ public:
 
   bool HasObjective(Index t) const { return this->Known[t] & kObjective; }
   bool HasType(Index t) const { return this->Known[t] & kType; }
+  bool HasDihedral(Index t) const { return this->Known[t] & kDihedral; }
   /// Entries of distinct slots may be set in parallel.
   void SetObjective(Index t, double objective)
   {
@@ -55,16 +56,24 @@ public:
     this->EAS[t] = eas;
     this->Known[t] |= kType;
   }
+  /// (Only a tracking cache keeps the smallest dihedral angles.)
+  void SetDihedral(Index t, double degrees)
+  {
+    this->Dihedral[t] = degrees;
+    this->Known[t] |= kDihedral;
+  }
 
   std::vector<double> Quality;         ///< TetObjective of the slot's tet
   std::vector<std::int8_t> Type;       ///< its DegenerateType
   std::vector<double> EAS;             ///< its equiangle skew (as ClassifyTet gives it)
+  std::vector<double> Dihedral;        ///< its smallest dihedral angle, degrees (as ClassifyTet gives it)
 
 private:
   enum : std::uint8_t
   {
     kObjective = 1,
-    kType = 2       ///< Type and EAS
+    kType = 2,      ///< Type and EAS
+    kDihedral = 4
   };
   void Resize(Index slots);
 

@@ -34,20 +34,32 @@ MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Obje
       {
         continue;
       }
-      Vec3 p[4];
-      mesh.GetTetPoints(t, p);
-      // (not ComputeTetQuality: the distance measures only where ClassifyTet needs them)
       double eas;
-      const DegenerateType kind = ClassifyTet(p, thresholds, &eas, &dihedral[t]);
-      type[t] = std::int8_t(kind);
-      objectiveValue[t] = TetObjective(objective, p[0], p[1], p[2], p[3]);
-      if (seedsObjective)
+      if (seedsObjective && seedsTypes && scores->HasObjective(t) && scores->HasType(t) && scores->HasDihedral(t))
       {
-        scores->SetObjective(t, objectiveValue[t]);
+        // a tet the last summary saw as it is (the summary after the stages: of what they changed only)
+        type[t] = scores->Type[t];
+        eas = scores->EAS[t];
+        dihedral[t] = scores->Dihedral[t];
+        objectiveValue[t] = scores->Quality[t];
       }
-      if (seedsTypes)
+      else
       {
-        scores->SetType(t, kind, eas);
+        Vec3 p[4];
+        mesh.GetTetPoints(t, p);
+        // (not ComputeTetQuality: the distance measures only where ClassifyTet needs them)
+        const DegenerateType kind = ClassifyTet(p, thresholds, &eas, &dihedral[t]);
+        type[t] = std::int8_t(kind);
+        objectiveValue[t] = TetObjective(objective, p[0], p[1], p[2], p[3]);
+        if (seedsObjective)
+        {
+          scores->SetObjective(t, objectiveValue[t]);
+        }
+        if (seedsTypes)
+        {
+          scores->SetType(t, kind, eas);
+          scores->SetDihedral(t, dihedral[t]);
+        }
       }
       const Tet& nodes = mesh.Nodes(t);
       interior[t] = std::any_of(nodes.begin(), nodes.end(), [&](Index v) { return !locked.IsLockedPoint(v); });
@@ -236,7 +248,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
   {
     CountOutOfBand(mesh, locked, size, options.Size, report.Size);
   }
-  report.After = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor);
+  report.After = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor, &scores);
   return report;
 }
 } // namespace localremesh
