@@ -313,7 +313,7 @@ using Precondition = std::function<void(const Eigen::VectorXd& r, Eigen::VectorX
 // Preconditioned CG (Eigen's ConjugateGradient's updates and stopping test
 // |r| < Tolerance |b|), written out so that progress and abort are checked
 // between iterations and every vector operation runs in parallel, fused into
-// three passes an iteration (the product, p.Ap, the update with Jacobi's
+// four loops an iteration (the product, p.Ap, the update with Jacobi's
 // z = D^-1 r and the two dots, and p's), with sums the same on any number of
 // threads. `precondition` empty: Jacobi. (Calling Eigen's solver in chunks
 // instead restarts the recurrence each time, which costs iterations.)
@@ -349,8 +349,9 @@ void SolveCG(const LinearSystem& system, const Precondition& precondition, Eigen
       return std::array<double, 1>{ u.segment(first, last - first).dot(v.segment(first, last - first)) };
     }, kParallelEntries)[0];
   };
-  // z = M^-1 r; returns r.r and r.z
-  const auto precondition_ = [&](std::array<double, 2> sums) {
+  // z = M^-1 r for a preconditioner other than Jacobi (which the update
+  // applies); returns r.r and r.z
+  const auto applyPreconditioner = [&](std::array<double, 2> sums) {
     if (precondition)
     {
       precondition(r, z);
@@ -367,7 +368,7 @@ void SolveCG(const LinearSystem& system, const Precondition& precondition, Eigen
   }
   const double threshold = std::max(options.Tolerance * options.Tolerance * rhsNorm2, std::numeric_limits<double>::min());
   p.setZero();
-  std::array<double, 2> sums = precondition_(update(0.0));
+  std::array<double, 2> sums = applyPreconditioner(update(0.0)); // (alpha 0: the start's r.r, z and r.z)
   const double start = std::sqrt(sums[0] / rhsNorm2);
   if (sums[0] < threshold)
   {
@@ -395,7 +396,7 @@ void SolveCG(const LinearSystem& system, const Precondition& precondition, Eigen
       report.Error = "CG broke down (the stiffness matrix is not positive definite)";
       return;
     }
-    sums = precondition_(sums);
+    sums = applyPreconditioner(sums);
     const double beta = sums[1] / rz;
     rz = sums[1];
     RunParallel(parallelFor, n, [&, beta](std::int64_t first, std::int64_t last) {
