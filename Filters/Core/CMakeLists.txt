@@ -14,6 +14,7 @@ add_library(LocalRemeshCore STATIC
   Mesh/TetScoreCache.cpp
   Motion/AlgebraicMultigrid.cpp
   Motion/CompactStiffness.cpp
+  Motion/ConjugateGradient.cpp
   Motion/MeshMotion.cpp
   Motion/MotionReach.cpp
   Motion/NodeGraph.cpp
@@ -21,6 +22,7 @@ add_library(LocalRemeshCore STATIC
   Motion/PseudoElastic.cpp
   Motion/Relaxation.cpp
   Motion/RigidLayers.cpp
+  Motion/StiffnessAssembly.cpp
   Quality/DegenerateClassification.cpp
   Quality/DistanceMeasures.cpp
   Quality/Predicates.cpp
