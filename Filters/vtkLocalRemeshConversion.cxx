@@ -261,7 +261,8 @@ std::string ConformityProblem(vtkUnstructuredGrid* input)
 bool BuildAdjacency(TetMeshInput& in, std::string& error)
 {
   const std::string problem =
-    in.Mesh.BuildAdjacency([&in](localremesh::Index t) { return "cell " + std::to_string(in.CellOfTet[t]); });
+    in.Mesh.BuildAdjacency([&in](localremesh::Index t) { return "cell " + std::to_string(in.CellOfTet[t]); },
+      SMPParallelFor());
   if (!problem.empty())
   {
     error = "the tetrahedra do not form a valid mesh: " + problem;

@@ -78,7 +78,8 @@ void TetMesh::GetTetPoints(Index t, Vec3 (&p)[4]) const
   }
 }
 
-std::string TetMesh::BuildAdjacency(const std::function<std::string(Index)>& tetName)
+std::string TetMesh::BuildAdjacency(
+  const std::function<std::string(Index)>& tetName, const ParallelForFunction& parallelFor)
 {
   auto name = [&tetName](Index t) { return tetName ? tetName(t) : "tet " + std::to_string(t); };
   const Index np = this->NumberOfPoints();
@@ -124,32 +125,54 @@ std::string TetMesh::BuildAdjacency(const std::function<std::string(Index)>& tet
     [](std::int64_t t, int f, const FaceKeyType& k) { return FaceEntry{ k[1], k[2], Index(t), f }; });
   const std::vector<std::int64_t>& offsets = buckets.Offsets;
   std::vector<FaceEntry>& faces = buckets.Entries;
-  // a face of three or more tets: reported for the lowest tet slot (and face) that has one
-  Index badTet = kNoIndex, badFace = 0, badCount = 0;
-  for (Index v = 0; v < np; ++v)
+  // a face of three or more tets: reported for the lowest tet slot (and face)
+  // that has one. The buckets are matched in parallel, in fixed chunks of
+  // nodes (each writes only the neighbours of its own faces), each chunk's
+  // lowest such face kept: the same result on any number of threads.
+  struct OverShared
   {
-    const auto first = faces.begin() + offsets[v], last = faces.begin() + offsets[v + 1];
-    std::sort(first, last);
-    for (auto run = first; run != last;)
+    Index Tet = kNoIndex, Face = 0, Count = 0;
+  };
+  constexpr Index chunk = 4096;
+  std::vector<OverShared> overShared(static_cast<std::size_t>((np + chunk - 1) / chunk));
+  RunParallel(parallelFor, static_cast<std::int64_t>(overShared.size()), [&](std::int64_t firstChunk, std::int64_t lastChunk) {
+    for (std::int64_t c = firstChunk; c < lastChunk; ++c)
     {
-      auto end = run + 1;
-      while (end != last && end->B == run->B && end->C == run->C)
+      OverShared& bad = overShared[c];
+      for (Index v = static_cast<Index>(c * chunk); v < std::min(np, static_cast<Index>((c + 1) * chunk)); ++v)
       {
-        ++end;
+        const auto first = faces.begin() + offsets[v], last = faces.begin() + offsets[v + 1];
+        std::sort(first, last);
+        for (auto run = first; run != last;)
+        {
+          auto end = run + 1;
+          while (end != last && end->B == run->B && end->C == run->C)
+          {
+            ++end;
+          }
+          if (end - run == 2)
+          {
+            const FaceEntry &a = run[0], &b = run[1];
+            this->Neighbors[4 * a.T + a.F] = b.T;
+            this->Neighbors[4 * b.T + b.F] = a.T;
+          }
+          else if (end - run > 2 && (bad.Tet == kNoIndex || std::tie(run->T, run->F) < std::tie(bad.Tet, bad.Face)))
+          {
+            bad = { run->T, run->F, static_cast<Index>(end - run) }; // (sorted: the lowest slot of the run)
+          }
+          run = end;
+        }
       }
-      if (end - run == 2)
-      {
-        const FaceEntry &a = run[0], &b = run[1];
-        this->Neighbors[4 * a.T + a.F] = b.T;
-        this->Neighbors[4 * b.T + b.F] = a.T;
-      }
-      else if (end - run > 2 && (badTet == kNoIndex || std::tie(run->T, run->F) < std::tie(badTet, badFace)))
-      {
-        badTet = run->T; // (sorted: the lowest slot of the run)
-        badFace = run->F;
-        badCount = static_cast<Index>(end - run);
-      }
-      run = end;
+    }
+  });
+  Index badTet = kNoIndex, badFace = 0, badCount = 0;
+  for (const OverShared& bad : overShared)
+  {
+    if (bad.Tet != kNoIndex && (badTet == kNoIndex || std::tie(bad.Tet, bad.Face) < std::tie(badTet, badFace)))
+    {
+      badTet = bad.Tet;
+      badFace = bad.Face;
+      badCount = bad.Count;
     }
   }
   if (badTet != kNoIndex)

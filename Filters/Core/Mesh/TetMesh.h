@@ -4,6 +4,7 @@
 // free list and are reused, so local edits never renumber the mesh.
 #pragma once
 
+#include "Base/ParallelFor.h"
 #include "Base/TetTopology.h"
 #include "Base/Vec3.h"
 
@@ -47,7 +48,9 @@ public:
   /// (a face shared by three or more tets, an index out of range, a tet with
   /// a repeated vertex, duplicate tets). `tetName` names a tet slot in that
   /// message (default "tet <slot>"), so callers can speak of their own cells.
-  std::string BuildAdjacency(const std::function<std::string(Index)>& tetName = {});
+  /// The faces are matched through `parallelFor` when given (the same result).
+  std::string BuildAdjacency(
+    const std::function<std::string(Index)>& tetName = {}, const ParallelForFunction& parallelFor = {});
 
   Index NumberOfPoints() const { return static_cast<Index>(this->Points.size()); }
   /// Slots, including free ones; iterate these and test IsAlive().

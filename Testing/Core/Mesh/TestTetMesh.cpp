@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 using namespace localremesh;
 
 namespace
@@ -130,6 +132,43 @@ TEST(TetMesh, BadInputIsReported)
               .find("shared by 3"),
     std::string::npos);
   EXPECT_EQ(TetMesh(p, { { 0, 1, 2, 3 }, { 1, 2, 3, 4 } }).BuildAdjacency(), "");
+}
+
+TEST(TetMesh, AdjacencyBuiltOnTwoThreadsIsTheSerialOne)
+{
+  const ParallelForFunction twoThreads = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
+    std::thread other(body, n / 2, n);
+    body(0, n / 2);
+    other.join();
+  };
+  const TetMesh cube = fixtures::KuhnCube(20); // 9,261 nodes: three chunks of buckets
+  TetMesh serial(cube.GetPoints(), [&] {
+    std::vector<Tet> tets;
+    for (Index t = 0; t < cube.NumberOfSlots(); ++t)
+      tets.push_back(cube.Nodes(t));
+    return tets;
+  }());
+  TetMesh parallel = serial;
+  ASSERT_EQ(serial.BuildAdjacency(), "");
+  ASSERT_EQ(parallel.BuildAdjacency({}, twoThreads), "");
+  for (Index t = 0; t < serial.NumberOfSlots(); ++t)
+    for (int f = 0; f < 4; ++f)
+      ASSERT_EQ(serial.Neighbor(t, f), parallel.Neighbor(t, f)) << t << " " << f;
+  // the same face named when faces in two chunks are shared by three tets:
+  // the lowest slot's
+  std::vector<Vec3> points = cube.GetPoints();
+  std::vector<Tet> tets;
+  for (Index t = 0; t < cube.NumberOfSlots(); ++t)
+    tets.push_back(cube.Nodes(t));
+  const Index far = static_cast<Index>(points.size()), near = far + 1;
+  points.push_back({ 5, 5, 5 });
+  points.push_back({ -5, -5, -5 });
+  const Tet high = tets.back(), low = tets[3];
+  tets.push_back({ high[0], high[1], high[2], far });
+  tets.push_back({ low[0], low[1], low[2], near });
+  const std::string one = TetMesh(points, tets).BuildAdjacency();
+  EXPECT_NE(one.find("shared by 3"), std::string::npos) << one;
+  EXPECT_EQ(TetMesh(points, tets).BuildAdjacency({}, twoThreads), one);
 }
 
 TEST(TetMesh, SubMeshHasTheAdjacencyItsTetsWouldBuild)
