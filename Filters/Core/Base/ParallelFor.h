@@ -35,6 +35,26 @@ inline void RunParallel(const ParallelForFunction& parallelFor, std::int64_t n,
   }
 }
 
+/// part(begin, end) of each chunk of `chunk` indices of [0, n), found in
+/// parallel (from `parallelMinimum` indices on), in chunk order: what joins
+/// them in order gets the same on any number of threads.
+template <typename Result, typename Part>
+std::vector<Result> ParallelChunks(const ParallelForFunction& parallelFor, std::int64_t n, std::int64_t chunk,
+  const Part& part, std::int64_t parallelMinimum = 1)
+{
+  std::vector<Result> results(static_cast<std::size_t>((n + chunk - 1) / chunk));
+  RunParallel(
+    parallelFor, static_cast<std::int64_t>(results.size()),
+    [&](std::int64_t first, std::int64_t last) {
+      for (std::int64_t c = first; c < last; ++c)
+      {
+        results[c] = part(c * chunk, std::min(n, (c + 1) * chunk));
+      }
+    },
+    (parallelMinimum + chunk - 1) / chunk);
+  return results;
+}
+
 /// K sums over [0, n) of part(begin, end) (which returns the K sums of its
 /// range), in fixed blocks: each block's in order, then the blocks' in order,
 /// so the same on any number of threads; in parallel from `parallelMinimum`.
@@ -42,19 +62,8 @@ template <std::size_t K, typename Part>
 std::array<double, K> ParallelSums(
   const ParallelForFunction& parallelFor, std::int64_t n, const Part& part, std::int64_t parallelMinimum = 1)
 {
-  constexpr std::int64_t block = 4096;
-  std::vector<std::array<double, K>> sums(static_cast<std::size_t>((n + block - 1) / block));
-  RunParallel(
-    parallelFor, static_cast<std::int64_t>(sums.size()),
-    [&](std::int64_t first, std::int64_t last) {
-      for (std::int64_t b = first; b < last; ++b)
-      {
-        sums[b] = part(b * block, std::min(n, (b + 1) * block));
-      }
-    },
-    (parallelMinimum + block - 1) / block);
   std::array<double, K> total{};
-  for (const std::array<double, K>& s : sums)
+  for (const std::array<double, K>& s : ParallelChunks<std::array<double, K>>(parallelFor, n, 4096, part, parallelMinimum))
   {
     for (std::size_t k = 0; k < K; ++k)
     {

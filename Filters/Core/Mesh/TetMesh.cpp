@@ -133,13 +133,10 @@ std::string TetMesh::BuildAdjacency(
   {
     Index Tet = kNoIndex, Face = 0, Count = 0;
   };
-  constexpr Index chunk = 4096;
-  std::vector<OverShared> overShared(static_cast<std::size_t>((np + chunk - 1) / chunk));
-  RunParallel(parallelFor, static_cast<std::int64_t>(overShared.size()), [&](std::int64_t firstChunk, std::int64_t lastChunk) {
-    for (std::int64_t c = firstChunk; c < lastChunk; ++c)
-    {
-      OverShared& bad = overShared[c];
-      for (Index v = static_cast<Index>(c * chunk); v < std::min(np, static_cast<Index>((c + 1) * chunk)); ++v)
+  const std::vector<OverShared> overShared =
+    ParallelChunks<OverShared>(parallelFor, np, 4096, [&](std::int64_t firstNode, std::int64_t lastNode) {
+      OverShared bad;
+      for (Index v = static_cast<Index>(firstNode); v < static_cast<Index>(lastNode); ++v)
       {
         const auto first = faces.begin() + offsets[v], last = faces.begin() + offsets[v + 1];
         std::sort(first, last);
@@ -163,8 +160,8 @@ std::string TetMesh::BuildAdjacency(
           run = end;
         }
       }
-    }
-  });
+      return bad;
+    });
   Index badTet = kNoIndex, badFace = 0, badCount = 0;
   for (const OverShared& bad : overShared)
   {

@@ -42,16 +42,13 @@ NodeLists NodeNeighbours(const TetMesh& mesh, const NodeLists& tets, const Paral
 {
   // in fixed chunks of nodes, each its own list (the same on any number of
   // threads), then joined
-  constexpr Index chunk = 4096;
   const Index n = mesh.NumberOfPoints();
-  std::vector<NodeLists> parts(static_cast<std::size_t>((n + chunk - 1) / chunk));
-  RunParallel(parallelFor, static_cast<std::int64_t>(parts.size()), [&](std::int64_t first, std::int64_t last) {
-    std::vector<Index> scratch;
-    for (std::int64_t c = first; c < last; ++c)
-    {
-      NodeLists& part = parts[c];
+  const std::vector<NodeLists> parts =
+    ParallelChunks<NodeLists>(parallelFor, n, 4096, [&](std::int64_t first, std::int64_t last) {
+      NodeLists part;
       part.Offsets.push_back(0);
-      for (Index v = static_cast<Index>(c * chunk); v < std::min(n, static_cast<Index>((c + 1) * chunk)); ++v)
+      std::vector<Index> scratch;
+      for (Index v = static_cast<Index>(first); v < static_cast<Index>(last); ++v)
       {
         scratch.clear();
         for (const Index* t = tets.begin(v); t != tets.end(v); ++t)
@@ -69,8 +66,8 @@ NodeLists NodeNeighbours(const TetMesh& mesh, const NodeLists& tets, const Paral
         part.Items.insert(part.Items.end(), scratch.begin(), scratch.end());
         part.Offsets.push_back(static_cast<std::int64_t>(part.Items.size()));
       }
-    }
-  });
+      return part;
+    });
   NodeLists lists;
   lists.Offsets.reserve(static_cast<std::size_t>(n) + 1);
   lists.Offsets.push_back(0);

@@ -64,12 +64,10 @@ void FindOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::
   const SizeOptions& options, const std::function<bool(Index)>& lookAt, std::vector<SizedEdge>& longEdges,
   std::vector<SizedEdge>& shortEdges)
 {
-  constexpr Index chunk = 16384;
-  std::vector<std::vector<SizedEdge>> found(static_cast<std::size_t>((mesh.NumberOfSlots() + chunk - 1) / chunk));
-  RunParallel(options.Reconnection.ParallelFor, static_cast<std::int64_t>(found.size()), [&](std::int64_t first, std::int64_t last) {
-    for (std::int64_t c = first; c < last; ++c)
-    {
-      for (Index t = static_cast<Index>(c * chunk); t < std::min(mesh.NumberOfSlots(), static_cast<Index>((c + 1) * chunk)); ++t)
+  const std::vector<std::vector<SizedEdge>> found = ParallelChunks<std::vector<SizedEdge>>(
+    options.Reconnection.ParallelFor, mesh.NumberOfSlots(), 16384, [&](std::int64_t first, std::int64_t last) {
+      std::vector<SizedEdge> part;
+      for (Index t = static_cast<Index>(first); t < static_cast<Index>(last); ++t)
       {
         if (!mesh.IsAlive(t) || (lookAt && !lookAt(t)))
         {
@@ -90,12 +88,12 @@ void FindOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::
             !(locked.IsLockedPoint(key[0]) && locked.IsLockedPoint(key[1]));
           if (isLong || isShort)
           {
-            found[c].push_back({ ratio, key[0], key[1], t });
+            part.push_back({ ratio, key[0], key[1], t });
           }
         }
       }
-    }
-  });
+      return part;
+    });
   std::vector<SizedEdge> all;
   for (const std::vector<SizedEdge>& part : found)
   {
