@@ -81,23 +81,6 @@ struct QualityArrays
   }
 };
 
-/// The field data: the count of each type, each measure's statistics, the
-/// thresholds used.
-void RecordQuality(
-  vtkFieldData* fd, const localremesh::QualitySummary& whole, const localremesh::ClassificationThresholds& t)
-{
-  vtkLocalRemeshFieldData::AddTypeCounts(fd, "DegenerateTypeCounts", whole.Counts);
-  for (int m = 0; m < kNumberOfQualityMeasures; ++m)
-  {
-    const auto& st = whole.Measures[m];
-    const bool any = st.Count > 0;
-    vtkLocalRemeshFieldData::AddTuple(fd, (std::string(kQualityMeasures[m].Name) + "Statistics").c_str(),
-      { "Minimum", "Mean", "Maximum", "Count" },
-      { any ? st.Min : 0.0, st.Mean(), any ? st.Max : 0.0, static_cast<double>(st.Count) });
-  }
-  vtkLocalRemeshFieldData::AddTuple(
-    fd, "ClassificationThresholds", { "SE", "NE", "EAS", "EE" }, { t.SE, t.NE, t.EAS, t.EE });
-}
 }
 
 vtkStandardNewMacro(vtkComputeEENEQuality);
@@ -194,7 +177,7 @@ bool vtkComputeEENEQuality::RunPiece(vtkUnstructuredGrid* input, vtkUnstructured
   }
 
   arrays.AddTo(output->GetCellData());
-  RecordQuality(output->GetFieldData(), whole, thresholds);
+  vtkLocalRemeshFieldData::AddSummary(output->GetFieldData(), localremesh::api::QualityRecords(whole, thresholds));
 
   this->UpdateProgress(1.0);
   return true;

@@ -15,6 +15,7 @@
 #include "vtkPointData.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "Api/InputProblems.h"
 #include "Base/ThreadScratch.h"
 #include "Remesh/LocalRemesh.h"
 #include "Remesh/MoveAndRemesh.h"
@@ -87,7 +88,7 @@ bool TargetSizes(vtkUnstructuredGrid* input, const std::string& name, const loca
   vtkDataArray* array = input->GetPointData()->GetArray(name.c_str());
   if (!array || array->GetNumberOfComponents() != 1)
   {
-    error = "SizeArray '" + name + "' is not a one-component point array of the input";
+    error = localremesh::api::SizeArrayProblem(name);
     return false;
   }
   size.resize(mesh.NumberOfPoints());
@@ -96,19 +97,11 @@ bool TargetSizes(vtkUnstructuredGrid* input, const std::string& name, const loca
     size[v] = array->GetComponent(v, 0);
     if (mesh.IncidentTet(v) != localremesh::kNoIndex && !(std::isfinite(size[v]) && size[v] > 0.0))
     {
-      error = "SizeArray '" + name + "' has a value that is not a positive number at point " + std::to_string(v) +
-        ": every node of a tet needs a target edge length";
+      error = localremesh::api::SizeValueProblem(name, v);
       return false;
     }
   }
   return true;
-}
-
-void AddTypeCounts(vtkFieldData* fd, const char* name, const localremesh::MeshSummary& s, vtkIdType nonTets)
-{
-  localremesh::CountsByType counts = s.Types;
-  counts[0] = nonTets;
-  vtkLocalRemeshFieldData::AddTypeCounts(fd, name, counts);
 }
 
 std::int64_t Degenerate(const localremesh::MeshSummary& s)
@@ -133,37 +126,6 @@ void WriteTargetSizes(
   output->GetPointData()->AddArray(target);
 }
 
-/// The field data of a run: the mesh before and after, what the removal and
-/// the size control did, the nodes, the rounds and the time by stage.
-void RecordRemesh(vtkFieldData* fd, const localremesh::LocalRemeshReport& report,
-  const vtkLocalRemeshConversion::NodeChanges& nodes, vtkIdType nonTets, double seconds)
-{
-  AddTypeCounts(fd, "DegenerateTypeCountsBefore", report.Before, nonTets);
-  AddTypeCounts(fd, "DegenerateTypeCountsAfter", report.After, nonTets);
-  AddTuple(fd, "ObjectiveMinimum", { "Before", "After" }, { report.Before.MinObjective, report.After.MinObjective });
-  AddTuple(fd, "MinDihedralAngle", { "Before", "After" }, { report.Before.MinDihedral, report.After.MinDihedral });
-  AddTuple(fd, "LowQualityInterior", { "Before", "After" },
-    { double(report.Before.LowQualityInterior), double(report.After.LowQualityInterior) });
-  AddTuple(fd, "DegenerateInterior", { "Before", "After" },
-    { double(report.Before.DegenerateInterior), double(report.After.DegenerateInterior) });
-  vtkLocalRemeshFieldData::AddRemovalCounts(
-    fd, report.Found, report.Repaired, report.Left, report.LeftBecause, report.RepairsMade);
-  vtkLocalRemeshFieldData::AddUntangling(fd, report.Untangled, report.TangledLeft);
-  const int inverted = localremesh::Inverted + 1; // (Types' index)
-  AddTuple(fd, "InvertedTets", { "Before", "After" },
-    { double(report.Before.Types[inverted]), double(report.After.Types[inverted]) });
-  AddTuple(fd, "NodeChanges", { "Moved", "Created", "Deleted" },
-    { double(nodes.Moved), double(nodes.Created), double(nodes.Deleted) });
-  AddTuple(fd, "LargestNodeDisplacement", { "Distance" }, { nodes.LargestDisplacement });
-  AddTuple(fd, "SizeChanges", { "Splits", "Collapses", "LongLeft", "ShortLeft" },
-    { double(report.Size.Splits), double(report.Size.Collapses), double(report.Size.LongLeft),
-      double(report.Size.ShortLeft) });
-  AddTuple(fd, "LocalRemeshIterations", { "Iterations", "Reconnections" },
-    { double(report.Iterations), double(report.Reconnections) });
-  AddTuple(fd, "StageSeconds", { "Reconnect", "Remove", "Size", "Total" },
-    { report.ReconnectSeconds, report.RemoveSeconds, report.SizeSeconds, seconds });
-}
-
 /// The motion of the point array `name` in parts, Local Remesh after each;
 /// false with `error` for a bad array or a solve that fails.
 bool MoveAndRemesh(vtkUnstructuredGrid* input, const std::string& name, vtkLocalRemeshConversion::TetMeshInput& in,
@@ -175,7 +137,7 @@ bool MoveAndRemesh(vtkUnstructuredGrid* input, const std::string& name, vtkLocal
   std::vector<localremesh::Vec3> displacement;
   if (!array)
   {
-    error = "The input has no point array '" + name + "' (DisplacementArray)";
+    error = localremesh::api::NoDisplacementArrayProblem(name);
   }
   if (!array ||
     !vtkLocalRemeshConversion::IsDisplacementArray(array, vtkDataObject::FIELD_ASSOCIATION_POINTS, error) ||
@@ -252,10 +214,10 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
     output->ShallowCopy(input);
     return true;
   }
-  if (this->SplitAbove < 2.0 * this->CollapseBelow)
+  const std::string band = localremesh::api::SizeBandProblem(this->SplitAbove, this->CollapseBelow);
+  if (!band.empty())
   {
-    vtkErrorMacro(<< "SplitAbove (" << this->SplitAbove << ") must be at least twice CollapseBelow ("
-                  << this->CollapseBelow << "): otherwise the halves of a split edge are collapsed again");
+    vtkErrorMacro(<< band);
     return false;
   }
   vtkLocalRemeshConversion::TetMeshInput in;
@@ -311,7 +273,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
 
   const vtkIdType nonTets = input->GetNumberOfCells() - static_cast<vtkIdType>(in.CellOfTet.size());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  RecordRemesh(output->GetFieldData(), report, nodes, nonTets, seconds);
+  vtkLocalRemeshFieldData::AddSummary(output->GetFieldData(), localremesh::api::RemeshRecords(report, nodes, nonTets, seconds));
   std::string summary = Summary(report, nodes, seconds);
   if (moving)
   {

@@ -1,5 +1,7 @@
 #include "vtkLocalRemeshConversion.h"
 
+#include "Api/InputProblems.h"
+
 #include "vtkLocalRemeshFieldData.h"
 
 #include "Mesh/Conformity.h"
@@ -74,47 +76,13 @@ namespace vtkLocalRemeshConversion
 {
 bool CopyPoints(vtkPointSet* input, std::vector<localremesh::Vec3>& points, std::string& error)
 {
-  const vtkIdType n = input->GetNumberOfPoints();
-  points.resize(n);
-  vtkIdType bad = 0, firstBad = -1;
-  double largest = 0.0, low[3] = { 0, 0, 0 }, high[3] = { 0, 0, 0 };
-  for (vtkIdType i = 0; i < n; ++i)
+  points.resize(input->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
   {
     input->GetPoint(i, points[i].data());
-    if (!std::isfinite(points[i][0]) || !std::isfinite(points[i][1]) ||
-      !std::isfinite(points[i][2]))
-    {
-      if (bad++ == 0)
-      {
-        firstBad = i;
-      }
-      continue;
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      low[c] = i ? std::min(low[c], points[i][c]) : points[i][c];
-      high[c] = i ? std::max(high[c], points[i][c]) : points[i][c];
-      largest = std::max(largest, std::abs(points[i][c]));
-    }
   }
-  if (bad)
-  {
-    error = std::to_string(bad) + " point(s) have NaN or infinite coordinates (the first is point " +
-      std::to_string(firstBad) + "); fix the input mesh first";
-    return false;
-  }
-  const double extent = std::max({ high[0] - low[0], high[1] - low[1], high[2] - low[2] });
-  if (largest > localremesh::kLargestCoordinate || (n > 1 && extent < localremesh::kSmallestMeshExtent))
-  {
-    std::ostringstream text;
-    text << "the coordinates reach " << largest << " and the mesh spans " << extent
-         << ": the quality measures hold for coordinates up to " << localremesh::kLargestCoordinate
-         << " and meshes spanning at least " << localremesh::kSmallestMeshExtent
-         << "; scale the mesh (Transform) into that range";
-    error = text.str();
-    return false;
-  }
-  return true;
+  error = localremesh::api::PointsProblem(points);
+  return error.empty();
 }
 
 bool CheckConnectivity(vtkUnstructuredGrid* input, std::string& error)
@@ -126,14 +94,8 @@ bool CheckConnectivity(vtkUnstructuredGrid* input, std::string& error)
   }
   double range[2];
   cells->GetConnectivityArray()->GetRange(range, 0);
-  if (range[0] < 0 || range[1] >= input->GetNumberOfPoints())
-  {
-    error = "the cells refer to point ids from " + std::to_string(vtkIdType(range[0])) + " to " +
-      std::to_string(vtkIdType(range[1])) + " but the grid has " +
-      std::to_string(input->GetNumberOfPoints()) + " points";
-    return false;
-  }
-  return true;
+  error = localremesh::api::ConnectivityProblem(vtkIdType(range[0]), vtkIdType(range[1]), input->GetNumberOfPoints());
+  return error.empty();
 }
 
 bool IsGhostCell(vtkUnsignedCharArray* ghosts, vtkIdType cell)
@@ -144,11 +106,9 @@ bool IsGhostCell(vtkUnsignedCharArray* ghosts, vtkIdType cell)
 bool ToTetMesh(vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput& out, std::string& error,
   bool adjacency)
 {
-  constexpr vtkIdType largest = std::numeric_limits<localremesh::Index>::max() / 4;
-  if (input->GetNumberOfPoints() > largest || input->GetNumberOfCells() > largest)
+  error = localremesh::api::SizeProblem(input->GetNumberOfPoints(), input->GetNumberOfCells());
+  if (!error.empty())
   {
-    error = "the mesh has more than " + std::to_string(largest) + " points or cells, the most the " +
-      "remeshing core handles";
     return false;
   }
   std::vector<localremesh::Vec3> points;
@@ -162,8 +122,7 @@ bool ToTetMesh(vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput
     regions = input->GetCellData()->GetArray(regionArray);
     if (!regions || regions->GetNumberOfComponents() != 1)
     {
-      error = std::string("the region array '") + regionArray +
-        "' is not a one-component cell array of the input";
+      error = localremesh::api::RegionArrayProblem(regionArray);
       return false;
     }
   }
@@ -263,12 +222,8 @@ bool BuildAdjacency(TetMeshInput& in, std::string& error)
   const std::string problem =
     in.Mesh.BuildAdjacency([&in](localremesh::Index t) { return "cell " + std::to_string(in.CellOfTet[t]); },
       SMPParallelFor());
-  if (!problem.empty())
-  {
-    error = "the tetrahedra do not form a valid mesh: " + problem;
-    return false;
-  }
-  return true;
+  error = localremesh::api::NotAMeshProblem(problem);
+  return error.empty();
 }
 
 std::vector<std::uint64_t> ReadSweepMemory(vtkUnstructuredGrid* input, const TetMeshInput& in)
@@ -565,15 +520,9 @@ void WriteUnchangedMesh(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output)
 bool IsDisplacementArray(vtkDataArray* array, int association, std::string& error)
 {
   const std::string name = array->GetName() ? array->GetName() : "";
-  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    error = "DisplacementArray '" + name + "' is not a point array";
-  }
-  else if (array->GetNumberOfComponents() != 3)
-  {
-    error = "DisplacementArray '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) +
-      " component(s); a displacement needs 3";
-  }
+  error = association != vtkDataObject::FIELD_ASSOCIATION_POINTS
+    ? localremesh::api::DisplacementNotPointsProblem(name)
+    : localremesh::api::DisplacementComponentsProblem(name, array->GetNumberOfComponents());
   return error.empty();
 }
 
@@ -619,11 +568,7 @@ static bool ReadDisplacements(vtkDataArray* array, const std::vector<char>& pres
       }
     }
   }
-  if (bad)
-  {
-    error = std::to_string(bad) + " prescribed node(s) have NaN or infinite values in DisplacementArray '" +
-      array->GetName() + "' (the first is point " + std::to_string(firstBad) + ")";
-  }
+  error = localremesh::api::DisplacementValuesProblem(array->GetName(), bad, firstBad);
   return bad == 0;
 }
 

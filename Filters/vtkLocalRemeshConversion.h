@@ -2,6 +2,7 @@
 #ifndef vtkLocalRemeshConversion_h
 #define vtkLocalRemeshConversion_h
 
+#include "Api/StageRecords.h"
 #include "Base/ParallelFor.h"
 #include "Base/Vec3.h"
 #include "Mesh/MeshLocks.h"
@@ -117,11 +118,7 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
   const std::vector<vtkIdType>* pointMap = nullptr, std::vector<localremesh::Index>* cellSlots = nullptr);
 
 /// What writing an edited mesh did to the nodes.
-struct NodeChanges
-{
-  vtkIdType Moved = 0, Created = 0, Deleted = 0;
-  double LargestDisplacement = 0.0; ///< of a moved input node
-};
+using NodeChanges = localremesh::api::NodeCounts;
 
 /// The output of a stage that creates, moves and deletes nodes: the input's
 /// nodes that were not deleted (same order, bit for bit unless moved), then

@@ -163,32 +163,43 @@ namespace vtkLocalRemeshFieldData
 {
 bool IsStageRecord(const std::string& name)
 {
-  // every stage's, in the order of the user guide's sections
-  static const char* const records[] = { "DegenerateTypeCounts", "ClassificationThresholds",
-    "ObjectiveBefore", "ObjectiveAfter", "TetsBelowThresholdBefore", "TetsBelowThresholdAfter",
-    "PercentRemovedBelowThreshold", "SweepThresholds", "EdgeRemovalsByRingSize", "FaceRemovalsByFaceCount",
-    "ReconnectSeconds", "ChangeOperation", "ChangeSize", "ChangeQualityBefore", "ChangeQualityAfter",
-    "DegenerateFound", "DegenerateRepaired", "DegenerateLeft", "LeftNotTried", "LeftNoRepairApplies",
-    "LeftLocked", "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality", "RepairsByMethod",
-    "Untangled", "InvertedLeft", "NodeChanges", "LargestNodeDisplacement", "ObjectiveMinimum", "InvertedTets",
-    "RemovalPasses", "RemoveSeconds", "DeformSolver", "DeformIterations", "DeformResidual", "DeformSeconds",
-    "DeformPreconditioner", "DeformStageSeconds", "MotionReach",
-    "RigidNodes", "RelaxedNodes", "Substeps", "DegenerateTypeCountsBefore", "DegenerateTypeCountsAfter", "MinDihedralAngle",
-    "LowQualityInterior", "DegenerateInterior", "SizeChanges", "LocalRemeshIterations", "StageSeconds",
-    "InvariantsPassed", "InvariantViolations", "Volume", "PieceSeams" };
-  const std::string seam = "Seam";
-  if (name.size() > seam.size() && name.compare(0, seam.size(), seam) == 0)
+  return localremesh::api::IsStageRecord(name);
+}
+
+void AddSummary(vtkFieldData* fd, const localremesh::api::Summary& summary)
+{
+  for (const localremesh::api::SummaryEntry& e : summary)
   {
-    return IsStageRecord(name.substr(seam.size()));
-  }
-  for (const auto& measure : localremesh::kQualityMeasures)
-  {
-    if (name == std::string(measure.Name) + "Statistics")
+    assert(IsStageRecord(e.Name));
+    vtkSmartPointer<vtkDataArray> array;
+    if (e.Integral)
     {
-      return true;
+      array = vtkSmartPointer<vtkIdTypeArray>::New();
     }
+    else
+    {
+      array = vtkSmartPointer<vtkDoubleArray>::New();
+    }
+    array->SetName(e.Name.c_str());
+    if (e.Components.empty())
+    {
+      array->SetNumberOfTuples(static_cast<vtkIdType>(e.Values.size()));
+      for (std::size_t i = 0; i < e.Values.size(); ++i)
+      {
+        array->SetTuple1(static_cast<vtkIdType>(i), e.Values[i]);
+      }
+    }
+    else
+    {
+      array->SetNumberOfComponents(static_cast<int>(e.Components.size()));
+      for (std::size_t k = 0; k < e.Components.size(); ++k)
+      {
+        array->SetComponentName(static_cast<vtkIdType>(k), e.Components[k].c_str());
+      }
+      array->InsertNextTuple(e.Values.data());
+    }
+    fd->AddArray(array);
   }
-  return std::find(std::begin(records), std::end(records), name) != std::end(records);
 }
 
 void CarryUpstream(vtkFieldData* input, vtkFieldData* output)
@@ -210,98 +221,47 @@ void CarryUpstream(vtkFieldData* input, vtkFieldData* output)
 
 void AddMotion(vtkFieldData* fd, const localremesh::MeshMotionReport& motion, double seconds)
 {
-  const localremesh::PseudoElasticReport& solve = motion.Solve;
-  AddTuple(fd, "DeformIterations", { "Iterations" }, { double(solve.Iterations) });
-  AddTuple(fd, "DeformResidual", { "RelativeResidual" }, { solve.Residual });
-  AddTuple(fd, "DeformSolver", { "Solver" }, { double(static_cast<int>(solve.Used)) });
-  AddTuple(fd, "DeformPreconditioner", { "Preconditioner" }, { double(static_cast<int>(solve.Preconditioner)) });
-  AddTuple(fd, "RigidNodes", { "Nodes" }, { double(motion.Layers.LayerNodes) });
-  AddTuple(fd, "RelaxedNodes", { "Candidates", "Moved" },
-    { double(motion.Relaxation.Candidates), double(motion.Relaxation.Moved) });
-  AddTuple(fd, "MotionReach", { "Distance", "HeldNodes" }, { motion.Reach.Distance, double(motion.Reach.Held) });
-  AddTuple(fd, "DeformSeconds", { "Seconds" }, { seconds });
-  AddTuple(fd, "DeformStageSeconds",
-    { "Graph", "RigidLayers", "Assembly", "Setup", "Solve", "Relaxation", "InversionChecks" },
-    { motion.GraphSeconds, motion.LayersSeconds, solve.AssemblySeconds, solve.SetupSeconds, solve.SolveSeconds,
-      motion.RelaxationSeconds, motion.CheckSeconds });
+  localremesh::api::Summary s;
+  localremesh::api::AddMotion(s, motion, seconds);
+  AddSummary(fd, s);
 }
 
 void AddUntangling(vtkFieldData* fd, std::int64_t untangled, const localremesh::TangledCounts& left)
 {
-  using localremesh::TangledReason;
-  AddTuple(fd, "Untangled", { "Tets" }, { double(untangled) });
-  AddTuple(fd, "InvertedLeft", { "AllNodesLocked", "NoMoveFound" },
-    { double(left[int(TangledReason::AllNodesLocked)]), double(left[int(TangledReason::NoMoveFound)]) });
+  localremesh::api::Summary s;
+  localremesh::api::AddUntangling(s, untangled, left);
+  AddSummary(fd, s);
 }
 
 void AddTuple(vtkFieldData* fd, const char* name, std::initializer_list<const char*> components,
   const std::vector<double>& values)
 {
-  assert(IsStageRecord(name));
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfComponents(static_cast<int>(components.size()));
-  int i = 0;
-  for (const char* c : components)
-  {
-    array->SetComponentName(i++, c);
-  }
-  array->InsertNextTuple(values.data());
-  fd->AddArray(array);
+  localremesh::api::Summary s;
+  localremesh::api::AddTuple(s, name, components, values);
+  AddSummary(fd, s);
 }
 
 void AddTypeCounts(vtkFieldData* fd, const char* name, const localremesh::CountsByType& counts)
 {
-  assert(IsStageRecord(name));
-  vtkNew<vtkIdTypeArray> array;
-  array->SetName(name);
-  array->SetNumberOfComponents(localremesh::kNumberOfDegenerateTypes);
-  for (int i = 0; i < localremesh::kNumberOfDegenerateTypes; ++i)
-  {
-    array->SetComponentName(i, localremesh::DegenerateTypeKey(localremesh::NotATet + i).c_str());
-  }
-  const std::vector<vtkIdType> values(counts.begin(), counts.end());
-  array->InsertNextTypedTuple(values.data());
-  fd->AddArray(array);
+  localremesh::api::Summary s;
+  localremesh::api::AddTypeCounts(s, name, counts);
+  AddSummary(fd, s);
 }
 
 void AddCounts(vtkFieldData* fd, const char* name, const std::vector<std::int64_t>& values)
 {
-  assert(IsStageRecord(name));
-  vtkNew<vtkIdTypeArray> array;
-  array->SetName(name);
-  for (auto v : values)
-  {
-    array->InsertNextValue(v);
-  }
-  fd->AddArray(array);
+  localremesh::api::Summary s;
+  localremesh::api::AddCounts(s, name, values);
+  AddSummary(fd, s);
 }
 
 void AddRemovalCounts(vtkFieldData* fd, const localremesh::TypeCounts& found, const localremesh::TypeCounts& repaired,
   const localremesh::TypeCounts& left, const localremesh::RefusalCounts& leftBecause,
   const localremesh::RepairCounts& made)
 {
-  auto byType = [](const localremesh::TypeCounts& counts) {
-    return std::vector<std::int64_t>{ counts[1], counts[2], counts[3], counts[4] };
-  };
-  AddCounts(fd, "DegenerateFound", byType(found));
-  AddCounts(fd, "DegenerateRepaired", byType(repaired));
-  AddCounts(fd, "DegenerateLeft", byType(left));
-  // in the order of RepairRefusal
-  const char* reasons[] = { "LeftNotTried", "LeftNoRepairApplies", "LeftLocked", "LeftNotConforming",
-    "LeftWouldInvert", "LeftWouldLowerQuality" };
-  static_assert(std::size(reasons) == std::tuple_size<localremesh::RefusalCounts::value_type>::value);
-  for (std::size_t why = 0; why < std::size(reasons); ++why)
-  {
-    localremesh::TypeCounts counts{};
-    for (int type = 1; type <= 4; ++type)
-    {
-      counts[type] = leftBecause[type][why];
-    }
-    AddCounts(fd, reasons[why], byType(counts));
-  }
-  // Type I-IV's repairs, then moves, then insertions
-  AddCounts(fd, "RepairsByMethod", { made[1], made[2], made[3], made[4], made[5], made[6] });
+  localremesh::api::Summary s;
+  localremesh::api::AddRemovalCounts(s, found, repaired, left, leftBecause, made);
+  AddSummary(fd, s);
 }
 
 void Reduce(const std::vector<vtkFieldData*>& pieces, const std::vector<double>& cells, vtkFieldData* whole)

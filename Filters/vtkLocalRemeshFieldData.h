@@ -2,6 +2,7 @@
 #ifndef vtkLocalRemeshFieldData_h
 #define vtkLocalRemeshFieldData_h
 
+#include "Api/StageRecords.h"
 #include "Motion/MeshMotion.h"
 #include "Repair/DegenerateRemoval.h"
 
@@ -17,6 +18,9 @@ class vtkMultiProcessController;
 
 namespace vtkLocalRemeshFieldData
 {
+/// Every record of a stage's summary as a field array (Integral ones as
+/// vtkIdTypeArray, lists as one value per tuple).
+void AddSummary(vtkFieldData* fd, const localremesh::api::Summary& summary);
 /// One tuple with named components, e.g. ("Volume", {"Before", "After"}, {v0, v1}).
 void AddTuple(vtkFieldData* fd, const char* name, std::initializer_list<const char*> components,
   const std::vector<double>& values);

@@ -1,6 +1,8 @@
 #include "vtkPseudoElasticDeform.h"
 
 #include "vtkLocalRemeshConversion.h"
+
+#include "Api/InputProblems.h"
 #include "vtkLocalRemeshFieldData.h"
 #include "vtkLocalRemeshSeams.h"
 
@@ -86,9 +88,7 @@ vtkDataArray* vtkPseudoElasticDeform::DisplacementArray(vtkUnstructuredGrid* inp
     : nullptr;
   if (!array)
   {
-    error = name && *name
-      ? std::string("The input has no point array '") + name + "' (DisplacementArray)"
-      : std::string("No DisplacementArray chosen: pick the point array of prescribed displacements");
+    error = localremesh::api::NoDisplacementArrayProblem(name ? name : "");
     return nullptr;
   }
   return vtkLocalRemeshConversion::IsDisplacementArray(array, association, error) ? array

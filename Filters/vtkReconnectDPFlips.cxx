@@ -24,8 +24,6 @@
 
 vtkStandardNewMacro(vtkReconnectDPFlips);
 
-using vtkLocalRemeshFieldData::AddCounts;
-using vtkLocalRemeshFieldData::AddTuple;
 
 namespace
 {
@@ -55,32 +53,6 @@ struct ChangeRecord
   }
 };
 
-/// The field data of a run: the changes by size, the paper's Fig. 9 counts
-/// per threshold of `sweep`, the objective and inverted tets before and after.
-void RecordReconnection(
-  vtkFieldData* fd, const localremesh::ReconnectionReport& report, const std::vector<double>& sweep, double seconds)
-{
-  AddCounts(fd, "EdgeRemovalsByRingSize", report.EdgeRemovals);
-  AddCounts(fd, "FaceRemovalsByFaceCount", report.FaceRemovals);
-  AddCounts(fd, "TetsBelowThresholdBefore", report.BelowBefore);
-  AddCounts(fd, "TetsBelowThresholdAfter", report.BelowAfter);
-  vtkNew<vtkDoubleArray> thresholds, removed;
-  thresholds->SetName("SweepThresholds");
-  removed->SetName("PercentRemovedBelowThreshold");
-  for (std::size_t i = 0; i < sweep.size(); ++i)
-  {
-    thresholds->InsertNextValue(sweep[i]);
-    const auto before = report.BelowBefore[i];
-    removed->InsertNextValue(before ? 100.0 * double(before - report.BelowAfter[i]) / double(before) : 0.0);
-  }
-  fd->AddArray(thresholds);
-  fd->AddArray(removed);
-  AddTuple(fd, "ObjectiveBefore", { "Minimum", "Mean" }, { report.MinBefore, report.MeanBefore });
-  AddTuple(fd, "ObjectiveAfter", { "Minimum", "Mean" }, { report.MinAfter, report.MeanAfter });
-  AddTuple(fd, "InvertedTets", { "Before", "After" }, { double(report.InvertedBefore), double(report.InvertedAfter) });
-  AddTuple(fd, "NodeChanges", { "Moved", "Created", "Deleted" }, { 0.0, 0.0, 0.0 });
-  AddTuple(fd, "ReconnectSeconds", { "Seconds" }, { seconds });
-}
 }
 
 vtkReconnectDPFlips::vtkReconnectDPFlips()
@@ -177,7 +149,8 @@ bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGr
   }
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  RecordReconnection(output->GetFieldData(), report, options.ThresholdSweep, seconds);
+  vtkLocalRemeshFieldData::AddSummary(
+    output->GetFieldData(), localremesh::api::ReconnectionRecords(report, options.ThresholdSweep, seconds));
   if (this->RecordChanges)
   {
     changes.AddTo(output->GetFieldData());

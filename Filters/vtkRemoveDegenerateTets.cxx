@@ -28,7 +28,6 @@ vtkRemoveDegenerateTets::vtkRemoveDegenerateTets()
   vtkLocalRemeshOptions::SetRemovalProperties(this, localremesh::DegenerateRemovalOptions());
 }
 
-using vtkLocalRemeshFieldData::AddTuple;
 
 namespace
 {
@@ -132,18 +131,8 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
     vtkLocalRemeshConversion::WriteUnchangedMesh(input, output);
   }
 
-  vtkFieldData* fd = output->GetFieldData();
-  vtkLocalRemeshFieldData::AddRemovalCounts(
-    fd, report.Found, report.Repaired, report.Left, report.LeftBecause, report.RepairsMade);
-  AddTuple(fd, "NodeChanges", { "Moved", "Created", "Deleted" },
-    { double(nodes.Moved), double(nodes.Created), double(nodes.Deleted) });
-  AddTuple(fd, "LargestNodeDisplacement", { "Distance" }, { nodes.LargestDisplacement });
-  AddTuple(fd, "ObjectiveMinimum", { "Before", "After" }, { report.MinBefore, report.MinAfter });
-  AddTuple(fd, "InvertedTets", { "Before", "After" }, { double(report.InvertedBefore), double(report.InvertedAfter) });
-  vtkLocalRemeshFieldData::AddUntangling(fd, report.Untangled, report.TangledLeft);
-  AddTuple(fd, "RemovalPasses", { "Passes", "Reconnections" }, { double(report.Passes), double(report.Reconnections) });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  AddTuple(fd, "RemoveSeconds", { "Seconds" }, { seconds });
+  vtkLocalRemeshFieldData::AddSummary(output->GetFieldData(), localremesh::api::RemovalRecords(report, nodes, seconds));
 
   if (report.Aborted)
   {

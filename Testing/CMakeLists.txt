@@ -4,6 +4,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_subdirectory(Core)
 add_subdirectory(Cxx)
 add_subdirectory(Fuzz)
+add_subdirectory(Api)  # the installed C++ library, built against as a solver's project does
 
 # The repository's shape: Filters/Core's includes point down its tiers, and
 # nothing refers outside the repository.

@@ -12,7 +12,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CORE = os.path.join(ROOT, "Filters", "Core")
 # Lowest first. Tiers of equal rank (Motion, Reconnect) do not include each other.
-RANK = {"Base": 0, "Quality": 1, "Mesh": 2, "Motion": 3, "Reconnect": 3, "Repair": 4, "Size": 5, "Remesh": 6}
+RANK = {"Base": 0, "Quality": 1, "Mesh": 2, "Motion": 3, "Reconnect": 3, "Repair": 4, "Size": 5, "Remesh": 6, "Api": 7}
 # (written in two parts, so that this file does not match the search itself)
 OUTSIDE = ".." + "/shared"
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)

@@ -1,0 +1,347 @@
+#include "Api/Stages.h"
+
+#include "Api/ArrayConversion.h"
+#include "Api/InputProblems.h"
+#include "Api/ThreadLoop.h"
+#include "Base/ThreadScratch.h"
+#include "Mesh/MeshLocks.h"
+#include "Quality/QualitySummary.h"
+#include "Reconnect/SweepMemory.h"
+#include "Size/TargetSize.h"
+
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+// Each stage here is its filter's RunPiece (Filters/vtk*.cxx) for a mesh of
+// tets on one process: the same checks, options, core calls and output.
+namespace localremesh
+{
+namespace api
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// The point array of target edge lengths Local Remesh writes for the next step.
+const char* const kTargetSize = "TargetSize";
+
+bool IsNone(const std::string& name)
+{
+  return name.empty() || name == "(none)";
+}
+
+void WithThreads(ReconnectionOptions& o, const Threads& threads)
+{
+  o.ParallelFor = ThreadLoop(threads.Count);
+  o.ParallelWidth = ThreadCount(threads.Count);
+}
+
+/// The input's sweep memory per slot (empty without one).
+std::vector<std::uint64_t> SweepMemoryOf(const ArrayMesh& mesh)
+{
+  return mesh.SweepMemory.size() == mesh.Tets.size() ? mesh.SweepMemory : std::vector<std::uint64_t>();
+}
+
+/// The output's records: the stage's own, none of an upstream stage's.
+void Record(ArrayMesh& out, Summary summary)
+{
+  out.Report = std::move(summary);
+}
+
+/// The displacement array's values per node; throws InputError for a missing,
+/// malformed or (at a prescribed node) non-finite one.
+void ReadPrescribedMotion(const ArrayMesh& input, const CoreInput& in, const std::string& name,
+  std::vector<char>& prescribed, std::vector<Vec3>& displacement)
+{
+  const DataArray* array = input.FindPointArray(name);
+  if (!array)
+  {
+    throw InputError(NoDisplacementArrayProblem(name));
+  }
+  const std::string components = DisplacementComponentsProblem(name, array->Components);
+  if (!components.empty())
+  {
+    throw InputError(components);
+  }
+  const TetMesh& mesh = in.Mesh;
+  prescribed = PrescribedNodes(mesh, ComputeLocks(mesh, in.Regions, FaceSet()));
+  std::vector<char> used(mesh.NumberOfPoints(), 0);
+  for (const auto& t : input.Tets)
+  {
+    for (std::int64_t v : t)
+    {
+      used[v] = 1;
+    }
+  }
+  displacement.assign(mesh.NumberOfPoints(), Vec3{ 0, 0, 0 });
+  std::int64_t bad = 0, firstBad = -1;
+  for (std::size_t v = 0; v < displacement.size(); ++v)
+  {
+    Vec3& d = displacement[v];
+    d = { array->Values[3 * v], array->Values[3 * v + 1], array->Values[3 * v + 2] };
+    const bool finite = std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2]);
+    if (prescribed[v] && !finite)
+    {
+      if (!used[v])
+      {
+        d = { 0, 0, 0 }; // a point of no cell: nothing to move
+      }
+      else if (bad++ == 0)
+      {
+        firstBad = std::int64_t(v);
+      }
+    }
+  }
+  const std::string values = DisplacementValuesProblem(name, bad, firstBad);
+  if (!values.empty())
+  {
+    throw InputError(values);
+  }
+}
+
+/// The target edge length of every node: the named point array, or the mesh's own.
+std::vector<double> TargetSizes(const ArrayMesh& input, const std::string& name, const TetMesh& mesh)
+{
+  if (IsNone(name))
+  {
+    return MeshEdgeLengths(mesh);
+  }
+  const DataArray* array = input.FindPointArray(name);
+  if (!array || array->Components != 1)
+  {
+    throw InputError(SizeArrayProblem(name));
+  }
+  std::vector<double> size(mesh.NumberOfPoints());
+  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    size[v] = array->Values[v];
+    if (mesh.IncidentTet(v) != kNoIndex && !(std::isfinite(size[v]) && size[v] > 0.0))
+    {
+      throw InputError(SizeValueProblem(name, v));
+    }
+  }
+  return size;
+}
+} // namespace
+
+ArrayMesh ComputeQuality(const ArrayMesh& mesh, const ClassificationThresholds& thresholds)
+{
+  const std::string problem = PointsProblem(mesh.Points);
+  if (!problem.empty())
+  {
+    throw InputError(problem);
+  }
+  ToCore(mesh, std::string(), false); // (the ids' checks)
+  ArrayMesh out = mesh;
+  const std::size_t cells = mesh.Tets.size();
+  DataArray measures[kNumberOfQualityMeasures];
+  for (int m = 0; m < kNumberOfQualityMeasures; ++m)
+  {
+    measures[m] = { kQualityMeasures[m].Name, 1, false, std::vector<double>(cells) };
+  }
+  DataArray types{ "DegenerateType", 1, true, std::vector<double>(cells) };
+  DataArray projects{ "NFReal", 1, true, std::vector<double>(cells) };
+  DataArray crossing{ "EECrossing", 1, true, std::vector<double>(cells) };
+  QualitySummary whole;
+  for (std::size_t c = 0; c < cells; ++c)
+  {
+    const auto& t = mesh.Tets[c];
+    const Vec3 p[4] = { mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]], mesh.Points[t[3]] };
+    const TetRating rating = RateTet(p, thresholds);
+    for (int m = 0; m < kNumberOfQualityMeasures; ++m)
+    {
+      measures[m].Values[c] = rating.Quality.*kQualityMeasures[m].Field;
+    }
+    types.Values[c] = rating.Type;
+    projects.Values[c] = rating.Quality.NFDetail.ProjectsInside ? 1 : 0;
+    crossing.Values[c] = rating.Quality.EEDetail.Crossing ? 1 : 0;
+    whole.Add(rating);
+  }
+  for (DataArray& a : measures)
+  {
+    out.SetCellArray(std::move(a));
+  }
+  out.SetCellArray(std::move(projects));
+  out.SetCellArray(std::move(crossing));
+  out.SetCellArray(std::move(types));
+  Record(out, QualityRecords(whole, thresholds));
+  return out;
+}
+
+ArrayMesh Reconnect(const ArrayMesh& mesh, const ReconnectOptions& options)
+{
+  const ScratchRun scratch;
+  const auto start = Clock::now();
+  if (mesh.Tets.empty())
+  {
+    return mesh;
+  }
+  CoreInput in = ToCore(mesh, options.RegionArray, false);
+  ReconnectionOptions o = options.Reconnection;
+  WithThreads(o, options.Parallel);
+  std::vector<std::uint64_t> memory = SweepMemoryOf(mesh);
+  o.Memory = &memory;
+  ReconnectionReport report;
+  ArrayMesh out;
+  if (NothingToGain(in.Mesh, in.Regions, memory, o, report))
+  {
+    out = mesh; // every tet that could gain was looked at before, and nothing near it changed since
+  }
+  else
+  {
+    BuildAdjacency(in);
+    std::vector<Index> origin(in.Mesh.NumberOfSlots());
+    std::iota(origin.begin(), origin.end(), 0);
+    report = localremesh::Reconnect(in.Mesh, in.Regions, origin, o);
+    out.Points = mesh.Points; // not one node moves
+    out.PointData = mesh.PointData;
+    WriteSweepMemory(memory, WriteTets(mesh, in, origin, nullptr, out), out);
+  }
+  Record(out, ReconnectionRecords(report, o.ThresholdSweep, SecondsSince(start)));
+  return out;
+}
+
+ArrayMesh RemoveDegenerateTets(const ArrayMesh& mesh, const RemoveOptions& options)
+{
+  const ScratchRun scratch;
+  const auto start = Clock::now();
+  if (mesh.Tets.empty())
+  {
+    return mesh;
+  }
+  CoreInput in = ToCore(mesh, options.RegionArray);
+  std::vector<Index> origin(in.Mesh.NumberOfSlots());
+  std::iota(origin.begin(), origin.end(), 0);
+  std::vector<std::uint8_t> repair;
+  DegenerateRemovalOptions o = options.Removal;
+  WithThreads(o.Reconnection, options.Parallel);
+  // the reconnection passes keep the sweep's memory up to date around the repairs
+  std::vector<std::uint64_t> memory = SweepMemoryOf(mesh);
+  o.Reconnection.Memory = &memory;
+  DegenerateRemovalReport report;
+  NodeCounts nodes;
+  ArrayMesh out;
+  if (HasTetsToRepair(in.Mesh, o, report))
+  {
+    report = localremesh::RemoveDegenerateTets(in.Mesh, in.Regions, FaceSet(), origin, repair, o);
+    out = WriteEdited(mesh, in, origin, repair, report.Events, report.DeletedNodes, nodes, nullptr, &memory);
+  }
+  else
+  {
+    out = WriteUnchanged(mesh); // nothing to repair (a loop's steady state)
+  }
+  Record(out, RemovalRecords(report, nodes, SecondsSince(start)));
+  return out;
+}
+
+ArrayMesh PseudoElasticDeform(const ArrayMesh& mesh, const DeformOptions& options)
+{
+  const ScratchRun scratch;
+  const auto start = Clock::now();
+  if (mesh.Tets.empty())
+  {
+    return mesh;
+  }
+  if (!mesh.FindPointArray(options.Displacement))
+  {
+    throw InputError(NoDisplacementArrayProblem(options.Displacement));
+  }
+  const CoreInput in = ToCore(mesh, options.RegionArray);
+  std::vector<char> prescribed;
+  std::vector<Vec3> displacement;
+  ReadPrescribedMotion(mesh, in, options.Displacement, prescribed, displacement);
+  MeshMotionOptions o = options.Motion;
+  o.Solve.ParallelFor = ThreadLoop(options.Parallel.Count);
+  const MeshMotionReport report = MoveMesh(in.Mesh, prescribed, displacement, o);
+  if (!report.Solve.Converged)
+  {
+    throw std::runtime_error("The pseudo-elastic solve failed: " + report.Solve.Error);
+  }
+  ArrayMesh out = mesh;
+  DataArray moved{ "MeshDisplacement", 3, false, std::vector<double>(3 * mesh.Points.size()) };
+  for (Index v = 0; v < in.Mesh.NumberOfPoints(); ++v)
+  {
+    out.Points[v] = MovedPoint(in.Mesh, displacement, v);
+    std::copy(displacement[v].begin(), displacement[v].end(), moved.Values.begin() + 3 * std::size_t(v));
+  }
+  out.SetPointArray(std::move(moved));
+  Summary s;
+  AddMotion(s, report, SecondsSince(start));
+  AddTuple(s, "InvertedTets", { "Before", "After" }, { double(report.InvertedBefore), double(report.InvertedAfter) });
+  Record(out, std::move(s));
+  return out;
+}
+
+ArrayMesh LocalRemesh(const ArrayMesh& mesh, const RemeshOptions& options)
+{
+  const ScratchRun scratch;
+  const auto start = Clock::now();
+  if (mesh.Tets.empty())
+  {
+    return mesh;
+  }
+  const LocalRemeshOptions& remesh = options.Remesh;
+  const std::string band = SizeBandProblem(remesh.Size.SplitAbove, remesh.Size.CollapseBelow);
+  if (!band.empty())
+  {
+    throw InputError(band);
+  }
+  CoreInput in = ToCore(mesh, options.RegionArray);
+  const DataArray* carried = mesh.FindPointArray(kTargetSize);
+  const bool useCarried = IsNone(options.SizeArray) && !options.SizeFromMesh && carried && carried->Components == 1;
+  std::vector<double> size = TargetSizes(mesh, useCarried ? kTargetSize : options.SizeArray, in.Mesh);
+  std::vector<Index> origin(in.Mesh.NumberOfSlots());
+  std::iota(origin.begin(), origin.end(), 0);
+  std::vector<std::uint8_t> repair;
+
+  LocalRemeshOptions o = remesh;
+  WithThreads(o.Reconnection, options.Parallel);
+  o.Removal.Reconnection = o.Reconnection; // between passes: the same reconnection
+  const bool moving = !IsNone(options.DisplacementArray);
+  MoveAndRemeshReport step; // (without the motion, only its Remesh)
+  if (moving)
+  {
+    std::vector<char> prescribed;
+    std::vector<Vec3> displacement;
+    ReadPrescribedMotion(mesh, in, options.DisplacementArray, prescribed, displacement);
+    MoveAndRemeshOptions motion = options.Motion;
+    motion.Remesh = o;
+    motion.Motion.Solve.ParallelFor = ThreadLoop(options.Parallel.Count);
+    step = MoveAndRemesh(in.Mesh, in.Regions, FaceSet(), origin, repair, size, prescribed, displacement, motion);
+    if (!step.Motion.Solve.Converged && !step.Motion.Solve.Aborted)
+    {
+      throw std::runtime_error(
+        "The pseudo-elastic solve of part " + std::to_string(step.Substeps + 1) + " failed: " + step.Motion.Solve.Error);
+    }
+  }
+  else
+  {
+    step.Remesh = RunLocalRemesh(in.Mesh, in.Regions, FaceSet(), origin, repair, size, o);
+  }
+  const LocalRemeshReport& report = step.Remesh;
+  std::vector<Index> coreNodes;
+  NodeCounts nodes;
+  ArrayMesh out = WriteEdited(mesh, in, origin, repair, report.Events, report.DeletedNodes, nodes, &coreNodes);
+  DataArray target{ kTargetSize, 1, false, std::vector<double>(coreNodes.size()) };
+  for (std::size_t i = 0; i < coreNodes.size(); ++i)
+  {
+    target.Values[i] = size[coreNodes[i]];
+  }
+  out.SetPointArray(std::move(target)); // the input's, carried: ours replaces it
+  Summary s = RemeshRecords(report, nodes, 0, SecondsSince(start));
+  if (moving)
+  {
+    AddMotion(s, step.Motion, step.MotionSeconds);
+    AddTuple(s, "Substeps", { "Parts", "InvertedByMotion" }, { double(step.Substeps), double(step.InvertedByMotion) });
+  }
+  Record(out, std::move(s));
+  return out;
+}
+} // namespace api
+} // namespace localremesh
