@@ -1,5 +1,6 @@
 # One folder per tier of Filters/Core, as there.
 add_executable(LocalRemeshCoreTests
+  Api/TestStages.cpp
   Base/TestThreadScratch.cpp
   Mesh/TestConformity.cpp
   Mesh/TestLockedSurface.cpp
