@@ -32,15 +32,6 @@ import benchlib  # noqa: E402
 from paraview import servermanager, simple  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
-FACES = [(1, 2, 3), (0, 3, 2), (0, 1, 3), (0, 2, 1)]
-
-
-def boundary_faces(tets):
-    faces = np.sort(tets[:, FACES].reshape(-1, 3), axis=1)
-    unique, counts = np.unique(faces, axis=0, return_counts=True)
-    return unique[counts == 1]
-
-
 def quality(points, tets):
     """Min/max dihedral, min SF, counts below EAS 0.1-0.4, inverted and of Type I-IV, by our quality filter."""
     src = simple.TrivialProducer()
@@ -87,7 +78,7 @@ def write_tetgen(points, tets, base):
         f.write("%d 4 0\n" % len(tets))
         for i, t in enumerate(tets + 1):
             f.write("%d %d %d %d %d\n" % (i + 1, t[0], t[1], t[2], t[3]))
-    faces = boundary_faces(tets) + 1
+    faces = benchlib.boundary_faces(tets) + 1
     with open(base + ".face", "w") as f:
         f.write("%d 1\n" % len(faces))
         for i, t in enumerate(faces):
@@ -101,38 +92,6 @@ def run_tetgen(points, tets, work):
     optimisation = float(re.search(r"Optimization seconds:\s+([0-9.eE+-]+)", log).group(1))
     out_points, out_tets = meshes.read_tetgen(os.path.join(work, "mesh.2"))
     return out_points, out_tets, seconds, peak, optimisation
-
-
-def find_mmg():
-    candidates = [os.environ.get("MMG3D", ""), shutil.which("mmg3d_O3") or "",
-                  os.path.join(HERE, "..", "build", "peers", "mmg3d", "mmg3d_O3")]
-    return next((c for c in candidates if c and os.access(c, os.X_OK)), None)
-
-
-def run_mmg(mmg, points, tets, work, options=("-nomove", "-noinsert")):
-    faces = boundary_faces(tets) + 1
-    path_in, path_out = os.path.join(work, "mmg_in.mesh"), os.path.join(work, "mmg_out.mesh")
-    with open(path_in, "w") as f:
-        f.write("MeshVersionFormatted 2\nDimension 3\nVertices\n%d\n" % len(points))
-        np.savetxt(f, np.column_stack([points, np.zeros(len(points))]), fmt="%.17g %.17g %.17g %d")
-        f.write("Tetrahedra\n%d\n" % len(tets))
-        np.savetxt(f, np.column_stack([tets + 1, np.zeros(len(tets), dtype=np.int64)]), fmt="%d")
-        f.write("Triangles\n%d\n" % len(faces))
-        np.savetxt(f, np.column_stack([faces, np.arange(1, len(faces) + 1)]), fmt="%d")
-        f.write("RequiredTriangles\n%d\n" % len(faces))
-        np.savetxt(f, np.arange(1, len(faces) + 1), fmt="%d")
-        f.write("End\n")
-    seconds, peak, _ = benchlib.run_measured([mmg, "-in", path_in, "-out", path_out, "-optim"] + list(options) +
-                                             ["-nosurf", "-nofem", "-v", "0"])
-    with open(path_out) as f:
-        words = f.read().split()
-    def section(name, width):
-        i = words.index(name)
-        n = int(words[i + 1])
-        return np.array(words[i + 2:i + 2 + n * width], dtype=float).reshape(n, width)
-    out_points = section("Vertices", 4)[:, :3]
-    out_tets = section("Tetrahedra", 5)[:, :4].astype(np.int64) - 1
-    return out_points, out_tets, seconds, peak
 
 
 def memory_in_child(script, args, deformation):
@@ -178,7 +137,7 @@ def main():
     if args.child:
         return child(args, lambda src: simple.ReconnectDPFlips(Input=src))
     have_tetgen = shutil.which("tetgen") is not None
-    mmg = find_mmg()
+    mmg = benchlib.find_mmg()
 
     rows = []
     for deformation in args.deformations.split(","):
@@ -197,7 +156,7 @@ def main():
                                            not np.array_equal(tg_points, points))
             rows.append(("TetGen -rq -S0 -O9/1", deformation, result, wall, peak))
         if mmg:
-            mmg_points, mmg_tets, seconds, peak = run_mmg(mmg, points, tets, args.output)
+            mmg_points, mmg_tets, seconds, peak = benchlib.run_mmg(mmg, points, tets, args.output)
             rows.append(("mmg3d -optim -nomove -noinsert", deformation,
                          quality(mmg_points, mmg_tets), seconds, peak))
 

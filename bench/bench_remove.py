@@ -17,6 +17,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
 sys.path.insert(0, HERE)
 import bench_reconnect as common  # noqa: E402
+import benchlib  # noqa: E402
 import meshes  # noqa: E402
 from paraview import servermanager, simple  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
@@ -62,7 +63,7 @@ def main():
     vtkSMPTools.SetBackend(args.backend)
     if args.child:
         return common.child(args, reconnected_then_remove)
-    mmg = common.find_mmg()
+    mmg = benchlib.find_mmg()
     lines = ["# Reconnect + Remove Degenerate Tets vs mmg3d (gmsh cube, edge %g)" % args.size, "",
              "| mesh | tool | tets | nodes moved / created / deleted | min dihedral | max dihedral | min SF "
              "| Type I | II | III | IV | seconds | MiB |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -79,7 +80,7 @@ def main():
         rows.append((deformation, "ours: Reconnect + Remove", q, "%d / %d / %d" % changes, seconds,
                      memory["extra_mib"]))
         if mmg:
-            m_points, m_tets, m_seconds, m_peak = common.run_mmg(mmg, points, tets, args.output, options=())
+            m_points, m_tets, m_seconds, m_peak = benchlib.run_mmg(mmg, points, tets, args.output, options=())
             q = common.quality(m_points, m_tets)
             rows.append((deformation, "mmg3d -optim (moves, inserts)", q,
                          "%d nodes out of %d in" % (len(m_points), len(points)), m_seconds, m_peak))

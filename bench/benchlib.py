@@ -2,8 +2,11 @@
 process, wall time and peak memory of a peer's process, and the report."""
 import json
 import os
+import shutil
 import subprocess
 import time
+
+import numpy as np
 
 
 def status_kib(field):
@@ -95,3 +98,44 @@ def quality_counts(grid):
     simple.Delete(q)
     simple.Delete(src)
     return result
+
+
+FACES = [(1, 2, 3), (0, 3, 2), (0, 1, 3), (0, 2, 1)]
+
+
+def boundary_faces(tets):
+    faces = np.sort(tets[:, FACES].reshape(-1, 3), axis=1)
+    unique, counts = np.unique(faces, axis=0, return_counts=True)
+    return unique[counts == 1]
+
+
+def find_mmg():
+    candidates = [os.environ.get("MMG3D", ""), shutil.which("mmg3d_O3") or "",
+                  os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "peers", "mmg3d", "mmg3d_O3")]
+    return next((c for c in candidates if c and os.access(c, os.X_OK)), None)
+
+
+def run_mmg(mmg, points, tets, work, options=("-nomove", "-noinsert")):
+    faces = boundary_faces(tets) + 1
+    path_in, path_out = os.path.join(work, "mmg_in.mesh"), os.path.join(work, "mmg_out.mesh")
+    with open(path_in, "w") as f:
+        f.write("MeshVersionFormatted 2\nDimension 3\nVertices\n%d\n" % len(points))
+        np.savetxt(f, np.column_stack([points, np.zeros(len(points))]), fmt="%.17g %.17g %.17g %d")
+        f.write("Tetrahedra\n%d\n" % len(tets))
+        np.savetxt(f, np.column_stack([tets + 1, np.zeros(len(tets), dtype=np.int64)]), fmt="%d")
+        f.write("Triangles\n%d\n" % len(faces))
+        np.savetxt(f, np.column_stack([faces, np.arange(1, len(faces) + 1)]), fmt="%d")
+        f.write("RequiredTriangles\n%d\n" % len(faces))
+        np.savetxt(f, np.arange(1, len(faces) + 1), fmt="%d")
+        f.write("End\n")
+    seconds, peak, _ = run_measured([mmg, "-in", path_in, "-out", path_out, "-optim"] + list(options) +
+                                             ["-nosurf", "-nofem", "-v", "0"])
+    with open(path_out) as f:
+        words = f.read().split()
+    def section(name, width):
+        i = words.index(name)
+        n = int(words[i + 1])
+        return np.array(words[i + 2:i + 2 + n * width], dtype=float).reshape(n, width)
+    out_points = section("Vertices", 4)[:, :3]
+    out_tets = section("Tetrahedra", 5)[:, :4].astype(np.int64) - 1
+    return out_points, out_tets, seconds, peak
