@@ -8,8 +8,19 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()
 
-# ParaView first: it brings its own VTK 9.2 (never find_package(VTK) before it).
-find_package(ParaView 5.11 REQUIRED)
+# ---- The Python package (python/, pyproject.toml) ---------------------------
+# Under scikit-build-core (pip install .: SKBUILD) or with -DLOCALREMESH_PARAVIEW=OFF
+# only the core and the module localremesh._core are built: no ParaView, no plugin,
+# no tests. The normal build also builds the module, into <build>/python.
+option(LOCALREMESH_PARAVIEW "Build the ParaView plugin and the tests (OFF: the core and the Python module only)" ON)
+if (SKBUILD)
+  set(LOCALREMESH_PARAVIEW OFF)
+endif ()
+if (LOCALREMESH_PARAVIEW)
+  # ParaView first: it brings its own VTK 9.2 (never find_package(VTK) before it).
+  find_package(ParaView 5.11 REQUIRED)
+endif ()
+# ---- (the package's other line: after add_subdirectory(Filters/Core)) ----
 find_package(OpenMesh REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -37,6 +48,12 @@ include(CTest)
 
 # The algorithms: plain C++17, no VTK.
 add_subdirectory(Filters/Core)
+# ---- The Python package (the block above): the module; without ParaView, nothing else.
+add_subdirectory(python)
+if (NOT LOCALREMESH_PARAVIEW)
+  return()
+endif ()
+# ----
 
 set("_paraview_plugin_default_${CMAKE_PROJECT_NAME}" ON)
 paraview_plugin_scan(

@@ -15,3 +15,20 @@ add_test(NAME Python.cli COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURC
 set_tests_properties(Python.cli PROPERTIES
   ENVIRONMENT "${LOCALREMESH_TEST_ENV};LOCALREMESH_COMMAND=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/localremesh"
   FAIL_REGULAR_EXPRESSION "[Dd]eprecat" TIMEOUT 900)
+
+# The Python package (python/), built into <build>/python: its pytest suite with the
+# python3 the module is built for (no ParaView), and, in pvpython, its results against
+# the filters' bit for bit.
+set(LOCALREMESH_PACKAGE_PATH "${PROJECT_BINARY_DIR}/python")
+add_test(NAME Python.package
+  COMMAND "${Python3_EXECUTABLE}" -m pytest -p no:cacheprovider -v "${CMAKE_CURRENT_SOURCE_DIR}/package")
+set_tests_properties(Python.package PROPERTIES
+  ENVIRONMENT "${LOCALREMESH_TEST_ENV};PYTHONPATH=${LOCALREMESH_PACKAGE_PATH};PYTHONDONTWRITEBYTECODE=1"
+  FAIL_REGULAR_EXPRESSION "[Dd]eprecat"
+  TIMEOUT 900)
+add_test(NAME Python.package_filters
+  COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_package_filters.py" -v)
+set_tests_properties(Python.package_filters PROPERTIES
+  ENVIRONMENT "${LOCALREMESH_TEST_ENV};PYTHONPATH=${LOCALREMESH_PACKAGE_PATH}:${CMAKE_CURRENT_SOURCE_DIR}/package;PYTHONDONTWRITEBYTECODE=1"
+  FAIL_REGULAR_EXPRESSION "[Dd]eprecat"
+  TIMEOUT 900)

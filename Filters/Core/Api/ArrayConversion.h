@@ -29,7 +29,7 @@ void BuildAdjacency(CoreInput& in);
 
 /// The tets of `out` from the edited mesh, as the filters' WriteCells: the
 /// input's tets the edit left, in order, then the new ones, which take the cell
-/// data (and region) of the input tet origin[slot]; `pointMap` (optional) gives
+/// data (region, sweep memory) of the input tet origin[slot]; `pointMap` (optional) gives
 /// the output id of every node. Returns the slot of each output tet.
 std::vector<Index> WriteTets(const ArrayMesh& input, const CoreInput& in, const std::vector<Index>& origin,
   const std::vector<Index>* pointMap, ArrayMesh& out);

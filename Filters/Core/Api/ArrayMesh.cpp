@@ -237,6 +237,16 @@ std::vector<Index> WriteTets(const ArrayMesh& input, const CoreInput& in, const 
     }
     out.CellData.push_back(std::move(o));
   }
+  // the input's memory, carried as the filters carry its cell array (a stage
+  // that keeps the memory writes its own over it)
+  out.SweepMemory.clear();
+  if (input.SweepMemory.size() == input.Tets.size())
+  {
+    for (Index c : from)
+    {
+      out.SweepMemory.push_back(input.SweepMemory[c]);
+    }
+  }
   return slots;
 }
 

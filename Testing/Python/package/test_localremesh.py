@@ -1,0 +1,631 @@
+"""Tests of the Python package localremesh (python/), with plain python3 and pytest
+(no ParaView): each stage on small numpy meshes with the invariants the filters'
+tests check (volume kept, boundary and interfaces unchanged and their nodes bit
+for bit, no inverted tet, every array carried, the summary), bad input, the
+options and their defaults (against the plugin XML), meshio and pyvista, the GIL
+and the command. Run by CTest as Python.package (PYTHONPATH=<build>/python), or
+after `pip install .` as `python3 -m pytest Testing/Python/package`.
+The comparison with the filters, bit for bit, is Testing/Python/test_package_filters.py (pvpython)."""
+import os
+import re
+import resource
+import shutil
+import subprocess
+import sys
+import threading
+import time
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+
+import kuhn
+import localremesh as lr
+
+SOURCE_DIR = os.environ.get("LOCALREMESH_SOURCE_DIR",
+                            os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", ".."))
+STAGES = {  # stage -> the ParaView filter (Plugin/*.xml)
+    "quality": "ComputeEENEQuality", "reconnect": "ReconnectDPFlips", "remove_degenerate": "RemoveDegenerateTets",
+    "pseudo_elastic_deform": "PseudoElasticDeform", "local_remesh": "LocalRemesh"}
+STAGE_FUNCTIONS = {"quality": lr.quality, "reconnect": lr.reconnect, "remove_degenerate": lr.remove_degenerate,
+                   "pseudo_elastic_deform": lr.pseudo_elastic_deform, "local_remesh": lr.local_remesh}
+
+
+def with_arrays(points, tets, regions=None):
+    """A Mesh with a linear field, integer, bool, float32 and vector arrays."""
+    n, m = len(points), len(tets)
+    point_data = {"x": points[:, 0].copy(), "ids": np.arange(n, dtype=np.int32), "flag": points[:, 0] > 2.5,
+                  "single": points[:, 1].astype(np.float32), "vector": points * 2.0}
+    cell_data = {"cell": np.arange(m, dtype=np.int64), "weight": np.linspace(0.0, 1.0, m)}
+    return lr.Mesh(points, tets, point_data, cell_data, regions)
+
+
+@pytest.fixture(scope="module")
+def block():
+    return with_arrays(*kuhn.jittered_block(6))
+
+
+@pytest.fixture(scope="module")
+def remeshed(block):
+    return lr.local_remesh(block)
+
+
+@pytest.fixture(scope="module")
+def repaired(block):
+    return lr.remove_degenerate(block)
+
+
+@pytest.fixture(scope="module")
+def reconnected(block):
+    return lr.reconnect(block)
+
+
+def faces_of(tets):
+    return np.sort(tets[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
+
+
+def interface_faces(tets, regions):
+    """The faces between tets of different regions (sorted node triples, unique)."""
+    faces = faces_of(tets)
+    owner = np.repeat(regions, 4)
+    order = np.lexsort(faces.T[::-1])
+    faces, owner = faces[order], owner[order]
+    same = np.all(faces[1:] == faces[:-1], axis=1)
+    pairs = np.nonzero(same & (owner[1:] != owner[:-1]))[0]
+    return {tuple(f) for f in faces[pairs]}
+
+
+def check_invariants(before, after, moved_boundary=None):
+    """What every stage keeps (Check Mesh Invariants' list): no inverted tet, the volume,
+    the boundary faces and their nodes bit for bit, every array carried, the summary."""
+    assert len(after.tets) and after.tets.min() >= 0 and after.tets.max() < len(after.points)
+    assert np.all(kuhn.signed_volumes(after.points, after.tets) > 0), "an inverted or flat tet"
+    if moved_boundary is None:
+        assert kuhn.signed_volumes(after.points, after.tets).sum() == pytest.approx(
+            kuhn.signed_volumes(before.points, before.tets).sum(), rel=1e-12)
+    original = after.point_data.get("OriginalPointId", np.arange(len(after.points)))
+    assert original.dtype == np.int64
+    kept = original >= 0
+    target = before.points if moved_boundary is None else moved_boundary
+    boundary_in = kuhn.boundary_nodes(before.tets, len(before.points))
+    # every boundary node is kept, bit for bit
+    assert np.all(np.isin(np.nonzero(boundary_in)[0], original[kept]))
+    boundary_out = kuhn.boundary_nodes(after.tets, len(after.points))
+    assert np.all(kept[boundary_out])
+    np.testing.assert_array_equal(after.points[boundary_out], target[original[boundary_out]])
+    # the boundary's faces are the input's
+    mapped = {tuple(sorted(f)) for f in original[kuhn.boundary_faces(after.tets)]}
+    assert mapped == {tuple(f) for f in kuhn.boundary_faces(before.tets)}
+    # every array carried, float as float64, integral as int64
+    for name, values in before.point_data.items():
+        out = after.point_data[name]
+        assert out.shape[0] == len(after.points) and out.shape[1:] == values.shape[1:], name
+        assert out.dtype == (np.float64 if values.dtype.kind == "f" else np.int64), name
+    for name, values in before.cell_data.items():
+        out = after.cell_data[name]
+        assert out.shape[0] == len(after.tets) and out.dtype == (np.float64 if values.dtype.kind == "f" else np.int64)
+        assert set(np.unique(out)) <= set(np.unique(values)), name  # a new tet takes an input tet's data
+    assert isinstance(after.summary, dict) and after.summary
+    for name, entry in after.summary.items():
+        assert isinstance(entry, dict) and entry, name
+
+
+# ----------------------------------------------------------------------------- the stages
+def test_quality_gives_per_tet_arrays_and_the_summary(block):
+    q = lr.quality(block)
+    assert isinstance(q, dict)
+    for name in ("DegenerateType", "EAS", "SF", "NSR", "MinDihedralAngle", "EE", "NE", "SE", "NF", "NFReal",
+                 "EECrossing"):
+        assert q[name].shape == (len(block.tets),), name
+    assert q["DegenerateType"].dtype == np.int64 and q["EAS"].dtype == np.float64
+    counts = q.summary["DegenerateTypeCounts"]
+    assert list(counts) == ["NotATet", "Fine", "TypeI", "TypeII", "TypeIII", "TypeIV", "Inverted"]
+    assert list(counts.values()) == list(np.bincount(q["DegenerateType"] + 1, minlength=7))
+    assert counts["TypeI"] + counts["TypeII"] + counts["TypeIII"] > 0  # the block is poor
+    assert q.summary["ClassificationThresholds"] == {"SE": 0.2, "NE": 0.21, "EAS": 0.2, "EE": 0.18}
+    assert q.summary["EASStatistics"]["Minimum"] == q["EAS"].min()
+    # thresholds change the classification
+    strict = lr.quality(block, eas_threshold=0.5)
+    assert np.count_nonzero(strict["DegenerateType"]) > np.count_nonzero(q["DegenerateType"])
+    assert strict.summary["ClassificationThresholds"]["EAS"] == 0.5
+
+
+def test_reconnect_moves_no_node(block, reconnected):
+    out = reconnected
+    check_invariants(block, out)
+    np.testing.assert_array_equal(out.points, block.points)
+    for name, values in block.point_data.items():
+        np.testing.assert_array_equal(out.point_data[name], values)
+    assert out.cell_data["SweepMemory"].dtype == np.uint64
+    assert sum(out.summary["EdgeRemovalsByRingSize"].values()) + sum(out.summary["FaceRemovalsByFaceCount"].values()) > 0
+    assert out.summary["ObjectiveAfter"]["Minimum"] > out.summary["ObjectiveBefore"]["Minimum"]
+    assert list(out.summary["SweepThresholds"].values()) == [0.1, 0.2, 0.3, 0.4]
+
+
+def test_reconnect_again_with_its_memory_changes_nothing(reconnected):
+    again = lr.reconnect(reconnected)
+    np.testing.assert_array_equal(again.tets, reconnected.tets)
+    assert sum(again.summary["EdgeRemovalsByRingSize"].values()) == 0
+    assert sum(again.summary["FaceRemovalsByFaceCount"].values()) == 0
+
+
+def test_remove_degenerate_repairs_and_keeps_the_invariants(block, repaired):
+    check_invariants(block, repaired)
+    assert sum(repaired.summary["DegenerateFound"].values()) > 0
+    assert sum(repaired.summary["DegenerateLeft"].values()) < sum(repaired.summary["DegenerateFound"].values())
+    origin = repaired.point_data["NodeOrigin"]
+    assert set(np.unique(origin)) <= {0, 1, 2}
+    nodes = repaired.summary["NodeChanges"]
+    assert nodes["Created"] == np.count_nonzero(origin == 1) and nodes["Moved"] == np.count_nonzero(origin == 2)
+    assert set(np.unique(repaired.cell_data["RepairType"])) <= set(range(11))
+
+
+def test_local_remesh_leaves_no_degenerate_interior_tet(block, remeshed):
+    check_invariants(block, remeshed)
+    s = remeshed.summary
+    assert s["DegenerateInterior"]["Before"] > 0 and s["DegenerateInterior"]["After"] == 0
+    assert s["MinDihedralAngle"]["After"] > s["MinDihedralAngle"]["Before"]
+    q = lr.quality(remeshed)
+    assert list(q.summary["DegenerateTypeCounts"].values()) == list(s["DegenerateTypeCountsAfter"].values())
+    assert s["MinDihedralAngle"]["After"] == pytest.approx(q["MinDihedralAngle"].min(), abs=1e-9)
+    assert np.all(remeshed.point_data["TargetSize"] > 0)
+    assert abs(len(remeshed.points) - len(block.points)) < 0.2 * len(block.points)
+
+
+def test_kept_nodes_are_bit_identical_and_fields_interpolated(block, remeshed):
+    original, origin = remeshed.point_data["OriginalPointId"], remeshed.point_data["NodeOrigin"]
+    kept = origin == 0
+    np.testing.assert_array_equal(remeshed.points[kept], block.points[original[kept]])
+    for name, values in block.point_data.items():
+        np.testing.assert_array_equal(remeshed.point_data[name][kept], values[original[kept]], err_msg=name)
+    # a linear field stays linear at new and moved nodes
+    np.testing.assert_allclose(remeshed.point_data["x"], remeshed.points[:, 0], atol=1e-12)
+    np.testing.assert_allclose(remeshed.point_data["vector"], 2.0 * remeshed.points, atol=1e-12)
+    assert set(np.unique(remeshed.point_data["flag"])) <= {0, 1}
+
+
+def test_the_input_mesh_is_not_changed(block):
+    copy = block.copy()
+    lr.local_remesh(block, max_iterations=1)
+    np.testing.assert_array_equal(copy.points, block.points)
+    np.testing.assert_array_equal(copy.tets, block.tets)
+    assert copy.point_data.keys() == block.point_data.keys()
+
+
+def test_regions_keep_their_interfaces():
+    points, tets = kuhn.jittered_block(6)
+    regions = (points[tets].mean(axis=1)[:, 0] >= 3.0).astype(np.int64)
+    by_regions = lr.local_remesh(lr.Mesh(points, tets, regions=regions))
+    by_array = lr.local_remesh(lr.Mesh(points, tets, cell_data={"Material": regions.astype(np.int32)}),
+                               region_array="Material")
+    for out, values in ((by_regions, by_regions.regions), (by_array, by_array.cell_data["Material"])):
+        assert values is not None and len(values) == len(out.tets)
+        original = out.point_data["OriginalPointId"]
+        mapped = {tuple(sorted(original[list(f)])) for f in interface_faces(out.tets, values)}
+        assert mapped == interface_faces(tets, regions)
+        assert np.all(original[np.unique(list(interface_faces(out.tets, values)))] >= 0)
+    np.testing.assert_array_equal(by_regions.points, by_array.points)
+    np.testing.assert_array_equal(by_regions.tets, by_array.tets)
+
+
+def shear(points, amount=0.3):
+    """A displacement that shears the block in x with height (prescribed on the boundary)."""
+    d = np.zeros_like(points)
+    d[:, 0] = amount * points[:, 2] / points[:, 2].max()
+    return d
+
+
+def test_pseudo_elastic_deform_moves_the_boundary_exactly():
+    points, tets = kuhn.jittered_block(5)
+    d = shear(points)
+    mesh = lr.Mesh(points, tets, point_data={"Displacement": d, "x": points[:, 0].copy()})
+    out = lr.pseudo_elastic_deform(mesh)
+    np.testing.assert_array_equal(out.tets, tets)
+    boundary = kuhn.boundary_nodes(tets, len(points))
+    np.testing.assert_array_equal(out.points[boundary], (points + d)[boundary])
+    np.testing.assert_array_equal(out.point_data["MeshDisplacement"][boundary], d[boundary])
+    np.testing.assert_array_equal(out.point_data["x"], points[:, 0])  # carried as it was
+    assert np.all(kuhn.signed_volumes(out.points, out.tets) > 0)
+    assert out.summary["InvertedTets"] == {"Before": 0, "After": 0}
+    assert "DeformIterations" in out.summary
+    # the displacement as an array, or under another name
+    by_array = lr.pseudo_elastic_deform(lr.Mesh(points, tets), d)
+    np.testing.assert_array_equal(by_array.points, out.points)
+    renamed = lr.pseudo_elastic_deform(lr.Mesh(points, tets, point_data={"D": d}), "D")
+    np.testing.assert_array_equal(renamed.points, out.points)
+    aliased = lr.pseudo_elastic_deform(lr.Mesh(points, tets, point_data={"D": d}), displacement_array="D")
+    np.testing.assert_array_equal(aliased.points, out.points)
+    # options reach the solve
+    cg = lr.pseudo_elastic_deform(mesh, solver="ConjugateGradient", preconditioner="Jacobi", tolerance=1e-10)
+    assert cg.summary["DeformIterations"]
+    np.testing.assert_allclose(cg.points, out.points, atol=1e-5)
+
+
+def test_local_remesh_with_the_motion_inside():
+    points, tets = kuhn.jittered_block(5)
+    d = shear(points, 0.8)
+    mesh = lr.Mesh(points, tets, point_data={"D": d})
+    out = lr.local_remesh(mesh, displacement_array="D", substeps=2)
+    check_invariants(mesh, out, moved_boundary=points + d)
+    assert out.summary["Substeps"]["Parts"] == 2
+
+
+def test_threads_do_not_change_the_result(block, remeshed):
+    one = lr.local_remesh(block, threads=1)
+    np.testing.assert_array_equal(one.points, remeshed.points)
+    np.testing.assert_array_equal(one.tets, remeshed.tets)
+    for name in remeshed.point_data:
+        np.testing.assert_array_equal(one.point_data[name], remeshed.point_data[name])
+
+
+def test_a_gmsh_cube_sheared_as_in_the_paper():
+    if shutil.which("gmsh") is None:
+        pytest.skip("no gmsh")
+    points, tets = kuhn.meshes.cube_mesh(0.2, "shear", os.environ.get("LOCALREMESH_TEST_OUTPUT"))
+    mesh = with_arrays(points, tets)
+    out = lr.local_remesh(mesh)
+    check_invariants(mesh, out)
+    assert out.summary["DegenerateInterior"]["After"] == 0
+
+
+# ----------------------------------------------------------------------------- arrays
+def test_integer_arrays_come_back_int64_and_float_arrays_float64(remeshed):
+    assert remeshed.point_data["ids"].dtype == np.int64  # int32 in
+    assert remeshed.point_data["flag"].dtype == np.int64  # bool in
+    assert remeshed.point_data["single"].dtype == np.float64  # float32 in
+    assert remeshed.point_data["vector"].shape == (len(remeshed.points), 3)
+    for name in ("NodeOrigin", "OriginalPointId"):
+        assert remeshed.point_data[name].dtype == np.int64
+    assert remeshed.cell_data["RepairType"].dtype == np.int64
+    assert remeshed.points.dtype == np.float64 and remeshed.tets.dtype == np.int64
+
+
+def test_the_summary_is_component_named_with_integral_counts(remeshed):
+    s = remeshed.summary
+    assert list(s["NodeChanges"]) == ["Moved", "Created", "Deleted"]
+    assert all(isinstance(v, int) for v in s["DegenerateTypeCountsAfter"].values())
+    assert isinstance(s["MinDihedralAngle"]["After"], float)
+    assert s["NodeChanges"]["Created"] == np.count_nonzero(remeshed.point_data["NodeOrigin"] == 1)
+
+
+# ----------------------------------------------------------------------------- bad input
+def test_input_error_is_a_value_error():
+    assert issubclass(lr.InputError, ValueError)
+    assert lr.InputError.__module__ == "localremesh"
+
+
+@pytest.mark.parametrize("points, tets", [
+    (np.zeros((4, 2)), [[0, 1, 2, 3]]),
+    (np.zeros((4, 3)), [[0, 1, 2]]),
+    (np.zeros((4, 3)), [[0.0, 1.0, 2.0, 3.0]]),
+    (np.array([["a", "b", "c"]] * 4), [[0, 1, 2, 3]]),
+])
+def test_malformed_arrays(points, tets):
+    with pytest.raises(lr.InputError):
+        lr.Mesh(points, tets)
+
+
+def test_arrays_of_the_wrong_length():
+    points, tets = kuhn.jittered_block(2)
+    with pytest.raises(lr.InputError, match="point array 'x' has 3 tuples for 27 points"):
+        lr.Mesh(points, tets, point_data={"x": np.zeros(3)})
+    with pytest.raises(lr.InputError, match="cell array 'c' has"):
+        lr.Mesh(points, tets, cell_data={"c": np.zeros(3)})
+    with pytest.raises(lr.InputError, match="regions must be one integer per tet"):
+        lr.Mesh(points, tets, regions=np.zeros(3))
+
+
+@pytest.mark.parametrize("stage", sorted(STAGES))
+def test_point_ids_out_of_range(stage):
+    points, tets = kuhn.jittered_block(2)
+    tets = tets.copy()
+    tets[5, 2] = len(points)
+    mesh = lr.Mesh(points, tets, point_data={"Displacement": np.zeros((len(points), 3))})
+    with pytest.raises(lr.InputError) as error:
+        STAGE_FUNCTIONS[stage](mesh)
+    assert str(error.value) == "the cells refer to point ids from 0 to 27 but the grid has 27 points"
+
+
+def test_non_finite_coordinates():
+    points, tets = kuhn.jittered_block(2)
+    points = points.copy()
+    points[13, 1] = np.nan
+    with pytest.raises(lr.InputError, match=re.escape(
+            "1 point(s) have NaN or infinite coordinates (the first is point 13); fix the input mesh first")):
+        lr.local_remesh(lr.Mesh(points, tets))
+    with pytest.raises(lr.InputError, match="NaN or infinite coordinates"):
+        lr.quality(lr.Mesh(points, tets))
+
+
+def test_tets_that_do_not_form_a_mesh():
+    points, tets = kuhn.jittered_block(2)
+    a, b, c = tets[0, 1], tets[0, 2], tets[0, 3]
+    points = np.vstack([points, [[0.3, 0.3, -1.0], [0.3, 0.3, -2.0]]])
+    n = len(points)
+    bad = np.vstack([tets, [[a, c, b, n - 2]], [[a, c, b, n - 1]]])  # a face of three tets
+    with pytest.raises(lr.InputError, match="^the tetrahedra do not form a valid mesh: "):
+        lr.remove_degenerate(lr.Mesh(points, bad))
+
+
+def test_bad_options_of_the_filters_words(block):
+    with pytest.raises(lr.InputError, match=re.escape(
+            "SplitAbove (1) must be at least twice CollapseBelow (0.62): otherwise the halves of a split edge "
+            "are collapsed again")):
+        lr.local_remesh(block, split_above=1.0)
+    with pytest.raises(lr.InputError, match=re.escape("The input has no point array 'Displacement' (DisplacementArray)")):
+        lr.pseudo_elastic_deform(block)
+    with pytest.raises(lr.InputError, match=re.escape(
+            "DisplacementArray 'x' has 1 component(s); a displacement needs 3")):
+        lr.pseudo_elastic_deform(block, "x")
+    with pytest.raises(lr.InputError, match=re.escape(
+            "SizeArray 'nope' is not a one-component point array of the input")):
+        lr.local_remesh(block, size_array="nope")
+    with pytest.raises(lr.InputError, match=re.escape(
+            "the region array 'nope' is not a one-component cell array of the input")):
+        lr.reconnect(block, region_array="nope")
+
+
+def test_a_size_array_that_is_not_positive(block):
+    size = np.ones(len(block.points))
+    size[7] = 0.0
+    mesh = lr.Mesh(block.points, block.tets, point_data={"size": size})
+    with pytest.raises(lr.InputError, match=re.escape(
+            "SizeArray 'size' has a value that is not a positive number at point 7")):
+        lr.local_remesh(mesh, size_array="size")
+
+
+# ----------------------------------------------------------------------------- options
+def snake(name):
+    s = re.sub(r"([a-z0-9])([A-Z])", r"\1_\2", name)
+    return re.sub(r"([A-Z]+)([A-Z][a-z])", r"\1_\2", s).lower()
+
+
+@pytest.mark.parametrize("stage", sorted(STAGES))
+def test_keywords_are_the_properties_in_snake_case(stage):
+    for keyword, (_, prop, doc) in lr.options(stage).items():
+        assert doc
+        if keyword == "displacement":  # Pseudo-Elastic Deform's array: the API's name (also displacement_array)
+            assert prop == "DisplacementArray"
+        elif prop:
+            assert keyword == snake(prop)
+        else:
+            assert keyword == "threads"  # the API's, not a property
+
+
+def xml_properties(proxy):
+    for path in sorted(os.listdir(os.path.join(SOURCE_DIR, "Plugin"))):
+        if path.endswith(".xml"):
+            root = ET.parse(os.path.join(SOURCE_DIR, "Plugin", path)).getroot()
+            for element in root.iter("SourceProxy"):
+                if element.get("name") == proxy:
+                    return {p.get("name"): p for p in element if p.get("name")}
+    raise AssertionError("no proxy " + proxy)
+
+
+@pytest.mark.parametrize("stage", sorted(STAGES))
+def test_defaults_are_the_plugin_properties_defaults(stage):
+    properties = xml_properties(STAGES[stage])
+    for keyword, (default, prop, _) in lr.options(stage).items():
+        if not prop or (stage, keyword) == ("pseudo_elastic_deform", "displacement"):
+            continue  # (the filter has no default array; the API's is "Displacement")
+        element = properties[prop]
+        values = element.get("default_values").split()
+        entries = {e.get("text"): e.get("value") for e in element.iter("Entry")}
+        if entries:
+            assert entries[default] == values[0], (stage, keyword)
+        elif isinstance(default, bool):
+            assert values == [str(int(default))], (stage, keyword)
+        elif isinstance(default, list):
+            assert [float(v) for v in values] == default, (stage, keyword)
+        elif default is None:
+            assert values == ["(none)"], (stage, keyword)
+        else:
+            assert type(default)(values[0]) == default, (stage, keyword)
+
+
+@pytest.mark.parametrize("stage", sorted(STAGES))
+def test_unknown_options_are_a_type_error_naming_them(stage, block):
+    with pytest.raises(TypeError, match=r"%s\(\) got an unexpected keyword argument 'se_treshold'" % stage):
+        STAGE_FUNCTIONS[stage](block, se_treshold=0.1)
+    with pytest.raises(TypeError, match="takes a localremesh.Mesh"):
+        STAGE_FUNCTIONS[stage]((block.points, block.tets))
+
+
+def test_option_types_are_checked(block):
+    with pytest.raises(TypeError, match="max_iterations must be an integer, not str"):
+        lr.local_remesh(block, max_iterations="3")
+    with pytest.raises(TypeError, match="max_iterations must be an integer, not float"):
+        lr.local_remesh(block, max_iterations=2.5)
+    with pytest.raises(TypeError, match="keep_size must be True or False"):
+        lr.local_remesh(block, keep_size="yes")
+    with pytest.raises(TypeError, match="split_above must be a number"):
+        lr.local_remesh(block, split_above="2")
+    with pytest.raises(ValueError, match="objective must be one of 'EAS' .*not 'best'"):
+        lr.reconnect(block, objective="best")
+    with pytest.raises(ValueError, match="objective must be one of"):
+        lr.reconnect(block, objective=7)
+    with pytest.raises(TypeError, match="threshold_sweep twice"):
+        lr.reconnect(block, threshold_sweep=[0.2], sweep_thresholds=[0.2])
+
+
+def test_options_reach_the_stage(block):
+    base = lr.reconnect(block)
+    assert lr.reconnect(block, objective=None).summary["ObjectiveAfter"] == base.summary["ObjectiveAfter"]
+    short = lr.reconnect(block, threshold_sweep=[0.15])
+    assert list(short.summary["SweepThresholds"].values()) == [0.15]
+    alias = lr.reconnect(block, sweep_thresholds=np.array([0.15]))
+    np.testing.assert_array_equal(alias.tets, short.tets)
+    by_number = lr.reconnect(block, objective=1)
+    by_text = lr.reconnect(block, objective="sf")
+    np.testing.assert_array_equal(by_number.tets, by_text.tets)
+    assert by_number.summary["ObjectiveAfter"] != base.summary["ObjectiveAfter"]
+    one = lr.local_remesh(block, max_iterations=1, keep_size=False)
+    assert one.summary["LocalRemeshIterations"]["Iterations"] == 1
+    assert one.summary["SizeChanges"]["Splits"] == 0 and one.summary["SizeChanges"]["Collapses"] == 0
+
+
+def test_signatures_show_the_core_defaults():
+    import inspect
+    signature = inspect.signature(lr.local_remesh)
+    assert signature.parameters["split_above"].default == 1.7
+    assert signature.parameters["threshold_sweep"].default == [0.1, 0.2, 0.3, 0.4]
+    assert inspect.signature(lr.pseudo_elastic_deform).parameters["displacement"].default == "Displacement"
+    assert "se_threshold=0.2 [SEThreshold]" in lr.quality.__doc__
+
+
+# ----------------------------------------------------------------------------- the GIL
+def test_the_gil_is_released_while_a_stage_runs():
+    mesh = lr.Mesh(*kuhn.jittered_block(9))
+    ticks, done = [], threading.Event()
+
+    def work():
+        lr.local_remesh(mesh)
+        done.set()
+
+    worker = threading.Thread(target=work)
+    start = time.perf_counter()
+    worker.start()
+    while not done.is_set():
+        ticks.append(time.perf_counter())
+        time.sleep(0.001)
+    worker.join()
+    seconds = time.perf_counter() - start
+    assert seconds > 0.1, "too quick to tell"
+    # this thread ran all along: no gap anywhere near the stage's time
+    gaps = np.diff([start] + ticks)
+    assert len(ticks) > 20 and gaps.max() < 0.5 * seconds, (len(ticks), gaps.max(), seconds)
+
+
+# ----------------------------------------------------------------------------- meshio, pyvista
+def test_meshio_round_trip(tmp_path, remeshed):
+    meshio = pytest.importorskip("meshio")
+    path = str(tmp_path / "remeshed.vtu")
+    meshio.write(path, lr.to_meshio(remeshed))
+    back = lr.from_meshio(meshio.read(path))
+    np.testing.assert_array_equal(back.points, remeshed.points)
+    np.testing.assert_array_equal(back.tets, remeshed.tets)
+    for data, other in ((back.point_data, remeshed.point_data), (back.cell_data, remeshed.cell_data)):
+        assert data.keys() == other.keys()
+        for name in data:
+            np.testing.assert_array_equal(data[name], other[name], err_msg=name)
+    again = lr.local_remesh(back)  # the carried TargetSize back in
+    check_invariants(back, again)
+
+
+def test_meshio_regions_and_other_cells():
+    meshio = pytest.importorskip("meshio")
+    points, tets = kuhn.jittered_block(3)
+    material = (points[tets].mean(axis=1)[:, 0] >= 1.5).astype(np.int64)
+    triangles = kuhn.boundary_faces(tets)
+    m = meshio.Mesh(points, [("triangle", triangles), ("tetra", tets)],
+                    cell_data={"gmsh:physical": [np.full(len(triangles), 7), material + 1]})
+    with pytest.raises(lr.InputError, match="has %d triangle cells: a localremesh.Mesh holds tetra cells only"
+                       % len(triangles)):
+        lr.from_meshio(m)
+    mesh = lr.from_meshio(m, regions="gmsh:physical", drop_other_cells=True)
+    np.testing.assert_array_equal(mesh.tets, tets)
+    np.testing.assert_array_equal(mesh.regions, material + 1)
+    np.testing.assert_array_equal(mesh.cell_data["gmsh:physical"], material + 1)
+    empty = meshio.Mesh(points, [("triangle", np.zeros((0, 3), int)), ("tetra", tets)])
+    assert len(lr.from_meshio(empty).tets) == len(tets)  # an empty block is no other cell
+    written = lr.to_meshio(lr.local_remesh(mesh))
+    assert [b.type for b in written.cells] == ["tetra"] and "Region" in written.cell_data
+
+
+def test_pyvista_round_trip(remeshed):
+    pyvista = pytest.importorskip("pyvista")
+    with pytest.raises(lr.InputError, match="8 cells that are not tetrahedra"):
+        lr.from_pyvista(pyvista.ImageData(dimensions=(3, 3, 3)) if hasattr(pyvista, "ImageData")
+                        else pyvista.UniformGrid(dimensions=(3, 3, 3)))
+    grid = lr.to_pyvista(remeshed)
+    assert grid.n_cells == len(remeshed.tets)
+    assert list(grid.field_data["NodeChanges"]) == list(remeshed.summary["NodeChanges"].values())
+    back = lr.from_pyvista(grid)
+    np.testing.assert_array_equal(back.points, remeshed.points)
+    np.testing.assert_array_equal(back.tets, remeshed.tets)
+    for name in remeshed.point_data:
+        np.testing.assert_array_equal(back.point_data[name], remeshed.point_data[name])
+
+
+# ----------------------------------------------------------------------------- the command
+def command(*args, **kwargs):
+    env = dict(os.environ)
+    return subprocess.run([sys.executable, "-m", "localremesh.cli"] + [str(a) for a in args],
+                          capture_output=True, text=True, env=env, timeout=600, **kwargs)
+
+
+def test_help_starts_without_numpy_and_quickly():
+    code = ("import sys\nimport localremesh.cli as c\ntry:\n    c.main(['--help'])\nexcept SystemExit:\n    pass\n"
+            "print('IMPORTED', 'numpy' in sys.modules, 'meshio' in sys.modules)")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert "IMPORTED False False" in result.stdout
+    assert "--split-above X" in result.stdout and "--deform-rigid-layers N" in result.stdout
+    assert "Default: 1.7." in result.stdout  # the core's default
+    cpu = []
+    for _ in range(3):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        assert command("--help").returncode == 0
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpu.append(after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime)
+    assert min(cpu) < 0.3, cpu
+
+
+def test_command_deforms_and_remeshes(tmp_path):
+    meshio = pytest.importorskip("meshio")
+    points, tets = kuhn.jittered_block(5)
+    d = shear(points, 0.8)
+    path_in, path_out = tmp_path / "in.vtu", tmp_path / "out.vtu"
+    meshio.write(str(path_in), meshio.Mesh(points, [("tetra", tets)], point_data={"D": d}))
+    result = command(path_in, path_out, "--deform", "D", "--max-iterations", "3", "--deform-rigid-layers", "1")
+    assert result.returncode == 0, result.stderr
+    assert re.search(r"in\.vtu -> .*out\.vtu \(vtu\): nodes \d+ -> \d+, tets \d+ -> \d+\. Pseudo-Elastic Deform:",
+                     result.stdout), result.stdout
+    out = lr.from_meshio(meshio.read(str(path_out)))
+    expected = lr.local_remesh(lr.pseudo_elastic_deform(lr.Mesh(points, tets, point_data={"D": d}), "D",
+                                                        rigid_layers=1), max_iterations=3)
+    np.testing.assert_array_equal(out.points, expected.points)
+    np.testing.assert_array_equal(out.tets, expected.tets)
+    # the loop goes on with the output
+    again = command(path_out, path_out, "-q")
+    assert again.returncode == 0 and again.stdout == "", again.stderr
+
+
+def test_command_errors(tmp_path):
+    meshio = pytest.importorskip("meshio")
+    result = command(tmp_path / "missing.vtu", tmp_path / "out.vtu")
+    assert result.returncode == 1 and "no such file" in result.stderr
+    points, tets = kuhn.jittered_block(2)
+    path = tmp_path / "with_triangles.vtu"
+    meshio.write(str(path), meshio.Mesh(points, [("tetra", tets), ("triangle", kuhn.boundary_faces(tets))]))
+    result = command(path, tmp_path / "out.vtu")
+    assert result.returncode == 1 and "--drop-other-cells" in result.stderr, result.stderr
+    assert command(path, tmp_path / "out.vtu", "--drop-other-cells", "-q").returncode == 0
+    result = command(path, tmp_path / "out.vtu", "--drop-other-cells", "--split-above", "1")
+    assert result.returncode == 1 and "SplitAbove (1) must be at least twice" in result.stderr
+    result = command(path, tmp_path / "out.vtu", "--drop-other-cells", "--deform", "D")
+    assert result.returncode == 1 and "has no point array D" in result.stderr
+    assert command(path, tmp_path / "out.vtu", "--no-such-option").returncode == 2
+    assert command(path, tmp_path / "out.vtu", "--objective", "best").returncode == 2
+
+
+def test_command_gmsh_41_with_physical_groups(tmp_path):
+    meshio = pytest.importorskip("meshio")
+    if shutil.which("gmsh") is None:
+        pytest.skip("no gmsh")
+    geo = tmp_path / "cube.geo"
+    geo.write_text(kuhn.meshes.CUBE_GEO.format(size=0.25))
+    msh = tmp_path / "cube.msh"
+    subprocess.run(["gmsh", "-3", "-nt", "1", "-v", "1", "-format", "msh41", "-o", str(msh), str(geo)], check=True,
+                   stdout=subprocess.DEVNULL)
+    source = meshio.read(str(msh))
+    sheared = source.points.copy()
+    sheared[:, 2] += 1.5 * sheared[:, 1]
+    source.points = sheared
+    meshio.write(str(msh), source, file_format="gmsh")
+    result = command(msh, tmp_path / "out.msh", "--drop-other-cells")
+    assert result.returncode == 0, result.stderr
+    assert "(gmsh)" in result.stdout
+    out = meshio.read(str(tmp_path / "out.msh"))
+    assert [b.type for b in out.cells] == ["tetra"]
+    assert set(np.unique(out.cell_data["gmsh:physical"][0])) == {1}
