@@ -7,3 +7,8 @@ file(GENERATE
   OUTPUT "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/localremesh"
   INPUT "${CMAKE_CURRENT_BINARY_DIR}/localremesh.configured"
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+# The same command under the name the Python package's command (python/localremesh/cli.py)
+# looks for on PATH to hand ParaView's own formats (.pvtu, .pvd, .vtm, ...) over to: a link
+# beside it, so that <build>/bin on PATH is enough.
+file(MAKE_DIRECTORY "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+file(CREATE_LINK localremesh "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/localremesh-pvpython" SYMBOLIC)

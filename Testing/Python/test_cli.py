@@ -125,6 +125,12 @@ class Build(unittest.TestCase):
         self.assertIn('PLUGIN = "%s"' % lrtest.PLUGIN, text)  # the built plugin, baked in
         self.assertNotIn("@LOCALREMESH_PLUGIN@", text)
 
+    def test_and_a_link_under_the_name_the_package_command_looks_for(self):
+        # python/localremesh/cli.py hands ParaView's formats to localremesh-pvpython on PATH
+        link = os.path.join(os.path.dirname(COMMAND), "localremesh-pvpython")
+        self.assertTrue(os.path.islink(link), link)
+        self.assertEqual(os.path.realpath(link), os.path.realpath(COMMAND))
+
 
 class Help(unittest.TestCase):
     @classmethod
@@ -132,6 +138,9 @@ class Help(unittest.TestCase):
         status, cls.text, err = run("--help")
         assert status == 0, err
         cls.flat = " ".join(cls.text.split())
+
+    def test_the_epilog_names_the_package_command(self):
+        self.assertIn("Without ParaView, for meshio's formats: the Python package's command localremesh", self.flat)
 
     def check_stage(self, name, prefix):
         self.assertTrue(has_filter(name), "the plugin has no %s" % name)

@@ -12,6 +12,14 @@ A localremesh.Mesh holds tetrahedra only: a file with other cells (Gmsh's
 boundary triangles) is refused unless --drop-other-cells (the pvpython command
 keeps them, and locks their faces).
 
+ParaView's own formats, which meshio reads and writes none of (.pvtu, .pvd, .vtm,
+.pvti, ...; PARAVIEW_FORMATS), go to the pvpython command instead: when IN or OUT
+has such an extension this command execs the pvpython one with the same arguments
+(--threads N as VTK_SMP_MAX_THREADS=N, --drop-other-cells left out: the pvpython
+command keeps other cells). It is the program $LOCALREMESH_PVPYTHON_COMMAND, else
+localremesh-pvpython on PATH (the build writes <build>/bin/localremesh-pvpython,
+a link to <build>/bin/localremesh), else a one-line error naming both.
+
 The parser is built before numpy or meshio is imported, so --help is quick.
 """
 import argparse
@@ -25,6 +33,15 @@ REGION_ARRAYS = ["gmsh:physical", "medit:ref"]
 # The stages' options set by another option of this command.
 SET_BY = {"region_array": "--region-array", "threads": "--threads", "displacement": "--deform",
           "displacement_array": "--deform"}
+# ParaView's formats that meshio (5.x: .vtu and legacy .vtk only) neither reads nor writes:
+# handed over to the pvpython command, found by this variable or else this name on PATH.
+PARAVIEW_FORMATS = (".pvtu", ".pvd", ".vtm", ".pvti", ".vtmb", ".series", ".vti", ".pvts", ".vts",
+                    ".pvtr", ".vtr", ".pvtp", ".vtp")
+PVPYTHON_COMMAND_VARIABLE = "LOCALREMESH_PVPYTHON_COMMAND"
+PVPYTHON_COMMAND_NAME = "localremesh-pvpython"
+# Set in the environment of the handed-over command: a command that hands it back (not the
+# pvpython one) is an error, not an endless loop.
+HANDED_OVER_VARIABLE = "LOCALREMESH_HANDED_OVER"
 ENUMS = {
     "objective": ["EAS", "SF", "NSR", "Min sine of dihedral angles"],
     "type_i_break_point": ["Midpoint", "Nearest"],
@@ -118,8 +135,11 @@ def build_parser():
                     "(Moyle & Ventikos), after moving it by Pseudo-Elastic Deform with --deform, and writes "
                     "OUT in the format read (or the one OUT's extension names). Formats: meshio's (.vtu, "
                     "Gmsh .msh, Medit .mesh, Abaqus .inp, ...). The Python package's command: no ParaView.",
-        epilog="Exit status 0 on success, 1 with a one-line message on stderr on bad input or a stage "
-               "error, 2 on bad options.")
+        epilog="ParaView's own formats (%s) go to the pvpython command, with the same arguments: "
+               "$%s, else %s on PATH (<build>/bin/ of a ParaView build). "
+               "Exit status 0 on success, 1 with a one-line message on stderr on bad input or a stage "
+               "error, 2 on bad options." % (", ".join(PARAVIEW_FORMATS[:4]) + ", ...", PVPYTHON_COMMAND_VARIABLE,
+                                             PVPYTHON_COMMAND_NAME))
     parser.add_argument("input", metavar="IN", help="the mesh to repair")
     parser.add_argument("output", metavar="OUT", help="where to write the result")
     general = parser.add_argument_group("command options")
@@ -146,6 +166,77 @@ def build_parser():
                                "Pseudo-Elastic Deform (PseudoElasticDeform) properties",
                                "With --deform ARRAY only. Moves a tet mesh with its boundary (paper 2.4).")
     return parser, remesh, deform
+
+
+# ----------------------------------------------------------------------------- ParaView's formats
+def paraview_format(argv):
+    """(the word, its format) for the first word of argv that is not an option and has an
+    extension of PARAVIEW_FORMATS (IN or OUT), or for --output-format when it names one (pvtu);
+    else None. Decided on the words alone, before any parsing: the pvpython command has options
+    of its own (--plugin, --progress, ...) that this command's parser does not know."""
+    options_end = argv.index("--") if "--" in argv else len(argv)
+    for i, word in enumerate(argv):
+        if i < options_end and (word == "--output-format" or word.startswith("--output-format=")):
+            value = word.split("=", 1)[1] if "=" in word else (argv[i + 1] if i + 1 < options_end else "")
+            if "." + value.lower() in PARAVIEW_FORMATS:
+                return "--output-format " + value, "." + value.lower()
+        if i == options_end or (word.startswith("-") and i < options_end):
+            continue
+        if os.path.splitext(word)[1].lower() in PARAVIEW_FORMATS:
+            return word, os.path.splitext(word)[1].lower()
+    return None
+
+
+def pvpython_command():
+    """The pvpython command's path: $LOCALREMESH_PVPYTHON_COMMAND, else localremesh-pvpython on
+    PATH; None when neither is there."""
+    given = os.environ.get(PVPYTHON_COMMAND_VARIABLE)
+    if given:
+        if not (os.path.isfile(given) and os.access(given, os.X_OK)):
+            raise Failure("%s=%s: no such executable file (the pvpython command <build>/bin/localremesh)"
+                          % (PVPYTHON_COMMAND_VARIABLE, given))
+        return given
+    import shutil
+    return shutil.which(PVPYTHON_COMMAND_NAME)
+
+
+def hand_over(argv, word, extension):
+    """Execs the pvpython command with argv (this command's own options translated); returns
+    only by raising Failure."""
+    command = pvpython_command()
+    if command is None:
+        raise Failure("%s: ParaView's format %s (not meshio's) needs the pvpython command, and none is found: "
+                      "set %s to it (<build>/bin/localremesh) or put %s on PATH"
+                      % (word, extension, PVPYTHON_COMMAND_VARIABLE, PVPYTHON_COMMAND_NAME))
+    if os.environ.get(HANDED_OVER_VARIABLE):
+        raise Failure("%s handed the command back (it is not the pvpython command <build>/bin/localremesh)" % command)
+    env = dict(os.environ)
+    env[HANDED_OVER_VARIABLE] = "1"
+    args, i = [], 0
+    while i < len(argv):  # this command's own options, which the pvpython one has not
+        arg = argv[i]
+        if arg == "--":
+            args += argv[i:]
+            break
+        if arg == "--drop-other-cells":  # (the pvpython command keeps them and locks their faces)
+            i += 1
+            continue
+        if arg == "--threads" or arg.startswith("--threads="):
+            value = arg.split("=", 1)[1] if "=" in arg else (argv[i + 1] if i + 1 < len(argv) else "")
+            i += 1 if "=" in arg else 2
+            if not value.isdigit():
+                raise Failure("--threads: a number of threads, not %r" % value)
+            if int(value) > 0:  # VTK's threads, in the filters
+                env["VTK_SMP_MAX_THREADS"] = value
+            continue
+        args.append(arg)
+        i += 1
+    sys.stdout.flush()
+    sys.stderr.flush()
+    try:
+        os.execve(command, [command] + args, env)
+    except OSError as error:
+        raise Failure("cannot run the pvpython command %s: %s" % (command, error.strerror or error))
 
 
 # ----------------------------------------------------------------------------- formats
@@ -312,6 +403,9 @@ def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     debug = "--debug" in argv
     try:
+        paraview = paraview_format(argv)
+        if paraview is not None:
+            hand_over(argv, *paraview)  # (returns only by raising)
         return run(argv)
     except Failure as error:
         if debug:

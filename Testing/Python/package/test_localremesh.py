@@ -5,7 +5,9 @@ for bit, no inverted tet, every array carried, the summary), bad input, the
 options and their defaults (against the plugin XML), meshio and pyvista, the GIL
 and the command. Run by CTest as Python.package (PYTHONPATH=<build>/python), or
 after `pip install .` as `python3 -m pytest Testing/Python/package`.
-The comparison with the filters, bit for bit, is Testing/Python/test_package_filters.py (pvpython)."""
+The comparison with the filters, bit for bit, is Testing/Python/test_package_filters.py (pvpython).
+LOCALREMESH_TEST_PVPYTHON_COMMAND (<build>/bin/localremesh, set by CTest) runs the command's
+hand-over of ParaView's formats to the real pvpython command; without it a fake one is used."""
 import os
 import re
 import resource
@@ -548,10 +550,16 @@ def test_pyvista_round_trip(remeshed):
 
 
 # ----------------------------------------------------------------------------- the command
-def command(*args, **kwargs):
-    env = dict(os.environ)
+def command(*args, env=None, timeout=600, **kwargs):
+    """Runs the command; env: variables to set, None values to unset."""
+    environment = dict(os.environ)
+    for name, value in (env or {}).items():
+        if value is None:
+            environment.pop(name, None)
+        else:
+            environment[name] = str(value)
     return subprocess.run([sys.executable, "-m", "localremesh.cli"] + [str(a) for a in args],
-                          capture_output=True, text=True, env=env, timeout=600, **kwargs)
+                          capture_output=True, text=True, env=environment, timeout=timeout, **kwargs)
 
 
 def test_help_starts_without_numpy_and_quickly():
@@ -629,3 +637,109 @@ def test_command_gmsh_41_with_physical_groups(tmp_path):
     out = meshio.read(str(tmp_path / "out.msh"))
     assert [b.type for b in out.cells] == ["tetra"]
     assert set(np.unique(out.cell_data["gmsh:physical"][0])) == {1}
+
+
+# ----------------------------------------------------------------------------- ParaView's formats
+FAKE_PVPYTHON_COMMAND = """#!{python}
+import json, os, sys
+with open({record!r}, "w") as f:
+    json.dump({{"argv": sys.argv, "threads": os.environ.get("VTK_SMP_MAX_THREADS"),
+               "pid": os.getpid()}}, f)
+print("the fake pvpython command")
+sys.exit(7)
+"""
+
+
+def fake_pvpython_command(directory, name="fake-localremesh"):
+    """A program that records its argv (and VTK's thread count) in directory/record.json."""
+    path, record = directory / name, directory / "record.json"
+    path.write_text(FAKE_PVPYTHON_COMMAND.format(python=sys.executable, record=str(record)))
+    path.chmod(0o755)
+    return path, record
+
+
+def read_record(record):
+    import json
+    return json.loads(record.read_text())
+
+
+def test_paraview_formats_go_to_the_pvpython_command_with_the_same_arguments(tmp_path):
+    fake, record = fake_pvpython_command(tmp_path)
+    args = ["in.pvtu", "out.pvtu", "--max-iterations", "3", "--deform", "D", "--plugin", "other.so", "--progress",
+            "-q"]
+    result = command(*args, env={"LOCALREMESH_PVPYTHON_COMMAND": fake})
+    assert result.returncode == 7, result.stderr  # its exit status, its output: the process is the pvpython command's
+    assert result.stdout == "the fake pvpython command\n" and result.stderr == ""
+    done = read_record(record)
+    assert done["argv"] == [str(fake)] + args and done["threads"] is None
+    # OUT or --output-format in ParaView's format, any case; this command's own options translated
+    for args, expected, threads in (
+            (["in.vtu", "out.PVD"], ["in.vtu", "out.PVD"], None),
+            (["in.vtm", "out.msh", "--threads", "1", "--drop-other-cells"], ["in.vtm", "out.msh"], "1"),
+            (["in.vtu", "out.vtu", "--output-format=pvtu", "--threads=0"], ["in.vtu", "out.vtu", "--output-format=pvtu"],
+             None),
+            (["--split-above", "2", "a.pvti", "b.vtu"], ["--split-above", "2", "a.pvti", "b.vtu"], None)):
+        record.unlink()
+        result = command(*args, env={"LOCALREMESH_PVPYTHON_COMMAND": fake})
+        assert result.returncode == 7, (args, result.stderr)
+        done = read_record(record)
+        assert (done["argv"][1:], done["threads"]) == (expected, threads)
+    # found on PATH under its name when the variable is not set
+    on_path = tmp_path / "bin"
+    on_path.mkdir()
+    fake, record = fake_pvpython_command(on_path, "localremesh-pvpython")
+    result = command("in.pvd", "out.vtu", "--region-array", "none",
+                     env={"LOCALREMESH_PVPYTHON_COMMAND": None, "PATH": "%s:%s" % (on_path, os.environ.get("PATH", ""))})
+    assert result.returncode == 7, result.stderr
+    assert read_record(record)["argv"] == [str(on_path / "localremesh-pvpython"), "in.pvd", "out.vtu", "--region-array",
+                                           "none"]
+
+
+def test_meshio_formats_stay_here(tmp_path):
+    fake, record = fake_pvpython_command(tmp_path)
+    result = command(tmp_path / "missing.vtu", tmp_path / "out.msh", env={"LOCALREMESH_PVPYTHON_COMMAND": fake})
+    assert result.returncode == 1 and "missing.vtu: no such file" in result.stderr
+    assert not record.exists()
+    assert command("--help", env={"LOCALREMESH_PVPYTHON_COMMAND": fake}).returncode == 0 and not record.exists()
+
+
+def test_no_pvpython_command_is_a_clear_error(tmp_path):
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    result = command("in.pvtu", "out.vtu", env={"LOCALREMESH_PVPYTHON_COMMAND": None, "PATH": empty})
+    assert result.returncode == 1 and result.stdout == ""
+    assert result.stderr == (
+        "localremesh: error: in.pvtu: ParaView's format .pvtu (not meshio's) needs the pvpython command, and none "
+        "is found: set LOCALREMESH_PVPYTHON_COMMAND to it (<build>/bin/localremesh) or put localremesh-pvpython on "
+        "PATH\n")
+    result = command("in.vtu", "out.vtu", "--output-format", "pvtu",
+                     env={"LOCALREMESH_PVPYTHON_COMMAND": None, "PATH": empty})
+    assert result.returncode == 1 and result.stderr.startswith("localremesh: error: --output-format pvtu: ParaView's")
+    result = command("in.pvtu", "out.vtu", env={"LOCALREMESH_PVPYTHON_COMMAND": tmp_path / "nothing"})
+    assert result.returncode == 1 and result.stderr == (
+        "localremesh: error: LOCALREMESH_PVPYTHON_COMMAND=%s: no such executable file (the pvpython command "
+        "<build>/bin/localremesh)\n" % (tmp_path / "nothing"))
+    # a command that hands it back (this one, by mistake) is an error, not a loop
+    loop = tmp_path / "loop"
+    loop.write_text("#!%s\nimport sys\nfrom localremesh.cli import main\nsys.exit(main())\n" % sys.executable)
+    loop.chmod(0o755)
+    result = command("in.pvtu", "out.vtu", env={"LOCALREMESH_PVPYTHON_COMMAND": loop}, timeout=60)
+    assert result.returncode == 1 and "handed the command back" in result.stderr, result.stderr
+
+
+def test_a_pvtu_through_the_real_pvpython_command(tmp_path):
+    meshio = pytest.importorskip("meshio")
+    real = os.environ.get("LOCALREMESH_TEST_PVPYTHON_COMMAND")
+    if not real:
+        pytest.skip("no pvpython command (LOCALREMESH_TEST_PVPYTHON_COMMAND)")
+    points, tets = kuhn.jittered_block(4)
+    meshio.write(str(tmp_path / "in.vtu"), meshio.Mesh(points, [("tetra", tets)]))
+    result = command(tmp_path / "in.vtu", tmp_path / "out.pvtu", "--max-iterations", "2",
+                     env={"LOCALREMESH_PVPYTHON_COMMAND": real})
+    assert result.returncode == 0, result.stderr
+    assert re.search(r"out\.pvtu \(pvtu\): nodes \d+ -> \d+, tets %d -> \d+\." % len(tets), result.stdout), result.stdout
+    assert "<PUnstructuredGrid" in (tmp_path / "out.pvtu").read_text()
+    # and back: a .pvtu input goes there too
+    result = command(tmp_path / "out.pvtu", tmp_path / "again.vtu", "-q", env={"LOCALREMESH_PVPYTHON_COMMAND": real})
+    assert result.returncode == 0 and result.stdout == "", result.stderr
+    assert len(meshio.read(str(tmp_path / "again.vtu")).points) > 0
