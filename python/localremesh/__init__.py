@@ -22,7 +22,7 @@ from . import _core
 from ._core import InputError
 
 __all__ = ["Mesh", "InputError", "quality", "reconnect", "remove_degenerate", "pseudo_elastic_deform",
-           "local_remesh", "options", "from_meshio", "to_meshio", "from_pyvista", "to_pyvista"]
+           "local_remesh", "check_invariants", "options", "from_meshio", "to_meshio", "from_pyvista", "to_pyvista"]
 
 InputError.__module__ = __name__
 InputError.__doc__ = "Bad input to a stage, with the words of the ParaView filter's error (a ValueError)."
@@ -204,6 +204,23 @@ _document(local_remesh, "local_remesh")
 
 
 # ----------------------------------------------------------------------------- meshio
+def check_invariants(before, after, region_array=None, original_point_id_array=None, allow_moved_nodes=None,
+                     volume_tolerance=None):
+    """Check Mesh Invariants, the shared checker of every stage's promises (the core's
+    MeshInvariants, as the filter runs it): between a stage's input `before` and its
+    output `after`, conforming, no tet newly inverted, the volume kept (to
+    volume_tolerance, relative; default 1e-12), the boundary and interfaces identical,
+    unchanged nodes bit for bit (after's point array original_point_id_array, default
+    "OriginalPointId", maps its nodes to before's; without it node i is node i), and
+    every point and cell array carried. allow_moved_nodes: a moved kept node is no
+    violation. Returns a dict: passed, violations (texts), kept, moved, created,
+    deleted, volume (before, after), inverted (before, after)."""
+    return _core.check_invariants(
+        before.points, before.tets, before.regions, before.point_data, before.cell_data,
+        after.points, after.tets, after.regions, after.point_data, after.cell_data,
+        region_array, original_point_id_array, allow_moved_nodes, volume_tolerance)
+
+
 def from_meshio(mesh, regions=None, drop_other_cells=False):
     """A Mesh from a meshio.Mesh: its tetra cells, point data and (tetra) cell data
     (numeric arrays only). Other cells raise InputError, unless drop_other_cells.

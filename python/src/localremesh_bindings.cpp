@@ -696,6 +696,40 @@ py::tuple Run(const std::string& stage, const py::array_t<double, py::array::c_s
   throw py::value_error("no stage '" + stage + "'");
 }
 
+using Points = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using Tets = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
+
+/// Check Mesh Invariants between two meshes; None for an option: its default.
+py::dict CheckInvariants(const Points& points0, const Tets& tets0, const py::object& regions0, const py::dict& pointData0,
+  const py::dict& cellData0, const Points& points1, const Tets& tets1, const py::object& regions1,
+  const py::dict& pointData1, const py::dict& cellData1, const py::object& regionArray,
+  const py::object& originalPointIdArray, const py::object& allowMovedNodes, const py::object& volumeTolerance)
+{
+  const api::ArrayMesh before = ToArrayMesh(points0, tets0, regions0, pointData0, cellData0);
+  const api::ArrayMesh after = ToArrayMesh(points1, tets1, regions1, pointData1, cellData1);
+  api::InvariantOptions o;
+  o.RegionArray = regionArray.is_none() ? o.RegionArray : regionArray.cast<std::string>();
+  o.OriginalPointIdArray = originalPointIdArray.is_none() ? o.OriginalPointIdArray : originalPointIdArray.cast<std::string>();
+  o.AllowMovedNodes = allowMovedNodes.is_none() ? o.AllowMovedNodes : allowMovedNodes.cast<bool>();
+  o.VolumeTolerance = volumeTolerance.is_none() ? o.VolumeTolerance : volumeTolerance.cast<double>();
+  api::InvariantCheck check;
+  {
+    py::gil_scoped_release release;
+    check = api::CheckInvariants(before, after, o);
+  }
+  const localremesh::InvariantReport& r = check.Report;
+  py::dict out;
+  out["passed"] = check.Passed();
+  out["violations"] = check.Violations;
+  out["kept"] = r.PointsKept;
+  out["moved"] = r.PointsMoved;
+  out["created"] = r.PointsCreated;
+  out["deleted"] = r.PointsDeleted;
+  out["volume"] = py::make_tuple(r.VolumeBefore, r.VolumeAfter);
+  out["inverted"] = py::make_tuple(r.InvertedBefore, r.InvertedAfter);
+  return out;
+}
+
 py::dict StageOptions(const std::string& stage)
 {
   if (stage == "quality")
@@ -732,4 +766,5 @@ PYBIND11_MODULE(_core, m)
   m.def("run", &Run, py::arg("stage"), py::arg("points"), py::arg("tets"), py::arg("regions"), py::arg("point_data"),
     py::arg("cell_data"), py::arg("options"),
     "Runs a stage on a mesh; returns (points, tets, regions, point_data, cell_data, summary).");
+  m.def("check_invariants", &CheckInvariants, "Check Mesh Invariants between two meshes (as run's arrays).");
 }

@@ -343,5 +343,45 @@ ArrayMesh LocalRemesh(const ArrayMesh& mesh, const RemeshOptions& options)
   Record(out, std::move(s));
   return out;
 }
+InvariantCheck CheckInvariants(const ArrayMesh& before, const ArrayMesh& after, const InvariantOptions& options)
+{
+  const ScratchRun scratch;
+  const CoreInput in = ToCore(before, options.RegionArray); // (bad input: the original cannot be checked)
+  InvariantCheck check;
+  try
+  {
+    const CoreInput out = ToCore(after, options.RegionArray);
+    std::vector<Index> original;
+    if (const DataArray* ids = options.OriginalPointIdArray.empty() ? nullptr : after.FindPointArray(options.OriginalPointIdArray))
+    {
+      for (std::size_t i = 0; i < after.Points.size(); ++i)
+      {
+        original.push_back(static_cast<Index>(ids->Values[i * ids->Components]));
+      }
+    }
+    check.Report = localremesh::CheckInvariants({ &in.Mesh, in.Regions, FaceSet() },
+      { &out.Mesh, out.Regions, FaceSet() }, original, options.AllowMovedNodes, options.VolumeTolerance);
+    check.Violations = check.Report.Violations;
+  }
+  catch (const InputError& e)
+  {
+    check.Violations.push_back(std::string("result: ") + e.what());
+  }
+  for (const DataArray& a : before.PointData)
+  {
+    if (!after.FindPointArray(a.Name))
+    {
+      check.Violations.push_back("point array '" + a.Name + "' is missing");
+    }
+  }
+  for (const DataArray& a : before.CellData)
+  {
+    if (!after.FindCellArray(a.Name))
+    {
+      check.Violations.push_back("cell array '" + a.Name + "' is missing");
+    }
+  }
+  return check;
+}
 } // namespace api
 } // namespace localremesh

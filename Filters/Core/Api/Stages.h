@@ -10,6 +10,7 @@
 
 #include "Api/ArrayMesh.h"
 #include "Motion/MeshMotion.h"
+#include "Mesh/MeshInvariants.h"
 #include "Quality/DegenerateClassification.h"
 #include "Reconnect/Reconnection.h"
 #include "Remesh/LocalRemesh.h"
@@ -77,5 +78,25 @@ struct RemeshOptions
   Threads Parallel;
 };
 LOCALREMESH_API ArrayMesh LocalRemesh(const ArrayMesh& mesh, const RemeshOptions& options = {});
+/// Check Mesh Invariants: the promises every stage keeps (Mesh/MeshInvariants.h),
+/// between a stage's input and its output: conforming, no tet newly inverted,
+/// the volume kept, the boundary and interfaces identical, unchanged nodes
+/// bit for bit (the output's OriginalPointId maps its nodes to the input's;
+/// without it node i is node i), every point and cell array carried.
+struct InvariantOptions
+{
+  std::string RegionArray;
+  std::string OriginalPointIdArray = "OriginalPointId";
+  bool AllowMovedNodes = false;
+  double VolumeTolerance = kDefaultVolumeTolerance;
+};
+struct InvariantCheck
+{
+  std::vector<std::string> Violations; ///< empty: every invariant holds
+  InvariantReport Report;
+  bool Passed() const { return this->Violations.empty(); }
+};
+LOCALREMESH_API InvariantCheck CheckInvariants(
+  const ArrayMesh& before, const ArrayMesh& after, const InvariantOptions& options = {});
 } // namespace api
 } // namespace localremesh

@@ -78,8 +78,18 @@ def interface_faces(tets, regions):
 
 
 def check_invariants(before, after, moved_boundary=None):
-    """What every stage keeps (Check Mesh Invariants' list): no inverted tet, the volume,
-    the boundary faces and their nodes bit for bit, every array carried, the summary."""
+    """What every stage keeps: the shared checker's verdict (localremesh.check_invariants,
+    the core's MeshInvariants as the Check Mesh Invariants filter runs it; a motion moves
+    the boundary), and again here, by other means: no inverted tet, the volume, the
+    boundary faces and their nodes bit for bit, every array carried, the summary."""
+    # (a repair may move an interior node where it needs to, as the loop's check allows)
+    check = lr.check_invariants(before, after, allow_moved_nodes=True)
+    if moved_boundary is None:
+        assert check["passed"], check["violations"]
+    else:  # (a motion changes the volume and the boundary: those are the two it may break)
+        assert all("volume" in v.lower() or "surface" in v.lower() or "boundary" in v.lower()
+                   for v in check["violations"]), check["violations"]
+    assert check["inverted"][1] == 0
     assert len(after.tets) and after.tets.min() >= 0 and after.tets.max() < len(after.points)
     assert np.all(kuhn.signed_volumes(after.points, after.tets) > 0), "an inverted or flat tet"
     if moved_boundary is None:
@@ -110,6 +120,26 @@ def check_invariants(before, after, moved_boundary=None):
     assert isinstance(after.summary, dict) and after.summary
     for name, entry in after.summary.items():
         assert isinstance(entry, dict) and entry, name
+
+
+def test_the_shared_checker_finds_what_is_broken(block):
+    """check_invariants is no rubber stamp: a moved boundary node, a lost array, a
+    flipped tet are each reported."""
+    good = lr.local_remesh(block)
+    assert lr.check_invariants(block, good, allow_moved_nodes=True)["passed"]
+    assert lr.check_invariants(block, lr.reconnect(block))["passed"]  # (no node moves at all)
+    moved = good.copy()
+    boundary = np.nonzero(kuhn.boundary_nodes(moved.tets, len(moved.points)))[0]
+    moved.points[boundary[0]] += 1e-3
+    assert not lr.check_invariants(block, moved, allow_moved_nodes=True)["passed"]
+    lost = good.copy()
+    name = next(iter(block.point_data))
+    del lost.point_data[name]
+    assert "point array '%s' is missing" % name in lr.check_invariants(block, lost)["violations"]
+    flipped = good.copy()
+    flipped.tets[0, [0, 1]] = flipped.tets[0, [1, 0]]
+    check = lr.check_invariants(block, flipped)
+    assert not check["passed"] and check["inverted"][1] >= 1
 
 
 # ----------------------------------------------------------------------------- the stages
