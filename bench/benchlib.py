@@ -115,7 +115,10 @@ def find_mmg():
     return next((c for c in candidates if c and os.access(c, os.X_OK)), None)
 
 
-def run_mmg(mmg, points, tets, work, options=("-nomove", "-noinsert")):
+def run_mmg(mmg, points, tets, work, options=("-nomove", "-noinsert"), timeout=None):
+    """mmg3d -optim on the mesh (its boundary triangles Required): (points, tets,
+    seconds, peak MiB) of its process; with `timeout` (seconds) a TimeoutError when
+    it runs longer (mmg3d can cycle forever on a deformed mesh)."""
     faces = boundary_faces(tets) + 1
     path_in, path_out = os.path.join(work, "mmg_in.mesh"), os.path.join(work, "mmg_out.mesh")
     with open(path_in, "w") as f:
@@ -128,8 +131,13 @@ def run_mmg(mmg, points, tets, work, options=("-nomove", "-noinsert")):
         f.write("RequiredTriangles\n%d\n" % len(faces))
         np.savetxt(f, np.arange(1, len(faces) + 1), fmt="%d")
         f.write("End\n")
-    seconds, peak, _ = run_measured([mmg, "-in", path_in, "-out", path_out, "-optim"] + list(options) +
-                                             ["-nosurf", "-nofem", "-v", "0"])
+    command = [mmg, "-in", path_in, "-out", path_out, "-optim"] + list(options) + ["-nosurf", "-nofem", "-v", "0"]
+    try:
+        seconds, peak, _ = run_measured((["timeout", "%g" % timeout] if timeout else []) + command)
+    except RuntimeError:
+        if timeout:
+            raise TimeoutError("%s did not finish in %g s" % (os.path.basename(mmg), timeout))
+        raise
     with open(path_out) as f:
         words = f.read().split()
     def section(name, width):
