@@ -11,7 +11,7 @@ PKGS=(
   libswscale-dev libtheora-dev libgl2ps-dev libglew-dev liblz4-dev liblzma-dev
   libexpat1-dev libfreetype-dev libjpeg-dev libpng-dev libtiff-dev libutfcpp-dev
   libxml2-dev libopenmpi-dev openmpi-bin libdouble-conversion-dev xvfb xauth cmake ninja-build g++ make
-  python3 python3-numpy python3-meshio python3-matplotlib python3-pytest python3-dev pybind11-dev gmsh tetgen libcgal-dev libhypre-dev
+  python3 python3-numpy python3-meshio python3-matplotlib python3-pytest python3-dev python3-venv pybind11-dev gmsh tetgen libcgal-dev libhypre-dev
   clang-14 libclang-rt-14-dev
 )
 
