@@ -28,6 +28,9 @@ def say(text):
     print("pip_install: %s" % text, flush=True)
 
 
+SKIPPED = 77  # (CTest's SKIP_RETURN_CODE for this test)
+
+
 def fail(text):
     say("FAILED: %s" % text)
     sys.exit(1)
@@ -100,9 +103,12 @@ def main():
         code, seconds = run(pip + ["download", "--no-deps", "--only-binary=:all:", "--timeout", "30", "--retries", "1",
                                    "--dest", scratch] + requires, env, log)
     if code:
+        # Not the package's failure: a machine without the index cannot run `pip install .`
+        # with build isolation at all. CTest reports the test skipped, with the reason.
         reason = [line.strip() for line in tail(log, 15).splitlines() if line.strip()]
-        fail("pip cannot fetch the build requirements %s from the package index (PyPI unreachable?): %s; log %s"
-             % (", ".join(requires), reason[-1] if reason else "exit status %d" % code, log))
+        say("SKIPPED: pip cannot fetch the build requirements %s from the package index (PyPI unreachable?): %s; "
+            "log %s" % (", ".join(requires), reason[-1] if reason else "exit status %d" % code, log))
+        sys.exit(SKIPPED)
     say("build requirements %s fetched in %.1f s" % (", ".join(requires), seconds))
 
     # 3. pip install SOURCE, with build isolation (the default), verbose into the log.
