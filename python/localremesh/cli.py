@@ -42,14 +42,6 @@ PVPYTHON_COMMAND_NAME = "localremesh-pvpython"
 # Set in the environment of the handed-over command: a command that hands it back (not the
 # pvpython one) is an error, not an endless loop.
 HANDED_OVER_VARIABLE = "LOCALREMESH_HANDED_OVER"
-ENUMS = {
-    "objective": ["EAS", "SF", "NSR", "Min sine of dihedral angles"],
-    "type_i_break_point": ["Midpoint", "Nearest"],
-    "solver": ["Automatic", "ConjugateGradient", "Direct"],
-    "preconditioner": ["IncompleteCholesky", "Jacobi", "AlgebraicMultigrid", "Automatic"],
-}
-
-
 class Failure(Exception):
     """A one-line error for the user."""
 
@@ -111,9 +103,9 @@ def add_stage_options(parser, stage, prefix, title, intro):
         kwargs = dict(dest=dest, default=None, help=text.replace("%", "%%"))
         if isinstance(default, bool):
             kwargs.update(type=on_off, metavar="{on,off}")
-        elif keyword in ENUMS:
-            kwargs.update(type=choice(ENUMS[keyword]), metavar="CHOICE")
-            kwargs["help"] = kwargs["help"][:-1] + " (choices: %s)." % ", ".join(ENUMS[keyword])
+        elif keyword in _core.CHOICES:
+            kwargs.update(type=choice(_core.CHOICES[keyword]), metavar="CHOICE")
+            kwargs["help"] = kwargs["help"][:-1] + " (choices: %s)." % ", ".join(_core.CHOICES[keyword])
         elif isinstance(default, list):
             kwargs.update(type=float, nargs="+", metavar="X")
         elif isinstance(default, int):

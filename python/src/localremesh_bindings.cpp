@@ -767,4 +767,19 @@ PYBIND11_MODULE(_core, m)
     py::arg("cell_data"), py::arg("options"),
     "Runs a stage on a mesh; returns (points, tets, regions, point_data, cell_data, summary).");
   m.def("check_invariants", &CheckInvariants, "Check Mesh Invariants between two meshes (as run's arrays).");
+  // the texts of each enumerated option, in the order of their values (the plugin XML's entries)
+  py::dict choices;
+  for (const auto& [keyword, table] : { std::pair{ "objective", &kObjectives }, std::pair{ "type_i_break_point", &kBreakPoints },
+         std::pair{ "solver", &kSolvers }, std::pair{ "preconditioner", &kPreconditioners } })
+  {
+    EnumTable sorted = *table;
+    std::sort(sorted.begin(), sorted.end(), [](const EnumEntry& a, const EnumEntry& b) { return a.Value < b.Value; });
+    py::list texts;
+    for (const EnumEntry& e : sorted)
+    {
+      texts.append(e.Text);
+    }
+    choices[keyword] = texts;
+  }
+  m.attr("CHOICES") = choices;
 }
