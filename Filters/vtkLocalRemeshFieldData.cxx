@@ -5,17 +5,13 @@
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMultiProcessController.h"
-#include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
-#include "Quality/QualitySummary.h"
 
 #include <algorithm>
 #include <cassert>
-#include <iterator>
 #include <sstream>
 #include <string>
-#include <tuple>
 
 namespace
 {
@@ -226,41 +222,11 @@ void AddMotion(vtkFieldData* fd, const localremesh::MeshMotionReport& motion, do
   AddSummary(fd, s);
 }
 
-void AddUntangling(vtkFieldData* fd, std::int64_t untangled, const localremesh::TangledCounts& left)
-{
-  localremesh::api::Summary s;
-  localremesh::api::AddUntangling(s, untangled, left);
-  AddSummary(fd, s);
-}
-
 void AddTuple(vtkFieldData* fd, const char* name, std::initializer_list<const char*> components,
   const std::vector<double>& values)
 {
   localremesh::api::Summary s;
   localremesh::api::AddTuple(s, name, components, values);
-  AddSummary(fd, s);
-}
-
-void AddTypeCounts(vtkFieldData* fd, const char* name, const localremesh::CountsByType& counts)
-{
-  localremesh::api::Summary s;
-  localremesh::api::AddTypeCounts(s, name, counts);
-  AddSummary(fd, s);
-}
-
-void AddCounts(vtkFieldData* fd, const char* name, const std::vector<std::int64_t>& values)
-{
-  localremesh::api::Summary s;
-  localremesh::api::AddCounts(s, name, values);
-  AddSummary(fd, s);
-}
-
-void AddRemovalCounts(vtkFieldData* fd, const localremesh::TypeCounts& found, const localremesh::TypeCounts& repaired,
-  const localremesh::TypeCounts& left, const localremesh::RefusalCounts& leftBecause,
-  const localremesh::RepairCounts& made)
-{
-  localremesh::api::Summary s;
-  localremesh::api::AddRemovalCounts(s, found, repaired, left, leftBecause, made);
   AddSummary(fd, s);
 }
 

@@ -4,9 +4,7 @@
 
 #include "Api/StageRecords.h"
 #include "Motion/MeshMotion.h"
-#include "Repair/DegenerateRemoval.h"
 
-#include <array>
 #include <cstdint>
 #include <string>
 #include <initializer_list>
@@ -24,17 +22,6 @@ void AddSummary(vtkFieldData* fd, const localremesh::api::Summary& summary);
 /// One tuple with named components, e.g. ("Volume", {"Before", "After"}, {v0, v1}).
 void AddTuple(vtkFieldData* fd, const char* name, std::initializer_list<const char*> components,
   const std::vector<double>& values);
-/// The counts of a mesh's tets by DegenerateType as one tuple, components
-/// named by DegenerateTypeKey ("NotATet", "Fine", "TypeI", ...).
-void AddTypeCounts(vtkFieldData* fd, const char* name, const localremesh::CountsByType& counts);
-/// One integer per tuple (a histogram or a list of counts).
-void AddCounts(vtkFieldData* fd, const char* name, const std::vector<std::int64_t>& values);
-/// What degenerate removal did (arrays indexed by Type 1-4, RepairKind): the
-/// arrays DegenerateFound, DegenerateRepaired, DegenerateLeft (Type I-IV), the
-/// reasons Left* and RepairsByMethod.
-void AddRemovalCounts(vtkFieldData* fd, const localremesh::TypeCounts& found, const localremesh::TypeCounts& repaired,
-  const localremesh::TypeCounts& left, const localremesh::RefusalCounts& leftBecause,
-  const localremesh::RepairCounts& made);
 /// Whether `name` is a field array one of the stages writes about its own
 /// output (the figures of its run: counts, minima, seconds, its changes, the
 /// Seam* of its second phase). Every writer here asserts it of its arrays.
@@ -43,9 +30,6 @@ bool IsStageRecord(const std::string& name);
 /// records of the stages upstream, which describe a mesh this stage changed
 /// (the stage writes its own after).
 void CarryUpstream(vtkFieldData* input, vtkFieldData* output);
-/// The arrays Untangled (inverted or flat tets untangled by moving nodes) and
-/// InvertedLeft (AllNodesLocked, NoMoveFound: those left, by why).
-void AddUntangling(vtkFieldData* fd, std::int64_t untangled, const localremesh::TangledCounts& left);
 
 /// The records of a pseudo-elastic motion: DeformIterations, DeformResidual,
 /// DeformSolver, DeformPreconditioner, RigidNodes, RelaxedNodes, MotionReach, DeformSeconds

@@ -24,7 +24,6 @@
 
 vtkStandardNewMacro(vtkReconnectDPFlips);
 
-
 namespace
 {
 /// RecordChanges' arrays: one value per change made, in order.

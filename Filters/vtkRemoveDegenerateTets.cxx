@@ -28,7 +28,6 @@ vtkRemoveDegenerateTets::vtkRemoveDegenerateTets()
   vtkLocalRemeshOptions::SetRemovalProperties(this, localremesh::DegenerateRemovalOptions());
 }
 
-
 namespace
 {
 // The Table 2 experiment: what each repair would give each tet below the EAS
