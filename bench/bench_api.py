@@ -96,7 +96,8 @@ def main():
     lines += ["", "API / core: %.2f-%.2f (target at most 1.2)." % (min(ratio), max(ratio))]
     if mmg:
         vs = [r["python_seconds"] / r["mmg_seconds"] for r in rows]
-        lines.append("API / mmg3d process: %.2f-%.2f (target at most 0.2)." % (min(vs), max(vs)))
+        lines.append("API / mmg3d process: %.2f-%.2f a step, %.2f over the loop (target at most 0.2)." % (
+            min(vs), max(vs), sum(r["python_seconds"] for r in rows) / sum(r["mmg_seconds"] for r in rows)))
     else:
         lines.append("mmg3d not found (make peers): no peer column.")
     lines.append("`%s --help`: %.3f s, the least of 5 (target at most 0.3 s)." % (help_command, help_s))
