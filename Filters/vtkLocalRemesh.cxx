@@ -67,8 +67,7 @@ void vtkLocalRemesh::ClearSweepThresholds()
 
 namespace
 {
-/// The point array of target edge lengths Local Remesh writes for the next step.
-const char* const kTargetSize = "TargetSize";
+using localremesh::kTargetSizeArray;
 
 bool IsNone(const std::string& name)
 {
@@ -95,13 +94,9 @@ bool TargetSizes(vtkUnstructuredGrid* input, const std::string& name, const loca
   for (localremesh::Index v = 0; v < mesh.NumberOfPoints(); ++v)
   {
     size[v] = array->GetComponent(v, 0);
-    if (mesh.IncidentTet(v) != localremesh::kNoIndex && !(std::isfinite(size[v]) && size[v] > 0.0))
-    {
-      error = localremesh::api::SizeValueProblem(name, v);
-      return false;
-    }
   }
-  return true;
+  error = localremesh::api::CheckTargetSizes(name, mesh, size);
+  return error.empty();
 }
 
 std::int64_t Degenerate(const localremesh::MeshSummary& s)
@@ -116,13 +111,13 @@ void WriteTargetSizes(
   const std::vector<double>& size, const std::vector<localremesh::Index>& coreNodes, vtkUnstructuredGrid* output)
 {
   vtkNew<vtkDoubleArray> target;
-  target->SetName(kTargetSize);
+  target->SetName(kTargetSizeArray);
   target->SetNumberOfValues(static_cast<vtkIdType>(coreNodes.size()));
   for (std::size_t i = 0; i < coreNodes.size(); ++i)
   {
     target->SetValue(static_cast<vtkIdType>(i), size[coreNodes[i]]);
   }
-  output->GetPointData()->RemoveArray(kTargetSize); // the input's, carried: ours replaces it
+  output->GetPointData()->RemoveArray(kTargetSizeArray); // the input's, carried: ours replaces it
   output->GetPointData()->AddArray(target);
 }
 
@@ -200,10 +195,10 @@ int vtkLocalRemesh::RequestData(
 
 std::string vtkLocalRemesh::SizeArrayFor(vtkUnstructuredGrid* input) const
 {
-  vtkDataArray* carried = input->GetPointData()->GetArray(kTargetSize);
+  vtkDataArray* carried = input->GetPointData()->GetArray(kTargetSizeArray);
   const bool useCarried = IsNone(this->SizeArray) && !this->SizeFromMesh && carried &&
     carried->GetNumberOfComponents() == 1;
-  return useCarried ? kTargetSize : this->SizeArray;
+  return useCarried ? kTargetSizeArray : this->SizeArray;
 }
 
 bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam)
@@ -226,7 +221,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error) ||
     // the layer's targets: those of its nodes in the pieces (at the layer's
     // boundary its own edge lengths would miss the edges beyond)
-    !TargetSizes(input, seam ? kTargetSize : this->SizeArrayFor(input), in.Mesh, size, error))
+    !TargetSizes(input, seam ? kTargetSizeArray : this->SizeArrayFor(input), in.Mesh, size, error))
   {
     vtkErrorMacro(<< error);
     return false;

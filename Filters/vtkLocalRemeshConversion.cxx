@@ -550,26 +550,12 @@ static void MarkCellNodes(vtkUnstructuredGrid* input, std::vector<char>& prescri
 static bool ReadDisplacements(vtkDataArray* array, const std::vector<char>& prescribed, const std::vector<char>& used,
   std::vector<localremesh::Vec3>& displacement, std::string& error)
 {
-  vtkIdType bad = 0, firstBad = -1;
   for (std::size_t v = 0; v < displacement.size(); ++v)
   {
-    localremesh::Vec3& d = displacement[v];
-    array->GetTuple(vtkIdType(v), d.data());
-    const bool finite = std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2]);
-    if (prescribed[v] && !finite)
-    {
-      if (!used[v])
-      {
-        d = { 0, 0, 0 }; // a point of no cell: nothing to move
-      }
-      else if (bad++ == 0)
-      {
-        firstBad = vtkIdType(v);
-      }
-    }
+    array->GetTuple(vtkIdType(v), displacement[v].data());
   }
-  error = localremesh::api::DisplacementValuesProblem(array->GetName(), bad, firstBad);
-  return bad == 0;
+  error = localremesh::api::CheckDisplacements(array->GetName(), prescribed, used, displacement);
+  return error.empty();
 }
 
 bool ReadPrescribedMotion(vtkUnstructuredGrid* input, const TetMeshInput& in, vtkDataArray* array,

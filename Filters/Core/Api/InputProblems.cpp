@@ -108,6 +108,28 @@ std::string DisplacementValuesProblem(const std::string& name, std::int64_t bad,
       name + "' (the first is point " + std::to_string(first) + ")";
 }
 
+std::string CheckDisplacements(const std::string& name, const std::vector<char>& prescribed,
+  const std::vector<char>& used, std::vector<Vec3>& displacement)
+{
+  std::int64_t bad = 0, first = -1;
+  for (std::size_t v = 0; v < displacement.size(); ++v)
+  {
+    Vec3& d = displacement[v];
+    if (prescribed[v] && !(std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2])))
+    {
+      if (!used[v])
+      {
+        d = { 0, 0, 0 }; // a point of no cell: nothing to move
+      }
+      else if (bad++ == 0)
+      {
+        first = std::int64_t(v);
+      }
+    }
+  }
+  return DisplacementValuesProblem(name, bad, first);
+}
+
 std::string SizeArrayProblem(const std::string& name)
 {
   return "SizeArray '" + name + "' is not a one-component point array of the input";
@@ -117,6 +139,18 @@ std::string SizeValueProblem(const std::string& name, std::int64_t point)
 {
   return "SizeArray '" + name + "' has a value that is not a positive number at point " + std::to_string(point) +
     ": every node of a tet needs a target edge length";
+}
+
+std::string CheckTargetSizes(const std::string& name, const TetMesh& mesh, const std::vector<double>& size)
+{
+  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    if (mesh.IncidentTet(v) != kNoIndex && !(std::isfinite(size[v]) && size[v] > 0.0))
+    {
+      return SizeValueProblem(name, v);
+    }
+  }
+  return {};
 }
 
 std::string SizeBandProblem(double splitAbove, double collapseBelow)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "Base/Vec3.h"
+#include "Mesh/TetMesh.h"
 
 #include <cstdint>
 #include <string>
@@ -29,10 +30,17 @@ std::string NoDisplacementArrayProblem(const std::string& name);
 std::string DisplacementNotPointsProblem(const std::string& name);
 std::string DisplacementComponentsProblem(const std::string& name, int components);
 std::string DisplacementValuesProblem(const std::string& name, std::int64_t bad, std::int64_t first);
+/// The check of a displacement array's values (one per node): a prescribed node
+/// of no cell (`used` 0) with a non-finite value gets zero (nothing to move); a
+/// prescribed node of a cell with one is the problem.
+std::string CheckDisplacements(const std::string& name, const std::vector<char>& prescribed,
+  const std::vector<char>& used, std::vector<Vec3>& displacement);
 
 /// SizeArray: not a one-component point array, or a non-positive value at a node of a tet.
 std::string SizeArrayProblem(const std::string& name);
 std::string SizeValueProblem(const std::string& name, std::int64_t point);
+/// The first node of a tet whose target `size` is not a positive number.
+std::string CheckTargetSizes(const std::string& name, const TetMesh& mesh, const std::vector<double>& size);
 /// SplitAbove below twice CollapseBelow.
 std::string SizeBandProblem(double splitAbove, double collapseBelow);
 } // namespace api

@@ -28,9 +28,6 @@ double SecondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// The point array of target edge lengths Local Remesh writes for the next step.
-const char* const kTargetSize = "TargetSize";
-
 bool IsNone(const std::string& name)
 {
   return name.empty() || name == "(none)";
@@ -79,26 +76,12 @@ void ReadPrescribedMotion(const ArrayMesh& input, const CoreInput& in, const std
       used[v] = 1;
     }
   }
-  displacement.assign(mesh.NumberOfPoints(), Vec3{ 0, 0, 0 });
-  std::int64_t bad = 0, firstBad = -1;
+  displacement.resize(mesh.NumberOfPoints());
   for (std::size_t v = 0; v < displacement.size(); ++v)
   {
-    Vec3& d = displacement[v];
-    d = { array->Values[3 * v], array->Values[3 * v + 1], array->Values[3 * v + 2] };
-    const bool finite = std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2]);
-    if (prescribed[v] && !finite)
-    {
-      if (!used[v])
-      {
-        d = { 0, 0, 0 }; // a point of no cell: nothing to move
-      }
-      else if (bad++ == 0)
-      {
-        firstBad = std::int64_t(v);
-      }
-    }
+    displacement[v] = { array->Values[3 * v], array->Values[3 * v + 1], array->Values[3 * v + 2] };
   }
-  const std::string values = DisplacementValuesProblem(name, bad, firstBad);
+  const std::string values = CheckDisplacements(name, prescribed, used, displacement);
   if (!values.empty())
   {
     throw InputError(values);
@@ -117,14 +100,11 @@ std::vector<double> TargetSizes(const ArrayMesh& input, const std::string& name,
   {
     throw InputError(SizeArrayProblem(name));
   }
-  std::vector<double> size(mesh.NumberOfPoints());
-  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+  std::vector<double> size(array->Values.begin(), array->Values.begin() + mesh.NumberOfPoints());
+  const std::string problem = CheckTargetSizes(name, mesh, size);
+  if (!problem.empty())
   {
-    size[v] = array->Values[v];
-    if (mesh.IncidentTet(v) != kNoIndex && !(std::isfinite(size[v]) && size[v] > 0.0))
-    {
-      throw InputError(SizeValueProblem(name, v));
-    }
+    throw InputError(problem);
   }
   return size;
 }
@@ -132,12 +112,7 @@ std::vector<double> TargetSizes(const ArrayMesh& input, const std::string& name,
 
 ArrayMesh ComputeQuality(const ArrayMesh& mesh, const ClassificationThresholds& thresholds)
 {
-  const std::string problem = PointsProblem(mesh.Points);
-  if (!problem.empty())
-  {
-    throw InputError(problem);
-  }
-  ToCore(mesh, std::string(), false); // (the ids' checks)
+  ToCore(mesh, std::string(), false); // (the points' and ids' checks)
   ArrayMesh out = mesh;
   const std::size_t cells = mesh.Tets.size();
   DataArray measures[kNumberOfQualityMeasures];
@@ -293,9 +268,9 @@ ArrayMesh LocalRemesh(const ArrayMesh& mesh, const RemeshOptions& options)
     throw InputError(band);
   }
   CoreInput in = ToCore(mesh, options.RegionArray);
-  const DataArray* carried = mesh.FindPointArray(kTargetSize);
+  const DataArray* carried = mesh.FindPointArray(kTargetSizeArray);
   const bool useCarried = IsNone(options.SizeArray) && !options.SizeFromMesh && carried && carried->Components == 1;
-  std::vector<double> size = TargetSizes(mesh, useCarried ? kTargetSize : options.SizeArray, in.Mesh);
+  std::vector<double> size = TargetSizes(mesh, useCarried ? kTargetSizeArray : options.SizeArray, in.Mesh);
   std::vector<Index> origin(in.Mesh.NumberOfSlots());
   std::iota(origin.begin(), origin.end(), 0);
   std::vector<std::uint8_t> repair;
@@ -328,7 +303,7 @@ ArrayMesh LocalRemesh(const ArrayMesh& mesh, const RemeshOptions& options)
   std::vector<Index> coreNodes;
   NodeCounts nodes;
   ArrayMesh out = WriteEdited(mesh, in, origin, repair, report.Events, report.DeletedNodes, nodes, &coreNodes);
-  DataArray target{ kTargetSize, 1, false, std::vector<double>(coreNodes.size()) };
+  DataArray target{ kTargetSizeArray, 1, false, std::vector<double>(coreNodes.size()) };
   for (std::size_t i = 0; i < coreNodes.size(); ++i)
   {
     target.Values[i] = size[coreNodes[i]];

@@ -9,6 +9,10 @@
 
 namespace localremesh
 {
+/// The point array of target edge lengths Local Remesh writes for a loop's next
+/// step, and reads back when no SizeArray is chosen.
+constexpr const char* kTargetSizeArray = "TargetSize";
+
 /// Mean length of the edges at each node (each edge counted once per tet it is
 /// in, so a node's value leans toward the edges of its many-tet directions);
 /// 0 for a node without tets.
