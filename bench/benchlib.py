@@ -46,7 +46,9 @@ def run_measured(command):
                          capture_output=True, text=True, check=True).stdout
     result = json.loads(out.strip().splitlines()[-1])
     if result["returncode"] != 0:
-        raise RuntimeError("%s failed: %s" % (command[0], result["stderr"][-2000:]))
+        error = RuntimeError("%s failed (exit status %d): %s" % (command[0], result["returncode"], result["stderr"][-2000:]))
+        error.returncode = result["returncode"]
+        raise error
     return result["seconds"], result["peak_mib"], result["stdout"]
 
 
@@ -134,9 +136,9 @@ def run_mmg(mmg, points, tets, work, options=("-nomove", "-noinsert"), timeout=N
     command = [mmg, "-in", path_in, "-out", path_out, "-optim"] + list(options) + ["-nosurf", "-nofem", "-v", "0"]
     try:
         seconds, peak, _ = run_measured((["timeout", "%g" % timeout] if timeout else []) + command)
-    except RuntimeError:
-        if timeout:
-            raise TimeoutError("%s did not finish in %g s" % (os.path.basename(mmg), timeout))
+    except RuntimeError as error:
+        if timeout and getattr(error, "returncode", None) == 124:  # (timeout(1)'s status when it stopped mmg)
+            raise TimeoutError("%s did not finish in %g s" % (os.path.basename(mmg), timeout)) from error
         raise
     with open(path_out) as f:
         words = f.read().split()
