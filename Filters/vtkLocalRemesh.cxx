@@ -42,6 +42,7 @@ vtkLocalRemesh::vtkLocalRemesh()
   this->KeepSize = o.KeepSize;
   this->SplitAbove = o.Size.SplitAbove;
   this->CollapseBelow = o.Size.CollapseBelow;
+  this->PlaceNewNodes = o.Size.PlaceNewNodes;
   this->MaxIterations = o.MaxIterations;
   const localremesh::MoveAndRemeshOptions step;
   this->Substeps = step.Substeps;
@@ -237,6 +238,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   options.KeepSize = this->KeepSize;
   options.Size.SplitAbove = this->SplitAbove;
   options.Size.CollapseBelow = this->CollapseBelow;
+  options.Size.PlaceNewNodes = this->PlaceNewNodes;
   options.MaxIterations = this->MaxIterations;
   options.Progress = vtkLocalRemeshConversion::ProgressCallback(this);
   const bool moving = !IsNone(this->DisplacementArray) && !seam;
@@ -310,6 +312,7 @@ void vtkLocalRemesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SizeFromMesh: " << this->SizeFromMesh << "\n";
   os << indent << "SplitAbove: " << this->SplitAbove << "\n";
   os << indent << "CollapseBelow: " << this->CollapseBelow << "\n";
+  os << indent << "PlaceNewNodes: " << this->PlaceNewNodes << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
   os << indent << "DisplacementArray: " << this->DisplacementArray << "\n";
   os << indent << "Substeps: " << this->Substeps << "\n";

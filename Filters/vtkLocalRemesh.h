@@ -94,6 +94,12 @@ public:
   vtkGetMacro(SplitAbove, double);
   vtkSetClampMacro(CollapseBelow, double, 0.0, 1.0);
   vtkGetMacro(CollapseBelow, double);
+  /// Beyond the paper, off by default: a split that would lower the local
+  /// minimum at its edge's midpoint places its new node for quality within its
+  /// star (existing nodes never move).
+  vtkSetMacro(PlaceNewNodes, bool);
+  vtkGetMacro(PlaceNewNodes, bool);
+  vtkBooleanMacro(PlaceNewNodes, bool);
   ///@}
 
   ///@{
@@ -157,6 +163,7 @@ protected:
   bool SizeFromMesh = false;
   std::string SizeArray;
   double SplitAbove, CollapseBelow;
+  bool PlaceNewNodes;
   int MaxIterations;
   std::string DisplacementArray;
   int Substeps, RigidLayers;

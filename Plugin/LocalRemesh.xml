@@ -161,12 +161,21 @@
         <Documentation>Collapse an edge shorter than this multiple of its target length toward one of its ends,
           which stays where it is (a locked end always stays).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="PlaceNewNodes" label="Place New Nodes" command="SetPlaceNewNodes" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Beyond the paper, whose new nodes sit at edge midpoints: a split that would lower the
+          local minimum quality at the midpoint places its new node within its star where its tets' smallest
+          quality is largest, before any try with reconnection. Existing nodes never move. Off by default: on
+          the moving sphere it cost 1.2-1.7x the step's time and 2% more nodes after 8 steps, for worst angles
+          as often lower as higher (the user guide).</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Mesh size">
         <Property name="KeepSize" />
         <Property name="SizeArray" />
         <Property name="SizeFromMesh" />
         <Property name="SplitAbove" />
         <Property name="CollapseBelow" />
+        <Property name="PlaceNewNodes" />
       </PropertyGroup>
 
       <IntVectorProperty name="MaxIterations" label="Max Iterations" command="SetMaxIterations" number_of_elements="1" default_values="5">

@@ -14,6 +14,7 @@ ParaView); writes bench_peers_loop.md and .json to --output.
     PYTHONPATH=build/python python3 bench/bench_peers_loop.py --output build/bench
 """
 import argparse
+import ast
 import json
 import os
 import sys
@@ -47,9 +48,16 @@ def main():
     parser.add_argument("--size", type=float, default=0.08, help="gmsh edge (0.08: ~140k tets)")
     parser.add_argument("--steps", type=int, default=8)
     parser.add_argument("--travel", type=float, default=2.4, help="sphere travel in diameters")
+    parser.add_argument("--option", action="append", default=[], metavar="NAME=VALUE",
+                        help="a Local Remesh option for our side (the package's name, a Python literal), "
+                             "e.g. place_new_nodes=True; repeatable")
     parser.add_argument("--mmg-timeout", type=float, default=300.0,
                         help="seconds after which mmg3d is stopped (it can cycle forever on a deformed mesh)")
     args = parser.parse_args()
+    ours_options = {}
+    for item in args.option:
+        name, _, value = item.partition("=")
+        ours_options[name] = ast.literal_eval(value)
     os.makedirs(args.output, exist_ok=True)
     mmg = benchlib.find_mmg()
     if not mmg:
@@ -67,7 +75,7 @@ def main():
         mesh.point_data["Displacement"] = displacement
         moved = localremesh.pseudo_elastic_deform(mesh, "Displacement", rigid_layers=2, warm_start=True)
         start = time.perf_counter()
-        ours = localremesh.local_remesh(moved)
+        ours = localremesh.local_remesh(moved, **ours_options)
         seconds = time.perf_counter() - start
         origin = ours.point_data["NodeOrigin"]
         row = dict(step=step, tets=len(moved.tets), nodes=len(moved.points), ours_seconds=seconds,
@@ -86,7 +94,8 @@ def main():
         centre = centre + shift
         mesh = ours
     lines = ["# Local Remesh against mmg3d -optim on the moving sphere (gmsh edge %g, %d tets at the start)" % (
-        args.size, len(tets)), "",
+        args.size, len(tets)), "", "Local Remesh's options: %s." % (
+            ", ".join("%s=%r" % kv for kv in sorted(ours_options.items())) or "its defaults"), "",
         "| step | tets | min dihedral deformed | ours: min dihedral / under 5° / under 10° | mmg: min dihedral / under 5° / under 10° "
         "| ours: nodes at new positions (% of nodes) | mmg's | ours s | mmg s | ours / mmg time |",
         "|---|---|---|---|---|---|---|---|---|---|"]

@@ -232,11 +232,6 @@ std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const Locked
   return plans;
 }
 
-namespace
-{
-// Puts the plan's centre where the smallest objective of its new tets is
-// largest (Position, and Source for its point data); false when no valid
-// position was found.
 bool PlaceCentre(const TetMesh& mesh, RepairPlan& plan, Objective objective)
 {
   std::vector<Tet> tets;
@@ -255,7 +250,6 @@ bool PlaceCentre(const TetMesh& mesh, RepairPlan& plan, Objective objective)
   plan.Source = InTet(mesh, old[ContainingTet(mesh, old, plan.Position)], plan.Position);
   return true;
 }
-} // namespace
 
 std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective,
   const ParallelForFunction& parallelFor)

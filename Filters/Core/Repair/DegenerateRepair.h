@@ -82,6 +82,13 @@ std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuali
 /// which stays (the operation of Figs. 5 and 8 along any such edge; Kind TypeIII).
 std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked);
 
+/// Puts the plan's centre (a new node, or one that moves) where the smallest
+/// objective of the tets joining it to the cavity's boundary is largest
+/// (BestPosition, from plan.Position), with its point data from the tet of the
+/// cavity that contains it (PointSource InTet); false when no valid position
+/// was found (the plan then as it was, but Position).
+bool PlaceCentre(const TetMesh& mesh, RepairPlan& plan, Objective objective);
+
 /// The last resorts after the collapses, for a flat tet whose free node is held
 /// by locked faces around it (every collapse would remove one).
 /// Splits: each edge of the tet not on a locked face gets a new node, joined to

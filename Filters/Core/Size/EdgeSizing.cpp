@@ -329,6 +329,7 @@ private:
       return change;
     }
     RepairOutcome outcome = this->Evaluate(change.Plan);
+    this->Place(change.Plan, outcome);
     if (outcome.Refusal == RepairRefusal::None)
     {
       if (this->NoMoreDegenerate(change.Plan, change.Plan.Cavity, outcome.NewTets, outcome.NewQuality))
@@ -345,6 +346,29 @@ private:
       this->WithReconnection(e, change, outcome, kNewNode);
     }
     return change;
+  }
+
+  // Beyond the paper (SizeOptions::PlaceNewNodes): a split that lowers the
+  // local minimum at the midpoint, with its new node where its tets' smallest
+  // objective is largest, when that fits or at least lowers the minimum less.
+  void Place(RepairPlan& plan, RepairOutcome& outcome) const
+  {
+    if (!this->Options.PlaceNewNodes || outcome.Refusal != RepairRefusal::LowersQuality)
+    {
+      return;
+    }
+    RepairPlan placed = plan;
+    if (!PlaceCentre(this->Mesh, placed, this->Options.Quality))
+    {
+      return;
+    }
+    RepairOutcome there = this->Evaluate(placed);
+    if (there.Refusal == RepairRefusal::None ||
+      (there.Refusal == RepairRefusal::LowersQuality && there.NewQuality > outcome.NewQuality))
+    {
+      plan = std::move(placed);
+      outcome = std::move(there);
+    }
   }
 
   // A split or collapse that lowers the quality alone, made when it and the

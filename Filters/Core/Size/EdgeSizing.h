@@ -69,6 +69,14 @@ struct SizeOptions
   /// replace: in a compressed region many collapses alone lower it, in a
   /// stretched one many splits.
   bool ReconnectChanges = true;
+  /// Beyond the paper, whose new nodes sit at edge midpoints (Fig. 4): a split
+  /// that lowers the local minimum at the midpoint has its new node placed
+  /// within its star where its tets' smallest objective is largest
+  /// (PlaceCentre), before any try with reconnection. Only new nodes: existing
+  /// ones stay where they are. Off by default, by measurement on the moving
+  /// sphere (bench/RESULTS-peers-loop.md run 2): 1.2-1.7x the step's time and
+  /// 2% more nodes after 8 steps, for worst angles as often lower as higher.
+  bool PlaceNewNodes = false;
   ReconnectionOptions Reconnection; ///< for those tries; its ParallelFor also runs the tries of a batch
   /// Sweeps; the first looks at every edge (of the tets LookAt accepts, when
   /// set), the next ones at the edges of tets the sweep before changed. Each

@@ -168,6 +168,27 @@ TEST(EdgeSizing, StretchedMeshGetsItsLongEdgesSplit)
   EXPECT_GT(split, 0);
 }
 
+TEST(EdgeSizing, PlacedNewNodesLeaveTheExistingOnesAndTheMinimum)
+{
+  // jittered and stretched: splits at the midpoint that lower the minimum
+  const TetMesh cube = fixtures::DeformedKuhnCube(4, 0.3, 1);
+  const std::vector<double> target = MeshEdgeLengths(cube);
+  const TetMesh stretched = Scaled(cube, 3.0);
+  SizeOptions options;
+  options.PlaceNewNodes = true;
+  const Sized r = Adapt(stretched, target, {}, options);
+  EXPECT_TRUE(r.Invariants.Passed()) << r.Invariants.Violations.front();
+  EXPECT_EQ(r.Invariants.PointsMoved, 0);
+  EXPECT_GE(MinimumQuality(r.Mesh), MinimumQuality(stretched));
+  // a placed node takes its point data from the tet that held it (PointSource
+  // InTet), a midpoint from its edge's ends
+  const auto placed = std::count_if(r.Events.begin(), r.Events.end(), [](const PointEvent& e) { return e.Source.Size == 4; });
+  EXPECT_GT(placed, 0);
+  const Sized midpoints = Adapt(stretched, target);
+  EXPECT_TRUE(std::all_of(midpoints.Events.begin(), midpoints.Events.end(),
+    [](const PointEvent& e) { return e.Source.Size == 2; }));
+}
+
 TEST(EdgeSizing, PinchedMeshGetsItsShortEdgesCollapsedWithoutMovingANode)
 {
   const TetMesh cube = fixtures::KuhnCube(6);
