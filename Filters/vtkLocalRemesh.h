@@ -72,6 +72,10 @@ public:
   vtkGetMacro(TryAllRepairs, bool);
   vtkSetClampMacro(MaxPasses, int, 1, 1000);
   vtkGetMacro(MaxPasses, int);
+  /// Beyond the paper: tets that are not degenerate but have EAS below this
+  /// are lifted by the repairs that need no type (0: off).
+  vtkSetClampMacro(PolishBelow, double, 0.0, 1.0);
+  vtkGetMacro(PolishBelow, double);
   vtkSetMacro(ReconnectBetweenPasses, bool);
   vtkGetMacro(ReconnectBetweenPasses, bool);
   vtkSetMacro(ReconnectEachRepair, bool);
@@ -157,6 +161,7 @@ protected:
   int TypeIBreakPoint{};
   bool TryAllRepairs{};
   int MaxPasses{};
+  double PolishBelow{};
   bool ReconnectBetweenPasses{};
   bool ReconnectEachRepair{};
   bool KeepSize;

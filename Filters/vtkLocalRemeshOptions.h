@@ -51,7 +51,7 @@ void SetReconnectionProperties(Filter* f, const localremesh::ReconnectionOptions
 }
 
 /// The four thresholds, Objective, TypeIBreakPoint, TryAllRepairs, MaxPasses,
-/// ReconnectBetweenPasses, ReconnectEachRepair; the reconnection between
+/// PolishBelow, ReconnectBetweenPasses, ReconnectEachRepair; the reconnection between
 /// passes: the SMP backend's, with `reconnection`'s settings when given.
 template <typename Filter>
 localremesh::DegenerateRemovalOptions Removal(
@@ -63,6 +63,7 @@ localremesh::DegenerateRemovalOptions Removal(
   o.TypeIBreakPoint = static_cast<localremesh::BreakPoint>(f->GetTypeIBreakPoint());
   o.TryAllRepairs = f->GetTryAllRepairs();
   o.MaxPasses = f->GetMaxPasses();
+  o.PolishBelow = f->GetPolishBelow();
   o.ReconnectBetweenPasses = f->GetReconnectBetweenPasses();
   o.ReconnectEachRepair = f->GetReconnectEachRepair();
   if (reconnection)
@@ -87,6 +88,7 @@ void SetRemovalProperties(Filter* f, const localremesh::DegenerateRemovalOptions
   f->SetTypeIBreakPoint(int(o.TypeIBreakPoint));
   f->SetTryAllRepairs(o.TryAllRepairs);
   f->SetMaxPasses(o.MaxPasses);
+  f->SetPolishBelow(o.PolishBelow);
   f->SetReconnectBetweenPasses(o.ReconnectBetweenPasses);
   f->SetReconnectEachRepair(o.ReconnectEachRepair);
 }

@@ -76,6 +76,10 @@ public:
 
   vtkSetClampMacro(MaxPasses, int, 1, 1000);
   vtkGetMacro(MaxPasses, int);
+  /// Beyond the paper: tets that are not degenerate but have EAS below this
+  /// are lifted by the repairs that need no type (0: off).
+  vtkSetClampMacro(PolishBelow, double, 0.0, 1.0);
+  vtkGetMacro(PolishBelow, double);
 
   /// When no repair of a tet raises its cavity's minimum quality alone, try
   /// the repairs together with the reconnection of their neighbourhood (on a
@@ -121,6 +125,7 @@ protected:
   int TypeIBreakPoint{};
   bool TryAllRepairs{};
   int MaxPasses{};
+  double PolishBelow{};
   bool ReconnectBetweenPasses{};
   bool ReconnectEachRepair{};
   bool CompareRepairs = false;

@@ -108,6 +108,14 @@
         <IntRangeDomain name="range" min="1" max="100" />
         <Documentation>Most classify-and-repair passes of each removal.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="PolishBelow" label="Polish Below" command="SetPolishBelow" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Beyond the paper: tets that are not degenerate but whose EAS is below this are polished, by the repairs that need no type and make no node (a collapse of a free node, or a free node moved; not tried with the
+          neighbourhood reconnected), each made only when the minimum quality of the tets it replaces rises
+          by 0.01 at least and no more degenerate tets are left: in one removal of at most 2 passes after
+          the rounds, and a reconnection around it. 0: off (the paper's loop). 0.3 (about 21 degrees) by
+          measurement on the moving sphere against mmg3d -optim (the user guide).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="ReconnectBetweenPasses" label="Reconnect Between Passes" command="SetReconnectBetweenPasses" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>Reconnect around each removal pass's repairs before the next pass.</Documentation>
@@ -125,6 +133,7 @@
         <Property name="TypeIBreakPoint" />
         <Property name="TryAllRepairs" />
         <Property name="MaxPasses" />
+        <Property name="PolishBelow" />
         <Property name="ReconnectBetweenPasses" />
         <Property name="ReconnectEachRepair" />
       </PropertyGroup>

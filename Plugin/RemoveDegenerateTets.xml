@@ -84,6 +84,13 @@
         <IntRangeDomain name="range" min="1" max="100" />
         <Documentation>Most classify-and-repair passes.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="PolishBelow" label="Polish Below" command="SetPolishBelow" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Beyond the paper: tets that are not degenerate but whose EAS is below this are polished in
+          the same passes, after the degenerate ones, by the repairs that need no type and make no node (a collapse of a free node, or a free node moved; not tried with the neighbourhood
+          reconnected), each made only when the minimum quality of the tets it replaces rises by 0.01 at
+          least and no more degenerate tets are left. 0: off. Off by default: this stage is the paper's removal (Local Remesh polishes below 0.3).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="ReconnectEachRepair" label="Reconnect Each Repair" command="SetReconnectEachRepair" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>When no repair of a tet raises the minimum quality of the tets it replaces, try the
@@ -125,6 +132,7 @@
         <Property name="TypeIBreakPoint" />
         <Property name="TryAllRepairs" />
         <Property name="MaxPasses" />
+        <Property name="PolishBelow" />
         <Property name="ReconnectEachRepair" />
         <Property name="ReconnectBetweenPasses" />
       </PropertyGroup>

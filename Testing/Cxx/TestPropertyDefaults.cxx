@@ -84,6 +84,7 @@ TEST(PropertyDefaults, XMLDefaultsAreTheFiltersAndTheCores)
     return std::map<std::string, Getter>{ { "TypeIBreakPoint", [f] { return One(f->GetTypeIBreakPoint()); } },
       { "TryAllRepairs", [f] { return One(f->GetTryAllRepairs()); } },
       { "MaxPasses", [f] { return One(f->GetMaxPasses()); } },
+      { "PolishBelow", [f] { return One(f->GetPolishBelow()); } },
       { "ReconnectBetweenPasses", [f] { return One(f->GetReconnectBetweenPasses()); } },
       { "ReconnectEachRepair", [f] { return One(f->GetReconnectEachRepair()); } } };
   };
@@ -125,6 +126,7 @@ TEST(PropertyDefaults, XMLDefaultsAreTheFiltersAndTheCores)
           { "SizeFromMesh", [rm] { return One(rm->GetSizeFromMesh()); } },
           { "SplitAbove", [rm] { return One(rm->GetSplitAbove()); } },
           { "CollapseBelow", [rm] { return One(rm->GetCollapseBelow()); } },
+          { "PlaceNewNodes", [rm] { return One(rm->GetPlaceNewNodes()); } },
           { "MaxIterations", [rm] { return One(rm->GetMaxIterations()); } },
           { "Substeps", [rm] { return One(rm->GetSubsteps()); } },
           { "RigidLayers", [rm] { return One(rm->GetRigidLayers()); } },

@@ -122,7 +122,8 @@ class LocalRemeshOptions(unittest.TestCase):
         out = lrtest.fetch(simple.LocalRemesh(Input=self.source, KeepSize=0))
         original = lrtest.vtk_to_numpy(out.GetPointData().GetArray("OriginalPointId"))
         size = lrtest.vtk_to_numpy(out.GetPointData().GetArray("TargetSize"))
-        kept = original >= 0
+        # (a node a repair moved takes the target where it went, as its other point data)
+        kept = lrtest.vtk_to_numpy(out.GetPointData().GetArray("NodeOrigin")) == 0
         np.testing.assert_allclose(size[kept], self.mean_edge_at_nodes()[original[kept]], rtol=1e-12)
         self.assertEqual(lrtest.field_tuple(out, "SizeChanges")[0:2].sum(), 0)
         self.assertFalse(np.any(lrtest.cell_array(out, "RepairType") >= 8))
@@ -140,8 +141,11 @@ class LocalRemeshOptions(unittest.TestCase):
         reconnect, remove = simple.ReconnectDPFlips(Input=self.source), simple.RemoveDegenerateTets(Input=self.source)
         for stage in (reconnect, remove):
             for name in stage.ListProperties():
-                if name != "Input" and name in remesh.ListProperties():
+                if name not in ("Input", "PolishBelow") and name in remesh.ListProperties():
                     self.assertEqual(list(remesh.GetProperty(name)), list(stage.GetProperty(name)), name)
+        # the one default of its own: Local Remesh polishes, the paper's removal does not
+        self.assertEqual(remesh.GetPropertyValue("PolishBelow"), 0.3)
+        self.assertEqual(remove.GetPropertyValue("PolishBelow"), 0.0)
         self.assertEqual(list(remesh.ThresholdSweep), [0.1, 0.2, 0.3, 0.4])
 
     def test_interfaces_and_their_nodes_stay(self):

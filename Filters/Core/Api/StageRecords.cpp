@@ -18,7 +18,7 @@ bool IsStageRecord(const std::string& name)
     "ReconnectSeconds", "ChangeOperation", "ChangeSize", "ChangeQualityBefore", "ChangeQualityAfter",
     "DegenerateFound", "DegenerateRepaired", "DegenerateLeft", "LeftNotTried", "LeftNoRepairApplies",
     "LeftLocked", "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality", "RepairsByMethod",
-    "Untangled", "InvertedLeft", "NodeChanges", "LargestNodeDisplacement", "ObjectiveMinimum", "InvertedTets",
+    "Untangled", "InvertedLeft", "Polished", "NodeChanges", "LargestNodeDisplacement", "ObjectiveMinimum", "InvertedTets",
     "RemovalPasses", "RemoveSeconds", "DeformSolver", "DeformIterations", "DeformResidual", "DeformSeconds",
     "DeformPreconditioner", "DeformStageSeconds", "MotionReach",
     "RigidNodes", "RelaxedNodes", "Substeps", "DegenerateTypeCountsBefore", "DegenerateTypeCountsAfter", "MinDihedralAngle",
@@ -125,11 +125,12 @@ void AddRemovalCounts(Summary& s, const TypeCounts& found, const TypeCounts& rep
   AddCounts(s, "RepairsByMethod", { made[1], made[2], made[3], made[4], made[5], made[6] });
 }
 
-void AddUntangling(Summary& s, std::int64_t untangled, const TangledCounts& left)
+void AddUntangling(Summary& s, std::int64_t untangled, const TangledCounts& left, std::int64_t polished)
 {
   AddTuple(s, "Untangled", { "Tets" }, { double(untangled) });
   AddTuple(s, "InvertedLeft", { "AllNodesLocked", "NoMoveFound" },
     { double(left[int(TangledReason::AllNodesLocked)]), double(left[int(TangledReason::NoMoveFound)]) });
+  AddTuple(s, "Polished", { "Tets" }, { double(polished) });
 }
 
 static void AddNodeCounts(Summary& s, const NodeCounts& nodes)
@@ -146,7 +147,7 @@ Summary RemovalRecords(const DegenerateRemovalReport& report, const NodeCounts& 
   AddNodeCounts(s, nodes);
   AddTuple(s, "ObjectiveMinimum", { "Before", "After" }, { report.MinBefore, report.MinAfter });
   AddTuple(s, "InvertedTets", { "Before", "After" }, { double(report.InvertedBefore), double(report.InvertedAfter) });
-  AddUntangling(s, report.Untangled, report.TangledLeft);
+  AddUntangling(s, report.Untangled, report.TangledLeft, report.Polished);
   AddTuple(s, "RemovalPasses", { "Passes", "Reconnections" }, { double(report.Passes), double(report.Reconnections) });
   AddTuple(s, "RemoveSeconds", { "Seconds" }, { seconds });
   return s;
@@ -187,7 +188,7 @@ Summary RemeshRecords(const LocalRemeshReport& report, const NodeCounts& nodes, 
   AddTuple(s, "DegenerateInterior", { "Before", "After" },
     { double(report.Before.DegenerateInterior), double(report.After.DegenerateInterior) });
   AddRemovalCounts(s, report.Found, report.Repaired, report.Left, report.LeftBecause, report.RepairsMade);
-  AddUntangling(s, report.Untangled, report.TangledLeft);
+  AddUntangling(s, report.Untangled, report.TangledLeft, report.Polished);
   const int inverted = Inverted + 1; // (Types' index)
   AddTuple(s, "InvertedTets", { "Before", "After" },
     { double(report.Before.Types[inverted]), double(report.After.Types[inverted]) });

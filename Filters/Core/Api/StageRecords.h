@@ -52,8 +52,9 @@ Summary ReconnectionRecords(const ReconnectionReport& report, const std::vector<
 /// I-IV), the reasons Left*, RepairsByMethod.
 void AddRemovalCounts(Summary& s, const TypeCounts& found, const TypeCounts& repaired, const TypeCounts& left,
   const RefusalCounts& leftBecause, const RepairCounts& made);
-/// Untangled and InvertedLeft (AllNodesLocked, NoMoveFound).
-void AddUntangling(Summary& s, std::int64_t untangled, const TangledCounts& left);
+/// Untangled, InvertedLeft (AllNodesLocked, NoMoveFound) and Polished (the
+/// tets lifted below PolishBelow: the removal's work beyond its types).
+void AddUntangling(Summary& s, std::int64_t untangled, const TangledCounts& left, std::int64_t polished);
 
 /// How an edit changed the nodes (the output's writer counts them).
 struct NodeCounts

@@ -122,6 +122,10 @@ struct Snapshot
   }
 };
 
+/// Passes of the polishing removal (PolishBelow): on the moving sphere 2
+/// polished as well as 10 (the same worst angle at every step), where on the
+/// fuzz cases' squashed cubes 10 cost 3x as much.
+constexpr int kPolishPasses = 2;
 } // namespace
 
 LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& region, const FaceSet& nonTetFaces,
@@ -169,12 +173,10 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
   const int iterations = std::max(options.MaxIterations, 1);
   Snapshot sized; // the mesh after the last size pass (empty: none yet)
   SizeMemory memory;
-  for (int it = 0; it < iterations && !report.Aborted; ++it)
-  {
-    const double from = 0.3 + 0.7 * it / iterations, span = 0.7 / iterations;
+  // One removal (polishing below polishBelow) and, with keepSize, one size
+  // pass; the changes they made. Progress from `from` over `span`.
+  auto removeAndSize = [&](int it, double polishBelow, bool keepSize, double from, double span) {
     CheckMeshInDebug(mesh, "a Local Remesh round");
-    const Snapshot before(mesh);
-
     Stopwatch clock;
     DegenerateRemovalOptions removal = options.Removal;
     removal.Reconnection.ParallelFor = parallelFor;
@@ -183,7 +185,9 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     removal.Locked = &locked;
     removal.MeasureMinimum = false; // (the summaries before and after are the driver's)
     removal.FlipTangledFirst = false; // (the sweep before did)
-    removal.Progress = [&](double f) { return progress(from + 0.6 * span * f); };
+    removal.PolishBelow = polishBelow;
+    removal.MaxPasses = polishBelow > 0.0 ? std::min(removal.MaxPasses, kPolishPasses) : removal.MaxPasses;
+    removal.Progress = [&](double f) { return progress(from + (keepSize ? 0.6 : 1.0) * span * f); };
     const DegenerateRemovalReport rem =
       RemoveDegenerateTets(mesh, region, nonTetFaces, origin, repair, removal);
     report.RemoveSeconds += clock.Lap();
@@ -203,16 +207,17 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     report.Left = rem.Left;
     report.LeftBecause = rem.LeftBecause;
     report.Untangled += rem.Untangled;
+    report.Polished += rem.Polished;
     report.TangledLeft = rem.TangledLeft;
     report.Reconnections += rem.Reconnections;
     const std::size_t firstEvent = report.Events.size();
     report.Events.insert(report.Events.end(), rem.Events.begin(), rem.Events.end());
     report.DeletedNodes.insert(report.DeletedNodes.end(), rem.DeletedNodes.begin(), rem.DeletedNodes.end());
     ReplayEvents(size, mesh.NumberOfPoints(), report.Events, firstEvent);
-    std::int64_t changes =
-      std::accumulate(rem.Repaired.begin(), rem.Repaired.end(), std::int64_t(0)) + rem.Reconnections + rem.Untangled;
+    std::int64_t changes = std::accumulate(rem.Repaired.begin(), rem.Repaired.end(), std::int64_t(0)) +
+      rem.Reconnections + rem.Untangled + rem.Polished;
 
-    if (options.KeepSize && !report.Aborted)
+    if (keepSize && !report.Aborted)
     {
       clock.Lap();
       SizeOptions sizing = options.Size;
@@ -236,6 +241,19 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
       changes += s.Splits + s.Collapses;
       sized = Snapshot(mesh);
     }
+    return changes;
+  };
+
+  // The paper's rounds, then (PolishBelow) one removal that also polishes, and
+  // the reconnection around it: polishing in every round kept the rounds going
+  // (each found more to polish after its size pass).
+  const double polishBelow = options.Removal.PolishBelow;
+  const double roundsEnd = polishBelow > 0.0 ? 0.9 : 1.0;
+  for (int it = 0; it < iterations && !report.Aborted; ++it)
+  {
+    const double from = 0.3 + (roundsEnd - 0.3) * it / iterations, span = (roundsEnd - 0.3) / iterations;
+    const Snapshot before(mesh);
+    const std::int64_t changes = removeAndSize(it, 0.0, options.KeepSize, from, span);
     report.Iterations = it + 1;
     if (changes == 0 || report.Aborted)
     {
@@ -243,6 +261,15 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     }
     const std::vector<char> changed = before.ChangedNodes(mesh);
     reconnect([&](Index s) { return HasNodeIn(mesh, s, changed); }, from + 0.6 * span, from + span);
+  }
+  if (polishBelow > 0.0 && !report.Aborted)
+  {
+    const Snapshot before(mesh);
+    if (removeAndSize(report.Iterations, polishBelow, false, roundsEnd, 0.06) > 0 && !report.Aborted)
+    {
+      const std::vector<char> changed = before.ChangedNodes(mesh);
+      reconnect([&](Index s) { return HasNodeIn(mesh, s, changed); }, roundsEnd + 0.06, 1.0);
+    }
   }
   if (options.KeepSize)
   {

@@ -15,10 +15,23 @@
 
 namespace localremesh
 {
+/// Local Remesh's PolishBelow (DegenerateRemovalOptions; the Remove Degenerate
+/// Tets stage keeps the paper's removal, 0): EAS 0.3, the worst angle about
+/// 21 degrees where the smallest angle decides. Chosen by measurement on the
+/// moving sphere against mmg3d -optim (bench/RESULTS-peers-loop.md run 3): its
+/// worst angle 21.2-22.2 degrees at every step against mmg's 14.6-20.0, for
+/// 1.0-1.3x the step's time and no more nodes moved or made.
+inline constexpr double kLocalRemeshPolishBelow = 0.3;
+
 struct LocalRemeshOptions
 {
   ReconnectionOptions Reconnection;   ///< the Reconnect stage's (the first, whole-mesh sweep and the local ones)
-  DegenerateRemovalOptions Removal;   ///< the Remove Degenerate Tets stage's
+  /// The Remove Degenerate Tets stage's, but PolishBelow
+  DegenerateRemovalOptions Removal = [] {
+    DegenerateRemovalOptions removal;
+    removal.PolishBelow = kLocalRemeshPolishBelow;
+    return removal;
+  }();
   bool KeepSize = true;               ///< split long and collapse short edges against the target size
   SizeOptions Size;
   int MaxIterations = 5;              ///< rounds of remove, size, reconnect
@@ -49,6 +62,7 @@ struct LocalRemeshReport
   RefusalCounts LeftBecause{};
   RepairCounts RepairsMade{};
   std::int64_t Untangled = 0;   ///< by all removals (DegenerateRemovalReport::Untangled)
+  std::int64_t Polished = 0;    ///< by all removals (DegenerateRemovalOptions::PolishBelow)
   TangledCounts TangledLeft{};  ///< by the last
   SizeReport Size;                         ///< splits and collapses summed; Left* of the last sweep
   double ReconnectSeconds = 0, RemoveSeconds = 0, SizeSeconds = 0;

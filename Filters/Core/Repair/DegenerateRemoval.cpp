@@ -21,6 +21,10 @@ namespace
 /// Plans tried with their neighbourhood reconnected, per flat tet, at most (the
 /// most promising first; on the §3.2 cubes 8 left fewer than 2 or 4, in less time than 4).
 constexpr std::size_t kMostReconnectedTries = 8;
+/// How much a polish (PolishBelow) must raise the minimum objective of the tets
+/// it replaces: with any rise, small gains followed each other (14,051 polishes
+/// in the first 100 fuzz cases, about 500 on a 160-tet squashed cube).
+constexpr double kPolishGain = 0.01;
 /// Several-node untanglings of one tangled region tried in a pass, at most.
 constexpr int kUntangleTriesPerRegion = 3;
 
@@ -122,7 +126,7 @@ public:
       {
         for (const auto& entry : bad)
         {
-          ++report.Found[this->Types[entry.second]];
+          report.Found[this->Types[entry.second]] += IsDegenerate(this->Types[entry.second]);
         }
       }
       if (bad.empty() && this->Tangled.empty())
@@ -172,6 +176,10 @@ public:
     for (const auto& entry : left)
     {
       const int type = this->Types[entry.second];
+      if (!IsDegenerate(type))
+      {
+        continue; // (a tet to polish)
+      }
       ++report.Left[type];
       ++report.LeftBecause[type][entry.second < Index(this->Refusal.size()) ? this->Refusal[entry.second] : 0];
     }
@@ -191,8 +199,9 @@ public:
   }
 
 private:
-  // Every degenerate tet, worst EAS first; Types[t] gets every slot's type,
-  // Tangled the inverted and flat tets.
+  // Every degenerate tet, worst EAS first, then those to polish (Fine, EAS
+  // below PolishBelow); Types[t] gets every slot's type, Tangled the inverted
+  // and flat tets.
   std::vector<std::pair<double, Index>> Degenerate()
   {
     const Index n = this->Mesh.NumberOfSlots();
@@ -232,7 +241,7 @@ private:
     this->Tangled.clear();
     for (Index t = 0; t < n; ++t)
     {
-      if (IsDegenerate(this->Types[t]))
+      if (IsDegenerate(this->Types[t]) || this->ToPolish(t, this->Types[t], eas[t]))
       {
         bad.emplace_back(eas[t], t);
       }
@@ -243,6 +252,11 @@ private:
     }
     std::sort(bad.begin(), bad.end());
     return bad;
+  }
+
+  bool ToPolish(Index t, int type, double eas) const
+  {
+    return type == Fine && eas < this->Options.PolishBelow && this->Mesh.IsAlive(t);
   }
 
   DegenerateType Classify(Index t, TetQuality& q) const
@@ -284,6 +298,11 @@ private:
     // nodes touched); strictly fewer for the collapses of the last resorts.
     bool StrictlyFewer = false;
     RepairRefusal Own = RepairRefusal::None; ///< why the type's own repair failed
+    /// A tet to polish (PolishBelow): its repairs must raise the minimum by
+    /// kPolishGain at least, and are not tried with their neighbourhood
+    /// reconnected (the dearest tries: on the squashed cubes polishing with
+    /// them cost 4x as much, and the moving sphere's worst angles were the same).
+    bool Polish = false;
     bool Found() const { return !this->Best.Added.empty(); }
   };
 
@@ -301,13 +320,19 @@ private:
     }
     TetQuality q;
     const int type = this->Classify(t, q);
-    if (!IsDegenerate(type) || this->NothingChangedSinceItFailed(t))
+    const bool polish = this->ToPolish(t, type, q.EAS);
+    if ((!IsDegenerate(type) && !polish) || this->NothingChangedSinceItFailed(t))
     {
       return 0;
     }
     Search search{ t, locked, {}, {} };
-    this->TryTypeRepairs(search, type, q);
-    search.StrictlyFewer = true;
+    search.Polish = polish;
+    if (!polish)
+    {
+      this->TryTypeRepairs(search, type, q);
+    }
+    // (a tet to polish is not degenerate: none of its repairs may leave one more)
+    search.StrictlyFewer = !polish;
     if (!search.Found())
     {
       this->TryPlans(search, CollapsePlans(this->Mesh, t, locked));
@@ -319,7 +344,7 @@ private:
     // of the tets it changes, so they cannot cycle, and the next pass may
     // finish the repair.
     search.StrictlyFewer = false;
-    if (!search.Found())
+    if (!search.Found() && !polish) // (a polish makes no node: PolishBelow)
     {
       this->TryPlans(search,
         SplitPlans(this->Mesh, t, locked, this->Options.Quality, this->Options.Reconnection.ParallelFor));
@@ -338,6 +363,11 @@ private:
     if (!this->Apply(search.Best, report))
     {
       return 0;
+    }
+    if (polish)
+    {
+      ++report.Polished;
+      return 1;
     }
     ++report.Repaired[type];
     ++report.RepairsMade[int(search.Best.Plan.Kind)];
@@ -459,7 +489,8 @@ private:
   // Checks the plan on the mesh as it is: a candidate, or one to reconnect.
   RepairRefusal Evaluate(Search& search, const RepairPlan& plan) const
   {
-    RepairOutcome outcome = EvaluateRepair(this->Mesh, plan, search.Locked, this->Region, this->Options.Quality);
+    RepairOutcome outcome = EvaluateRepair(
+      this->Mesh, plan, search.Locked, this->Region, this->Options.Quality, search.Polish ? kPolishGain : 0.0);
     const RepairRefusal refusal = outcome.Refusal;
     if (refusal == RepairRefusal::None)
     {
@@ -509,8 +540,9 @@ private:
   void TryReconnected(Search& search) const
   {
     auto& lowering = search.Lowering;
-    if (search.Found() || !this->Options.ReconnectEachRepair)
+    if (search.Found() || !this->Options.ReconnectEachRepair || search.Polish)
     {
+      lowering.clear(); // (a polish's: not tried so)
       return;
     }
     std::sort(lowering.begin(), lowering.end(),
@@ -689,8 +721,9 @@ bool HasTetsToRepair(const TetMesh& mesh, const DegenerateRemovalOptions& option
       {
         Vec3 p[4];
         mesh.GetTetPoints(t, p);
-        const int type = ClassifyTet(p, options.Thresholds);
-        if (IsDegenerate(type) || type == Inverted)
+        double eas = 0.0;
+        const int type = ClassifyTet(p, options.Thresholds, &eas);
+        if (IsDegenerate(type) || type == Inverted || (type == Fine && eas < options.PolishBelow))
         {
           found = true;
         }

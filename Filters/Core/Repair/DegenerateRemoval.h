@@ -24,6 +24,17 @@ struct DegenerateRemovalOptions
   /// instead of the type's own, then the others in turn until one is made.
   bool TryAllRepairs = false;
   int MaxPasses = 10;
+  /// Beyond the paper, 0 (off) by default: tets that are not degenerate but
+  /// whose EAS is below this are polished in the same passes, after the
+  /// degenerate ones, by the repairs that need no type and make no node (a
+  /// collapse of a free node, or a free node moved; alone, not with the
+  /// neighbourhood reconnected), each made only when the minimum quality of
+  /// the tets it replaces rises by 0.01 at least and no more degenerate tets
+  /// are left. (New nodes at an edge's best point polished too, but grew a
+  /// jittered block by 60%.)
+  /// The paper's loop never looks at such a tet again once no flip lifts it,
+  /// and on the moving sphere the worst angle of a step is one of them.
+  double PolishBelow = 0.0;
   bool ReconnectBetweenPasses = true; ///< around each pass's repairs (ReconnectionOptions::LookAt)
   /// When no repair of a tet raises its cavity's minimum quality, try those
   /// that fit together with the reconnection of their neighbourhood (on a copy,
@@ -63,6 +74,7 @@ struct DegenerateRemovalReport
   RefusalCounts LeftBecause{};
   RepairCounts RepairsMade{}; ///< by the repair used (RepairKind)
   std::int64_t Untangled = 0; ///< inverted or flat tets untangled by moving nodes or refilling (Untangling.h)
+  std::int64_t Polished = 0;  ///< tets below PolishBelow, not degenerate, lifted by a repair
   TangledCounts TangledLeft{}; ///< inverted or flat tets left, by TangledReason
   std::int64_t Reconnections = 0; ///< changes made by the reconnection passes
   int Passes = 0;
@@ -81,7 +93,7 @@ DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int
   const DegenerateRemovalOptions& options);
 
 /// Whether the mesh has a degenerate tet (Type I-IV) by the options'
-/// thresholds, or an inverted or flat one. Without one removal has nothing to
+/// thresholds, an inverted or flat one, or one to polish (PolishBelow). Without one removal has nothing to
 /// do (no locks, no passes), and `report` is what RemoveDegenerateTets would give.
 bool HasTetsToRepair(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report);
 

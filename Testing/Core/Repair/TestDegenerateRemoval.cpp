@@ -320,3 +320,21 @@ TEST(DegenerateRemoval, DeformedCubeKeepsEveryInvariant)
   // repairs tried with their neighbourhood reconnected remove no fewer
   EXPECT_LE(left[1], left[0]);
 }
+
+TEST(DegenerateRemoval, PolishingLiftsPoorTetsThatAreNotDegenerate)
+{
+  const TetMesh mesh = fixtures::DeformedKuhnCube(6, 0.3, 7);
+  const Result paper = Remove(mesh);
+  DegenerateRemovalOptions options;
+  options.PolishBelow = 0.3;
+  const Result polished = Remove(mesh, options);
+  EXPECT_TRUE(polished.Invariants.Passed()) << polished.Invariants.Violations.front();
+  EXPECT_EQ(paper.Report.Polished, 0);
+  EXPECT_GT(polished.Report.Polished, 0);
+  // the degenerate tets are found and counted as without it, and polishing leaves no more of them
+  EXPECT_EQ(polished.Report.Found, paper.Report.Found);
+  EXPECT_LE(CountDegenerate(polished.After), CountDegenerate(paper.After));
+  // fewer tets under EAS 0.3 (CountPoor), and the worst no lower
+  EXPECT_LT(CountPoor(polished.After), CountPoor(paper.After));
+  EXPECT_GE(polished.Report.MinAfter, paper.Report.MinAfter);
+}
