@@ -19,8 +19,8 @@ namespace localremesh
 /// Tets stage keeps the paper's removal, 0): EAS 0.3, the worst angle about
 /// 21 degrees where the smallest angle decides. Chosen by measurement on the
 /// moving sphere against mmg3d -optim (bench/RESULTS-peers-loop.md run 3): its
-/// worst angle 21.2-22.2 degrees at every step against mmg's 14.6-20.0, for
-/// 1.0-1.3x the step's time and no more nodes moved or made.
+/// worst angle 21.2-22.2 degrees at every step against mmg's 11.6-19.8 (14.7-21.4
+/// without), for 1.0-1.3x the step's time and no more nodes moved or made.
 inline constexpr double kLocalRemeshPolishBelow = 0.3;
 
 struct LocalRemeshOptions

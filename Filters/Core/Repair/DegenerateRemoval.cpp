@@ -300,8 +300,8 @@ private:
     RepairRefusal Own = RepairRefusal::None; ///< why the type's own repair failed
     /// A tet to polish (PolishBelow): its repairs must raise the minimum by
     /// kPolishGain at least, and are not tried with their neighbourhood
-    /// reconnected (the dearest tries: on the squashed cubes polishing with
-    /// them cost 4x as much, and the moving sphere's worst angles were the same).
+    /// reconnected (the dearest tries: the fuzz cases polished with them in 3.4x
+    /// the time, and the moving sphere's worst angles were the same without).
     bool Polish = false;
     bool Found() const { return !this->Best.Added.empty(); }
   };

@@ -204,6 +204,18 @@ def test_local_remesh_leaves_no_degenerate_interior_tet(block, remeshed):
     assert abs(len(remeshed.points) - len(block.points)) < 0.2 * len(block.points)
 
 
+def test_local_remesh_polishes_what_the_paper_leaves(block, remeshed):
+    """PolishBelow 0.3 by default: fewer tets under EAS 0.3 than the paper's loop leaves (polish_below=0),
+    no more degenerate ones, and the field data counts them."""
+    paper = lr.local_remesh(block, polish_below=0)
+    check_invariants(block, paper)
+    assert paper.summary["Polished"]["Tets"] == 0 and remeshed.summary["Polished"]["Tets"] > 0
+    poor = [np.count_nonzero(lr.quality(m)["EAS"] < 0.3) for m in (paper, remeshed)]
+    assert poor[1] < poor[0]
+    assert remeshed.summary["DegenerateInterior"]["After"] <= paper.summary["DegenerateInterior"]["After"]
+    assert lr.remove_degenerate(block).summary["Polished"]["Tets"] == 0  # the paper's removal: off
+
+
 def test_kept_nodes_are_bit_identical_and_fields_interpolated(block, remeshed):
     original, origin = remeshed.point_data["OriginalPointId"], remeshed.point_data["NodeOrigin"]
     kept = origin == 0
