@@ -59,7 +59,8 @@ def child(args):
     quality = simple.ComputeEENEQuality(Input=source)
     reconnect = simple.ReconnectDPFlips(Input=source)
     remove = simple.RemoveDegenerateTets(Input=reconnect)
-    remesh = simple.LocalRemesh(Input=source)
+    remesh = simple.LocalRemesh(Input=source, **{name: float(value) for name, value in
+                                                 (item.split("=", 1) for item in args.remesh_property)})
     result = {"tets": int(len(tets)), "nodes": int(len(points)), "backend": vtkSMPTools.GetBackend(),
               "threads": vtkSMPTools.GetEstimatedNumberOfThreads(), "stages": {}}
     for name, proxy in zip(STAGES, (quality, reconnect, remove, remesh)):
@@ -76,6 +77,7 @@ def child(args):
 def run_child(args, size, backend):
     command = ["pvpython", os.path.abspath(__file__), "--child", "--plugin", args.plugin, "--output", args.output,
                "--size", repr(size), "--backend", backend]
+    command += ["--remesh-property=" + item for item in args.remesh_property]
     out = subprocess.run(command, capture_output=True, text=True, check=True).stdout
     return json.loads(out.strip().splitlines()[-1])
 
@@ -103,6 +105,8 @@ def main():
     parser.add_argument("--output", default="bench-output")
     parser.add_argument("--sizes", default=",".join(SIZES), help="of " + ", ".join(SIZES))
     parser.add_argument("--threads-at", default="1M", help="the size of the 1 against 2 threads run (none: no such run)")
+    parser.add_argument("--remesh-property", action="append", default=[], metavar="NAME=NUMBER",
+                        help="a Local Remesh property other than its default, e.g. PolishBelow=0; repeatable")
     parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     parser.add_argument("--size", type=float, help=argparse.SUPPRESS)
     parser.add_argument("--backend", default="STDThread", help=argparse.SUPPRESS)
@@ -123,9 +127,9 @@ def main():
 
     tets = np.array([r["tets"] for r in results], dtype=float)
     lines = ["# Time and memory against size", "",
-             "Command: `pvpython bench/bench_scale.py --plugin ... --sizes %s --threads-at %s` (%s UTC, %d cores). "
+             "Command: `pvpython bench/bench_scale.py --plugin ... --sizes %s --threads-at %s%s` (%s UTC, %d cores). "
              "The sheared gmsh cube; each size in a fresh process, STDThread backend (%d threads)." % (
-                 args.sizes, args.threads_at, datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), os.cpu_count(),
+                 args.sizes, args.threads_at, "".join(" --remesh-property " + p for p in args.remesh_property), datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), os.cpu_count(),
                  results[0]["threads"]), "",
              "| tets | nodes | " + " | ".join("%s s / MiB" % s for s in STAGES) + " | process peak MiB | KiB per tet |",
              "|---|---|" + "---|" * len(STAGES) + "---|---|"]
