@@ -1,0 +1,127 @@
+"""Heavily sheared curved-domain meshes (issue 24): a torus, a tube and a
+sphere shell (gmsh's OpenCASCADE kernel, meshed by gmsh at run time), each
+sheared as in the paper's section 3.2 (z += 1.5 y, scaled to the box's extents),
+then Local Remesh (its defaults, the target size from the sheared mesh itself)
+against TetGen `-pq1.2` meshing the same sheared boundary from scratch. Per
+mesh: the time of both (ours: the stage's call; TetGen: its whole process), the
+worst dihedral angle, degenerate tets with an interior node left, and the node
+count against the input's. Plain python3 with the package (no ParaView); writes
+bench_sheared_curved.md and .json to --output.
+
+    PYTHONPATH=build/python python3 bench/bench_sheared_curved.py --output build/bench
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
+sys.path.append(os.path.join(HERE, "..", "build", "python"))  # (an installed package first)
+import benchlib  # noqa: E402
+import localremesh  # noqa: E402
+import meshes  # noqa: E402
+
+# OpenCASCADE solids, unit-ish size; {size} is gmsh's element size
+SHAPES = {
+    "torus": 'SetFactory("OpenCASCADE");\nTorus(1) = {0, 0, 0, 1.0, 0.35};\n',
+    "tube": 'SetFactory("OpenCASCADE");\nCylinder(1) = {0, 0, 0, 0, 0, 2.0, 0.5};\n'
+            'Cylinder(2) = {0, 0, -0.1, 0, 0, 2.2, 0.35};\nBooleanDifference(3) = {Volume{1}; Delete;}{Volume{2}; Delete;};\n',
+    "sphere_shell": 'SetFactory("OpenCASCADE");\nSphere(1) = {0, 0, 0, 1.0};\nSphere(2) = {0, 0, 0, 0.6};\n'
+                    'BooleanDifference(3) = {Volume{1}; Delete;}{Volume{2}; Delete;};\n',
+}
+
+
+def mesh_shape(name, size, folder):
+    geo = SHAPES[name] + "Mesh.MeshSizeMax = {size};\nMesh.MeshSizeMin = {size};\n".format(size=size)
+    return meshes.cached_msh("%s_%g.msh" % (name, size), geo, folder)
+
+
+def shear(points):
+    """Section 3.2's z += 1.5 y, with y and z scaled to the box so that any shape shears alike."""
+    low, high = points.min(axis=0), points.max(axis=0)
+    p = points.copy()
+    p[:, 2] += 1.5 * (p[:, 1] - low[1]) / (high[1] - low[1]) * (high[2] - low[2])
+    return p
+
+
+def summary(points, tets):
+    q = localremesh.quality(localremesh.Mesh(points, tets))
+    return float(q["MinDihedralAngle"].min())
+
+
+def interior_degenerate(mesh):
+    q = localremesh.quality(mesh)
+    typed = (q["DegenerateType"] >= 1) & (q["DegenerateType"] <= 4)
+    boundary = meshes.boundary_node_mask(mesh.tets, len(mesh.points))
+    return int(np.count_nonzero(typed & ~np.all(boundary[mesh.tets], axis=1)))
+
+
+def tetgen(points, tets, folder, name):
+    """TetGen -pq1.2 on the mesh's boundary triangles: (points, tets, seconds)."""
+    faces = benchlib.boundary_faces(tets)
+    used = np.unique(faces)
+    index = -np.ones(len(points), dtype=np.int64)
+    index[used] = np.arange(len(used))
+    base = os.path.join(folder, name)
+    with open(base + ".smesh", "w") as f:
+        f.write("%d 3 0 0\n" % len(used))
+        for i, v in enumerate(used):
+            f.write("%d %.17g %.17g %.17g\n" % (i, *points[v]))
+        f.write("%d 0\n" % len(faces))
+        for a, b, c in index[faces]:
+            f.write("3 %d %d %d\n" % (a, b, c))
+        f.write("0\n0\n")
+    start = time.perf_counter()
+    subprocess.run(["tetgen", "-pq1.2zQ", base + ".smesh"], check=True, capture_output=True)
+    seconds = time.perf_counter() - start
+    p, t = meshes.read_tetgen(base + ".1")
+    return p, t, seconds
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--output", default="bench-output")
+    parser.add_argument("--shapes", default=",".join(SHAPES), help="of " + ", ".join(SHAPES))
+    parser.add_argument("--size", type=float, default=0.1, help="gmsh element size")
+    args = parser.parse_args()
+    os.makedirs(args.output, exist_ok=True)
+    rows = []
+    for name in args.shapes.split(","):
+        points, tets = mesh_shape(name, args.size, os.path.join(args.output, "gmsh"))
+        sheared = localremesh.Mesh(shear(points), tets)
+        start = time.perf_counter()
+        ours = localremesh.local_remesh(sheared)
+        seconds = time.perf_counter() - start
+        t_points, t_tets, t_seconds = tetgen(sheared.points, tets, args.output, name)
+        row = dict(shape=name, tets=len(tets), nodes=len(points), sheared_min=summary(sheared.points, tets),
+                   degenerate_before=interior_degenerate(sheared), ours_seconds=seconds, ours_nodes=len(ours.points),
+                   ours_min=summary(ours.points, ours.tets), ours_left=interior_degenerate(ours),
+                   polished=ours.summary["Polished"]["Tets"], tetgen_seconds=t_seconds, tetgen_nodes=len(t_points),
+                   tetgen_min=summary(t_points, t_tets),
+                   tetgen_left=interior_degenerate(localremesh.Mesh(t_points, t_tets)))
+        rows.append(row)
+        print(row, flush=True)
+    lines = ["# Sheared curved meshes: Local Remesh against TetGen -pq1.2 on the same boundary (gmsh size %g)"
+             % args.size, "",
+             "| shape | tets | nodes | min dihedral sheared | degenerate with an interior node | ours s | ours nodes (change) "
+             "| ours min dihedral | ours degenerate left | TetGen s | TetGen nodes | TetGen min dihedral "
+             "| TetGen degenerate | ours / TetGen time |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append("| %s | %d | %d | %.2f | %d | %.2f | %d (%+.1f%%) | %.2f | %d | %.2f | %d | %.2f | %d | %.2f |" % (
+            r["shape"], r["tets"], r["nodes"], r["sheared_min"], r["degenerate_before"], r["ours_seconds"],
+            r["ours_nodes"], 100.0 * (r["ours_nodes"] - r["nodes"]) / r["nodes"], r["ours_min"], r["ours_left"],
+            r["tetgen_seconds"], r["tetgen_nodes"], r["tetgen_min"], r["tetgen_left"],
+            r["ours_seconds"] / r["tetgen_seconds"]))
+    benchlib.write_report(args.output, "bench_sheared_curved.md", lines)
+    with open(os.path.join(args.output, "bench_sheared_curved.json"), "w") as f:
+        json.dump(rows, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
