@@ -49,16 +49,12 @@ def shear(points):
     return p
 
 
-def summary(points, tets):
-    q = localremesh.quality(localremesh.Mesh(points, tets))
-    return float(q["MinDihedralAngle"].min())
-
-
-def interior_degenerate(mesh):
+def quality_of(mesh):
+    """(worst dihedral angle, Type I-IV tets with a node off the boundary), from one quality pass."""
     q = localremesh.quality(mesh)
     typed = (q["DegenerateType"] >= 1) & (q["DegenerateType"] <= 4)
     boundary = meshes.boundary_node_mask(mesh.tets, len(mesh.points))
-    return int(np.count_nonzero(typed & ~np.all(boundary[mesh.tets], axis=1)))
+    return float(q["MinDihedralAngle"].min()), int(np.count_nonzero(typed & ~np.all(boundary[mesh.tets], axis=1)))
 
 
 def tetgen(points, tets, folder, name):
@@ -98,12 +94,11 @@ def main():
         ours = localremesh.local_remesh(sheared)
         seconds = time.perf_counter() - start
         t_points, t_tets, t_seconds = tetgen(sheared.points, tets, args.output, name)
-        row = dict(shape=name, tets=len(tets), nodes=len(points), sheared_min=summary(sheared.points, tets),
-                   degenerate_before=interior_degenerate(sheared), ours_seconds=seconds, ours_nodes=len(ours.points),
-                   ours_min=summary(ours.points, ours.tets), ours_left=interior_degenerate(ours),
-                   polished=ours.summary["Polished"]["Tets"], tetgen_seconds=t_seconds, tetgen_nodes=len(t_points),
-                   tetgen_min=summary(t_points, t_tets),
-                   tetgen_left=interior_degenerate(localremesh.Mesh(t_points, t_tets)))
+        row = dict(shape=name, tets=len(tets), nodes=len(points), ours_seconds=seconds, ours_nodes=len(ours.points),
+                   polished=ours.summary["Polished"]["Tets"], tetgen_seconds=t_seconds, tetgen_nodes=len(t_points))
+        row["sheared_min"], row["degenerate_before"] = quality_of(sheared)
+        row["ours_min"], row["ours_left"] = quality_of(ours)
+        row["tetgen_min"], row["tetgen_left"] = quality_of(localremesh.Mesh(t_points, t_tets))
         rows.append(row)
         print(row, flush=True)
     lines = ["# Sheared curved meshes: Local Remesh against TetGen -pq1.2 on the same boundary (gmsh size %g)"
