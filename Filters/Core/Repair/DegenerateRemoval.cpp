@@ -351,7 +351,9 @@ private:
     }
     if (!search.Found())
     {
-      this->TryPlans(search, RelocationPlans(this->Mesh, t, locked, this->Options.Quality));
+      // (a polish: the best point alone, 1.5x faster on the sheared 0.06 cube
+      // for the same worst angle there and in the sphere loop)
+      this->TryPlans(search, RelocationPlans(this->Mesh, t, locked, this->Options.Quality, !polish));
     }
     this->TryReconnected(search);
     if (!search.Found())

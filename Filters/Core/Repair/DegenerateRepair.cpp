@@ -277,7 +277,8 @@ std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFac
   return plans;
 }
 
-std::vector<RepairPlan> RelocationPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective)
+std::vector<RepairPlan> RelocationPlans(
+  const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective, bool alongEdges)
 {
   std::vector<RepairPlan> plans;
   ForEachFreeNode(mesh, t, locked, [&](Index v, const auto& star, const auto& neighbours) {
@@ -286,12 +287,12 @@ std::vector<RepairPlan> RelocationPlans(const TetMesh& mesh, Index t, const Lock
     plan.Cavity = star;
     plan.Centre = v;
     plan.Moves = true;
-    for (Index toward : neighbours)
+    for (std::size_t i = 0; alongEdges && i < neighbours.size(); ++i)
     {
       for (double step : kRelocationSteps)
       {
-        plan.Source = PointSource::OnEdge(v, toward, step);
-        plan.Position = Lerp(mesh.Point(v), mesh.Point(toward), step);
+        plan.Source = PointSource::OnEdge(v, neighbours[i], step);
+        plan.Position = Lerp(mesh.Point(v), mesh.Point(neighbours[i]), step);
         plans.push_back(plan);
       }
     }

@@ -103,8 +103,11 @@ std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFac
 /// the best point because the repair also must not leave more degenerate tets:
 /// on the sheared §3.2 cube the best point alone left 3 with an interior node,
 /// with the steps none; steps of 0.05 left as many as these, at twice the cost.
+/// `alongEdges` false: the best point alone (for a tet that is not degenerate,
+/// where there is no degenerate tet to avoid).
 inline constexpr double kRelocationSteps[] = { 0.1, 0.2, 0.3, 0.4, 0.5 };
-std::vector<RepairPlan> RelocationPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective);
+std::vector<RepairPlan> RelocationPlans(
+  const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective, bool alongEdges = true);
 
 /// Why a plan is not made, in the order of the checks (a larger value got further).
 enum class RepairRefusal : int
