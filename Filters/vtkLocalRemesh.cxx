@@ -82,7 +82,7 @@ bool TargetSizes(vtkUnstructuredGrid* input, const std::string& name, const loca
 {
   if (IsNone(name))
   {
-    size = localremesh::MeshEdgeLengths(mesh);
+    size = localremesh::MeshSizes(mesh);
     return true;
   }
   vtkDataArray* array = input->GetPointData()->GetArray(name.c_str());
@@ -221,7 +221,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   std::vector<double> size;
   if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error) ||
     // the layer's targets: those of its nodes in the pieces (at the layer's
-    // boundary its own edge lengths would miss the edges beyond)
+    // boundary its own volumes would miss the tets beyond)
     !TargetSizes(input, seam ? kTargetSizeArray : this->SizeArrayFor(input), in.Mesh, size, error))
   {
     vtkErrorMacro(<< error);

@@ -13,7 +13,7 @@
         exact test; the local minimum quality does not drop (a size change's new tets stay above the
         lowest of the tets they replace, or, when they leave no edge out of the band, of the tets
         around them); no change leaves more degenerate tets than it removes. The target edge length per node comes from SizeArray,
-        or, without one, from the input mesh (the mean length of the edges at each node), and is
+        or, without one, from the input mesh (at each node, the geometric mean of its edges' mean length and of the edge of a regular tet of its tets' mean volume), and is
         written as the point array TargetSize: pass it back as SizeArray at the next step of a loop,
         and the mesh keeps the size it was made with. Kept nodes stay bit for bit, in input order,
         then the new ones; point data of new and moved nodes is interpolated along their edge (or in
@@ -151,7 +151,7 @@
         </ArrayListDomain>
         <Documentation>Point array of target edge lengths. (none): the input's TargetSize when it has one
           (the previous step's output does, so a loop keeps its size without wiring it back), otherwise
-          computed from the input mesh, the mean length of the edges at each node.</Documentation>
+          computed from the input mesh (at each node, the geometric mean of its edges' mean length and of the edge of a regular tet of its tets' mean volume).</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="SizeFromMesh" label="Size From Mesh" command="SetSizeFromMesh" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />

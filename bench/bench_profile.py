@@ -57,7 +57,7 @@ CATEGORIES = [
                                   r"vtkDataSetAttributes|CopyData|InterpolateTuple|vtkAOSDataArrayTemplate|vtkCellArray|"
                                   r"vtkUnstructuredGrid|vtkFieldData"),
     ("locks and the OpenMesh surface", r"LockedSurface|OpenMesh|ComputeLocks|LockedFaceSet|MeshLocks"),
-    ("size control", r"EdgeSizing|AdaptSize|FindOutOfBand|TargetSize|MeshEdgeLengths|SizeMemory|CountOutOfBand"),
+    ("size control", r"EdgeSizing|AdaptSize|FindOutOfBand|TargetSize|MeshSizes|SizeMemory|CountOutOfBand"),
     ("the repairs", r"NodePlacement|BestPosition|StarFunction|RepairTet|SplitPlans|RelocationPlans|LocalCopy|Cavity|"
                     r"EvaluateRepair|PlaceCentre|ApplyRepair|DegenerateRepair|Remover|RepairWithReconnection|PointSource"),
     ("the sweep", r"EdgeRemoval|FaceRemoval|GetEdgeRing|Reconnect|ReplaceTets|NeighbourhoodKeys|SweepMemory|"

@@ -123,7 +123,7 @@ std::vector<std::string> RunStageCase(const std::uint8_t* data, std::size_t size
       break;
     case 2:
     {
-      std::vector<double> target = MeshEdgeLengths(fixtures::KuhnCube(n));
+      std::vector<double> target = MeshSizes(fixtures::KuhnCube(n));
       RunLocalRemesh(mesh, outRegion, {}, origin, repair, target, {});
       break;
     }

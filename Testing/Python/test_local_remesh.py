@@ -118,15 +118,32 @@ class LocalRemeshOptions(unittest.TestCase):
         total = np.bincount(edges.ravel(), np.repeat(length, 2), minlength=len(self.points))
         return total / np.bincount(edges.ravel(), minlength=len(self.points))
 
-    def test_computed_target_is_the_mean_edge_at_each_node(self):
+    def size_at_nodes(self):
+        """The geometric mean of the mean edge and the edge of a regular tet of
+        the mean volume (times 1.07, kEdgePerVolumeLength) at each node."""
+        a, b, c, d = (self.points[self.tets[:, i]] for i in range(4))
+        volume = np.abs(np.einsum("ij,ij->i", np.cross(b - a, c - a), d - a)) / 6
+        nodes = self.tets.ravel()
+        mean_volume = (np.bincount(nodes, np.repeat(volume, 4), minlength=len(self.points)) /
+                       np.bincount(nodes, minlength=len(self.points)))
+        return np.sqrt(self.mean_edge_at_nodes() * 1.07 * np.cbrt(6 * np.sqrt(2) * mean_volume))
+
+    def test_computed_target_is_the_size_at_each_node(self):
         out = lrtest.fetch(simple.LocalRemesh(Input=self.source, KeepSize=0))
         original = lrtest.vtk_to_numpy(out.GetPointData().GetArray("OriginalPointId"))
         size = lrtest.vtk_to_numpy(out.GetPointData().GetArray("TargetSize"))
         # (a node a repair moved takes the target where it went, as its other point data)
         kept = lrtest.vtk_to_numpy(out.GetPointData().GetArray("NodeOrigin")) == 0
-        np.testing.assert_allclose(size[kept], self.mean_edge_at_nodes()[original[kept]], rtol=1e-12)
+        np.testing.assert_allclose(size[kept], self.size_at_nodes()[original[kept]], rtol=1e-12)
         self.assertEqual(lrtest.field_tuple(out, "SizeChanges")[0:2].sum(), 0)
         self.assertFalse(np.any(lrtest.cell_array(out, "RepairType") >= 8))
+
+    def test_a_finer_heavily_deformed_mesh_keeps_its_node_count(self):
+        # issue 24: with the mean edge as the size, -13.9% (shear) and -12.9% (compress)
+        for kind in ("shear", "compress"):
+            points, tets = lrtest.meshes.cube_mesh(0.06, kind, lrtest.OUTPUT)
+            out = lrtest.fetch(simple.LocalRemesh(Input=lrtest.producer(with_arrays(points, tets))))
+            self.assertLess(abs(out.GetNumberOfPoints() - len(points)), 0.1 * len(points), kind)
 
     def test_options_keep_the_invariants(self):
         for properties in ({"KeepSize": 0}, {"SplitAbove": 1.2, "CollapseBelow": 0.6}, {"MaxIterations": 1},

@@ -93,7 +93,7 @@ std::vector<double> TargetSizes(const ArrayMesh& input, const std::string& name,
 {
   if (IsNone(name))
   {
-    return MeshEdgeLengths(mesh);
+    return MeshSizes(mesh);
   }
   const DataArray* array = input.FindPointArray(name);
   if (!array || array->Components != 1)

@@ -65,7 +65,7 @@ struct DeformOptions
 LOCALREMESH_API ArrayMesh PseudoElasticDeform(const ArrayMesh& mesh, const DeformOptions& options = {});
 
 /// Local Remesh: the target size from SizeArray, else the carried TargetSize
-/// (unless SizeFromMesh), else the mesh's own edge lengths; with
+/// (unless SizeFromMesh), else the mesh's own (MeshSizes); with
 /// DisplacementArray the motion inside, in Substeps parts.
 struct RemeshOptions
 {

@@ -2,34 +2,53 @@
 
 #include "Base/TetTopology.h"
 
+#include <cmath>
+
 namespace localremesh
 {
-std::vector<double> MeshEdgeLengths(const TetMesh& mesh)
+std::vector<double> MeshSizes(const TetMesh& mesh)
 {
-  std::vector<double> sum(mesh.NumberOfPoints(), 0.0);
-  std::vector<int> count(mesh.NumberOfPoints(), 0);
+  const Index n = mesh.NumberOfPoints();
+  std::vector<double> edges(n, 0.0), volumes(n, 0.0);
+  std::vector<int> edgeCount(n, 0), tetCount(n, 0);
   for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
   {
     if (!mesh.IsAlive(t))
     {
       continue;
     }
-    const Tet& n = mesh.Nodes(t);
+    const Tet& nodes = mesh.Nodes(t);
     for (const auto& e : kTetEdges)
     {
-      const Index a = n[e[0]], b = n[e[1]];
+      const Index a = nodes[e[0]], b = nodes[e[1]];
       const double length = Norm(mesh.Point(a) - mesh.Point(b));
-      sum[a] += length;
-      sum[b] += length;
-      ++count[a];
-      ++count[b];
+      edges[a] += length;
+      edges[b] += length;
+      ++edgeCount[a];
+      ++edgeCount[b];
+    }
+    Vec3 p[4];
+    mesh.GetTetPoints(t, p);
+    // (a tangled tet counts by its size: its sign is the motion's, not the mesh's)
+    const double volume = std::abs(Dot(Cross(p[1] - p[0], p[2] - p[0]), p[3] - p[0])) / 6.0;
+    for (Index v : nodes)
+    {
+      volumes[v] += volume;
+      ++tetCount[v];
     }
   }
-  for (std::size_t v = 0; v < sum.size(); ++v)
+  const double edgeCubedPerVolume = 6.0 * std::sqrt(2.0); // a regular tet's a^3 / V
+  std::vector<double> size(n, 0.0);
+  for (Index v = 0; v < n; ++v)
   {
-    sum[v] = count[v] ? sum[v] / count[v] : 0.0;
+    if (tetCount[v])
+    {
+      const double fromVolume =
+        kEdgePerVolumeLength * std::cbrt(edgeCubedPerVolume * volumes[v] / tetCount[v]);
+      size[v] = std::sqrt(fromVolume * edges[v] / edgeCount[v]);
+    }
   }
-  return sum;
+  return size;
 }
 
 void ReplayEvents(std::vector<double>& size, Index nodes, const std::vector<PointEvent>& events, std::size_t first)

@@ -13,10 +13,22 @@ namespace localremesh
 /// step, and reads back when no SizeArray is chosen.
 constexpr const char* kTargetSizeArray = "TargetSize";
 
-/// Mean length of the edges at each node (each edge counted once per tet it is
-/// in, so a node's value leans toward the edges of its many-tet directions);
-/// 0 for a node without tets.
-std::vector<double> MeshEdgeLengths(const TetMesh& mesh);
+/// The edge length a mesh was made for, per node (0 for a node without tets):
+/// the geometric mean of the mean length of its edges and of the edge of the
+/// regular tet of its tets' mean volume (times kEdgePerVolumeLength). Both, as
+/// neither alone keeps the node count when Local Remesh takes the size from a
+/// deformed mesh: the edges follow every stretch and squash of the motion, the
+/// volumes miss that a shear's long edges are long. On the gmsh cubes at 0.1 and 0.06 sheared,
+/// stretched and compressed as in §3.2, the nodes changed by -13.9..-2.8% with
+/// the edges alone, +4.8..+16.5% with the volumes alone, -6.4..+4.8% with their
+/// mean (undeformed: the same nodes either way).
+std::vector<double> MeshSizes(const TetMesh& mesh);
+
+/// A mesh's mean edge length at a node over the regular-tet length of its tets'
+/// mean volume: the median per node over undeformed meshes of gmsh (cubes at 0.1
+/// and 0.06, the sphere duct at 0.157 and 0.08) and TetGen (the -pq1.414 cube) is
+/// 1.058-1.082 (1.34 on the sheared cubes).
+constexpr double kEdgePerVolumeLength = 1.07;
 
 /// The target edge length at nodes (a, b): the mean of the ends' values.
 inline double EdgeTarget(const std::vector<double>& size, Index a, Index b)

@@ -117,10 +117,10 @@ Sized Adapt(const TetMesh& input, std::vector<double> size, std::vector<std::int
 }
 } // namespace
 
-TEST(TargetSize, MeanEdgeLengthAtEachNode)
+TEST(TargetSize, AnEdgeLengthOfTheMeshAtEachNode)
 {
   const TetMesh cube = fixtures::KuhnCube(4);
-  const std::vector<double> size = MeshEdgeLengths(cube);
+  const std::vector<double> size = MeshSizes(cube);
   ASSERT_EQ(Index(size.size()), cube.NumberOfPoints());
   for (double h : size)
   {
@@ -128,6 +128,18 @@ TEST(TargetSize, MeanEdgeLengthAtEachNode)
     EXPECT_GE(h, 0.25 - 1e-12);
     EXPECT_LE(h, 0.25 * std::sqrt(3.0) + 1e-12);
   }
+  // a shear keeps every tet's volume and lengthens the mean edge: the size
+  // lies between the two
+  std::vector<Vec3> points = cube.GetPoints();
+  for (Vec3& p : points)
+  {
+    p[2] += 1.5 * p[1];
+  }
+  const std::vector<double> sheared = MeshSizes(WithPoints(cube, points));
+  const double mean = std::accumulate(size.begin(), size.end(), 0.0) / size.size();
+  const double meanSheared = std::accumulate(sheared.begin(), sheared.end(), 0.0) / size.size();
+  EXPECT_GT(meanSheared, mean);
+  EXPECT_LT(meanSheared, 1.2 * mean);
   // a new node's target is its edge's, interpolated
   std::vector<double> grown = size;
   ReplayEvents(grown, cube.NumberOfPoints() + 1, { { cube.NumberOfPoints(), PointSource::OnEdge(0, 1, 0.5) } });
@@ -137,7 +149,7 @@ TEST(TargetSize, MeanEdgeLengthAtEachNode)
 TEST(EdgeSizing, StretchedMeshGetsItsLongEdgesSplit)
 {
   const TetMesh cube = fixtures::KuhnCube(4);
-  const std::vector<double> target = MeshEdgeLengths(cube); // what the mesh was made for
+  const std::vector<double> target = MeshSizes(cube); // what the mesh was made for
   const TetMesh stretched = Scaled(cube, 3.0);
   const auto before = OutOfBand(stretched, target, kSplit, kCollapse);
   ASSERT_GT(before.first, 20);
@@ -172,7 +184,7 @@ TEST(EdgeSizing, PlacedNewNodesLeaveTheExistingOnesAndTheMinimum)
 {
   // jittered and stretched: splits at the midpoint that lower the minimum
   const TetMesh cube = fixtures::DeformedKuhnCube(4, 0.3, 1);
-  const std::vector<double> target = MeshEdgeLengths(cube);
+  const std::vector<double> target = MeshSizes(cube);
   const TetMesh stretched = Scaled(cube, 3.0);
   SizeOptions options;
   options.PlaceNewNodes = true;
@@ -192,7 +204,7 @@ TEST(EdgeSizing, PlacedNewNodesLeaveTheExistingOnesAndTheMinimum)
 TEST(EdgeSizing, PinchedMeshGetsItsShortEdgesCollapsedWithoutMovingANode)
 {
   const TetMesh cube = fixtures::KuhnCube(6);
-  const std::vector<double> target = MeshEdgeLengths(cube);
+  const std::vector<double> target = MeshSizes(cube);
   const TetMesh squashed = Pinched(cube, 6);
   const auto before = OutOfBand(squashed, target, kSplit, kCollapse);
   ASSERT_GT(before.second, 5);
@@ -213,7 +225,7 @@ TEST(EdgeSizing, TheSameChangesOnOneThreadOrTwo)
   // the edges of a batch are tried in parallel and their changes made in
   // order: the result does not depend on the threads
   const TetMesh cube = fixtures::KuhnCube(6);
-  const std::vector<double> target = MeshEdgeLengths(cube);
+  const std::vector<double> target = MeshSizes(cube);
   SizeOptions twoThreads;
   twoThreads.Reconnection.ParallelFor = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
     std::thread other(body, n / 2, n);
@@ -243,7 +255,7 @@ TEST(EdgeSizing, AUniformSquashIsLeftAsItIs)
   // every collapse there would lower the minimum quality: none is made
   const TetMesh cube = fixtures::KuhnCube(6);
   const TetMesh squashed = Scaled(cube, 0.2);
-  const Sized r = Adapt(squashed, MeshEdgeLengths(cube));
+  const Sized r = Adapt(squashed, MeshSizes(cube));
   EXPECT_EQ(r.Report.Collapses, 0);
   EXPECT_GT(r.Report.ShortLeft, 20);
   EXPECT_TRUE(r.Invariants.Passed());
@@ -252,7 +264,7 @@ TEST(EdgeSizing, AUniformSquashIsLeftAsItIs)
 TEST(EdgeSizing, NothingToDoInAMeshOfItsOwnSize)
 {
   const TetMesh cube = fixtures::KuhnCube(4);
-  const Sized r = Adapt(cube, MeshEdgeLengths(cube));
+  const Sized r = Adapt(cube, MeshSizes(cube));
   EXPECT_EQ(r.Report.Splits + r.Report.Collapses, 0);
   EXPECT_TRUE(r.Invariants.Passed());
 }
@@ -260,7 +272,7 @@ TEST(EdgeSizing, NothingToDoInAMeshOfItsOwnSize)
 TEST(EdgeSizing, InterfacesAndTheirNodesStay)
 {
   const TetMesh cube = fixtures::KuhnCube(6);
-  const std::vector<double> target = MeshEdgeLengths(cube);
+  const std::vector<double> target = MeshSizes(cube);
   for (const TetMesh& deformed : { Scaled(cube, 3.0), Pinched(cube, 6) })
   {
     const Sized r = Adapt(deformed, target, fixtures::HalfRegions(deformed));
@@ -268,6 +280,29 @@ TEST(EdgeSizing, InterfacesAndTheirNodesStay)
     EXPECT_TRUE(r.Invariants.Passed()) << r.Invariants.Violations.front();
     EXPECT_GT(r.Report.Splits + r.Report.Collapses, 0);
   }
+}
+
+TEST(LocalRemesh, TheSizeOfAShearedMeshIsTheSizeItWasMadeFor)
+{
+  // Issue 24: with the size from the deformed input, the size control makes
+  // about as many nodes as it removes (here: 90 splits, 91 collapses; with the
+  // mean edge length as the size: 34 and 124). (The repairs of this jittered
+  // Kuhn cube add nodes of their own: Type I and II repairs split.)
+  const TetMesh cube = fixtures::DeformedKuhnCube(8, 0.3, 3, 1.0);
+  std::vector<Vec3> points = cube.GetPoints();
+  for (Vec3& p : points)
+  {
+    p[2] += 1.5 * p[1];
+  }
+  TetMesh mesh = WithPoints(cube, points);
+  std::vector<std::int64_t> region;
+  std::vector<Index> origin(mesh.NumberOfSlots());
+  std::iota(origin.begin(), origin.end(), 0);
+  std::vector<std::uint8_t> repair;
+  std::vector<double> size = MeshSizes(mesh);
+  const LocalRemeshReport report = RunLocalRemesh(mesh, region, {}, origin, repair, size, {});
+  EXPECT_GT(report.Size.Splits + report.Size.Collapses, 50);
+  EXPECT_LE(std::abs(report.Size.Splits - report.Size.Collapses), 0.05 * cube.NumberOfPoints());
 }
 
 TEST(LocalRemesh, DeformedCubeLeavesNoDegenerateTetWithAnInteriorNode)
@@ -278,7 +313,7 @@ TEST(LocalRemesh, DeformedCubeLeavesNoDegenerateTetWithAnInteriorNode)
   std::vector<Index> origin(mesh.NumberOfSlots());
   std::iota(origin.begin(), origin.end(), 0);
   std::vector<std::uint8_t> repair;
-  std::vector<double> size = MeshEdgeLengths(fixtures::KuhnCube(6));
+  std::vector<double> size = MeshSizes(fixtures::KuhnCube(6));
   const LocalRemeshReport report = RunLocalRemesh(mesh, region, {}, origin, repair, size, {});
   EXPECT_EQ(mesh.CheckAdjacency(), "");
   EXPECT_GT(report.Before.DegenerateInterior, 10);

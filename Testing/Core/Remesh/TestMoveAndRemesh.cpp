@@ -56,7 +56,7 @@ Stepped Step(const HoleMotion& m, int substeps)
   std::vector<Index> origin(s.Mesh.NumberOfSlots());
   std::iota(origin.begin(), origin.end(), 0);
   std::vector<std::uint8_t> repair;
-  std::vector<double> size = MeshEdgeLengths(s.Mesh);
+  std::vector<double> size = MeshSizes(s.Mesh);
   MoveAndRemeshOptions options;
   options.Substeps = substeps;
   s.Report = MoveAndRemesh(s.Mesh, s.Region, {}, origin, repair, size, m.Prescribed, m.Displacement, options);
@@ -82,7 +82,7 @@ TEST(MoveAndRemesh, OnePartIsTheMotionThenLocalRemesh)
   std::vector<Index> origin(mesh.NumberOfSlots());
   std::iota(origin.begin(), origin.end(), 0);
   std::vector<std::uint8_t> repair;
-  std::vector<double> size = MeshEdgeLengths(m.Mesh);
+  std::vector<double> size = MeshSizes(m.Mesh);
   const LocalRemeshReport report = RunLocalRemesh(mesh, region, {}, origin, repair, size, LocalRemeshOptions());
 
   ASSERT_EQ(mesh.NumberOfPoints(), stepped.Mesh.NumberOfPoints());
