@@ -65,7 +65,8 @@ def removal_report(removed, check):
         "             Type I  Type II  Type III  Type IV"]
     for name, values in [("found", found), ("repaired", repaired), ("left", left)]:
         lines.append("%-10s %8d %8d %9d %8d" % ((name,) + tuple(values)))
-    for name in ["LeftNoRepairApplies", "LeftLocked", "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality"]:
+    for name in ["LeftNoRepairApplies", "LeftLocked", "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality",
+                 "LeftBoundedBySurface"]:
         values = tuples(name)
         if any(values):
             lines.append("  %-24s %s" % (name[4:], values))

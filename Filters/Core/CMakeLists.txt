@@ -47,6 +47,7 @@ add_library(LocalRemeshCore STATIC
   Repair/LocalCopy.cpp
   Repair/NodePlacement.cpp
   Repair/StarKernel.cpp
+  Repair/SurfaceBound.cpp
   Repair/Untangling.cpp
   Size/EdgeSizing.cpp
   Size/TargetSize.cpp)

@@ -51,7 +51,8 @@ class RemoveOnDeformedMeshes(unittest.TestCase):
             self.assertEqual(int(left.sum()), after, kind)
             self.assertGreater(repaired.sum(), 0, kind)
             reasons = sum(counts(out, n) for n in ("LeftNotTried", "LeftNoRepairApplies", "LeftLocked",
-                                                     "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality"))
+                                                     "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality",
+                                                     "LeftBoundedBySurface"))
             np.testing.assert_array_equal(reasons, left)
             minimum = lrtest.field_tuple(out, "ObjectiveMinimum")
             self.assertGreaterEqual(minimum[1], minimum[0], kind)

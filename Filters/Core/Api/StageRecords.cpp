@@ -17,7 +17,8 @@ bool IsStageRecord(const std::string& name)
     "PercentRemovedBelowThreshold", "SweepThresholds", "EdgeRemovalsByRingSize", "FaceRemovalsByFaceCount",
     "ReconnectSeconds", "ChangeOperation", "ChangeSize", "ChangeQualityBefore", "ChangeQualityAfter",
     "DegenerateFound", "DegenerateRepaired", "DegenerateLeft", "LeftNotTried", "LeftNoRepairApplies",
-    "LeftLocked", "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality", "RepairsByMethod",
+    "LeftLocked", "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality", "LeftBoundedBySurface",
+    "RepairsByMethod",
     "Untangled", "InvertedLeft", "Polished", "NodeChanges", "LargestNodeDisplacement", "ObjectiveMinimum", "InvertedTets",
     "RemovalPasses", "RemoveSeconds", "DeformSolver", "DeformIterations", "DeformResidual", "DeformSeconds",
     "DeformPreconditioner", "DeformStageSeconds", "MotionReach",
@@ -110,7 +111,7 @@ void AddRemovalCounts(Summary& s, const TypeCounts& found, const TypeCounts& rep
   AddCounts(s, "DegenerateLeft", byType(left));
   // in the order of RepairRefusal
   const char* reasons[] = { "LeftNotTried", "LeftNoRepairApplies", "LeftLocked", "LeftNotConforming",
-    "LeftWouldInvert", "LeftWouldLowerQuality" };
+    "LeftWouldInvert", "LeftWouldLowerQuality", "LeftBoundedBySurface" };
   static_assert(std::size(reasons) == std::tuple_size<RefusalCounts::value_type>::value);
   for (std::size_t why = 0; why < std::size(reasons); ++why)
   {

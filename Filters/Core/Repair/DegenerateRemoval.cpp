@@ -4,6 +4,7 @@
 #include "Mesh/TetScoreCache.h"
 #include "Quality/Predicates.h"
 #include "Repair/LocalCopy.h"
+#include "Repair/SurfaceBound.h"
 #include "Repair/Untangling.h"
 
 #include <algorithm>
@@ -336,6 +337,14 @@ private:
     if (!search.Found())
     {
       this->TryPlans(search, CollapsePlans(this->Mesh, t, locked));
+    }
+    if (!search.Found() && !polish && SurfaceBound(this->Mesh, t, locked) < this->Options.Thresholds.EAS)
+    {
+      // whatever replaces it, a degenerate tet stays at its locked edge: the
+      // cheap repairs may still lower the count around it, the dear ones not
+      this->MarkFailed(t);
+      this->SetRefusal(t, RepairRefusal::BoundedBySurface);
+      return 0;
     }
     this->TryReconnected(search);
     // A free node held by the boundary around it, where no collapse works.

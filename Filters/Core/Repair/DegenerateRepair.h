@@ -117,13 +117,16 @@ enum class RepairRefusal : int
   Locked = 2,        ///< it would remove a locked face, or join two regions
   NotConforming = 3, ///< the new tets would not fit the mesh around them
   Inverted = 4,      ///< a new tet would not be positively oriented (exact test)
-  LowersQuality = 5  ///< the cavity's minimum quality would not rise
+  LowersQuality = 5, ///< the cavity's minimum quality would not rise
+  /// Not a plan's: the locked surface keeps a degenerate tet where the tet is
+  /// (SurfaceBound.h), so no repair beyond the cheap ones is tried.
+  BoundedBySurface = 6
 };
 
 /// Counts of degenerate tets by type (index 1-4: Type I-IV; 0 unused), and
 /// those by type and by why their last repair failed (RepairRefusal).
 using TypeCounts = std::array<std::int64_t, int(TypeIV) + 1>;
-using RefusalCounts = std::array<std::array<std::int64_t, int(RepairRefusal::LowersQuality) + 1>, int(TypeIV) + 1>;
+using RefusalCounts = std::array<std::array<std::int64_t, int(RepairRefusal::BoundedBySurface) + 1>, int(TypeIV) + 1>;
 
 struct RepairOutcome
 {

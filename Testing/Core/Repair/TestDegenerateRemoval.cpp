@@ -2,7 +2,10 @@
 // good mesh, repaired by its own method, every invariant checked; locked flat
 // tets stay and are reported; point data along the edges stays exact.
 #include "Mesh/MeshInvariants.h"
+#include "Quality/Predicates.h"
+#include "Quality/ShapeMeasures.h"
 #include "Repair/DegenerateRemoval.h"
+#include "Repair/SurfaceBound.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
@@ -252,10 +255,69 @@ TEST(DegenerateRemoval, ALockedFlatTetStaysAndIsReported)
   EXPECT_TRUE(r.Invariants.Passed()) << r.Invariants.Violations.front();
   EXPECT_EQ(r.Report.Repaired[TypeIII], 0);
   EXPECT_EQ(r.Report.Left[TypeIII], 1);
-  EXPECT_EQ(r.Report.LeftBecause[TypeIII][int(RepairRefusal::NotApplicable)] +
-      r.Report.LeftBecause[TypeIII][int(RepairRefusal::Locked)],
-    1);
+  // its own faces locked, its own flat dihedral angles are the wedges there
+  EXPECT_EQ(r.Report.LeftBecause[TypeIII][int(RepairRefusal::BoundedBySurface)], 1);
   EXPECT_EQ(r.Invariants.PointsMoved + r.Invariants.PointsCreated + r.Invariants.PointsDeleted, 0);
+  const LockedFaceSet locked(flat->Mesh, ComputeLocks(flat->Mesh, region, {}));
+  Vec3 p[4];
+  flat->Mesh.GetTetPoints(flat->Tet, p);
+  double low, high;
+  DihedralAngleRange(TetGeometry(p), low, high);
+  EXPECT_NEAR(SurfaceBound(flat->Mesh, flat->Tet, locked), low / kIdealDihedral, 1e-12);
+}
+
+TEST(DegenerateRemoval, AKnifeEdgeBoundsTheTetsAtItAndTheyAreGivenUp)
+{
+  // A prism whose cross-section has a 6-degree corner, in layers: the tets at
+  // the knife edge (Type II) can have no dihedral angle above 6 degrees there.
+  const double knife = 6.0 * M_PI / 180.0;
+  const int layers = 4;
+  std::vector<Vec3> points;
+  for (int k = 0; k <= layers; ++k)
+  {
+    const double z = double(k) / layers;
+    points.push_back({ 0, 0, z });
+    points.push_back({ 1, 0, z });
+    points.push_back({ std::cos(knife), std::sin(knife), z });
+  }
+  std::vector<Tet> tets;
+  for (int k = 0; k < layers; ++k)
+  {
+    const Index a = 3 * k, b = a + 1, c = a + 2, a1 = a + 3, b1 = a + 4, c1 = a + 5;
+    for (Tet t : { Tet{ a, b, c, a1 }, Tet{ b, c, a1, b1 }, Tet{ c, a1, b1, c1 } })
+    {
+      if (Orient3D(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) < 0)
+      {
+        std::swap(t[0], t[1]);
+      }
+      tets.push_back(t);
+    }
+  }
+  TetMesh mesh(points, tets);
+  mesh.BuildAdjacency();
+  const LockedFaceSet locked(mesh, ComputeLocks(mesh, {}, {}));
+  int atKnife = 0;
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    const Tet& n = mesh.Nodes(t);
+    const bool onKnife = std::count_if(n.begin(), n.end(), [](Index v) { return v % 3 == 0; }) == 2;
+    atKnife += onKnife;
+    if (onKnife)
+    {
+      EXPECT_NEAR(SurfaceBound(mesh, t, locked), knife / kIdealDihedral, 1e-12);
+    }
+  }
+  ASSERT_EQ(atKnife, layers);
+  const Result r = Remove(mesh);
+  EXPECT_TRUE(r.Invariants.Passed()) << r.Invariants.Violations.front();
+  std::int64_t bounded = 0, left = 0;
+  for (int type = TypeI; type <= TypeIV; ++type)
+  {
+    bounded += r.Report.LeftBecause[type][int(RepairRefusal::BoundedBySurface)];
+    left += r.Report.Left[type];
+  }
+  EXPECT_GE(bounded, layers); // (a flip may leave one tet at the edge in a layer)
+  EXPECT_LE(bounded, left);
 }
 
 TEST(DegenerateRemoval, AFreeNodeInsideAnInterfaceIsRepairedInside)
