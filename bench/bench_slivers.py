@@ -1,6 +1,6 @@
 """Benchmark: raw tetrahedralisations of CAD surfaces. The surface of each part
-(Examples/Data/cad_part.geo, and an L bracket, an open thin-walled box, a 9.5
-degree knife and a flange with bolt holes from gmsh's OpenCASCADE kernel, all
+(Examples/Data/cad_part.geo, and an L bracket, an open thin-walled box, a knife
+of 9.46 degrees (a 2-long edge) and a flange with bolt holes from gmsh's OpenCASCADE kernel, all
 meshed coarsely and by curvature as a CAD export would be: long thin triangles)
 is tetrahedralised as it is (`tetgen -pY`: no node added, so every node is on
 the boundary and locked, and most bad tets can only be reconnected), then
@@ -37,7 +37,7 @@ PARTS = {
                "BooleanDifference(5) = {Volume{3}; Delete;}{Volume{4}; Delete;};\n",
     "thin_box": "Box(1) = {0, 0, 0, 2, 1, 0.8};\nBox(2) = {0.05, 0.05, 0.05, 1.9, 0.9, 0.8};\n"
                 "BooleanDifference(3) = {Volume{1}; Delete;}{Volume{2}; Delete;};\n",
-    "knife": "Wedge(1) = {0, 0, 0, 0.6, 2, 0.1, 0};\nCylinder(2) = {0.15, 1, -0.1, 0, 0, 0.3, 0.04};\n"
+    "knife": "Wedge(1) = {0, 0, 0, 0.6, 0.1, 2, 0};\nCylinder(2) = {0.15, -0.1, 1, 0, 0.3, 0, 0.03};\n"
              "BooleanDifference(3) = {Volume{1}; Delete;}{Volume{2}; Delete;};\n",
     "flange": "Cylinder(1) = {0, 0, 0, 0, 0, 0.1, 1};\nCylinder(2) = {0, 0, 0, 0, 0, 0.8, 0.4};\n"
               "BooleanUnion(3) = {Volume{1}; Delete;}{Volume{2}; Delete;};\n"
