@@ -221,7 +221,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   std::vector<double> size;
   if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error) ||
     // the layer's targets: those of its nodes in the pieces (at the layer's
-    // boundary its own volumes would miss the tets beyond)
+    // boundary its own sizes would miss the tets beyond)
     !TargetSizes(input, seam ? kTargetSizeArray : this->SizeArrayFor(input), in.Mesh, size, error))
   {
     vtkErrorMacro(<< error);

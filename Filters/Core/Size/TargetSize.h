@@ -18,10 +18,10 @@ constexpr const char* kTargetSizeArray = "TargetSize";
 /// regular tet of its tets' mean volume (times kEdgePerVolumeLength). Both, as
 /// neither alone keeps the node count when Local Remesh takes the size from a
 /// deformed mesh: the edges follow every stretch and squash of the motion, the
-/// volumes miss that a shear's long edges are long. On the gmsh cubes at 0.1 and 0.06 sheared,
-/// stretched and compressed as in §3.2, the nodes changed by -13.9..-2.8% with
-/// the edges alone, +4.8..+16.5% with the volumes alone, -6.4..+4.8% with their
-/// mean (undeformed: the same nodes either way).
+/// volumes miss that a shear's long edges are long. On the gmsh cubes at 0.1
+/// and 0.06 sheared, stretched and compressed as in §3.2, the nodes changed by
+/// -13.9..-2.8% with the edges alone, +4.8..+16.5% with the volumes alone,
+/// -6.4..+4.8% with their mean (undeformed: the same nodes either way).
 std::vector<double> MeshSizes(const TetMesh& mesh);
 
 /// A mesh's mean edge length at a node over the regular-tet length of its tets'

@@ -269,7 +269,8 @@ TEST(DegenerateRemoval, ALockedFlatTetStaysAndIsReported)
 TEST(DegenerateRemoval, AKnifeEdgeBoundsTheTetsAtItAndTheyAreGivenUp)
 {
   // A prism whose cross-section has a 6-degree corner, in layers: the tets at
-  // the knife edge (Type II) can have no dihedral angle above 6 degrees there.
+  // the knife edge (degenerate: Type IV) can have no dihedral angle above 6
+  // degrees there.
   const double knife = 6.0 * M_PI / 180.0;
   const int layers = 4;
   std::vector<Vec3> points;
