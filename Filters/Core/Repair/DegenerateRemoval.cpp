@@ -34,6 +34,12 @@ bool IsDegenerate(int type)
   return type >= TypeI && type <= TypeIV;
 }
 
+/// A tet to polish (PolishBelow): not degenerate, but under the level.
+bool IsToPolish(int type, double eas, double polishBelow)
+{
+  return type == Fine && eas < polishBelow;
+}
+
 // The type's own repair first, then the others, Type I's (the most robust in
 // Table 2) before II, IV and III.
 std::vector<RepairKind> RepairOrder(int type)
@@ -257,7 +263,7 @@ private:
 
   bool ToPolish(Index t, int type, double eas) const
   {
-    return type == Fine && eas < this->Options.PolishBelow && this->Mesh.IsAlive(t);
+    return this->Mesh.IsAlive(t) && IsToPolish(type, eas, this->Options.PolishBelow);
   }
 
   DegenerateType Classify(Index t, TetQuality& q) const
@@ -734,7 +740,7 @@ bool HasTetsToRepair(const TetMesh& mesh, const DegenerateRemovalOptions& option
         mesh.GetTetPoints(t, p);
         double eas = 0.0;
         const int type = ClassifyTet(p, options.Thresholds, &eas);
-        if (IsDegenerate(type) || type == Inverted || (type == Fine && eas < options.PolishBelow))
+        if (IsDegenerate(type) || type == Inverted || IsToPolish(type, eas, options.PolishBelow))
         {
           found = true;
         }

@@ -27,7 +27,7 @@ struct DegenerateRemovalOptions
   /// Beyond the paper, 0 (off) by default: tets that are not degenerate but
   /// whose EAS is below this are polished in the same passes, after the
   /// degenerate ones, by the repairs that need no type and make no node (a
-  /// collapse of a free node, or a free node moved; alone, not with the
+  /// collapse of a free node, or a free node moved to its best point; alone, not with the
   /// neighbourhood reconnected), each made only when the minimum quality of
   /// the tets it replaces rises by 0.01 at least and no more degenerate tets
   /// are left. (New nodes at an edge's best point polished too, but grew a

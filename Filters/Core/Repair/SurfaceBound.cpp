@@ -3,6 +3,7 @@
 #include "Base/TetTopology.h"
 #include "Base/ThreadScratch.h"
 #include "Quality/ShapeMeasures.h"
+#include "Quality/TetGeometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,19 +12,18 @@ namespace localremesh
 {
 namespace
 {
-/// The angle at edge (a, b) between the half-planes through c and d.
-double AngleAtEdge(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+/// The dihedral angle at edge (a, b) of tet t (ShapeMeasures.h's).
+double AngleAtEdge(const TetMesh& mesh, Index t, Index a, Index b)
 {
-  const Vec3 e = b - a;
-  const Vec3 u = Cross(e, c - a), v = Cross(e, d - a);
-  return std::atan2(Norm(Cross(u, v)), Dot(u, v));
-}
-
-FaceKeyType SortedFace(Index a, Index b, Index c)
-{
-  FaceKeyType key = { a, b, c };
-  std::sort(key.begin(), key.end());
-  return key;
+  Vec3 p[4];
+  mesh.GetTetPoints(t, p);
+  const EdgeKeyType key = { std::min(a, b), std::max(a, b) };
+  int e = 0;
+  while (e < 5 && EdgeKey(mesh.Nodes(t), e) != key)
+  {
+    ++e;
+  }
+  return DihedralAngle(TetGeometry(p, false), e);
 }
 
 /// The wedge around edge (a, b) that holds tet t: the sum of the angles at the
@@ -40,11 +40,10 @@ double Wedge(const TetMesh& mesh, Index a, Index b, Index t, const LockedFaceSet
   const std::size_t n = ring.Ring.size();
   const std::size_t at = std::find(ring.Ring.begin(), ring.Ring.end(), t) - ring.Ring.begin();
   // ring tet i lies between the faces (a, b, Link[i]) and (a, b, Link[i + 1])
-  auto angle = [&](std::size_t i) {
-    const Index c = ring.Link[i], d = ring.Link[(i + 1) % ring.Link.size()];
-    return AngleAtEdge(mesh.Point(a), mesh.Point(b), mesh.Point(c), mesh.Point(d));
+  auto angle = [&](std::size_t i) { return AngleAtEdge(mesh, ring.Ring[i], a, b); };
+  auto lockedBefore = [&](std::size_t i) {
+    return locked.IsLockedFace(FaceKey({ a, b, ring.Link[i], kNoIndex }, 3)); // (face 3: the first three)
   };
-  auto lockedBefore = [&](std::size_t i) { return locked.IsLockedFace(SortedFace(a, b, ring.Link[i])); };
   double wedge = angle(at);
   std::size_t steps = 1; // tets in the wedge
   for (std::size_t i = at; steps < n && (ring.Closed || i + 1 < n) && !lockedBefore((i + 1) % n); ++steps)

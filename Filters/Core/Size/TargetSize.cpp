@@ -1,6 +1,7 @@
 #include "Size/TargetSize.h"
 
 #include "Base/TetTopology.h"
+#include "Quality/TetGeometry.h"
 
 #include <cmath>
 
@@ -18,19 +19,19 @@ std::vector<double> MeshSizes(const TetMesh& mesh)
       continue;
     }
     const Tet& nodes = mesh.Nodes(t);
-    for (const auto& e : kTetEdges)
+    Vec3 p[4];
+    mesh.GetTetPoints(t, p);
+    const TetGeometry g(p);
+    for (int e = 0; e < 6; ++e)
     {
-      const Index a = nodes[e[0]], b = nodes[e[1]];
-      const double length = Norm(mesh.Point(a) - mesh.Point(b));
-      edges[a] += length;
-      edges[b] += length;
+      const Index a = nodes[kTetEdges[e][0]], b = nodes[kTetEdges[e][1]];
+      edges[a] += g.Length[e];
+      edges[b] += g.Length[e];
       ++edgeCount[a];
       ++edgeCount[b];
     }
-    Vec3 p[4];
-    mesh.GetTetPoints(t, p);
     // (a tangled tet counts by its size: its sign is the motion's, not the mesh's)
-    const double volume = std::abs(Dot(Cross(p[1] - p[0], p[2] - p[0]), p[3] - p[0])) / 6.0;
+    const double volume = std::abs(g.Volume());
     for (Index v : nodes)
     {
       volumes[v] += volume;
