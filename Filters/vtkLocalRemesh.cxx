@@ -267,6 +267,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   const vtkLocalRemeshConversion::NodeChanges nodes = vtkLocalRemeshConversion::WriteEditedMesh(
     input, in, origin, repair, report.Events, report.DeletedNodes, output, &coreNodes, nullptr, moving);
   WriteTargetSizes(size, coreNodes, output);
+  vtkLocalRemeshConversion::WriteSurfaceBounds(report.BoundedLeft, coreNodes, output);
 
   const vtkIdType nonTets = input->GetNumberOfCells() - static_cast<vtkIdType>(in.CellOfTet.size());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -17,6 +17,7 @@
 #include "vtkDataObject.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
@@ -381,6 +382,31 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
   }
   outCD->CopyData(inCD, fromIds, toIds);
   outCD->Squeeze();
+}
+
+void WriteSurfaceBounds(const std::vector<localremesh::BoundedTet>& bounded,
+  const std::vector<localremesh::Index>& coreNodes, vtkUnstructuredGrid* output)
+{
+  vtkNew<vtkIdList> ids;
+  auto nodesOf = [&](std::size_t c) {
+    localremesh::Tet nodes{ localremesh::kNoIndex, localremesh::kNoIndex, localremesh::kNoIndex, localremesh::kNoIndex };
+    if (output->GetCellType(static_cast<vtkIdType>(c)) == VTK_TETRA)
+    {
+      output->GetCellPoints(static_cast<vtkIdType>(c), ids);
+      for (int k = 0; k < 4; ++k)
+      {
+        nodes[k] = static_cast<localremesh::Index>(ids->GetId(k));
+      }
+    }
+    return nodes;
+  };
+  const std::vector<double> bounds = localremesh::SurfaceBoundsOfCells(
+    bounded, static_cast<std::size_t>(output->GetNumberOfCells()), nodesOf, coreNodes);
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(localremesh::kSurfaceBoundArray);
+  array->SetNumberOfValues(static_cast<vtkIdType>(bounds.size()));
+  std::copy(bounds.begin(), bounds.end(), array->GetPointer(0));
+  output->GetCellData()->AddArray(array);
 }
 
 NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,

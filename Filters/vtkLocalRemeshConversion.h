@@ -9,6 +9,7 @@
 #include "Mesh/PointSource.h"
 #include "Mesh/TetMesh.h"
 #include "Quality/QualityObjective.h"
+#include "Repair/SurfaceBound.h"
 
 #include "vtkType.h"
 
@@ -135,6 +136,12 @@ NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
   const std::vector<localremesh::PointEvent>& events, const std::vector<localremesh::Index>& deleted,
   vtkUnstructuredGrid* output, std::vector<localremesh::Index>* coreNodes = nullptr,
   const std::vector<std::uint64_t>* memory = nullptr, bool doublePoints = false);
+
+/// The cell array kSurfaceBoundArray of `output`: the bound of each tet of
+/// `bounded`, 0 on every other cell (`coreNodes`: WriteEditedMesh's, or empty
+/// for an unchanged mesh).
+void WriteSurfaceBounds(const std::vector<localremesh::BoundedTet>& bounded,
+  const std::vector<localremesh::Index>& coreNodes, vtkUnstructuredGrid* output);
 
 /// What WriteEditedMesh writes for an edit that changed nothing, without
 /// rebuilding anything: the input as it is, and the arrays NodeOrigin (all

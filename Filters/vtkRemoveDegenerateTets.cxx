@@ -118,17 +118,19 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
   }
   localremesh::DegenerateRemovalReport report;
   vtkLocalRemeshConversion::NodeChanges nodes;
+  std::vector<localremesh::Index> coreNodes;
   if (localremesh::HasTetsToRepair(in.Mesh, options, report))
   {
     report = localremesh::RemoveDegenerateTets(in.Mesh, in.Regions, in.NonTetFaces, origin, repair, options);
     nodes = vtkLocalRemeshConversion::WriteEditedMesh(
-      input, in, origin, repair, report.Events, report.DeletedNodes, output, nullptr, &memory);
+      input, in, origin, repair, report.Events, report.DeletedNodes, output, &coreNodes, &memory);
   }
   else
   {
     // nothing to repair (a loop's steady state): no locks, no rebuilt output
     vtkLocalRemeshConversion::WriteUnchangedMesh(input, output);
   }
+  vtkLocalRemeshConversion::WriteSurfaceBounds(report.BoundedLeft, coreNodes, output);
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   vtkLocalRemeshFieldData::AddSummary(output->GetFieldData(), localremesh::api::RemovalRecords(report, nodes, seconds));

@@ -162,6 +162,12 @@ class Comparison(unittest.TestCase):
             for options in runs:
                 self.assert_same(stage, mesh, options)
 
+    def test_tets_given_up_for_the_locked_surface(self):
+        mesh = lr.Mesh(*kuhn.knife_prism(6.0))
+        for stage in ("remove_degenerate", "local_remesh"):
+            _, out = self.assert_same(stage, mesh, {})
+            self.assertGreaterEqual(np.count_nonzero(out.cell_data["SurfaceBound"] > 0), 4, stage)
+
     def test_regions(self):
         mesh = block_mesh(regions=True)
         for stage in ("reconnect", "remove_degenerate", "pseudo_elastic_deform", "local_remesh"):

@@ -152,7 +152,8 @@ def reconnect(mesh, **options):
 def remove_degenerate(mesh, **options):
     """Remove Degenerate Tets: repairs the Type I-IV tets (and untangles inverted
     ones); boundary and region interfaces never change. Returns a new Mesh with
-    NodeOrigin, OriginalPointId (point data) and RepairType (cell data)."""
+    NodeOrigin, OriginalPointId (point data), RepairType and SurfaceBound (cell
+    data: the bound of each tet left because the locked surface bounds it, else 0)."""
     return _run("remove_degenerate", mesh, options)
 
 
@@ -176,7 +177,7 @@ def local_remesh(mesh, **options):
     (split long and collapse short edges against the target size) and reconnect;
     with displacement_array the motion of Pseudo-Elastic Deform inside, in
     substeps parts. Returns a new Mesh (kept nodes bit for bit in input order, then
-    new ones; NodeOrigin, OriginalPointId, RepairType, TargetSize)."""
+    new ones; NodeOrigin, OriginalPointId, RepairType, SurfaceBound, TargetSize)."""
     return _run("local_remesh", mesh, options)
 
 

@@ -7,6 +7,7 @@
 #include "Mesh/MeshLocks.h"
 #include "Quality/QualitySummary.h"
 #include "Reconnect/SweepMemory.h"
+#include "Repair/SurfaceBound.h"
 #include "Size/TargetSize.h"
 
 #include <chrono>
@@ -108,6 +109,17 @@ std::vector<double> TargetSizes(const ArrayMesh& input, const std::string& name,
   }
   return size;
 }
+
+/// The cell array kSurfaceBoundArray of `out` (`coreNodes`: WriteEdited's, or
+/// empty for an unchanged mesh).
+void WriteSurfaceBounds(const std::vector<BoundedTet>& bounded, const std::vector<Index>& coreNodes, ArrayMesh& out)
+{
+  auto nodesOf = [&](std::size_t c) {
+    const std::array<std::int64_t, 4>& t = out.Tets[c];
+    return Tet{ Index(t[0]), Index(t[1]), Index(t[2]), Index(t[3]) };
+  };
+  out.SetCellArray({ kSurfaceBoundArray, 1, false, SurfaceBoundsOfCells(bounded, out.Tets.size(), nodesOf, coreNodes) });
+}
 } // namespace
 
 ArrayMesh ComputeQuality(const ArrayMesh& mesh, const ClassificationThresholds& thresholds)
@@ -202,15 +214,17 @@ ArrayMesh RemoveDegenerateTets(const ArrayMesh& mesh, const RemoveOptions& optio
   DegenerateRemovalReport report;
   NodeCounts nodes;
   ArrayMesh out;
+  std::vector<Index> coreNodes;
   if (HasTetsToRepair(in.Mesh, o, report))
   {
     report = localremesh::RemoveDegenerateTets(in.Mesh, in.Regions, FaceSet(), origin, repair, o);
-    out = WriteEdited(mesh, in, origin, repair, report.Events, report.DeletedNodes, nodes, nullptr, &memory);
+    out = WriteEdited(mesh, in, origin, repair, report.Events, report.DeletedNodes, nodes, &coreNodes, &memory);
   }
   else
   {
     out = WriteUnchanged(mesh); // nothing to repair (a loop's steady state)
   }
+  WriteSurfaceBounds(report.BoundedLeft, coreNodes, out);
   Record(out, RemovalRecords(report, nodes, SecondsSince(start)));
   return out;
 }
@@ -309,6 +323,7 @@ ArrayMesh LocalRemesh(const ArrayMesh& mesh, const RemeshOptions& options)
     target.Values[i] = size[coreNodes[i]];
   }
   out.SetPointArray(std::move(target)); // the input's, carried: ours replaces it
+  WriteSurfaceBounds(report.BoundedLeft, coreNodes, out);
   Summary s = RemeshRecords(report, nodes, 0, SecondsSince(start));
   if (moving)
   {

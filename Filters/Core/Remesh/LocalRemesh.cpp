@@ -206,6 +206,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     }
     report.Left = rem.Left;
     report.LeftBecause = rem.LeftBecause;
+    report.BoundedLeft = rem.BoundedLeft;
     report.Untangled += rem.Untangled;
     report.Polished += rem.Polished;
     report.TangledLeft = rem.TangledLeft;

@@ -60,6 +60,7 @@ struct LocalRemeshReport
   TypeCounts Repaired{}; ///< by all removals
   TypeCounts Left{};     ///< by the last
   RefusalCounts LeftBecause{};
+  std::vector<BoundedTet> BoundedLeft; ///< by the last (DegenerateRemovalReport::BoundedLeft)
   RepairCounts RepairsMade{};
   std::int64_t Untangled = 0;   ///< by all removals (DegenerateRemovalReport::Untangled)
   std::int64_t Polished = 0;    ///< by all removals (DegenerateRemovalOptions::PolishBelow)

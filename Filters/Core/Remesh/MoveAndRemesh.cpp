@@ -75,6 +75,7 @@ void Add(LocalRemeshReport& sum, LocalRemeshReport&& part, bool first)
   }
   sum.Left = part.Left;
   sum.LeftBecause = part.LeftBecause;
+  sum.BoundedLeft = part.BoundedLeft;
   sum.Untangled += part.Untangled;
   sum.TangledLeft = part.TangledLeft;
   sum.Size.Splits += part.Size.Splits;

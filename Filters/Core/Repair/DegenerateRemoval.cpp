@@ -187,8 +187,13 @@ public:
       {
         continue; // (a tet to polish)
       }
+      const int refusal = entry.second < Index(this->Refusal.size()) ? this->Refusal[entry.second] : 0;
       ++report.Left[type];
-      ++report.LeftBecause[type][entry.second < Index(this->Refusal.size()) ? this->Refusal[entry.second] : 0];
+      ++report.LeftBecause[type][refusal];
+      if (refusal == int(RepairRefusal::BoundedBySurface))
+      {
+        report.BoundedLeft.push_back({ this->Mesh.Nodes(entry.second), SurfaceBound(this->Mesh, entry.second, locked) });
+      }
     }
     for (Index t : this->Tangled)
     {

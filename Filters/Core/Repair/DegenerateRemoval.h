@@ -8,6 +8,7 @@
 #include "Quality/DegenerateClassification.h"
 #include "Reconnect/Reconnection.h"
 #include "Repair/DegenerateRepair.h"
+#include "Repair/SurfaceBound.h"
 
 #include <array>
 #include <functional>
@@ -72,6 +73,7 @@ struct DegenerateRemovalReport
   /// Left at the end, by type, and why the last try failed (RepairRefusal).
   TypeCounts Left{};
   RefusalCounts LeftBecause{};
+  std::vector<BoundedTet> BoundedLeft; ///< those left for RepairRefusal::BoundedBySurface
   RepairCounts RepairsMade{}; ///< by the repair used (RepairKind)
   std::int64_t Untangled = 0; ///< inverted or flat tets untangled by moving nodes or refilling (Untangling.h)
   std::int64_t Polished = 0;  ///< tets below PolishBelow, not degenerate, lifted by a repair

@@ -75,4 +75,37 @@ double SurfaceBound(const TetMesh& mesh, Index t, const LockedFaceSet& locked)
   }
   return bound;
 }
+
+std::vector<double> SurfaceBoundsOfCells(const std::vector<BoundedTet>& bounded, std::size_t cells,
+  const std::function<Tet(std::size_t)>& nodesOf, const std::vector<Index>& coreNodes)
+{
+  std::vector<double> bounds(cells, 0.0);
+  if (bounded.empty())
+  {
+    return bounds;
+  }
+  std::vector<BoundedTet> sorted = bounded;
+  auto before = [](const BoundedTet& a, const BoundedTet& b) { return a.Nodes < b.Nodes; };
+  for (BoundedTet& b : sorted)
+  {
+    std::sort(b.Nodes.begin(), b.Nodes.end());
+  }
+  std::sort(sorted.begin(), sorted.end(), before);
+  for (std::size_t c = 0; c < cells; ++c)
+  {
+    BoundedTet key{ nodesOf(c), 0.0 };
+    if (key.Nodes[0] == kNoIndex)
+    {
+      continue;
+    }
+    for (Index& v : key.Nodes)
+    {
+      v = coreNodes.empty() ? v : coreNodes[v];
+    }
+    std::sort(key.Nodes.begin(), key.Nodes.end());
+    const auto it = std::lower_bound(sorted.begin(), sorted.end(), key, before);
+    bounds[c] = it != sorted.end() && it->Nodes == key.Nodes ? it->Bound : 0.0;
+  }
+  return bounds;
+}
 } // namespace localremesh

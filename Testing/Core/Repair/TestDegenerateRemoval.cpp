@@ -319,6 +319,25 @@ TEST(DegenerateRemoval, AKnifeEdgeBoundsTheTetsAtItAndTheyAreGivenUp)
   }
   EXPECT_GE(bounded, layers); // (a flip may leave one tet at the edge in a layer)
   EXPECT_LE(bounded, left);
+  // each reported by its nodes and bound, which the cell array finds in any order
+  ASSERT_EQ(std::int64_t(r.Report.BoundedLeft.size()), bounded);
+  std::vector<Tet> cells;
+  for (const BoundedTet& b : r.Report.BoundedLeft)
+  {
+    EXPECT_LE(b.Bound, knife / kIdealDihedral + 1e-12);
+    EXPECT_GT(b.Bound, 0.0);
+    cells.push_back({ b.Nodes[3], b.Nodes[1], b.Nodes[2], b.Nodes[0] });
+  }
+  cells.push_back({ kNoIndex, kNoIndex, kNoIndex, kNoIndex }); // a cell that is no tet
+  cells.push_back({ 1, 2, 4, 5 });                             // nodes of no bounded tet
+  const std::vector<double> bounds = SurfaceBoundsOfCells(
+    r.Report.BoundedLeft, cells.size(), [&](std::size_t c) { return cells[c]; }, {});
+  for (std::size_t c = 0; c < r.Report.BoundedLeft.size(); ++c)
+  {
+    EXPECT_EQ(bounds[c], r.Report.BoundedLeft[c].Bound);
+  }
+  EXPECT_EQ(bounds[cells.size() - 2], 0.0);
+  EXPECT_EQ(bounds.back(), 0.0);
 }
 
 TEST(DegenerateRemoval, AFreeNodeInsideAnInterfaceIsRepairedInside)

@@ -69,3 +69,21 @@ def boundary_faces(tets):
 
 def boundary_nodes(tets, count):
     return meshes.boundary_node_mask(tets, count)
+
+
+def knife_prism(degrees=6.0, layers=4):
+    """A prism whose cross-section has a corner of `degrees` at the z axis, in
+    `layers` layers of three tets (TestDegenerateRemoval.cpp's knife edge): the
+    tets at that edge can have no dihedral angle above it. Returns (points,
+    tets) as jittered_block."""
+    knife = np.radians(degrees)
+    points = np.array([p for k in range(layers + 1) for p in
+                       ((0.0, 0.0, k / layers), (1.0, 0.0, k / layers), (np.cos(knife), np.sin(knife), k / layers))])
+    tets = []
+    for k in range(layers):
+        a, b, c, a1, b1, c1 = range(3 * k, 3 * k + 6)
+        tets += [[a, b, c, a1], [b, c, a1, b1], [c, a1, b1, c1]]
+    tets = np.array(tets, dtype=np.int64)
+    negative = signed_volumes(points, tets) < 0
+    tets[negative, :2] = tets[negative, 1::-1]
+    return points, tets

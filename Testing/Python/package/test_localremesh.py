@@ -192,6 +192,21 @@ def test_remove_degenerate_repairs_and_keeps_the_invariants(block, repaired):
     assert set(np.unique(repaired.cell_data["RepairType"])) <= set(range(11))
 
 
+@pytest.mark.parametrize("stage", [lr.remove_degenerate, lr.local_remesh])
+def test_tets_given_up_for_the_locked_surface_are_flagged_with_their_bound(stage):
+    points, tets = kuhn.knife_prism(6.0)
+    mesh = lr.Mesh(points, tets)
+    out = stage(mesh)
+    check_invariants(mesh, out)
+    bound = out.cell_data["SurfaceBound"]
+    flagged = bound > 0
+    assert np.count_nonzero(flagged) == sum(out.summary["LeftBoundedBySurface"].values()) >= 4
+    # EAS <= the 6-degree wedge over the ideal dihedral angle, at the knife edge (nodes 0, 3, 6, ...)
+    assert np.all(bound[flagged] <= 6.0 / np.degrees(np.arccos(1.0 / 3.0)) + 1e-12)
+    original = out.point_data["OriginalPointId"][out.tets[flagged]]
+    assert np.all(np.count_nonzero((original >= 0) & (original % 3 == 0), axis=1) == 2)
+
+
 def test_local_remesh_leaves_no_degenerate_interior_tet(block, remeshed):
     check_invariants(block, remeshed)
     s = remeshed.summary
