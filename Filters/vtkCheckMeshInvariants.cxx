@@ -113,8 +113,8 @@ int vtkCheckMeshInvariants::RequestData(
   {
     const std::vector<localremesh::Index> original = OriginalIds(after, this->OriginalPointIdArray);
     report = localremesh::CheckInvariants({ &in.Mesh, in.Regions, in.NonTetFaces },
-      { &out.Mesh, out.Regions, out.NonTetFaces }, original, this->AllowMovedNodes,
-      this->VolumeTolerance);
+      { &out.Mesh, out.Regions, out.NonTetFaces }, original,
+      { this->AllowMovedNodes != 0, this->VolumeTolerance, this->PlanarPatchesMayChange != 0 });
     violations.insert(violations.end(), report.Violations.begin(), report.Violations.end());
   }
   MissingArrays(before->GetPointData(), after->GetPointData(), "point", violations);

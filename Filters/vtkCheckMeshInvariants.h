@@ -7,7 +7,8 @@
  * (exact orientation test); the total volume is the input's (relative
  * VolumeTolerance); the locked surface (boundary, region interfaces of
  * RegionArray, faces next to non-tet cells) is identical, corner coordinates
- * bit for bit; kept nodes did not move unless AllowMovedNodes; every point and
+ * bit for bit (but for planar boundary patches triangulated otherwise, with
+ * PlanarPatchesMayChange); kept nodes did not move unless AllowMovedNodes; every point and
  * cell array of the input is in the output. Output node i is input node i,
  * or, when the output has a point array named by OriginalPointIdArray, the
  * input node it names (-1: new). The output is input 1 with field data:
@@ -41,6 +42,8 @@ public:
   vtkGetMacro(AllowMovedNodes, bool);
   vtkSetClampMacro(VolumeTolerance, double, 0.0, 1.0);
   vtkGetMacro(VolumeTolerance, double);
+  vtkSetMacro(PlanarPatchesMayChange, bool);
+  vtkGetMacro(PlanarPatchesMayChange, bool);
 
 protected:
   vtkCheckMeshInvariants();
@@ -51,6 +54,7 @@ protected:
   std::string OriginalPointIdArray = "OriginalPointId";
   bool AllowMovedNodes = false;
   double VolumeTolerance; // (default: the core's, set in the constructor)
+  bool PlanarPatchesMayChange = false;
 
 private:
   vtkCheckMeshInvariants(const vtkCheckMeshInvariants&) = delete;

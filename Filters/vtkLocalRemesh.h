@@ -76,6 +76,9 @@ public:
   /// are lifted by the repairs that need no type (0: off).
   vtkSetClampMacro(PolishBelow, double, 0.0, 1.0);
   vtkGetMacro(PolishBelow, double);
+  /// Beyond the paper: the reconnections may flip edges of planar boundary patches (0: off).
+  vtkSetMacro(FlipPlanarBoundary, bool);
+  vtkGetMacro(FlipPlanarBoundary, bool);
   vtkSetMacro(ReconnectBetweenPasses, bool);
   vtkGetMacro(ReconnectBetweenPasses, bool);
   vtkSetMacro(ReconnectEachRepair, bool);
@@ -162,6 +165,7 @@ protected:
   bool TryAllRepairs{};
   int MaxPasses{};
   double PolishBelow{};
+  bool FlipPlanarBoundary{};
   bool ReconnectBetweenPasses{};
   bool ReconnectEachRepair{};
   bool KeepSize;

@@ -51,7 +51,7 @@ void SetReconnectionProperties(Filter* f, const localremesh::ReconnectionOptions
 }
 
 /// The four thresholds, Objective, TypeIBreakPoint, TryAllRepairs, MaxPasses,
-/// PolishBelow, ReconnectBetweenPasses, ReconnectEachRepair; the reconnection between
+/// PolishBelow, FlipPlanarBoundary, ReconnectBetweenPasses, ReconnectEachRepair; the reconnection between
 /// passes: the SMP backend's, with `reconnection`'s settings when given.
 template <typename Filter>
 localremesh::DegenerateRemovalOptions Removal(
@@ -64,6 +64,7 @@ localremesh::DegenerateRemovalOptions Removal(
   o.TryAllRepairs = f->GetTryAllRepairs();
   o.MaxPasses = f->GetMaxPasses();
   o.PolishBelow = f->GetPolishBelow();
+  o.FlipPlanarBoundary = f->GetFlipPlanarBoundary();
   o.ReconnectBetweenPasses = f->GetReconnectBetweenPasses();
   o.ReconnectEachRepair = f->GetReconnectEachRepair();
   if (reconnection)
@@ -89,6 +90,7 @@ void SetRemovalProperties(Filter* f, const localremesh::DegenerateRemovalOptions
   f->SetTryAllRepairs(o.TryAllRepairs);
   f->SetMaxPasses(o.MaxPasses);
   f->SetPolishBelow(o.PolishBelow);
+  f->SetFlipPlanarBoundary(o.FlipPlanarBoundary);
   f->SetReconnectBetweenPasses(o.ReconnectBetweenPasses);
   f->SetReconnectEachRepair(o.ReconnectEachRepair);
 }

@@ -80,6 +80,9 @@ public:
   /// are lifted by the repairs that need no type (0: off).
   vtkSetClampMacro(PolishBelow, double, 0.0, 1.0);
   vtkGetMacro(PolishBelow, double);
+  /// Beyond the paper: the reconnections may flip edges of planar boundary patches (0: off).
+  vtkSetMacro(FlipPlanarBoundary, bool);
+  vtkGetMacro(FlipPlanarBoundary, bool);
 
   /// When no repair of a tet raises its cavity's minimum quality alone, try
   /// the repairs together with the reconnection of their neighbourhood (on a
@@ -126,6 +129,7 @@ protected:
   bool TryAllRepairs{};
   int MaxPasses{};
   double PolishBelow{};
+  bool FlipPlanarBoundary{};
   bool ReconnectBetweenPasses{};
   bool ReconnectEachRepair{};
   bool CompareRepairs = false;

@@ -53,11 +53,18 @@
       <DoubleVectorProperty name="VolumeTolerance" label="Volume Tolerance" command="SetVolumeTolerance" number_of_elements="1" default_values="1e-12">
         <Documentation>Largest allowed relative change of the total volume.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="PlanarPatchesMayChange" label="Planar Patches May Change" command="SetPlanarPatchesMayChange" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Boundary faces may differ where those of each side lie exactly in one plane, with the
+          same region and facing the same way, and cover the same part of it (the same outline, bit for
+          bit): a stage's Flip Planar Boundary.</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Comparison">
         <Property name="RegionArray" />
         <Property name="OriginalPointIdArray" />
         <Property name="AllowMovedNodes" />
         <Property name="VolumeTolerance" />
+        <Property name="PlanarPatchesMayChange" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Local Remeshing" icon=":/LocalRemeshIcons/CheckMeshInvariants.svg" />

@@ -116,6 +116,15 @@
           the rounds, and a reconnection around it. 0: off (the paper's loop). 0.3 (about 21 degrees) by
           measurement on the moving sphere against mmg3d -optim (the user guide).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="FlipPlanarBoundary" label="Flip Planar Boundary" command="SetFlipPlanarBoundary" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Beyond the paper, off by default: the reconnections (between passes and with each repair, the sweeps and the size control's) may also
+          flip edges of planar boundary patches, where the two boundary faces at the edge lie exactly in one
+          plane, belong to no non-tet cell, have tets of one region behind them and make a convex quad: the
+          boundary then covers the same surface with other triangles (its nodes stay, and Check Mesh
+          Invariants accepts it with Planar Patches May Change). For the degenerate tets that the locked
+          triangulation holds.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ReconnectBetweenPasses" label="Reconnect Between Passes" command="SetReconnectBetweenPasses" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>Reconnect around each removal pass's repairs before the next pass.</Documentation>
@@ -134,6 +143,7 @@
         <Property name="TryAllRepairs" />
         <Property name="MaxPasses" />
         <Property name="PolishBelow" />
+        <Property name="FlipPlanarBoundary" />
         <Property name="ReconnectBetweenPasses" />
         <Property name="ReconnectEachRepair" />
       </PropertyGroup>

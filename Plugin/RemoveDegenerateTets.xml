@@ -91,6 +91,15 @@
           reconnected), each made only when the minimum quality of the tets it replaces rises by 0.01 at
           least and no more degenerate tets are left. 0: off. Off by default: this stage is the paper's removal (Local Remesh polishes below 0.3).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="FlipPlanarBoundary" label="Flip Planar Boundary" command="SetFlipPlanarBoundary" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Beyond the paper, off by default: the reconnections (between passes and with each repair) may also
+          flip edges of planar boundary patches, where the two boundary faces at the edge lie exactly in one
+          plane, belong to no non-tet cell, have tets of one region behind them and make a convex quad: the
+          boundary then covers the same surface with other triangles (its nodes stay, and Check Mesh
+          Invariants accepts it with Planar Patches May Change). For the degenerate tets that the locked
+          triangulation holds.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ReconnectEachRepair" label="Reconnect Each Repair" command="SetReconnectEachRepair" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>When no repair of a tet raises the minimum quality of the tets it replaces, try the
@@ -133,6 +142,7 @@
         <Property name="TryAllRepairs" />
         <Property name="MaxPasses" />
         <Property name="PolishBelow" />
+        <Property name="FlipPlanarBoundary" />
         <Property name="ReconnectEachRepair" />
         <Property name="ReconnectBetweenPasses" />
       </PropertyGroup>

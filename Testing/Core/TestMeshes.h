@@ -196,8 +196,9 @@ inline TetMesh Compacted(const TetMesh& mesh, std::vector<Index>& original)
 
 /// The invariants between `input` and `mesh`, an edited copy of it (nodes
 /// appended, deleted ones unused): `after` gets the mesh as a filter writes it.
+/// Kept nodes may move; `planarPatches`: InvariantRules::PlanarPatchesMayChange.
 inline InvariantReport CheckEdited(const TetMesh& input, const std::vector<std::int64_t>& inputRegion,
-  const TetMesh& mesh, const std::vector<std::int64_t>& region, TetMesh& after)
+  const TetMesh& mesh, const std::vector<std::int64_t>& region, TetMesh& after, bool planarPatches = false)
 {
   std::vector<Index> original;
   after = Compacted(mesh, original);
@@ -213,6 +214,9 @@ inline InvariantReport CheckEdited(const TetMesh& input, const std::vector<std::
       outRegion.push_back(region[t]);
     }
   }
-  return CheckInvariants({ &input, inputRegion, {} }, { &after, outRegion, {} }, original, true);
+  InvariantRules rules;
+  rules.AllowMoved = true;
+  rules.PlanarPatchesMayChange = planarPatches;
+  return CheckInvariants({ &input, inputRegion, {} }, { &after, outRegion, {} }, original, rules);
 }
 } // namespace localremesh::fixtures

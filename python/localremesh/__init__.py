@@ -206,7 +206,7 @@ _document(local_remesh, "local_remesh")
 
 # ----------------------------------------------------------------------------- meshio
 def check_invariants(before, after, region_array=None, original_point_id_array=None, allow_moved_nodes=None,
-                     volume_tolerance=None):
+                     volume_tolerance=None, planar_patches_may_change=None):
     """Check Mesh Invariants, the shared checker of every stage's promises (the core's
     MeshInvariants, as the filter runs it): between a stage's input `before` and its
     output `after`, conforming, no tet newly inverted, the volume kept (to
@@ -214,12 +214,13 @@ def check_invariants(before, after, region_array=None, original_point_id_array=N
     unchanged nodes bit for bit (after's point array original_point_id_array, default
     "OriginalPointId", maps its nodes to before's; without it node i is node i), and
     every point and cell array carried. allow_moved_nodes: a moved kept node is no
-    violation. Returns a dict: passed, violations (texts), kept, moved, created,
+    violation. planar_patches_may_change: boundary faces may differ where a planar
+    patch is triangulated otherwise (flip_planar_boundary). Returns a dict: passed, violations (texts), kept, moved, created,
     deleted, volume (before, after), inverted (before, after)."""
     return _core.check_invariants(
         before.points, before.tets, before.regions, before.point_data, before.cell_data,
         after.points, after.tets, after.regions, after.point_data, after.cell_data,
-        region_array, original_point_id_array, allow_moved_nodes, volume_tolerance)
+        region_array, original_point_id_array, allow_moved_nodes, volume_tolerance, planar_patches_may_change)
 
 
 def from_meshio(mesh, regions=None, drop_other_cells=False):

@@ -350,6 +350,9 @@ std::vector<Field<O>> RemovalFields(Removal removal)
     Double<O>("polish_below", "PolishBelow",
       "beyond the paper: tets not degenerate but with EAS below this get the repairs that need no type (0: off)",
       [removal](O& o) -> auto& { return removal(o).PolishBelow; }),
+    Bool<O>("flip_planar_boundary", "FlipPlanarBoundary",
+      "beyond the paper: the reconnections may also flip edges of planar boundary patches (the same surface)",
+      [removal](O& o) -> auto& { return removal(o).FlipPlanarBoundary; }),
     Bool<O>("reconnect_between_passes", "ReconnectBetweenPasses", kDocBetween,
       [removal](O& o) -> auto& { return removal(o).ReconnectBetweenPasses; }),
     Bool<O>("reconnect_each_repair", "ReconnectEachRepair", kDocEach,
@@ -709,7 +712,8 @@ using Tets = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast
 py::dict CheckInvariants(const Points& points0, const Tets& tets0, const py::object& regions0, const py::dict& pointData0,
   const py::dict& cellData0, const Points& points1, const Tets& tets1, const py::object& regions1,
   const py::dict& pointData1, const py::dict& cellData1, const py::object& regionArray,
-  const py::object& originalPointIdArray, const py::object& allowMovedNodes, const py::object& volumeTolerance)
+  const py::object& originalPointIdArray, const py::object& allowMovedNodes, const py::object& volumeTolerance,
+  const py::object& planarPatchesMayChange)
 {
   const api::ArrayMesh before = ToArrayMesh(points0, tets0, regions0, pointData0, cellData0);
   const api::ArrayMesh after = ToArrayMesh(points1, tets1, regions1, pointData1, cellData1);
@@ -718,6 +722,8 @@ py::dict CheckInvariants(const Points& points0, const Tets& tets0, const py::obj
   o.OriginalPointIdArray = originalPointIdArray.is_none() ? o.OriginalPointIdArray : originalPointIdArray.cast<std::string>();
   o.AllowMovedNodes = allowMovedNodes.is_none() ? o.AllowMovedNodes : allowMovedNodes.cast<bool>();
   o.VolumeTolerance = volumeTolerance.is_none() ? o.VolumeTolerance : volumeTolerance.cast<double>();
+  o.PlanarPatchesMayChange =
+    planarPatchesMayChange.is_none() ? o.PlanarPatchesMayChange : planarPatchesMayChange.cast<bool>();
   api::InvariantCheck check;
   {
     py::gil_scoped_release release;

@@ -350,7 +350,8 @@ InvariantCheck CheckInvariants(const ArrayMesh& before, const ArrayMesh& after, 
       }
     }
     check.Report = localremesh::CheckInvariants({ &in.Mesh, in.Regions, FaceSet() },
-      { &out.Mesh, out.Regions, FaceSet() }, original, options.AllowMovedNodes, options.VolumeTolerance);
+      { &out.Mesh, out.Regions, FaceSet() }, original,
+      { options.AllowMovedNodes, options.VolumeTolerance, options.PlanarPatchesMayChange });
     check.Violations = check.Report.Violations;
   }
   catch (const InputError& e)

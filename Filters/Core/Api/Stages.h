@@ -89,6 +89,7 @@ struct InvariantOptions
   std::string OriginalPointIdArray = "OriginalPointId";
   bool AllowMovedNodes = false;
   double VolumeTolerance = kDefaultVolumeTolerance;
+  bool PlanarPatchesMayChange = false; ///< InvariantRules'
 };
 struct InvariantCheck
 {

@@ -1,5 +1,6 @@
 #include "Base/TetTopology.h"
 #include "Mesh/LockedSurface.h"
+#include "Quality/Predicates.h"
 
 #include <OpenMesh/Core/System/omstream.hh>
 
@@ -118,10 +119,95 @@ std::vector<FaceRecord> CanonicalFaces(const LockedSurface& s)
 }
 } // namespace
 
-std::string CompareLockedSurfaces(const LockedSurface& a, const LockedSurface& b)
+using Corner = std::array<double, 3>;
+
+Corner CornerOf(const FaceRecord& f, int k)
+{
+  const auto& c = std::get<0>(f);
+  return { c[3 * k], c[3 * k + 1], c[3 * k + 2] };
+}
+
+/// The faces of `faces` in the plane of face `first` (exactly, with its region
+/// pair, and facing the same way), taken out of `faces`.
+std::vector<FaceRecord> TakePlane(std::vector<FaceRecord>& faces, const FaceRecord& first)
+{
+  auto v = [](const Corner& c) { return Vec3{ c[0], c[1], c[2] }; };
+  const Vec3 p = v(CornerOf(first, 0)), q = v(CornerOf(first, 1)), r = v(CornerOf(first, 2));
+  const Vec3 normal = Cross(q - p, r - p);
+  std::vector<FaceRecord> plane;
+  auto inPlane = [&](const FaceRecord& f) {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (Orient3D(p, q, r, v(CornerOf(f, k))) != 0)
+      {
+        return false;
+      }
+    }
+    const Vec3 a = v(CornerOf(f, 0));
+    return std::get<1>(f) == std::get<1>(first) && std::get<2>(f) == std::get<2>(first) &&
+      std::get<3>(f) == std::get<3>(first) && Dot(Cross(v(CornerOf(f, 1)) - a, v(CornerOf(f, 2)) - a), normal) > 0;
+  };
+  const auto split = std::stable_partition(faces.begin(), faces.end(), [&](const FaceRecord& f) { return !inPlane(f); });
+  plane.assign(split, faces.end());
+  faces.erase(split, faces.end());
+  return plane;
+}
+
+/// The directed edges of `faces` whose reverse is not one of them, sorted.
+std::vector<std::array<Corner, 2>> Outline(const std::vector<FaceRecord>& faces)
+{
+  std::vector<std::array<Corner, 2>> edges, outline;
+  for (const FaceRecord& f : faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.push_back({ CornerOf(f, k), CornerOf(f, (k + 1) % 3) });
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (const auto& e : edges)
+  {
+    if (!std::binary_search(edges.begin(), edges.end(), std::array<Corner, 2>{ e[1], e[0] }))
+    {
+      outline.push_back(e);
+    }
+  }
+  return outline;
+}
+
+/// Empty when the faces only one side has (`onlyA`, `onlyB`) are planar
+/// patches of the boundary retriangulated (CompareLockedSurfaces).
+std::string ComparePlanarPatches(std::vector<FaceRecord> onlyA, std::vector<FaceRecord> onlyB)
+{
+  while (!onlyA.empty() || !onlyB.empty())
+  {
+    const FaceRecord first = onlyA.empty() ? onlyB.front() : onlyA.front();
+    if (std::get<3>(first) != static_cast<int>(FaceKind::Boundary))
+    {
+      return "a locked face that is not on the boundary changed";
+    }
+    const std::vector<FaceRecord> planeA = TakePlane(onlyA, first), planeB = TakePlane(onlyB, first);
+    if (planeA.empty() || planeB.empty() || Outline(planeA) != Outline(planeB))
+    {
+      const Corner c = CornerOf(first, 0);
+      return "boundary faces at (" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " +
+        std::to_string(c[2]) + ") changed, not as a planar patch retriangulated";
+    }
+  }
+  return {};
+}
+
+std::string CompareLockedSurfaces(const LockedSurface& a, const LockedSurface& b, bool planarPatchesMayChange)
 {
   const auto fa = CanonicalFaces(a);
   const auto fb = CanonicalFaces(b);
+  if (planarPatchesMayChange)
+  {
+    std::vector<FaceRecord> onlyA, onlyB;
+    std::set_difference(fa.begin(), fa.end(), fb.begin(), fb.end(), std::back_inserter(onlyA));
+    std::set_difference(fb.begin(), fb.end(), fa.begin(), fa.end(), std::back_inserter(onlyB));
+    return ComparePlanarPatches(std::move(onlyA), std::move(onlyB));
+  }
   if (fa.size() != fb.size())
   {
     return "locked surfaces have " + std::to_string(fa.size()) + " and " +

@@ -40,5 +40,10 @@ void BuildLockedSurface(const TetMesh& mesh, const MeshLocks& locks,
 /// Empty when both surfaces have the same faces, with bit-identical corner
 /// coordinates, the same orientation, kind and region pair; otherwise a
 /// description of the first difference. Independent of node numbering.
-std::string CompareLockedSurfaces(const LockedSurface& a, const LockedSurface& b);
+/// `planarPatchesMayChange` (ReconnectionOptions::PlanarBoundary): boundary
+/// faces may differ where those of each side lie exactly in one plane, with
+/// the region and the orientation of the plane's, and the faces that differ
+/// have the same outline (directed edges, bit for bit) on both sides: the
+/// same part of the plane, triangulated otherwise.
+std::string CompareLockedSurfaces(const LockedSurface& a, const LockedSurface& b, bool planarPatchesMayChange = false);
 } // namespace localremesh

@@ -60,7 +60,7 @@ std::set<Corners> InvertedTets(const TetMesh& mesh)
 } // namespace
 
 InvariantReport CheckInvariants(const MeshWithLocks& before, const MeshWithLocks& after,
-  const std::vector<Index>& originalPoint, bool allowMoved, double volumeTolerance)
+  const std::vector<Index>& originalPoint, const InvariantRules& rules)
 {
   InvariantReport report;
   const TetMesh& in = *before.Mesh;
@@ -88,7 +88,7 @@ InvariantReport CheckInvariants(const MeshWithLocks& before, const MeshWithLocks
   const long double vIn = TotalVolume(in), vOut = TotalVolume(out);
   report.VolumeBefore = static_cast<double>(vIn);
   report.VolumeAfter = static_cast<double>(vOut);
-  if (std::fabs(static_cast<double>(vOut - vIn)) > volumeTolerance * std::fabs(static_cast<double>(vIn)))
+  if (std::fabs(static_cast<double>(vOut - vIn)) > rules.VolumeTolerance * std::fabs(static_cast<double>(vIn)))
   {
     report.Violations.push_back("total volume changed from " + std::to_string(report.VolumeBefore) +
       " to " + std::to_string(report.VolumeAfter));
@@ -97,7 +97,7 @@ InvariantReport CheckInvariants(const MeshWithLocks& before, const MeshWithLocks
   LockedSurface surfaceIn, surfaceOut;
   BuildLockedSurface(in, ComputeLocks(in, before.Regions, before.NonTetFaces), before.Regions, surfaceIn);
   BuildLockedSurface(out, ComputeLocks(out, after.Regions, after.NonTetFaces), after.Regions, surfaceOut);
-  const std::string surface = CompareLockedSurfaces(surfaceIn, surfaceOut);
+  const std::string surface = CompareLockedSurfaces(surfaceIn, surfaceOut, rules.PlanarPatchesMayChange);
   if (!surface.empty())
   {
     report.Violations.push_back("boundary/interface surface changed: " + surface);
@@ -119,7 +119,7 @@ InvariantReport CheckInvariants(const MeshWithLocks& before, const MeshWithLocks
     (same ? report.PointsKept : report.PointsMoved)++;
   }
   report.PointsDeleted = static_cast<Index>(std::count(kept.begin(), kept.end(), 0));
-  if (report.PointsMoved && !allowMoved)
+  if (report.PointsMoved && !rules.AllowMoved)
   {
     report.Violations.push_back(std::to_string(report.PointsMoved) + " node(s) moved");
   }

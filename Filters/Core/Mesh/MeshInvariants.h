@@ -35,9 +35,19 @@ struct InvariantReport
   bool Passed() const { return this->Violations.empty(); }
 };
 
+/// What a stage may change.
+struct InvariantRules
+{
+  /// A kept node whose coordinates changed counts as moved, a violation unless this.
+  bool AllowMoved = false;
+  double VolumeTolerance = kDefaultVolumeTolerance;
+  /// Planar boundary patches may be triangulated otherwise
+  /// (DegenerateRemovalOptions::FlipPlanarBoundary; CompareLockedSurfaces).
+  bool PlanarPatchesMayChange = false;
+};
+
 /// `originalPoint[i]` is the input node that output node i is (kNoIndex for a
-/// new node); empty means output node i is input node i. A kept node whose
-/// coordinates changed counts as moved, a violation unless `allowMoved`.
+/// new node); empty means output node i is input node i.
 InvariantReport CheckInvariants(const MeshWithLocks& before, const MeshWithLocks& after,
-  const std::vector<Index>& originalPoint, bool allowMoved, double volumeTolerance = kDefaultVolumeTolerance);
+  const std::vector<Index>& originalPoint, const InvariantRules& rules);
 } // namespace localremesh

@@ -2,6 +2,11 @@
 
 namespace localremesh
 {
+std::function<bool(const FaceKeyType&)> FreeBoundaryFaces(const FaceSet& nonTetFaces)
+{
+  return [&nonTetFaces](const FaceKeyType& face) { return nonTetFaces.count(face) == 0; };
+}
+
 MeshLocks ComputeLocks(
   const TetMesh& mesh, const std::vector<std::int64_t>& regions, const FaceSet& nonTetFaces)
 {

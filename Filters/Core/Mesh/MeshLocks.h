@@ -4,6 +4,7 @@
 
 #include "Mesh/TetMesh.h"
 
+#include <functional>
 #include <set>
 
 namespace localremesh
@@ -30,8 +31,11 @@ struct MeshLocks
 };
 
 /// The locked faces, their edges and nodes, by node ids: lock tests that stay
-/// right through local edits (tet slots change; the locked faces do not). Nodes
-/// added later are never locked.
+/// right through local edits (tet slots change; the locked faces do not, but
+/// for the planar boundary patches that a flip may retriangulate when asked:
+/// ReconnectionOptions::PlanarBoundary; their nodes stay locked, and their new
+/// edges, not in Edges, have open rings, which no split or collapse takes).
+/// Nodes added later are never locked.
 class LockedFaceSet
 {
 public:
@@ -53,6 +57,11 @@ private:
   std::vector<FaceKeyType> Faces; ///< sorted
   std::vector<EdgeKeyType> Edges; ///< sorted
 };
+
+/// The boundary faces a flip of a planar patch may retriangulate
+/// (ReconnectionOptions::PlanarBoundary): all but those of non-tet cells
+/// (`nonTetFaces` is held by reference).
+std::function<bool(const FaceKeyType&)> FreeBoundaryFaces(const FaceSet& nonTetFaces);
 
 /// `regions` (one value per tet slot) may be empty: no interfaces. `nonTetFaces`
 /// holds the triangle faces of the mesh's non-tet cells (FaceKey form).

@@ -379,7 +379,7 @@ void TetMesh::RemoveTet(Index t)
 }
 
 std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added,
-  bool untangled, std::string* why)
+  bool untangled, std::string* why, bool reshapeBoundary)
 {
   const auto refuse = [why](const char* reason) {
     if (why)
@@ -423,7 +423,9 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
     return o != outer.end() && o->first == key ? o : outer.end();
   };
   // Check before changing anything: every face of a new tet is an outer face
-  // (once) or shared by exactly two new tets, and every outer face is covered.
+  // (once) or shared by exactly two new tets, and every outer face is covered
+  // (reshapeBoundary: but those of the mesh boundary, and a face of one new
+  // tet only is a new boundary face).
   std::vector<std::pair<Key, Index>>& faces = scratch.Faces; // (face, 4 t + f) of the new tets, t counted in `added`
   faces.clear();
   for (std::size_t t = 0; t < added.size(); ++t)
@@ -434,8 +436,8 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
     }
   }
   std::sort(faces.begin(), faces.end());
-  std::size_t covered = 0;
-  std::vector<Key>& interior = scratch.Interior;
+  std::size_t covered = 0, mustCover = outer.size();
+  std::vector<Key>& interior = scratch.Interior; // (and the new boundary faces)
   interior.clear();
   for (std::size_t i = 0; i < faces.size();)
   {
@@ -444,19 +446,25 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
     {
       ++j;
     }
-    const bool isOuter = outerFace(faces[i].first) != outer.end();
-    if (j - i != (isOuter ? 1u : 2u))
+    const auto o = outerFace(faces[i].first);
+    const bool isOuter = o != outer.end();
+    const bool newBoundary = reshapeBoundary && !isOuter && j - i == 1;
+    if (j - i != (isOuter ? 1u : 2u) && !newBoundary)
     {
       return refuse("the new tets do not fill the cavity conformingly");
     }
-    covered += isOuter;
+    covered += isOuter && (!reshapeBoundary || o->second != kNoIndex);
     if (!isOuter)
     {
       interior.push_back(faces[i].first);
     }
     i = j;
   }
-  if (covered != outer.size())
+  if (reshapeBoundary)
+  {
+    mustCover = std::count_if(outer.begin(), outer.end(), [](const auto& o) { return o.second != kNoIndex; });
+  }
+  if (covered != mustCover)
   {
     return refuse("the new tets do not cover the cavity boundary");
   }

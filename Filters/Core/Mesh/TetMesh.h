@@ -97,8 +97,12 @@ public:
   /// `untangled`: the caller knows that no tet of the mesh is inverted or flat
   /// and the new tets are positive; the checks only a tangled mesh can fail
   /// (a new face or tet that exists outside the cavity) are skipped.
+  /// `reshapeBoundary`: the new tets may leave faces of the cavity on the mesh
+  /// boundary uncovered, and their faces of one new tet only become boundary
+  /// faces (a retriangulated planar patch: that it covers the same surface is
+  /// the caller's to check).
   std::vector<Index> ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added,
-    bool untangled = false, std::string* why = nullptr);
+    bool untangled = false, std::string* why = nullptr, bool reshapeBoundary = false);
   Index AddPoint(const Vec3& p);
   /// Moves node v (the tets around it change shape: callers check them first).
   void SetPoint(Index v, const Vec3& p) { this->Points[v] = p; }

@@ -3,6 +3,7 @@
 #include "Base/ThreadScratch.h"
 #include "Mesh/TetLocation.h"
 #include "Mesh/TetScoreCache.h"
+#include "Quality/Predicates.h"
 #include "Quality/TetGeometry.h"
 #include "Reconnect/EdgeRemoval.h"
 #include "Reconnect/FaceRemoval.h"
@@ -27,6 +28,7 @@ struct Change
   std::vector<Tet> NewTets;
   int EdgeRing = 0; ///< ring size for an edge removal, 0 otherwise
   int Faces = 0;    ///< faces for a multi-face removal
+  bool Boundary = false; ///< an edge removal that retriangulates a planar boundary patch
   std::vector<Tet> CavityNodes; ///< the cavity as it was when the change was found
   /// (tet slot, local edge) for every tet around an edge whose removal was found not to help
   std::vector<std::pair<Index, int>> NoGain;
@@ -214,6 +216,7 @@ public:
             }
             ++changes;
             ++(change.EdgeRing ? report.EdgeRemovals[change.EdgeRing] : report.FaceRemovals[change.Faces]);
+            report.BoundaryFlips += change.Boundary;
             if (this->Options.ChangeMade)
             {
               this->Options.ChangeMade({ change.EdgeRing != 0, change.EdgeRing ? change.EdgeRing : change.Faces,
@@ -370,7 +373,8 @@ private:
       // face) or a ring of two regions (an interface): it stays.
       const bool proper = this->Mesh.GetEdgeRing(a, b, t, ring);
       const int m = static_cast<int>(ring.Ring.size());
-      if (!proper || !ring.Closed || m < 3 || m > this->Options.MaxRingSize)
+      const bool boundary = proper && !ring.Closed && this->FlipsOnBoundary(a, b, ring);
+      if (!proper || (!ring.Closed && !boundary) || m < (boundary ? 2 : 3) || m > this->Options.MaxRingSize)
       {
         continue;
       }
@@ -410,6 +414,7 @@ private:
         best.NewTets = EdgeRemovalTets(a, b, ring.Link, removal);
         best.EdgeRing = m;
         best.Faces = 0;
+        best.Boundary = boundary;
       }
     }
     if (this->Options.MultiFaceRemoval)
@@ -438,6 +443,7 @@ private:
           best.NewTets = std::move(removal.NewTets);
           best.EdgeRing = 0;
           best.Faces = removal.Faces;
+          best.Boundary = false;
         }
       }
     }
@@ -446,6 +452,35 @@ private:
       best.CavityNodes.push_back(this->Mesh.Nodes(c));
     }
     return best;
+  }
+
+  // Whether the edge (a, b) of an open ring may go (PlanarBoundary): its two
+  // boundary faces (a, b, c) and (a, b, d) may change, lie exactly in one
+  // plane and make a strictly convex quad with it (c and d on either side of
+  // ab, a and b on either side of cd: told by the exact sign of each against a
+  // third ring node, off that plane), so that the new faces (a, c, d) and
+  // (b, c, d) cover the same quad.
+  bool FlipsOnBoundary(Index a, Index b, const TetMesh::EdgeRing& ring) const
+  {
+    if (!this->Options.PlanarBoundary || ring.Ring.size() < 2)
+    {
+      return false;
+    }
+    const Index c = ring.Link.front(), d = ring.Link.back(), e = ring.Link[1];
+    auto face = [](Index x, Index y, Index z) {
+      FaceKeyType k{ x, y, z };
+      std::sort(k.begin(), k.end());
+      return k;
+    };
+    const TetMesh& mesh = this->Mesh;
+    auto p = [&mesh](Index v) { return mesh.Point(v); };
+    if (!this->Options.PlanarBoundary(face(a, b, c)) || !this->Options.PlanarBoundary(face(a, b, d)) ||
+      Orient3D(p(a), p(b), p(c), p(d)) != 0 || Orient3D(p(a), p(b), p(c), p(e)) == 0)
+    {
+      return false;
+    }
+    return Orient3D(p(a), p(b), p(e), p(c)) * Orient3D(p(a), p(b), p(e), p(d)) < 0 &&
+      Orient3D(p(c), p(d), p(e), p(a)) * Orient3D(p(c), p(d), p(e), p(b)) < 0;
   }
 
   // An edge the change creates that the mesh already has elsewhere would make
@@ -508,8 +543,8 @@ private:
       oldOrigin.push_back(this->Origin[t]);
     }
     const std::int64_t region = this->RegionOf(change.Cavity.front());
-    const std::vector<Index> slots =
-      this->Mesh.ReplaceTets(change.Cavity, change.NewTets, !this->Lazy && this->InvalidTets == 0);
+    const std::vector<Index> slots = this->Mesh.ReplaceTets(
+      change.Cavity, change.NewTets, !this->Lazy && this->InvalidTets == 0, nullptr, change.Boundary);
     if (slots.empty())
     {
       return false; // not conforming: ReplaceTets left the mesh as it was

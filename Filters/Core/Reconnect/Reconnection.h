@@ -65,6 +65,14 @@ struct ReconnectionOptions
   /// until a change reaches it. Out, unless aborted: the same for the slots of
   /// the mesh after this run.
   std::vector<std::uint64_t>* Memory = nullptr;
+  /// Beyond the paper (issue 24), unset by default: the boundary faces (no tet
+  /// behind them) that may be retriangulated, e.g. all but those of non-tet
+  /// cells. An edge between two of them that lie exactly in one plane, in a
+  /// ring of one region, is then removed as an interior edge is: its open
+  /// ring's link is closed by the quad's other diagonal, a 2-2 flip of the
+  /// boundary made together with the tets above it, where the quad is convex,
+  /// so that the boundary covers exactly the same surface.
+  std::function<bool(const FaceKeyType& face)> PlanarBoundary;
   /// Called with the slot of every tet a change makes (optional).
   std::function<void(Index slot)> TetCreated;
   /// Called once for every change made, after it is made, in the order they
@@ -75,6 +83,7 @@ struct ReconnectionOptions
 struct ReconnectionReport
 {
   std::vector<std::int64_t> EdgeRemovals;  ///< by ring size m (index m); m = 3 is the 3-2 flip
+  std::int64_t BoundaryFlips = 0;          ///< of those, edges of a planar boundary patch (PlanarBoundary)
   std::vector<std::int64_t> FaceRemovals;  ///< by number of faces k (index k); k = 1 is the 2-3 flip
   std::vector<std::int64_t> BelowBefore;   ///< tets below each sweep threshold before
   std::vector<std::int64_t> BelowAfter;    ///< ... and after

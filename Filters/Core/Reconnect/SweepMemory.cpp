@@ -38,6 +38,7 @@ std::uint64_t SweepOptionsKey(const ReconnectionOptions& options)
   key = Combine(key, static_cast<std::uint64_t>(options.MaxRingSize));
   key = Combine(key, options.MultiFaceRemoval ? 1 : 0);
   key = Combine(key, static_cast<std::uint64_t>(options.MaxFaces));
+  key = options.PlanarBoundary ? Combine(key, 1) : key; // (the keys without it as before)
   return Combine(key, Bits(options.MinimumImprovement));
 }
 

@@ -149,9 +149,15 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     }
     return !report.Aborted;
   };
+  // (FlipPlanarBoundary: every sweep's, the removal's own and the size control's)
+  ReconnectionOptions sweep = options.Reconnection;
+  if (options.Removal.FlipPlanarBoundary)
+  {
+    sweep.PlanarBoundary = FreeBoundaryFaces(nonTetFaces);
+  }
   auto reconnect = [&](std::function<bool(Index)> lookAt, double from, double to) {
     const Stopwatch clock;
-    ReconnectionOptions r = options.Reconnection;
+    ReconnectionOptions r = sweep;
     r.LookAt = std::move(lookAt);
     r.Scores = &scores;
     r.Progress = [&](double f) { return progress(from + f * (to - from)); };
@@ -224,7 +230,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
       SizeOptions sizing = options.Size;
       sizing.Quality = options.Removal.Quality;
       sizing.Thresholds = thresholds;
-      sizing.Reconnection = options.Reconnection;
+      sizing.Reconnection = sweep;
       // after the first pass only where the mesh changed since: the rest is in the band already
       const std::vector<char> changed = sized.Tets.empty() ? std::vector<char>() : sized.ChangedNodes(mesh);
       if (!sized.Tets.empty())

@@ -89,6 +89,10 @@ public:
     , Options(options)
   {
     this->Repair.resize(mesh.NumberOfSlots(), 0);
+    if (options.FlipPlanarBoundary)
+    {
+      this->Options.Reconnection.PlanarBoundary = FreeBoundaryFaces(nonTetFaces);
+    }
   }
 
   DegenerateRemovalReport Run()
@@ -591,6 +595,7 @@ private:
       {
         if (tries[i].Improved)
         {
+          lowering[first + i].first.ReshapesBoundary = tries[i].ReshapesBoundary;
           this->Consider(search, { lowering[first + i].first, std::move(tries[i].Removed),
             std::move(tries[i].Added), std::move(tries[i].Parents), tries[i].NewQuality });
         }
@@ -714,7 +719,7 @@ private:
   const FaceSet& NonTetFaces;
   std::vector<Index>& Origin;
   std::vector<std::uint8_t>& Repair;
-  const DegenerateRemovalOptions& Options;
+  DegenerateRemovalOptions Options; // (a copy: FlipPlanarBoundary sets its reconnection's PlanarBoundary)
   std::vector<std::int8_t> Types;     ///< per slot, from the last classification
   std::vector<Index> Tangled;         ///< inverted or flat slots, from it (and those left untangled)
   std::vector<std::uint8_t> Refusal;  ///< per slot: why its last repair failed

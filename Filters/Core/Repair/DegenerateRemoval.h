@@ -36,6 +36,11 @@ struct DegenerateRemovalOptions
   /// The paper's loop never looks at such a tet again once no flip lifts it,
   /// and on the moving sphere the worst angle of a step is one of them.
   double PolishBelow = 0.0;
+  /// Beyond the paper, off by default: the reconnections (between passes and
+  /// with each repair) may also flip edges of planar boundary patches
+  /// (ReconnectionOptions::PlanarBoundary, all boundary faces but those of
+  /// non-tet cells), for the tets that the locked triangulation holds.
+  bool FlipPlanarBoundary = false;
   bool ReconnectBetweenPasses = true; ///< around each pass's repairs (ReconnectionOptions::LookAt)
   /// When no repair of a tet raises its cavity's minimum quality, try those
   /// that fit together with the reconnection of their neighbourhood (on a copy,

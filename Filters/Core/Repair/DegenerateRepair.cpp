@@ -465,7 +465,7 @@ std::vector<Index> ApplyRepair(TetMesh& mesh, const RepairPlan& plan, const std:
   {
     std::replace(t.begin(), t.end(), kNewNode, centre);
   }
-  const std::vector<Index> slots = mesh.ReplaceTets(cavity, tets);
+  const std::vector<Index> slots = mesh.ReplaceTets(cavity, tets, false, nullptr, plan.ReshapesBoundary);
   if (slots.empty())
   {
     return {};

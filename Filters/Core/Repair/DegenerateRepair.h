@@ -59,6 +59,9 @@ struct RepairPlan
   Vec3 Position = { 0, 0, 0 }; ///< of the centre afterwards
   PointSource Source; ///< of a new or moved centre's point data
   std::vector<Index> Deleted; ///< nodes the repair removes
+  /// The edit retriangulates a planar boundary patch (its reconnection on a
+  /// copy flipped one: ReconnectionOptions::PlanarBoundary, LocalCopy.h).
+  bool ReshapesBoundary = false;
 };
 
 /// The paper's building blocks (§2.2, Figs. 4 and 5), as plans of `kind`.

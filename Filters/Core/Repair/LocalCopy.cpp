@@ -61,6 +61,22 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
 
   std::vector<Index> global; // the mesh's node of each node of the copy
   TetMesh copy = mesh.SubMesh(around, global);
+  // A planar boundary patch of the mesh may change in the copy too
+  // (PlanarBoundary), the copy's cut through the mesh may not: its hull faces
+  // with a tet of the mesh behind them.
+  std::vector<FaceKeyType> cut;
+  for (std::size_t i = 0; i < around.size() && reconnection.PlanarBoundary; ++i)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      const Index n = mesh.Neighbor(around[i], f);
+      if (n != kNoIndex && !std::binary_search(around.begin(), around.end(), n))
+      {
+        cut.push_back(FaceKey(copy.Nodes(Index(i)), f));
+      }
+    }
+  }
+  std::sort(cut.begin(), cut.end());
   // the plan, in the copy's ids
   auto localId = [&global](Index v) {
     return v == kNewNode ? kNewNode
@@ -119,7 +135,16 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
     options.LookAtNewTetsOnly = true;
     options.ThresholdSweep = { outcome.OldQuality };
   }
-  Reconnect(copy, noRegion, origin, options); // (its hull is locked: no tet behind it)
+  if (options.PlanarBoundary)
+  {
+    options.PlanarBoundary = [&](const FaceKeyType& face) {
+      FaceKeyType g{ global[face[0]], global[face[1]], global[face[2]] };
+      std::sort(g.begin(), g.end());
+      return !std::binary_search(cut.begin(), cut.end(), face) && reconnection.PlanarBoundary(g);
+    };
+  }
+  // (its hull is locked but for planar patches: no tet behind it)
+  result.ReshapesBoundary = Reconnect(copy, noRegion, origin, options).BoundaryFlips > 0;
   made.resize(copy.NumberOfSlots(), 0);
 
   // What changed: the copy's first slots (the neighbourhood's tets) that are

@@ -20,6 +20,7 @@ struct LocalResult
   std::vector<Index> Removed;           ///< slots of the real mesh
   std::vector<Tet> Added;               ///< node ids of the real mesh; kNewNode for the plan's new node
   std::vector<Index> Parents;           ///< for each added tet, the removed slot containing its centroid
+  bool ReshapesBoundary = false;        ///< the sweep flipped a planar boundary patch (RepairPlan's)
 };
 
 /// How far the reconnection of a try reaches.

@@ -390,6 +390,7 @@ private:
       this->NoMoreDegenerate(change.Plan, local.Removed, local.Added, local.NewQuality))
     {
       change.Found = true;
+      change.Plan.ReshapesBoundary = local.ReshapesBoundary;
       change.Removed = std::move(local.Removed);
       change.Added = std::move(local.Added);
       change.Parents = std::move(local.Parents);

@@ -36,7 +36,7 @@ TEST(Reconnection, ImprovesADeformedCubeAndKeepsEveryInvariant)
 {
   ReconnectionOptions options;
   const ReconnectRun run = Reconnected(options);
-  const InvariantReport check = CheckInvariants({ &run.Before, {}, {} }, { &run.After, {}, {} }, {}, false);
+  const InvariantReport check = CheckInvariants({ &run.Before, {}, {} }, { &run.After, {}, {} }, {}, {});
   for (const auto& v : check.Violations)
     ADD_FAILURE() << v;
   EXPECT_EQ(check.PointsMoved, 0);
@@ -107,7 +107,7 @@ TEST(Reconnection, InterfacesStay)
   for (Index t = 0; t < run.After.NumberOfSlots(); ++t)
     after[t] = run.After.IsAlive(t) ? regions[run.Origin[t]] : 0;
   const InvariantReport check =
-    CheckInvariants({ &run.Before, regions, {} }, { &run.After, after, {} }, {}, false);
+    CheckInvariants({ &run.Before, regions, {} }, { &run.After, after, {} }, {}, {});
   for (const auto& v : check.Violations)
     ADD_FAILURE() << v;
 }
@@ -213,7 +213,7 @@ TEST(Reconnection, TangledInputIsNeverMadeWorse)
     std::vector<std::int64_t> regions;
     const ReconnectionReport report =
       Reconnect(after, regions, origin, ReconnectionOptions());
-    const InvariantReport check = CheckInvariants({ &before, {}, {} }, { &after, {}, {} }, {}, false);
+    const InvariantReport check = CheckInvariants({ &before, {}, {} }, { &after, {}, {} }, {}, {});
     for (const auto& v : check.Violations)
       ADD_FAILURE() << "seed " << seed << ": " << v;
     ASSERT_GT(report.InvertedBefore, 0) << "seed " << seed;
