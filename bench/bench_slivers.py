@@ -80,14 +80,16 @@ def main():
     parser.add_argument("--parts", default="cad_part," + ",".join(PARTS), help="of cad_part, " + ", ".join(PARTS))
     parser.add_argument("--repeat", type=int, default=3,
                         help="runs of each, taken in turn (the seconds reported are the medians)")
+    parser.add_argument("--flip-planar-boundary", action="store_true",
+                        help="Remove Degenerate Tets with Flip Planar Boundary (off by default)")
     args = parser.parse_args()
     folder = os.path.join(args.output, "slivers")
     os.makedirs(folder, exist_ok=True)
     simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
     vtkSMPTools.SetBackend(args.backend)
     lines = ["# Raw tetrahedralisations of CAD surfaces: repaired, or meshed anew", "",
-             "Command: `pvpython bench/bench_slivers.py --plugin ... --output %s` (%s UTC, vtkSMPTools backend %s, "
-             "%d cores)" % (args.output, datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"),
+             "Command: `pvpython bench/bench_slivers.py --plugin ... --output %s%s` (%s UTC, vtkSMPTools backend %s, "
+             "%d cores)" % (args.output, " --flip-planar-boundary" if args.flip_planar_boundary else "", datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"),
                            vtkSMPTools.GetBackend(), os.cpu_count()), "",
              "| part | mesh | tets | interior nodes | Type I-IV | with an interior node | inverted or flat "
              "| min dihedral | seconds |",
@@ -103,7 +105,8 @@ def main():
         runs = {"reconnect": [], "remove": [], "tetgen": []}
         for _ in range(max(1, args.repeat)):
             reconnected, t_r = benchlib.timed(simple.ReconnectDPFlips, raw)
-            out, t_m = benchlib.timed(simple.RemoveDegenerateTets, reconnected)
+            out, t_m = benchlib.timed(simple.RemoveDegenerateTets, reconnected,
+                                      FlipPlanarBoundary=int(args.flip_planar_boundary))
             q_points, q_tets, t_q = tetgen("pq1.2", stl, folder)
             runs["reconnect"].append(t_r)
             runs["remove"].append(t_m)

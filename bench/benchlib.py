@@ -60,14 +60,14 @@ def write_report(folder, name, lines):
     print(text)
 
 
-def timed(make, grid):
+def timed(make, grid, **properties):
     """(a copy of the output, wall seconds of the filter's update) of
-    make(a producer of grid), e.g. make = simple.ReconnectDPFlips."""
+    make(a producer of grid, **properties), e.g. make = simple.ReconnectDPFlips."""
     from paraview import servermanager, simple
     source = simple.TrivialProducer()
     source.GetClientSideObject().SetOutput(grid)
     source.UpdatePipeline()
-    proxy = make(source)
+    proxy = make(source, **properties)
     start = time.perf_counter()
     proxy.UpdatePipeline()
     seconds = time.perf_counter() - start

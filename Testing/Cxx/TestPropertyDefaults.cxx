@@ -85,6 +85,7 @@ TEST(PropertyDefaults, XMLDefaultsAreTheFiltersAndTheCores)
       { "TryAllRepairs", [f] { return One(f->GetTryAllRepairs()); } },
       { "MaxPasses", [f] { return One(f->GetMaxPasses()); } },
       { "PolishBelow", [f] { return One(f->GetPolishBelow()); } },
+      { "FlipPlanarBoundary", [f] { return One(f->GetFlipPlanarBoundary()); } },
       { "ReconnectBetweenPasses", [f] { return One(f->GetReconnectBetweenPasses()); } },
       { "ReconnectEachRepair", [f] { return One(f->GetReconnectEachRepair()); } } };
   };
@@ -145,7 +146,8 @@ TEST(PropertyDefaults, XMLDefaultsAreTheFiltersAndTheCores)
         { "StiffeningExponent", [df] { return One(df->GetStiffeningExponent()); } } } },
     { "CheckMeshInvariants",
       { { "AllowMovedNodes", [ck] { return One(ck->GetAllowMovedNodes()); } },
-        { "VolumeTolerance", [ck] { return One(ck->GetVolumeTolerance()); } } } },
+        { "VolumeTolerance", [ck] { return One(ck->GetVolumeTolerance()); } },
+        { "PlanarPatchesMayChange", [ck] { return One(ck->GetPlanarPatchesMayChange()); } } } },
   };
 
   int compared = 0;

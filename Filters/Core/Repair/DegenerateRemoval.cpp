@@ -114,20 +114,30 @@ public:
     for (int pass = 0; pass < this->Options.MaxPasses; ++pass)
     {
       std::vector<std::pair<double, Index>> bad = this->Degenerate();
-      if (pass == 0 && !this->Tangled.empty() && this->Options.FlipTangledFirst &&
+      // (FlipPlanarBoundary: the mesh's reconnection did not have the
+      // boundary flips, the only change without a node for a tet whose nodes
+      // are all locked)
+      const bool planar = this->Options.FlipPlanarBoundary && !bad.empty();
+      if (pass == 0 && (!this->Tangled.empty() || planar) && this->Options.FlipTangledFirst &&
         this->Options.ReconnectBetweenPasses)
       {
         // flips first, the cheapest untangling (and no node moves)
-        std::vector<char> tangledNode(this->Mesh.NumberOfPoints(), 0);
-        for (Index t : this->Tangled)
-        {
+        std::vector<char> first(this->Mesh.NumberOfPoints(), 0);
+        const auto mark = [&](Index t) {
           for (Index v : this->Mesh.Nodes(t))
           {
-            tangledNode[v] = 1;
+            first[v] = 1;
+          }
+        };
+        std::for_each(this->Tangled.begin(), this->Tangled.end(), mark);
+        for (const auto& entry : bad)
+        {
+          if (planar && IsDegenerate(this->Types[entry.second]))
+          {
+            mark(entry.second);
           }
         }
-        if (const std::int64_t flips =
-              this->ReconnectWhere([&](Index s) { return HasNodeIn(this->Mesh, s, tangledNode); }))
+        if (const std::int64_t flips = this->ReconnectWhere([&](Index s) { return HasNodeIn(this->Mesh, s, first); }))
         {
           report.Reconnections += flips;
           bad = this->Degenerate();

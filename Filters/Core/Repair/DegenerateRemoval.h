@@ -47,8 +47,9 @@ struct DegenerateRemovalOptions
   /// LocalCopy.h), and make the best that raises the minimum so.
   bool ReconnectEachRepair = true;
   /// Before the first pass, reconnect around the inverted and flat tets (when
-  /// ReconnectBetweenPasses): flips untangle without moving a node. Off where
-  /// the caller has just reconnected the mesh (Local Remesh).
+  /// ReconnectBetweenPasses): flips untangle without moving a node; with
+  /// FlipPlanarBoundary around the degenerate ones too. Off where the caller
+  /// has just reconnected the mesh (Local Remesh).
   bool FlipTangledFirst = true;
   /// For the passes between (its Progress is not used); its ParallelFor for
   /// every pass over all tets, its Scores (when for this mesh and thresholds)
