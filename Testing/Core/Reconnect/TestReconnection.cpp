@@ -301,3 +301,90 @@ TEST(Reconnection, LookAtNewTetsOnlyFollowsItsOwnTets)
   EXPECT_EQ(changesAwayFromOwnTets(true), 0);
   EXPECT_GT(changesAwayFromOwnTets(false), 0); // (what the option changes)
 }
+
+namespace
+{
+// Two tets on the quad a c b d of the plane z = 0 (diagonal a b, long), apex e;
+// `lift` raises d off the plane.
+TetMesh TwoTetsOnAQuad(double lift)
+{
+  const std::vector<Vec3> points = { { -1, 0, 0 }, { 1, 0, 0 }, { 0, -0.3, 0 }, { 0, 0.3, lift }, { 0, 0, 0.5 } };
+  std::vector<Tet> tets = { { 0, 1, 2, 4 }, { 0, 1, 3, 4 } };
+  for (Tet& t : tets)
+  {
+    if (Orient3D(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) < 0)
+    {
+      std::swap(t[2], t[3]);
+    }
+  }
+  TetMesh mesh(points, tets);
+  mesh.BuildAdjacency();
+  return mesh;
+}
+
+ReconnectionReport ReconnectedQuad(TetMesh& mesh, bool planarBoundary)
+{
+  std::vector<Index> origin = { 0, 1 };
+  std::vector<std::int64_t> regions;
+  ReconnectionOptions options;
+  if (planarBoundary)
+  {
+    options.PlanarBoundary = [](const FaceKeyType&) { return true; };
+  }
+  return Reconnect(mesh, regions, origin, options);
+}
+
+InvariantReport CheckedQuad(const TetMesh& before, const TetMesh& after, bool planarPatches)
+{
+  InvariantRules rules;
+  rules.PlanarPatchesMayChange = planarPatches;
+  return CheckInvariants({ &before, {}, {} }, { &after, {}, {} }, {}, rules);
+}
+}
+
+// Beyond the paper (issue 24): a boundary edge of a planar patch goes as an
+// interior edge does, only when asked, and the checker accepts the new
+// triangulation of the patch only under its planar rule.
+TEST(Reconnection, PlanarBoundaryFlipsOnlyWhenAskedAndStaysInThePlane)
+{
+  const TetMesh before = TwoTetsOnAQuad(0);
+  TetMesh kept = before, flipped = before;
+  EXPECT_EQ(ReconnectedQuad(kept, false).Changes(), 0);
+  const ReconnectionReport report = ReconnectedQuad(flipped, true);
+  ASSERT_EQ(report.BoundaryFlips, 1);
+  EXPECT_EQ(report.EdgeRemovals[2], 1);
+  EXPECT_GT(report.MinAfter, report.MinBefore);
+  EXPECT_EQ(flipped.CheckAdjacency(), "");
+  for (Index t = 0; t < flipped.NumberOfSlots(); ++t)
+  {
+    if (flipped.IsAlive(t))
+    {
+      const Tet& n = flipped.Nodes(t);
+      EXPECT_TRUE(std::find(n.begin(), n.end(), 2) != n.end() && std::find(n.begin(), n.end(), 3) != n.end())
+        << "the new tets hold the other diagonal";
+    }
+  }
+  EXPECT_FALSE(CheckedQuad(before, flipped, false).Violations.empty());
+  const InvariantReport planar = CheckedQuad(before, flipped, true);
+  for (const auto& v : planar.Violations)
+    ADD_FAILURE() << v;
+}
+
+TEST(Reconnection, PlanarBoundaryLeavesABentQuadAndTheCheckerCatchesItsFlip)
+{
+  const TetMesh before = TwoTetsOnAQuad(0.01);
+  TetMesh mesh = before;
+  EXPECT_EQ(ReconnectedQuad(mesh, true).Changes(), 0);
+  // forced: the same flip of the bent quad changes the surface
+  std::vector<Tet> added = { { 2, 3, 4, 0 }, { 2, 3, 4, 1 } };
+  for (Tet& t : added)
+  {
+    if (Orient3D(mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2]), mesh.Point(t[3])) < 0)
+    {
+      std::swap(t[2], t[3]);
+    }
+  }
+  std::string why;
+  ASSERT_EQ(mesh.ReplaceTets({ 0, 1 }, added, false, &why, true).size(), 2u) << why;
+  EXPECT_FALSE(CheckedQuad(before, mesh, true).Violations.empty());
+}

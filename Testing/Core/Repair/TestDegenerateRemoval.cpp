@@ -135,6 +135,7 @@ struct Result
   DegenerateRemovalReport Report;
   InvariantReport Invariants;
   TetMesh After;
+  TetMesh Edited; ///< before compaction (CheckEdited)
   std::vector<std::uint8_t> Repair;
 };
 
@@ -151,7 +152,8 @@ Result Remove(const TetMesh& input, DegenerateRemovalOptions options = {},
   const std::vector<std::int64_t> inputRegion = region;
   r.Report = RemoveDegenerateTets(mesh, region, {}, origin, r.Repair, options);
   EXPECT_EQ(mesh.CheckAdjacency(), "");
-  r.Invariants = fixtures::CheckEdited(input, inputRegion, mesh, region, r.After);
+  r.Invariants = fixtures::CheckEdited(input, inputRegion, mesh, region, r.After, options.FlipPlanarBoundary);
+  r.Edited = std::move(mesh);
   return r;
 }
 
@@ -401,6 +403,24 @@ TEST(DegenerateRemoval, DeformedCubeKeepsEveryInvariant)
   }
   // repairs tried with their neighbourhood reconnected remove no fewer
   EXPECT_LE(left[1], left[0]);
+}
+
+// Beyond the paper (issue 24): a cube squashed sevenfold has tets whose nodes
+// are all on its faces; flips of the planar faces give up fewer of them, and
+// the surface covers the same planes.
+TEST(DegenerateRemoval, FlippingPlanarBoundaryLeavesFewerOnASquashedCube)
+{
+  const TetMesh mesh = fixtures::DeformedKuhnCube(4, 0.3, 1, 7);
+  const Result paper = Remove(mesh);
+  DegenerateRemovalOptions options;
+  options.FlipPlanarBoundary = true;
+  const Result flipped = Remove(mesh, options);
+  EXPECT_TRUE(flipped.Invariants.Passed()) << flipped.Invariants.Violations.front();
+  EXPECT_GT(flipped.Report.Reconnections, 0);
+  EXPECT_LT(CountDegenerate(flipped.After), CountDegenerate(paper.After));
+  // without the planar rule, the checker sees the boundary retriangulated
+  TetMesh after;
+  EXPECT_FALSE(fixtures::CheckEdited(mesh, {}, flipped.Edited, {}, after).Passed());
 }
 
 TEST(DegenerateRemoval, PolishingLiftsPoorTetsThatAreNotDegenerate)

@@ -207,6 +207,22 @@ def test_tets_given_up_for_the_locked_surface_are_flagged_with_their_bound(stage
     assert np.all(np.count_nonzero((original >= 0) & (original % 3 == 0), axis=1) == 2)
 
 
+@pytest.mark.parametrize("stage", [lr.remove_degenerate, lr.local_remesh])
+def test_flip_planar_boundary_retriangulates_only_planar_faces(stage):
+    """Beyond the paper (off by default): a block squashed sevenfold has flat tets
+    whose nodes are all on its faces; flips of its planar faces change its boundary
+    triangles, and the checker accepts that only under its planar rule."""
+    mesh = with_arrays(*kuhn.jittered_block(4, squash=7.0, jitter=0.3))
+    flipped = stage(mesh, flip_planar_boundary=True)
+    check = lr.check_invariants(mesh, flipped, allow_moved_nodes=True, planar_patches_may_change=True)
+    assert check["passed"], check["violations"]
+    assert not lr.check_invariants(mesh, flipped, allow_moved_nodes=True)["passed"]
+    assert np.all(kuhn.signed_volumes(flipped.points, flipped.tets) > 0)
+    assert kuhn.signed_volumes(flipped.points, flipped.tets).sum() == pytest.approx(
+        kuhn.signed_volumes(mesh.points, mesh.tets).sum(), rel=1e-12)
+    assert set(flipped.point_data) >= set(mesh.point_data) and set(flipped.cell_data) >= set(mesh.cell_data)
+
+
 def test_local_remesh_leaves_no_degenerate_interior_tet(block, remeshed):
     check_invariants(block, remeshed)
     s = remeshed.summary
