@@ -31,9 +31,6 @@ public:
   vtkTypeMacro(vtkCheckMeshInvariants, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// The stage's output (input 0 is its input).
-  void SetResultConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
-
   vtkSetStdStringFromCharMacro(RegionArray);
   vtkGetCharFromStdStringMacro(RegionArray);
   vtkSetStdStringFromCharMacro(OriginalPointIdArray);

@@ -27,13 +27,13 @@ public:
   ///@{
   /// Classification thresholds, as fractions of the mean edge length (EAS is
   /// dimensionless). Defaults: the optimised values of §3.2.
-  vtkSetClampMacro(SEThreshold, double, 0.0, 10.0);
+  vtkSetClampMacro(SEThreshold, double, 0.0, 1.0);
   vtkGetMacro(SEThreshold, double);
-  vtkSetClampMacro(NEThreshold, double, 0.0, 10.0);
+  vtkSetClampMacro(NEThreshold, double, 0.0, 1.0);
   vtkGetMacro(NEThreshold, double);
   vtkSetClampMacro(EASThreshold, double, 0.0, 1.0);
   vtkGetMacro(EASThreshold, double);
-  vtkSetClampMacro(EEThreshold, double, 0.0, 10.0);
+  vtkSetClampMacro(EEThreshold, double, 0.0, 1.0);
   vtkGetMacro(EEThreshold, double);
   /// Warn when the tets do not form a conforming mesh (a face of three or more
   /// tets), as the other stages refuse such input. On by default; off saves

@@ -58,19 +58,19 @@ public:
 
   ///@{
   /// Degenerate removal (vtkRemoveDegenerateTets' properties).
-  vtkSetClampMacro(SEThreshold, double, 0.0, 10.0);
+  vtkSetClampMacro(SEThreshold, double, 0.0, 1.0);
   vtkGetMacro(SEThreshold, double);
-  vtkSetClampMacro(NEThreshold, double, 0.0, 10.0);
+  vtkSetClampMacro(NEThreshold, double, 0.0, 1.0);
   vtkGetMacro(NEThreshold, double);
   vtkSetClampMacro(EASThreshold, double, 0.0, 1.0);
   vtkGetMacro(EASThreshold, double);
-  vtkSetClampMacro(EEThreshold, double, 0.0, 10.0);
+  vtkSetClampMacro(EEThreshold, double, 0.0, 1.0);
   vtkGetMacro(EEThreshold, double);
   vtkSetClampMacro(TypeIBreakPoint, int, 0, 1);
   vtkGetMacro(TypeIBreakPoint, int);
   vtkSetMacro(TryAllRepairs, bool);
   vtkGetMacro(TryAllRepairs, bool);
-  vtkSetClampMacro(MaxPasses, int, 1, 1000);
+  vtkSetClampMacro(MaxPasses, int, 1, 100);
   vtkGetMacro(MaxPasses, int);
   /// Beyond the paper: tets that are not degenerate but have EAS below this
   /// are lifted by the repairs that need no type (0: off).
@@ -97,7 +97,7 @@ public:
   vtkGetMacro(SizeFromMesh, bool);
   vtkSetStdStringFromCharMacro(SizeArray);
   vtkGetCharFromStdStringMacro(SizeArray);
-  vtkSetClampMacro(SplitAbove, double, 1.0, 100.0);
+  vtkSetClampMacro(SplitAbove, double, 1.0, 10.0);
   vtkGetMacro(SplitAbove, double);
   vtkSetClampMacro(CollapseBelow, double, 0.0, 1.0);
   vtkGetMacro(CollapseBelow, double);
@@ -121,16 +121,16 @@ public:
   vtkGetCharFromStdStringMacro(DisplacementArray);
   vtkSetClampMacro(Substeps, int, 0, 16); // (kAutomaticSubsteps, kMostSubsteps: asserted)
   vtkGetMacro(Substeps, int);
-  vtkSetClampMacro(RigidLayers, int, 0, 1000);
+  vtkSetClampMacro(RigidLayers, int, 0, 20);
   vtkGetMacro(RigidLayers, int);
   vtkSetClampMacro(RelaxBelow, double, 0.0, 1.0);
   vtkGetMacro(RelaxBelow, double);
-  vtkSetClampMacro(MotionReach, double, 0.0, 1000.0);
+  vtkSetClampMacro(MotionReach, double, 0.0, 10.0);
   vtkGetMacro(MotionReach, double);
   ///@}
 
   /// Most rounds of remove, size, reconnect.
-  vtkSetClampMacro(MaxIterations, int, 1, 100);
+  vtkSetClampMacro(MaxIterations, int, 1, 20);
   vtkGetMacro(MaxIterations, int);
 
   /// Cell array whose value changes across region interfaces; empty or "(none)" for none.

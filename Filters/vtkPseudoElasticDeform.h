@@ -43,10 +43,10 @@ public:
   vtkGetMacro(Solver, int);
 
   /// Relative residual |b - Ax| / |b| at which CG stops.
-  vtkSetClampMacro(Tolerance, double, 1e-16, 1.0);
+  vtkSetClampMacro(Tolerance, double, 1e-14, 0.1);
   vtkGetMacro(Tolerance, double);
 
-  vtkSetClampMacro(MaxIterations, int, 1, 10000000);
+  vtkSetClampMacro(MaxIterations, int, 1, 100000);
   vtkGetMacro(MaxIterations, int);
 
   /// CG starts from the displacement array's values at the free nodes.
@@ -55,11 +55,11 @@ public:
   vtkBooleanMacro(WarmStart, bool);
 
   /// chi: each element's stiffness times (V_mean / |V|)^chi (0: off).
-  vtkSetClampMacro(StiffeningExponent, double, 0.0, 10.0);
+  vtkSetClampMacro(StiffeningExponent, double, 0.0, 3.0);
   vtkGetMacro(StiffeningExponent, double);
 
   /// Element layers that move with each moving boundary (0: none).
-  vtkSetClampMacro(RigidLayers, int, 0, 1000);
+  vtkSetClampMacro(RigidLayers, int, 0, 20);
   vtkGetMacro(RigidLayers, int);
 
   /// Beyond the paper: after the solve, each free node (outside the rigid
@@ -72,7 +72,7 @@ public:
   /// Beyond the paper: the solve covers the nodes within this many times the
   /// moving boundary's extent of it and holds the rest still (0: the whole
   /// domain, as §2.4). Motion/MotionReach.h.
-  vtkSetClampMacro(MotionReach, double, 0.0, 1000.0);
+  vtkSetClampMacro(MotionReach, double, 0.0, 10.0);
   vtkGetMacro(MotionReach, double);
 
   /// CG's preconditioner: localremesh::CGPreconditioner (3: automatic).

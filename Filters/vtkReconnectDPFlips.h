@@ -35,7 +35,7 @@ public:
   vtkSetClampMacro(Objective, int, 0, 3);
   vtkGetMacro(Objective, int);
 
-  vtkSetClampMacro(MaxRingSize, int, 3, 64);
+  vtkSetClampMacro(MaxRingSize, int, 3, 20);
   vtkGetMacro(MaxRingSize, int);
 
   vtkSetMacro(MultiFaceRemoval, bool);

@@ -36,8 +36,9 @@ void WriteComparison(vtkUnstructuredGrid* input, const vtkLocalRemeshConversion:
   const localremesh::DegenerateRemovalOptions& options, vtkUnstructuredGrid* output)
 {
   output->ShallowCopy(input);
-  vtkNew<vtkDoubleArray> arrays[5]; // before, then after each type's repair
-  for (int k = 0; k < 5; ++k)
+  // before (index 0), then after each type's repair (its DegenerateType)
+  vtkNew<vtkDoubleArray> arrays[localremesh::TypeIV + 1];
+  for (int k = 0; k <= localremesh::TypeIV; ++k)
   {
     arrays[k]->SetName(("RepairQuality" + (k ? localremesh::DegenerateTypeKey(k) : "Before")).c_str());
     arrays[k]->SetNumberOfValues(input->GetNumberOfCells());
@@ -57,7 +58,7 @@ void WriteComparison(vtkUnstructuredGrid* input, const vtkLocalRemeshConversion:
     const localremesh::RepairComparison c = localremesh::CompareRepairs(
       mesh, t, q, locked, in.Regions, options.Quality, options.TypeIBreakPoint);
     arrays[0]->SetValue(in.CellOfTet[t], c.Before);
-    for (int k = 1; k < 5; ++k)
+    for (int k = localremesh::TypeI; k <= localremesh::TypeIV; ++k)
     {
       arrays[k]->SetValue(in.CellOfTet[t], c.After[k]);
     }

@@ -48,13 +48,13 @@ public:
 
   ///@{
   /// Classification thresholds, as in Compute EE/NE Quality (§3.2 defaults).
-  vtkSetClampMacro(SEThreshold, double, 0.0, 10.0);
+  vtkSetClampMacro(SEThreshold, double, 0.0, 1.0);
   vtkGetMacro(SEThreshold, double);
-  vtkSetClampMacro(NEThreshold, double, 0.0, 10.0);
+  vtkSetClampMacro(NEThreshold, double, 0.0, 1.0);
   vtkGetMacro(NEThreshold, double);
   vtkSetClampMacro(EASThreshold, double, 0.0, 1.0);
   vtkGetMacro(EASThreshold, double);
-  vtkSetClampMacro(EEThreshold, double, 0.0, 10.0);
+  vtkSetClampMacro(EEThreshold, double, 0.0, 1.0);
   vtkGetMacro(EEThreshold, double);
   ///@}
 
@@ -74,7 +74,7 @@ public:
   vtkGetMacro(TryAllRepairs, bool);
   vtkBooleanMacro(TryAllRepairs, bool);
 
-  vtkSetClampMacro(MaxPasses, int, 1, 1000);
+  vtkSetClampMacro(MaxPasses, int, 1, 100);
   vtkGetMacro(MaxPasses, int);
   /// Beyond the paper: tets that are not degenerate but have EAS below this
   /// are lifted by the repairs that need no type (0: off).

@@ -52,6 +52,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="VolumeTolerance" label="Volume Tolerance" command="SetVolumeTolerance" number_of_elements="1" default_values="1e-12">
         <Documentation>Largest allowed relative change of the total volume.</Documentation>
+        <DoubleRangeDomain name="range" min="0" max="1" />
       </DoubleVectorProperty>
       <IntVectorProperty name="PlanarPatchesMayChange" label="Planar Patches May Change" command="SetPlanarPatchesMayChange" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />

@@ -3,7 +3,8 @@
 // default (the filters read them from the core's option structs). And every
 // property's label, spaces removed, is its name: ParaView builds the pvpython
 // name from the label, so a label changes scripts unless it spells the name.
-// The Objective menus list the core's objectives by the core's names.
+// The Objective menus list the core's objectives by the core's names. And the
+// range a property's XML domain shows is the range its setter clamps to.
 #include "vtkCheckMeshInvariants.h"
 #include "vtkComputeEENEQuality.h"
 #include "vtkLocalRemesh.h"
@@ -28,13 +29,27 @@
 
 namespace
 {
-using Getter = std::function<std::vector<double>()>;
-
 template <typename T>
 std::vector<double> One(T value)
 {
   return { static_cast<double>(value) };
 }
+
+/// A property of a filter: its value, and (a single number) setting it.
+struct Access
+{
+  std::function<std::vector<double>()> Get;
+  std::function<void(double)> Set;
+};
+using Properties = std::map<std::string, Access>;
+#define PROPERTY(f, Name)                                                                          \
+  {                                                                                                \
+    #Name, Access                                                                                  \
+    {                                                                                              \
+      [f] { return One(f->Get##Name()); },                                                         \
+        [f](double x) { f->Set##Name(static_cast<decltype(f->Get##Name())>(x)); }                  \
+    }                                                                                              \
+  }
 
 template <typename F>
 std::vector<double> Sweep(F* filter)
@@ -63,94 +78,105 @@ std::string WithoutSpaces(std::string text)
   text.erase(std::remove(text.begin(), text.end(), ' '), text.end());
   return text;
 }
-} // namespace
 
-TEST(PropertyDefaults, XMLDefaultsAreTheFiltersAndTheCores)
+/// Every stage, and its numeric properties by name (the filters' own getters and setters).
+struct Stages
 {
-  vtkNew<vtkComputeEENEQuality> quality;
-  vtkNew<vtkReconnectDPFlips> reconnect;
-  vtkNew<vtkRemoveDegenerateTets> remove;
-  vtkNew<vtkLocalRemesh> remesh;
-  vtkNew<vtkPseudoElasticDeform> deform;
-  vtkNew<vtkCheckMeshInvariants> check;
+  Stages();
+  std::map<std::string, Properties> Filters;
+  vtkNew<vtkComputeEENEQuality> Quality;
+  vtkNew<vtkReconnectDPFlips> Reconnect;
+  vtkNew<vtkRemoveDegenerateTets> Remove;
+  vtkNew<vtkLocalRemesh> Remesh;
+  vtkNew<vtkPseudoElasticDeform> Deform;
+  vtkNew<vtkCheckMeshInvariants> Check;
+};
+
+Stages::Stages()
+{
   // the thresholds of a stage, by their property names
   const auto thresholds = [](auto* f) {
-    return std::map<std::string, Getter>{ { "SEThreshold", [f] { return One(f->GetSEThreshold()); } },
-      { "NEThreshold", [f] { return One(f->GetNEThreshold()); } },
-      { "EASThreshold", [f] { return One(f->GetEASThreshold()); } },
-      { "EEThreshold", [f] { return One(f->GetEEThreshold()); } } };
+    return Properties{ PROPERTY(f, SEThreshold),
+      PROPERTY(f, NEThreshold),
+      PROPERTY(f, EASThreshold),
+      PROPERTY(f, EEThreshold) };
   };
   const auto repairs = [](auto* f) {
-    return std::map<std::string, Getter>{ { "TypeIBreakPoint", [f] { return One(f->GetTypeIBreakPoint()); } },
-      { "TryAllRepairs", [f] { return One(f->GetTryAllRepairs()); } },
-      { "MaxPasses", [f] { return One(f->GetMaxPasses()); } },
-      { "PolishBelow", [f] { return One(f->GetPolishBelow()); } },
-      { "FlipPlanarBoundary", [f] { return One(f->GetFlipPlanarBoundary()); } },
-      { "ReconnectBetweenPasses", [f] { return One(f->GetReconnectBetweenPasses()); } },
-      { "ReconnectEachRepair", [f] { return One(f->GetReconnectEachRepair()); } } };
+    return Properties{ PROPERTY(f, TypeIBreakPoint),
+      PROPERTY(f, TryAllRepairs),
+      PROPERTY(f, MaxPasses),
+      PROPERTY(f, PolishBelow),
+      PROPERTY(f, FlipPlanarBoundary),
+      PROPERTY(f, ReconnectBetweenPasses),
+      PROPERTY(f, ReconnectEachRepair) };
   };
   const auto sweep = [](auto* f) {
-    return std::map<std::string, Getter>{ { "Objective", [f] { return One(f->GetObjective()); } },
-      { "ThresholdSweep", [f] { return Sweep(f); } }, { "MaxRingSize", [f] { return One(f->GetMaxRingSize()); } },
-      { "MultiFaceRemoval", [f] { return One(f->GetMultiFaceRemoval()); } },
-      { "MinimumImprovement", [f] { return One(f->GetMinimumImprovement()); } } };
+    return Properties{ PROPERTY(f, Objective),
+      { "ThresholdSweep", { [f] { return Sweep(f); }, nullptr } }, PROPERTY(f, MaxRingSize),
+      PROPERTY(f, MultiFaceRemoval),
+      PROPERTY(f, MinimumImprovement) };
   };
-  const auto merged = [](std::initializer_list<std::map<std::string, Getter>> parts) {
-    std::map<std::string, Getter> all;
+  const auto merged = [](std::initializer_list<Properties> parts) {
+    Properties all;
     for (const auto& part : parts)
     {
       all.insert(part.begin(), part.end());
     }
     return all;
   };
-  auto* rm = remesh.GetPointer();
-  auto* rc = reconnect.GetPointer();
-  auto* rd = remove.GetPointer();
-  auto* df = deform.GetPointer();
-  auto* ck = check.GetPointer();
-  auto* q = quality.GetPointer();
-  std::map<std::string, std::map<std::string, Getter>> filters = {
+  auto* rm = this->Remesh.GetPointer();
+  auto* rc = this->Reconnect.GetPointer();
+  auto* rd = this->Remove.GetPointer();
+  auto* df = this->Deform.GetPointer();
+  auto* ck = this->Check.GetPointer();
+  auto* q = this->Quality.GetPointer();
+  this->Filters = {
     { "ComputeEENEQuality",
-      merged({ thresholds(q), { { "CheckConformity", [q] { return One(q->GetCheckConformity()); } } } }) },
+      merged({ thresholds(q), { PROPERTY(q, CheckConformity) } }) },
     { "ReconnectDPFlips",
       merged({ sweep(rc),
-        { { "RecordChanges", [rc] { return One(rc->GetRecordChanges()); } },
-          { "SeamRings", [rc] { return One(rc->GetSeamRings()); } } } }) },
+        { PROPERTY(rc, RecordChanges),
+          PROPERTY(rc, SeamRings) } }) },
     { "RemoveDegenerateTets",
       merged({ thresholds(rd), repairs(rd),
-        { { "Objective", [rd] { return One(rd->GetObjective()); } },
-          { "CompareRepairs", [rd] { return One(rd->GetCompareRepairs()); } },
-          { "SeamRings", [rd] { return One(rd->GetSeamRings()); } } } }) },
+        { PROPERTY(rd, Objective),
+          PROPERTY(rd, CompareRepairs),
+          PROPERTY(rd, SeamRings) } }) },
     { "LocalRemesh",
       merged({ thresholds(rm), repairs(rm), sweep(rm),
-        { { "KeepSize", [rm] { return One(rm->GetKeepSize()); } },
-          { "SizeFromMesh", [rm] { return One(rm->GetSizeFromMesh()); } },
-          { "SplitAbove", [rm] { return One(rm->GetSplitAbove()); } },
-          { "CollapseBelow", [rm] { return One(rm->GetCollapseBelow()); } },
-          { "PlaceNewNodes", [rm] { return One(rm->GetPlaceNewNodes()); } },
-          { "MaxIterations", [rm] { return One(rm->GetMaxIterations()); } },
-          { "Substeps", [rm] { return One(rm->GetSubsteps()); } },
-          { "RigidLayers", [rm] { return One(rm->GetRigidLayers()); } },
-          { "RelaxBelow", [rm] { return One(rm->GetRelaxBelow()); } },
-          { "MotionReach", [rm] { return One(rm->GetMotionReach()); } },
-          { "SeamRings", [rm] { return One(rm->GetSeamRings()); } } } }) },
+        { PROPERTY(rm, KeepSize),
+          PROPERTY(rm, SizeFromMesh),
+          PROPERTY(rm, SplitAbove),
+          PROPERTY(rm, CollapseBelow),
+          PROPERTY(rm, PlaceNewNodes),
+          PROPERTY(rm, MaxIterations),
+          PROPERTY(rm, Substeps),
+          PROPERTY(rm, RigidLayers),
+          PROPERTY(rm, RelaxBelow),
+          PROPERTY(rm, MotionReach),
+          PROPERTY(rm, SeamRings) } }) },
     { "PseudoElasticDeform",
-      { { "RigidLayers", [df] { return One(df->GetRigidLayers()); } },
-        { "RelaxBelow", [df] { return One(df->GetRelaxBelow()); } },
-        { "MotionReach", [df] { return One(df->GetMotionReach()); } },
-        { "Solver", [df] { return One(df->GetSolver()); } },
-        { "Preconditioner", [df] { return One(df->GetPreconditioner()); } },
-        { "Tolerance", [df] { return One(df->GetTolerance()); } },
-        { "MaxIterations", [df] { return One(df->GetMaxIterations()); } },
-        { "WarmStart", [df] { return One(df->GetWarmStart()); } },
-        { "StiffeningExponent", [df] { return One(df->GetStiffeningExponent()); } } } },
+      { PROPERTY(df, RigidLayers),
+        PROPERTY(df, RelaxBelow),
+        PROPERTY(df, MotionReach),
+        PROPERTY(df, Solver),
+        PROPERTY(df, Preconditioner),
+        PROPERTY(df, Tolerance),
+        PROPERTY(df, MaxIterations),
+        PROPERTY(df, WarmStart),
+        PROPERTY(df, StiffeningExponent) } },
     { "CheckMeshInvariants",
-      { { "AllowMovedNodes", [ck] { return One(ck->GetAllowMovedNodes()); } },
-        { "VolumeTolerance", [ck] { return One(ck->GetVolumeTolerance()); } },
-        { "PlanarPatchesMayChange", [ck] { return One(ck->GetPlanarPatchesMayChange()); } } } },
+      { PROPERTY(ck, AllowMovedNodes),
+        PROPERTY(ck, VolumeTolerance),
+        PROPERTY(ck, PlanarPatchesMayChange) } },
   };
 
-  int compared = 0;
+}
+
+/// Calls visit(filter name, property element) for every numeric property of
+/// the plugin's XML files (string properties are array names: skipped).
+void ForEachXMLProperty(const std::function<void(const std::string&, vtkXMLDataElement*)>& visit)
+{
   for (const char* file : { "ComputeEENEQuality", "ReconnectDPFlips", "RemoveDegenerateTets", "LocalRemesh",
          "PseudoElasticDeform", "CheckMeshInvariants" })
   {
@@ -160,45 +186,89 @@ TEST(PropertyDefaults, XMLDefaultsAreTheFiltersAndTheCores)
     ASSERT_NE(root, nullptr) << path;
     vtkXMLDataElement* proxy = root->LookupElementWithName("SourceProxy");
     ASSERT_NE(proxy, nullptr) << path;
-    const std::string name = proxy->GetAttribute("name");
-    auto& getters = filters.at(name);
     for (int i = 0; i < proxy->GetNumberOfNestedElements(); ++i)
     {
       vtkXMLDataElement* property = proxy->GetNestedElement(i);
       const std::string tag = property->GetName();
-      if (tag.find("VectorProperty") == std::string::npos || !property->GetAttribute("name"))
+      if (tag.find("VectorProperty") != std::string::npos && tag != "StringVectorProperty" &&
+        property->GetAttribute("name"))
       {
-        continue;
+        visit(proxy->GetAttribute("name"), property);
       }
-      const std::string pname = property->GetAttribute("name");
-      const char* label = property->GetAttribute("label");
-      EXPECT_TRUE(label) << name << "." << pname << " has no label";
-      if (label)
-      {
-        EXPECT_EQ(WithoutSpaces(label), pname) << name << "." << pname << ": the label changes the pvpython name";
-      }
-      EXPECT_TRUE(property->FindNestedElementWithName("Documentation")) << name << "." << pname << " is undocumented";
-      if (pname == "Objective")
-      {
-        vtkXMLDataElement* entries = property->FindNestedElementWithName("EnumerationDomain");
-        ASSERT_NE(entries, nullptr) << name << ".Objective has no menu";
-        EXPECT_EQ(entries->GetNumberOfNestedElements(), localremesh::kNumberOfObjectives) << name;
-        for (int e = 0; e < entries->GetNumberOfNestedElements(); ++e)
-        {
-          vtkXMLDataElement* entry = entries->GetNestedElement(e);
-          const auto objective = static_cast<localremesh::Objective>(std::stoi(entry->GetAttribute("value")));
-          EXPECT_STREQ(entry->GetAttribute("text"), localremesh::ObjectiveName(objective)) << name << ".Objective";
-        }
-      }
-      if (tag == "StringVectorProperty")
-      {
-        continue; // array names: no numeric default to compare
-      }
-      ASSERT_TRUE(getters.count(pname)) << name << "." << pname << " is not in this test";
-      EXPECT_EQ(Numbers(property->GetAttribute("default_values")), getters.at(pname)())
-        << name << "." << pname << ": the XML default is not the filter's";
-      ++compared;
     }
   }
+}
+} // namespace
+
+
+TEST(PropertyDefaults, XMLDefaultsAreTheFiltersAndTheCores)
+{
+  Stages stages;
+  int compared = 0;
+  ForEachXMLProperty([&](const std::string& name, vtkXMLDataElement* property) {
+    const std::string pname = property->GetAttribute("name");
+    const char* label = property->GetAttribute("label");
+    EXPECT_TRUE(label) << name << "." << pname << " has no label";
+    if (label)
+    {
+      EXPECT_EQ(WithoutSpaces(label), pname) << name << "." << pname << ": the label changes the pvpython name";
+    }
+    EXPECT_TRUE(property->FindNestedElementWithName("Documentation")) << name << "." << pname << " is undocumented";
+    if (pname == "Objective")
+    {
+      vtkXMLDataElement* entries = property->FindNestedElementWithName("EnumerationDomain");
+      ASSERT_NE(entries, nullptr) << name << ".Objective has no menu";
+      EXPECT_EQ(entries->GetNumberOfNestedElements(), localremesh::kNumberOfObjectives) << name;
+      for (int e = 0; e < entries->GetNumberOfNestedElements(); ++e)
+      {
+        vtkXMLDataElement* entry = entries->GetNestedElement(e);
+        const auto objective = static_cast<localremesh::Objective>(std::stoi(entry->GetAttribute("value")));
+        EXPECT_STREQ(entry->GetAttribute("text"), localremesh::ObjectiveName(objective)) << name << ".Objective";
+      }
+    }
+    const auto& getters = stages.Filters.at(name);
+    ASSERT_TRUE(getters.count(pname)) << name << "." << pname << " is not in this test";
+    EXPECT_EQ(Numbers(property->GetAttribute("default_values")), getters.at(pname).Get())
+      << name << "." << pname << ": the XML default is not the filter's";
+    ++compared;
+  });
   EXPECT_GT(compared, 40);
+}
+
+// The GUI's slider range (IntRangeDomain, DoubleRangeDomain) is what the
+// setter accepts: each end is kept, a value beyond it is clamped to it, and a
+// property with no end in the XML has none in its setter either.
+TEST(PropertyDefaults, XMLRangesAreTheSettersClamps)
+{
+  Stages stages;
+  int compared = 0;
+  ForEachXMLProperty([&](const std::string& name, vtkXMLDataElement* property) {
+    vtkXMLDataElement* domain = property->FindNestedElementWithName("IntRangeDomain");
+    domain = domain ? domain : property->FindNestedElementWithName("DoubleRangeDomain");
+    const std::string pname = property->GetAttribute("name");
+    const Access& access = stages.Filters.at(name).at(pname);
+    if (!domain || !access.Set)
+    {
+      return;
+    }
+    const std::string what = name + "." + pname;
+    const std::vector<double> min = Numbers(domain->GetAttribute("min")), max = Numbers(domain->GetAttribute("max"));
+    const std::vector<double> defaults = access.Get();
+    const double far = 1e9;
+    for (const auto& end : { std::make_pair(min, -1.0), std::make_pair(max, 1.0) })
+    {
+      const double beyond = end.first.empty() ? end.second * far : end.first[0] + end.second * (1 + std::abs(end.first[0]));
+      access.Set(beyond);
+      const double expected = end.first.empty() ? beyond : end.first[0];
+      EXPECT_EQ(access.Get(), std::vector<double>{ expected }) << what << " set to " << beyond;
+      if (!end.first.empty())
+      {
+        access.Set(end.first[0]);
+        EXPECT_EQ(access.Get(), end.first) << what << " set to its end";
+      }
+    }
+    access.Set(defaults[0]);
+    ++compared;
+  });
+  EXPECT_GT(compared, 30);
 }

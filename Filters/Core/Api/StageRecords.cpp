@@ -105,7 +105,9 @@ Summary ReconnectionRecords(const ReconnectionReport& report, const std::vector<
 void AddRemovalCounts(Summary& s, const TypeCounts& found, const TypeCounts& repaired, const TypeCounts& left,
   const RefusalCounts& leftBecause, const RepairCounts& made)
 {
-  auto byType = [](const TypeCounts& counts) { return std::vector<std::int64_t>{ counts[1], counts[2], counts[3], counts[4] }; };
+  auto byType = [](const TypeCounts& counts) {
+    return std::vector<std::int64_t>(counts.begin() + TypeI, counts.begin() + TypeIV + 1);
+  };
   AddCounts(s, "DegenerateFound", byType(found));
   AddCounts(s, "DegenerateRepaired", byType(repaired));
   AddCounts(s, "DegenerateLeft", byType(left));
@@ -116,14 +118,15 @@ void AddRemovalCounts(Summary& s, const TypeCounts& found, const TypeCounts& rep
   for (std::size_t why = 0; why < std::size(reasons); ++why)
   {
     TypeCounts counts{};
-    for (int type = 1; type <= 4; ++type)
+    for (int type = TypeI; type <= TypeIV; ++type)
     {
       counts[type] = leftBecause[type][why];
     }
     AddCounts(s, reasons[why], byType(counts));
   }
   // Type I-IV's repairs, then moves, then insertions
-  AddCounts(s, "RepairsByMethod", { made[1], made[2], made[3], made[4], made[5], made[6] });
+  AddCounts(s, "RepairsByMethod",
+    std::vector<std::int64_t>(made.begin() + int(RepairKind::TypeI), made.begin() + int(RepairKind::Insertion) + 1));
 }
 
 void AddUntangling(Summary& s, std::int64_t untangled, const TangledCounts& left, std::int64_t polished)
@@ -177,7 +180,7 @@ Summary RemeshRecords(const LocalRemeshReport& report, const NodeCounts& nodes, 
   Summary s;
   auto typeCounts = [&](const char* name, const MeshSummary& m) {
     CountsByType counts = m.Types;
-    counts[0] = nonTets;
+    counts[NotATet + 1] = nonTets; // (indexed by type + 1)
     AddTypeCounts(s, name, counts);
   };
   typeCounts("DegenerateTypeCountsBefore", report.Before);

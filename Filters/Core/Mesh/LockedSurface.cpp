@@ -40,7 +40,7 @@ void BuildLockedSurface(const TetMesh& mesh, const MeshLocks& locks,
       {
         continue;
       }
-      const Index n = mesh.Neighbor(t, f);
+      const Index n = mesh.Neighbour(t, f);
       std::array<std::int64_t, 2> pair = { regions.empty() ? 0 : regions[t],
         LockedSurface::kOutside };
       if (n != kNoIndex)

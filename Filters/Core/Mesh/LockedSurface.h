@@ -1,6 +1,7 @@
 // The locked faces (boundary, region interfaces, faces next to non-tet cells)
-// as an OpenMesh triangle mesh carrying the region pair of each face. Stages
-// use it to know what is fixed; tests compare it before and after a stage.
+// as an OpenMesh triangle mesh carrying the region pair of each face. The
+// invariant checker (MeshInvariants) compares it before and after a stage; the
+// stages themselves read their locks from MeshLocks.
 #pragma once
 
 #include "Mesh/MeshLocks.h"

@@ -21,7 +21,7 @@ MeshLocks ComputeLocks(
     }
     for (int f = 0; f < 4; ++f)
     {
-      const Index n = mesh.Neighbor(t, f);
+      const Index n = mesh.Neighbour(t, f);
       FaceKind kind = FaceKind::Interior;
       if (n == kNoIndex)
       {

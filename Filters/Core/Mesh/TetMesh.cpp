@@ -4,6 +4,7 @@
 #include "Base/ThreadScratch.h"
 #include "Mesh/Conformity.h"
 #include "Mesh/FaceBuckets.h"
+#include "Quality/Predicates.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -43,17 +44,17 @@ TetMesh TetMesh::SubMesh(const std::vector<Index>& slots, std::vector<Index>& no
     part.Tets.push_back(n);
   }
   part.Alive.assign(slots.size(), 1);
-  part.Neighbors.assign(4 * slots.size(), kNoIndex);
+  part.Neighbours.assign(4 * slots.size(), kNoIndex);
   part.VertexTet.assign(nodes.size(), kNoIndex);
   for (std::size_t i = 0; i < slots.size(); ++i)
   {
     for (int f = 0; f < 4; ++f)
     {
-      const Index n = this->Neighbors[4 * slots[i] + f];
+      const Index n = this->Neighbours[4 * slots[i] + f];
       const auto at = std::lower_bound(slots.begin(), slots.end(), n);
       if (n != kNoIndex && at != slots.end() && *at == n)
       {
-        part.Neighbors[4 * i + f] = static_cast<Index>(at - slots.begin());
+        part.Neighbours[4 * i + f] = static_cast<Index>(at - slots.begin());
       }
     }
     for (Index v : part.Tets[i])
@@ -84,7 +85,7 @@ std::string TetMesh::BuildAdjacency(
   auto name = [&tetName](Index t) { return tetName ? tetName(t) : "tet " + std::to_string(t); };
   const Index np = this->NumberOfPoints();
   const Index nt = this->NumberOfSlots();
-  this->Neighbors.assign(4 * nt, kNoIndex);
+  this->Neighbours.assign(4 * nt, kNoIndex);
   this->VertexTet.assign(np, kNoIndex);
   this->FreeSlots.clear();
 
@@ -150,8 +151,8 @@ std::string TetMesh::BuildAdjacency(
           if (end - run == 2)
           {
             const FaceEntry &a = run[0], &b = run[1];
-            this->Neighbors[4 * a.T + a.F] = b.T;
-            this->Neighbors[4 * b.T + b.F] = a.T;
+            this->Neighbours[4 * a.T + a.F] = b.T;
+            this->Neighbours[4 * b.T + b.F] = a.T;
           }
           else if (end - run > 2 && (bad.Tet == kNoIndex || std::tie(run->T, run->F) < std::tie(bad.Tet, bad.Face)))
           {
@@ -182,8 +183,8 @@ std::string TetMesh::BuildAdjacency(
     {
       for (int g = f + 1; g < 4; ++g)
       {
-        const Index n = this->Neighbors[4 * t + f];
-        if (n != kNoIndex && n == this->Neighbors[4 * t + g])
+        const Index n = this->Neighbours[4 * t + f];
+        if (n != kNoIndex && n == this->Neighbours[4 * t + g])
         {
           return name(t) + " and " + name(n) + " have the same four nodes (duplicate tets)";
         }
@@ -209,7 +210,7 @@ void TetMesh::VertexStar(Index v, std::vector<Index>& star, std::vector<char>& m
     const int lv = LocalIndex(this->Tets[t], v);
     for (int f = 0; f < 4; ++f)
     {
-      const Index n = this->Neighbors[4 * t + f];
+      const Index n = this->Neighbours[4 * t + f];
       if (f != lv && n != kNoIndex && !mark[n])
       {
         mark[n] = 1;
@@ -269,7 +270,7 @@ bool TetMesh::GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const
 
   // Walk across the face opposite `back` to the next tet and its new link node.
   auto step = [this](Index t, Index back, Index& next, Index& newNode) {
-    next = this->Neighbors[4 * t + LocalIndex(this->Tets[t], back)];
+    next = this->Neighbours[4 * t + LocalIndex(this->Tets[t], back)];
     if (next == kNoIndex)
     {
       return;
@@ -339,7 +340,7 @@ bool TetMesh::GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const
 void TetMesh::KeepTetsOnly()
 {
   std::vector<Vec3>().swap(this->Points);
-  std::vector<Index>().swap(this->Neighbors);
+  std::vector<Index>().swap(this->Neighbours);
   std::vector<Index>().swap(this->VertexTet);
 }
 
@@ -365,16 +366,16 @@ Index TetMesh::AddTet(const Tet& nodes)
     t = this->NumberOfSlots();
     this->Tets.push_back(nodes);
     this->Alive.push_back(1);
-    this->Neighbors.insert(this->Neighbors.end(), 4, kNoIndex);
+    this->Neighbours.insert(this->Neighbours.end(), 4, kNoIndex);
   }
-  std::fill_n(this->Neighbors.begin() + 4 * t, 4, kNoIndex);
+  std::fill_n(this->Neighbours.begin() + 4 * t, 4, kNoIndex);
   return t;
 }
 
 void TetMesh::RemoveTet(Index t)
 {
   this->Alive[t] = 0;
-  std::fill_n(this->Neighbors.begin() + 4 * t, 4, kNoIndex);
+  std::fill_n(this->Neighbours.begin() + 4 * t, 4, kNoIndex);
   this->FreeSlots.push_back(t);
 }
 
@@ -410,7 +411,7 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
   {
     for (int f = 0; f < 4; ++f)
     {
-      const Index n = this->Neighbors[4 * t + f];
+      const Index n = this->Neighbours[4 * t + f];
       if (n == kNoIndex || !inCavity(n))
       {
         outer.emplace_back(FaceKey(this->Tets[t], f), n);
@@ -544,14 +545,14 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
     if (o != outer.end())
     {
       const Index n = o->second;
-      this->Neighbors[4 * t + f] = n;
+      this->Neighbours[4 * t + f] = n;
       if (n != kNoIndex)
       {
         for (int g = 0; g < 4; ++g)
         {
           if (FaceKey(this->Tets[n], g) == faces[i].first)
           {
-            this->Neighbors[4 * n + g] = t;
+            this->Neighbours[4 * n + g] = t;
           }
         }
       }
@@ -559,8 +560,8 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
     else if (i + 1 < faces.size() && faces[i + 1].first == faces[i].first)
     {
       const Index u = slots[faces[i + 1].second / 4], g = faces[i + 1].second % 4;
-      this->Neighbors[4 * t + f] = u;
-      this->Neighbors[4 * u + g] = t;
+      this->Neighbours[4 * t + f] = u;
+      this->Neighbours[4 * u + g] = t;
       ++i;
     }
   }
@@ -585,7 +586,7 @@ std::string TetMesh::CheckAdjacency() const
     }
     for (int f = 0; f < 4; ++f)
     {
-      const Index n = this->Neighbors[4 * t + f];
+      const Index n = this->Neighbours[4 * t + f];
       if (n == kNoIndex)
       {
         continue;
@@ -598,7 +599,7 @@ std::string TetMesh::CheckAdjacency() const
       bool back = false;
       for (int g = 0; g < 4; ++g)
       {
-        back |= FaceKey(this->Tets[n], g) == key && this->Neighbors[4 * n + g] == t;
+        back |= FaceKey(this->Tets[n], g) == key && this->Neighbours[4 * n + g] == t;
       }
       if (!back)
       {
@@ -618,10 +619,52 @@ std::string TetMesh::CheckAdjacency() const
   return {};
 }
 
+std::string TetMesh::CheckOrientation() const
+{
+  // the face's nodes in its outward turn, starting at the smallest
+  const auto turn = [this](Index t, int f) {
+    std::array<Index, 3> n{};
+    for (int k = 0; k < 3; ++k)
+    {
+      n[k] = this->Tets[t][kTetFaces[f][k]];
+    }
+    std::rotate(n.begin(), std::min_element(n.begin(), n.end()), n.end());
+    return n;
+  };
+  const auto positive = [this](Index t) {
+    const Tet& n = this->Tets[t];
+    return Orient3D(this->Points[n[0]], this->Points[n[1]], this->Points[n[2]], this->Points[n[3]]) > 0;
+  };
+  for (Index t = 0; t < this->NumberOfSlots(); ++t)
+  {
+    for (int f = 0; f < 4 && this->Alive[t] && positive(t); ++f)
+    {
+      const Index n = this->Neighbours[4 * t + f];
+      if (n == kNoIndex || n < t || !positive(n))
+      {
+        continue;
+      }
+      const std::array<Index, 3> mine = turn(t, f);
+      const std::array<Index, 3> reversed = { mine[0], mine[2], mine[1] };
+      bool opposite = false;
+      for (int g = 0; g < 4; ++g)
+      {
+        opposite |= this->Neighbours[4 * n + g] == t && turn(n, g) == reversed;
+      }
+      if (!opposite)
+      {
+        return "positive tets " + std::to_string(t) + " and " + std::to_string(n) + " overlap: their shared face turns alike";
+      }
+    }
+  }
+  return {};
+}
+
 void CheckMeshInDebug([[maybe_unused]] const TetMesh& mesh, [[maybe_unused]] const char* after)
 {
 #ifndef NDEBUG
-  const std::string problem = mesh.CheckAdjacency();
+  std::string problem = mesh.CheckAdjacency();
+  problem = problem.empty() ? mesh.CheckOrientation() : problem;
   if (!problem.empty())
   {
     std::fprintf(stderr, "LocalRemesh: the mesh after %s is broken: %s\n", after, problem.c_str());

@@ -64,7 +64,7 @@ public:
   void GetTetPoints(Index t, Vec3 (&p)[4]) const;
 
   /// The tet across face f (the face opposite local vertex f), or kNoIndex.
-  Index Neighbor(Index t, int f) const { return this->Neighbors[4 * t + f]; }
+  Index Neighbour(Index t, int f) const { return this->Neighbours[4 * t + f]; }
   /// Some live tet that has v as a node, or kNoIndex for an unused node.
   Index IncidentTet(Index v) const { return this->VertexTet[v]; }
   /// All live tets that have v as a node (walk across faces around v). O(slots)
@@ -120,6 +120,11 @@ public:
   /// Consistency check of the adjacency (for tests and debug builds): empty or
   /// the first problem found.
   std::string CheckAdjacency() const;
+  /// Consistency of the tets' orientation: two positive tets (exact
+  /// predicate) that share a face list it in opposite turns, else they lie on
+  /// the same side of it and overlap (inverted tets, which tangled input has,
+  /// are not compared). Empty or the first problem found.
+  std::string CheckOrientation() const;
 
 private:
   Index AddTet(const Tet& nodes);
@@ -128,7 +133,7 @@ private:
   std::vector<Vec3> Points;
   std::vector<Tet> Tets;
   std::vector<char> Alive;
-  std::vector<Index> Neighbors; ///< 4 per slot
+  std::vector<Index> Neighbours; ///< 4 per slot
   std::vector<Index> VertexTet;
   std::vector<Index> FreeSlots;
 };
@@ -182,7 +187,8 @@ struct FaceKeyHash
 };
 /// Debug builds (NDEBUG not defined: the sanitizer build among them) check,
 /// after every pass of a stage, that the mesh is still one, as CGAL's
-/// remeshing does under its debug macro: an adjacency that matches the tets.
+/// remeshing does under its debug macro: an adjacency that matches the tets,
+/// and no two positive neighbours that overlap.
 /// Release builds do nothing.
 void CheckMeshInDebug(const TetMesh& mesh, const char* after);
 } // namespace localremesh

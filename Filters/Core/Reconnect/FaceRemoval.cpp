@@ -77,8 +77,8 @@ void GrowSandwich(const TetMesh& mesh, const Node& first, Index u, Index w, int 
       const Index x = nodes[n].V[i], y = nodes[n].V[(i + 1) % 3], z = nodes[n].V[(i + 2) % 3];
       const Index tu = nodes[n].TU, twn = nodes[n].TW;
       const int zu = LocalIndex(mesh.Nodes(tu), z), zw = LocalIndex(mesh.Nodes(twn), z);
-      const Index tu2 = mesh.Neighbor(tu, zu);
-      const Index tw2 = mesh.Neighbor(twn, zw);
+      const Index tu2 = mesh.Neighbour(tu, zu);
+      const Index tw2 = mesh.Neighbour(twn, zw);
       if (tu2 == kNoIndex || tw2 == kNoIndex || !removable(tu, zu) || !removable(twn, zw))
       {
         continue;
@@ -89,7 +89,7 @@ void GrowSandwich(const TetMesh& mesh, const Node& first, Index u, Index w, int 
       next.TU = tu2;
       next.TW = tw2;
       const int uIn2 = LocalIndex(mesh.Nodes(tu2), u);
-      if (mesh.Neighbor(tu2, uIn2) != tw2 || ApexOpposite(mesh, tw2, next.V) != w ||
+      if (mesh.Neighbour(tu2, uIn2) != tw2 || ApexOpposite(mesh, tw2, next.V) != w ||
         !removable(tu2, uIn2) || !firstVisit(key(next.V)))
       {
         continue; // not sandwiched between u and w, or already in the tree
@@ -186,7 +186,7 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
   int maxFaces, const std::function<bool(Index, int)>& removable)
 {
   FaceRemoval result;
-  const Index tw = mesh.Neighbor(t, f);
+  const Index tw = mesh.Neighbour(t, f);
   if (tw == kNoIndex || !removable(t, f))
   {
     return result;

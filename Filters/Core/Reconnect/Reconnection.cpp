@@ -420,7 +420,7 @@ private:
     if (this->Options.MultiFaceRemoval)
     {
       const auto removable = [this](Index s, int f) {
-        const Index n = this->Mesh.Neighbor(s, f);
+        const Index n = this->Mesh.Neighbour(s, f);
         return n != kNoIndex && this->RegionOf(n) == this->RegionOf(s);
       };
       // Each face of t once: seen from its other side, the same faces are

@@ -11,7 +11,7 @@
 
 namespace localremesh
 {
-MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective,
+MeshSummary SummariseMesh(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective,
   const ClassificationThresholds& thresholds, const ParallelForFunction& parallelFor, TetScoreCache* scores)
 {
   const Index n = mesh.NumberOfSlots();
@@ -25,7 +25,7 @@ MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Obje
   }
   std::vector<std::int8_t> type(n, NotATet);
   std::vector<char> interior(n, 0);
-  std::vector<double> objectiveValue(n, 2.0), dihedral(n, 180.0);
+  std::vector<double> objectiveValue(n, kAboveEveryObjective), dihedral(n, 180.0);
   std::vector<char> low(n, 0);
   const auto body = [&](std::int64_t begin, std::int64_t end) {
     for (Index t = Index(begin); t < Index(end); ++t)
@@ -138,7 +138,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
   const ParallelForFunction& parallelFor = options.Reconnection.ParallelFor;
   // what every sweep and removal pass knows of the tets, handed on between them
   TetScoreCache scores(mesh, options.Reconnection.Quality, thresholds);
-  report.Before = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor, &scores);
+  report.Before = SummariseMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor, &scores);
   repair.resize(mesh.NumberOfSlots(), 0);
   size.resize(mesh.NumberOfPoints(), 0.0);
 
@@ -282,7 +282,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
   {
     CountOutOfBand(mesh, locked, size, options.Size, report.Size);
   }
-  report.After = SummarizeMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor, &scores);
+  report.After = SummariseMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor, &scores);
   return report;
 }
 } // namespace localremesh

@@ -74,7 +74,7 @@ struct LocalRemeshReport
 
 /// `scores` (optional) gets the objective and types it computes, where it
 /// serves them.
-MeshSummary SummarizeMesh(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective,
+MeshSummary SummariseMesh(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective,
   const ClassificationThresholds& thresholds, const ParallelForFunction& parallelFor, TetScoreCache* scores = nullptr);
 
 /// `region`, `origin`, `repair` as for RemoveDegenerateTets; `size` the target

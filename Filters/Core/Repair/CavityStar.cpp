@@ -13,7 +13,7 @@ std::vector<CavityFace> CavityBoundary(const TetMesh& mesh, const std::vector<In
   {
     for (int f = 0; f < 4; ++f)
     {
-      const Index n = mesh.Neighbor(t, f);
+      const Index n = mesh.Neighbour(t, f);
       if (n == kNoIndex || !std::binary_search(cavity.begin(), cavity.end(), n))
       {
         boundary.push_back({ t, f });

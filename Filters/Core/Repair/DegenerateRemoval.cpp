@@ -28,6 +28,8 @@ constexpr std::size_t kMostReconnectedTries = 8;
 constexpr double kPolishGain = 0.01;
 /// Several-node untanglings of one tangled region tried in a pass, at most.
 constexpr int kUntangleTriesPerRegion = 3;
+/// Tets repaired between two progress reports (and abort checks).
+constexpr std::size_t kTetsPerProgressReport = 256;
 
 bool IsDegenerate(int type)
 {
@@ -161,7 +163,7 @@ public:
       std::int64_t changes = this->Untangle(locked, report);
       for (std::size_t i = 0; i < bad.size(); ++i)
       {
-        if (i % 256 == 0 && this->Options.Progress &&
+        if (i % kTetsPerProgressReport == 0 && this->Options.Progress &&
           !this->Options.Progress((pass + double(i) / bad.size()) / this->Options.MaxPasses))
         {
           report.Aborted = true;
@@ -427,7 +429,7 @@ private:
       this->Repair.resize(this->Mesh.NumberOfSlots(), 0);
       this->Repair[s] = kReconnected;
       this->SetRefusal(s, RepairRefusal::None); // a new tet, not tried yet
-      this->Touched(s);
+      this->MarkChanged(s);
     };
     return Reconnect(this->Mesh, this->Region, this->Origin, reconnection).Changes();
   }
@@ -634,7 +636,7 @@ private:
   // reconnection retries reach one ring further, so this may skip a repair that
   // would now work; on the §3.2 cubes and the 110k-tet sheared cube the result
   // was the same, in less time).
-  void Touched(Index slot)
+  void MarkChanged(Index slot)
   {
     this->NodeStamp.resize(this->Mesh.NumberOfPoints(), 0);
     this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), slot + 1), 0);
@@ -713,7 +715,7 @@ private:
     ++this->Stamp;
     for (Index slot : slots)
     {
-      this->Touched(slot);
+      this->MarkChanged(slot);
       this->SetRefusal(slot, RepairRefusal::None);
     }
   }
@@ -733,7 +735,7 @@ private:
   std::vector<std::int8_t> Types;     ///< per slot, from the last classification
   std::vector<Index> Tangled;         ///< inverted or flat slots, from it (and those left untangled)
   std::vector<std::uint8_t> Refusal;  ///< per slot: why its last repair failed
-  std::uint32_t Stamp = 1;            ///< see Touched
+  std::uint32_t Stamp = 1;            ///< see MarkChanged
   std::vector<std::uint32_t> NodeStamp, FailedAt;
   std::vector<Index> Star;            ///< scratch space of VertexStar
   std::vector<char> Mark;

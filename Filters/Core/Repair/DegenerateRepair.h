@@ -153,7 +153,7 @@ RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const 
 struct RepairComparison
 {
   double Before = 0.0;
-  std::array<double, 5> After{}; ///< index: RepairKind (Type I-IV)
+  std::array<double, TypeIV + 1> After{}; ///< index: the DegenerateType repaired (Type I-IV)
 };
 RepairComparison CompareRepairs(const TetMesh& mesh, Index t, const TetQuality& q, const LockedFaceSet& locked,
   const std::vector<std::int64_t>& region, Objective objective, BreakPoint breakPoint);

@@ -69,7 +69,7 @@ LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, 
   {
     for (int f = 0; f < 4; ++f)
     {
-      const Index n = mesh.Neighbor(around[i], f);
+      const Index n = mesh.Neighbour(around[i], f);
       if (n != kNoIndex && !std::binary_search(around.begin(), around.end(), n))
       {
         cut.push_back(FaceKey(copy.Nodes(Index(i)), f));

@@ -134,7 +134,7 @@ bool PlanRefill(const TetMesh& mesh, const std::vector<Index>& nodes, const Lock
     cavityNodes.insert(cavityNodes.end(), n.begin(), n.end());
     for (int f = 0; f < 4; ++f)
     {
-      const Index across = mesh.Neighbor(s, f);
+      const Index across = mesh.Neighbour(s, f);
       const bool inside = across != kNoIndex && std::binary_search(plan.Cavity.begin(), plan.Cavity.end(), across);
       if (inside && locked.IsLockedFace(FaceKey(n, f)))
       {

@@ -207,7 +207,7 @@ private:
     for (std::size_t k = 0; k < todo.size(); ++k)
     {
       const SizeChange& change = found[k];
-      if (change.Found && this->Touched(change.Removed))
+      if (change.Found && this->ChangedInBatch(change.Removed))
       {
         continue; // the next sweep looks at it again
       }
@@ -274,7 +274,7 @@ private:
   }
 
   // Whether a change made since the batch began touched one of these tets.
-  bool Touched(const std::vector<Index>& slots) const
+  bool ChangedInBatch(const std::vector<Index>& slots) const
   {
     for (Index s : slots)
     {
@@ -472,7 +472,7 @@ private:
     {
       for (int f = 0; f < 4; ++f)
       {
-        const Index n = this->Mesh.Neighbor(t, f);
+        const Index n = this->Mesh.Neighbour(t, f);
         if (n == kNoIndex || std::binary_search(plan.Cavity.begin(), plan.Cavity.end(), n))
         {
           continue;

@@ -95,14 +95,14 @@ struct SizeReport
   std::int64_t LongLeft = 0, ShortLeft = 0; ///< free edges still out of the band after the last sweep
 };
 
-/// `size` holds the target length of every node (new nodes get the mean of
-/// their edge's ends); `events` and `deleted` get the nodes created and removed;
-/// `region`, `origin`, `repair` as for RemoveDegenerateTets (repair gets
-/// SplitLong or CollapseShort).
 /// LongLeft and ShortLeft of `report` for the mesh as it is.
 void CountOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::vector<double>& size,
   const SizeOptions& options, SizeReport& report);
 
+/// `size` holds the target length of every node (new nodes get the mean of
+/// their edge's ends); `events` and `deleted` get the nodes created and removed;
+/// `region`, `origin`, `repair` as for RemoveDegenerateTets (repair gets
+/// SplitLong or CollapseShort).
 SizeReport AdaptSize(TetMesh& mesh, const LockedFaceSet& locked, std::vector<std::int64_t>& region,
   std::vector<Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
   std::vector<PointEvent>& events, std::vector<Index>& deleted, const SizeOptions& options);

@@ -16,7 +16,7 @@ TEST(MeshLocks, BoundaryInterfaceAndNonTetFaces)
   // pretend a non-tet cell sits on one boundary face of tet 0
   FaceSet nonTet;
   for (int f = 0; f < 4; ++f)
-    if (mesh.Neighbor(0, f) == kNoIndex)
+    if (mesh.Neighbour(0, f) == kNoIndex)
     {
       nonTet.insert(FaceKey(mesh.Nodes(0), f));
       break;

@@ -14,7 +14,7 @@ Index CountBoundaryFaces(const TetMesh& mesh)
   Index count = 0;
   for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
     for (int f = 0; f < 4 && mesh.IsAlive(t); ++f)
-      count += mesh.Neighbor(t, f) == kNoIndex;
+      count += mesh.Neighbour(t, f) == kNoIndex;
   return count;
 }
 bool Has(const Tet& t, Index v)
@@ -30,6 +30,30 @@ TEST(TetMesh, AdjacencyOfKuhnCube)
   EXPECT_EQ(mesh.NumberOfTets(), 6 * n * n * n);
   EXPECT_EQ(mesh.CheckAdjacency(), "");
   EXPECT_EQ(CountBoundaryFaces(mesh), 12 * n * n); // two triangles per boundary square
+}
+
+TEST(TetMesh, OrientationCheckFindsPositiveNeighboursThatOverlap)
+{
+  const TetMesh cube = fixtures::KuhnCube(3);
+  EXPECT_EQ(cube.CheckOrientation(), "");
+  // two positive tets on the face (0, 1, 2), both apexes above it
+  const std::vector<Vec3> points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 0.2, 0.2, 0.5 } };
+  std::vector<Tet> tets = { { 0, 1, 2, 3 }, { 0, 1, 2, 4 } };
+  for (Tet& t : tets)
+  {
+    if (Orient3D(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) < 0)
+      std::swap(t[0], t[1]);
+  }
+  TetMesh overlapping(points, tets);
+  ASSERT_EQ(overlapping.BuildAdjacency(), "");
+  EXPECT_EQ(overlapping.CheckAdjacency(), "");
+  EXPECT_NE(overlapping.CheckOrientation(), "");
+  // a tet written the other way is inverted, as tangled input may be: not compared
+  std::vector<Tet> kuhn = fixtures::TetsOf(cube);
+  std::swap(kuhn[40][0], kuhn[40][1]);
+  TetMesh swapped(cube.GetPoints(), kuhn);
+  ASSERT_EQ(swapped.BuildAdjacency(), "");
+  EXPECT_EQ(swapped.CheckOrientation(), "");
 }
 
 TEST(TetMesh, VertexStarMatchesBruteForce)
@@ -86,9 +110,9 @@ TEST(TetMesh, ReplaceTetsDoesTwoThreeAndThreeTwoFlips)
   const Index tets = mesh.NumberOfTets(), slots = mesh.NumberOfSlots();
   // an interior face: tet t and its neighbour across face 0
   Index t = 0;
-  while (mesh.Neighbor(t, 0) == kNoIndex)
+  while (mesh.Neighbour(t, 0) == kNoIndex)
     ++t;
-  const Index u = mesh.Neighbor(t, 0);
+  const Index u = mesh.Neighbour(t, 0);
   const Tet a = mesh.Nodes(t), b = mesh.Nodes(u);
   Index apexU = kNoIndex;
   for (Index v : b)
@@ -153,7 +177,7 @@ TEST(TetMesh, AdjacencyBuiltOnTwoThreadsIsTheSerialOne)
   ASSERT_EQ(parallel.BuildAdjacency({}, twoThreads), "");
   for (Index t = 0; t < serial.NumberOfSlots(); ++t)
     for (int f = 0; f < 4; ++f)
-      ASSERT_EQ(serial.Neighbor(t, f), parallel.Neighbor(t, f)) << t << " " << f;
+      ASSERT_EQ(serial.Neighbour(t, f), parallel.Neighbour(t, f)) << t << " " << f;
   // the same face named when faces in two chunks are shared by three tets:
   // the lowest slot's
   std::vector<Vec3> points = cube.GetPoints();
@@ -196,7 +220,7 @@ TEST(TetMesh, SubMeshHasTheAdjacencyItsTetsWouldBuild)
   EXPECT_EQ(part.CheckAdjacency(), "");
   for (Index t = 0; t < part.NumberOfSlots(); ++t)
     for (int f = 0; f < 4; ++f)
-      EXPECT_EQ(part.Neighbor(t, f), built.Neighbor(t, f));
+      EXPECT_EQ(part.Neighbour(t, f), built.Neighbour(t, f));
   for (Index v = 0; v < part.NumberOfPoints(); ++v)
     EXPECT_EQ(part.VertexStar(v).size(), built.VertexStar(v).size());
 }

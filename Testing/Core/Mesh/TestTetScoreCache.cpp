@@ -14,7 +14,7 @@ Index InteriorNode(const TetMesh& mesh)
   std::vector<char> boundary(mesh.NumberOfPoints(), 0);
   for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
     for (int f = 0; f < 4; ++f)
-      if (mesh.Neighbor(t, f) == kNoIndex)
+      if (mesh.Neighbour(t, f) == kNoIndex)
         for (Index v : FaceKey(mesh.Nodes(t), f))
           boundary[v] = 1;
   return static_cast<Index>(std::find(boundary.begin(), boundary.end(), 0) - boundary.begin());

@@ -251,7 +251,7 @@ TEST(DegenerateRemoval, ALockedFlatTetStaysAndIsReported)
   std::vector<std::int64_t> region(flat->Mesh.NumberOfSlots(), 0);
   for (int f = 0; f < 4; ++f)
   {
-    region[flat->Mesh.Neighbor(flat->Tet, f)] = 1;
+    region[flat->Mesh.Neighbour(flat->Tet, f)] = 1;
   }
   const Result r = Remove(flat->Mesh, {}, region);
   EXPECT_TRUE(r.Invariants.Passed()) << r.Invariants.Violations.front();
