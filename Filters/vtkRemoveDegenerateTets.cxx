@@ -15,6 +15,7 @@
 
 #include "Base/ThreadScratch.h"
 #include "Repair/DegenerateRemoval.h"
+#include "Repair/RepairComparison.h"
 
 #include <chrono>
 #include <cmath>

@@ -43,7 +43,12 @@ add_library(LocalRemeshCore STATIC
   Remesh/MoveAndRemesh.cpp
   Repair/CavityStar.cpp
   Repair/DegenerateRemoval.cpp
-  Repair/DegenerateRepair.cpp
+  Repair/LastResorts.cpp
+  Repair/RepairApply.cpp
+  Repair/RepairCheck.cpp
+  Repair/RepairComparison.cpp
+  Repair/RepairPlan.cpp
+  Repair/TypeRepairs.cpp
   Repair/LocalCopy.cpp
   Repair/NodePlacement.cpp
   Repair/StarKernel.cpp

@@ -126,7 +126,7 @@ void AddRemovalCounts(Summary& s, const TypeCounts& found, const TypeCounts& rep
   }
   // Type I-IV's repairs, then moves, then insertions
   AddCounts(s, "RepairsByMethod",
-    std::vector<std::int64_t>(made.begin() + int(RepairKind::TypeI), made.begin() + int(RepairKind::Insertion) + 1));
+    std::vector<std::int64_t>(made.begin() + int(EditKind::TypeI), made.begin() + int(EditKind::Insertion) + 1));
 }
 
 void AddUntangling(Summary& s, std::int64_t untangled, const TangledCounts& left, std::int64_t polished)

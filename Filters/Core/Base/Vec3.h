@@ -36,4 +36,10 @@ inline double Norm(const Vec3& a)
 {
   return std::sqrt(Dot(a, a));
 }
+
+/// The point a fraction t of the way from a to b.
+inline Vec3 Lerp(const Vec3& a, const Vec3& b, double t)
+{
+  return a + t * (b - a);
+}
 } // namespace localremesh

@@ -4,7 +4,10 @@
 #include "Mesh/TetScoreCache.h"
 #include "Quality/Predicates.h"
 #include "Repair/LocalCopy.h"
+#include "Repair/LastResorts.h"
+#include "Repair/RepairApply.h"
 #include "Repair/SurfaceBound.h"
+#include "Repair/TypeRepairs.h"
 #include "Repair/Untangling.h"
 
 #include <algorithm>
@@ -44,12 +47,12 @@ bool IsToPolish(int type, double eas, double polishBelow)
 
 // The type's own repair first, then the others, Type I's (the most robust in
 // Table 2) before II, IV and III.
-std::vector<RepairKind> RepairOrder(int type)
+std::vector<EditKind> RepairOrder(int type)
 {
-  std::vector<RepairKind> order = { RepairKind(type) };
-  for (RepairKind kind : { RepairKind::TypeI, RepairKind::TypeII, RepairKind::TypeIV, RepairKind::TypeIII })
+  std::vector<EditKind> order = { EditKind(type) };
+  for (EditKind kind : { EditKind::TypeI, EditKind::TypeII, EditKind::TypeIV, EditKind::TypeIII })
   {
-    if (kind != RepairKind(type))
+    if (kind != EditKind(type))
     {
       order.push_back(kind);
     }
@@ -552,7 +555,7 @@ private:
   // The type's own repair, then the others (RepairOrder); records why the own one failed.
   void TryTypeRepairs(Search& search, int type, const TetQuality& q) const
   {
-    for (RepairKind kind : RepairOrder(type))
+    for (EditKind kind : RepairOrder(type))
     {
       RepairRefusal refusal = RepairRefusal::NotApplicable; // the furthest any plan got
       for (const RepairPlan& plan :
@@ -561,7 +564,7 @@ private:
         const RepairRefusal r = this->Evaluate(search, plan);
         refusal = std::max(refusal, r == RepairRefusal::None ? refusal : r);
       }
-      if (kind == RepairKind(type))
+      if (kind == EditKind(type))
       {
         search.Own = search.Found() ? RepairRefusal::None : refusal;
       }
@@ -700,7 +703,7 @@ private:
     {
       return false;
     }
-    inherited.Pass(this->Mesh, slots, RepairKind::Relocation, this->Region, this->Origin, this->Repair);
+    inherited.Pass(this->Mesh, slots, EditKind::Relocation, this->Region, this->Origin, this->Repair);
     this->Made(slots);
     for (std::size_t i = 0; i < moves.Nodes.size(); ++i)
     {

@@ -7,7 +7,7 @@
 #include "Mesh/MeshLocks.h"
 #include "Quality/DegenerateClassification.h"
 #include "Reconnect/Reconnection.h"
-#include "Repair/DegenerateRepair.h"
+#include "Repair/RepairCheck.h"
 #include "Repair/SurfaceBound.h"
 
 #include <array>
@@ -80,7 +80,7 @@ struct DegenerateRemovalReport
   TypeCounts Left{};
   RefusalCounts LeftBecause{};
   std::vector<BoundedTet> BoundedLeft; ///< those left for RepairRefusal::BoundedBySurface
-  RepairCounts RepairsMade{}; ///< by the repair used (RepairKind)
+  RepairCounts RepairsMade{}; ///< by the repair used (EditKind)
   std::int64_t Untangled = 0; ///< inverted or flat tets untangled by moving nodes or refilling (Untangling.h)
   std::int64_t Polished = 0;  ///< tets below PolishBelow, not degenerate, lifted by a repair
   TangledCounts TangledLeft{}; ///< inverted or flat tets left, by TangledReason
@@ -94,7 +94,7 @@ struct DegenerateRemovalReport
 };
 
 /// `region` (per tet slot, may be empty), `origin` (the input tet each slot
-/// inherits cell data from) and `repair` (per slot: the RepairKind that made
+/// inherits cell data from) and `repair` (per slot: the EditKind that made
 /// it, kReconnected for a reconnection pass, 0 untouched) are updated for new tets.
 DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int64_t>& region,
   const FaceSet& nonTetFaces, std::vector<Index>& origin, std::vector<std::uint8_t>& repair,
@@ -106,5 +106,5 @@ DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int
 bool HasTetsToRepair(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report);
 
 /// The value of `repair` for tets made by a reconnection pass.
-constexpr std::uint8_t kReconnected = std::uint8_t(RepairKind::Reconnected);
+constexpr std::uint8_t kReconnected = std::uint8_t(EditKind::Reconnected);
 } // namespace localremesh

@@ -2,6 +2,7 @@
 
 #include "Base/ThreadScratch.h"
 #include "Mesh/TetLocation.h"
+#include "Repair/RepairApply.h"
 
 #include <algorithm>
 

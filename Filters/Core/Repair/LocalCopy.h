@@ -7,7 +7,7 @@
 #pragma once
 
 #include "Reconnect/Reconnection.h"
-#include "Repair/DegenerateRepair.h"
+#include "Repair/RepairCheck.h"
 
 #include <vector>
 

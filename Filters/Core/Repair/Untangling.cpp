@@ -119,7 +119,7 @@ bool PlanRefill(const TetMesh& mesh, const std::vector<Index>& nodes, const Lock
   Objective objective, RepairPlan& plan)
 {
   plan = RepairPlan();
-  plan.Kind = RepairKind::Refilled;
+  plan.Kind = EditKind::Refilled;
   plan.Moves = true;
   for (Index v : nodes)
   {
@@ -208,7 +208,7 @@ std::vector<RepairPlan> UntanglePlans(const TetMesh& mesh, Index t, const Locked
       continue;
     }
     RepairPlan plan;
-    plan.Kind = RepairKind::Relocation;
+    plan.Kind = EditKind::Relocation;
     plan.Cavity = StarOf(mesh, v);
     plan.Centre = v;
     plan.Moves = true;

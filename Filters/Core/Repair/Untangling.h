@@ -15,7 +15,7 @@
 #pragma once
 
 #include "Mesh/MeshLocks.h"
-#include "Repair/DegenerateRepair.h"
+#include "Repair/RepairCheck.h"
 
 #include <vector>
 

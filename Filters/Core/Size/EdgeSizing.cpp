@@ -1,8 +1,9 @@
 #include "Size/EdgeSizing.h"
 
-#include "Repair/LocalCopy.h"
-
 #include "Base/TetTopology.h"
+#include "Repair/LastResorts.h"
+#include "Repair/LocalCopy.h"
+#include "Repair/RepairApply.h"
 #include "Size/TargetSize.h"
 
 #include <algorithm>
@@ -324,7 +325,7 @@ private:
   SizeChange Split(const SizedEdge& e, Index seed) const
   {
     SizeChange change;
-    if (!PlanEdgeSplit(this->Mesh, RepairKind::SplitLong, e.A, e.B, seed, change.Plan))
+    if (!PlanEdgeSplit(this->Mesh, EditKind::SplitLong, e.A, e.B, seed, change.Plan))
     {
       return change;
     }
@@ -410,7 +411,7 @@ private:
       {
         continue;
       }
-      RepairPlan plan = PlanEdgeCollapse(this->Mesh, RepairKind::CollapseShort, keep, remove, false);
+      RepairPlan plan = PlanEdgeCollapse(this->Mesh, EditKind::CollapseShort, keep, remove, false);
       if (!this->NoLongEdges(keep, plan)) // (the cheaper test first)
       {
         continue;
@@ -431,7 +432,7 @@ private:
       }
     }
     SizeChange change;
-    if (best.Kind != RepairKind::None)
+    if (best.Kind != EditKind::None)
     {
       change.Found = true;
       change.Removed = best.Cavity;
@@ -439,7 +440,7 @@ private:
       change.Added = std::move(bestOutcome.NewTets);
       change.Parents = std::move(bestOutcome.Parents);
     }
-    else if (lowering.Kind != RepairKind::None)
+    else if (lowering.Kind != EditKind::None)
     {
       const Index keep = lowering.Centre;
       change.Plan = std::move(lowering);

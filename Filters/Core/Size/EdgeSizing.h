@@ -11,7 +11,7 @@
 
 #include "Mesh/MeshLocks.h"
 #include "Reconnect/Reconnection.h"
-#include "Repair/DegenerateRepair.h"
+#include "Repair/RepairCheck.h"
 
 #include <algorithm>
 #include <functional>

@@ -173,9 +173,9 @@ TEST(EdgeSizing, StretchedMeshGetsItsLongEdgesSplit)
   for (Index t = 0; t < r.Mesh.NumberOfSlots(); ++t)
   {
     const std::uint8_t made = r.Mesh.IsAlive(t) ? r.Repair[t] : 0;
-    EXPECT_TRUE(made == 0 || made == std::uint8_t(RepairKind::SplitLong) ||
-      made == std::uint8_t(RepairKind::CollapseShort));
-    split += made == std::uint8_t(RepairKind::SplitLong);
+    EXPECT_TRUE(made == 0 || made == std::uint8_t(EditKind::SplitLong) ||
+      made == std::uint8_t(EditKind::CollapseShort));
+    split += made == std::uint8_t(EditKind::SplitLong);
   }
   EXPECT_GT(split, 0);
 }

@@ -6,6 +6,7 @@
 #include "Quality/ShapeMeasures.h"
 #include "Repair/DegenerateRemoval.h"
 #include "Repair/SurfaceBound.h"
+#include "Repair/TypeRepairs.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
@@ -360,8 +361,8 @@ TEST(DegenerateRemoval, AFreeNodeInsideAnInterfaceIsRepairedInside)
   const Result r = Remove(flat->Mesh, options, region);
   EXPECT_TRUE(r.Invariants.Passed()) << r.Invariants.Violations.front();
   EXPECT_EQ(r.Report.Left[TypeIII], 0);
-  EXPECT_GE(r.Report.RepairsMade[int(RepairKind::Relocation)] + r.Report.RepairsMade[int(RepairKind::Insertion)], 1);
-  EXPECT_EQ(r.Report.RepairsMade[int(RepairKind::TypeIII)], 0);
+  EXPECT_GE(r.Report.RepairsMade[int(EditKind::Relocation)] + r.Report.RepairsMade[int(EditKind::Insertion)], 1);
+  EXPECT_EQ(r.Report.RepairsMade[int(EditKind::TypeIII)], 0);
   EXPECT_EQ(r.Invariants.PointsDeleted, 0);
   EXPECT_LE(r.Invariants.PointsMoved, 1); // the apex, if any
   EXPECT_GT(r.Report.MinAfter, r.Report.MinBefore);
@@ -377,7 +378,7 @@ TEST(DegenerateRemoval, ARepairThatLowersQualityIsRefused)
   Vec3 p[4];
   flat->Mesh.GetTetPoints(flat->Tet, p);
   const auto plans =
-    PlanRepairs(flat->Mesh, flat->Tet, ComputeTetQuality(p), RepairKind::TypeIV, BreakPoint::Midpoint, locked);
+    PlanRepairs(flat->Mesh, flat->Tet, ComputeTetQuality(p), EditKind::TypeIV, BreakPoint::Midpoint, locked);
   ASSERT_EQ(plans.size(), 1u);
   const RepairOutcome fine = EvaluateRepair(flat->Mesh, plans[0], locked, {}, Objective::EAS);
   EXPECT_EQ(fine.Refusal, RepairRefusal::None);

@@ -2,7 +2,8 @@
 // last-resort plans built on it: the position found lifts a flattened star,
 // and the point data source of every placed node reproduces its position.
 #include "Repair/CavityStar.h"
-#include "Repair/DegenerateRepair.h"
+#include "Repair/LastResorts.h"
+#include "Repair/RepairCheck.h"
 #include "Repair/NodePlacement.h"
 #include "TestMeshes.h"
 

@@ -5,6 +5,7 @@
 #include "Mesh/MeshInvariants.h"
 #include "Repair/DegenerateRemoval.h"
 #include "Repair/StarKernel.h"
+#include "Repair/RepairApply.h"
 #include "Repair/Untangling.h"
 #include "TestMeshes.h"
 
@@ -220,7 +221,7 @@ TEST(Untangling, RefillReplacesATangledCavity)
     }
     for (const RepairPlan& plan : RefillPlans(mesh, t, locked, Objective::EAS))
     {
-      EXPECT_EQ(plan.Kind, RepairKind::Refilled);
+      EXPECT_EQ(plan.Kind, EditKind::Refilled);
       EXPECT_EQ(plan.Centre, kNewNode);
       for (Index v : plan.Deleted)
       {
@@ -257,7 +258,7 @@ TEST(Untangling, PlansMoveOnlyFreeNodes)
     for (const RepairPlan& plan : UntanglePlans(mesh, t, locked, Objective::EAS))
     {
       EXPECT_FALSE(locked.IsLockedPoint(plan.Centre));
-      EXPECT_EQ(plan.Kind, RepairKind::Relocation);
+      EXPECT_EQ(plan.Kind, EditKind::Relocation);
     }
   }
 }

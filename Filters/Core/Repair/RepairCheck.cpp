@@ -1,0 +1,145 @@
+#include "Repair/RepairCheck.h"
+
+#include "Mesh/TetLocation.h"
+#include "Quality/Predicates.h"
+#include "Quality/TetQuality.h"
+#include "Repair/CavityStar.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace localremesh
+{
+RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const LockedFaceSet& locked,
+  const std::vector<std::int64_t>& region, Objective objective, double minimumImprovement)
+{
+  RepairOutcome out;
+  for (Index t : plan.Cavity)
+  {
+    if (!region.empty() && region[t] != region[plan.Cavity.front()])
+    {
+      out.Refusal = RepairRefusal::Locked;
+      return out;
+    }
+  }
+  std::vector<CavityFace> dropped;
+  StarTets(mesh, CavityBoundary(mesh, plan.Cavity), plan.Centre, out.NewTets, out.Parents, dropped);
+  for (const CavityFace& face : dropped)
+  {
+    // faces at a kept node vanish with the collapsed edge: never a locked one
+    if (locked.IsLockedFace(FaceKey(mesh.Nodes(face.Owner), face.Face)))
+    {
+      out.Refusal = RepairRefusal::Locked;
+      return out;
+    }
+  }
+  auto point = [&](Index v) -> const Vec3& {
+    return v == plan.Centre && plan.Moves ? plan.Position : mesh.Point(v);
+  };
+  out.OldQuality = kAboveEveryObjective;
+  for (Index t : plan.Cavity)
+  {
+    const Tet& n = mesh.Nodes(t);
+    out.OldQuality = std::min(out.OldQuality,
+      TetObjective(objective, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3])));
+  }
+  out.NewQuality = kAboveEveryObjective;
+  for (const Tet& n : out.NewTets)
+  {
+    for (Index v : n)
+    {
+      if (std::find(plan.Deleted.begin(), plan.Deleted.end(), v) != plan.Deleted.end())
+      {
+        out.Refusal = RepairRefusal::NotConforming;
+        return out;
+      }
+    }
+    const double q = TetObjective(objective, point(n[0]), point(n[1]), point(n[2]), point(n[3]));
+    if (q == kInvalidTetQuality)
+    {
+      out.Refusal = RepairRefusal::Inverted;
+      return out;
+    }
+    out.NewQuality = std::min(out.NewQuality, q);
+  }
+  if (out.NewTets.empty())
+  {
+    out.Refusal = RepairRefusal::NotConforming;
+    return out;
+  }
+  if (!plan.Moves)
+  {
+    // A kept node gains edges; one it already has outside the cavity would
+    // make that edge non-manifold (the link condition of edge collapse).
+    std::vector<Index> star, cavityNodes;
+    static const ScratchSlot<std::vector<char>> markSlot;
+    auto& mark = markSlot.Get(); // all 0 between uses
+    mark.resize(mesh.NumberOfSlots(), 0);
+    mesh.VertexStar(plan.Centre, star, mark);
+    for (Index t : plan.Cavity)
+    {
+      const Tet& n = mesh.Nodes(t);
+      if (std::find(n.begin(), n.end(), plan.Centre) != n.end())
+      {
+        cavityNodes.insert(cavityNodes.end(), n.begin(), n.end());
+      }
+    }
+    SortUnique(cavityNodes);
+    for (Index t : star)
+    {
+      if (std::binary_search(plan.Cavity.begin(), plan.Cavity.end(), t))
+      {
+        continue;
+      }
+      for (Index x : mesh.Nodes(t))
+      {
+        if (std::binary_search(cavityNodes.begin(), cavityNodes.end(), x))
+        {
+          continue; // an edge the cavity already had
+        }
+        for (const Tet& n : out.NewTets)
+        {
+          if (std::find(n.begin(), n.end(), x) != n.end())
+          {
+            out.Refusal = RepairRefusal::NotConforming;
+            return out;
+          }
+        }
+      }
+    }
+  }
+  if (out.NewQuality <= out.OldQuality + minimumImprovement)
+  {
+    out.Refusal = RepairRefusal::LowersQuality;
+  }
+  return out;
+}
+
+int CountDegenerate(const TetMesh& mesh, const std::vector<Tet>& tets, const RepairPlan* plan,
+  const ClassificationThresholds& thresholds)
+{
+  int degenerate = 0;
+  for (const Tet& n : tets)
+  {
+    Vec3 p[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      const bool centre = plan && plan->Moves && n[k] == plan->Centre;
+      p[k] = centre ? plan->Position : mesh.Point(n[k]);
+    }
+    const int type = ClassifyTet(p, thresholds);
+    degenerate += type >= TypeI && type <= TypeIV;
+  }
+  return degenerate;
+}
+
+int CountDegenerate(const TetMesh& mesh, const std::vector<Index>& slots, const ClassificationThresholds& thresholds)
+{
+  std::vector<Tet> tets;
+  for (Index s : slots)
+  {
+    tets.push_back(mesh.Nodes(s));
+  }
+  return CountDegenerate(mesh, tets, nullptr, thresholds);
+}
+} // namespace localremesh
