@@ -54,7 +54,10 @@ add_library(LocalRemeshCore STATIC
   Repair/StarKernel.cpp
   Repair/SurfaceBound.cpp
   Repair/Untangling.cpp
+  Size/EdgeCollapse.cpp
   Size/EdgeSizing.cpp
+  Size/EdgeSplit.cpp
+  Size/SizeRule.cpp
   Size/TargetSize.cpp)
 # Hidden symbols: inside LocalRemesh.so the core's calls are direct, not
 # through the PLT (measured: reconnection 25% slower with default visibility).

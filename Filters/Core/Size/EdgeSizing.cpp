@@ -1,9 +1,9 @@
 #include "Size/EdgeSizing.h"
 
 #include "Base/TetTopology.h"
-#include "Repair/LastResorts.h"
-#include "Repair/LocalCopy.h"
 #include "Repair/RepairApply.h"
+#include "Size/EdgeCollapse.h"
+#include "Size/EdgeSplit.h"
 #include "Size/TargetSize.h"
 
 #include <algorithm>
@@ -14,22 +14,6 @@ namespace localremesh
 {
 namespace
 {
-/// A size change may keep the minimum quality of the tets it replaces
-/// (EvaluateRepair's "must rise by more than" with a margin just below zero),
-/// unlike a repair, which must raise it.
-constexpr double kNoDrop = -1e-12;
-
-struct SizedEdge
-{
-  double Ratio; ///< length / target
-  Index A, B, Seed;
-  bool operator<(const SizedEdge& o) const
-  {
-    return this->Ratio != o.Ratio ? this->Ratio < o.Ratio
-                                  : (this->A != o.A ? this->A < o.A : this->B < o.B);
-  }
-};
-
 /// Edges tried together: their changes are found in parallel on the mesh as
 /// it is, then made in order, each only where no change before it in the batch
 /// touched its tets (otherwise it is looked at again in the next sweep). The
@@ -42,18 +26,6 @@ struct Candidate
   bool IsLong;
   Index Seed;
   std::vector<Index> Around; ///< nodes of the tets at its ends, when first looked at in this sweep
-};
-
-/// What a candidate's try found: a change to make (Plan, with the slots it
-/// replaces and the tets it adds), or none.
-struct SizeChange
-{
-  bool Found = false;
-  bool Reconnected = false; ///< a try with reconnection was made
-  RepairPlan Plan;
-  std::vector<Index> Removed;
-  std::vector<Tet> Added;
-  std::vector<Index> Parents;
 };
 
 // Every free edge out of the band (of the tets lookAt accepts), sorted by
@@ -117,7 +89,7 @@ public:
     std::vector<std::uint8_t>& repair, std::vector<double>& size, std::vector<PointEvent>& events,
     std::vector<Index>& deleted, const SizeOptions& options)
     : Mesh(mesh), Locked(locked), Region(region), Origin(origin), Repair(repair), Size(size), Events(events),
-      Deleted(deleted), Options(options), Memory(options.Memory)
+      Deleted(deleted), Options(options), Rule(mesh, locked, region, size, options), Memory(options.Memory)
   {
   }
 
@@ -198,7 +170,8 @@ private:
     const auto evaluate = [&](std::int64_t begin, std::int64_t stop) {
       for (std::int64_t k = begin; k < stop; ++k)
       {
-        found[k] = todo[k].IsLong ? this->Split(*todo[k].Edge, todo[k].Seed) : this->Collapse(*todo[k].Edge);
+        found[k] = todo[k].IsLong ? SplitLongEdge(this->Rule, *todo[k].Edge, todo[k].Seed)
+                                  : CollapseShortEdge(this->Rule, *todo[k].Edge);
       }
     };
     RunParallel(this->Options.Reconnection.ParallelFor, static_cast<std::int64_t>(todo.size()), evaluate, 2);
@@ -322,245 +295,6 @@ private:
     return std::none_of(around.begin(), around.end(), [&](Index v) { return stamp[v] > failed->second; });
   }
 
-  SizeChange Split(const SizedEdge& e, Index seed) const
-  {
-    SizeChange change;
-    if (!PlanEdgeSplit(this->Mesh, EditKind::SplitLong, e.A, e.B, seed, change.Plan))
-    {
-      return change;
-    }
-    RepairOutcome outcome = this->Evaluate(change.Plan);
-    this->Place(change.Plan, outcome);
-    if (outcome.Refusal == RepairRefusal::None)
-    {
-      if (this->NoMoreDegenerate(change.Plan, change.Plan.Cavity, outcome.NewTets, outcome.NewQuality))
-      {
-        change.Found = true;
-        change.Removed = change.Plan.Cavity;
-        change.Added = std::move(outcome.NewTets);
-        change.Parents = std::move(outcome.Parents);
-      }
-      return change;
-    }
-    if (outcome.Refusal == RepairRefusal::LowersQuality)
-    {
-      this->WithReconnection(e, change, outcome, kNewNode);
-    }
-    return change;
-  }
-
-  // Beyond the paper (SizeOptions::PlaceNewNodes): a split that lowers the
-  // local minimum at the midpoint, with its new node where its tets' smallest
-  // objective is largest, when that fits or at least lowers the minimum less.
-  void Place(RepairPlan& plan, RepairOutcome& outcome) const
-  {
-    if (!this->Options.PlaceNewNodes || outcome.Refusal != RepairRefusal::LowersQuality)
-    {
-      return;
-    }
-    RepairPlan placed = plan;
-    if (!PlaceCentre(this->Mesh, placed, this->Options.Quality))
-    {
-      return;
-    }
-    RepairOutcome there = this->Evaluate(placed);
-    if (there.Refusal == RepairRefusal::None ||
-      (there.Refusal == RepairRefusal::LowersQuality && there.NewQuality > outcome.NewQuality))
-    {
-      plan = std::move(placed);
-      outcome = std::move(there);
-    }
-  }
-
-  // A split or collapse that lowers the quality alone, made when it and the
-  // reconnection of its neighbourhood together raise it (LocalCopy.h).
-  void WithReconnection(const SizedEdge& e, SizeChange& change, const RepairOutcome& outcome, Index keep) const
-  {
-    if (!this->Options.ReconnectChanges ||
-      (this->Memory && this->Memory->ReconnectionFailed.count({ e.A, e.B })))
-    {
-      return;
-    }
-    change.Reconnected = true;
-    ReconnectionOptions reconnection = this->Options.Reconnection;
-    reconnection.Quality = this->Options.Quality;
-    LocalResult local =
-      RepairWithReconnection(this->Mesh, change.Plan, outcome, this->Region, this->Options.Quality, reconnection,
-        CopyReach::TetsToLift);
-    if (local.Improved && (keep == kNewNode || this->NoLongEdges(keep, local.Added)) &&
-      this->NoMoreDegenerate(change.Plan, local.Removed, local.Added, local.NewQuality))
-    {
-      change.Found = true;
-      change.Plan.ReshapesBoundary = local.ReshapesBoundary;
-      change.Removed = std::move(local.Removed);
-      change.Added = std::move(local.Added);
-      change.Parents = std::move(local.Parents);
-    }
-  }
-
-  SizeChange Collapse(const SizedEdge& e) const
-  {
-    // Either end may go (not a locked one); the other stays where it is, so
-    // no existing node moves. The better of the two is made.
-    RepairPlan best, lowering;
-    RepairOutcome bestOutcome, loweringOutcome;
-    bestOutcome.NewQuality = loweringOutcome.NewQuality = kInvalidTetQuality;
-    for (const auto& [keep, remove] : { std::pair{ e.A, e.B }, std::pair{ e.B, e.A } })
-    {
-      if (this->Locked.IsLockedPoint(remove))
-      {
-        continue;
-      }
-      RepairPlan plan = PlanEdgeCollapse(this->Mesh, EditKind::CollapseShort, keep, remove, false);
-      if (!this->NoLongEdges(keep, plan)) // (the cheaper test first)
-      {
-        continue;
-      }
-      RepairOutcome outcome = this->Evaluate(plan);
-      const bool fits = outcome.Refusal == RepairRefusal::None || outcome.Refusal == RepairRefusal::LowersQuality;
-      if (!fits)
-      {
-        continue;
-      }
-      const bool alone = outcome.Refusal == RepairRefusal::None;
-      RepairPlan& chosen = alone ? best : lowering;
-      RepairOutcome& chosenOutcome = alone ? bestOutcome : loweringOutcome;
-      if (outcome.NewQuality > chosenOutcome.NewQuality && this->NoMoreDegenerate(plan, plan.Cavity, outcome.NewTets, outcome.NewQuality))
-      {
-        chosen = std::move(plan);
-        chosenOutcome = std::move(outcome);
-      }
-    }
-    SizeChange change;
-    if (best.Kind != EditKind::None)
-    {
-      change.Found = true;
-      change.Removed = best.Cavity;
-      change.Plan = std::move(best);
-      change.Added = std::move(bestOutcome.NewTets);
-      change.Parents = std::move(bestOutcome.Parents);
-    }
-    else if (lowering.Kind != EditKind::None)
-    {
-      const Index keep = lowering.Centre;
-      change.Plan = std::move(lowering);
-      this->WithReconnection(e, change, loweringOutcome, keep);
-    }
-    return change;
-  }
-
-  // EvaluateRepair under the size rule: the local minimum must not drop. A
-  // change that lowers the minimum of the tets it replaces keeps it when its
-  // new tets stay above the lowest of the tets around them (sharing a face
-  // with the cavity): it makes no new local worst, and needs no reconnection.
-  // Such a change must also leave no edge out of the band (else the splits of
-  // a pinched mesh make short edges no collapse can take: tested).
-  RepairOutcome Evaluate(const RepairPlan& plan) const
-  {
-    RepairOutcome outcome =
-      EvaluateRepair(this->Mesh, plan, this->Locked, this->Region, this->Options.Quality, kNoDrop);
-    if (outcome.Refusal == RepairRefusal::LowersQuality && this->AllEdgesInBand(plan, outcome.NewTets) &&
-      this->AboveAround(plan, outcome.NewQuality))
-    {
-      outcome.Refusal = RepairRefusal::None;
-    }
-    return outcome;
-  }
-
-  bool AboveAround(const RepairPlan& plan, double quality) const
-  {
-    for (Index t : plan.Cavity)
-    {
-      for (int f = 0; f < 4; ++f)
-      {
-        const Index n = this->Mesh.Neighbour(t, f);
-        if (n == kNoIndex || std::binary_search(plan.Cavity.begin(), plan.Cavity.end(), n))
-        {
-          continue;
-        }
-        const Tet& x = this->Mesh.Nodes(n);
-        const double around = TetObjective(this->Options.Quality, this->Mesh.Point(x[0]), this->Mesh.Point(x[1]),
-          this->Mesh.Point(x[2]), this->Mesh.Point(x[3]));
-        if (quality > around)
-        {
-          return true;
-        }
-      }
-    }
-    return false;
-  }
-
-  // A collapse must not make an edge the next split would cut again: the tets
-  // of its cavity without `keep` get it instead of the node that goes.
-  bool NoLongEdges(Index keep, const RepairPlan& plan) const
-  {
-    std::vector<Tet> tets;
-    for (Index t : plan.Cavity)
-    {
-      const Tet& n = this->Mesh.Nodes(t);
-      if (std::find(n.begin(), n.end(), keep) == n.end())
-      {
-        tets.push_back(n);
-      }
-    }
-    return this->NoLongEdges(keep, tets);
-  }
-
-  bool NoLongEdges(Index keep, const std::vector<Tet>& tets) const
-  {
-    for (const Tet& n : tets)
-    {
-      for (Index x : n)
-      {
-        if (x != keep &&
-          Norm(this->Mesh.Point(x) - this->Mesh.Point(keep)) > this->Options.SplitAbove * EdgeTarget(this->Size, x, keep))
-        {
-          return false;
-        }
-      }
-    }
-    return true;
-  }
-
-  // `lowest`: the objective's minimum over the added tets; with EAS at or above
-  // the EAS threshold none of them is degenerate (ClassifyTet's gate).
-  bool NoMoreDegenerate(const RepairPlan& plan, const std::vector<Index>& removed, const std::vector<Tet>& added,
-    double lowest) const
-  {
-    if (this->Options.Quality == Objective::EAS && lowest >= this->Options.Thresholds.EAS)
-    {
-      return true;
-    }
-    return CountDegenerate(this->Mesh, added, &plan, this->Options.Thresholds) <=
-      CountDegenerate(this->Mesh, removed, this->Options.Thresholds);
-  }
-
-  // Every edge of these tets is in the band (kNewNode: the plan's new node,
-  // its target interpolated from its source's).
-  bool AllEdgesInBand(const RepairPlan& plan, const std::vector<Tet>& tets) const
-  {
-    double newTarget = 0.0;
-    for (int k = 0; k < plan.Source.Size; ++k)
-    {
-      newTarget += plan.Source.Weights[k] * this->Size[plan.Source.Nodes[k]];
-    }
-    auto point = [&](Index v) { return v == kNewNode ? plan.Position : this->Mesh.Point(v); };
-    auto target = [&](Index v) { return v == kNewNode ? newTarget : this->Size[v]; };
-    for (const Tet& n : tets)
-    {
-      for (int e = 0; e < 6; ++e)
-      {
-        const Index a = n[kTetEdges[e][0]], b = n[kTetEdges[e][1]];
-        const double ratio = Norm(point(a) - point(b)) / (0.5 * (target(a) + target(b)));
-        if (ratio > this->Options.SplitAbove || ratio < this->Options.CollapseBelow)
-        {
-          return false;
-        }
-      }
-    }
-    return true;
-  }
-
   bool Make(const RepairPlan& plan, const std::vector<Index>& removed, const std::vector<Tet>& added,
     const std::vector<Index>& parents)
   {
@@ -614,6 +348,7 @@ private:
   std::vector<PointEvent>& Events;
   std::vector<Index>& Deleted;
   const SizeOptions& Options;
+  const SizeRule Rule;
   void Changed(Index v)
   {
     if (this->Memory)
