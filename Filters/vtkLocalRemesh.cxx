@@ -125,8 +125,8 @@ void WriteTargetSizes(
 /// The motion of the point array `name` in parts, Local Remesh after each;
 /// false with `error` for a bad array or a solve that fails.
 bool MoveAndRemesh(vtkUnstructuredGrid* input, const std::string& name, vtkLocalRemeshConversion::TetMeshInput& in,
-  std::vector<localremesh::Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
-  localremesh::MoveAndRemeshOptions options, localremesh::MoveAndRemeshReport& step, std::string& error)
+  std::vector<double>& size, localremesh::MoveAndRemeshOptions options, localremesh::MoveAndRemeshReport& step,
+  std::string& error)
 {
   vtkDataArray* array = input->GetPointData()->GetArray(name.c_str());
   std::vector<char> prescribed;
@@ -142,8 +142,7 @@ bool MoveAndRemesh(vtkUnstructuredGrid* input, const std::string& name, vtkLocal
     return false;
   }
   options.Motion.Solve.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
-  step = localremesh::MoveAndRemesh(
-    in.Mesh, in.Regions, in.NonTetFaces, origin, repair, size, prescribed, displacement, options);
+  step = localremesh::MoveAndRemesh(in, size, prescribed, displacement, options);
   if (!step.Motion.Solve.Converged && !step.Motion.Solve.Aborted)
   {
     error = "The pseudo-elastic solve of part " + std::to_string(step.Substeps + 1) + " failed: " + step.Motion.Solve.Error;
@@ -227,9 +226,6 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
     vtkErrorMacro(<< error);
     return false;
   }
-  std::vector<localremesh::Index> origin(in.Mesh.NumberOfSlots());
-  std::iota(origin.begin(), origin.end(), 0);
-  std::vector<std::uint8_t> repair;
 
   localremesh::LocalRemeshOptions options;
   options.Reconnection = vtkLocalRemeshOptions::Reconnection(this);
@@ -251,7 +247,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
     motion.Motion.RigidLayers = this->RigidLayers;
     motion.Motion.Relaxation.Below = this->RelaxBelow;
     motion.Motion.Reach = this->MotionReach;
-    if (!MoveAndRemesh(input, this->DisplacementArray, in, origin, repair, size, motion, step, error))
+    if (!MoveAndRemesh(input, this->DisplacementArray, in, size, motion, step, error))
     {
       vtkErrorMacro(<< error);
       return false;
@@ -259,13 +255,13 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   }
   else
   {
-    step.Remesh = localremesh::RunLocalRemesh(in.Mesh, in.Regions, in.NonTetFaces, origin, repair, size, options);
+    step.Remesh = localremesh::RunLocalRemesh(in, size, options);
   }
   const localremesh::LocalRemeshReport& report = step.Remesh;
 
   std::vector<localremesh::Index> coreNodes;
   const vtkLocalRemeshConversion::NodeChanges nodes = vtkLocalRemeshConversion::WriteEditedMesh(
-    input, in, origin, repair, report.Events, report.DeletedNodes, output, &coreNodes, nullptr, moving);
+    input, in, output, &coreNodes, nullptr, moving);
   WriteTargetSizes(size, coreNodes, output);
   vtkLocalRemeshConversion::WriteSurfaceBounds(report.BoundedLeft, coreNodes, output);
 

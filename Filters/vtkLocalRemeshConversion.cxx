@@ -181,6 +181,7 @@ bool ToTetMesh(vtkUnstructuredGrid* input, const char* regionArray, TetMeshInput
   }
   out.CellOfTet.shrink_to_fit();
   out.Mesh = localremesh::TetMesh(std::move(points), std::move(tets));
+  out.StartTracking();
   return !adjacency || BuildAdjacency(out, error);
 }
 
@@ -308,8 +309,7 @@ std::function<bool(double)> ProgressCallback(vtkAlgorithm* algorithm)
   };
 }
 
-void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
-  const std::vector<localremesh::Index>& origin, vtkUnstructuredGrid* output,
+void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in, vtkUnstructuredGrid* output,
   const std::vector<vtkIdType>* pointMap, std::vector<localremesh::Index>* cellSlots)
 {
   const localremesh::TetMesh& mesh = in.Mesh;
@@ -377,7 +377,7 @@ void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
     {
       const localremesh::Tet& nodes = mesh.Nodes(s);
       const vtkIdType pts[4] = { nodes[0], nodes[1], nodes[2], nodes[3] };
-      insert(VTK_TETRA, 4, pts, in.CellOfTet[origin[s]], s);
+      insert(VTK_TETRA, 4, pts, in.CellOfTet[in.Origin[s]], s);
     }
   }
   outCD->CopyData(inCD, fromIds, toIds);
@@ -409,16 +409,15 @@ void WriteSurfaceBounds(const std::vector<localremesh::BoundedTet>& bounded,
   output->GetCellData()->AddArray(array);
 }
 
-NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
-  const std::vector<localremesh::Index>& origin, const std::vector<std::uint8_t>& repair,
-  const std::vector<localremesh::PointEvent>& events, const std::vector<localremesh::Index>& deleted,
-  vtkUnstructuredGrid* output, std::vector<localremesh::Index>* coreNodes, const std::vector<std::uint64_t>* memory,
-  bool doublePoints)
+NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in, vtkUnstructuredGrid* output,
+  std::vector<localremesh::Index>* coreNodes, const std::vector<std::uint64_t>* memory, bool doublePoints)
 {
   const localremesh::TetMesh& mesh = in.Mesh;
+  const std::vector<localremesh::PointEvent>& events = in.Events;
+  const std::vector<std::uint8_t>& repair = in.Kind;
   const vtkIdType inputPoints = input->GetNumberOfPoints();
   std::vector<char> gone(mesh.NumberOfPoints(), 0), moved(mesh.NumberOfPoints(), 0);
-  for (localremesh::Index v : deleted)
+  for (localremesh::Index v : in.Deleted)
   {
     gone[v] = 1;
   }
@@ -500,7 +499,7 @@ NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
   vtkLocalRemeshFieldData::CarryUpstream(input->GetFieldData(), output->GetFieldData());
 
   std::vector<localremesh::Index> cellSlots;
-  WriteCells(input, in, origin, output, &pointMap, &cellSlots);
+  WriteCells(input, in, output, &pointMap, &cellSlots);
   vtkNew<vtkUnsignedCharArray> repairType;
   repairType->SetName("RepairType");
   repairType->SetNumberOfValues(static_cast<vtkIdType>(cellSlots.size()));

@@ -6,8 +6,7 @@
 #include "Base/ParallelFor.h"
 #include "Base/Vec3.h"
 #include "Mesh/MeshLocks.h"
-#include "Mesh/PointSource.h"
-#include "Mesh/TetMesh.h"
+#include "Mesh/TrackedMesh.h"
 #include "Quality/QualityObjective.h"
 #include "Repair/SurfaceBound.h"
 
@@ -38,12 +37,11 @@ bool CheckConnectivity(vtkUnstructuredGrid* input, std::string& error);
 bool IsGhostCell(vtkUnsignedCharArray* ghosts, vtkIdType cell);
 
 /// The tetrahedra of a grid as a core mesh, with what the locks need.
-struct TetMeshInput
+/// A grid's tets as a tracked core mesh (its regions, non-tet faces, and the
+/// companions the stages keep up to date), with the input cell of each slot.
+struct TetMeshInput : localremesh::TrackedMesh
 {
-  localremesh::TetMesh Mesh;
   std::vector<localremesh::Index> CellOfTet; ///< input cell id of each tet slot
-  std::vector<std::int64_t> Regions;       ///< per tet slot; empty without a region array
-  localremesh::FaceSet NonTetFaces;        ///< triangles of the non-tet cells
 };
 
 /// Builds the mesh and its adjacency from the tets that are not ghost cells;
@@ -110,12 +108,11 @@ std::function<bool(double)> ProgressCallback(vtkAlgorithm* algorithm);
 
 /// Writes the cells of `output` from the edited mesh: every non-tet cell and
 /// every tet the edit left as it was, in input order, then the new tets, which
-/// take the cell data of input cell CellOfTet[origin[slot]]. Points and point
+/// take the cell data of input cell CellOfTet[Origin[slot]]. Points and point
 /// data are the caller's; `pointMap` (optional) gives the output id of every
 /// node (stages that delete nodes renumber). `cellSlots` (optional) gets the
 /// tet slot of each output cell (kNoIndex for the non-tet ones).
-void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in,
-  const std::vector<localremesh::Index>& origin, vtkUnstructuredGrid* output,
+void WriteCells(vtkUnstructuredGrid* input, const TetMeshInput& in, vtkUnstructuredGrid* output,
   const std::vector<vtkIdType>* pointMap = nullptr, std::vector<localremesh::Index>* cellSlots = nullptr);
 
 /// What writing an edited mesh did to the nodes.
@@ -124,18 +121,16 @@ using NodeChanges = localremesh::api::NodeCounts;
 /// The output of a stage that creates, moves and deletes nodes: the input's
 /// nodes that were not deleted (same order, bit for bit unless moved), then
 /// the new nodes still in use; point data of new and moved nodes from the
-/// `events` replayed in order; point arrays NodeOrigin (0 kept, 1 created, 2
-/// moved) and OriginalPointId (-1 for new); cells as WriteCells, and the cell
-/// array RepairType from `repair` (per tet slot; 0 for untouched and non-tet
+/// tracked mesh's events replayed in order; point arrays NodeOrigin (0 kept,
+/// 1 created, 2 moved) and OriginalPointId (-1 for new); cells as WriteCells,
+/// and the cell array RepairType from its Kind (0 for untouched and non-tet
 /// cells). `coreNodes` (optional) gets the core node of each output point;
 /// `memory` (optional, per slot) is written as the cell array kSweepMemory.
 /// The points have the input's type, or double with `doublePoints` (a stage
 /// that moves the mesh: its nodes land where the motion put them).
-NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in,
-  const std::vector<localremesh::Index>& origin, const std::vector<std::uint8_t>& repair,
-  const std::vector<localremesh::PointEvent>& events, const std::vector<localremesh::Index>& deleted,
-  vtkUnstructuredGrid* output, std::vector<localremesh::Index>* coreNodes = nullptr,
-  const std::vector<std::uint64_t>* memory = nullptr, bool doublePoints = false);
+NodeChanges WriteEditedMesh(vtkUnstructuredGrid* input, const TetMeshInput& in, vtkUnstructuredGrid* output,
+  std::vector<localremesh::Index>* coreNodes = nullptr, const std::vector<std::uint64_t>* memory = nullptr,
+  bool doublePoints = false);
 
 /// The cell array kSurfaceBoundArray of `output`: the bound of each tet of
 /// `bounded`, 0 on every other cell (`coreNodes`: WriteEditedMesh's, or empty

@@ -131,11 +131,9 @@ bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGr
       vtkErrorMacro(<< error);
       return false;
     }
-    std::vector<localremesh::Index> origin(in.Mesh.NumberOfSlots());
-    std::iota(origin.begin(), origin.end(), 0);
     // (the boundary, the faces at non-tet cells and those between regions stay:
     // the sweep reads them from the adjacency and the regions)
-    report = localremesh::Reconnect(in.Mesh, in.Regions, origin, options);
+    report = localremesh::Reconnect(in.Mesh, in.Regions, in.Origin, options);
     in.Mesh.KeepTetsOnly(); // less memory while the output is written
 
     // Same points, same point data: not one node moves.
@@ -143,7 +141,7 @@ bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGr
     output->GetPointData()->ShallowCopy(input->GetPointData());
     vtkLocalRemeshFieldData::CarryUpstream(input->GetFieldData(), output->GetFieldData());
     std::vector<localremesh::Index> cellSlots;
-    vtkLocalRemeshConversion::WriteCells(input, in, origin, output, nullptr, &cellSlots);
+    vtkLocalRemeshConversion::WriteCells(input, in, output, nullptr, &cellSlots);
     vtkLocalRemeshConversion::WriteSweepMemory(memory, cellSlots, output);
   }
 

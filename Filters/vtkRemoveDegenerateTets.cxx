@@ -104,9 +104,6 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
     vtkErrorMacro(<< error);
     return false;
   }
-  std::vector<localremesh::Index> origin(in.Mesh.NumberOfSlots());
-  std::iota(origin.begin(), origin.end(), 0);
-  std::vector<std::uint8_t> repair;
 
   localremesh::DegenerateRemovalOptions options = vtkLocalRemeshOptions::Removal(this);
   // the reconnection passes keep the sweep's memory (SweepMemory.h) up to
@@ -123,9 +120,9 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
   std::vector<localremesh::Index> coreNodes;
   if (localremesh::HasTetsToRepair(in.Mesh, options, report))
   {
-    report = localremesh::RemoveDegenerateTets(in.Mesh, in.Regions, in.NonTetFaces, origin, repair, options);
+    report = localremesh::RemoveDegenerateTets(in, options);
     nodes = vtkLocalRemeshConversion::WriteEditedMesh(
-      input, in, origin, repair, report.Events, report.DeletedNodes, output, &coreNodes, &memory);
+      input, in, output, &coreNodes, &memory);
   }
   else
   {

@@ -17,6 +17,7 @@ add_library(LocalRemeshCore STATIC
   Mesh/TetLocation.cpp
   Mesh/TetMesh.cpp
   Mesh/TetScoreCache.cpp
+  Mesh/TrackedMesh.cpp
   Motion/AlgebraicMultigrid.cpp
   Motion/CompactStiffness.cpp
   Motion/ConjugateGradient.cpp

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "Mesh/TetMesh.h"
+#include "Mesh/TrackedMesh.h"
 #include "Quality/Predicates.h"
 
 #include <algorithm>
@@ -100,6 +101,16 @@ inline std::vector<Tet> TetsOf(const TetMesh& mesh)
   for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
     tets.push_back(mesh.Nodes(t));
   return tets;
+}
+
+/// `mesh` as a stage's input: tracked from here, with `region` (may be empty).
+inline TrackedMesh Tracked(TetMesh mesh, std::vector<std::int64_t> region = {})
+{
+  TrackedMesh tracked;
+  tracked.Mesh = std::move(mesh);
+  tracked.Regions = std::move(region);
+  tracked.StartTracking();
+  return tracked;
 }
 } // namespace localremesh::fixtures
 

@@ -108,28 +108,26 @@ std::vector<std::string> RunStageCase(const std::uint8_t* data, std::size_t size
     }
   }
 
-  TetMesh mesh = input;
-  std::vector<std::int64_t> outRegion = region;
-  std::vector<Index> origin(mesh.NumberOfSlots());
-  std::iota(origin.begin(), origin.end(), 0);
-  std::vector<std::uint8_t> repair;
+  TrackedMesh tracked = fixtures::Tracked(input, region);
+  TetMesh& mesh = tracked.Mesh;
+  std::vector<std::int64_t>& outRegion = tracked.Regions;
   switch (stage)
   {
     case 0:
-      Reconnect(mesh, outRegion, origin, {});
+      Reconnect(mesh, outRegion, tracked.Origin, {});
       break;
     case 1:
-      RemoveDegenerateTets(mesh, outRegion, {}, origin, repair, {});
+      RemoveDegenerateTets(tracked, {});
       break;
     case 2:
     {
       std::vector<double> target = MeshSizes(fixtures::KuhnCube(n));
-      RunLocalRemesh(mesh, outRegion, {}, origin, repair, target, {});
+      RunLocalRemesh(tracked, target, {});
       break;
     }
     default:
-      Reconnect(mesh, outRegion, origin, {});
-      RemoveDegenerateTets(mesh, outRegion, {}, origin, repair, {});
+      Reconnect(mesh, outRegion, tracked.Origin, {});
+      RemoveDegenerateTets(tracked, {});
   }
   TetMesh after;
   std::vector<std::string> violations =

@@ -111,7 +111,7 @@ const SummaryEntry* ArrayMesh::FindSummary(const std::string& name) const
   return it == this->Report.end() ? nullptr : &*it;
 }
 
-CoreInput ToCore(const ArrayMesh& mesh, const std::string& regionArray, bool adjacency)
+TrackedMesh ToCore(const ArrayMesh& mesh, const std::string& regionArray, bool adjacency)
 {
   const std::int64_t points = static_cast<std::int64_t>(mesh.Points.size());
   const std::int64_t tets = static_cast<std::int64_t>(mesh.Tets.size());
@@ -139,7 +139,7 @@ CoreInput ToCore(const ArrayMesh& mesh, const std::string& regionArray, bool adj
   }
   CheckArrays(mesh.PointData, mesh.Points.size(), "point");
   CheckArrays(mesh.CellData, mesh.Tets.size(), "cell");
-  CoreInput in;
+  TrackedMesh in;
   if (!regionArray.empty() && regionArray != "(none)")
   {
     const DataArray* regions = mesh.FindCellArray(regionArray);
@@ -172,6 +172,7 @@ CoreInput ToCore(const ArrayMesh& mesh, const std::string& regionArray, bool adj
     return Tet{ Index(t[0]), Index(t[1]), Index(t[2]), Index(t[3]) };
   });
   in.Mesh = TetMesh(mesh.Points, std::move(cells));
+  in.StartTracking();
   if (adjacency)
   {
     BuildAdjacency(in);
@@ -179,7 +180,7 @@ CoreInput ToCore(const ArrayMesh& mesh, const std::string& regionArray, bool adj
   return in;
 }
 
-void BuildAdjacency(CoreInput& in)
+void BuildAdjacency(TrackedMesh& in)
 {
   const std::string problem = NotAMeshProblem(in.Mesh.BuildAdjacency([](Index t) { return "cell " + std::to_string(t); }));
   if (!problem.empty())
@@ -188,9 +189,10 @@ void BuildAdjacency(CoreInput& in)
   }
 }
 
-std::vector<Index> WriteTets(const ArrayMesh& input, const CoreInput& in, const std::vector<Index>& origin,
-  const std::vector<Index>* pointMap, ArrayMesh& out)
+std::vector<Index> WriteTets(const ArrayMesh& input, const TrackedMesh& in, const std::vector<Index>* pointMap,
+  ArrayMesh& out)
 {
+  const std::vector<Index>& origin = in.Origin;
   const TetMesh& mesh = in.Mesh;
   std::vector<Index> slots, from;
   std::vector<char> written(mesh.NumberOfSlots(), 0);
@@ -259,14 +261,15 @@ void WriteSweepMemory(const std::vector<std::uint64_t>& memory, const std::vecto
   }
 }
 
-ArrayMesh WriteEdited(const ArrayMesh& input, const CoreInput& in, const std::vector<Index>& origin,
-  const std::vector<std::uint8_t>& repair, const std::vector<PointEvent>& events, const std::vector<Index>& deleted,
-  NodeCounts& nodes, std::vector<Index>* coreNodes, const std::vector<std::uint64_t>* memory)
+ArrayMesh WriteEdited(const ArrayMesh& input, const TrackedMesh& in, NodeCounts& nodes, std::vector<Index>* coreNodes,
+  const std::vector<std::uint64_t>* memory)
 {
   const TetMesh& mesh = in.Mesh;
+  const std::vector<PointEvent>& events = in.Events;
+  const std::vector<std::uint8_t>& repair = in.Kind;
   const Index inputPoints = static_cast<Index>(input.Points.size());
   std::vector<char> gone(mesh.NumberOfPoints(), 0), moved(mesh.NumberOfPoints(), 0);
-  for (Index v : deleted)
+  for (Index v : in.Deleted)
   {
     gone[v] = 1;
   }
@@ -313,7 +316,7 @@ ArrayMesh WriteEdited(const ArrayMesh& input, const CoreInput& in, const std::ve
   out.SetPointArray(Integral("NodeOrigin", std::move(nodeOrigin)));
   out.SetPointArray(Integral("OriginalPointId", std::move(originalId)));
 
-  const std::vector<Index> slots = WriteTets(input, in, origin, &pointMap, out);
+  const std::vector<Index> slots = WriteTets(input, in, &pointMap, out);
   std::vector<double> repairType(slots.size(), 0.0);
   for (std::size_t c = 0; c < slots.size(); ++c)
   {

@@ -54,7 +54,7 @@ void Record(ArrayMesh& out, Summary summary)
 
 /// The displacement array's values per node; throws InputError for a missing,
 /// malformed or (at a prescribed node) non-finite one.
-void ReadPrescribedMotion(const ArrayMesh& input, const CoreInput& in, const std::string& name,
+void ReadPrescribedMotion(const ArrayMesh& input, const TrackedMesh& in, const std::string& name,
   std::vector<char>& prescribed, std::vector<Vec3>& displacement)
 {
   const DataArray* array = input.FindPointArray(name);
@@ -169,7 +169,7 @@ ArrayMesh Reconnect(const ArrayMesh& mesh, const ReconnectOptions& options)
   {
     return mesh;
   }
-  CoreInput in = ToCore(mesh, options.RegionArray, false);
+  TrackedMesh in = ToCore(mesh, options.RegionArray, false);
   ReconnectionOptions o = options.Reconnection;
   WithThreads(o, options.Parallel);
   std::vector<std::uint64_t> memory = SweepMemoryOf(mesh);
@@ -183,12 +183,10 @@ ArrayMesh Reconnect(const ArrayMesh& mesh, const ReconnectOptions& options)
   else
   {
     BuildAdjacency(in);
-    std::vector<Index> origin(in.Mesh.NumberOfSlots());
-    std::iota(origin.begin(), origin.end(), 0);
-    report = localremesh::Reconnect(in.Mesh, in.Regions, origin, o);
+    report = localremesh::Reconnect(in.Mesh, in.Regions, in.Origin, o);
     out.Points = mesh.Points; // not one node moves
     out.PointData = mesh.PointData;
-    WriteSweepMemory(memory, WriteTets(mesh, in, origin, nullptr, out), out);
+    WriteSweepMemory(memory, WriteTets(mesh, in, nullptr, out), out);
   }
   Record(out, ReconnectionRecords(report, o.ThresholdSweep, SecondsSince(start)));
   return out;
@@ -202,10 +200,7 @@ ArrayMesh RemoveDegenerateTets(const ArrayMesh& mesh, const RemoveOptions& optio
   {
     return mesh;
   }
-  CoreInput in = ToCore(mesh, options.RegionArray);
-  std::vector<Index> origin(in.Mesh.NumberOfSlots());
-  std::iota(origin.begin(), origin.end(), 0);
-  std::vector<std::uint8_t> repair;
+  TrackedMesh in = ToCore(mesh, options.RegionArray);
   DegenerateRemovalOptions o = options.Removal;
   WithThreads(o.Reconnection, options.Parallel);
   // the reconnection passes keep the sweep's memory up to date around the repairs
@@ -217,8 +212,8 @@ ArrayMesh RemoveDegenerateTets(const ArrayMesh& mesh, const RemoveOptions& optio
   std::vector<Index> coreNodes;
   if (HasTetsToRepair(in.Mesh, o, report))
   {
-    report = localremesh::RemoveDegenerateTets(in.Mesh, in.Regions, FaceSet(), origin, repair, o);
-    out = WriteEdited(mesh, in, origin, repair, report.Events, report.DeletedNodes, nodes, &coreNodes, &memory);
+    report = localremesh::RemoveDegenerateTets(in, o);
+    out = WriteEdited(mesh, in, nodes, &coreNodes, &memory);
   }
   else
   {
@@ -241,7 +236,7 @@ ArrayMesh PseudoElasticDeform(const ArrayMesh& mesh, const DeformOptions& option
   {
     throw InputError(NoDisplacementArrayProblem(options.Displacement));
   }
-  const CoreInput in = ToCore(mesh, options.RegionArray);
+  const TrackedMesh in = ToCore(mesh, options.RegionArray);
   std::vector<char> prescribed;
   std::vector<Vec3> displacement;
   ReadPrescribedMotion(mesh, in, options.Displacement, prescribed, displacement);
@@ -281,13 +276,10 @@ ArrayMesh LocalRemesh(const ArrayMesh& mesh, const RemeshOptions& options)
   {
     throw InputError(band);
   }
-  CoreInput in = ToCore(mesh, options.RegionArray);
+  TrackedMesh in = ToCore(mesh, options.RegionArray);
   const DataArray* carried = mesh.FindPointArray(kTargetSizeArray);
   const bool useCarried = IsNone(options.SizeArray) && !options.SizeFromMesh && carried && carried->Components == 1;
   std::vector<double> size = TargetSizes(mesh, useCarried ? kTargetSizeArray : options.SizeArray, in.Mesh);
-  std::vector<Index> origin(in.Mesh.NumberOfSlots());
-  std::iota(origin.begin(), origin.end(), 0);
-  std::vector<std::uint8_t> repair;
 
   LocalRemeshOptions o = remesh;
   WithThreads(o.Reconnection, options.Parallel);
@@ -302,7 +294,7 @@ ArrayMesh LocalRemesh(const ArrayMesh& mesh, const RemeshOptions& options)
     MoveAndRemeshOptions motion = options.Motion;
     motion.Remesh = o;
     motion.Motion.Solve.ParallelFor = ThreadLoop(options.Parallel.Count);
-    step = MoveAndRemesh(in.Mesh, in.Regions, FaceSet(), origin, repair, size, prescribed, displacement, motion);
+    step = MoveAndRemesh(in, size, prescribed, displacement, motion);
     if (!step.Motion.Solve.Converged && !step.Motion.Solve.Aborted)
     {
       throw std::runtime_error(
@@ -311,12 +303,12 @@ ArrayMesh LocalRemesh(const ArrayMesh& mesh, const RemeshOptions& options)
   }
   else
   {
-    step.Remesh = RunLocalRemesh(in.Mesh, in.Regions, FaceSet(), origin, repair, size, o);
+    step.Remesh = RunLocalRemesh(in, size, o);
   }
   const LocalRemeshReport& report = step.Remesh;
   std::vector<Index> coreNodes;
   NodeCounts nodes;
-  ArrayMesh out = WriteEdited(mesh, in, origin, repair, report.Events, report.DeletedNodes, nodes, &coreNodes);
+  ArrayMesh out = WriteEdited(mesh, in, nodes, &coreNodes);
   DataArray target{ kTargetSizeArray, 1, false, std::vector<double>(coreNodes.size()) };
   for (std::size_t i = 0; i < coreNodes.size(); ++i)
   {
@@ -336,11 +328,11 @@ ArrayMesh LocalRemesh(const ArrayMesh& mesh, const RemeshOptions& options)
 InvariantCheck CheckInvariants(const ArrayMesh& before, const ArrayMesh& after, const InvariantOptions& options)
 {
   const ScratchRun scratch;
-  const CoreInput in = ToCore(before, options.RegionArray); // (bad input: the original cannot be checked)
+  const TrackedMesh in = ToCore(before, options.RegionArray); // (bad input: the original cannot be checked)
   InvariantCheck check;
   try
   {
-    const CoreInput out = ToCore(after, options.RegionArray);
+    const TrackedMesh out = ToCore(after, options.RegionArray);
     std::vector<Index> original;
     if (const DataArray* ids = options.OriginalPointIdArray.empty() ? nullptr : after.FindPointArray(options.OriginalPointIdArray))
     {

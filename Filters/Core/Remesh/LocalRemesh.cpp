@@ -128,18 +128,19 @@ struct Snapshot
 constexpr int kPolishPasses = 2;
 } // namespace
 
-LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& region, const FaceSet& nonTetFaces,
-  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
-  const LocalRemeshOptions& options)
+LocalRemeshReport RunLocalRemesh(TrackedMesh& tracked, std::vector<double>& size, const LocalRemeshOptions& options)
 {
   LocalRemeshReport report;
+  TetMesh& mesh = tracked.Mesh;
+  const std::vector<std::int64_t>& region = tracked.Regions;
+  const FaceSet& nonTetFaces = tracked.NonTetFaces;
   const LockedFaceSet locked(mesh, ComputeLocks(mesh, region, nonTetFaces));
   const ClassificationThresholds& thresholds = options.Removal.Thresholds;
   const ParallelForFunction& parallelFor = options.Reconnection.ParallelFor;
   // what every sweep and removal pass knows of the tets, handed on between them
   TetScoreCache scores(mesh, options.Reconnection.Quality, thresholds);
   report.Before = SummariseMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor, &scores);
-  repair.resize(mesh.NumberOfSlots(), 0);
+  tracked.CoverSlots();
   size.resize(mesh.NumberOfPoints(), 0.0);
 
   auto progress = [&](double fraction) {
@@ -162,10 +163,10 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     r.Scores = &scores;
     r.Progress = [&](double f) { return progress(from + f * (to - from)); };
     r.TetCreated = [&](Index s) {
-      repair.resize(mesh.NumberOfSlots(), 0);
-      repair[s] = kReconnected;
+      tracked.CoverSlots();
+      tracked.Kind[s] = kReconnected;
     };
-    const ReconnectionReport rr = Reconnect(mesh, region, origin, r);
+    const ReconnectionReport rr = Reconnect(mesh, tracked.Regions, tracked.Origin, r);
     report.ReconnectSeconds += clock.Seconds();
     report.Aborted = report.Aborted || rr.Aborted;
     const std::int64_t changes = rr.Changes();
@@ -194,8 +195,8 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     removal.PolishBelow = polishBelow;
     removal.MaxPasses = polishBelow > 0.0 ? std::min(removal.MaxPasses, kPolishPasses) : removal.MaxPasses;
     removal.Progress = [&](double f) { return progress(from + (keepSize ? 0.6 : 1.0) * span * f); };
-    const DegenerateRemovalReport rem =
-      RemoveDegenerateTets(mesh, region, nonTetFaces, origin, repair, removal);
+    const std::size_t firstEvent = tracked.Events.size();
+    const DegenerateRemovalReport rem = RemoveDegenerateTets(tracked, removal);
     report.RemoveSeconds += clock.Lap();
     report.Aborted = report.Aborted || rem.Aborted;
     if (it == 0)
@@ -217,10 +218,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
     report.Polished += rem.Polished;
     report.TangledLeft = rem.TangledLeft;
     report.Reconnections += rem.Reconnections;
-    const std::size_t firstEvent = report.Events.size();
-    report.Events.insert(report.Events.end(), rem.Events.begin(), rem.Events.end());
-    report.DeletedNodes.insert(report.DeletedNodes.end(), rem.DeletedNodes.begin(), rem.DeletedNodes.end());
-    ReplayEvents(size, mesh.NumberOfPoints(), report.Events, firstEvent);
+    ReplayEvents(size, mesh.NumberOfPoints(), tracked.Events, firstEvent);
     std::int64_t changes = std::accumulate(rem.Repaired.begin(), rem.Repaired.end(), std::int64_t(0)) +
       rem.Reconnections + rem.Untangled + rem.Polished;
 
@@ -240,8 +238,7 @@ LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& regio
       }
       sizing.Memory = &memory;
       sizing.CountLeft = false; // (once, after the loop)
-      const SizeReport s = AdaptSize(
-        mesh, locked, region, origin, repair, size, report.Events, report.DeletedNodes, sizing);
+      const SizeReport s = AdaptSize(tracked, locked, size, sizing);
       report.SizeSeconds += clock.Seconds();
       report.Size.Splits += s.Splits;
       report.Size.Collapses += s.Collapses;

@@ -67,8 +67,6 @@ struct LocalRemeshReport
   TangledCounts TangledLeft{};  ///< by the last
   SizeReport Size;                         ///< splits and collapses summed; Left* of the last sweep
   double ReconnectSeconds = 0, RemoveSeconds = 0, SizeSeconds = 0;
-  std::vector<PointEvent> Events;          ///< nodes created or moved, in order
-  std::vector<Index> DeletedNodes;
   bool Aborted = false;
 };
 
@@ -77,9 +75,7 @@ struct LocalRemeshReport
 MeshSummary SummariseMesh(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective,
   const ClassificationThresholds& thresholds, const ParallelForFunction& parallelFor, TetScoreCache* scores = nullptr);
 
-/// `region`, `origin`, `repair` as for RemoveDegenerateTets; `size` the target
-/// edge length per node (grown for new nodes: their edge's, interpolated).
-LocalRemeshReport RunLocalRemesh(TetMesh& mesh, std::vector<std::int64_t>& region, const FaceSet& nonTetFaces,
-  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
-  const LocalRemeshOptions& options);
+/// The tracked mesh as for RemoveDegenerateTets; `size` the target edge length
+/// per node (grown for new nodes: their edge's, interpolated).
+LocalRemeshReport RunLocalRemesh(TrackedMesh& mesh, std::vector<double>& size, const LocalRemeshOptions& options);
 } // namespace localremesh

@@ -85,17 +85,16 @@ void Add(LocalRemeshReport& sum, LocalRemeshReport&& part, bool first)
   sum.ReconnectSeconds += part.ReconnectSeconds;
   sum.RemoveSeconds += part.RemoveSeconds;
   sum.SizeSeconds += part.SizeSeconds;
-  sum.Events.insert(sum.Events.end(), part.Events.begin(), part.Events.end());
-  sum.DeletedNodes.insert(sum.DeletedNodes.end(), part.DeletedNodes.begin(), part.DeletedNodes.end());
   sum.Aborted = sum.Aborted || part.Aborted;
 }
 } // namespace
 
-MoveAndRemeshReport MoveAndRemesh(TetMesh& mesh, std::vector<std::int64_t>& region, const FaceSet& nonTetFaces,
-  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
-  const std::vector<char>& prescribed, const std::vector<Vec3>& displacement, const MoveAndRemeshOptions& options)
+MoveAndRemeshReport MoveAndRemesh(TrackedMesh& tracked, std::vector<double>& size, const std::vector<char>& prescribed,
+  const std::vector<Vec3>& displacement, const MoveAndRemeshOptions& options)
 {
   MoveAndRemeshReport report;
+  TetMesh& mesh = tracked.Mesh;
+  const std::size_t firstEvent = tracked.Events.size();
   const Index inputNodes = mesh.NumberOfPoints();
   const std::vector<Vec3> start = mesh.GetPoints();
   const bool automatic = options.Substeps == kAutomaticSubsteps;
@@ -151,7 +150,7 @@ MoveAndRemeshReport MoveAndRemesh(TetMesh& mesh, std::vector<std::int64_t>& regi
     {
       remesh.Progress = [&](double f) { return options.Remesh.Progress(from + span * f); };
     }
-    Add(report.Remesh, RunLocalRemesh(mesh, region, nonTetFaces, origin, repair, size, remesh), report.Substeps == 0);
+    Add(report.Remesh, RunLocalRemesh(tracked, size, remesh), report.Substeps == 0);
     done += part;
     ++report.Substeps;
   }
@@ -169,7 +168,7 @@ MoveAndRemeshReport MoveAndRemesh(TetMesh& mesh, std::vector<std::int64_t>& regi
       moved.push_back(e);
     }
   }
-  report.Remesh.Events.insert(report.Remesh.Events.begin(), moved.begin(), moved.end());
+  tracked.Events.insert(tracked.Events.begin() + firstEvent, moved.begin(), moved.end());
   return report;
 }
 } // namespace localremesh

@@ -44,12 +44,11 @@ struct MoveAndRemeshReport
 /// free) by `displacement` (per node, the step's whole motion; the free
 /// nodes' values are ignored) and remeshes after each part. The prescribed
 /// nodes are locked (boundaries and interfaces), so they are never deleted
-/// and end exactly at Point + displacement. `region`, `origin`, `repair`,
-/// `size` as for RunLocalRemesh; the report's Events start with an identity
+/// and end exactly at Point + displacement. `mesh` and `size` as for
+/// RunLocalRemesh; the step's events in mesh.Events start with an identity
 /// event (a node's own data) for every input node the motion moved, so that
 /// they count as moved. A solve that fails stops the step: Solve says why and
 /// the mesh is as the last part left it.
-MoveAndRemeshReport MoveAndRemesh(TetMesh& mesh, std::vector<std::int64_t>& region, const FaceSet& nonTetFaces,
-  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
-  const std::vector<char>& prescribed, const std::vector<Vec3>& displacement, const MoveAndRemeshOptions& options);
+MoveAndRemeshReport MoveAndRemesh(TrackedMesh& mesh, std::vector<double>& size, const std::vector<char>& prescribed,
+  const std::vector<Vec3>& displacement, const MoveAndRemeshOptions& options);
 } // namespace localremesh

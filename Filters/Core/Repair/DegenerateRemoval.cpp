@@ -84,19 +84,16 @@ std::pair<double, std::int64_t> MinimumObjective(
 class Remover
 {
 public:
-  Remover(TetMesh& mesh, std::vector<std::int64_t>& region, const FaceSet& nonTetFaces,
-    std::vector<Index>& origin, std::vector<std::uint8_t>& repair, const DegenerateRemovalOptions& options)
-    : Mesh(mesh)
-    , Region(region)
-    , NonTetFaces(nonTetFaces)
-    , Origin(origin)
-    , Repair(repair)
+  Remover(TrackedMesh& tracked, const DegenerateRemovalOptions& options)
+    : Tracked(tracked)
+    , Mesh(tracked.Mesh)
+    , Region(tracked.Regions)
     , Options(options)
   {
-    this->Repair.resize(mesh.NumberOfSlots(), 0);
+    tracked.CoverSlots();
     if (options.FlipPlanarBoundary)
     {
-      this->Options.Reconnection.PlanarBoundary = FreeBoundaryFaces(nonTetFaces);
+      this->Options.Reconnection.PlanarBoundary = FreeBoundaryFaces(tracked.NonTetFaces);
     }
   }
 
@@ -110,7 +107,7 @@ public:
     // By node ids, so right through every edit: the locked faces never change.
     const std::unique_ptr<LockedFaceSet> own = this->Options.Locked
       ? nullptr
-      : std::make_unique<LockedFaceSet>(this->Mesh, ComputeLocks(this->Mesh, this->Region, this->NonTetFaces));
+      : std::make_unique<LockedFaceSet>(this->Mesh, ComputeLocks(this->Mesh, this->Region, this->Tracked.NonTetFaces));
     const LockedFaceSet& locked = this->Options.Locked ? *this->Options.Locked : *own;
     // The degenerate tets of the mesh as it is, when a pass found them and
     // changed nothing after (no second pass over every tet for the counts).
@@ -401,7 +398,7 @@ private:
       this->SetRefusal(t, search.Own);
       return 0;
     }
-    if (!this->Apply(search.Best, report))
+    if (!this->Apply(search.Best))
     {
       return 0;
     }
@@ -429,12 +426,12 @@ private:
     reconnection.LookAt = std::move(lookAt);
     ++this->Stamp;
     reconnection.TetCreated = [this](Index s) {
-      this->Repair.resize(this->Mesh.NumberOfSlots(), 0);
-      this->Repair[s] = kReconnected;
+      this->Tracked.CoverSlots();
+      this->Tracked.Kind[s] = kReconnected;
       this->SetRefusal(s, RepairRefusal::None); // a new tet, not tried yet
       this->MarkChanged(s);
     };
-    return Reconnect(this->Mesh, this->Region, this->Origin, reconnection).Changes();
+    return Reconnect(this->Mesh, this->Region, this->Tracked.Origin, reconnection).Changes();
   }
 
   // Untangles each inverted or flat tet of Tangled that is still so
@@ -463,8 +460,8 @@ private:
         this->ConsiderUntangling(plan, locked, best);
       }
       NodeMoves moves;
-      bool made = (!best.Added.empty() && this->Apply(best, report)) ||
-        (PlanClusterUntangle(this->Mesh, t, locked, this->Options.Quality, moves) && this->Apply(moves, report));
+      bool made = (!best.Added.empty() && this->Apply(best)) ||
+        (PlanClusterUntangle(this->Mesh, t, locked, this->Options.Quality, moves) && this->Apply(moves));
       if (!made)
       {
         best = Edit();
@@ -472,7 +469,7 @@ private:
         {
           this->ConsiderUntangling(plan, locked, best);
         }
-        made = !best.Added.empty() && this->Apply(best, report);
+        made = !best.Added.empty() && this->Apply(best);
       }
       if (made)
       {
@@ -676,38 +673,32 @@ private:
   }
 
   // Makes a checked edit; false when the mesh refuses it.
-  bool Apply(const Edit& edit, DegenerateRemovalReport& report)
+  bool Apply(const Edit& edit)
   {
-    Index centre = kNoIndex;
-    const std::vector<Index> slots = ApplyTrackedRepair(this->Mesh, edit.Plan, edit.Removed, edit.Added,
-      edit.Parents, this->Region, this->Origin, this->Repair, centre);
+    const std::vector<Index> slots =
+      ApplyTrackedRepair(this->Tracked, edit.Plan, edit.Removed, edit.Added, edit.Parents);
     if (slots.empty())
     {
       return false;
     }
     this->Made(slots);
-    if (edit.Plan.Moves)
-    {
-      report.Events.push_back({ centre, edit.Plan.Source });
-    }
-    report.DeletedNodes.insert(report.DeletedNodes.end(), edit.Plan.Deleted.begin(), edit.Plan.Deleted.end());
     return true;
   }
 
   // Makes planned node moves; false when the mesh refuses them.
-  bool Apply(const NodeMoves& moves, DegenerateRemovalReport& report)
+  bool Apply(const NodeMoves& moves)
   {
-    const SlotInheritance inherited(moves.Cavity, this->Region, this->Origin);
+    const SlotInheritance inherited(moves.Cavity, this->Tracked);
     const std::vector<Index> slots = ApplyNodeMoves(this->Mesh, moves);
     if (slots.empty())
     {
       return false;
     }
-    inherited.Pass(this->Mesh, slots, EditKind::Relocation, this->Region, this->Origin, this->Repair);
+    inherited.Pass(this->Tracked, slots, EditKind::Relocation);
     this->Made(slots);
     for (std::size_t i = 0; i < moves.Nodes.size(); ++i)
     {
-      report.Events.push_back({ moves.Nodes[i], moves.Sources[i] });
+      this->Tracked.Events.push_back({ moves.Nodes[i], moves.Sources[i] });
     }
     return true;
   }
@@ -729,11 +720,9 @@ private:
     this->Refusal[t] = static_cast<std::uint8_t>(refusal);
   }
 
-  TetMesh& Mesh;
-  std::vector<std::int64_t>& Region;
-  const FaceSet& NonTetFaces;
-  std::vector<Index>& Origin;
-  std::vector<std::uint8_t>& Repair;
+  TrackedMesh& Tracked;
+  TetMesh& Mesh;                      ///< Tracked's
+  std::vector<std::int64_t>& Region;  ///< Tracked's
   DegenerateRemovalOptions Options; // (a copy: FlipPlanarBoundary sets its reconnection's PlanarBoundary)
   std::vector<std::int8_t> Types;     ///< per slot, from the last classification
   std::vector<Index> Tangled;         ///< inverted or flat slots, from it (and those left untangled)
@@ -745,11 +734,9 @@ private:
 };
 } // namespace
 
-DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int64_t>& region,
-  const FaceSet& nonTetFaces, std::vector<Index>& origin, std::vector<std::uint8_t>& repair,
-  const DegenerateRemovalOptions& options)
+DegenerateRemovalReport RemoveDegenerateTets(TrackedMesh& mesh, const DegenerateRemovalOptions& options)
 {
-  return Remover(mesh, region, nonTetFaces, origin, repair, options).Run();
+  return Remover(mesh, options).Run();
 }
 
 bool HasTetsToRepair(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report)

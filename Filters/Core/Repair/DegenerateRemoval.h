@@ -7,6 +7,7 @@
 #include "Mesh/MeshLocks.h"
 #include "Quality/DegenerateClassification.h"
 #include "Reconnect/Reconnection.h"
+#include "Mesh/TrackedMesh.h"
 #include "Repair/RepairCheck.h"
 #include "Repair/SurfaceBound.h"
 
@@ -89,16 +90,13 @@ struct DegenerateRemovalReport
   bool Aborted = false;
   double MinBefore = 0, MinAfter = 0; ///< objective over the mesh (when MeasureMinimum)
   std::int64_t InvertedBefore = 0, InvertedAfter = 0; ///< tets not positive (when MeasureMinimum)
-  std::vector<PointEvent> Events;
-  std::vector<Index> DeletedNodes;
 };
 
-/// `region` (per tet slot, may be empty), `origin` (the input tet each slot
-/// inherits cell data from) and `repair` (per slot: the EditKind that made
-/// it, kReconnected for a reconnection pass, 0 untouched) are updated for new tets.
-DegenerateRemovalReport RemoveDegenerateTets(TetMesh& mesh, std::vector<std::int64_t>& region,
-  const FaceSet& nonTetFaces, std::vector<Index>& origin, std::vector<std::uint8_t>& repair,
-  const DegenerateRemovalOptions& options);
+/// Removes the degenerate tets of `mesh` (§2.3); every new tet gets its
+/// companions (TrackedMesh: origin, region, Kind the EditKind that made it,
+/// kReconnected for a reconnection pass), and every node created, moved or
+/// deleted is logged in its Events and Deleted.
+DegenerateRemovalReport RemoveDegenerateTets(TrackedMesh& mesh, const DegenerateRemovalOptions& options);
 
 /// Whether the mesh has a degenerate tet (Type I-IV) by the options'
 /// thresholds, an inverted or flat one, or one to polish (PolishBelow). Without one removal has nothing to

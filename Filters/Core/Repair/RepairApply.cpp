@@ -24,43 +24,51 @@ std::vector<Index> ApplyRepair(TetMesh& mesh, const RepairPlan& plan, const std:
   }
   return slots;
 }
-std::vector<Index> ApplyTrackedRepair(TetMesh& mesh, const RepairPlan& plan, const std::vector<Index>& cavity,
-  const std::vector<Tet>& tets, const std::vector<Index>& parents, std::vector<std::int64_t>& region,
-  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, Index& centre)
+
+std::vector<Index> ApplyTrackedRepair(TrackedMesh& mesh, const RepairPlan& plan, const std::vector<Index>& cavity,
+  const std::vector<Tet>& tets, const std::vector<Index>& parents)
 {
-  SlotInheritance inherited(parents, region, origin);
-  const std::vector<Index> slots = ApplyRepair(mesh, plan, cavity, tets, centre);
-  inherited.Pass(mesh, slots, plan.Kind, region, origin, repair);
+  const SlotInheritance inherited(parents, mesh);
+  Index centre = kNoIndex;
+  const std::vector<Index> slots = ApplyRepair(mesh.Mesh, plan, cavity, tets, centre);
+  if (slots.empty())
+  {
+    return slots;
+  }
+  inherited.Pass(mesh, slots, plan.Kind);
+  if (plan.Moves)
+  {
+    mesh.Events.push_back({ centre, plan.Source });
+  }
+  mesh.Deleted.insert(mesh.Deleted.end(), plan.Deleted.begin(), plan.Deleted.end());
   return slots;
 }
 
-SlotInheritance::SlotInheritance(const std::vector<Index>& parents, const std::vector<std::int64_t>& region,
-  const std::vector<Index>& origin)
-  : Region(region.empty() || parents.empty() ? 0 : region[parents.front()])
+SlotInheritance::SlotInheritance(const std::vector<Index>& parents, const TrackedMesh& mesh)
+  : Region(mesh.Regions.empty() || parents.empty() ? 0 : mesh.Regions[parents.front()])
 {
   for (Index parent : parents)
   {
-    this->Origin.push_back(origin[parent]);
+    this->Origin.push_back(mesh.Origin[parent]);
   }
 }
 
-void SlotInheritance::Pass(const TetMesh& mesh, const std::vector<Index>& slots, EditKind kind,
-  std::vector<std::int64_t>& region, std::vector<Index>& origin, std::vector<std::uint8_t>& repair) const
+void SlotInheritance::Pass(TrackedMesh& mesh, const std::vector<Index>& slots, EditKind kind) const
 {
-  const Index n = mesh.NumberOfSlots();
-  origin.resize(n);
-  repair.resize(n, 0);
-  if (!region.empty())
+  const Index n = mesh.Mesh.NumberOfSlots();
+  mesh.Origin.resize(n);
+  mesh.CoverSlots();
+  if (!mesh.Regions.empty())
   {
-    region.resize(n);
+    mesh.Regions.resize(n);
   }
   for (std::size_t i = 0; i < slots.size(); ++i)
   {
-    origin[slots[i]] = this->Origin[i];
-    repair[slots[i]] = static_cast<std::uint8_t>(kind);
-    if (!region.empty())
+    mesh.Origin[slots[i]] = this->Origin[i];
+    mesh.Kind[slots[i]] = static_cast<std::uint8_t>(kind);
+    if (!mesh.Regions.empty())
     {
-      region[slots[i]] = this->Region;
+      mesh.Regions[slots[i]] = this->Region;
     }
   }
 }

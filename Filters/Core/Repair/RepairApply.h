@@ -2,6 +2,7 @@
 // and what the new tets inherit from the slots they replace.
 #pragma once
 
+#include "Mesh/TrackedMesh.h"
 #include "Repair/RepairPlan.h"
 
 #include <cstdint>
@@ -17,24 +18,22 @@ namespace localremesh
 std::vector<Index> ApplyRepair(TetMesh& mesh, const RepairPlan& plan, const std::vector<Index>& cavity,
   const std::vector<Tet>& tets, Index& centre);
 
-/// ApplyRepair, and the per-slot arrays of the new tets: `origin` (the input
-/// tet a slot inherits cell data from) from `parents` (a cavity slot per new
-/// tet), `region` (when not empty) the cavity's, `repair` the plan's Kind.
-std::vector<Index> ApplyTrackedRepair(TetMesh& mesh, const RepairPlan& plan, const std::vector<Index>& cavity,
-  const std::vector<Tet>& tets, const std::vector<Index>& parents, std::vector<std::int64_t>& region,
-  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, Index& centre);
+/// ApplyRepair on a tracked mesh: the new slots' origin from `parents` (a
+/// cavity slot per new tet), their region the cavity's and their kind the
+/// plan's; the centre's event logged when it is new or moves, and the plan's
+/// deleted nodes. Returns the new slots, or nothing as ApplyRepair does.
+std::vector<Index> ApplyTrackedRepair(TrackedMesh& mesh, const RepairPlan& plan, const std::vector<Index>& cavity,
+  const std::vector<Tet>& tets, const std::vector<Index>& parents);
 
 /// What new tets inherit from the slots they replace (read before the edit
-/// frees those slots): each its parent's `origin`, and the cavity's `region`
-/// (one region: the edits never join two). Pass() writes them, and the
-/// repair's kind, for the new slots (slot i from parents[i]).
+/// frees those slots): each its parent's origin, and the cavity's region (one
+/// region: the edits never join two). Pass() writes them, and the edit's
+/// kind, for the new slots (slot i from parents[i]).
 class SlotInheritance
 {
 public:
-  SlotInheritance(const std::vector<Index>& parents, const std::vector<std::int64_t>& region,
-    const std::vector<Index>& origin);
-  void Pass(const TetMesh& mesh, const std::vector<Index>& slots, EditKind kind,
-    std::vector<std::int64_t>& region, std::vector<Index>& origin, std::vector<std::uint8_t>& repair) const;
+  SlotInheritance(const std::vector<Index>& parents, const TrackedMesh& mesh);
+  void Pass(TrackedMesh& mesh, const std::vector<Index>& slots, EditKind kind) const;
 
 private:
   std::int64_t Region;

@@ -85,11 +85,9 @@ void FindOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::
 class Sizer
 {
 public:
-  Sizer(TetMesh& mesh, const LockedFaceSet& locked, std::vector<std::int64_t>& region, std::vector<Index>& origin,
-    std::vector<std::uint8_t>& repair, std::vector<double>& size, std::vector<PointEvent>& events,
-    std::vector<Index>& deleted, const SizeOptions& options)
-    : Mesh(mesh), Locked(locked), Region(region), Origin(origin), Repair(repair), Size(size), Events(events),
-      Deleted(deleted), Options(options), Rule(mesh, locked, region, size, options), Memory(options.Memory)
+  Sizer(TrackedMesh& tracked, const LockedFaceSet& locked, std::vector<double>& size, const SizeOptions& options)
+    : Tracked(tracked), Mesh(tracked.Mesh), Locked(locked), Size(size), Options(options),
+      Rule(tracked.Mesh, locked, tracked.Regions, size, options), Memory(options.Memory)
   {
   }
 
@@ -298,19 +296,15 @@ private:
   bool Make(const RepairPlan& plan, const std::vector<Index>& removed, const std::vector<Tet>& added,
     const std::vector<Index>& parents)
   {
-    Index centre = kNoIndex;
-    const std::vector<Index> slots = ApplyTrackedRepair(
-      this->Mesh, plan, removed, added, parents, this->Region, this->Origin, this->Repair, centre);
+    const std::vector<Index> slots = ApplyTrackedRepair(this->Tracked, plan, removed, added, parents);
     if (slots.empty())
     {
       return false;
     }
     if (plan.Moves)
     {
-      this->Events.push_back({ centre, plan.Source });
-      ReplayEvents(this->Size, this->Mesh.NumberOfPoints(), this->Events, this->Events.size() - 1);
+      ReplayEvents(this->Size, this->Mesh.NumberOfPoints(), this->Tracked.Events, this->Tracked.Events.size() - 1);
     }
-    this->Deleted.insert(this->Deleted.end(), plan.Deleted.begin(), plan.Deleted.end());
     // nodes of the changed tets wait for the next sweep (their edges changed)
     this->Busy.resize(this->Mesh.NumberOfPoints(), 0);
     if (this->Memory)
@@ -339,14 +333,10 @@ private:
     return true;
   }
 
-  TetMesh& Mesh;
+  TrackedMesh& Tracked;
+  TetMesh& Mesh; ///< Tracked's
   const LockedFaceSet& Locked;
-  std::vector<std::int64_t>& Region;
-  std::vector<Index>& Origin;
-  std::vector<std::uint8_t>& Repair;
   std::vector<double>& Size;
-  std::vector<PointEvent>& Events;
-  std::vector<Index>& Deleted;
   const SizeOptions& Options;
   const SizeRule Rule;
   void Changed(Index v)
@@ -378,10 +368,8 @@ void CountOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std:
   report.ShortLeft = std::int64_t(shortLeft.size());
 }
 
-SizeReport AdaptSize(TetMesh& mesh, const LockedFaceSet& locked, std::vector<std::int64_t>& region,
-  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
-  std::vector<PointEvent>& events, std::vector<Index>& deleted, const SizeOptions& options)
+SizeReport AdaptSize(TrackedMesh& mesh, const LockedFaceSet& locked, std::vector<double>& size, const SizeOptions& options)
 {
-  return Sizer(mesh, locked, region, origin, repair, size, events, deleted, options).Run();
+  return Sizer(mesh, locked, size, options).Run();
 }
 } // namespace localremesh

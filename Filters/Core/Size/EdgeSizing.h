@@ -10,6 +10,7 @@
 #pragma once
 
 #include "Mesh/MeshLocks.h"
+#include "Mesh/TrackedMesh.h"
 #include "Reconnect/Reconnection.h"
 #include "Repair/RepairCheck.h"
 
@@ -100,10 +101,7 @@ void CountOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std:
   const SizeOptions& options, SizeReport& report);
 
 /// `size` holds the target length of every node (new nodes get the mean of
-/// their edge's ends); `events` and `deleted` get the nodes created and removed;
-/// `region`, `origin`, `repair` as for RemoveDegenerateTets (repair gets
-/// SplitLong or CollapseShort).
-SizeReport AdaptSize(TetMesh& mesh, const LockedFaceSet& locked, std::vector<std::int64_t>& region,
-  std::vector<Index>& origin, std::vector<std::uint8_t>& repair, std::vector<double>& size,
-  std::vector<PointEvent>& events, std::vector<Index>& deleted, const SizeOptions& options);
+/// their edge's ends); the new tets' companions and the nodes created and
+/// removed are tracked in `mesh` (Kind SplitLong or CollapseShort).
+SizeReport AdaptSize(TrackedMesh& mesh, const LockedFaceSet& locked, std::vector<double>& size, const SizeOptions& options);
 } // namespace localremesh

@@ -104,14 +104,15 @@ Sized Adapt(const TetMesh& input, std::vector<double> size, std::vector<std::int
   SizeOptions options = {})
 {
   Sized r;
-  r.Mesh = input;
-  const std::vector<std::int64_t> inputRegion = region;
-  std::vector<Index> origin(input.NumberOfSlots());
-  std::iota(origin.begin(), origin.end(), 0);
-  const LockedFaceSet locked(r.Mesh, ComputeLocks(r.Mesh, region, {}));
-  r.Report = AdaptSize(r.Mesh, locked, region, origin, r.Repair, size, r.Events, r.Deleted, options);
-  EXPECT_EQ(r.Mesh.CheckAdjacency(), "");
-  r.Invariants = fixtures::CheckEdited(input, inputRegion, r.Mesh, region, r.After);
+  TrackedMesh mesh = fixtures::Tracked(input, region);
+  const LockedFaceSet locked(mesh.Mesh, ComputeLocks(mesh.Mesh, region, {}));
+  r.Report = AdaptSize(mesh, locked, size, options);
+  EXPECT_EQ(mesh.Mesh.CheckAdjacency(), "");
+  r.Invariants = fixtures::CheckEdited(input, region, mesh.Mesh, mesh.Regions, r.After);
+  r.Mesh = std::move(mesh.Mesh);
+  r.Events = std::move(mesh.Events);
+  r.Deleted = std::move(mesh.Deleted);
+  r.Repair = std::move(mesh.Kind);
   r.Size = std::move(size);
   return r;
 }
@@ -294,13 +295,9 @@ TEST(LocalRemesh, TheSizeOfAShearedMeshIsTheSizeItWasMadeFor)
   {
     p[2] += 1.5 * p[1];
   }
-  TetMesh mesh = WithPoints(cube, points);
-  std::vector<std::int64_t> region;
-  std::vector<Index> origin(mesh.NumberOfSlots());
-  std::iota(origin.begin(), origin.end(), 0);
-  std::vector<std::uint8_t> repair;
-  std::vector<double> size = MeshSizes(mesh);
-  const LocalRemeshReport report = RunLocalRemesh(mesh, region, {}, origin, repair, size, {});
+  TrackedMesh mesh = fixtures::Tracked(WithPoints(cube, points));
+  std::vector<double> size = MeshSizes(mesh.Mesh);
+  const LocalRemeshReport report = RunLocalRemesh(mesh, size, {});
   EXPECT_GT(report.Size.Splits + report.Size.Collapses, 50);
   EXPECT_LE(std::abs(report.Size.Splits - report.Size.Collapses), 0.05 * cube.NumberOfPoints());
 }
@@ -308,13 +305,11 @@ TEST(LocalRemesh, TheSizeOfAShearedMeshIsTheSizeItWasMadeFor)
 TEST(LocalRemesh, DeformedCubeLeavesNoDegenerateTetWithAnInteriorNode)
 {
   const TetMesh input = fixtures::DeformedKuhnCube(6, 0.3, 7);
-  TetMesh mesh = input;
-  std::vector<std::int64_t> region;
-  std::vector<Index> origin(mesh.NumberOfSlots());
-  std::iota(origin.begin(), origin.end(), 0);
-  std::vector<std::uint8_t> repair;
+  TrackedMesh tracked = fixtures::Tracked(input);
   std::vector<double> size = MeshSizes(fixtures::KuhnCube(6));
-  const LocalRemeshReport report = RunLocalRemesh(mesh, region, {}, origin, repair, size, {});
+  const LocalRemeshReport report = RunLocalRemesh(tracked, size, {});
+  const TetMesh& mesh = tracked.Mesh;
+  const std::vector<std::int64_t>& region = tracked.Regions;
   EXPECT_EQ(mesh.CheckAdjacency(), "");
   EXPECT_GT(report.Before.DegenerateInterior, 10);
   EXPECT_EQ(report.After.DegenerateInterior, 0);

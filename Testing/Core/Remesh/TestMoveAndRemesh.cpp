@@ -47,19 +47,19 @@ struct Stepped
 {
   TetMesh Mesh;
   MoveAndRemeshReport Report;
-  std::vector<std::int64_t> Region;
+  std::vector<PointEvent> Events;
 };
 
 Stepped Step(const HoleMotion& m, int substeps)
 {
-  Stepped s{ m.Mesh, {}, {} };
-  std::vector<Index> origin(s.Mesh.NumberOfSlots());
-  std::iota(origin.begin(), origin.end(), 0);
-  std::vector<std::uint8_t> repair;
-  std::vector<double> size = MeshSizes(s.Mesh);
+  Stepped s;
+  TrackedMesh mesh = fixtures::Tracked(m.Mesh);
+  std::vector<double> size = MeshSizes(mesh.Mesh);
   MoveAndRemeshOptions options;
   options.Substeps = substeps;
-  s.Report = MoveAndRemesh(s.Mesh, s.Region, {}, origin, repair, size, m.Prescribed, m.Displacement, options);
+  s.Report = MoveAndRemesh(mesh, size, m.Prescribed, m.Displacement, options);
+  s.Mesh = std::move(mesh.Mesh);
+  s.Events = std::move(mesh.Events);
   return s;
 }
 } // namespace
@@ -71,19 +71,16 @@ TEST(MoveAndRemesh, OnePartIsTheMotionThenLocalRemesh)
   ASSERT_TRUE(stepped.Report.Motion.Solve.Converged);
   EXPECT_EQ(stepped.Report.Substeps, 1);
 
-  TetMesh mesh = m.Mesh;
+  TrackedMesh tracked = fixtures::Tracked(m.Mesh);
+  TetMesh& mesh = tracked.Mesh;
   std::vector<Vec3> displacement = m.Displacement;
   ASSERT_TRUE(MoveMesh(mesh, m.Prescribed, displacement, MeshMotionOptions()).Solve.Converged);
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
   {
     mesh.SetPoint(v, MovedPoint(mesh, displacement, v));
   }
-  std::vector<std::int64_t> region;
-  std::vector<Index> origin(mesh.NumberOfSlots());
-  std::iota(origin.begin(), origin.end(), 0);
-  std::vector<std::uint8_t> repair;
   std::vector<double> size = MeshSizes(m.Mesh);
-  const LocalRemeshReport report = RunLocalRemesh(mesh, region, {}, origin, repair, size, LocalRemeshOptions());
+  RunLocalRemesh(tracked, size, LocalRemeshOptions());
 
   ASSERT_EQ(mesh.NumberOfPoints(), stepped.Mesh.NumberOfPoints());
   ASSERT_EQ(mesh.NumberOfSlots(), stepped.Mesh.NumberOfSlots());
@@ -97,9 +94,9 @@ TEST(MoveAndRemesh, OnePartIsTheMotionThenLocalRemesh)
     EXPECT_EQ(mesh.Nodes(t), stepped.Mesh.Nodes(t));
   }
   // the same edits, after one identity event for each node the motion moved
-  const std::vector<PointEvent>& events = stepped.Report.Remesh.Events;
-  ASSERT_GE(events.size(), report.Events.size());
-  const std::size_t moved = events.size() - report.Events.size();
+  const std::vector<PointEvent>& events = stepped.Events;
+  ASSERT_GE(events.size(), tracked.Events.size());
+  const std::size_t moved = events.size() - tracked.Events.size();
   EXPECT_GT(moved, 0u);
   for (std::size_t i = 0; i < moved; ++i)
   {
@@ -146,7 +143,7 @@ TEST(MoveAndRemesh, AutomaticPartsKeepALargeStepValid)
   TetMesh reference(moved, fixtures::TetsOf(m.Mesh));
   reference.BuildAdjacency();
   TetMesh after;
-  const InvariantReport invariants = fixtures::CheckEdited(reference, {}, stepped.Mesh, stepped.Region, after);
+  const InvariantReport invariants = fixtures::CheckEdited(reference, {}, stepped.Mesh, {}, after);
   EXPECT_TRUE(invariants.Passed()) << invariants.Violations.front();
 
 }

@@ -138,23 +138,21 @@ struct Result
   TetMesh After;
   TetMesh Edited; ///< before compaction (CheckEdited)
   std::vector<std::uint8_t> Repair;
+  std::vector<PointEvent> Events;
 };
 
 Result Remove(const TetMesh& input, DegenerateRemovalOptions options = {},
   std::vector<std::int64_t> region = {})
 {
   Result r;
-  TetMesh mesh = input;
-  std::vector<Index> origin(mesh.NumberOfSlots());
-  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
-  {
-    origin[t] = t;
-  }
-  const std::vector<std::int64_t> inputRegion = region;
-  r.Report = RemoveDegenerateTets(mesh, region, {}, origin, r.Repair, options);
-  EXPECT_EQ(mesh.CheckAdjacency(), "");
-  r.Invariants = fixtures::CheckEdited(input, inputRegion, mesh, region, r.After, options.FlipPlanarBoundary);
-  r.Edited = std::move(mesh);
+  TrackedMesh mesh = fixtures::Tracked(input, region);
+  r.Report = RemoveDegenerateTets(mesh, options);
+  EXPECT_EQ(mesh.Mesh.CheckAdjacency(), "");
+  r.Invariants =
+    fixtures::CheckEdited(input, region, mesh.Mesh, mesh.Regions, r.After, options.FlipPlanarBoundary);
+  r.Edited = std::move(mesh.Mesh);
+  r.Repair = std::move(mesh.Kind);
+  r.Events = std::move(mesh.Events);
   return r;
 }
 
@@ -180,7 +178,7 @@ void ExpectRepairedByOwnMethod(DegenerateType type)
   if (type == TypeI) // (a later repair may delete it again)
   {
     const Index inputPoints = flat->Mesh.NumberOfPoints();
-    EXPECT_TRUE(std::any_of(r.Report.Events.begin(), r.Report.Events.end(),
+    EXPECT_TRUE(std::any_of(r.Events.begin(), r.Events.end(),
       [&](const PointEvent& e) { return e.Node >= inputPoints; }));
   }
   if (type == TypeII || type == TypeIV)
@@ -231,15 +229,12 @@ TEST(DegenerateRemoval, PointEventsKeepALinearFieldExact)
   {
     const auto flat = MakeFlatTet(type);
     ASSERT_TRUE(flat);
-    TetMesh mesh = flat->Mesh;
-    std::vector<std::int64_t> region;
-    std::vector<Index> origin(mesh.NumberOfSlots(), 0);
-    std::vector<std::uint8_t> repair;
+    TrackedMesh mesh = fixtures::Tracked(flat->Mesh);
     DegenerateRemovalOptions options;
     options.ReconnectBetweenPasses = false;
-    const auto report = RemoveDegenerateTets(mesh, region, {}, origin, repair, options);
-    ASSERT_GE(report.Events.size(), 1u) << "type " << type;
-    ExpectLinearFieldExact(flat->Mesh, mesh, report.Events);
+    RemoveDegenerateTets(mesh, options);
+    ASSERT_GE(mesh.Events.size(), 1u) << "type " << type;
+    ExpectLinearFieldExact(flat->Mesh, mesh.Mesh, mesh.Events);
   }
 }
 
@@ -366,7 +361,7 @@ TEST(DegenerateRemoval, AFreeNodeInsideAnInterfaceIsRepairedInside)
   EXPECT_EQ(r.Invariants.PointsDeleted, 0);
   EXPECT_LE(r.Invariants.PointsMoved, 1); // the apex, if any
   EXPECT_GT(r.Report.MinAfter, r.Report.MinBefore);
-  ExpectLinearFieldExact(flat->Mesh, r.After, r.Report.Events);
+  ExpectLinearFieldExact(flat->Mesh, r.After, r.Events);
 }
 
 TEST(DegenerateRemoval, ARepairThatLowersQualityIsRefused)

@@ -57,17 +57,10 @@ struct Untangled
 Untangled Remove(const TetMesh& input)
 {
   Untangled r;
-  TetMesh mesh = input;
-  std::vector<Index> origin(mesh.NumberOfSlots());
-  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
-  {
-    origin[t] = t;
-  }
-  std::vector<std::int64_t> region;
-  std::vector<std::uint8_t> repair;
-  r.Report = RemoveDegenerateTets(mesh, region, {}, origin, repair, {});
-  EXPECT_EQ(mesh.CheckAdjacency(), "");
-  r.Invariants = fixtures::CheckEdited(input, {}, mesh, region, r.After);
+  TrackedMesh mesh = fixtures::Tracked(input);
+  r.Report = RemoveDegenerateTets(mesh, {});
+  EXPECT_EQ(mesh.Mesh.CheckAdjacency(), "");
+  r.Invariants = fixtures::CheckEdited(input, {}, mesh.Mesh, mesh.Regions, r.After);
   return r;
 }
 
