@@ -126,160 +126,215 @@ struct Snapshot
 /// polished as well as 10 (the same worst angle at every step), where on the
 /// fuzz cases' squashed cubes 10 cost 3x as much.
 constexpr int kPolishPasses = 2;
-} // namespace
 
-LocalRemeshReport RunLocalRemesh(TrackedMesh& tracked, std::vector<double>& size, const LocalRemeshOptions& options)
+// What a removal adds to the report of the Local Remesh that ran it.
+void AddRemoval(LocalRemeshReport& report, const DegenerateRemovalReport& removal, bool first)
 {
-  LocalRemeshReport report;
-  TetMesh& mesh = tracked.Mesh;
-  const std::vector<std::int64_t>& region = tracked.Regions;
-  const FaceSet& nonTetFaces = tracked.NonTetFaces;
-  const LockedFaceSet locked(mesh, ComputeLocks(mesh, region, nonTetFaces));
-  const ClassificationThresholds& thresholds = options.Removal.Thresholds;
-  const ParallelForFunction& parallelFor = options.Reconnection.ParallelFor;
-  // what every sweep and removal pass knows of the tets, handed on between them
-  TetScoreCache scores(mesh, options.Reconnection.Quality, thresholds);
-  report.Before = SummariseMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor, &scores);
-  tracked.CoverSlots();
-  size.resize(mesh.NumberOfPoints(), 0.0);
-
-  auto progress = [&](double fraction) {
-    if (options.Progress && !options.Progress(fraction))
-    {
-      report.Aborted = true;
-    }
-    return !report.Aborted;
-  };
-  // (FlipPlanarBoundary: every sweep's, the removal's own and the size control's)
-  ReconnectionOptions sweep = options.Reconnection;
-  if (options.Removal.FlipPlanarBoundary)
+  if (first)
   {
-    sweep.PlanarBoundary = FreeBoundaryFaces(nonTetFaces);
+    report.Found = removal.Found;
   }
-  auto reconnect = [&](std::function<bool(Index)> lookAt, double from, double to) {
-    const Stopwatch clock;
-    ReconnectionOptions r = sweep;
-    r.LookAt = std::move(lookAt);
-    r.Scores = &scores;
-    r.Progress = [&](double f) { return progress(from + f * (to - from)); };
-    r.TetCreated = [&](Index s) {
-      tracked.CoverSlots();
-      tracked.Kind[s] = kReconnected;
-    };
-    const ReconnectionReport rr = Reconnect(mesh, tracked.Regions, tracked.Origin, r);
-    report.ReconnectSeconds += clock.Seconds();
-    report.Aborted = report.Aborted || rr.Aborted;
-    const std::int64_t changes = rr.Changes();
-    report.Reconnections += changes;
-    return changes;
-  };
+  for (std::size_t k = 0; k < removal.Repaired.size(); ++k)
+  {
+    report.Repaired[k] += removal.Repaired[k];
+  }
+  for (std::size_t k = 0; k < removal.RepairsMade.size(); ++k)
+  {
+    report.RepairsMade[k] += removal.RepairsMade[k];
+  }
+  report.Left = removal.Left;
+  report.LeftBecause = removal.LeftBecause;
+  report.BoundedLeft = removal.BoundedLeft;
+  report.Untangled += removal.Untangled;
+  report.Polished += removal.Polished;
+  report.TangledLeft = removal.TangledLeft;
+  report.Reconnections += removal.Reconnections;
+}
 
-  // The whole mesh once (the first stage of the workflow), then only where
-  // the other stages changed it: the rest counts as reconnected.
-  reconnect(nullptr, 0.0, 0.3);
-  const int iterations = std::max(options.MaxIterations, 1);
-  Snapshot sized; // the mesh after the last size pass (empty: none yet)
-  SizeMemory memory;
+// The workflow of §3.1 on one tracked mesh, with its locks, its score cache
+// and the size pass's memory shared by every step.
+class LocalRemeshDriver
+{
+public:
+  LocalRemeshDriver(TrackedMesh& tracked, std::vector<double>& size, const LocalRemeshOptions& options)
+    : Tracked(tracked)
+    , Mesh(tracked.Mesh)
+    , Size(size)
+    , Options(options)
+    , Locked(tracked.Mesh, ComputeLocks(tracked.Mesh, tracked.Regions, tracked.NonTetFaces))
+    , Scores(tracked.Mesh, options.Reconnection.Quality, options.Removal.Thresholds)
+    , Sweep(options.Reconnection)
+  {
+    // (FlipPlanarBoundary: every sweep's, the removal's own and the size control's)
+    if (options.Removal.FlipPlanarBoundary)
+    {
+      this->Sweep.PlanarBoundary = FreeBoundaryFaces(tracked.NonTetFaces);
+    }
+  }
+
+  // Reconnect the whole mesh; then rounds of remove degenerate tets, keep the
+  // size, reconnect where they changed the mesh, while anything changes; then
+  // (PolishBelow) one removal that also polishes, and its reconnection.
+  LocalRemeshReport Run()
+  {
+    this->Report.Before = this->Summary();
+    this->Tracked.CoverSlots();
+    this->Size.resize(this->Mesh.NumberOfPoints(), 0.0);
+    this->Reconnect(nullptr, 0.0, 0.3);
+    const int rounds = std::max(this->Options.MaxIterations, 1);
+    const double polishBelow = this->Options.Removal.PolishBelow;
+    const double roundsEnd = polishBelow > 0.0 ? 0.9 : 1.0;
+    for (int round = 0; round < rounds && !this->Report.Aborted; ++round)
+    {
+      const double from = 0.3 + (roundsEnd - 0.3) * round / rounds, span = (roundsEnd - 0.3) / rounds;
+      const Snapshot before(this->Mesh);
+      const std::int64_t changes = this->RemoveAndSize(round, 0.0, this->Options.KeepSize, from, span);
+      this->Report.Iterations = round + 1;
+      if (changes == 0 || this->Report.Aborted)
+      {
+        break;
+      }
+      this->ReconnectAround(before, from + 0.6 * span, from + span);
+    }
+    // (polishing in every round kept the rounds going: each found more to
+    // polish after its size pass)
+    if (polishBelow > 0.0 && !this->Report.Aborted)
+    {
+      const Snapshot before(this->Mesh);
+      if (this->RemoveAndSize(this->Report.Iterations, polishBelow, false, roundsEnd, 0.06) > 0 &&
+        !this->Report.Aborted)
+      {
+        this->ReconnectAround(before, roundsEnd + 0.06, 1.0);
+      }
+    }
+    if (this->Options.KeepSize)
+    {
+      CountOutOfBand(this->Mesh, this->Locked, this->Size, this->Options.Size, this->Report.Size);
+    }
+    this->Report.After = this->Summary();
+    return this->Report;
+  }
+
+private:
+  MeshSummary Summary()
+  {
+    return SummariseMesh(this->Mesh, this->Locked, this->Options.Removal.Quality, this->Options.Removal.Thresholds,
+      this->Options.Reconnection.ParallelFor, &this->Scores);
+  }
+
+  bool Progress(double fraction)
+  {
+    if (this->Options.Progress && !this->Options.Progress(fraction))
+    {
+      this->Report.Aborted = true;
+    }
+    return !this->Report.Aborted;
+  }
+
+  // A reconnection sweep over the tets `lookAt` accepts (all: none); progress
+  // from `from` to `to`. Returns the changes made.
+  std::int64_t Reconnect(std::function<bool(Index)> lookAt, double from, double to)
+  {
+    const Stopwatch clock;
+    ReconnectionOptions r = this->Sweep;
+    r.LookAt = std::move(lookAt);
+    r.Scores = &this->Scores;
+    r.Progress = [this, from, to](double f) { return this->Progress(from + f * (to - from)); };
+    r.TetCreated = [this](Index s) {
+      this->Tracked.CoverSlots();
+      this->Tracked.Kind[s] = kReconnected;
+    };
+    const ReconnectionReport rr = localremesh::Reconnect(this->Mesh, this->Tracked.Regions, this->Tracked.Origin, r);
+    this->Report.ReconnectSeconds += clock.Seconds();
+    this->Report.Aborted = this->Report.Aborted || rr.Aborted;
+    this->Report.Reconnections += rr.Changes();
+    return rr.Changes();
+  }
+
+  // The reconnection only where the mesh changed since `before`: the rest
+  // counts as reconnected.
+  void ReconnectAround(const Snapshot& before, double from, double to)
+  {
+    const std::vector<char> changed = before.ChangedNodes(this->Mesh);
+    this->Reconnect([this, &changed](Index s) { return HasNodeIn(this->Mesh, s, changed); }, from, to);
+  }
+
   // One removal (polishing below polishBelow) and, with keepSize, one size
   // pass; the changes they made. Progress from `from` over `span`.
-  auto removeAndSize = [&](int it, double polishBelow, bool keepSize, double from, double span) {
-    CheckMeshInDebug(mesh, "a Local Remesh round");
-    Stopwatch clock;
-    DegenerateRemovalOptions removal = options.Removal;
-    removal.Reconnection.ParallelFor = parallelFor;
-    removal.Reconnection.ParallelWidth = options.Reconnection.ParallelWidth;
-    removal.Reconnection.Scores = &scores;
-    removal.Locked = &locked;
-    removal.MeasureMinimum = false; // (the summaries before and after are the driver's)
+  std::int64_t RemoveAndSize(int round, double polishBelow, bool keepSize, double from, double span)
+  {
+    CheckMeshInDebug(this->Mesh, "a Local Remesh round");
+    std::int64_t changes = this->RemoveDegenerate(round, polishBelow, from, (keepSize ? 0.6 : 1.0) * span);
+    if (keepSize && !this->Report.Aborted)
+    {
+      changes += this->KeepSize();
+    }
+    return changes;
+  }
+
+  std::int64_t RemoveDegenerate(int round, double polishBelow, double from, double span)
+  {
+    const Stopwatch clock;
+    DegenerateRemovalOptions removal = this->Options.Removal;
+    removal.Reconnection.ParallelFor = this->Options.Reconnection.ParallelFor;
+    removal.Reconnection.ParallelWidth = this->Options.Reconnection.ParallelWidth;
+    removal.Reconnection.Scores = &this->Scores;
+    removal.Locked = &this->Locked;
+    removal.MeasureMinimum = false;   // (the summaries before and after are the driver's)
     removal.FlipTangledFirst = false; // (the sweep before did)
     removal.PolishBelow = polishBelow;
     removal.MaxPasses = polishBelow > 0.0 ? std::min(removal.MaxPasses, kPolishPasses) : removal.MaxPasses;
-    removal.Progress = [&](double f) { return progress(from + (keepSize ? 0.6 : 1.0) * span * f); };
-    const std::size_t firstEvent = tracked.Events.size();
-    const DegenerateRemovalReport rem = RemoveDegenerateTets(tracked, removal);
-    report.RemoveSeconds += clock.Lap();
-    report.Aborted = report.Aborted || rem.Aborted;
-    if (it == 0)
-    {
-      report.Found = rem.Found;
-    }
-    for (std::size_t k = 0; k < rem.Repaired.size(); ++k)
-    {
-      report.Repaired[k] += rem.Repaired[k];
-    }
-    for (std::size_t k = 0; k < rem.RepairsMade.size(); ++k)
-    {
-      report.RepairsMade[k] += rem.RepairsMade[k];
-    }
-    report.Left = rem.Left;
-    report.LeftBecause = rem.LeftBecause;
-    report.BoundedLeft = rem.BoundedLeft;
-    report.Untangled += rem.Untangled;
-    report.Polished += rem.Polished;
-    report.TangledLeft = rem.TangledLeft;
-    report.Reconnections += rem.Reconnections;
-    ReplayEvents(size, mesh.NumberOfPoints(), tracked.Events, firstEvent);
-    std::int64_t changes = std::accumulate(rem.Repaired.begin(), rem.Repaired.end(), std::int64_t(0)) +
-      rem.Reconnections + rem.Untangled + rem.Polished;
+    removal.Progress = [this, from, span](double f) { return this->Progress(from + span * f); };
+    const std::size_t firstEvent = this->Tracked.Events.size();
+    const DegenerateRemovalReport rem = RemoveDegenerateTets(this->Tracked, removal);
+    this->Report.RemoveSeconds += clock.Seconds();
+    AddRemoval(this->Report, rem, round == 0);
+    ReplayEvents(this->Size, this->Mesh.NumberOfPoints(), this->Tracked.Events, firstEvent);
+    return std::accumulate(rem.Repaired.begin(), rem.Repaired.end(), std::int64_t(0)) + rem.Reconnections +
+      rem.Untangled + rem.Polished;
+  }
 
-    if (keepSize && !report.Aborted)
+  // The size pass: after the first, only where the mesh changed since the
+  // last (the rest is in the band already).
+  std::int64_t KeepSize()
+  {
+    const Stopwatch clock;
+    SizeOptions sizing = this->Options.Size;
+    sizing.Quality = this->Options.Removal.Quality;
+    sizing.Thresholds = this->Options.Removal.Thresholds;
+    sizing.Reconnection = this->Sweep;
+    const std::vector<char> changed =
+      this->Sized.Tets.empty() ? std::vector<char>() : this->Sized.ChangedNodes(this->Mesh);
+    if (!this->Sized.Tets.empty())
     {
-      clock.Lap();
-      SizeOptions sizing = options.Size;
-      sizing.Quality = options.Removal.Quality;
-      sizing.Thresholds = thresholds;
-      sizing.Reconnection = sweep;
-      // after the first pass only where the mesh changed since: the rest is in the band already
-      const std::vector<char> changed = sized.Tets.empty() ? std::vector<char>() : sized.ChangedNodes(mesh);
-      if (!sized.Tets.empty())
-      {
-        sizing.LookAt = [&](Index s) { return HasNodeIn(mesh, s, changed); };
-        memory.Changed(changed);
-      }
-      sizing.Memory = &memory;
-      sizing.CountLeft = false; // (once, after the loop)
-      const SizeReport s = AdaptSize(tracked, locked, size, sizing);
-      report.SizeSeconds += clock.Seconds();
-      report.Size.Splits += s.Splits;
-      report.Size.Collapses += s.Collapses;
-      changes += s.Splits + s.Collapses;
-      sized = Snapshot(mesh);
+      sizing.LookAt = [this, &changed](Index s) { return HasNodeIn(this->Mesh, s, changed); };
+      this->Memory.Changed(changed);
     }
-    return changes;
-  };
+    sizing.Memory = &this->Memory;
+    sizing.CountLeft = false; // (once, after the loop)
+    const SizeReport s = AdaptSize(this->Tracked, this->Locked, this->Size, sizing);
+    this->Report.SizeSeconds += clock.Seconds();
+    this->Report.Size.Splits += s.Splits;
+    this->Report.Size.Collapses += s.Collapses;
+    this->Sized = Snapshot(this->Mesh);
+    return s.Splits + s.Collapses;
+  }
 
-  // The paper's rounds, then (PolishBelow) one removal that also polishes, and
-  // the reconnection around it: polishing in every round kept the rounds going
-  // (each found more to polish after its size pass).
-  const double polishBelow = options.Removal.PolishBelow;
-  const double roundsEnd = polishBelow > 0.0 ? 0.9 : 1.0;
-  for (int it = 0; it < iterations && !report.Aborted; ++it)
-  {
-    const double from = 0.3 + (roundsEnd - 0.3) * it / iterations, span = (roundsEnd - 0.3) / iterations;
-    const Snapshot before(mesh);
-    const std::int64_t changes = removeAndSize(it, 0.0, options.KeepSize, from, span);
-    report.Iterations = it + 1;
-    if (changes == 0 || report.Aborted)
-    {
-      break;
-    }
-    const std::vector<char> changed = before.ChangedNodes(mesh);
-    reconnect([&](Index s) { return HasNodeIn(mesh, s, changed); }, from + 0.6 * span, from + span);
-  }
-  if (polishBelow > 0.0 && !report.Aborted)
-  {
-    const Snapshot before(mesh);
-    if (removeAndSize(report.Iterations, polishBelow, false, roundsEnd, 0.06) > 0 && !report.Aborted)
-    {
-      const std::vector<char> changed = before.ChangedNodes(mesh);
-      reconnect([&](Index s) { return HasNodeIn(mesh, s, changed); }, roundsEnd + 0.06, 1.0);
-    }
-  }
-  if (options.KeepSize)
-  {
-    CountOutOfBand(mesh, locked, size, options.Size, report.Size);
-  }
-  report.After = SummariseMesh(mesh, locked, options.Removal.Quality, thresholds, parallelFor, &scores);
-  return report;
+  TrackedMesh& Tracked;
+  TetMesh& Mesh; ///< Tracked's
+  std::vector<double>& Size;
+  const LocalRemeshOptions& Options;
+  const LockedFaceSet Locked;
+  TetScoreCache Scores;     ///< what every sweep and removal pass knows of the tets, handed on between them
+  ReconnectionOptions Sweep; ///< every sweep's
+  Snapshot Sized;           ///< the mesh after the last size pass (empty: none yet)
+  SizeMemory Memory;        ///< the size passes'
+  LocalRemeshReport Report;
+};
+} // namespace
+
+LocalRemeshReport RunLocalRemesh(TrackedMesh& mesh, std::vector<double>& size, const LocalRemeshOptions& options)
+{
+  return LocalRemeshDriver(mesh, size, options).Run();
 }
 } // namespace localremesh
