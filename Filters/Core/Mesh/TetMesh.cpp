@@ -379,120 +379,115 @@ void TetMesh::RemoveTet(Index t)
   this->FreeSlots.push_back(t);
 }
 
-std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added,
-  bool untangled, std::string* why, bool reshapeBoundary)
+namespace
 {
-  const auto refuse = [why](const char* reason) {
-    if (why)
-    {
-      *why = reason;
-    }
-    return std::vector<Index>();
-  };
-  using Key = std::array<Index, 3>;
-  // Sorted vectors, not hash maps: a cavity has a few dozen faces, and this
-  // runs for every change and every try of one.
-  auto inCavity = [&cavity](Index t) {
-    return std::find(cavity.begin(), cavity.end(), t) != cavity.end();
-  };
-  struct Scratch
+bool InCavity(const std::vector<Index>& cavity, Index t)
+{
+  return std::find(cavity.begin(), cavity.end(), t) != cavity.end();
+}
+
+// The faces of a cavity edit (ReplaceTets' scratch, one set per thread).
+// Sorted vectors, not hash maps: a cavity has a few dozen faces, and this runs
+// for every change and every try of one.
+struct CavityFaces
+{
+  std::vector<std::pair<FaceKeyType, Index>> Outer; ///< the cavity's outer faces, the tet behind (kNoIndex: boundary)
+  std::vector<std::pair<FaceKeyType, Index>> Faces; ///< (face, 4 t + f) of the new tets, t counted in `added`
+  std::vector<FaceKeyType> Interior;                ///< the new faces not outer (and the new boundary faces)
+  std::vector<Index> Star;
+  std::vector<char> Mark; ///< all 0 between uses
+
+  void Gather(const TetMesh& mesh, const std::vector<Index>& cavity, const std::vector<Tet>& added)
   {
-    std::vector<std::pair<Key, Index>> Outer, Faces;
-    std::vector<Key> Interior;
-    std::vector<Index> Star;
-    std::vector<char> Mark; ///< all 0 between uses
-  };
-  static const ScratchSlot<Scratch> slot;
-  Scratch& scratch = slot.Get();
-  // The cavity's outer faces and the tet behind each (kNoIndex: mesh boundary).
-  std::vector<std::pair<Key, Index>>& outer = scratch.Outer;
-  outer.clear();
-  for (Index t : cavity)
-  {
-    for (int f = 0; f < 4; ++f)
+    this->Outer.clear();
+    for (Index t : cavity)
     {
-      const Index n = this->Neighbours[4 * t + f];
-      if (n == kNoIndex || !inCavity(n))
+      for (int f = 0; f < 4; ++f)
       {
-        outer.emplace_back(FaceKey(this->Tets[t], f), n);
-      }
-    }
-  }
-  std::sort(outer.begin(), outer.end());
-  auto outerFace = [&outer](const Key& key) {
-    const auto o = std::lower_bound(outer.begin(), outer.end(), std::pair<Key, Index>(key, kNoIndex - 1));
-    return o != outer.end() && o->first == key ? o : outer.end();
-  };
-  // Check before changing anything: every face of a new tet is an outer face
-  // (once) or shared by exactly two new tets, and every outer face is covered
-  // (reshapeBoundary: but those of the mesh boundary, and a face of one new
-  // tet only is a new boundary face).
-  std::vector<std::pair<Key, Index>>& faces = scratch.Faces; // (face, 4 t + f) of the new tets, t counted in `added`
-  faces.clear();
-  for (std::size_t t = 0; t < added.size(); ++t)
-  {
-    for (int f = 0; f < 4; ++f)
-    {
-      faces.emplace_back(FaceKey(added[t], f), static_cast<Index>(4 * t + f));
-    }
-  }
-  std::sort(faces.begin(), faces.end());
-  std::size_t covered = 0, mustCover = outer.size();
-  std::vector<Key>& interior = scratch.Interior; // (and the new boundary faces)
-  interior.clear();
-  for (std::size_t i = 0; i < faces.size();)
-  {
-    std::size_t j = i;
-    while (j < faces.size() && faces[j].first == faces[i].first)
-    {
-      ++j;
-    }
-    const auto o = outerFace(faces[i].first);
-    const bool isOuter = o != outer.end();
-    const bool newBoundary = reshapeBoundary && !isOuter && j - i == 1;
-    if (j - i != (isOuter ? 1u : 2u) && !newBoundary)
-    {
-      return refuse("the new tets do not fill the cavity conformingly");
-    }
-    covered += isOuter && (!reshapeBoundary || o->second != kNoIndex);
-    if (!isOuter)
-    {
-      interior.push_back(faces[i].first);
-    }
-    i = j;
-  }
-  if (reshapeBoundary)
-  {
-    mustCover = std::count_if(outer.begin(), outer.end(), [](const auto& o) { return o.second != kNoIndex; });
-  }
-  if (covered != mustCover)
-  {
-    return refuse("the new tets do not cover the cavity boundary");
-  }
-  // Checks only a tangled mesh can fail, skipped when the caller knows it has none.
-  if (!untangled)
-  {
-    // A face shared by two new tets that the mesh has already outside the
-    // cavity (only in tangled meshes) would be shared by three tets. (Walked
-    // around its largest node: a node a split makes has no tets yet.)
-    std::vector<Index>& star = scratch.Star;
-    std::vector<char>& mark = scratch.Mark;
-    mark.resize(this->Tets.size(), 0);
-    for (const Key& key : interior)
-    {
-      this->VertexStar(key[2], star, mark);
-      for (Index t : star)
-      {
-        const Tet& n = this->Tets[t];
-        if (std::find(n.begin(), n.end(), key[0]) != n.end() && std::find(n.begin(), n.end(), key[1]) != n.end() &&
-          !inCavity(t))
+        const Index n = mesh.Neighbour(t, f);
+        if (n == kNoIndex || !InCavity(cavity, n))
         {
-          return refuse("a new face is a face of a tet outside the cavity");
+          this->Outer.emplace_back(FaceKey(mesh.Nodes(t), f), n);
         }
       }
     }
-    // Faces can match while whole tets repeat (only in tangled meshes): no new
-    // tet may have the nodes of another new tet or of a tet next to the cavity.
+    std::sort(this->Outer.begin(), this->Outer.end());
+    this->Faces.clear();
+    for (std::size_t t = 0; t < added.size(); ++t)
+    {
+      for (int f = 0; f < 4; ++f)
+      {
+        this->Faces.emplace_back(FaceKey(added[t], f), static_cast<Index>(4 * t + f));
+      }
+    }
+    std::sort(this->Faces.begin(), this->Faces.end());
+  }
+
+  auto OuterFace(const FaceKeyType& key) const
+  {
+    const auto o =
+      std::lower_bound(this->Outer.begin(), this->Outer.end(), std::pair<FaceKeyType, Index>(key, kNoIndex - 1));
+    return o != this->Outer.end() && o->first == key ? o : this->Outer.end();
+  }
+
+  // Every face of a new tet is an outer face (once) or shared by exactly two
+  // new tets, and every outer face is covered (reshapeBoundary: but those of
+  // the mesh boundary, and a face of one new tet only is a new boundary face).
+  const char* FillProblem(bool reshapeBoundary)
+  {
+    std::size_t covered = 0, mustCover = this->Outer.size();
+    this->Interior.clear();
+    for (std::size_t i = 0; i < this->Faces.size();)
+    {
+      std::size_t j = i;
+      while (j < this->Faces.size() && this->Faces[j].first == this->Faces[i].first)
+      {
+        ++j;
+      }
+      const auto o = this->OuterFace(this->Faces[i].first);
+      const bool isOuter = o != this->Outer.end();
+      const bool newBoundary = reshapeBoundary && !isOuter && j - i == 1;
+      if (j - i != (isOuter ? 1u : 2u) && !newBoundary)
+      {
+        return "the new tets do not fill the cavity conformingly";
+      }
+      covered += isOuter && (!reshapeBoundary || o->second != kNoIndex);
+      if (!isOuter)
+      {
+        this->Interior.push_back(this->Faces[i].first);
+      }
+      i = j;
+    }
+    if (reshapeBoundary)
+    {
+      mustCover =
+        std::count_if(this->Outer.begin(), this->Outer.end(), [](const auto& o) { return o.second != kNoIndex; });
+    }
+    return covered != mustCover ? "the new tets do not cover the cavity boundary" : nullptr;
+  }
+
+  // The checks only a tangled mesh can fail (after FillProblem).
+  const char* TangleProblem(const TetMesh& mesh, const std::vector<Index>& cavity, const std::vector<Tet>& added)
+  {
+    // A face shared by two new tets that the mesh has already outside the
+    // cavity would be shared by three tets. (Walked around its largest node:
+    // a node a split makes has no tets yet.)
+    this->Mark.resize(mesh.NumberOfSlots(), 0);
+    for (const FaceKeyType& key : this->Interior)
+    {
+      mesh.VertexStar(key[2], this->Star, this->Mark);
+      for (Index t : this->Star)
+      {
+        const Tet& n = mesh.Nodes(t);
+        if (std::find(n.begin(), n.end(), key[0]) != n.end() && std::find(n.begin(), n.end(), key[1]) != n.end() &&
+          !InCavity(cavity, t))
+        {
+          return "a new face is a face of a tet outside the cavity";
+        }
+      }
+    }
+    // Faces can match while whole tets repeat: no new tet may have the nodes
+    // of another new tet or of a tet next to the cavity.
     std::vector<Tet> sorted;
     for (const Tet& nodes : added)
     {
@@ -501,25 +496,42 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
       sorted.push_back(k);
       for (int f = 0; f < 4; ++f)
       {
-        const auto o = outerFace(FaceKey(nodes, f));
-        if (o != outer.end() && o->second != kNoIndex)
+        const auto o = this->OuterFace(FaceKey(nodes, f));
+        if (o != this->Outer.end() && o->second != kNoIndex)
         {
-          Tet m = this->Tets[o->second];
+          Tet m = mesh.Nodes(o->second);
           std::sort(m.begin(), m.end());
           if (m == k)
           {
-            return refuse("a new tet repeats a neighbouring tet");
+            return "a new tet repeats a neighbouring tet";
           }
         }
       }
     }
     std::sort(sorted.begin(), sorted.end());
-    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-    {
-      return refuse("two new tets have the same nodes");
-    }
+    return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end() ? "two new tets have the same nodes"
+                                                                            : nullptr;
   }
+};
+} // namespace
 
+std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const std::vector<Tet>& added,
+  bool untangled, std::string* why, bool reshapeBoundary)
+{
+  // Checked before anything changes.
+  static const ScratchSlot<CavityFaces> slot;
+  CavityFaces& faces = slot.Get();
+  faces.Gather(*this, cavity, added);
+  const char* problem = faces.FillProblem(reshapeBoundary);
+  problem = problem || untangled ? problem : faces.TangleProblem(*this, cavity, added);
+  if (problem)
+  {
+    if (why)
+    {
+      *why = problem;
+    }
+    return {};
+  }
   std::vector<Index> cavityNodes;
   for (Index t : cavity)
   {
@@ -536,13 +548,28 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
       this->VertexTet[v] = t;
     }
   }
-  // Glue: an outer face to the tet behind it, an interior one to the other
-  // new tet with it (its neighbour in the sorted faces).
+  this->Glue(faces.Faces, faces.Outer, slots);
+  for (Index v : cavityNodes)
+  {
+    const Index t = this->VertexTet[v];
+    if (t != kNoIndex && (!this->Alive[t] || LocalIndex(this->Tets[t], v) < 0))
+    {
+      this->VertexTet[v] = kNoIndex; // no tet uses v any more
+    }
+  }
+  return slots;
+}
+
+void TetMesh::Glue(const std::vector<std::pair<FaceKeyType, Index>>& faces,
+  const std::vector<std::pair<FaceKeyType, Index>>& outer, const std::vector<Index>& slots)
+{
+  // an outer face to the tet behind it, an interior one to the other new tet
+  // with it (its neighbour in the sorted faces)
   for (std::size_t i = 0; i < faces.size(); ++i)
   {
     const Index t = slots[faces[i].second / 4], f = faces[i].second % 4;
-    const auto o = outerFace(faces[i].first);
-    if (o != outer.end())
+    const auto o = std::lower_bound(outer.begin(), outer.end(), std::pair<FaceKeyType, Index>(faces[i].first, kNoIndex - 1));
+    if (o != outer.end() && o->first == faces[i].first)
     {
       const Index n = o->second;
       this->Neighbours[4 * t + f] = n;
@@ -565,15 +592,6 @@ std::vector<Index> TetMesh::ReplaceTets(const std::vector<Index>& cavity, const 
       ++i;
     }
   }
-  for (Index v : cavityNodes)
-  {
-    const Index t = this->VertexTet[v];
-    if (t != kNoIndex && (!this->Alive[t] || LocalIndex(this->Tets[t], v) < 0))
-    {
-      this->VertexTet[v] = kNoIndex; // no tet uses v any more
-    }
-  }
-  return slots;
 }
 
 std::string TetMesh::CheckAdjacency() const

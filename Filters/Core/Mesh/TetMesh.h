@@ -128,6 +128,10 @@ public:
 
 private:
   Index AddTet(const Tet& nodes);
+  /// ReplaceTets' adjacency of the new tets (`slots`): `faces` theirs, (face,
+  /// 4 i + f) for new tet i, and `outer` the cavity's with the tet behind, both sorted.
+  void Glue(const std::vector<std::pair<std::array<Index, 3>, Index>>& faces,
+    const std::vector<std::pair<std::array<Index, 3>, Index>>& outer, const std::vector<Index>& slots);
   void RemoveTet(Index t);
 
   std::vector<Vec3> Points;
