@@ -8,189 +8,238 @@
 
 namespace localremesh
 {
+namespace
+{
+// One try: the neighbourhood copied, the plan made in the copy, the copy
+// swept, and what changed read back in the mesh's ids.
+class LocalTry
+{
+public:
+  LocalTry(const TetMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome, Objective objective)
+    : Mesh(mesh)
+    , Plan(plan)
+    , Outcome(outcome)
+    , Quality(objective)
+  {
+    // the tets the reconnection must lift: the plan's new tets at or below
+    // the minimum it replaces (the others already keep the rule)
+    auto point = [&](Index v) { return v == kNewNode ? plan.Position : mesh.Point(v); };
+    this->Lowering.assign(outcome.NewTets.size(), 0);
+    for (std::size_t i = 0; i < outcome.NewTets.size(); ++i)
+    {
+      const Tet& n = outcome.NewTets[i];
+      this->Lowering[i] = TetObjective(objective, point(n[0]), point(n[1]), point(n[2]), point(n[3])) <= outcome.OldQuality;
+    }
+  }
+
+  // The neighbourhood: the cavity and every tet (of its region) at a node of
+  // the cavity, or of a tet to lift (which holds every edge ring and face pair
+  // of those tets); then its copy, and (PlanarBoundary) the copy's cut through
+  // the mesh, its hull faces with a tet of the mesh behind them, which may not
+  // change where a planar boundary patch of the mesh may.
+  void CopyNeighbourhood(const std::vector<std::int64_t>& region, CopyReach reach, bool planarBoundary)
+  {
+    const TetMesh& mesh = this->Mesh;
+    std::vector<Index> star;
+    static const ScratchSlot<std::vector<char>> markSlot;
+    auto& mark = markSlot.Get(); // all 0 between uses
+    mark.resize(mesh.NumberOfSlots(), 0);
+    this->Around = this->Plan.Cavity;
+    const auto addStar = [&](Index v) {
+      mesh.VertexStar(v, star, mark);
+      this->Around.insert(this->Around.end(), star.begin(), star.end());
+    };
+    if (reach == CopyReach::Neighbourhood)
+    {
+      for (Index t : this->Plan.Cavity)
+      {
+        std::for_each(mesh.Nodes(t).begin(), mesh.Nodes(t).end(), addStar);
+      }
+    }
+    for (std::size_t i = 0; i < this->Outcome.NewTets.size() && reach == CopyReach::TetsToLift; ++i)
+    {
+      for (Index v : this->Outcome.NewTets[i])
+      {
+        if (this->Lowering[i] && v != kNewNode)
+        {
+          addStar(v);
+        }
+      }
+    }
+    SortUnique(this->Around);
+    const std::int64_t cavityRegion = region.empty() ? 0 : region[this->Plan.Cavity.front()];
+    this->Around.erase(std::remove_if(this->Around.begin(), this->Around.end(),
+                         [&](Index t) { return !region.empty() && region[t] != cavityRegion; }),
+      this->Around.end());
+    this->Copy = mesh.SubMesh(this->Around, this->Global);
+    for (std::size_t i = 0; i < this->Around.size() && planarBoundary; ++i)
+    {
+      for (int f = 0; f < 4; ++f)
+      {
+        const Index n = mesh.Neighbour(this->Around[i], f);
+        if (n != kNoIndex && !std::binary_search(this->Around.begin(), this->Around.end(), n))
+        {
+          this->Cut.push_back(FaceKey(this->Copy.Nodes(Index(i)), f));
+        }
+      }
+    }
+    std::sort(this->Cut.begin(), this->Cut.end());
+  }
+
+  // The plan made in the copy, in its ids; false when the copy refuses it.
+  bool ApplyPlan()
+  {
+    RepairPlan local = this->Plan;
+    local.Cavity.clear();
+    for (Index t : this->Plan.Cavity)
+    {
+      local.Cavity.push_back(
+        static_cast<Index>(std::lower_bound(this->Around.begin(), this->Around.end(), t) - this->Around.begin()));
+    }
+    local.Centre = this->LocalId(this->Plan.Centre);
+    std::vector<Tet> newTets = this->Outcome.NewTets;
+    for (Tet& n : newTets)
+    {
+      std::transform(n.begin(), n.end(), n.begin(), [this](Index v) { return this->LocalId(v); });
+    }
+    this->Created = ApplyRepair(this->Copy, local, local.Cavity, newTets, this->Centre);
+    this->Made.assign(this->Copy.NumberOfSlots(), 0);
+    for (Index t : this->Created)
+    {
+      this->Made[t] = 1;
+    }
+    return !this->Created.empty();
+  }
+
+  // The copy's reconnection sweep; whether it flipped a planar boundary patch.
+  bool Sweep(const ReconnectionOptions& reconnection, CopyReach reach)
+  {
+    std::vector<std::int64_t> noRegion;
+    std::vector<Index> origin(this->Copy.NumberOfSlots(), 0);
+    ReconnectionOptions options = reconnection;
+    options.Progress = nullptr;
+    options.ParallelFor = nullptr;
+    options.MeasureMesh = false; // (rates only the tets the sweep reads)
+    options.Memory = nullptr;     // (the mesh's memory, not the copy's)
+    options.TetCreated = [this](Index t) {
+      this->Made.resize(std::max(this->Made.size(), std::size_t(t) + 1), 0);
+      this->Made[t] = 1;
+    };
+    // TetsToLift: only the tets to lift are looked at, and those the sweep
+    // makes from them (the rest of the copy is as reconnected as the mesh),
+    // only up to the minimum to beat: the reconnection that follows (after a
+    // size pass) raises the rest. Letting the sweep reach the copy's other tets
+    // cost more and made fewer size changes (bench/RESULTS-loop.md run P).
+    std::vector<char> toLift;
+    if (reach == CopyReach::TetsToLift)
+    {
+      toLift.assign(this->Copy.NumberOfSlots(), 0);
+      for (std::size_t i = 0; i < this->Created.size(); ++i)
+      {
+        toLift[this->Created[i]] = this->Lowering[i];
+      }
+      options.LookAt = [&toLift](Index t) { return t < static_cast<Index>(toLift.size()) && toLift[t]; };
+      options.LookAtNewTetsOnly = true;
+      options.ThresholdSweep = { this->Outcome.OldQuality };
+    }
+    if (options.PlanarBoundary)
+    {
+      options.PlanarBoundary = [&](const FaceKeyType& face) {
+        FaceKeyType g{ this->Global[face[0]], this->Global[face[1]], this->Global[face[2]] };
+        std::sort(g.begin(), g.end());
+        return !std::binary_search(this->Cut.begin(), this->Cut.end(), face) && reconnection.PlanarBoundary(g);
+      };
+    }
+    // (its hull is locked but for planar patches: no tet behind it)
+    const bool reshapes = Reconnect(this->Copy, noRegion, origin, options).BoundaryFlips > 0;
+    this->Made.resize(this->Copy.NumberOfSlots(), 0);
+    return reshapes;
+  }
+
+  // What changed: the copy's first slots (the neighbourhood's tets) that are
+  // gone or hold a tet made here, and a tet at a moved node even with the
+  // same nodes; what replaces them: the live tets made here.
+  void ReadBack(LocalResult& result)
+  {
+    const TetMesh& mesh = this->Mesh;
+    const bool moved = this->Plan.Moves && this->Plan.Centre != kNewNode;
+    std::vector<Tet> removedNodes;
+    result.OldQuality = result.NewQuality = kAboveEveryObjective;
+    for (std::size_t i = 0; i < this->Around.size(); ++i)
+    {
+      const Tet& n = mesh.Nodes(this->Around[i]);
+      const bool atMoved = moved && std::find(n.begin(), n.end(), this->Plan.Centre) != n.end();
+      if (this->Copy.IsAlive(Index(i)) && !this->Made[i] && !atMoved)
+      {
+        continue;
+      }
+      if (atMoved && this->Copy.IsAlive(Index(i)) && !this->Made[i])
+      {
+        this->Made[i] = 1; // the same nodes, moved: replaced by itself
+      }
+      result.Removed.push_back(this->Around[i]);
+      Tet local;
+      std::transform(n.begin(), n.end(), local.begin(), [this](Index v) { return this->LocalId(v); });
+      removedNodes.push_back(local);
+      result.OldQuality = std::min(result.OldQuality,
+        TetObjective(this->Quality, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3])));
+    }
+    const TetMesh& copy = this->Copy;
+    for (Index t = 0; t < copy.NumberOfSlots(); ++t)
+    {
+      if (!copy.IsAlive(t) || !this->Made[t])
+      {
+        continue;
+      }
+      const Tet& n = copy.Nodes(t);
+      result.NewQuality = std::min(result.NewQuality,
+        TetObjective(this->Quality, copy.Point(n[0]), copy.Point(n[1]), copy.Point(n[2]), copy.Point(n[3])));
+      result.Parents.push_back(result.Removed[ContainingTet(copy, removedNodes, Centroid(copy, n))]);
+      Tet g;
+      for (int k = 0; k < 4; ++k)
+      {
+        g[k] = n[k] == this->Centre && this->Plan.Centre == kNewNode ? kNewNode : this->Global[n[k]];
+      }
+      result.Added.push_back(g);
+    }
+    result.Improved = !result.Added.empty() && result.NewQuality > result.OldQuality;
+  }
+
+private:
+  Index LocalId(Index v) const
+  {
+    return v == kNewNode ? kNewNode
+                         : static_cast<Index>(std::find(this->Global.begin(), this->Global.end(), v) - this->Global.begin());
+  }
+
+  const TetMesh& Mesh;
+  const RepairPlan& Plan;
+  const RepairOutcome& Outcome;
+  const Objective Quality;
+  std::vector<char> Lowering; ///< per new tet of the plan: at or below the minimum it replaces
+  std::vector<Index> Around;  ///< the neighbourhood's slots, sorted: the copy's first slots
+  TetMesh Copy;
+  std::vector<Index> Global;     ///< the mesh's node of each node of the copy
+  std::vector<FaceKeyType> Cut;  ///< sorted
+  std::vector<Index> Created;    ///< the plan's tets in the copy
+  std::vector<char> Made;        ///< per slot of the copy: holds a tet made here (by the plan or the sweep)
+  Index Centre = kNoIndex;       ///< the plan's centre in the copy
+};
+} // namespace
 
 LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome,
   const std::vector<std::int64_t>& region, Objective objective, const ReconnectionOptions& reconnection,
   CopyReach reach)
 {
   LocalResult result;
-  // The tets the reconnection must lift: the plan's new tets at or below the
-  // minimum it replaces (the others already keep the rule).
-  auto point = [&](Index v) { return v == kNewNode ? plan.Position : mesh.Point(v); };
-  std::vector<char> lowering(outcome.NewTets.size(), 0);
-  for (std::size_t i = 0; i < outcome.NewTets.size(); ++i)
-  {
-    const Tet& n = outcome.NewTets[i];
-    lowering[i] = TetObjective(objective, point(n[0]), point(n[1]), point(n[2]), point(n[3])) <= outcome.OldQuality;
-  }
-  // The neighbourhood: the cavity and every tet (of its region) at a node of
-  // the cavity, or of a tet to lift (which holds every edge ring and face pair
-  // of those tets).
-  std::vector<Index> around = plan.Cavity, star;
-  static const ScratchSlot<std::vector<char>> markSlot;
-  auto& mark = markSlot.Get(); // all 0 between uses
-  mark.resize(mesh.NumberOfSlots(), 0);
-  const auto addStar = [&](Index v) {
-    mesh.VertexStar(v, star, mark);
-    around.insert(around.end(), star.begin(), star.end());
-  };
-  if (reach == CopyReach::Neighbourhood)
-  {
-    for (Index t : plan.Cavity)
-    {
-      std::for_each(mesh.Nodes(t).begin(), mesh.Nodes(t).end(), addStar);
-    }
-  }
-  else
-  {
-    for (std::size_t i = 0; i < outcome.NewTets.size(); ++i)
-    {
-      for (Index v : outcome.NewTets[i])
-      {
-        if (lowering[i] && v != kNewNode)
-        {
-          addStar(v);
-        }
-      }
-    }
-  }
-  SortUnique(around);
-  const std::int64_t cavityRegion = region.empty() ? 0 : region[plan.Cavity.front()];
-  around.erase(std::remove_if(around.begin(), around.end(),
-                 [&](Index t) { return !region.empty() && region[t] != cavityRegion; }),
-    around.end());
-
-  std::vector<Index> global; // the mesh's node of each node of the copy
-  TetMesh copy = mesh.SubMesh(around, global);
-  // A planar boundary patch of the mesh may change in the copy too
-  // (PlanarBoundary), the copy's cut through the mesh may not: its hull faces
-  // with a tet of the mesh behind them.
-  std::vector<FaceKeyType> cut;
-  for (std::size_t i = 0; i < around.size() && reconnection.PlanarBoundary; ++i)
-  {
-    for (int f = 0; f < 4; ++f)
-    {
-      const Index n = mesh.Neighbour(around[i], f);
-      if (n != kNoIndex && !std::binary_search(around.begin(), around.end(), n))
-      {
-        cut.push_back(FaceKey(copy.Nodes(Index(i)), f));
-      }
-    }
-  }
-  std::sort(cut.begin(), cut.end());
-  // the plan, in the copy's ids
-  auto localId = [&global](Index v) {
-    return v == kNewNode ? kNewNode
-                         : static_cast<Index>(std::find(global.begin(), global.end(), v) - global.begin());
-  };
-  RepairPlan localPlan = plan;
-  localPlan.Cavity.clear();
-  for (Index t : plan.Cavity)
-  {
-    localPlan.Cavity.push_back(
-      static_cast<Index>(std::lower_bound(around.begin(), around.end(), t) - around.begin()));
-  }
-  localPlan.Centre = localId(plan.Centre);
-  std::vector<Tet> newTets = outcome.NewTets;
-  for (Tet& n : newTets)
-  {
-    std::transform(n.begin(), n.end(), n.begin(), localId);
-  }
-  Index centre = kNoIndex;
-  const std::vector<Index> created = ApplyRepair(copy, localPlan, localPlan.Cavity, newTets, centre);
-  if (created.empty())
+  LocalTry attempt(mesh, plan, outcome, objective);
+  attempt.CopyNeighbourhood(region, reach, bool(reconnection.PlanarBoundary));
+  if (!attempt.ApplyPlan())
   {
     return result;
   }
-  // Slots of the copy that hold a tet made here (by the plan or the sweep).
-  std::vector<char> made(copy.NumberOfSlots(), 0);
-  for (Index t : created)
-  {
-    made[t] = 1;
-  }
-  std::vector<std::int64_t> noRegion;
-  std::vector<Index> origin(copy.NumberOfSlots(), 0);
-  ReconnectionOptions options = reconnection;
-  options.Progress = nullptr;
-  options.ParallelFor = nullptr;
-  options.MeasureMesh = false; // (rates only the tets the sweep reads)
-  options.Memory = nullptr;     // (the mesh's memory, not the copy's)
-  options.TetCreated = [&made](Index t) {
-    made.resize(std::max(made.size(), std::size_t(t) + 1), 0);
-    made[t] = 1;
-  };
-  // TetsToLift: only the tets to lift are looked at, and those the sweep
-  // makes from them (the rest of the copy is as reconnected as the mesh),
-  // only up to the minimum to beat: the reconnection that follows (after a
-  // size pass) raises the rest. Letting the sweep reach the copy's other tets
-  // cost more and made fewer size changes (bench/RESULTS-loop.md run P).
-  std::vector<char> toLift;
-  if (reach == CopyReach::TetsToLift)
-  {
-    toLift.assign(copy.NumberOfSlots(), 0);
-    for (std::size_t i = 0; i < created.size(); ++i)
-    {
-      toLift[created[i]] = lowering[i];
-    }
-    options.LookAt = [&toLift](Index t) { return t < static_cast<Index>(toLift.size()) && toLift[t]; };
-    options.LookAtNewTetsOnly = true;
-    options.ThresholdSweep = { outcome.OldQuality };
-  }
-  if (options.PlanarBoundary)
-  {
-    options.PlanarBoundary = [&](const FaceKeyType& face) {
-      FaceKeyType g{ global[face[0]], global[face[1]], global[face[2]] };
-      std::sort(g.begin(), g.end());
-      return !std::binary_search(cut.begin(), cut.end(), face) && reconnection.PlanarBoundary(g);
-    };
-  }
-  // (its hull is locked but for planar patches: no tet behind it)
-  result.ReshapesBoundary = Reconnect(copy, noRegion, origin, options).BoundaryFlips > 0;
-  made.resize(copy.NumberOfSlots(), 0);
-
-  // What changed: the copy's first slots (the neighbourhood's tets) that are
-  // gone or hold a tet made here, and a tet at a moved node even with the
-  // same nodes; what replaces them: the live tets made here.
-  const bool moved = plan.Moves && plan.Centre != kNewNode;
-  std::vector<Tet> removedNodes;
-  result.OldQuality = result.NewQuality = kAboveEveryObjective;
-  for (std::size_t i = 0; i < around.size(); ++i)
-  {
-    const Tet& n = mesh.Nodes(around[i]);
-    const bool atMoved = moved && std::find(n.begin(), n.end(), plan.Centre) != n.end();
-    if (copy.IsAlive(Index(i)) && !made[i] && !atMoved)
-    {
-      continue;
-    }
-    if (atMoved && copy.IsAlive(Index(i)) && !made[i])
-    {
-      made[i] = 1; // the same nodes, moved: replaced by itself
-    }
-    result.Removed.push_back(around[i]);
-    Tet local;
-    std::transform(n.begin(), n.end(), local.begin(), localId);
-    removedNodes.push_back(local);
-    result.OldQuality = std::min(result.OldQuality,
-      TetObjective(objective, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3])));
-  }
-  for (Index t = 0; t < copy.NumberOfSlots(); ++t)
-  {
-    if (!copy.IsAlive(t) || !made[t])
-    {
-      continue;
-    }
-    const Tet& n = copy.Nodes(t);
-    result.NewQuality = std::min(result.NewQuality,
-      TetObjective(objective, copy.Point(n[0]), copy.Point(n[1]), copy.Point(n[2]), copy.Point(n[3])));
-    result.Parents.push_back(result.Removed[ContainingTet(copy, removedNodes, Centroid(copy, n))]);
-    Tet g;
-    for (int k = 0; k < 4; ++k)
-    {
-      g[k] = n[k] == centre && plan.Centre == kNewNode ? kNewNode : global[n[k]];
-    }
-    result.Added.push_back(g);
-  }
-  result.Improved = !result.Added.empty() && result.NewQuality > result.OldQuality;
+  result.ReshapesBoundary = attempt.Sweep(reconnection, reach);
+  attempt.ReadBack(result);
   return result;
 }
 } // namespace localremesh
