@@ -116,37 +116,13 @@ public:
     for (int pass = 0; pass < this->Options.MaxPasses; ++pass)
     {
       std::vector<std::pair<double, Index>> bad = this->Degenerate();
-      // (FlipPlanarBoundary: the mesh's reconnection did not have the
-      // boundary flips, the only change without a node for a tet whose nodes
-      // are all locked)
-      const bool planar = this->Options.FlipPlanarBoundary && !bad.empty();
-      if (pass == 0 && (!this->Tangled.empty() || planar) && this->Options.FlipTangledFirst &&
-        this->Options.ReconnectBetweenPasses)
+      if (pass == 0)
       {
-        // flips first, the cheapest untangling (and no node moves)
-        std::vector<char> first(this->Mesh.NumberOfPoints(), 0);
-        const auto mark = [&](Index t) {
-          for (Index v : this->Mesh.Nodes(t))
-          {
-            first[v] = 1;
-          }
-        };
-        std::for_each(this->Tangled.begin(), this->Tangled.end(), mark);
-        for (const auto& entry : bad)
-        {
-          if (planar && IsDegenerate(this->Types[entry.second]))
-          {
-            mark(entry.second);
-          }
-        }
-        if (const std::int64_t flips = this->ReconnectWhere([&](Index s) { return HasNodeIn(this->Mesh, s, first); }))
+        if (const std::int64_t flips = this->FlipFirst(bad))
         {
           report.Reconnections += flips;
           bad = this->Degenerate();
         }
-      }
-      if (pass == 0)
-      {
         for (const auto& entry : bad)
         {
           report.Found[this->Types[entry.second]] += IsDegenerate(this->Types[entry.second]);
@@ -159,18 +135,7 @@ public:
       }
       report.Passes = pass + 1;
       const std::uint32_t passStart = this->Stamp;
-      // untangled first: a repair's cavity must be positive to be made
-      std::int64_t changes = this->Untangle(locked, report);
-      for (std::size_t i = 0; i < bad.size(); ++i)
-      {
-        if (i % kTetsPerProgressReport == 0 && this->Options.Progress &&
-          !this->Options.Progress((pass + double(i) / bad.size()) / this->Options.MaxPasses))
-        {
-          report.Aborted = true;
-          break;
-        }
-        changes += this->RepairTet(bad[i].second, locked, report);
-      }
+      const std::int64_t changes = this->RepairPass(pass, bad, locked, report);
       edited = edited || changes > 0;
       CheckMeshInDebug(this->Mesh, "a removal pass");
       if (changes == 0 || report.Aborted)
@@ -184,18 +149,85 @@ public:
       }
       if (this->Options.ReconnectBetweenPasses)
       {
-        // only around this pass's repairs: the rest was reconnected before
-        report.Reconnections += this->ReconnectWhere([this, passStart](Index s) {
-          const Tet& n = this->Mesh.Nodes(s);
-          return std::any_of(n.begin(), n.end(),
-            [&](Index v) { return v < Index(this->NodeStamp.size()) && this->NodeStamp[v] > passStart; });
-        });
+        report.Reconnections += this->ReconnectSince(passStart);
       }
     }
-    if (!leftCurrent)
+    this->CountLeft(leftCurrent ? left : this->Degenerate(), locked, report);
+    if (this->Options.MeasureMinimum)
     {
-      left = this->Degenerate();
+      std::tie(report.MinAfter, report.InvertedAfter) =
+        edited ? this->MinimumQuality() : std::make_pair(report.MinBefore, report.InvertedBefore);
     }
+    return report;
+  }
+
+private:
+  // Before the first pass (FlipTangledFirst), flips around the inverted and
+  // flat tets, the cheapest untangling (and no node moves); with
+  // FlipPlanarBoundary around the degenerate ones too: the mesh's
+  // reconnection did not have the boundary flips, the only change without a
+  // node for a tet whose nodes are all locked. The changes made.
+  std::int64_t FlipFirst(const std::vector<std::pair<double, Index>>& bad)
+  {
+    const bool planar = this->Options.FlipPlanarBoundary && !bad.empty();
+    if ((this->Tangled.empty() && !planar) || !this->Options.FlipTangledFirst || !this->Options.ReconnectBetweenPasses)
+    {
+      return 0;
+    }
+    std::vector<char> first(this->Mesh.NumberOfPoints(), 0);
+    const auto mark = [&](Index t) {
+      for (Index v : this->Mesh.Nodes(t))
+      {
+        first[v] = 1;
+      }
+    };
+    std::for_each(this->Tangled.begin(), this->Tangled.end(), mark);
+    for (const auto& entry : bad)
+    {
+      if (planar && IsDegenerate(this->Types[entry.second]))
+      {
+        mark(entry.second);
+      }
+    }
+    return this->ReconnectWhere([&](Index s) { return HasNodeIn(this->Mesh, s, first); });
+  }
+
+  // One pass: the tangled tets untangled first (a repair's cavity must be
+  // positive to be made), then every tet of `bad` repaired in order. The
+  // changes made.
+  std::int64_t RepairPass(int pass, const std::vector<std::pair<double, Index>>& bad, const LockedFaceSet& locked,
+    DegenerateRemovalReport& report)
+  {
+    std::int64_t changes = this->Untangle(locked, report);
+    for (std::size_t i = 0; i < bad.size(); ++i)
+    {
+      if (i % kTetsPerProgressReport == 0 && this->Options.Progress &&
+        !this->Options.Progress((pass + double(i) / bad.size()) / this->Options.MaxPasses))
+      {
+        report.Aborted = true;
+        break;
+      }
+      changes += this->RepairTet(bad[i].second, locked, report);
+    }
+    return changes;
+  }
+
+  // The reconnection only around the repairs since the stamp `since`: the
+  // rest was reconnected before.
+  std::int64_t ReconnectSince(std::uint32_t since)
+  {
+    return this->ReconnectWhere([this, since](Index s) {
+      const Tet& n = this->Mesh.Nodes(s);
+      return std::any_of(n.begin(), n.end(),
+        [&](Index v) { return v < Index(this->NodeStamp.size()) && this->NodeStamp[v] > since; });
+    });
+  }
+
+  // The report's counts of what is left: degenerate tets by type and why
+  // (and their bounds, where the locked surface bounds them), tangled ones by why.
+  void CountLeft(const std::vector<std::pair<double, Index>>& left, const LockedFaceSet& locked,
+    DegenerateRemovalReport& report)
+  {
     for (const auto& entry : left)
     {
       const int type = this->Types[entry.second];
@@ -218,15 +250,8 @@ public:
         ++report.TangledLeft[int(this->WhyTangled(t, locked))];
       }
     }
-    if (this->Options.MeasureMinimum)
-    {
-      std::tie(report.MinAfter, report.InvertedAfter) =
-        edited ? this->MinimumQuality() : std::make_pair(report.MinBefore, report.InvertedBefore);
-    }
-    return report;
   }
 
-private:
   // Every degenerate tet, worst EAS first, then those to polish (Fine, EAS
   // below PolishBelow); Types[t] gets every slot's type, Tangled the inverted
   // and flat tets.
