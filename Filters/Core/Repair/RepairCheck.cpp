@@ -1,5 +1,6 @@
 #include "Repair/RepairCheck.h"
 
+#include "Base/ThreadScratch.h"
 #include "Mesh/TetLocation.h"
 #include "Quality/Predicates.h"
 #include "Quality/TetQuality.h"
@@ -10,6 +11,90 @@
 
 namespace localremesh
 {
+namespace
+{
+// The minimum objective of the cavity's tets as they are.
+double CavityQuality(const TetMesh& mesh, const RepairPlan& plan, Objective objective)
+{
+  double quality = kAboveEveryObjective;
+  for (Index t : plan.Cavity)
+  {
+    const Tet& n = mesh.Nodes(t);
+    quality = std::min(quality, TetObjective(objective, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3])));
+  }
+  return quality;
+}
+
+// The new tets rated (their minimum objective in out.NewQuality, the centre
+// where the plan puts it): a refusal for one at a deleted node, one not
+// positive, or none at all.
+RepairRefusal RateNewTets(const TetMesh& mesh, const RepairPlan& plan, Objective objective, RepairOutcome& out)
+{
+  auto point = [&](Index v) -> const Vec3& { return v == plan.Centre && plan.Moves ? plan.Position : mesh.Point(v); };
+  out.NewQuality = kAboveEveryObjective;
+  for (const Tet& n : out.NewTets)
+  {
+    for (Index v : n)
+    {
+      if (std::find(plan.Deleted.begin(), plan.Deleted.end(), v) != plan.Deleted.end())
+      {
+        return RepairRefusal::NotConforming;
+      }
+    }
+    const double q = TetObjective(objective, point(n[0]), point(n[1]), point(n[2]), point(n[3]));
+    if (q == kInvalidTetQuality)
+    {
+      return RepairRefusal::Inverted;
+    }
+    out.NewQuality = std::min(out.NewQuality, q);
+  }
+  return out.NewTets.empty() ? RepairRefusal::NotConforming : RepairRefusal::None;
+}
+
+// A kept node (a plan whose centre stays) gains edges; one it already has
+// outside the cavity would make that edge non-manifold (the link condition
+// of edge collapse).
+bool BreaksLinkCondition(const TetMesh& mesh, const RepairPlan& plan, const std::vector<Tet>& newTets)
+{
+  std::vector<Index> star, cavityNodes;
+  static const ScratchSlot<std::vector<char>> markSlot;
+  auto& mark = markSlot.Get(); // all 0 between uses
+  mark.resize(mesh.NumberOfSlots(), 0);
+  mesh.VertexStar(plan.Centre, star, mark);
+  for (Index t : plan.Cavity)
+  {
+    const Tet& n = mesh.Nodes(t);
+    if (std::find(n.begin(), n.end(), plan.Centre) != n.end())
+    {
+      cavityNodes.insert(cavityNodes.end(), n.begin(), n.end());
+    }
+  }
+  SortUnique(cavityNodes);
+  for (Index t : star)
+  {
+    if (std::binary_search(plan.Cavity.begin(), plan.Cavity.end(), t))
+    {
+      continue;
+    }
+    for (Index x : mesh.Nodes(t))
+    {
+      if (std::binary_search(cavityNodes.begin(), cavityNodes.end(), x))
+      {
+        continue; // an edge the cavity already had
+      }
+      for (const Tet& n : newTets)
+      {
+        if (std::find(n.begin(), n.end(), x) != n.end())
+        {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+} // namespace
+
 RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const LockedFaceSet& locked,
   const std::vector<std::int64_t>& region, Objective objective, double minimumImprovement)
 {
@@ -33,82 +118,13 @@ RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const 
       return out;
     }
   }
-  auto point = [&](Index v) -> const Vec3& {
-    return v == plan.Centre && plan.Moves ? plan.Position : mesh.Point(v);
-  };
-  out.OldQuality = kAboveEveryObjective;
-  for (Index t : plan.Cavity)
-  {
-    const Tet& n = mesh.Nodes(t);
-    out.OldQuality = std::min(out.OldQuality,
-      TetObjective(objective, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3])));
-  }
-  out.NewQuality = kAboveEveryObjective;
-  for (const Tet& n : out.NewTets)
-  {
-    for (Index v : n)
-    {
-      if (std::find(plan.Deleted.begin(), plan.Deleted.end(), v) != plan.Deleted.end())
-      {
-        out.Refusal = RepairRefusal::NotConforming;
-        return out;
-      }
-    }
-    const double q = TetObjective(objective, point(n[0]), point(n[1]), point(n[2]), point(n[3]));
-    if (q == kInvalidTetQuality)
-    {
-      out.Refusal = RepairRefusal::Inverted;
-      return out;
-    }
-    out.NewQuality = std::min(out.NewQuality, q);
-  }
-  if (out.NewTets.empty())
+  out.OldQuality = CavityQuality(mesh, plan, objective);
+  out.Refusal = RateNewTets(mesh, plan, objective, out);
+  if (out.Refusal == RepairRefusal::None && !plan.Moves && BreaksLinkCondition(mesh, plan, out.NewTets))
   {
     out.Refusal = RepairRefusal::NotConforming;
-    return out;
   }
-  if (!plan.Moves)
-  {
-    // A kept node gains edges; one it already has outside the cavity would
-    // make that edge non-manifold (the link condition of edge collapse).
-    std::vector<Index> star, cavityNodes;
-    static const ScratchSlot<std::vector<char>> markSlot;
-    auto& mark = markSlot.Get(); // all 0 between uses
-    mark.resize(mesh.NumberOfSlots(), 0);
-    mesh.VertexStar(plan.Centre, star, mark);
-    for (Index t : plan.Cavity)
-    {
-      const Tet& n = mesh.Nodes(t);
-      if (std::find(n.begin(), n.end(), plan.Centre) != n.end())
-      {
-        cavityNodes.insert(cavityNodes.end(), n.begin(), n.end());
-      }
-    }
-    SortUnique(cavityNodes);
-    for (Index t : star)
-    {
-      if (std::binary_search(plan.Cavity.begin(), plan.Cavity.end(), t))
-      {
-        continue;
-      }
-      for (Index x : mesh.Nodes(t))
-      {
-        if (std::binary_search(cavityNodes.begin(), cavityNodes.end(), x))
-        {
-          continue; // an edge the cavity already had
-        }
-        for (const Tet& n : out.NewTets)
-        {
-          if (std::find(n.begin(), n.end(), x) != n.end())
-          {
-            out.Refusal = RepairRefusal::NotConforming;
-            return out;
-          }
-        }
-      }
-    }
-  }
-  if (out.NewQuality <= out.OldQuality + minimumImprovement)
+  if (out.Refusal == RepairRefusal::None && out.NewQuality <= out.OldQuality + minimumImprovement)
   {
     out.Refusal = RepairRefusal::LowersQuality;
   }
