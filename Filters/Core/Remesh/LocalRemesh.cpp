@@ -127,30 +127,6 @@ struct Snapshot
 /// fuzz cases' squashed cubes 10 cost 3x as much.
 constexpr int kPolishPasses = 2;
 
-// What a removal adds to the report of the Local Remesh that ran it.
-void AddRemoval(LocalRemeshReport& report, const DegenerateRemovalReport& removal, bool first)
-{
-  if (first)
-  {
-    report.Found = removal.Found;
-  }
-  for (std::size_t k = 0; k < removal.Repaired.size(); ++k)
-  {
-    report.Repaired[k] += removal.Repaired[k];
-  }
-  for (std::size_t k = 0; k < removal.RepairsMade.size(); ++k)
-  {
-    report.RepairsMade[k] += removal.RepairsMade[k];
-  }
-  report.Left = removal.Left;
-  report.LeftBecause = removal.LeftBecause;
-  report.BoundedLeft = removal.BoundedLeft;
-  report.Untangled += removal.Untangled;
-  report.Polished += removal.Polished;
-  report.TangledLeft = removal.TangledLeft;
-  report.Reconnections += removal.Reconnections;
-}
-
 // The workflow of §3.1 on one tracked mesh, with its locks, its score cache
 // and the size pass's memory shared by every step.
 class LocalRemeshDriver
@@ -288,7 +264,7 @@ private:
     const std::size_t firstEvent = this->Tracked.Events.size();
     const DegenerateRemovalReport rem = RemoveDegenerateTets(this->Tracked, removal);
     this->Report.RemoveSeconds += clock.Seconds();
-    AddRemoval(this->Report, rem, round == 0);
+    AddRemovalCounts(this->Report, rem, round == 0);
     ReplayEvents(this->Size, this->Mesh.NumberOfPoints(), this->Tracked.Events, firstEvent);
     return std::accumulate(rem.Repaired.begin(), rem.Repaired.end(), std::int64_t(0)) + rem.Reconnections +
       rem.Untangled + rem.Polished;

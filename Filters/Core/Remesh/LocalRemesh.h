@@ -75,6 +75,33 @@ struct LocalRemeshReport
 MeshSummary SummariseMesh(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective,
   const ClassificationThresholds& thresholds, const ParallelForFunction& parallelFor, TetScoreCache* scores = nullptr);
 
+/// What a removal's report, or the report of a part of a step, adds to the
+/// report of the Local Remesh (or the step) that ran it: Found from the first,
+/// the counts summed, what is left from the last.
+template <class Part>
+void AddRemovalCounts(LocalRemeshReport& sum, const Part& part, bool first)
+{
+  if (first)
+  {
+    sum.Found = part.Found;
+  }
+  for (std::size_t k = 0; k < part.Repaired.size(); ++k)
+  {
+    sum.Repaired[k] += part.Repaired[k];
+  }
+  for (std::size_t k = 0; k < part.RepairsMade.size(); ++k)
+  {
+    sum.RepairsMade[k] += part.RepairsMade[k];
+  }
+  sum.Left = part.Left;
+  sum.LeftBecause = part.LeftBecause;
+  sum.BoundedLeft = part.BoundedLeft;
+  sum.Untangled += part.Untangled;
+  sum.Polished += part.Polished;
+  sum.TangledLeft = part.TangledLeft;
+  sum.Reconnections += part.Reconnections;
+}
+
 /// The tracked mesh as for RemoveDegenerateTets; `size` the target edge length
 /// per node (grown for new nodes: their edge's, interpolated).
 LocalRemeshReport RunLocalRemesh(TrackedMesh& mesh, std::vector<double>& size, const LocalRemeshOptions& options);

@@ -57,27 +57,13 @@ struct StepParts
 
 void Add(LocalRemeshReport& sum, LocalRemeshReport&& part, bool first)
 {
+  AddRemovalCounts(sum, part, first);
   if (first)
   {
     sum.Before = part.Before;
-    sum.Found = part.Found;
   }
   sum.After = part.After;
   sum.Iterations += part.Iterations;
-  sum.Reconnections += part.Reconnections;
-  for (std::size_t k = 0; k < part.Repaired.size(); ++k)
-  {
-    sum.Repaired[k] += part.Repaired[k];
-  }
-  for (std::size_t k = 0; k < part.RepairsMade.size(); ++k)
-  {
-    sum.RepairsMade[k] += part.RepairsMade[k];
-  }
-  sum.Left = part.Left;
-  sum.LeftBecause = part.LeftBecause;
-  sum.BoundedLeft = part.BoundedLeft;
-  sum.Untangled += part.Untangled;
-  sum.TangledLeft = part.TangledLeft;
   sum.Size.Splits += part.Size.Splits;
   sum.Size.Collapses += part.Size.Collapses;
   sum.Size.LongLeft = part.Size.LongLeft;

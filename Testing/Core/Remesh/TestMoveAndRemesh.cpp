@@ -80,7 +80,14 @@ TEST(MoveAndRemesh, OnePartIsTheMotionThenLocalRemesh)
     mesh.SetPoint(v, MovedPoint(mesh, displacement, v));
   }
   std::vector<double> size = MeshSizes(m.Mesh);
-  RunLocalRemesh(tracked, size, LocalRemeshOptions());
+  const LocalRemeshReport report = RunLocalRemesh(tracked, size, LocalRemeshOptions());
+  // the step's report is that Local Remesh's
+  const LocalRemeshReport& step = stepped.Report.Remesh;
+  EXPECT_EQ(step.Polished, report.Polished);
+  EXPECT_EQ(step.Repaired, report.Repaired);
+  EXPECT_EQ(step.RepairsMade, report.RepairsMade);
+  EXPECT_EQ(step.Reconnections, report.Reconnections);
+  EXPECT_EQ(step.Untangled, report.Untangled);
 
   ASSERT_EQ(mesh.NumberOfPoints(), stepped.Mesh.NumberOfPoints());
   ASSERT_EQ(mesh.NumberOfSlots(), stepped.Mesh.NumberOfSlots());

@@ -323,6 +323,10 @@ def test_local_remesh_with_the_motion_inside():
     out = lr.local_remesh(mesh, displacement_array="D", substeps=2)
     check_invariants(mesh, out, moved_boundary=points + d)
     assert out.summary["Substeps"]["Parts"] == 2
+    # the summary counts what every part did: the polishing of each (it once read 0 with a motion)
+    assert out.summary["Polished"]["Tets"] > 0
+    repaired = sum(out.summary["DegenerateRepaired"].values())
+    assert repaired == sum(out.summary["RepairsByMethod"].values())
 
 
 def test_threads_do_not_change_the_result(block, remeshed):
