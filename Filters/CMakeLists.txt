@@ -1,4 +1,5 @@
 set(classes
+  vtkLocalRemeshStage
   vtkComputeEENEQuality
   vtkCheckMeshInvariants
   vtkReconnectDPFlips

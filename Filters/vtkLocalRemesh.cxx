@@ -169,36 +169,23 @@ std::string Summary(
 }
 }
 
-int vtkLocalRemesh::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  const localremesh::ScratchRun scratch; // (freed when the run ends)
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
-  if (!IsNone(this->DisplacementArray) && controller && controller->GetNumberOfProcesses() > 1)
-  {
-    // (the motion is one solve over the whole mesh, the remeshing piece by piece)
-    vtkErrorMacro(<< "DisplacementArray runs on one process; under MPI use Pseudo-Elastic Deform, then Local Remesh");
-    return 0;
-  }
-  const bool ok = vtkLocalRemeshSeams::RunOnPieces(controller, this->SeamRings,
-    vtkUnstructuredGrid::GetData(inputVector[0]), output,
-    [this](vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, bool seam) { return this->RunPiece(in, out, seam); });
-  // after the seams' phase: what is left in the whole mesh
-  if (ok)
-  {
-    vtkLocalRemeshFieldData::WarnWhatIsLeft(this, output->GetFieldData(), controller);
-  }
-  this->UpdateProgress(1.0);
-  return ok ? 1 : 0;
-}
-
 std::string vtkLocalRemesh::SizeArrayFor(vtkUnstructuredGrid* input) const
 {
   vtkDataArray* carried = input->GetPointData()->GetArray(kTargetSizeArray);
   const bool useCarried = IsNone(this->SizeArray) && !this->SizeFromMesh && carried &&
     carried->GetNumberOfComponents() == 1;
   return useCarried ? kTargetSizeArray : this->SizeArray;
+}
+
+bool vtkLocalRemesh::CanRunOn(vtkMultiProcessController* controller)
+{
+  if (!IsNone(this->DisplacementArray) && controller && controller->GetNumberOfProcesses() > 1)
+  {
+    // (the motion is one solve over the whole mesh, the remeshing piece by piece)
+    vtkErrorMacro(<< "DisplacementArray runs on one process; under MPI use Pseudo-Elastic Deform, then Local Remesh");
+    return false;
+  }
+  return true;
 }
 
 bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam)
@@ -316,5 +303,4 @@ void vtkLocalRemesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RigidLayers: " << this->RigidLayers << "\n";
   os << indent << "RelaxBelow: " << this->RelaxBelow << "\n";
   os << indent << "MotionReach: " << this->MotionReach << "\n";
-  os << indent << "RegionArray: " << this->RegionArray << "\n";
 }

@@ -26,17 +26,16 @@
 #define vtkLocalRemesh_h
 
 #include "LocalRemeshFiltersModule.h"
-#include "vtkLocalRemeshSeams.h"
-#include "vtkUnstructuredGridAlgorithm.h"
+#include "vtkLocalRemeshStage.h"
 
 #include <string>
 #include <vector>
 
-class LOCALREMESHFILTERS_EXPORT vtkLocalRemesh : public vtkUnstructuredGridAlgorithm
+class LOCALREMESHFILTERS_EXPORT vtkLocalRemesh : public vtkLocalRemeshStage
 {
 public:
   static vtkLocalRemesh* New();
-  vtkTypeMacro(vtkLocalRemesh, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(vtkLocalRemesh, vtkLocalRemeshStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -133,23 +132,12 @@ public:
   vtkSetClampMacro(MaxIterations, int, 1, 20);
   vtkGetMacro(MaxIterations, int);
 
-  /// Cell array whose value changes across region interfaces; empty or "(none)" for none.
-  vtkSetStdStringFromCharMacro(RegionArray);
-  vtkGetCharFromStdStringMacro(RegionArray);
-
-  /// Under MPI (a partitioned mesh, one piece per rank): node rings either
-  /// side of the cut between pieces that the second phase gathers on rank 0
-  /// and repairs as one mesh (see vtkLocalRemeshSeams.h); 0 leaves the cut's
-  /// faces as they are. Serial runs ignore it.
-  vtkSetClampMacro(SeamRings, int, 0, 16);
-  vtkGetMacro(SeamRings, int);
-
 protected:
   vtkLocalRemesh();
   ~vtkLocalRemesh() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  /// One serial run on one mesh; `seam`: on the layer of vtkLocalRemeshSeams.
-  bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam);
+  bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam) override;
+  /// DisplacementArray: one process only (the motion is one solve over the whole mesh).
+  bool CanRunOn(vtkMultiProcessController* controller) override;
   /// The size array to read: SizeArray, or with (none) the input's TargetSize
   /// unless SizeFromMesh (none: from the mesh).
   std::string SizeArrayFor(vtkUnstructuredGrid* input) const;
@@ -177,8 +165,6 @@ protected:
   std::string DisplacementArray;
   int Substeps, RigidLayers;
   double RelaxBelow, MotionReach;
-  std::string RegionArray;
-  int SeamRings = vtkLocalRemeshSeams::kDefaultRings;
 
 private:
   vtkLocalRemesh(const vtkLocalRemesh&) = delete;

@@ -74,24 +74,7 @@ void vtkReconnectDPFlips::ClearSweepThresholds()
   }
 }
 
-int vtkReconnectDPFlips::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  const localremesh::ScratchRun scratch; // (freed when the run ends)
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
-  const bool ok = vtkLocalRemeshSeams::RunOnPieces(controller, this->SeamRings,
-    vtkUnstructuredGrid::GetData(inputVector[0]), output,
-    [this](vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, bool) { return this->RunPiece(in, out); });
-  if (ok)
-  {
-    vtkLocalRemeshFieldData::WarnWhatIsLeft(this, output->GetFieldData(), controller);
-  }
-  this->UpdateProgress(1.0);
-  return ok ? 1 : 0;
-}
-
-bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output)
+bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool)
 {
   const auto start = std::chrono::steady_clock::now();
   if (input->GetNumberOfCells() == 0)
@@ -171,6 +154,5 @@ void vtkReconnectDPFlips::PrintSelf(ostream& os, vtkIndent indent)
     os << " " << t;
   }
   os << "\n" << indent << "MinimumImprovement: " << this->MinimumImprovement << "\n";
-  os << indent << "RegionArray: " << this->RegionArray << "\n";
   os << indent << "RecordChanges: " << this->RecordChanges << "\n";
 }

@@ -18,17 +18,16 @@
 #define vtkReconnectDPFlips_h
 
 #include "LocalRemeshFiltersModule.h"
-#include "vtkLocalRemeshSeams.h"
-#include "vtkUnstructuredGridAlgorithm.h"
+#include "vtkLocalRemeshStage.h"
 
 #include <string>
 #include <vector>
 
-class LOCALREMESHFILTERS_EXPORT vtkReconnectDPFlips : public vtkUnstructuredGridAlgorithm
+class LOCALREMESHFILTERS_EXPORT vtkReconnectDPFlips : public vtkLocalRemeshStage
 {
 public:
   static vtkReconnectDPFlips* New();
-  vtkTypeMacro(vtkReconnectDPFlips, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(vtkReconnectDPFlips, vtkLocalRemeshStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// The quality the sweep raises (0 EAS, 1 SF, 2 NSR, 3 min sine).
@@ -53,11 +52,6 @@ public:
   vtkSetClampMacro(MinimumImprovement, double, 0.0, 1.0);
   vtkGetMacro(MinimumImprovement, double);
 
-  /// Cell array whose value changes across region interfaces; empty or
-  /// "(none)" for none.
-  vtkSetStdStringFromCharMacro(RegionArray);
-  vtkGetCharFromStdStringMacro(RegionArray);
-
   /// Also record every change made, in order, as field data arrays
   /// ChangeOperation (0 edge removal, 1 multi-face removal), ChangeSize (ring
   /// size m or face count k), ChangeQualityBefore and ChangeQualityAfter (the
@@ -67,19 +61,10 @@ public:
   vtkGetMacro(RecordChanges, bool);
   vtkBooleanMacro(RecordChanges, bool);
 
-  /// Under MPI (a partitioned mesh, one piece per rank): node rings either
-  /// side of the cut between pieces that the second phase gathers on rank 0
-  /// and repairs as one mesh (see vtkLocalRemeshSeams.h); 0 leaves the cut's
-  /// faces as they are. Serial runs ignore it.
-  vtkSetClampMacro(SeamRings, int, 0, 16);
-  vtkGetMacro(SeamRings, int);
-
 protected:
   vtkReconnectDPFlips();
   ~vtkReconnectDPFlips() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  /// One serial run on one mesh.
-  bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
+  bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam) override;
 
   // (defaults: the core's, set in the constructor; zero until then)
   int Objective{};
@@ -87,8 +72,6 @@ protected:
   bool MultiFaceRemoval{};
   std::vector<double> Sweep;
   double MinimumImprovement{};
-  std::string RegionArray;
-  int SeamRings = vtkLocalRemeshSeams::kDefaultRings;
   bool RecordChanges = false;
 
 private:

@@ -71,25 +71,7 @@ void WriteComparison(vtkUnstructuredGrid* input, const vtkLocalRemeshConversion:
 }
 }
 
-int vtkRemoveDegenerateTets::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  const localremesh::ScratchRun scratch; // (freed when the run ends)
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
-  const bool ok = vtkLocalRemeshSeams::RunOnPieces(controller, this->SeamRings,
-    vtkUnstructuredGrid::GetData(inputVector[0]), output,
-    [this](vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, bool) { return this->RunPiece(in, out); });
-  // after the seams' phase: what is left in the whole mesh
-  if (ok)
-  {
-    vtkLocalRemeshFieldData::WarnWhatIsLeft(this, output->GetFieldData(), controller);
-  }
-  this->UpdateProgress(1.0);
-  return ok ? 1 : 0;
-}
-
-bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output)
+bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool)
 {
   const auto start = std::chrono::steady_clock::now();
   if (input->GetNumberOfCells() == 0)
@@ -153,5 +135,4 @@ void vtkRemoveDegenerateTets::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ReconnectBetweenPasses: " << this->ReconnectBetweenPasses << "\n";
   os << indent << "ReconnectEachRepair: " << this->ReconnectEachRepair << "\n";
   os << indent << "CompareRepairs: " << this->CompareRepairs << "\n";
-  os << indent << "RegionArray: " << this->RegionArray << "\n";
 }

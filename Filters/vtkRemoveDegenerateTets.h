@@ -34,16 +34,15 @@
 #define vtkRemoveDegenerateTets_h
 
 #include "LocalRemeshFiltersModule.h"
-#include "vtkLocalRemeshSeams.h"
-#include "vtkUnstructuredGridAlgorithm.h"
+#include "vtkLocalRemeshStage.h"
 
 #include <string>
 
-class LOCALREMESHFILTERS_EXPORT vtkRemoveDegenerateTets : public vtkUnstructuredGridAlgorithm
+class LOCALREMESHFILTERS_EXPORT vtkRemoveDegenerateTets : public vtkLocalRemeshStage
 {
 public:
   static vtkRemoveDegenerateTets* New();
-  vtkTypeMacro(vtkRemoveDegenerateTets, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(vtkRemoveDegenerateTets, vtkLocalRemeshStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -104,23 +103,10 @@ public:
   vtkGetMacro(CompareRepairs, bool);
   vtkBooleanMacro(CompareRepairs, bool);
 
-  /// Cell array whose value changes across region interfaces; empty or "(none)" for none.
-  vtkSetStdStringFromCharMacro(RegionArray);
-  vtkGetCharFromStdStringMacro(RegionArray);
-
-  /// Under MPI (a partitioned mesh, one piece per rank): node rings either
-  /// side of the cut between pieces that the second phase gathers on rank 0
-  /// and repairs as one mesh (see vtkLocalRemeshSeams.h); 0 leaves the cut's
-  /// faces as they are. Serial runs ignore it.
-  vtkSetClampMacro(SeamRings, int, 0, 16);
-  vtkGetMacro(SeamRings, int);
-
 protected:
   vtkRemoveDegenerateTets();
   ~vtkRemoveDegenerateTets() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  /// One serial run on one mesh.
-  bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
+  bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam) override;
 
   // (defaults: the core's, set in the constructor; zero until then)
   double SEThreshold{}, NEThreshold{}, EASThreshold{}, EEThreshold{};
@@ -133,8 +119,6 @@ protected:
   bool ReconnectBetweenPasses{};
   bool ReconnectEachRepair{};
   bool CompareRepairs = false;
-  std::string RegionArray;
-  int SeamRings = vtkLocalRemeshSeams::kDefaultRings;
 
 private:
   vtkRemoveDegenerateTets(const vtkRemoveDegenerateTets&) = delete;
