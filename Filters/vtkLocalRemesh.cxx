@@ -191,11 +191,6 @@ bool vtkLocalRemesh::CanRunOn(vtkMultiProcessController* controller)
 bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam)
 {
   const auto start = std::chrono::steady_clock::now();
-  if (input->GetNumberOfCells() == 0)
-  {
-    output->ShallowCopy(input);
-    return true;
-  }
   const std::string band = localremesh::api::SizeBandProblem(this->SplitAbove, this->CollapseBelow);
   if (!band.empty())
   {

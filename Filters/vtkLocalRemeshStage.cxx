@@ -20,7 +20,14 @@ int vtkLocalRemeshStage::RequestData(
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   const bool ok = vtkLocalRemeshSeams::RunOnPieces(controller, this->SeamRings,
     vtkUnstructuredGrid::GetData(inputVector[0]), output,
-    [this](vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, bool seam) { return this->RunPiece(in, out, seam); });
+    [this](vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, bool seam) {
+      if (in->GetNumberOfCells() == 0)
+      {
+        out->ShallowCopy(in); // (an empty piece: nothing to edit)
+        return true;
+      }
+      return this->RunPiece(in, out, seam);
+    });
   // after the seams' phase: what is left in the whole mesh
   if (ok)
   {

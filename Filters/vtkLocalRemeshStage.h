@@ -41,7 +41,7 @@ protected:
   vtkLocalRemeshStage() = default;
   ~vtkLocalRemeshStage() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  /// One serial run on one mesh; `seam`: on the layer of vtkLocalRemeshSeams.
+  /// One serial run on one mesh with cells; `seam`: on the layer of vtkLocalRemeshSeams.
   virtual bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam) = 0;
   /// Whether the stage can run on these processes (false: it has said why).
   virtual bool CanRunOn(vtkMultiProcessController*) { return true; }

@@ -77,11 +77,6 @@ void vtkReconnectDPFlips::ClearSweepThresholds()
 bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool)
 {
   const auto start = std::chrono::steady_clock::now();
-  if (input->GetNumberOfCells() == 0)
-  {
-    output->ShallowCopy(input);
-    return true;
-  }
   vtkLocalRemeshConversion::TetMeshInput in;
   std::string error;
   if (!vtkLocalRemeshConversion::ToTetMesh(input, this->RegionArray.c_str(), in, error, false))
