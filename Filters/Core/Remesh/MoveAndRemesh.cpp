@@ -55,6 +55,26 @@ struct StepParts
   }
 };
 
+// An identity event (the node's own data) for every input node the step
+// moved, so that it counts as moved (the writer skips the ones a repair
+// deleted since).
+std::vector<PointEvent> MovedByTheStep(const TetMesh& mesh, const std::vector<Vec3>& start, Index inputNodes)
+{
+  std::vector<PointEvent> moved;
+  for (Index v = 0; v < inputNodes; ++v)
+  {
+    if (mesh.Point(v) != start[v])
+    {
+      PointEvent e{ v, {} };
+      e.Source.Nodes[0] = v;
+      e.Source.Weights[0] = 1.0;
+      e.Source.Size = 1;
+      moved.push_back(e);
+    }
+  }
+  return moved;
+}
+
 void Add(LocalRemeshReport& sum, LocalRemeshReport&& part, bool first)
 {
   AddRemovalCounts(sum, part, first);
@@ -140,20 +160,7 @@ MoveAndRemeshReport MoveAndRemesh(TrackedMesh& tracked, std::vector<double>& siz
     done += part;
     ++report.Substeps;
   }
-  // every input node the motion moved counts as moved (the writer skips the
-  // ones a repair deleted since)
-  std::vector<PointEvent> moved;
-  for (Index v = 0; v < inputNodes; ++v)
-  {
-    if (mesh.Point(v) != start[v])
-    {
-      PointEvent e{ v, {} };
-      e.Source.Nodes[0] = v;
-      e.Source.Weights[0] = 1.0;
-      e.Source.Size = 1;
-      moved.push_back(e);
-    }
-  }
+  const std::vector<PointEvent> moved = MovedByTheStep(mesh, start, inputNodes);
   tracked.Events.insert(tracked.Events.begin() + firstEvent, moved.begin(), moved.end());
   return report;
 }
