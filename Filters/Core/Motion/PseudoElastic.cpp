@@ -48,20 +48,17 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const std::vector<ch
   return SolvePseudoElastic(mesh, NodeGraph(mesh), prescribed, displacement, options);
 }
 
-PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& graph,
-  const std::vector<char>& prescribed, std::vector<Vec3>& displacement, const PseudoElasticOptions& options)
+namespace
 {
-  PseudoElasticReport report;
-  Stopwatch clock;
-  std::vector<Index> freeNodes = FindFreeNodes(graph, prescribed);
-  report.FreeNodes = static_cast<Index>(freeNodes.size());
+// The solver and (CG) preconditioner the options choose for this many free nodes.
+void ChooseSolver(const PseudoElasticOptions& options, PseudoElasticReport& report)
+{
   report.Used = options.Solver;
   if (report.Used == ElasticSolver::Automatic)
   {
     report.Used = report.FreeNodes < options.DirectBelow ? ElasticSolver::Direct : ElasticSolver::ConjugateGradient;
   }
-  const bool direct = report.Used == ElasticSolver::Direct;
-  if (!direct)
+  if (report.Used != ElasticSolver::Direct)
   {
     report.Preconditioner = options.Preconditioner;
     if (report.Preconditioner == CGPreconditioner::Automatic)
@@ -70,6 +67,89 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& gra
                                                                         : CGPreconditioner::Diagonal;
     }
   }
+}
+
+// The first guess: zero, or (WarmStart) the displacement's values at the free nodes.
+Eigen::VectorXd StartingGuess(const StiffnessSystem& system, const std::vector<Vec3>& displacement, bool warm)
+{
+  const Index free = static_cast<Index>(system.FreeNodes.size());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * free);
+  for (Index k = 0; k < free && warm; ++k)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const double value = displacement[system.FreeNodes[k]][a];
+      x[3 * k + a] = std::isfinite(value) ? value : 0.0;
+    }
+  }
+  return x;
+}
+
+// The direct solve (LDL^T), checked by its residual; false when the
+// factorisation fails (x as it was).
+bool SolveDirect(const StiffnessSystem& system, Eigen::VectorXd& x, const PseudoElasticOptions& options,
+  Stopwatch& clock, PseudoElasticReport& report)
+{
+  const Eigen::SimplicialLDLT<SparseMatrix> ldlt(system.A);
+  report.SetupSeconds = clock.Lap();
+  if (ldlt.info() != Eigen::Success)
+  {
+    report.Error = "the direct solver's factorisation failed (the stiffness matrix is singular)";
+    return false;
+  }
+  x = ldlt.solve(system.b);
+  report.SolveSeconds = clock.Lap();
+  report.Residual =
+    x.allFinite() ? RelativeResidual(system, x, options.ParallelFor) : std::numeric_limits<double>::quiet_NaN();
+  // a numerically singular system gives a finite but wrong answer
+  report.Converged = report.Residual <= std::max(options.Tolerance, 1e-6);
+  if (!report.Converged)
+  {
+    report.Error = "the direct solve left a relative residual of " + Text(report.Residual);
+  }
+  return true;
+}
+
+// CG with the chosen preconditioner, and why it stopped when it did not converge.
+void SolveIteratively(const StiffnessSystem& system, Eigen::VectorXd& x, const PseudoElasticOptions& options,
+  Stopwatch& clock, PseudoElasticReport& report)
+{
+  switch (report.Preconditioner)
+  {
+    case CGPreconditioner::Multigrid:
+      SolveCGWith<AlgebraicMultigrid>(system, x, options, report);
+      break;
+    case CGPreconditioner::IncompleteCholesky:
+      SolveCGWith<Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>(system, x, options, report);
+      break;
+    default:
+      SolveCG(system, nullptr, x, options, report);
+  }
+  report.SolveSeconds = clock.Lap() - report.SetupSeconds;
+  report.Residual =
+    x.allFinite() ? RelativeResidual(system, x, options.ParallelFor) : std::numeric_limits<double>::quiet_NaN();
+  if (report.Aborted)
+  {
+    report.Error = "aborted";
+  }
+  else if (!report.Converged && report.Error.empty())
+  {
+    report.Error = "CG did not converge: relative residual " + Text(report.Residual) + " after " +
+      std::to_string(report.Iterations) + " iterations (MaxIterations " + std::to_string(options.MaxIterations) +
+      ", Tolerance " + Text(options.Tolerance) + ")";
+  }
+}
+} // namespace
+
+PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& graph,
+  const std::vector<char>& prescribed, std::vector<Vec3>& displacement, const PseudoElasticOptions& options)
+{
+  PseudoElasticReport report;
+  Stopwatch clock;
+  std::vector<Index> freeNodes = FindFreeNodes(graph, prescribed);
+  report.FreeNodes = static_cast<Index>(freeNodes.size());
+  ChooseSolver(options, report);
+  const bool direct = report.Used == ElasticSolver::Direct;
   // A itself only for what factors it
   const bool full = direct || report.Preconditioner != CGPreconditioner::Diagonal;
   StiffnessSystem system =
@@ -93,64 +173,14 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& gra
     report.Error = "aborted";
     return report;
   }
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * report.FreeNodes);
-  if (options.WarmStart)
+  Eigen::VectorXd x = StartingGuess(system, displacement, options.WarmStart);
+  if (direct && !SolveDirect(system, x, options, clock, report))
   {
-    for (Index k = 0; k < report.FreeNodes; ++k)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        const double value = displacement[system.FreeNodes[k]][a];
-        x[3 * k + a] = std::isfinite(value) ? value : 0.0;
-      }
-    }
+    return report; // (the displacement as it was)
   }
-  if (direct)
+  if (!direct)
   {
-    const Eigen::SimplicialLDLT<SparseMatrix> ldlt(system.A);
-    report.SetupSeconds = clock.Lap();
-    if (ldlt.info() != Eigen::Success)
-    {
-      report.Error = "the direct solver's factorisation failed (the stiffness matrix is singular)";
-      return report;
-    }
-    x = ldlt.solve(system.b);
-    report.SolveSeconds = clock.Lap();
-    report.Residual =
-      x.allFinite() ? RelativeResidual(system, x, options.ParallelFor) : std::numeric_limits<double>::quiet_NaN();
-    // a numerically singular system gives a finite but wrong answer
-    report.Converged = report.Residual <= std::max(options.Tolerance, 1e-6);
-    if (!report.Converged)
-    {
-      report.Error = "the direct solve left a relative residual of " + Text(report.Residual);
-    }
-  }
-  else
-  {
-    switch (report.Preconditioner)
-    {
-      case CGPreconditioner::Multigrid:
-        SolveCGWith<AlgebraicMultigrid>(system, x, options, report);
-        break;
-      case CGPreconditioner::IncompleteCholesky:
-        SolveCGWith<Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>(system, x, options, report);
-        break;
-      default:
-        SolveCG(system, nullptr, x, options, report);
-    }
-    report.SolveSeconds = clock.Lap() - report.SetupSeconds;
-    report.Residual =
-      x.allFinite() ? RelativeResidual(system, x, options.ParallelFor) : std::numeric_limits<double>::quiet_NaN();
-    if (report.Aborted)
-    {
-      report.Error = "aborted";
-    }
-    else if (!report.Converged && report.Error.empty())
-    {
-      report.Error = "CG did not converge: relative residual " + Text(report.Residual) + " after " +
-        std::to_string(report.Iterations) + " iterations (MaxIterations " + std::to_string(options.MaxIterations) +
-        ", Tolerance " + Text(options.Tolerance) + ")";
-    }
+    SolveIteratively(system, x, options, clock, report);
   }
   for (Index k = 0; k < report.FreeNodes; ++k)
   {
