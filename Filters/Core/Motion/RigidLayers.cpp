@@ -153,47 +153,52 @@ std::vector<int> LayersToFixedBoundary(
   }
   return layers;
 }
-} // namespace
 
-RigidLayersReport AddRigidLayers(const TetMesh& mesh, const NodeLists& neighbours, int layers,
-  std::vector<char>& prescribed, std::vector<Vec3>& displacement)
+// The moving boundary's patches (its components, found in node order, so
+// patch p's smallest node is smaller than patch p+1's): `patch` per node,
+// and per patch its rigid fit and whether it moves rigidly.
+struct MovingPatches
 {
-  RigidLayersReport report;
-  const Index n = mesh.NumberOfPoints();
-  if (layers <= 0)
+  std::vector<Index> Patch;
+  std::vector<RigidMotion> Motions;
+  std::vector<char> Rigid;
+
+  MovingPatches(const TetMesh& mesh, const NodeLists& neighbours, const std::vector<char>& prescribed,
+    const std::vector<Vec3>& displacement)
+    : Patch(mesh.NumberOfPoints(), kNoIndex)
   {
-    return report;
-  }
-  // Patches: components of the moving boundary, found in node order, so
-  // patch p's smallest node is smaller than patch p+1's.
-  std::vector<Index> patch(n, kNoIndex);
-  std::vector<RigidMotion> motions;
-  std::vector<char> rigid;
-  std::vector<Index> stack, members;
-  for (Index seed = 0; seed < n; ++seed)
-  {
-    if (!prescribed[seed] || patch[seed] != kNoIndex || !Moving(displacement[seed]))
+    std::vector<Index> stack, members;
+    for (Index seed = 0; seed < mesh.NumberOfPoints(); ++seed)
     {
-      continue;
-    }
-    const Index id = static_cast<Index>(motions.size());
-    members.clear();
-    stack.assign(1, seed);
-    patch[seed] = id;
-    while (!stack.empty())
-    {
-      const Index v = stack.back();
-      stack.pop_back();
-      members.push_back(v);
-      for (const Index* w = neighbours.begin(v); w != neighbours.end(v); ++w)
+      if (!prescribed[seed] || this->Patch[seed] != kNoIndex || !Moving(displacement[seed]))
       {
-        if (prescribed[*w] && patch[*w] == kNoIndex && Moving(displacement[*w]))
+        continue;
+      }
+      const Index id = static_cast<Index>(this->Motions.size());
+      members.clear();
+      stack.assign(1, seed);
+      this->Patch[seed] = id;
+      while (!stack.empty())
+      {
+        const Index v = stack.back();
+        stack.pop_back();
+        members.push_back(v);
+        for (const Index* w = neighbours.begin(v); w != neighbours.end(v); ++w)
         {
-          patch[*w] = id;
-          stack.push_back(*w);
+          if (prescribed[*w] && this->Patch[*w] == kNoIndex && Moving(displacement[*w]))
+          {
+            this->Patch[*w] = id;
+            stack.push_back(*w);
+          }
         }
       }
+      this->Fit(mesh, members, displacement);
     }
+  }
+
+  // the rigid fit of one patch's motion, and whether it is rigid
+  void Fit(const TetMesh& mesh, const std::vector<Index>& members, const std::vector<Vec3>& displacement)
+  {
     std::vector<Vec3> x, d;
     Vec3 low = mesh.Point(members[0]), high = low;
     double largest = 0.0;
@@ -209,9 +214,25 @@ RigidLayersReport AddRigidLayers(const TetMesh& mesh, const NodeLists& neighbour
       largest = std::max(largest, Norm(displacement[v]));
     }
     double misfit = 0.0;
-    motions.push_back(FitRigidMotion(x, d, misfit));
-    rigid.push_back(misfit <= 1e-9 * Norm(high - low) + 1e-12 * largest);
+    this->Motions.push_back(FitRigidMotion(x, d, misfit));
+    this->Rigid.push_back(misfit <= 1e-9 * Norm(high - low) + 1e-12 * largest);
   }
+};
+} // namespace
+
+RigidLayersReport AddRigidLayers(const TetMesh& mesh, const NodeLists& neighbours, int layers,
+  std::vector<char>& prescribed, std::vector<Vec3>& displacement)
+{
+  RigidLayersReport report;
+  const Index n = mesh.NumberOfPoints();
+  if (layers <= 0)
+  {
+    return report;
+  }
+  MovingPatches patches(mesh, neighbours, prescribed, displacement);
+  std::vector<Index>& patch = patches.Patch;
+  const std::vector<RigidMotion>& motions = patches.Motions;
+  const std::vector<char>& rigid = patches.Rigid;
   report.Patches = static_cast<Index>(motions.size());
   report.RigidPatches = static_cast<Index>(std::count(rigid.begin(), rigid.end(), 1));
 
