@@ -58,12 +58,98 @@ bool Relaxed(const TetMesh& mesh, const NodeGraph& graph, const std::vector<Vec3
   }
   return !valid || (sumAfter > sumBefore && leastAfter >= leastBefore);
 }
+
+// The free nodes at a tet the motion left poor (EAS below `below` at
+// `position`, and lower than before the motion), in node order, with a node;
+// `rated` gets each moved tet's EAS at `position`.
+std::vector<Index> PoorNodes(const TetMesh& mesh, const NodeGraph& graph, const std::vector<char>& fixed,
+  const std::vector<Vec3>& position, const RelaxationOptions& options, std::vector<double>& rated)
+{
+  std::vector<char> poor(mesh.NumberOfSlots(), 0);
+  RunParallel(options.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t first, std::int64_t last) {
+    for (Index t = Index(first); t < Index(last); ++t)
+    {
+      const Tet& n = mesh.Nodes(t);
+      // (a tet the motion left where it was is not worth its two EAS: most of
+      // them, where the motion is truncated)
+      if (mesh.IsAlive(t) &&
+        (position[n[0]] != mesh.Point(n[0]) || position[n[1]] != mesh.Point(n[1]) ||
+          position[n[2]] != mesh.Point(n[2]) || position[n[3]] != mesh.Point(n[3])))
+      {
+        const double now = TetObjective(Objective::EAS, position[n[0]], position[n[1]], position[n[2]], position[n[3]]);
+        rated[t] = now;
+        // (a tet the motion did not degrade, a boundary layer's anisotropic
+        // one at a fixed wall say, is as its mesher made it)
+        poor[t] = now < options.Below &&
+          now < TetObjective(Objective::EAS, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3]));
+      }
+    }
+  });
+  std::vector<char> candidate(mesh.NumberOfPoints(), 0);
+  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
+  {
+    for (int k = 0; k < 4 && poor[t]; ++k)
+    {
+      const Index v = mesh.Nodes(t)[k];
+      candidate[v] = !fixed[v];
+    }
+  }
+  std::vector<Index> nodes;
+  for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    if (candidate[v] && graph.Neighbours.Size(v) > 0)
+    {
+      nodes.push_back(v);
+    }
+  }
+  return nodes;
+}
+
+// The node-order pass (each node decides on the positions its predecessors
+// left), run as waves: a candidate's wave is one past the latest of its
+// lower-numbered candidate neighbours'. Neighbours are never in one wave, a
+// node's lower-numbered neighbours are all in earlier waves and its
+// higher-numbered ones in later ones, so each wave runs in parallel and the
+// result is the node-order pass's exactly, on any number of threads.
+// `byWave` gets the nodes wave by wave; returns where each wave starts (and
+// the end).
+std::vector<std::int64_t> Waves(const TetMesh& mesh, const NodeLists& neighbours, const std::vector<Index>& nodes,
+  std::vector<Index>& byWave)
+{
+  std::vector<int> wave(mesh.NumberOfPoints(), -1);
+  int waves = 0;
+  for (Index v : nodes)
+  {
+    int w = 0;
+    for (const Index* u = neighbours.begin(v); u != neighbours.end(v) && *u < v; ++u)
+    {
+      w = std::max(w, wave[*u] + 1);
+    }
+    wave[v] = w;
+    waves = std::max(waves, w + 1);
+  }
+  std::vector<std::int64_t> start(static_cast<std::size_t>(waves) + 1, 0);
+  for (Index v : nodes)
+  {
+    ++start[wave[v] + 1];
+  }
+  for (int w = 0; w < waves; ++w)
+  {
+    start[w + 1] += start[w];
+  }
+  byWave.assign(nodes.size(), kNoIndex);
+  std::vector<std::int64_t> next(start.begin(), start.end() - 1);
+  for (Index v : nodes)
+  {
+    byWave[next[wave[v]]++] = v;
+  }
+  return start;
+}
 } // namespace
 
 RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeGraph& graph, const std::vector<char>& fixed,
   std::vector<Vec3>& position, const RelaxationOptions& options)
 {
-  const NodeLists& neighbours = graph.Neighbours;
   RelaxationReport report;
   if (options.Below <= 0.0)
   {
@@ -71,85 +157,15 @@ RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeGraph& graph, con
   }
   for (int sweep = 0; sweep < options.Sweeps; ++sweep)
   {
-    // the nodes at a tet the motion left poor, found in parallel
-    std::vector<char> poor(mesh.NumberOfSlots(), 0);
     // each tet's EAS at `position` once, kept up to date as nodes move: a
     // node's tets then cost one rating each, at its new place only
     std::vector<double> rated(mesh.NumberOfSlots(), kNotRated);
-    RunParallel(options.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t first, std::int64_t last) {
-      for (Index t = Index(first); t < Index(last); ++t)
-      {
-        const Tet& n = mesh.Nodes(t);
-        // (a tet the motion left where it was is not worth its two EAS: most of
-        // them, where the motion is truncated)
-        if (mesh.IsAlive(t) &&
-          (position[n[0]] != mesh.Point(n[0]) || position[n[1]] != mesh.Point(n[1]) ||
-            position[n[2]] != mesh.Point(n[2]) || position[n[3]] != mesh.Point(n[3])))
-        {
-          const double now =
-            TetObjective(Objective::EAS, position[n[0]], position[n[1]], position[n[2]], position[n[3]]);
-          rated[t] = now;
-          // (a tet the motion did not degrade, a boundary layer's anisotropic
-          // one at a fixed wall say, is as its mesher made it)
-          poor[t] = now < options.Below &&
-            now < TetObjective(Objective::EAS, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3]));
-        }
-      }
-    });
-    std::vector<char> candidate(mesh.NumberOfPoints(), 0);
-    for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
-    {
-      for (int k = 0; k < 4 && poor[t]; ++k)
-      {
-        const Index v = mesh.Nodes(t)[k];
-        candidate[v] = !fixed[v];
-      }
-    }
-    std::vector<Index> nodes;
-    for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
-    {
-      if (candidate[v] && neighbours.Size(v) > 0)
-      {
-        nodes.push_back(v);
-      }
-    }
+    const std::vector<Index> nodes = PoorNodes(mesh, graph, fixed, position, options, rated);
     report.Candidates += static_cast<Index>(nodes.size());
-    // The node-order pass (each node decides on the positions its
-    // predecessors left), run as waves: a candidate's wave is one past the
-    // latest of its lower-numbered candidate neighbours'. Neighbours are never
-    // in one wave, a node's lower-numbered neighbours are all in earlier waves
-    // and its higher-numbered ones in later ones, so each wave runs in
-    // parallel and the result is the node-order pass's exactly, on any
-    // number of threads.
-    std::vector<int> wave(mesh.NumberOfPoints(), -1);
-    int waves = 0;
-    for (Index v : nodes)
-    {
-      int w = 0;
-      for (const Index* u = neighbours.begin(v); u != neighbours.end(v) && *u < v; ++u)
-      {
-        w = std::max(w, wave[*u] + 1);
-      }
-      wave[v] = w;
-      waves = std::max(waves, w + 1);
-    }
-    std::vector<std::int64_t> start(static_cast<std::size_t>(waves) + 1, 0);
-    for (Index v : nodes)
-    {
-      ++start[wave[v] + 1];
-    }
-    for (int w = 0; w < waves; ++w)
-    {
-      start[w + 1] += start[w];
-    }
-    std::vector<Index> byWave(nodes.size());
-    std::vector<std::int64_t> next(start.begin(), start.end() - 1);
-    for (Index v : nodes)
-    {
-      byWave[next[wave[v]]++] = v;
-    }
+    std::vector<Index> byWave;
+    const std::vector<std::int64_t> start = Waves(mesh, graph.Neighbours, nodes, byWave);
     std::vector<char> relaxed(nodes.size(), 0);
-    for (int w = 0; w < waves; ++w)
+    for (std::size_t w = 0; w + 1 < start.size(); ++w)
     {
       RunParallel(options.ParallelFor, start[w + 1] - start[w], [&](std::int64_t first, std::int64_t last) {
         static const ScratchSlot<std::vector<double>> scratch;
