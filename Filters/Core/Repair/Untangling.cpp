@@ -227,6 +227,185 @@ std::vector<RepairPlan> UntanglePlans(const TetMesh& mesh, Index t, const Locked
   return plans;
 }
 
+namespace
+{
+// The several-node untangling of one tangled region: its free nodes (then
+// with the ring around them) moved in turn each to the deepest point of its
+// own star, in a few orders, the best kept, then placed for quality.
+class ClusterUntangler
+{
+public:
+  /// A state's score: kRefused when a tet that was positive is not (never made).
+  static constexpr int kRefused = std::numeric_limits<int>::max();
+
+  explicit ClusterUntangler(const TetMesh& mesh)
+    : Mesh(mesh)
+  {
+  }
+
+  // The sweeps in kSweepOrders orders of `tangled` (then with `ring` when
+  // they leave tets inverted); the moves of the order that leaves the fewest
+  // inverted tets around `ring` kept. False when no order moved a node.
+  bool BestOrder(const std::vector<Index>& tangled, const std::vector<Index>& ring)
+  {
+    // (seen: a 12-tet tangle left with 0 or with 9 by the order its nodes were gathered in)
+    std::unordered_map<Index, Vec3> chosen;
+    int fewest = kRefused;
+    for (int order = 0; order < kSweepOrders && fewest > 0; ++order)
+    {
+      this->Moved.clear();
+      this->Solves = 0;
+      std::vector<Index> nodes = tangled;
+      std::rotate(nodes.begin(), nodes.begin() + order / 2 * 2 * nodes.size() / kSweepOrders, nodes.end());
+      if (order % 2)
+      {
+        std::reverse(nodes.begin(), nodes.end());
+      }
+      if (this->Sweep(nodes) > 0)
+      {
+        // with the ring: the free nodes sharing an edge with the region's
+        nodes.insert(nodes.end(), ring.begin() + tangled.size(), ring.end());
+        this->Sweep(nodes);
+      }
+      const int left = this->Score(ring); // (one measure for every order)
+      if (!this->Moved.empty() && left < fewest)
+      {
+        fewest = left;
+        chosen = this->Moved;
+      }
+    }
+    this->Moved = std::move(chosen);
+    return !this->Moved.empty();
+  }
+
+  // Each moved node whose star is untangled now, placed for quality within
+  // it; then the moves, made only when they leave fewer inverted tets and
+  // invert none that was positive.
+  bool Finish(Objective objective, NodeMoves& moves)
+  {
+    for (auto& [v, x] : this->Moved)
+    {
+      this->Star.Gather(NodesOf(this->Mesh, this->StarAt(v)), v, [this](Index w) -> const Vec3& { return this->Point(w); });
+      Vec3 best = x;
+      if (BestPosition(this->Star, objective, best) != kInvalidTetQuality)
+      {
+        x = best;
+      }
+    }
+    std::vector<Index> movedNodes;
+    for (const auto& entry : this->Moved)
+    {
+      movedNodes.push_back(entry.first);
+    }
+    std::sort(movedNodes.begin(), movedNodes.end());
+    for (Index v : movedNodes)
+    {
+      moves.Cavity.insert(moves.Cavity.end(), this->StarAt(v).begin(), this->StarAt(v).end());
+    }
+    SortUnique(moves.Cavity);
+    for (Index s : moves.Cavity)
+    {
+      const Tet& n = this->Mesh.Nodes(s);
+      moves.InvertedBefore += !IsPositiveTet(this->Mesh, s);
+      moves.InvertedAfter += Orient3D(this->Point(n[0]), this->Point(n[1]), this->Point(n[2]), this->Point(n[3])) <= 0;
+    }
+    if (this->Score(movedNodes) == kRefused || moves.InvertedAfter >= moves.InvertedBefore)
+    {
+      return false;
+    }
+    for (Index v : movedNodes)
+    {
+      moves.Nodes.push_back(v);
+      moves.Positions.push_back(this->Moved[v]);
+      moves.Sources.push_back(SourceIn(this->Mesh, NodesOf(this->Mesh, this->StarAt(v)), this->Moved[v]));
+    }
+    return true;
+  }
+
+private:
+  // where node v is now
+  const Vec3& Point(Index v) const
+  {
+    const auto at = this->Moved.find(v);
+    return at == this->Moved.end() ? this->Mesh.Point(v) : at->second;
+  }
+
+  // node v's star, by connectivity (fixed)
+  const std::vector<Index>& StarAt(Index v)
+  {
+    auto at = this->Stars.find(v);
+    return at != this->Stars.end() ? at->second : this->Stars.emplace(v, StarOf(this->Mesh, v)).first->second;
+  }
+
+  // The state's score over the tets around `nodes`: how many are not positive,
+  // or kRefused when one that was positive is not.
+  int Score(const std::vector<Index>& nodes)
+  {
+    std::vector<Index> cavity;
+    for (Index v : nodes)
+    {
+      cavity.insert(cavity.end(), this->StarAt(v).begin(), this->StarAt(v).end());
+    }
+    SortUnique(cavity);
+    int count = 0;
+    for (Index s : cavity)
+    {
+      const Tet& n = this->Mesh.Nodes(s);
+      const bool now = Orient3D(this->Point(n[0]), this->Point(n[1]), this->Point(n[2]), this->Point(n[3])) > 0;
+      if (!now && IsPositiveTet(this->Mesh, s))
+      {
+        return kRefused;
+      }
+      count += !now;
+    }
+    return count;
+  }
+
+  // Sweeps over `nodes`, keeping the best state seen: raising each star's
+  // least distance in turn does not lower the count at every sweep.
+  int Sweep(const std::vector<Index>& nodes)
+  {
+    int fewest = this->Score(nodes);
+    std::unordered_map<Index, Vec3> best = this->Moved;
+    for (int pass = 0; pass < kUntangleSweeps && fewest > 0; ++pass)
+    {
+      bool gained = false;
+      for (Index v : nodes)
+      {
+        this->Star.Gather(NodesOf(this->Mesh, this->StarAt(v)), v, [this](Index w) -> const Vec3& { return this->Point(w); });
+        const Vec3 from = this->Point(v);
+        const double now = KernelDepth(this->Star, from);
+        Vec3 x;
+        if (now <= 0.0 && this->Solves++ < kMostKernelSolves &&
+          DeepestKernelPoint(this->Star, from, this->Star.Reach(from), x) > now)
+        {
+          this->Moved[v] = x;
+          gained = true;
+        }
+      }
+      const int count = this->Score(nodes);
+      if (count < fewest)
+      {
+        fewest = count;
+        best = this->Moved;
+      }
+      if (!gained)
+      {
+        break;
+      }
+    }
+    this->Moved = std::move(best);
+    return fewest;
+  }
+
+  const TetMesh& Mesh;
+  std::unordered_map<Index, std::vector<Index>> Stars;
+  std::unordered_map<Index, Vec3> Moved; ///< the nodes moved so far and where
+  StarCorners Star;
+  int Solves = 0;
+};
+} // namespace
+
 bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective,
   NodeMoves& moves)
 {
@@ -237,147 +416,8 @@ bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& lock
   {
     return false;
   }
-  // Each node's star, by connectivity (fixed), and where the nodes are now.
-  std::unordered_map<Index, std::vector<Index>> stars;
-  std::unordered_map<Index, Vec3> moved;
-  const auto point = [&](Index v) -> const Vec3& {
-    const auto at = moved.find(v);
-    return at == moved.end() ? mesh.Point(v) : at->second;
-  };
-  const auto starOf = [&](Index v) -> const std::vector<Index>& {
-    auto at = stars.find(v);
-    return at != stars.end() ? at->second : stars.emplace(v, StarOf(mesh, v)).first->second;
-  };
-  // A state's score over the tets around `nodes`: how many are not positive,
-  // or kRefused when one that was positive is not (never made).
-  constexpr int kRefused = std::numeric_limits<int>::max();
-  const auto score = [&](const std::vector<Index>& nodes) {
-    std::vector<Index> cavity;
-    for (Index v : nodes)
-    {
-      cavity.insert(cavity.end(), starOf(v).begin(), starOf(v).end());
-    }
-    SortUnique(cavity);
-    int count = 0;
-    for (Index s : cavity)
-    {
-      const Tet& n = mesh.Nodes(s);
-      const bool now = Orient3D(point(n[0]), point(n[1]), point(n[2]), point(n[3])) > 0;
-      if (!now && IsPositiveTet(mesh, s))
-      {
-        return kRefused;
-      }
-      count += !now;
-    }
-    return count;
-  };
-  StarCorners star;
-  int solves = 0;
-  // Sweeps keep the best state seen: raising each star's least distance in
-  // turn does not lower the count at every sweep.
-  const auto sweep = [&](const std::vector<Index>& nodes) {
-    int fewest = score(nodes);
-    std::unordered_map<Index, Vec3> best = moved;
-    for (int pass = 0; pass < kUntangleSweeps && fewest > 0; ++pass)
-    {
-      bool gained = false;
-      for (Index v : nodes)
-      {
-        star.Gather(NodesOf(mesh, starOf(v)), v, point);
-        const Vec3 from = point(v);
-        const double now = KernelDepth(star, from);
-        Vec3 x;
-        if (now <= 0.0 && solves++ < kMostKernelSolves && DeepestKernelPoint(star, from, star.Reach(from), x) > now)
-        {
-          moved[v] = x;
-          gained = true;
-        }
-      }
-      const int count = score(nodes);
-      if (count < fewest)
-      {
-        fewest = count;
-        best = moved;
-      }
-      if (!gained)
-      {
-        break;
-      }
-    }
-    moved = std::move(best);
-    return fewest;
-  };
-  // The order of the sweep matters (seen: a 12-tet tangle left with 0 or with
-  // 9 by the order its nodes were gathered in): a few orders, the best kept.
-  std::unordered_map<Index, Vec3> chosen;
-  int fewest = kRefused;
-  const std::vector<Index> ring = WithRing(mesh, tangled, locked);
-  for (int order = 0; order < kSweepOrders && fewest > 0; ++order)
-  {
-    moved.clear();
-    solves = 0;
-    std::vector<Index> nodes = tangled;
-    std::rotate(nodes.begin(), nodes.begin() + order / 2 * 2 * nodes.size() / kSweepOrders, nodes.end());
-    if (order % 2)
-    {
-      std::reverse(nodes.begin(), nodes.end());
-    }
-    if (sweep(nodes) > 0)
-    {
-      // with the ring: the free nodes sharing an edge with the region's
-      nodes.insert(nodes.end(), ring.begin() + tangled.size(), ring.end());
-      sweep(nodes);
-    }
-    const int left = score(ring); // (one measure for every order)
-    if (!moved.empty() && left < fewest)
-    {
-      fewest = left;
-      chosen = moved;
-    }
-  }
-  moved = std::move(chosen);
-  if (moved.empty())
-  {
-    return false;
-  }
-  // Each moved node whose star is untangled now, placed for quality within it.
-  for (auto& [v, x] : moved)
-  {
-    star.Gather(NodesOf(mesh, starOf(v)), v, point);
-    Vec3 best = x;
-    if (BestPosition(star, objective, best) != kInvalidTetQuality)
-    {
-      x = best;
-    }
-  }
-  std::vector<Index> movedNodes;
-  for (const auto& entry : moved)
-  {
-    movedNodes.push_back(entry.first);
-  }
-  std::sort(movedNodes.begin(), movedNodes.end());
-  for (Index v : movedNodes)
-  {
-    moves.Cavity.insert(moves.Cavity.end(), starOf(v).begin(), starOf(v).end());
-  }
-  SortUnique(moves.Cavity);
-  for (Index s : moves.Cavity)
-  {
-    const Tet& n = mesh.Nodes(s);
-    moves.InvertedBefore += !IsPositiveTet(mesh, s);
-    moves.InvertedAfter += Orient3D(point(n[0]), point(n[1]), point(n[2]), point(n[3])) <= 0;
-  }
-  if (score(movedNodes) == kRefused || moves.InvertedAfter >= moves.InvertedBefore)
-  {
-    return false;
-  }
-  for (Index v : movedNodes)
-  {
-    moves.Nodes.push_back(v);
-    moves.Positions.push_back(moved[v]);
-    moves.Sources.push_back(SourceIn(mesh, NodesOf(mesh, starOf(v)), moved[v]));
-  }
-  return true;
+  ClusterUntangler untangler(mesh);
+  return untangler.BestOrder(tangled, WithRing(mesh, tangled, locked)) && untangler.Finish(objective, moves);
 }
 
 std::vector<Index> ApplyNodeMoves(TetMesh& mesh, const NodeMoves& moves)
