@@ -148,83 +148,7 @@ public:
     {
       for (int pass = 0; pass < this->Options.MaxPassesPerThreshold; ++pass)
       {
-        std::vector<Index> bad;
-        for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
-        {
-          if (this->Mesh.IsAlive(t) && !this->IsClean(t) && this->QualityOf(t) < sweep[level])
-          {
-            bad.push_back(t);
-          }
-        }
-        std::sort(bad.begin(), bad.end(),
-          [this](Index x, Index y) { return this->Quality[x] < this->Quality[y]; });
-        // Batches: the best change around each tet of a batch is found in
-        // parallel on the unchanged mesh, then the changes are made in order,
-        // each only if an earlier one did not touch its cavity (the tet is then
-        // looked at again in the next pass). Batches make the result the same
-        // for every number of threads.
-        std::int64_t changes = 0;
-        std::vector<Index> todo;
-        std::vector<Change> found;
-        for (std::size_t first = 0; first < bad.size() && !report.Aborted; first += kBatch)
-        {
-          if (this->Options.Progress &&
-            !this->Options.Progress((level + double(first) / bad.size()) / sweep.size()))
-          {
-            report.Aborted = true;
-            break;
-          }
-          todo.clear();
-          for (std::size_t i = first; i < std::min(bad.size(), first + kBatch); ++i)
-          {
-            const Index t = bad[i];
-            if (this->Mesh.IsAlive(t) && !this->IsClean(t) && this->QualityOf(t) < sweep[level])
-            {
-              todo.push_back(t);
-            }
-          }
-          found.assign(todo.size(), Change());
-          const auto evaluate = [&](std::int64_t begin, std::int64_t end) {
-            for (std::int64_t k = begin; k < end; ++k)
-            {
-              found[k] = this->BestChange(todo[k]);
-            }
-          };
-          RunParallel(this->Options.ParallelFor, static_cast<std::int64_t>(todo.size()), evaluate, kParallelMinimum);
-          for (std::size_t k = 0; k < todo.size(); ++k)
-          {
-            for (const auto& [slot, e] : found[k].NoGain)
-            {
-              this->MarkNoGain(slot, e);
-            }
-            // Whether a change helps does not depend on the threshold: a tet
-            // need not be looked at again until something near it changes.
-            this->CleanSince[todo[k]] = found[k].Cavity.empty() ? this->Stamp : kNever;
-            this->Looked[todo[k]] = 1;
-          }
-          for (std::size_t k = 0; k < found.size(); ++k)
-          {
-            const Change& change = found[k];
-            if (change.Cavity.empty() || !this->Intact(change))
-            {
-              continue;
-            }
-            if (!this->Apply(change))
-            {
-              this->CleanSince[todo[k]] = this->Stamp; // refused: do not propose it again and again
-              continue;
-            }
-            ++changes;
-            ++(change.EdgeRing ? report.EdgeRemovals[change.EdgeRing] : report.FaceRemovals[change.Faces]);
-            report.BoundaryFlips += change.Boundary;
-            if (this->Options.ChangeMade)
-            {
-              this->Options.ChangeMade({ change.EdgeRing != 0, change.EdgeRing ? change.EdgeRing : change.Faces,
-                change.OldQuality, change.Quality });
-            }
-          }
-        }
-        if (changes == 0 || report.Aborted)
+        if (this->Pass(level, report) == 0 || report.Aborted)
         {
           break;
         }
@@ -243,6 +167,99 @@ public:
   }
 
 private:
+  // Whether tet t is one to look at at this threshold.
+  bool ToLookAt(Index t, double threshold) const
+  {
+    return this->Mesh.IsAlive(t) && !this->IsClean(t) && this->QualityOf(t) < threshold;
+  }
+
+  // One pass over the tets below the sweep's threshold `level`, worst first,
+  // in batches: the best change around each tet of a batch is found in
+  // parallel on the unchanged mesh, then the changes are made in order, each
+  // only if an earlier one did not touch its cavity (the tet is then looked
+  // at again in the next pass). Batches make the result the same for every
+  // number of threads. The changes made.
+  std::int64_t Pass(std::size_t level, ReconnectionReport& report)
+  {
+    const auto& sweep = this->Options.ThresholdSweep;
+    std::vector<Index> bad;
+    for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
+    {
+      if (this->ToLookAt(t, sweep[level]))
+      {
+        bad.push_back(t);
+      }
+    }
+    std::sort(bad.begin(), bad.end(), [this](Index x, Index y) { return this->Quality[x] < this->Quality[y]; });
+    std::int64_t changes = 0;
+    std::vector<Index> todo;
+    for (std::size_t first = 0; first < bad.size() && !report.Aborted; first += kBatch)
+    {
+      if (this->Options.Progress && !this->Options.Progress((level + double(first) / bad.size()) / sweep.size()))
+      {
+        report.Aborted = true;
+        break;
+      }
+      todo.clear();
+      for (std::size_t i = first; i < std::min(bad.size(), first + kBatch); ++i)
+      {
+        if (this->ToLookAt(bad[i], sweep[level]))
+        {
+          todo.push_back(bad[i]);
+        }
+      }
+      changes += this->Batch(todo, report);
+    }
+    return changes;
+  }
+
+  // The batch `todo`: found in parallel, made in order. The changes made.
+  std::int64_t Batch(const std::vector<Index>& todo, ReconnectionReport& report)
+  {
+    std::vector<Change> found(todo.size(), Change());
+    const auto evaluate = [&](std::int64_t begin, std::int64_t end) {
+      for (std::int64_t k = begin; k < end; ++k)
+      {
+        found[k] = this->BestChange(todo[k]);
+      }
+    };
+    RunParallel(this->Options.ParallelFor, static_cast<std::int64_t>(todo.size()), evaluate, kParallelMinimum);
+    for (std::size_t k = 0; k < todo.size(); ++k)
+    {
+      for (const auto& [slot, e] : found[k].NoGain)
+      {
+        this->MarkNoGain(slot, e);
+      }
+      // Whether a change helps does not depend on the threshold: a tet
+      // need not be looked at again until something near it changes.
+      this->CleanSince[todo[k]] = found[k].Cavity.empty() ? this->Stamp : kNever;
+      this->Looked[todo[k]] = 1;
+    }
+    std::int64_t changes = 0;
+    for (std::size_t k = 0; k < found.size(); ++k)
+    {
+      const Change& change = found[k];
+      if (change.Cavity.empty() || !this->Intact(change))
+      {
+        continue;
+      }
+      if (!this->Apply(change))
+      {
+        this->CleanSince[todo[k]] = this->Stamp; // refused: do not propose it again and again
+        continue;
+      }
+      ++changes;
+      ++(change.EdgeRing ? report.EdgeRemovals[change.EdgeRing] : report.FaceRemovals[change.Faces]);
+      report.BoundaryFlips += change.Boundary;
+      if (this->Options.ChangeMade)
+      {
+        this->Options.ChangeMade({ change.EdgeRing != 0, change.EdgeRing ? change.EdgeRing : change.Faces,
+          change.OldQuality, change.Quality });
+      }
+    }
+    return changes;
+  }
+
   /// The keys of the tets left with nothing to gain (none after an abort:
   /// the tets not looked at yet are not known to be so).
   void Remember(bool aborted)
