@@ -374,101 +374,97 @@ private:
   Change BestChange(Index t) const
   {
     Change best;
-    const Tet nodes = this->Mesh.Nodes(t);
-    static const ScratchSlot<TetMesh::EdgeRing> ringSlot;
-    auto& ring = ringSlot.Get(); // scratch, per thread
-    static const ScratchSlot<std::vector<Vec3>> linkSlot;
-    auto& link = linkSlot.Get();
     for (int e = 0; e < 6; ++e)
     {
-      const Index a = nodes[kTetEdges[e][0]], b = nodes[kTetEdges[e][1]];
-      if (this->IsNoGain(t, e))
+      if (!this->IsNoGain(t, e))
       {
-        continue;
-      }
-      // An edge on a locked face has an open ring (a boundary or non-tet
-      // face) or a ring of two regions (an interface): it stays.
-      const bool proper = this->Mesh.GetEdgeRing(a, b, t, ring);
-      const int m = static_cast<int>(ring.Ring.size());
-      const bool boundary = proper && !ring.Closed && this->FlipsOnBoundary(a, b, ring);
-      if (!proper || (!ring.Closed && !boundary) || m < (boundary ? 2 : 3) || m > this->Options.MaxRingSize)
-      {
-        continue;
-      }
-      bool free = true;
-      for (Index r : ring.Ring)
-      {
-        free = free && this->RegionOf(r) == this->RegionOf(t);
-      }
-      if (!free)
-      {
-        continue;
-      }
-      link.clear();
-      for (Index v : ring.Link)
-      {
-        link.push_back(this->Mesh.Point(v));
-      }
-      const double old = this->MinQuality(ring.Ring);
-      const double bar = old + this->Options.MinimumImprovement;
-      const EdgeRemoval removal = BestEdgeRemoval(
-        this->Mesh.Point(a), this->Mesh.Point(b), link, this->Options.Quality, std::max(bar, best.Quality), bar);
-      if (removal.Quality <= old + this->Options.MinimumImprovement)
-      {
-        for (Index r : ring.Ring)
-        {
-          const Tet& n = this->Mesh.Nodes(r);
-          const int ia = static_cast<int>(std::find(n.begin(), n.end(), a) - n.begin());
-          const int ib = static_cast<int>(std::find(n.begin(), n.end(), b) - n.begin());
-          best.NoGain.emplace_back(r, kTetEdgeIndex[ia][ib]);
-        }
-      }
-      if (this->Better(removal.Quality, old, best))
-      {
-        best.Quality = removal.Quality;
-        best.OldQuality = old;
-        best.Cavity = ring.Ring;
-        best.NewTets = EdgeRemovalTets(a, b, ring.Link, removal);
-        best.EdgeRing = m;
-        best.Faces = 0;
-        best.Boundary = boundary;
+        this->TryEdgeRemoval(t, e, best);
       }
     }
-    if (this->Options.MultiFaceRemoval)
+    for (int f = 0; f < 4 && this->Options.MultiFaceRemoval; ++f)
     {
-      const auto removable = [this](Index s, int f) {
-        const Index n = this->Mesh.Neighbour(s, f);
-        return n != kNoIndex && this->RegionOf(n) == this->RegionOf(s);
-      };
-      // Each face of t once: seen from its other side, the same faces are
-      // sandwiched between the same two nodes.
-      for (int f = 0; f < 4; ++f)
-      {
-        FaceRemoval removal = BestMultiFaceRemoval(
-          this->Mesh, t, f, this->Options.Quality, this->Options.MaxFaces, removable);
-        const double old =
-          removal.Quality == kInvalidTetQuality ? kAboveEveryObjective : this->MinQuality(removal.Cavity);
-        if (removal.Quality <= old + this->Options.MinimumImprovement)
-        {
-          continue;
-        }
-        if (this->Better(removal.Quality, old, best))
-        {
-          best.Quality = removal.Quality;
-          best.OldQuality = old;
-          best.Cavity = std::move(removal.Cavity);
-          best.NewTets = std::move(removal.NewTets);
-          best.EdgeRing = 0;
-          best.Faces = removal.Faces;
-          best.Boundary = false;
-        }
-      }
+      this->TryMultiFaceRemoval(t, f, best);
     }
     for (Index c : best.Cavity)
     {
       best.CavityNodes.push_back(this->Mesh.Nodes(c));
     }
     return best;
+  }
+
+  // The removal of edge e of tet t, into `best` when better; the ring's tets
+  // marked to gain nothing from it when it does not help.
+  void TryEdgeRemoval(Index t, int e, Change& best) const
+  {
+    const Tet& nodes = this->Mesh.Nodes(t);
+    const Index a = nodes[kTetEdges[e][0]], b = nodes[kTetEdges[e][1]];
+    static const ScratchSlot<TetMesh::EdgeRing> ringSlot;
+    auto& ring = ringSlot.Get(); // scratch, per thread
+    static const ScratchSlot<std::vector<Vec3>> linkSlot;
+    auto& link = linkSlot.Get();
+    // An edge on a locked face has an open ring (a boundary or non-tet
+    // face) or a ring of two regions (an interface): it stays.
+    const bool proper = this->Mesh.GetEdgeRing(a, b, t, ring);
+    const int m = static_cast<int>(ring.Ring.size());
+    const bool boundary = proper && !ring.Closed && this->FlipsOnBoundary(a, b, ring);
+    if (!proper || (!ring.Closed && !boundary) || m < (boundary ? 2 : 3) || m > this->Options.MaxRingSize ||
+      std::any_of(ring.Ring.begin(), ring.Ring.end(), [&](Index r) { return this->RegionOf(r) != this->RegionOf(t); }))
+    {
+      return;
+    }
+    link.clear();
+    for (Index v : ring.Link)
+    {
+      link.push_back(this->Mesh.Point(v));
+    }
+    const double old = this->MinQuality(ring.Ring);
+    const double bar = old + this->Options.MinimumImprovement;
+    const EdgeRemoval removal = BestEdgeRemoval(
+      this->Mesh.Point(a), this->Mesh.Point(b), link, this->Options.Quality, std::max(bar, best.Quality), bar);
+    if (removal.Quality <= old + this->Options.MinimumImprovement)
+    {
+      for (Index r : ring.Ring)
+      {
+        const Tet& n = this->Mesh.Nodes(r);
+        const int ia = static_cast<int>(std::find(n.begin(), n.end(), a) - n.begin());
+        const int ib = static_cast<int>(std::find(n.begin(), n.end(), b) - n.begin());
+        best.NoGain.emplace_back(r, kTetEdgeIndex[ia][ib]);
+      }
+    }
+    if (this->Better(removal.Quality, old, best))
+    {
+      best.Quality = removal.Quality;
+      best.OldQuality = old;
+      best.Cavity = ring.Ring;
+      best.NewTets = EdgeRemovalTets(a, b, ring.Link, removal);
+      best.EdgeRing = m;
+      best.Faces = 0;
+      best.Boundary = boundary;
+    }
+  }
+
+  // The multi-face removal at face f of tet t, into `best` when better. (Each
+  // face of t once: seen from its other side, the same faces are sandwiched
+  // between the same two nodes.)
+  void TryMultiFaceRemoval(Index t, int f, Change& best) const
+  {
+    const auto removable = [this](Index s, int g) {
+      const Index n = this->Mesh.Neighbour(s, g);
+      return n != kNoIndex && this->RegionOf(n) == this->RegionOf(s);
+    };
+    FaceRemoval removal = BestMultiFaceRemoval(this->Mesh, t, f, this->Options.Quality, this->Options.MaxFaces, removable);
+    const double old = removal.Quality == kInvalidTetQuality ? kAboveEveryObjective : this->MinQuality(removal.Cavity);
+    if (removal.Quality <= old + this->Options.MinimumImprovement || !this->Better(removal.Quality, old, best))
+    {
+      return;
+    }
+    best.Quality = removal.Quality;
+    best.OldQuality = old;
+    best.Cavity = std::move(removal.Cavity);
+    best.NewTets = std::move(removal.NewTets);
+    best.EdgeRing = 0;
+    best.Faces = removal.Faces;
+    best.Boundary = false;
   }
 
   // Whether the edge (a, b) of an open ring may go (PlanarBoundary): its two
