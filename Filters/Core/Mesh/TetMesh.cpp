@@ -232,6 +232,55 @@ std::vector<Index> TetMesh::VertexStar(Index v) const
   return star;
 }
 
+namespace
+{
+// The two nodes of tet s other than its local la and lb, ordered so that (a,
+// b, c, d) has the orientation of s: an even permutation of its local order
+// keeps its sign.
+void OtherTwoInOrder(const Tet& s, int la, int lb, Index& c, Index& d)
+{
+  int others[2], n = 0;
+  for (int i = 0; i < 4; ++i)
+  {
+    if (i != la && i != lb)
+    {
+      others[n++] = i;
+    }
+  }
+  const int order[4] = { la, lb, others[0], others[1] };
+  int inversions = 0;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i + 1; j < 4; ++j)
+    {
+      inversions += order[i] > order[j];
+    }
+  }
+  c = s[others[0]];
+  d = s[others[1]];
+  if (inversions % 2)
+  {
+    std::swap(c, d);
+  }
+}
+} // namespace
+
+void TetMesh::WalkAcross(Index t, Index back, Index& next, Index& newNode) const
+{
+  next = this->Neighbours[4 * t + LocalIndex(this->Tets[t], back)];
+  if (next == kNoIndex)
+  {
+    return;
+  }
+  for (Index v : this->Tets[next])
+  {
+    if (v != this->Tets[t][0] && v != this->Tets[t][1] && v != this->Tets[t][2] && v != this->Tets[t][3])
+    {
+      newNode = v;
+    }
+  }
+}
+
 bool TetMesh::GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const
 {
   ring.Ring.clear(); // keep the capacity: rings are asked for in hot loops
@@ -243,48 +292,9 @@ bool TetMesh::GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const
   {
     return false;
   }
-  int others[2], n = 0;
-  for (int i = 0; i < 4; ++i)
-  {
-    if (i != la && i != lb)
-    {
-      others[n++] = i;
-    }
-  }
-  // Order the link so that (a, b, Link[i], Link[i+1]) has the orientation of
-  // the tets: an even permutation of the seed's local order keeps its sign.
-  const int order[4] = { la, lb, others[0], others[1] };
-  int inversions = 0;
-  for (int i = 0; i < 4; ++i)
-  {
-    for (int j = i + 1; j < 4; ++j)
-    {
-      inversions += order[i] > order[j];
-    }
-  }
-  Index c = s[others[0]], d = s[others[1]];
-  if (inversions % 2)
-  {
-    std::swap(c, d);
-  }
-
-  // Walk across the face opposite `back` to the next tet and its new link node.
-  auto step = [this](Index t, Index back, Index& next, Index& newNode) {
-    next = this->Neighbours[4 * t + LocalIndex(this->Tets[t], back)];
-    if (next == kNoIndex)
-    {
-      return;
-    }
-    for (Index v : this->Tets[next])
-    {
-      if (v != this->Tets[t][0] && v != this->Tets[t][1] && v != this->Tets[t][2] &&
-        v != this->Tets[t][3])
-      {
-        newNode = v;
-      }
-    }
-  };
-
+  // the link ordered so that (a, b, Link[i], Link[i+1]) has the orientation of the tets
+  Index c, d;
+  OtherTwoInOrder(s, la, lb, c, d);
   ring.Ring.push_back(seed);
   ring.Link = { c, d };
   Index t = seed, back = c;
@@ -294,7 +304,7 @@ bool TetMesh::GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const
   while (true)
   {
     Index next, newNode = kNoIndex;
-    step(t, back, next, newNode);
+    this->WalkAcross(t, back, next, newNode);
     if (next == kNoIndex)
     {
       break;
@@ -320,7 +330,7 @@ bool TetMesh::GetEdgeRing(Index a, Index b, Index seed, EdgeRing& ring) const
   while (true)
   {
     Index next, newNode = kNoIndex;
-    step(t, back, next, newNode);
+    this->WalkAcross(t, back, next, newNode);
     if (next == kNoIndex)
     {
       break;

@@ -128,6 +128,9 @@ public:
 
 private:
   Index AddTet(const Tet& nodes);
+  /// GetEdgeRing's step: across the face of t opposite `back` to the next tet
+  /// (kNoIndex at the boundary) and the node it adds to the link.
+  void WalkAcross(Index t, Index back, Index& next, Index& newNode) const;
   /// ReplaceTets' adjacency of the new tets (`slots`): `faces` theirs, (face,
   /// 4 i + f) for new tet i, and `outer` the cavity's with the tet behind, both sorted.
   void Glue(const std::vector<std::pair<std::array<Index, 3>, Index>>& faces,
