@@ -82,16 +82,21 @@ void TetMesh::GetTetPoints(Index t, Vec3 (&p)[4]) const
 std::string TetMesh::BuildAdjacency(
   const std::function<std::string(Index)>& tetName, const ParallelForFunction& parallelFor)
 {
-  auto name = [&tetName](Index t) { return tetName ? tetName(t) : "tet " + std::to_string(t); };
-  const Index np = this->NumberOfPoints();
-  const Index nt = this->NumberOfSlots();
-  this->Neighbours.assign(4 * nt, kNoIndex);
-  this->VertexTet.assign(np, kNoIndex);
+  const std::function<std::string(Index)> name = [&tetName](Index t) {
+    return tetName ? tetName(t) : "tet " + std::to_string(t);
+  };
+  this->Neighbours.assign(4 * this->NumberOfSlots(), kNoIndex);
+  this->VertexTet.assign(this->NumberOfPoints(), kNoIndex);
   this->FreeSlots.clear();
+  std::string problem = this->IndexNodes(name);
+  problem = problem.empty() ? this->MatchFaces(name, parallelFor) : problem;
+  return problem.empty() ? this->DuplicateTetsProblem(name) : problem;
+}
 
-  // Faces bucketed by their smallest node, each bucket matched by sorting it
-  // on the other two nodes (FaceBuckets.h).
-  for (Index t = 0; t < nt; ++t)
+std::string TetMesh::IndexNodes(const std::function<std::string(Index)>& name)
+{
+  const Index np = this->NumberOfPoints();
+  for (Index t = 0; t < this->NumberOfSlots(); ++t)
   {
     if (!this->Alive[t])
     {
@@ -103,8 +108,7 @@ std::string TetMesh::BuildAdjacency(
     {
       if (nodes[i] < 0 || nodes[i] >= np)
       {
-        return name(t) + " refers to node " + std::to_string(nodes[i]) +
-          ", outside the " + std::to_string(np) + " nodes";
+        return name(t) + " refers to node " + std::to_string(nodes[i]) + ", outside the " + std::to_string(np) + " nodes";
       }
       this->VertexTet[nodes[i]] = t;
     }
@@ -113,6 +117,14 @@ std::string TetMesh::BuildAdjacency(
       return RepeatedNodeProblem(name(t), RepeatedNode(nodes));
     }
   }
+  return {};
+}
+
+std::string TetMesh::MatchFaces(const std::function<std::string(Index)>& name, const ParallelForFunction& parallelFor)
+{
+  const Index np = this->NumberOfPoints();
+  // Faces bucketed by their smallest node, each bucket matched by sorting it
+  // on the other two nodes (FaceBuckets.h).
   struct FaceEntry
   {
     Index B, C, T, F; // the face's other two nodes, its tet and face there
@@ -122,7 +134,7 @@ std::string TetMesh::BuildAdjacency(
     }
   };
   FaceBuckets<FaceEntry> buckets = BucketFaces<FaceEntry>(
-    nt, np, [this](std::int64_t t) { return this->Alive[t] ? &this->Tets[t] : nullptr; },
+    this->NumberOfSlots(), np, [this](std::int64_t t) { return this->Alive[t] ? &this->Tets[t] : nullptr; },
     [](std::int64_t t, int f, const FaceKeyType& k) { return FaceEntry{ k[1], k[2], Index(t), f }; });
   const std::vector<std::int64_t>& offsets = buckets.Offsets;
   std::vector<FaceEntry>& faces = buckets.Entries;
@@ -163,21 +175,22 @@ std::string TetMesh::BuildAdjacency(
       }
       return bad;
     });
-  Index badTet = kNoIndex, badFace = 0, badCount = 0;
+  OverShared worst;
   for (const OverShared& bad : overShared)
   {
-    if (bad.Tet != kNoIndex && (badTet == kNoIndex || std::tie(bad.Tet, bad.Face) < std::tie(badTet, badFace)))
+    if (bad.Tet != kNoIndex && (worst.Tet == kNoIndex || std::tie(bad.Tet, bad.Face) < std::tie(worst.Tet, worst.Face)))
     {
-      badTet = bad.Tet;
-      badFace = bad.Face;
-      badCount = bad.Count;
+      worst = bad;
     }
   }
-  if (badTet != kNoIndex)
-  {
-    return OverSharedFaceProblem(FaceKey(this->Tets[badTet], badFace), name(badTet), badCount);
-  }
-  for (Index t = 0; t < nt; ++t)
+  return worst.Tet == kNoIndex
+    ? std::string()
+    : OverSharedFaceProblem(FaceKey(this->Tets[worst.Tet], worst.Face), name(worst.Tet), worst.Count);
+}
+
+std::string TetMesh::DuplicateTetsProblem(const std::function<std::string(Index)>& name) const
+{
+  for (Index t = 0; t < this->NumberOfSlots(); ++t)
   {
     for (int f = 0; f < 4 && this->Alive[t]; ++f)
     {

@@ -128,6 +128,11 @@ public:
 
 private:
   Index AddTet(const Tet& nodes);
+  /// BuildAdjacency's steps: each node's tet (and the free slots), every
+  /// face's neighbour, and the check for tets repeated; the first problem.
+  std::string IndexNodes(const std::function<std::string(Index)>& name);
+  std::string MatchFaces(const std::function<std::string(Index)>& name, const ParallelForFunction& parallelFor);
+  std::string DuplicateTetsProblem(const std::function<std::string(Index)>& name) const;
   /// GetEdgeRing's step: across the face of t opposite `back` to the next tet
   /// (kNoIndex at the boundary) and the node it adds to the link.
   void WalkAcross(Index t, Index back, Index& next, Index& newNode) const;
