@@ -50,32 +50,20 @@ double KernelDepth(const StarCorners& star, const Vec3& x)
   return depth;
 }
 
-double DeepestKernelPoint(const StarCorners& star, const Vec3& from, double reach, Vec3& position)
+namespace
 {
-  position = from;
-  if (star.Empty() || !(reach > 0.0))
-  {
-    return -reach;
-  }
-  // The programme P in y = (u, s), the point from + reach u, |u_i| <= 1, and
-  // s the least distance over reach (at most 1; scaled so that every number
-  // is of order one whatever the mesh's units): maximise s subject to rows
-  // g.y >= h, one per plane (n.u - s >= -(n.from + c) / reach) and one per
-  // bound. It has 4 variables and many rows, and the solver's basis grows
-  // with the rows (seen: one exact solve of a 12-tet tangle's star taking
-  // minutes), so it solves the dual D instead, 4 equations in a variable per
-  // row: minimise -h.l subject to sum_r l_r g_r = -(0, 0, 0, 1), l >= 0.
-  // D's optimality certificate is y (CGAL's sign convention for this form:
-  // its last entry is D's optimal value, the largest s; tested against a grid).
-  std::vector<std::array<double, 4>> g;
-  std::vector<double> h;
+// The rows g.y >= h of the programme P (see DeepestKernelPoint): one per
+// plane of the star, one per bound; false for a star with a flat face.
+bool KernelRows(const StarCorners& star, const Vec3& from, double reach, std::vector<std::array<double, 4>>& g,
+  std::vector<double>& h)
+{
   for (std::size_t i = 0; i < star.Corners.size(); ++i)
   {
     Vec3 n;
     double c;
     if (!OppositePlane(star.Corners[i], star.Centre[i], n, c))
     {
-      return -reach;
+      return false;
     }
     g.push_back({ n[0], n[1], n[2], -1.0 });
     h.push_back(-(Dot(n, from) + c) / reach);
@@ -92,7 +80,13 @@ double DeepestKernelPoint(const StarCorners& star, const Vec3& from, double reac
   }
   g.push_back({ 0.0, 0.0, 0.0, -1.0 }); // -s >= -1
   h.push_back(-1.0);
+  return true;
+}
 
+// The dual D of the rows solved exactly; its optimality certificate, P's
+// optimum y (false when there is none, or CGAL's check failed: never a crash).
+bool SolveDual(const std::vector<std::array<double, 4>>& g, const std::vector<double>& h, std::array<double, 4>& y)
+{
   using Program = CGAL::Quadratic_program<double>;
   Program dual(CGAL::EQUAL, true, 0.0, false, 0.0);
   for (std::size_t r = 0; r < g.size(); ++r)
@@ -112,14 +106,13 @@ double DeepestKernelPoint(const StarCorners& star, const Vec3& from, double reac
   // debug build), which would throw.
   CGAL::Quadratic_program_options options;
   options.set_pricing_strategy(CGAL::QP_FILTERED_DANTZIG);
-  std::array<double, 4> y{};
   try
   {
     const CGAL::Quadratic_program_solution<CGAL::Gmpzf> solution =
       CGAL::solve_linear_program(dual, CGAL::Gmpzf(), options);
     if (!solution.is_optimal())
     {
-      return -reach;
+      return false;
     }
     auto lambda = solution.optimality_certificate_begin();
     for (int k = 0; k < 4; ++k, ++lambda)
@@ -129,7 +122,35 @@ double DeepestKernelPoint(const StarCorners& star, const Vec3& from, double reac
   }
   catch (const std::exception&)
   {
-    return -reach; // (a failed check of CGAL's: no point found, never a crash)
+    return false;
+  }
+  return true;
+}
+} // namespace
+
+double DeepestKernelPoint(const StarCorners& star, const Vec3& from, double reach, Vec3& position)
+{
+  position = from;
+  if (star.Empty() || !(reach > 0.0))
+  {
+    return -reach;
+  }
+  // The programme P in y = (u, s), the point from + reach u, |u_i| <= 1, and
+  // s the least distance over reach (at most 1; scaled so that every number
+  // is of order one whatever the mesh's units): maximise s subject to rows
+  // g.y >= h, one per plane (n.u - s >= -(n.from + c) / reach) and one per
+  // bound. It has 4 variables and many rows, and the solver's basis grows
+  // with the rows (seen: one exact solve of a 12-tet tangle's star taking
+  // minutes), so it solves the dual D instead, 4 equations in a variable per
+  // row: minimise -h.l subject to sum_r l_r g_r = -(0, 0, 0, 1), l >= 0.
+  // D's optimality certificate is y (CGAL's sign convention for this form:
+  // its last entry is D's optimal value, the largest s; tested against a grid).
+  std::vector<std::array<double, 4>> g;
+  std::vector<double> h;
+  std::array<double, 4> y{};
+  if (!KernelRows(star, from, reach, g, h) || !SolveDual(g, h, y))
+  {
+    return -reach;
   }
   Vec3 u = { y[0], y[1], y[2] };
   for (double& x : u)
