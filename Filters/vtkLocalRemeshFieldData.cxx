@@ -15,40 +15,20 @@
 
 namespace
 {
-enum class Reduction
-{
-  Sum,
-  Minimum,
-  Maximum,
-  Mean,
-  First,
-  Concatenate
-};
+using localremesh::api::Merge;
 
-/// What one component of a stage's array means across pieces (the one place
-/// that says it).
-Reduction ReductionOf(const std::string& array, const char* component)
+/// What one component of an array means across pieces (StageRecords' table;
+/// an array no stage writes: by component).
+Merge MergeOf(const std::string& array, const char* component)
 {
+  const localremesh::api::RecordInfo* record = localremesh::api::FindStageRecord(array);
+  const Merge merge = record ? record->AcrossPieces : Merge::ByComponent;
+  if (merge != Merge::ByComponent)
+  {
+    return merge;
+  }
   const std::string c = component ? component : "";
-  if (array.rfind("Change", 0) == 0)
-  {
-    return Reduction::Concatenate; // RecordChanges' lists of changes
-  }
-  if (array == "ClassificationThresholds" || array == "SweepThresholds" || array == "DeformSolver" ||
-    array == "PercentRemovedBelowThreshold") // (the last recomputed from the counts)
-  {
-    return Reduction::First;
-  }
-  if (c == "Minimum" || array == "ObjectiveMinimum" || array == "MinDihedralAngle")
-  {
-    return Reduction::Minimum;
-  }
-  if (c == "Maximum" || array.find("Seconds") != std::string::npos || array == "LargestNodeDisplacement" ||
-    array == "DeformIterations" || array == "DeformResidual")
-  {
-    return Reduction::Maximum; // (time: the slowest piece's)
-  }
-  return c == "Mean" ? Reduction::Mean : Reduction::Sum;
+  return c == "Minimum" ? Merge::Minimum : c == "Maximum" ? Merge::Maximum : c == "Mean" ? Merge::Mean : Merge::Sum;
 }
 
 /// One array from the same-named arrays of the pieces that have it.
@@ -67,7 +47,7 @@ vtkSmartPointer<vtkAbstractArray> ReduceArray(
       whole->SetComponentName(k, name);
     }
   }
-  if (ReductionOf(first->GetName(), first->GetComponentName(0)) == Reduction::Concatenate)
+  if (MergeOf(first->GetName(), first->GetComponentName(0)) == Merge::Concatenate)
   {
     for (vtkDataArray* a : arrays)
     {
@@ -88,7 +68,7 @@ vtkSmartPointer<vtkAbstractArray> ReduceArray(
   {
     for (int k = 0; k < components; ++k)
     {
-      const Reduction rule = ReductionOf(first->GetName(), first->GetComponentName(k));
+      const Merge rule = MergeOf(first->GetName(), first->GetComponentName(k));
       double value = first->GetComponent(t, k), weight = 0.0, sum = 0.0;
       for (std::size_t p = 0; p < arrays.size(); ++p)
       {
@@ -99,15 +79,15 @@ vtkSmartPointer<vtkAbstractArray> ReduceArray(
         }
         const double x = a->GetComponent(t, k);
         const double w = countComponent >= 0 ? a->GetComponent(t, countComponent) : cells[p];
-        sum += rule == Reduction::Mean ? w * x : x;
+        sum += rule == Merge::Mean ? w * x : x;
         weight += w;
-        value = rule == Reduction::Minimum ? std::min(value, x) : rule == Reduction::Maximum ? std::max(value, x) : value;
+        value = rule == Merge::Minimum ? std::min(value, x) : rule == Merge::Maximum ? std::max(value, x) : value;
       }
-      if (rule == Reduction::Sum)
+      if (rule == Merge::Sum)
       {
         value = sum;
       }
-      else if (rule == Reduction::Mean)
+      else if (rule == Merge::Mean)
       {
         value = weight > 0 ? sum / weight : 0.0;
       }

@@ -9,35 +9,96 @@ namespace localremesh
 {
 namespace api
 {
-bool IsStageRecord(const std::string& name)
+namespace
 {
-  // every stage's, in the order of the user guide's sections
-  static const char* const records[] = { "DegenerateTypeCounts", "ClassificationThresholds",
-    "ObjectiveBefore", "ObjectiveAfter", "TetsBelowThresholdBefore", "TetsBelowThresholdAfter",
-    "PercentRemovedBelowThreshold", "SweepThresholds", "EdgeRemovalsByRingSize", "FaceRemovalsByFaceCount",
-    "ReconnectSeconds", "ChangeOperation", "ChangeSize", "ChangeQualityBefore", "ChangeQualityAfter",
-    "DegenerateFound", "DegenerateRepaired", "DegenerateLeft", "LeftNotTried", "LeftNoRepairApplies",
-    "LeftLocked", "LeftNotConforming", "LeftWouldInvert", "LeftWouldLowerQuality", "LeftBoundedBySurface",
-    "RepairsByMethod",
-    "Untangled", "InvertedLeft", "Polished", "NodeChanges", "LargestNodeDisplacement", "ObjectiveMinimum", "InvertedTets",
-    "RemovalPasses", "RemoveSeconds", "DeformSolver", "DeformIterations", "DeformResidual", "DeformSeconds",
-    "DeformPreconditioner", "DeformStageSeconds", "MotionReach",
-    "RigidNodes", "RelaxedNodes", "Substeps", "DegenerateTypeCountsBefore", "DegenerateTypeCountsAfter", "MinDihedralAngle",
-    "LowQualityInterior", "DegenerateInterior", "SizeChanges", "LocalRemeshIterations", "StageSeconds",
-    "InvariantsPassed", "InvariantViolations", "Volume", "PieceSeams" };
+// Every stage's record, in the order of the user guide's sections, and how
+// its values from the pieces of a partitioned mesh make the whole mesh's
+// (Merge: one place for both facts).
+constexpr RecordInfo kStageRecords[] = {
+  { "DegenerateTypeCounts", Merge::Sum },
+  { "ClassificationThresholds", Merge::First },
+  { "ObjectiveBefore", Merge::ByComponent },
+  { "ObjectiveAfter", Merge::ByComponent },
+  { "TetsBelowThresholdBefore", Merge::Sum },
+  { "TetsBelowThresholdAfter", Merge::Sum },
+  { "PercentRemovedBelowThreshold", Merge::First }, // (recomputed from the counts)
+  { "SweepThresholds", Merge::First },
+  { "EdgeRemovalsByRingSize", Merge::Sum },
+  { "FaceRemovalsByFaceCount", Merge::Sum },
+  { "ReconnectSeconds", Merge::Maximum }, // (time: the slowest piece's)
+  { "ChangeOperation", Merge::Concatenate }, // (RecordChanges' lists of changes)
+  { "ChangeSize", Merge::Concatenate },
+  { "ChangeQualityBefore", Merge::Concatenate },
+  { "ChangeQualityAfter", Merge::Concatenate },
+  { "DegenerateFound", Merge::Sum },
+  { "DegenerateRepaired", Merge::Sum },
+  { "DegenerateLeft", Merge::Sum },
+  { "LeftNotTried", Merge::Sum },
+  { "LeftNoRepairApplies", Merge::Sum },
+  { "LeftLocked", Merge::Sum },
+  { "LeftNotConforming", Merge::Sum },
+  { "LeftWouldInvert", Merge::Sum },
+  { "LeftWouldLowerQuality", Merge::Sum },
+  { "LeftBoundedBySurface", Merge::Sum },
+  { "RepairsByMethod", Merge::Sum },
+  { "Untangled", Merge::Sum },
+  { "InvertedLeft", Merge::Sum },
+  { "Polished", Merge::Sum },
+  { "NodeChanges", Merge::Sum },
+  { "LargestNodeDisplacement", Merge::Maximum },
+  { "ObjectiveMinimum", Merge::Minimum },
+  { "InvertedTets", Merge::Sum },
+  { "RemovalPasses", Merge::Sum },
+  { "RemoveSeconds", Merge::Maximum },
+  { "DeformSolver", Merge::First },
+  { "DeformIterations", Merge::Maximum },
+  { "DeformResidual", Merge::Maximum },
+  { "DeformSeconds", Merge::Maximum },
+  { "DeformPreconditioner", Merge::Sum },
+  { "DeformStageSeconds", Merge::Maximum },
+  { "MotionReach", Merge::Sum },
+  { "RigidNodes", Merge::Sum },
+  { "RelaxedNodes", Merge::Sum },
+  { "Substeps", Merge::Sum },
+  { "DegenerateTypeCountsBefore", Merge::Sum },
+  { "DegenerateTypeCountsAfter", Merge::Sum },
+  { "MinDihedralAngle", Merge::Minimum },
+  { "LowQualityInterior", Merge::Sum },
+  { "DegenerateInterior", Merge::Sum },
+  { "SizeChanges", Merge::Sum },
+  { "LocalRemeshIterations", Merge::Sum },
+  { "StageSeconds", Merge::Maximum },
+  { "InvariantsPassed", Merge::Sum },
+  { "InvariantViolations", Merge::Sum },
+  { "Volume", Merge::Sum },
+  { "PieceSeams", Merge::Sum },
+};
+/// <measure>Statistics (one a quality measure): by component.
+constexpr RecordInfo kStatistics = { "Statistics", Merge::ByComponent };
+} // namespace
+
+const RecordInfo* FindStageRecord(const std::string& name)
+{
   const std::string seam = "Seam";
   if (name.size() > seam.size() && name.compare(0, seam.size(), seam) == 0)
   {
-    return IsStageRecord(name.substr(seam.size()));
+    return FindStageRecord(name.substr(seam.size()));
   }
   for (const auto& measure : kQualityMeasures)
   {
     if (name == std::string(measure.Name) + "Statistics")
     {
-      return true;
+      return &kStatistics;
     }
   }
-  return std::find(std::begin(records), std::end(records), name) != std::end(records);
+  const auto at = std::find_if(
+    std::begin(kStageRecords), std::end(kStageRecords), [&name](const RecordInfo& r) { return name == r.Name; });
+  return at == std::end(kStageRecords) ? nullptr : at;
+}
+
+bool IsStageRecord(const std::string& name)
+{
+  return FindStageRecord(name) != nullptr;
 }
 
 void AddTuple(Summary& s, const char* name, std::initializer_list<const char*> components,

@@ -33,6 +33,28 @@ struct SummaryEntry
 };
 using Summary = std::vector<SummaryEntry>;
 
+/// How a record's values on the pieces of a partitioned mesh make the whole
+/// mesh's: summed, the least, the largest, the cell-weighted mean, the first
+/// piece's, the pieces' lists one after the other; ByComponent: by its
+/// components' names (Minimum, Maximum and Mean as said, any other summed).
+enum class Merge
+{
+  Sum,
+  Minimum,
+  Maximum,
+  Mean,
+  First,
+  Concatenate,
+  ByComponent
+};
+struct RecordInfo
+{
+  const char* Name;
+  Merge AcrossPieces;
+};
+/// The record `name` (a seam phase's, "Seam" + name, too), or null for an
+/// array no stage writes.
+LOCALREMESH_API const RecordInfo* FindStageRecord(const std::string& name);
 /// Whether `name` is a record one of the stages writes about its own output
 /// (so a stage downstream drops it: it describes a mesh that stage changed).
 LOCALREMESH_API bool IsStageRecord(const std::string& name);
