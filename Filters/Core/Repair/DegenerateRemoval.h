@@ -103,6 +103,6 @@ DegenerateRemovalReport RemoveDegenerateTets(TrackedMesh& mesh, const Degenerate
 /// do (no locks, no passes), and `report` is what RemoveDegenerateTets would give.
 bool HasTetsToRepair(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report);
 
-/// The value of `repair` for tets made by a reconnection pass.
+/// TrackedMesh::Kind of the tets a reconnection pass makes.
 constexpr std::uint8_t kReconnected = std::uint8_t(EditKind::Reconnected);
 } // namespace localremesh
