@@ -117,9 +117,7 @@ std::vector<FaceRecord> CanonicalFaces(const LockedSurface& s)
   std::sort(records.begin(), records.end());
   return records;
 }
-} // namespace
-
-using Corner = std::array<double, 3>;
+using Corner = Vec3;
 
 Corner CornerOf(const FaceRecord& f, int k)
 {
@@ -131,21 +129,20 @@ Corner CornerOf(const FaceRecord& f, int k)
 /// pair, and facing the same way), taken out of `faces`.
 std::vector<FaceRecord> TakePlane(std::vector<FaceRecord>& faces, const FaceRecord& first)
 {
-  auto v = [](const Corner& c) { return Vec3{ c[0], c[1], c[2] }; };
-  const Vec3 p = v(CornerOf(first, 0)), q = v(CornerOf(first, 1)), r = v(CornerOf(first, 2));
+  const Vec3 p = CornerOf(first, 0), q = CornerOf(first, 1), r = CornerOf(first, 2);
   const Vec3 normal = Cross(q - p, r - p);
   std::vector<FaceRecord> plane;
   auto inPlane = [&](const FaceRecord& f) {
     for (int k = 0; k < 3; ++k)
     {
-      if (Orient3D(p, q, r, v(CornerOf(f, k))) != 0)
+      if (Orient3D(p, q, r, CornerOf(f, k)) != 0)
       {
         return false;
       }
     }
-    const Vec3 a = v(CornerOf(f, 0));
+    const Vec3 a = CornerOf(f, 0);
     return std::get<1>(f) == std::get<1>(first) && std::get<2>(f) == std::get<2>(first) &&
-      std::get<3>(f) == std::get<3>(first) && Dot(Cross(v(CornerOf(f, 1)) - a, v(CornerOf(f, 2)) - a), normal) > 0;
+      std::get<3>(f) == std::get<3>(first) && Dot(Cross(CornerOf(f, 1) - a, CornerOf(f, 2) - a), normal) > 0;
   };
   const auto split = std::stable_partition(faces.begin(), faces.end(), [&](const FaceRecord& f) { return !inPlane(f); });
   plane.assign(split, faces.end());
@@ -196,6 +193,8 @@ std::string ComparePlanarPatches(std::vector<FaceRecord> onlyA, std::vector<Face
   }
   return {};
 }
+
+} // namespace
 
 std::string CompareLockedSurfaces(const LockedSurface& a, const LockedSurface& b, bool planarPatchesMayChange)
 {

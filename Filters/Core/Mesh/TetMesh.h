@@ -159,12 +159,11 @@ inline bool HasNodeIn(const TetMesh& mesh, Index t, const std::vector<char>& nod
 
 using FaceKeyType = std::array<Index, 3>;
 using EdgeKeyType = std::array<Index, 2>;
-/// Sorted node triple of face f of tet nodes t: a key for matching faces.
-/// (Inline, like EdgeKey: every face and lock lookup makes one.)
-inline FaceKeyType FaceKey(const Tet& t, int f)
+/// The sorted node triple (a, b, c): a key for matching faces. (Inline, like
+/// EdgeKey: every face and lock lookup makes one.)
+inline FaceKeyType FaceKey(Index a, Index b, Index c)
 {
-  // the nodes but f, in order, then a three-element sorting network
-  Index a = t[f == 0 ? 1 : 0], b = t[f <= 1 ? 2 : 1], c = t[f <= 2 ? 3 : 2];
+  // a three-element sorting network
   if (a > b)
     std::swap(a, b);
   if (b > c)
@@ -172,6 +171,11 @@ inline FaceKeyType FaceKey(const Tet& t, int f)
   if (a > b)
     std::swap(a, b);
   return { a, b, c };
+}
+/// The key of face f (the nodes but f) of tet nodes t.
+inline FaceKeyType FaceKey(const Tet& t, int f)
+{
+  return FaceKey(t[f == 0 ? 1 : 0], t[f <= 1 ? 2 : 1], t[f <= 2 ? 3 : 2]);
 }
 /// Sorted node pair of edge e (kTetEdges) of tet nodes t.
 inline EdgeKeyType EdgeKey(const Tet& t, int e)

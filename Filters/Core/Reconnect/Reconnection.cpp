@@ -480,14 +480,9 @@ private:
       return false;
     }
     const Index c = ring.Link.front(), d = ring.Link.back(), e = ring.Link[1];
-    auto face = [](Index x, Index y, Index z) {
-      FaceKeyType k{ x, y, z };
-      std::sort(k.begin(), k.end());
-      return k;
-    };
     const TetMesh& mesh = this->Mesh;
     auto p = [&mesh](Index v) { return mesh.Point(v); };
-    if (!this->Options.PlanarBoundary(face(a, b, c)) || !this->Options.PlanarBoundary(face(a, b, d)) ||
+    if (!this->Options.PlanarBoundary(FaceKey(a, b, c)) || !this->Options.PlanarBoundary(FaceKey(a, b, d)) ||
       Orient3D(p(a), p(b), p(c), p(d)) != 0 || Orient3D(p(a), p(b), p(c), p(e)) == 0)
     {
       return false;

@@ -152,7 +152,11 @@ public:
         report.Reconnections += this->ReconnectSince(passStart);
       }
     }
-    this->CountLeft(leftCurrent ? left : this->Degenerate(), locked, report);
+    if (!leftCurrent)
+    {
+      left = this->Degenerate();
+    }
+    this->CountLeft(left, locked, report);
     if (this->Options.MeasureMinimum)
     {
       std::tie(report.MinAfter, report.InvertedAfter) =

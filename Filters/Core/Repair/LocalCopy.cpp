@@ -145,9 +145,8 @@ public:
     if (options.PlanarBoundary)
     {
       options.PlanarBoundary = [&](const FaceKeyType& face) {
-        FaceKeyType g{ this->Global[face[0]], this->Global[face[1]], this->Global[face[2]] };
-        std::sort(g.begin(), g.end());
-        return !std::binary_search(this->Cut.begin(), this->Cut.end(), face) && reconnection.PlanarBoundary(g);
+        return !std::binary_search(this->Cut.begin(), this->Cut.end(), face) &&
+          reconnection.PlanarBoundary(FaceKey(this->Global[face[0]], this->Global[face[1]], this->Global[face[2]]));
       };
     }
     // (its hull is locked but for planar patches: no tet behind it)
