@@ -1,7 +1,10 @@
 # The batch command for solver loops: <build>/bin/localremesh, a pvpython program made from
-# localremesh.in with the pvpython found here (its #! line) and the built plugin's path.
+# localremesh.in with the pvpython found here (its #! line), the built plugin's path and the
+# folder of the Python helper package whose subpackage localremesh_tools.command is the
+# command itself (tools/ in the source tree: no PYTHONPATH needed to run it from the build).
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
 set(LOCALREMESH_PLUGIN "$<TARGET_FILE:LocalRemesh>")
+set(LOCALREMESH_TOOLS "${PROJECT_SOURCE_DIR}/tools")
 configure_file(localremesh.in "${CMAKE_CURRENT_BINARY_DIR}/localremesh.configured" @ONLY)
 file(GENERATE
   OUTPUT "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/localremesh"
