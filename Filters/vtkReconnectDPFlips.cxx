@@ -111,7 +111,7 @@ bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGr
     }
     // (the boundary, the faces at non-tet cells and those between regions stay:
     // the sweep reads them from the adjacency and the regions)
-    report = localremesh::Reconnect(in.Mesh, in.Regions, in.Origin, options);
+    report = localremesh::Reconnect(in, options);
     in.Mesh.KeepTetsOnly(); // less memory while the output is written
 
     // Same points, same point data: not one node moves.

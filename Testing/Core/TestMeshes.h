@@ -4,6 +4,7 @@
 #include "Mesh/TetMesh.h"
 #include "Mesh/TrackedMesh.h"
 #include "Quality/Predicates.h"
+#include "Reconnect/Reconnection.h"
 
 #include <algorithm>
 #include <numeric>
@@ -111,6 +112,24 @@ inline TrackedMesh Tracked(TetMesh mesh, std::vector<std::int64_t> region = {})
   tracked.Regions = std::move(region);
   tracked.StartTracking();
   return tracked;
+}
+
+/// Reconnect on a mesh with loose companions (a test's own), through a tracked
+/// mesh; `regions` and `origin` come back updated. (Options' callbacks must
+/// not read `mesh`: it is in the tracked mesh meanwhile.)
+inline ReconnectionReport ReconnectLoose(TetMesh& mesh, std::vector<std::int64_t>& regions,
+  std::vector<Index>& origin, const ReconnectionOptions& options)
+{
+  TrackedMesh tracked;
+  tracked.Mesh = std::move(mesh);
+  tracked.Regions = std::move(regions);
+  tracked.Origin = std::move(origin);
+  tracked.CoverSlots();
+  const ReconnectionReport report = Reconnect(tracked, options);
+  mesh = std::move(tracked.Mesh);
+  regions = std::move(tracked.Regions);
+  origin = std::move(tracked.Origin);
+  return report;
 }
 } // namespace localremesh::fixtures
 

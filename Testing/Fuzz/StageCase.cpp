@@ -114,7 +114,7 @@ std::vector<std::string> RunStageCase(const std::uint8_t* data, std::size_t size
   switch (stage)
   {
     case 0:
-      Reconnect(mesh, outRegion, tracked.Origin, {});
+      Reconnect(tracked, {});
       break;
     case 1:
       RemoveDegenerateTets(tracked, {});
@@ -126,7 +126,7 @@ std::vector<std::string> RunStageCase(const std::uint8_t* data, std::size_t size
       break;
     }
     default:
-      Reconnect(mesh, outRegion, tracked.Origin, {});
+      Reconnect(tracked, {});
       RemoveDegenerateTets(tracked, {});
   }
   TetMesh after;

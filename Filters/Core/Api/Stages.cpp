@@ -183,7 +183,7 @@ ArrayMesh Reconnect(const ArrayMesh& mesh, const ReconnectOptions& options)
   else
   {
     BuildAdjacency(in);
-    report = localremesh::Reconnect(in.Mesh, in.Regions, in.Origin, o);
+    report = localremesh::Reconnect(in, o);
     out.Points = mesh.Points; // not one node moves
     out.PointData = mesh.PointData;
     WriteSweepMemory(memory, WriteTets(mesh, in, nullptr, out), out);

@@ -5,6 +5,7 @@
 // take it whole, so that no edit can update one companion and forget another.
 #pragma once
 
+#include "Mesh/CavityEdit.h"
 #include "Mesh/EditKind.h"
 #include "Mesh/MeshLocks.h"
 #include "Mesh/PointSource.h"
@@ -30,5 +31,16 @@ struct TrackedMesh
   void StartTracking();
   /// Kind sized to every slot of Mesh (an edit makes slots; new ones untouched).
   void CoverSlots() { this->Kind.resize(this->Mesh.NumberOfSlots(), 0); }
+
+  /// Makes an edit whose Added has no kNewNode: its tets replace Removed
+  /// (TetMesh::ReplaceTets; `untangled` as there), each new slot gets its
+  /// parent's origin, the cavity's region (an edit never joins two) and
+  /// `kind`, and is logged in Made. Returns the new slots (slot i for Added[i]),
+  /// or nothing, the mesh as it was, when the mesh refuses the edit.
+  std::vector<Index> Apply(const CavityEdit& edit, EditKind kind, bool untangled = false);
+
+  /// The slots Apply made, in order (a slot again when made again), for a
+  /// stage to read what a sweep made and then clear.
+  std::vector<Index> Made;
 };
 } // namespace localremesh

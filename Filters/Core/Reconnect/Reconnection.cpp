@@ -19,16 +19,13 @@ constexpr std::size_t kBatch = 1024; ///< tets looked at together (in parallel)
 /// Fewer tets than this to look at are not worth waking threads for.
 constexpr std::int64_t kParallelMinimum = 32;
 
-// One candidate change: remove Cavity, add NewTets; Quality its new minimum.
+// One candidate change: its edit (ReshapesBoundary: an edge removal that
+// retriangulates a planar boundary patch), and what kind of flip it is.
 struct Change
 {
-  double Quality = kInvalidTetQuality;
-  double OldQuality = kInvalidTetQuality;
-  std::vector<Index> Cavity;
-  std::vector<Tet> NewTets;
+  CavityEdit Edit;
   int EdgeRing = 0; ///< ring size for an edge removal, 0 otherwise
   int Faces = 0;    ///< faces for a multi-face removal
-  bool Boundary = false; ///< an edge removal that retriangulates a planar boundary patch
   std::vector<Tet> CavityNodes; ///< the cavity as it was when the change was found
   /// (tet slot, local edge) for every tet around an edge whose removal was found not to help
   std::vector<std::pair<Index, int>> NoGain;
@@ -69,16 +66,15 @@ namespace
 class Reconnector
 {
 public:
-  Reconnector(TetMesh& mesh, std::vector<std::int64_t>& region, std::vector<Index>& origin,
-    const ReconnectionOptions& options)
-    : Mesh(mesh)
-    , Region(region)
-    , Origin(origin)
+  Reconnector(TrackedMesh& tracked, const ReconnectionOptions& options)
+    : Tracked(tracked)
+    , Mesh(tracked.Mesh)
     , Options(options)
-    , Own(mesh, options.Quality, {}, false)
-    , Scores(options.Scores && options.Scores->Serves(mesh, options.Quality) ? *options.Scores : Own)
+    , Own(tracked.Mesh, options.Quality, {}, false)
+    , Scores(options.Scores && options.Scores->Serves(tracked.Mesh, options.Quality) ? *options.Scores : Own)
     , Quality(Scores.Quality)
   {
+    const TetMesh& mesh = tracked.Mesh;
     this->Scores.Sync();
     this->CleanSince.assign(mesh.NumberOfSlots(), kNever);
     for (Index t = 0; t < mesh.NumberOfSlots() && options.LookAt; ++t)
@@ -98,7 +94,7 @@ public:
       // an earlier run's tets with nothing to gain, where nothing changed since
       // (slots made after it remember nothing)
       const std::vector<std::uint64_t> keys =
-        NeighbourhoodKeys(mesh, region, SweepOptionsKey(options), options.ParallelFor);
+        NeighbourhoodKeys(mesh, tracked.Regions, SweepOptionsKey(options), options.ParallelFor);
       const Index known = std::min(mesh.NumberOfSlots(), static_cast<Index>(options.Memory->size()));
       for (Index t = 0; t < known; ++t)
       {
@@ -232,14 +228,14 @@ private:
       }
       // Whether a change helps does not depend on the threshold: a tet
       // need not be looked at again until something near it changes.
-      this->CleanSince[todo[k]] = found[k].Cavity.empty() ? this->Stamp : kNever;
+      this->CleanSince[todo[k]] = found[k].Edit.Removed.empty() ? this->Stamp : kNever;
       this->Looked[todo[k]] = 1;
     }
     std::int64_t changes = 0;
     for (std::size_t k = 0; k < found.size(); ++k)
     {
       const Change& change = found[k];
-      if (change.Cavity.empty() || !this->Intact(change))
+      if (change.Edit.Removed.empty() || !this->Intact(change))
       {
         continue;
       }
@@ -250,11 +246,11 @@ private:
       }
       ++changes;
       ++(change.EdgeRing ? report.EdgeRemovals[change.EdgeRing] : report.FaceRemovals[change.Faces]);
-      report.BoundaryFlips += change.Boundary;
+      report.BoundaryFlips += change.Edit.ReshapesBoundary;
       if (this->Options.ChangeMade)
       {
         this->Options.ChangeMade({ change.EdgeRing != 0, change.EdgeRing ? change.EdgeRing : change.Faces,
-          change.OldQuality, change.Quality });
+          change.Edit.OldQuality, change.Edit.NewQuality });
       }
     }
     return changes;
@@ -271,7 +267,7 @@ private:
       return;
     }
     const std::vector<std::uint64_t> keys =
-      NeighbourhoodKeys(this->Mesh, this->Region, SweepOptionsKey(this->Options), this->Options.ParallelFor);
+      NeighbourhoodKeys(this->Mesh, this->Tracked.Regions, SweepOptionsKey(this->Options), this->Options.ParallelFor);
     for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
     {
       // (not the tets LookAt passed over: a clean mark there is the caller's
@@ -283,7 +279,7 @@ private:
     }
   }
 
-  std::int64_t RegionOf(Index t) const { return this->Region.empty() ? 0 : this->Region[t]; }
+  std::int64_t RegionOf(Index t) const { return this->Tracked.Regions.empty() ? 0 : this->Tracked.Regions[t]; }
 
   std::uint32_t LastChange(const Tet& t) const
   {
@@ -352,15 +348,15 @@ private:
   // minimum improvement; among those, the highest new minimum wins.
   bool Better(double quality, double old, const Change& best) const
   {
-    return quality > old + this->Options.MinimumImprovement && quality > best.Quality;
+    return quality > old + this->Options.MinimumImprovement && quality > best.Edit.NewQuality;
   }
 
   // The cavity of a change found earlier is still as it was.
   bool Intact(const Change& change) const
   {
-    for (std::size_t i = 0; i < change.Cavity.size(); ++i)
+    for (std::size_t i = 0; i < change.Edit.Removed.size(); ++i)
     {
-      const Index t = change.Cavity[i];
+      const Index t = change.Edit.Removed[i];
       if (!this->Mesh.IsAlive(t) || this->Mesh.Nodes(t) != change.CavityNodes[i])
       {
         return false;
@@ -385,7 +381,7 @@ private:
     {
       this->TryMultiFaceRemoval(t, f, best);
     }
-    for (Index c : best.Cavity)
+    for (Index c : best.Edit.Removed)
     {
       best.CavityNodes.push_back(this->Mesh.Nodes(c));
     }
@@ -420,7 +416,7 @@ private:
     const double old = this->MinQuality(ring.Ring);
     const double bar = old + this->Options.MinimumImprovement;
     const EdgeRemoval removal = BestEdgeRemoval(
-      this->Mesh.Point(a), this->Mesh.Point(b), link, this->Options.Quality, std::max(bar, best.Quality), bar);
+      this->Mesh.Point(a), this->Mesh.Point(b), link, this->Options.Quality, std::max(bar, best.Edit.NewQuality), bar);
     if (removal.Quality <= old + this->Options.MinimumImprovement)
     {
       for (Index r : ring.Ring)
@@ -433,13 +429,13 @@ private:
     }
     if (this->Better(removal.Quality, old, best))
     {
-      best.Quality = removal.Quality;
-      best.OldQuality = old;
-      best.Cavity = ring.Ring;
-      best.NewTets = EdgeRemovalTets(a, b, ring.Link, removal);
+      best.Edit.NewQuality = removal.Quality;
+      best.Edit.OldQuality = old;
+      best.Edit.Removed = ring.Ring;
+      best.Edit.Added = EdgeRemovalTets(a, b, ring.Link, removal);
       best.EdgeRing = m;
       best.Faces = 0;
-      best.Boundary = boundary;
+      best.Edit.ReshapesBoundary = boundary;
     }
   }
 
@@ -458,13 +454,13 @@ private:
     {
       return;
     }
-    best.Quality = removal.Quality;
-    best.OldQuality = old;
-    best.Cavity = std::move(removal.Cavity);
-    best.NewTets = std::move(removal.NewTets);
+    best.Edit.NewQuality = removal.Quality;
+    best.Edit.OldQuality = old;
+    best.Edit.Removed = std::move(removal.Cavity);
+    best.Edit.Added = std::move(removal.NewTets);
     best.EdgeRing = 0;
     best.Faces = removal.Faces;
-    best.Boundary = false;
+    best.Edit.ReshapesBoundary = false;
   }
 
   // Whether the edge (a, b) of an open ring may go (PlanarBoundary): its two
@@ -497,7 +493,7 @@ private:
   bool CreatesExistingEdge(const Change& change)
   {
     std::vector<std::array<Index, 2>> cavityEdges, newEdges;
-    for (Index t : change.Cavity)
+    for (Index t : change.Edit.Removed)
     {
       for (int e = 0; e < 6; ++e)
       {
@@ -505,7 +501,7 @@ private:
       }
     }
     std::sort(cavityEdges.begin(), cavityEdges.end());
-    for (const Tet& t : change.NewTets)
+    for (const Tet& t : change.Edit.Added)
     {
       for (int e = 0; e < 6; ++e)
       {
@@ -542,27 +538,24 @@ private:
     {
       return false;
     }
-    // the old tets, to hand their data on
+    // each new tet's parent: the cavity's tet with its centroid
+    CavityEdit edit = change.Edit;
     std::vector<Tet> oldTets;
-    std::vector<Index> oldOrigin;
-    for (Index t : change.Cavity)
+    for (Index t : edit.Removed)
     {
       oldTets.push_back(this->Mesh.Nodes(t));
-      oldOrigin.push_back(this->Origin[t]);
     }
-    const std::int64_t region = this->RegionOf(change.Cavity.front());
-    const std::vector<Index> slots = this->Mesh.ReplaceTets(
-      change.Cavity, change.NewTets, !this->Lazy && this->InvalidTets == 0, nullptr, change.Boundary);
+    for (const Tet& t : edit.Added)
+    {
+      edit.Parents.push_back(edit.Removed[ContainingTet(this->Mesh, oldTets, Centroid(this->Mesh, t))]);
+    }
+    const std::vector<Index> slots =
+      this->Tracked.Apply(edit, EditKind::Reconnected, !this->Lazy && this->InvalidTets == 0);
     if (slots.empty())
     {
       return false; // not conforming: ReplaceTets left the mesh as it was
     }
     const Index n = this->Mesh.NumberOfSlots();
-    if (!this->Region.empty())
-    {
-      this->Region.resize(n);
-    }
-    this->Origin.resize(n);
     this->CleanSince.resize(n);
     this->NoGainSince.resize(n);
     this->NoGainBits.resize(n);
@@ -570,11 +563,11 @@ private:
     // What is near the change may now have a change of its own, and the
     // rings of the cavity's edges changed: stamp its nodes (see IsClean).
     ++this->Stamp;
-    for (Index t : change.Cavity)
+    for (Index t : change.Edit.Removed)
     {
       this->InvalidTets -= this->QualityOf(t) == kInvalidTetQuality;
     }
-    for (const Tet& t : change.NewTets)
+    for (const Tet& t : change.Edit.Added)
     {
       for (Index v : t)
       {
@@ -583,21 +576,12 @@ private:
     }
     for (Index s : slots)
     {
-      if (!this->Region.empty())
-      {
-        this->Region[s] = region;
-      }
       this->CleanSince[s] = kNever;
       this->Looked[s] = 0;
       this->NoGainBits[s] = 0;
       this->Scores.Renew(s);
       this->Scores.SetObjective(s, this->TetQuality(this->Mesh.Nodes(s)));
       this->InvalidTets += this->Quality[s] == kInvalidTetQuality;
-      this->Origin[s] = oldOrigin[ContainingTet(this->Mesh, oldTets, Centroid(this->Mesh, this->Mesh.Nodes(s)))];
-      if (this->Options.TetCreated)
-      {
-        this->Options.TetCreated(s);
-      }
     }
     return true;
   }
@@ -607,9 +591,8 @@ private:
     SummariseObjective(this->Mesh, this->Quality, this->Options.ThresholdSweep, minimum, mean, inverted, below);
   }
 
-  TetMesh& Mesh;
-  std::vector<std::int64_t>& Region;
-  std::vector<Index>& Origin;
+  TrackedMesh& Tracked;
+  TetMesh& Mesh; ///< Tracked's
   const ReconnectionOptions& Options;
   TetScoreCache Own; ///< when the options bring none for this mesh
   TetScoreCache& Scores;
@@ -636,9 +619,8 @@ private:
 };
 } // namespace
 
-ReconnectionReport Reconnect(TetMesh& mesh, std::vector<std::int64_t>& region, std::vector<Index>& origin,
-  const ReconnectionOptions& options)
+ReconnectionReport Reconnect(TrackedMesh& mesh, const ReconnectionOptions& options)
 {
-  return Reconnector(mesh, region, origin, options).Run();
+  return Reconnector(mesh, options).Run();
 }
 } // namespace localremesh

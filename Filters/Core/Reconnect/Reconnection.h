@@ -5,7 +5,7 @@
 #pragma once
 
 #include "Base/ParallelFor.h"
-#include "Mesh/TetMesh.h"
+#include "Mesh/TrackedMesh.h"
 #include "Quality/QualityObjective.h"
 
 #include <functional>
@@ -73,8 +73,6 @@ struct ReconnectionOptions
   /// boundary made together with the tets above it, where the quad is convex,
   /// so that the boundary covers exactly the same surface.
   std::function<bool(const FaceKeyType& face)> PlanarBoundary;
-  /// Called with the slot of every tet a change makes (optional).
-  std::function<void(Index slot)> TetCreated;
   /// Called once for every change made, after it is made, in the order they
   /// are made (serially; the same order for every ParallelFor) (optional).
   std::function<void(const ReconnectionChange&)> ChangeMade;
@@ -106,11 +104,9 @@ void SummariseObjective(const TetMesh& mesh, const std::vector<double>& quality,
 /// The faces ComputeLocks locks never change, nor their edges: the sweep
 /// reads them from the adjacency (a face with no tet behind it) and `region`
 /// (a face between two regions).
-/// Tet slots of `mesh` carry `region` (may be empty: one region) and `origin`
-/// (the input tet slot each tet inherits its data from); both are updated for
-/// new tets: a new tet inherits the origin of the tet of its cavity that
-/// contains its centroid (so, along a chain of changes, an input tet within
-/// about one edge length of it; tested).
-ReconnectionReport Reconnect(TetMesh& mesh, std::vector<std::int64_t>& region, std::vector<Index>& origin,
-  const ReconnectionOptions& options);
+/// The changes are made by TrackedMesh::Apply, of kind Reconnected: a new tet
+/// inherits the origin of the tet of its cavity that contains its centroid
+/// (so, along a chain of changes, an input tet within about one edge length
+/// of it; tested), and the cavity's region.
+ReconnectionReport Reconnect(TrackedMesh& mesh, const ReconnectionOptions& options);
 } // namespace localremesh

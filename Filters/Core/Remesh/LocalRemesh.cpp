@@ -216,11 +216,7 @@ private:
     r.LookAt = std::move(lookAt);
     r.Scores = &this->Scores;
     r.Progress = [this, from, to](double f) { return this->Progress(from + f * (to - from)); };
-    r.TetCreated = [this](Index s) {
-      this->Tracked.CoverSlots();
-      this->Tracked.Kind[s] = kReconnected;
-    };
-    const ReconnectionReport rr = localremesh::Reconnect(this->Mesh, this->Tracked.Regions, this->Tracked.Origin, r);
+    const ReconnectionReport rr = localremesh::Reconnect(this->Tracked, r);
     this->Report.ReconnectSeconds += clock.Seconds();
     this->Report.Aborted = this->Report.Aborted || rr.Aborted;
     this->Report.Reconnections += rr.Changes();

@@ -329,15 +329,11 @@ private:
     return MinimumObjective(this->Mesh, this->Options.Quality, this->Options.Reconnection.ParallelFor);
   }
 
-  // A repair ready to be made: the plan, the tets it removes and adds, and
-  // the parent (a removed slot) of each added tet.
-  struct Edit
+  // A repair ready to be made: the plan and its edit.
+  struct Candidate
   {
     RepairPlan Plan;
-    std::vector<Index> Removed;
-    std::vector<Tet> Added;
-    std::vector<Index> Parents;
-    double Quality = kInvalidTetQuality;
+    CavityEdit Change;
   };
 
   // The search for one tet's repair: the best edit found so far, and the
@@ -347,7 +343,7 @@ private:
   {
     Index Tet;
     const LockedFaceSet& Locked;
-    Edit Best;
+    Candidate Best;
     std::vector<std::pair<RepairPlan, RepairOutcome>> Lowering;
     // Beyond the paper's rule (the minimum quality must rise), a repair must
     // also leave fewer degenerate tets than it removes: otherwise it may trade
@@ -360,7 +356,7 @@ private:
     /// reconnected (the dearest tries: the fuzz cases polished with them in 3.4x
     /// the time, and the moving sphere's worst angles were the same without).
     bool Polish = false;
-    bool Found() const { return !this->Best.Added.empty(); }
+    bool Found() const { return !this->Best.Change.Empty(); }
   };
 
   // Repairs tet t if it is (still) degenerate; 1 when a repair was made. The
@@ -454,13 +450,19 @@ private:
     reconnection.Progress = nullptr;
     reconnection.LookAt = std::move(lookAt);
     ++this->Stamp;
-    reconnection.TetCreated = [this](Index s) {
-      this->Tracked.CoverSlots();
-      this->Tracked.Kind[s] = kReconnected;
+    this->Tracked.Made.clear();
+    const std::int64_t changes = Reconnect(this->Tracked, reconnection).Changes();
+    for (Index s : this->Tracked.Made)
+    {
       this->SetRefusal(s, RepairRefusal::None); // a new tet, not tried yet
-      this->MarkChanged(s);
-    };
-    return Reconnect(this->Mesh, this->Region, this->Tracked.Origin, reconnection).Changes();
+      this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), s + 1), 0);
+      this->FailedAt[s] = 0;
+      if (this->Mesh.IsAlive(s)) // (a tet a later flip took: its nodes are in the flip's tets)
+      {
+        this->MarkChanged(s);
+      }
+    }
+    return changes;
   }
 
   // Untangles each inverted or flat tet of Tangled that is still so
@@ -483,22 +485,22 @@ private:
         left.push_back(t);
         continue;
       }
-      Edit best;
+      Candidate best;
       for (const RepairPlan& plan : UntanglePlans(this->Mesh, t, locked, this->Options.Quality))
       {
         this->ConsiderUntangling(plan, locked, best);
       }
       NodeMoves moves;
-      bool made = (!best.Added.empty() && this->Apply(best)) ||
+      bool made = (!best.Change.Empty() && this->Apply(best)) ||
         (PlanClusterUntangle(this->Mesh, t, locked, this->Options.Quality, moves) && this->Apply(moves));
       if (!made)
       {
-        best = Edit();
+        best = Candidate();
         for (const RepairPlan& plan : RefillPlans(this->Mesh, t, locked, this->Options.Quality))
         {
           this->ConsiderUntangling(plan, locked, best);
         }
-        made = !best.Added.empty() && this->Apply(best);
+        made = !best.Change.Empty() && this->Apply(best);
       }
       if (made)
       {
@@ -527,12 +529,12 @@ private:
   }
 
   // An untangling plan that checks becomes `best` when its tets are better.
-  void ConsiderUntangling(const RepairPlan& plan, const LockedFaceSet& locked, Edit& best) const
+  void ConsiderUntangling(const RepairPlan& plan, const LockedFaceSet& locked, Candidate& best) const
   {
     const RepairOutcome o = EvaluateRepair(this->Mesh, plan, locked, this->Region, this->Options.Quality);
-    if (o.Refusal == RepairRefusal::None && o.NewQuality > best.Quality)
+    if (o.Refusal == RepairRefusal::None && o.NewQuality > best.Change.NewQuality)
     {
-      best = { plan, plan.Cavity, o.NewTets, o.Parents, o.NewQuality };
+      best = { plan, o };
     }
   }
 
@@ -545,9 +547,10 @@ private:
       : TangledReason::NoMoveFound;
   }
 
-  void Consider(Search& search, Edit candidate) const
+  void Consider(Search& search, Candidate candidate) const
   {
-    if (candidate.Quality > search.Best.Quality && this->FewerDegenerate(candidate, search.StrictlyFewer))
+    if (candidate.Change.NewQuality > search.Best.Change.NewQuality &&
+      this->FewerDegenerate(candidate, search.StrictlyFewer))
     {
       search.Best = std::move(candidate);
     }
@@ -561,7 +564,7 @@ private:
     const RepairRefusal refusal = outcome.Refusal;
     if (refusal == RepairRefusal::None)
     {
-      this->Consider(search, { plan, plan.Cavity, outcome.NewTets, outcome.Parents, outcome.NewQuality });
+      this->Consider(search, { plan, outcome });
     }
     else if (refusal == RepairRefusal::LowersQuality)
     {
@@ -619,26 +622,24 @@ private:
     // order: the same repair as one by one.
     const ReconnectionOptions& reconnection = this->Options.Reconnection;
     const std::size_t width = std::max(1, reconnection.ParallelWidth);
-    std::vector<LocalResult> tries;
+    std::vector<CavityEdit> tries;
     for (std::size_t first = 0; first < lowering.size(); first += width)
     {
-      tries.assign(std::min(width, lowering.size() - first), LocalResult());
+      tries.assign(std::min(width, lowering.size() - first), CavityEdit());
       RunParallel(width > 1 ? reconnection.ParallelFor : nullptr, std::int64_t(tries.size()),
         [&](std::int64_t begin, std::int64_t end) {
           for (std::int64_t i = begin; i < end; ++i)
           {
             const auto& [plan, outcome] = lowering[first + i];
             tries[i] = RepairWithReconnection(
-              this->Mesh, plan, outcome, this->Region, this->Options.Quality, reconnection, CopyReach::Neighbourhood);
+              this->Tracked, plan, outcome, this->Options.Quality, reconnection, CopyReach::Neighbourhood);
           }
         });
       for (std::size_t i = 0; i < tries.size() && (!search.Found() || this->Options.TryAllRepairs); ++i)
       {
-        if (tries[i].Improved)
+        if (!tries[i].Empty())
         {
-          lowering[first + i].first.ReshapesBoundary = tries[i].ReshapesBoundary;
-          this->Consider(search, { lowering[first + i].first, std::move(tries[i].Removed),
-            std::move(tries[i].Added), std::move(tries[i].Parents), tries[i].NewQuality });
+          this->Consider(search, { lowering[first + i].first, std::move(tries[i]) });
         }
       }
       if (search.Found() && !this->Options.TryAllRepairs)
@@ -651,11 +652,11 @@ private:
 
 
   // The edit leaves no more degenerate tets than it removes (strictly fewer).
-  bool FewerDegenerate(const Edit& edit, bool strictly) const
+  bool FewerDegenerate(const Candidate& edit, bool strictly) const
   {
     const ClassificationThresholds& thresholds = this->Options.Thresholds;
-    const int after = CountDegenerate(this->Mesh, edit.Added, &edit.Plan, thresholds);
-    const int before = CountDegenerate(this->Mesh, edit.Removed, thresholds);
+    const int after = CountDegenerate(this->Mesh, edit.Change.Added, &edit.Plan, thresholds);
+    const int before = CountDegenerate(this->Mesh, edit.Change.Removed, thresholds);
     return strictly ? after < before : after <= before;
   }
 
@@ -702,10 +703,9 @@ private:
   }
 
   // Makes a checked edit; false when the mesh refuses it.
-  bool Apply(const Edit& edit)
+  bool Apply(const Candidate& edit)
   {
-    const std::vector<Index> slots =
-      ApplyTrackedRepair(this->Tracked, edit.Plan, edit.Removed, edit.Added, edit.Parents);
+    const std::vector<Index> slots = ApplyRepair(this->Tracked, edit.Plan, edit.Change);
     if (slots.empty())
     {
       return false;
@@ -717,18 +717,12 @@ private:
   // Makes planned node moves; false when the mesh refuses them.
   bool Apply(const NodeMoves& moves)
   {
-    const SlotInheritance inherited(moves.Cavity, this->Tracked);
-    const std::vector<Index> slots = ApplyNodeMoves(this->Mesh, moves);
+    const std::vector<Index> slots = ApplyNodeMoves(this->Tracked, moves);
     if (slots.empty())
     {
       return false;
     }
-    inherited.Pass(this->Tracked, slots, EditKind::Relocation);
     this->Made(slots);
-    for (std::size_t i = 0; i < moves.Nodes.size(); ++i)
-    {
-      this->Tracked.Events.push_back({ moves.Nodes[i], moves.Sources[i] });
-    }
     return true;
   }
 

@@ -94,7 +94,7 @@ struct DegenerateRemovalReport
 
 /// Removes the degenerate tets of `mesh` (§2.3); every new tet gets its
 /// companions (TrackedMesh: origin, region, Kind the EditKind that made it,
-/// kReconnected for a reconnection pass), and every node created, moved or
+/// Reconnected for a reconnection pass), and every node created, moved or
 /// deleted is logged in its Events and Deleted.
 DegenerateRemovalReport RemoveDegenerateTets(TrackedMesh& mesh, const DegenerateRemovalOptions& options);
 
@@ -102,7 +102,4 @@ DegenerateRemovalReport RemoveDegenerateTets(TrackedMesh& mesh, const Degenerate
 /// thresholds, an inverted or flat one, or one to polish (PolishBelow). Without one removal has nothing to
 /// do (no locks, no passes), and `report` is what RemoveDegenerateTets would give.
 bool HasTetsToRepair(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report);
-
-/// TrackedMesh::Kind of the tets a reconnection pass makes.
-constexpr std::uint8_t kReconnected = std::uint8_t(EditKind::Reconnected);
 } // namespace localremesh

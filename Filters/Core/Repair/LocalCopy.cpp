@@ -24,10 +24,10 @@ public:
     // the tets the reconnection must lift: the plan's new tets at or below
     // the minimum it replaces (the others already keep the rule)
     auto point = [&](Index v) { return v == kNewNode ? plan.Position : mesh.Point(v); };
-    this->Lowering.assign(outcome.NewTets.size(), 0);
-    for (std::size_t i = 0; i < outcome.NewTets.size(); ++i)
+    this->Lowering.assign(outcome.Added.size(), 0);
+    for (std::size_t i = 0; i < outcome.Added.size(); ++i)
     {
-      const Tet& n = outcome.NewTets[i];
+      const Tet& n = outcome.Added[i];
       this->Lowering[i] = TetObjective(objective, point(n[0]), point(n[1]), point(n[2]), point(n[3])) <= outcome.OldQuality;
     }
   }
@@ -56,9 +56,9 @@ public:
         std::for_each(mesh.Nodes(t).begin(), mesh.Nodes(t).end(), addStar);
       }
     }
-    for (std::size_t i = 0; i < this->Outcome.NewTets.size() && reach == CopyReach::TetsToLift; ++i)
+    for (std::size_t i = 0; i < this->Outcome.Added.size() && reach == CopyReach::TetsToLift; ++i)
     {
-      for (Index v : this->Outcome.NewTets[i])
+      for (Index v : this->Outcome.Added[i])
       {
         if (this->Lowering[i] && v != kNewNode)
         {
@@ -71,7 +71,8 @@ public:
     this->Around.erase(std::remove_if(this->Around.begin(), this->Around.end(),
                          [&](Index t) { return !region.empty() && region[t] != cavityRegion; }),
       this->Around.end());
-    this->Copy = mesh.SubMesh(this->Around, this->Global);
+    this->Copy.Mesh = mesh.SubMesh(this->Around, this->Global);
+    this->Copy.StartTracking(); // (Kind marks the tets made here)
     for (std::size_t i = 0; i < this->Around.size() && planarBoundary; ++i)
     {
       for (int f = 0; f < 4; ++f)
@@ -79,7 +80,7 @@ public:
         const Index n = mesh.Neighbour(this->Around[i], f);
         if (n != kNoIndex && !std::binary_search(this->Around.begin(), this->Around.end(), n))
         {
-          this->Cut.push_back(FaceKey(this->Copy.Nodes(Index(i)), f));
+          this->Cut.push_back(FaceKey(this->Copy.Mesh.Nodes(Index(i)), f));
         }
       }
     }
@@ -97,34 +98,28 @@ public:
         static_cast<Index>(std::lower_bound(this->Around.begin(), this->Around.end(), t) - this->Around.begin()));
     }
     local.Centre = this->LocalId(this->Plan.Centre);
-    std::vector<Tet> newTets = this->Outcome.NewTets;
-    for (Tet& n : newTets)
+    local.Kind = EditKind::Reconnected; // (a mark: the copy's Kind tells the tets made here)
+    CavityEdit edit;
+    edit.Removed = local.Cavity;
+    edit.Added = this->Outcome.Added;
+    for (Tet& n : edit.Added)
     {
       std::transform(n.begin(), n.end(), n.begin(), [this](Index v) { return this->LocalId(v); });
     }
-    this->Created = ApplyRepair(this->Copy, local, local.Cavity, newTets, this->Centre);
-    this->Made.assign(this->Copy.NumberOfSlots(), 0);
-    for (Index t : this->Created)
-    {
-      this->Made[t] = 1;
-    }
+    edit.Parents.assign(edit.Added.size(), edit.Removed.front()); // (unread)
+    this->Created = ApplyRepair(this->Copy, local, edit);
+    this->Centre = local.Centre == kNewNode ? this->Copy.Mesh.NumberOfPoints() - 1 : local.Centre;
     return !this->Created.empty();
   }
 
   // The copy's reconnection sweep; whether it flipped a planar boundary patch.
   bool Sweep(const ReconnectionOptions& reconnection, CopyReach reach)
   {
-    std::vector<std::int64_t> noRegion;
-    std::vector<Index> origin(this->Copy.NumberOfSlots(), 0);
     ReconnectionOptions options = reconnection;
     options.Progress = nullptr;
     options.ParallelFor = nullptr;
     options.MeasureMesh = false; // (rates only the tets the sweep reads)
     options.Memory = nullptr;     // (the mesh's memory, not the copy's)
-    options.TetCreated = [this](Index t) {
-      this->Made.resize(std::max(this->Made.size(), std::size_t(t) + 1), 0);
-      this->Made[t] = 1;
-    };
     // TetsToLift: only the tets to lift are looked at, and those the sweep
     // makes from them (the rest of the copy is as reconnected as the mesh),
     // only up to the minimum to beat: the reconnection that follows (after a
@@ -133,7 +128,7 @@ public:
     std::vector<char> toLift;
     if (reach == CopyReach::TetsToLift)
     {
-      toLift.assign(this->Copy.NumberOfSlots(), 0);
+      toLift.assign(this->Copy.Mesh.NumberOfSlots(), 0);
       for (std::size_t i = 0; i < this->Created.size(); ++i)
       {
         toLift[this->Created[i]] = this->Lowering[i];
@@ -150,15 +145,15 @@ public:
       };
     }
     // (its hull is locked but for planar patches: no tet behind it)
-    const bool reshapes = Reconnect(this->Copy, noRegion, origin, options).BoundaryFlips > 0;
-    this->Made.resize(this->Copy.NumberOfSlots(), 0);
+    const bool reshapes = Reconnect(this->Copy, options).BoundaryFlips > 0;
+    this->Copy.CoverSlots();
     return reshapes;
   }
 
   // What changed: the copy's first slots (the neighbourhood's tets) that are
   // gone or hold a tet made here, and a tet at a moved node even with the
   // same nodes; what replaces them: the live tets made here.
-  void ReadBack(LocalResult& result)
+  void ReadBack(CavityEdit& result)
   {
     const TetMesh& mesh = this->Mesh;
     const bool moved = this->Plan.Moves && this->Plan.Centre != kNewNode;
@@ -168,13 +163,14 @@ public:
     {
       const Tet& n = mesh.Nodes(this->Around[i]);
       const bool atMoved = moved && std::find(n.begin(), n.end(), this->Plan.Centre) != n.end();
-      if (this->Copy.IsAlive(Index(i)) && !this->Made[i] && !atMoved)
+      const bool kept = this->Copy.Mesh.IsAlive(Index(i)) && !this->Copy.Kind[i];
+      if (kept && !atMoved)
       {
         continue;
       }
-      if (atMoved && this->Copy.IsAlive(Index(i)) && !this->Made[i])
+      if (kept)
       {
-        this->Made[i] = 1; // the same nodes, moved: replaced by itself
+        this->Copy.Kind[i] = std::uint8_t(EditKind::Reconnected); // the same nodes, moved: replaced by itself
       }
       result.Removed.push_back(this->Around[i]);
       Tet local;
@@ -183,10 +179,10 @@ public:
       result.OldQuality = std::min(result.OldQuality,
         TetObjective(this->Quality, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3])));
     }
-    const TetMesh& copy = this->Copy;
+    const TetMesh& copy = this->Copy.Mesh;
     for (Index t = 0; t < copy.NumberOfSlots(); ++t)
     {
-      if (!copy.IsAlive(t) || !this->Made[t])
+      if (!copy.IsAlive(t) || !this->Copy.Kind[t])
       {
         continue;
       }
@@ -201,7 +197,10 @@ public:
       }
       result.Added.push_back(g);
     }
-    result.Improved = !result.Added.empty() && result.NewQuality > result.OldQuality;
+    if (result.Added.empty() || result.NewQuality <= result.OldQuality)
+    {
+      result = CavityEdit(); // (no gain: nothing to make)
+    }
   }
 
 private:
@@ -217,22 +216,20 @@ private:
   const Objective Quality;
   std::vector<char> Lowering; ///< per new tet of the plan: at or below the minimum it replaces
   std::vector<Index> Around;  ///< the neighbourhood's slots, sorted: the copy's first slots
-  TetMesh Copy;
+  TrackedMesh Copy;              ///< its Kind: per slot, holds a tet made here (by the plan or the sweep)
   std::vector<Index> Global;     ///< the mesh's node of each node of the copy
   std::vector<FaceKeyType> Cut;  ///< sorted
   std::vector<Index> Created;    ///< the plan's tets in the copy
-  std::vector<char> Made;        ///< per slot of the copy: holds a tet made here (by the plan or the sweep)
   Index Centre = kNoIndex;       ///< the plan's centre in the copy
 };
 } // namespace
 
-LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome,
-  const std::vector<std::int64_t>& region, Objective objective, const ReconnectionOptions& reconnection,
-  CopyReach reach)
+CavityEdit RepairWithReconnection(const TrackedMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome,
+  Objective objective, const ReconnectionOptions& reconnection, CopyReach reach)
 {
-  LocalResult result;
-  LocalTry attempt(mesh, plan, outcome, objective);
-  attempt.CopyNeighbourhood(region, reach, bool(reconnection.PlanarBoundary));
+  CavityEdit result;
+  LocalTry attempt(mesh.Mesh, plan, outcome, objective);
+  attempt.CopyNeighbourhood(mesh.Regions, reach, bool(reconnection.PlanarBoundary));
   if (!attempt.ApplyPlan())
   {
     return result;

@@ -13,16 +13,6 @@
 
 namespace localremesh
 {
-struct LocalResult
-{
-  bool Improved = false;
-  double OldQuality = 0, NewQuality = 0; ///< minimum objective of the replaced / the new tets
-  std::vector<Index> Removed;           ///< slots of the real mesh
-  std::vector<Tet> Added;               ///< node ids of the real mesh; kNewNode for the plan's new node
-  std::vector<Index> Parents;           ///< for each added tet, the removed slot containing its centroid
-  bool ReshapesBoundary = false;        ///< the sweep flipped a planar boundary patch (RepairPlan's)
-};
-
 /// How far the reconnection of a try reaches.
 enum class CopyReach
 {
@@ -36,7 +26,10 @@ enum class CopyReach
 };
 
 /// `outcome` is EvaluateRepair's for `plan` (its tets fit and are positive).
-LocalResult RepairWithReconnection(const TetMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome,
-  const std::vector<std::int64_t>& region, Objective objective, const ReconnectionOptions& reconnection,
-  CopyReach reach);
+/// The edit of the mesh (in its ids; kNewNode for the plan's new node; each
+/// new tet's parent the removed slot with its centroid; ReshapesBoundary when
+/// the sweep flipped a planar boundary patch), or an empty one when the try
+/// does not raise the minimum objective (`objective`) of the tets it replaces.
+CavityEdit RepairWithReconnection(const TrackedMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome,
+  Objective objective, const ReconnectionOptions& reconnection, CopyReach reach);
 } // namespace localremesh

@@ -32,7 +32,7 @@ RepairRefusal RateNewTets(const TetMesh& mesh, const RepairPlan& plan, Objective
 {
   auto point = [&](Index v) -> const Vec3& { return v == plan.Centre && plan.Moves ? plan.Position : mesh.Point(v); };
   out.NewQuality = kAboveEveryObjective;
-  for (const Tet& n : out.NewTets)
+  for (const Tet& n : out.Added)
   {
     for (Index v : n)
     {
@@ -48,7 +48,7 @@ RepairRefusal RateNewTets(const TetMesh& mesh, const RepairPlan& plan, Objective
     }
     out.NewQuality = std::min(out.NewQuality, q);
   }
-  return out.NewTets.empty() ? RepairRefusal::NotConforming : RepairRefusal::None;
+  return out.Added.empty() ? RepairRefusal::NotConforming : RepairRefusal::None;
 }
 
 // A kept node (a plan whose centre stays) gains edges; one it already has
@@ -99,6 +99,7 @@ RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const 
   const std::vector<std::int64_t>& region, Objective objective, double minimumImprovement)
 {
   RepairOutcome out;
+  out.Removed = plan.Cavity;
   for (Index t : plan.Cavity)
   {
     if (!region.empty() && region[t] != region[plan.Cavity.front()])
@@ -108,7 +109,7 @@ RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const 
     }
   }
   std::vector<CavityFace> dropped;
-  StarTets(mesh, CavityBoundary(mesh, plan.Cavity), plan.Centre, out.NewTets, out.Parents, dropped);
+  StarTets(mesh, CavityBoundary(mesh, plan.Cavity), plan.Centre, out.Added, out.Parents, dropped);
   for (const CavityFace& face : dropped)
   {
     // faces at a kept node vanish with the collapsed edge: never a locked one
@@ -120,7 +121,7 @@ RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const 
   }
   out.OldQuality = CavityQuality(mesh, plan, objective);
   out.Refusal = RateNewTets(mesh, plan, objective, out);
-  if (out.Refusal == RepairRefusal::None && !plan.Moves && BreaksLinkCondition(mesh, plan, out.NewTets))
+  if (out.Refusal == RepairRefusal::None && !plan.Moves && BreaksLinkCondition(mesh, plan, out.Added))
   {
     out.Refusal = RepairRefusal::NotConforming;
   }

@@ -32,12 +32,11 @@ enum class RepairRefusal : int
 using TypeCounts = std::array<std::int64_t, int(TypeIV) + 1>;
 using RefusalCounts = std::array<std::array<std::int64_t, int(RepairRefusal::BoundedBySurface) + 1>, int(TypeIV) + 1>;
 
-struct RepairOutcome
+/// A plan checked: its edit (Removed: the plan's cavity; Added: kNewNode for
+/// the node it creates), and why it is refused (None: it may be made).
+struct RepairOutcome : CavityEdit
 {
   RepairRefusal Refusal = RepairRefusal::None;
-  double OldQuality = 0, NewQuality = 0; ///< minimum objective over the cavity, before and after
-  std::vector<Tet> NewTets;   ///< kNewNode for the node a plan creates
-  std::vector<Index> Parents; ///< the cavity tet each new tet inherits its data from
 };
 
 /// Checks a plan on the unchanged mesh: regions, locked faces, exact

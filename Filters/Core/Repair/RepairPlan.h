@@ -3,13 +3,13 @@
 // (§2.2, Figs. 4 and 5), the edge split and the edge collapse, as plans.
 #pragma once
 
+#include "Mesh/CavityEdit.h"
 #include "Mesh/EditKind.h"
 #include "Mesh/PointSource.h"
 #include "Mesh/TetMesh.h"
 
 #include <array>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 namespace localremesh
@@ -26,9 +26,6 @@ enum class BreakPoint : int
   Nearest = 1
 };
 
-/// Node id that stands for the node a plan creates.
-constexpr Index kNewNode = std::numeric_limits<Index>::max();
-
 struct RepairPlan
 {
   EditKind Kind = EditKind::None;
@@ -38,9 +35,6 @@ struct RepairPlan
   Vec3 Position = { 0, 0, 0 }; ///< of the centre afterwards
   PointSource Source; ///< of a new or moved centre's point data
   std::vector<Index> Deleted; ///< nodes the repair removes
-  /// The edit retriangulates a planar boundary patch (its reconnection on a
-  /// copy flipped one: ReconnectionOptions::PlanarBoundary, LocalCopy.h).
-  bool ReshapesBoundary = false;
 };
 
 /// The paper's building blocks (§2.2, Figs. 4 and 5), as plans of `kind`.

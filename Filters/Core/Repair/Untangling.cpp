@@ -420,15 +420,16 @@ bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& lock
   return untangler.BestOrder(tangled, WithRing(mesh, tangled, locked)) && untangler.Finish(objective, moves);
 }
 
-std::vector<Index> ApplyNodeMoves(TetMesh& mesh, const NodeMoves& moves)
+std::vector<Index> ApplyNodeMoves(TrackedMesh& mesh, const NodeMoves& moves)
 {
-  const std::vector<Index> slots = mesh.ReplaceTets(moves.Cavity, NodesOf(mesh, moves.Cavity));
-  if (!slots.empty())
+  CavityEdit edit; // the same tets, at the nodes' new positions
+  edit.Removed = edit.Parents = moves.Cavity;
+  edit.Added = NodesOf(mesh.Mesh, moves.Cavity);
+  const std::vector<Index> slots = mesh.Apply(edit, EditKind::Relocation);
+  for (std::size_t i = 0; i < moves.Nodes.size() && !slots.empty(); ++i)
   {
-    for (std::size_t i = 0; i < moves.Nodes.size(); ++i)
-    {
-      mesh.SetPoint(moves.Nodes[i], moves.Positions[i]);
-    }
+    mesh.Mesh.SetPoint(moves.Nodes[i], moves.Positions[i]);
+    mesh.Events.push_back({ moves.Nodes[i], moves.Sources[i] });
   }
   return slots;
 }

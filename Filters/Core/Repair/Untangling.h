@@ -15,6 +15,7 @@
 #pragma once
 
 #include "Mesh/MeshLocks.h"
+#include "Mesh/TrackedMesh.h"
 #include "Repair/RepairCheck.h"
 
 #include <vector>
@@ -56,7 +57,8 @@ bool PlanClusterUntangle(const TetMesh& mesh, Index t, const LockedFaceSet& lock
 std::vector<RepairPlan> RefillPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective);
 
 /// Makes the moves: the cavity's tets replaced by themselves (new slots, as
-/// every edit gives, so caches and per-slot arrays learn of them) and the nodes
-/// moved. Returns the new slots, slot i with the nodes of moves.Cavity[i].
-std::vector<Index> ApplyNodeMoves(TetMesh& mesh, const NodeMoves& moves);
+/// every edit gives, so caches and per-slot arrays learn of them; of kind
+/// Relocation) and the nodes moved, their events logged. Returns the new
+/// slots, slot i with the nodes of moves.Cavity[i].
+std::vector<Index> ApplyNodeMoves(TrackedMesh& mesh, const NodeMoves& moves);
 } // namespace localremesh

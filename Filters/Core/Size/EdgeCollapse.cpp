@@ -31,7 +31,7 @@ SizeChange CollapseShortEdge(const SizeRule& rule, const SizedEdge& e)
     const bool alone = outcome.Refusal == RepairRefusal::None;
     RepairPlan& chosen = alone ? best : lowering;
     RepairOutcome& chosenOutcome = alone ? bestOutcome : loweringOutcome;
-    if (outcome.NewQuality > chosenOutcome.NewQuality && rule.NoMoreDegenerate(plan, plan.Cavity, outcome.NewTets, outcome.NewQuality))
+    if (outcome.NewQuality > chosenOutcome.NewQuality && rule.NoMoreDegenerate(plan, outcome))
     {
       chosen = std::move(plan);
       chosenOutcome = std::move(outcome);
@@ -40,11 +40,8 @@ SizeChange CollapseShortEdge(const SizeRule& rule, const SizedEdge& e)
   SizeChange change;
   if (best.Kind != EditKind::None)
   {
-    change.Found = true;
-    change.Removed = best.Cavity;
     change.Plan = std::move(best);
-    change.Added = std::move(bestOutcome.NewTets);
-    change.Parents = std::move(bestOutcome.Parents);
+    change.Edit = std::move(bestOutcome);
   }
   else if (lowering.Kind != EditKind::None)
   {

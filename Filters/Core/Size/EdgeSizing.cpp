@@ -87,7 +87,7 @@ class Sizer
 public:
   Sizer(TrackedMesh& tracked, const LockedFaceSet& locked, std::vector<double>& size, const SizeOptions& options)
     : Tracked(tracked), Mesh(tracked.Mesh), Locked(locked), Size(size), Options(options),
-      Rule(tracked.Mesh, locked, tracked.Regions, size, options), Memory(options.Memory)
+      Rule(tracked, locked, size, options), Memory(options.Memory)
   {
   }
 
@@ -179,11 +179,11 @@ private:
     for (std::size_t k = 0; k < todo.size(); ++k)
     {
       const SizeChange& change = found[k];
-      if (change.Found && this->ChangedInBatch(change.Removed))
+      if (change.Found() && this->ChangedInBatch(change.Edit.Removed))
       {
         continue; // the next sweep looks at it again
       }
-      if (change.Found && this->Make(change.Plan, change.Removed, change.Added, change.Parents))
+      if (change.Found() && this->Make(change.Plan, change.Edit))
       {
         ++(todo[k].IsLong ? report.Splits : report.Collapses);
         ++made;
@@ -293,10 +293,9 @@ private:
     return std::none_of(around.begin(), around.end(), [&](Index v) { return stamp[v] > failed->second; });
   }
 
-  bool Make(const RepairPlan& plan, const std::vector<Index>& removed, const std::vector<Tet>& added,
-    const std::vector<Index>& parents)
+  bool Make(const RepairPlan& plan, const CavityEdit& edit)
   {
-    const std::vector<Index> slots = ApplyTrackedRepair(this->Tracked, plan, removed, added, parents);
+    const std::vector<Index> slots = ApplyRepair(this->Tracked, plan, edit);
     if (slots.empty())
     {
       return false;
@@ -323,7 +322,7 @@ private:
     {
       this->Busy[v] = this->Batch;
     }
-    for (Index s : removed)
+    for (Index s : edit.Removed)
     {
       for (Index v : this->Mesh.Nodes(s)) // (a freed slot keeps its nodes)
       {

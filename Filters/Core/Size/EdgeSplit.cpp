@@ -43,12 +43,9 @@ SizeChange SplitLongEdge(const SizeRule& rule, const SizedEdge& e, Index seed)
   Place(rule, change.Plan, outcome);
   if (outcome.Refusal == RepairRefusal::None)
   {
-    if (rule.NoMoreDegenerate(change.Plan, change.Plan.Cavity, outcome.NewTets, outcome.NewQuality))
+    if (rule.NoMoreDegenerate(change.Plan, outcome))
     {
-      change.Found = true;
-      change.Removed = change.Plan.Cavity;
-      change.Added = std::move(outcome.NewTets);
-      change.Parents = std::move(outcome.Parents);
+      change.Edit = std::move(outcome);
     }
     return change;
   }

@@ -21,8 +21,8 @@ constexpr double kNoDrop = -1e-12;
 RepairOutcome SizeRule::Evaluate(const RepairPlan& plan) const
 {
   RepairOutcome outcome =
-    EvaluateRepair(this->Mesh, plan, this->Locked, this->Region, this->Options.Quality, kNoDrop);
-  if (outcome.Refusal == RepairRefusal::LowersQuality && this->AllEdgesInBand(plan, outcome.NewTets) &&
+    EvaluateRepair(this->Mesh, plan, this->Locked, this->Tracked.Regions, this->Options.Quality, kNoDrop);
+  if (outcome.Refusal == RepairRefusal::LowersQuality && this->AllEdgesInBand(plan, outcome.Added) &&
     this->AboveAround(plan, outcome.NewQuality))
   {
     outcome.Refusal = RepairRefusal::None;
@@ -83,15 +83,14 @@ bool SizeRule::NoLongEdges(Index keep, const std::vector<Tet>& tets) const
   return true;
 }
 
-bool SizeRule::NoMoreDegenerate(const RepairPlan& plan, const std::vector<Index>& removed, const std::vector<Tet>& added,
-  double lowest) const
+bool SizeRule::NoMoreDegenerate(const RepairPlan& plan, const CavityEdit& edit) const
 {
-  if (this->Options.Quality == Objective::EAS && lowest >= this->Options.Thresholds.EAS)
+  if (this->Options.Quality == Objective::EAS && edit.NewQuality >= this->Options.Thresholds.EAS)
   {
     return true;
   }
-  return CountDegenerate(this->Mesh, added, &plan, this->Options.Thresholds) <=
-    CountDegenerate(this->Mesh, removed, this->Options.Thresholds);
+  return CountDegenerate(this->Mesh, edit.Added, &plan, this->Options.Thresholds) <=
+    CountDegenerate(this->Mesh, edit.Removed, this->Options.Thresholds);
 }
 
 bool SizeRule::AllEdgesInBand(const RepairPlan& plan, const std::vector<Tet>& tets) const
@@ -128,17 +127,12 @@ void SizeRule::WithReconnection(const SizedEdge& e, SizeChange& change, const Re
   change.Reconnected = true;
   ReconnectionOptions reconnection = this->Options.Reconnection;
   reconnection.Quality = this->Options.Quality;
-  LocalResult local =
-    RepairWithReconnection(this->Mesh, change.Plan, outcome, this->Region, this->Options.Quality, reconnection,
-      CopyReach::TetsToLift);
-  if (local.Improved && (keep == kNewNode || this->NoLongEdges(keep, local.Added)) &&
-    this->NoMoreDegenerate(change.Plan, local.Removed, local.Added, local.NewQuality))
+  CavityEdit local =
+    RepairWithReconnection(this->Tracked, change.Plan, outcome, this->Options.Quality, reconnection, CopyReach::TetsToLift);
+  if (!local.Empty() && (keep == kNewNode || this->NoLongEdges(keep, local.Added)) &&
+    this->NoMoreDegenerate(change.Plan, local))
   {
-    change.Found = true;
-    change.Plan.ReshapesBoundary = local.ReshapesBoundary;
-    change.Removed = std::move(local.Removed);
-    change.Added = std::move(local.Added);
-    change.Parents = std::move(local.Parents);
+    change.Edit = std::move(local);
   }
 }
 } // namespace localremesh

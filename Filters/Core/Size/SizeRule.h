@@ -26,24 +26,22 @@ struct SizedEdge
   }
 };
 
-/// What a candidate's try found: a change to make (Plan, with the slots it
-/// replaces and the tets it adds), or none.
+/// What a candidate's try found: a change to make (Plan and its edit), or
+/// none (an empty edit).
 struct SizeChange
 {
-  bool Found = false;
   bool Reconnected = false; ///< a try with reconnection was made
   RepairPlan Plan;
-  std::vector<Index> Removed;
-  std::vector<Tet> Added;
-  std::vector<Index> Parents;
+  CavityEdit Edit;
+  bool Found() const { return !this->Edit.Empty(); }
 };
 
 class SizeRule
 {
 public:
-  SizeRule(const TetMesh& mesh, const LockedFaceSet& locked, const std::vector<std::int64_t>& region,
-    const std::vector<double>& size, const SizeOptions& options)
-    : Mesh(mesh), Locked(locked), Region(region), Size(size), Options(options)
+  SizeRule(const TrackedMesh& tracked, const LockedFaceSet& locked, const std::vector<double>& size,
+    const SizeOptions& options)
+    : Tracked(tracked), Mesh(tracked.Mesh), Locked(locked), Size(size), Options(options)
   {
   }
   /// EvaluateRepair under the size rule: the local minimum must not drop. A
@@ -59,16 +57,15 @@ public:
   bool NoLongEdges(Index keep, const std::vector<Tet>& tets) const;
   /// `lowest`: the objective's minimum over the added tets; with EAS at or above
   /// the EAS threshold none of them is degenerate (ClassifyTet's gate).
-  bool NoMoreDegenerate(const RepairPlan& plan, const std::vector<Index>& removed, const std::vector<Tet>& added,
-    double lowest) const;
+  bool NoMoreDegenerate(const RepairPlan& plan, const CavityEdit& edit) const;
   /// A split or collapse that lowers the quality alone, made when it and the
   /// reconnection of its neighbourhood together raise it (LocalCopy.h); `keep`:
   /// a collapse's kept node (kNewNode for a split).
   void WithReconnection(const SizedEdge& e, SizeChange& change, const RepairOutcome& outcome, Index keep) const;
 
-  const TetMesh& Mesh;
+  const TrackedMesh& Tracked;
+  const TetMesh& Mesh; ///< Tracked's
   const LockedFaceSet& Locked;
-  const std::vector<std::int64_t>& Region;
   const std::vector<double>& Size;
   const SizeOptions& Options;
 

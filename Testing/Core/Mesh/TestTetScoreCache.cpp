@@ -77,30 +77,28 @@ TEST(TetScoreCache, SweepsSharingItGiveWhatFreshSweepsGive)
   // two sweeps with a node moved between them, once with one cache for both and
   // once with none: a stale entry would change what the second sweep does
   ReconnectionOptions options;
-  std::vector<std::int64_t> regions;
-  TetMesh shared = fixtures::DeformedKuhnCube(6, 0.35, 5);
-  TetMesh fresh = shared;
-  std::vector<Index> originShared(shared.NumberOfSlots()), originFresh(fresh.NumberOfSlots());
-  TetScoreCache cache(shared, options.Quality, {});
+  TrackedMesh shared = fixtures::Tracked(fixtures::DeformedKuhnCube(6, 0.35, 5));
+  TrackedMesh fresh = shared;
+  TetScoreCache cache(shared.Mesh, options.Quality, {});
   ReconnectionOptions withCache = options;
   withCache.Scores = &cache;
   options.ThresholdSweep = withCache.ThresholdSweep = { 0.1, 0.2 };
-  Reconnect(shared, regions, originShared, withCache);
-  Reconnect(fresh, regions, originFresh, options);
-  ExpectSameTets(shared, fresh);
+  Reconnect(shared, withCache);
+  Reconnect(fresh, options);
+  ExpectSameTets(shared.Mesh, fresh.Mesh);
 
-  const Index v = InteriorNode(shared);
-  ASSERT_LT(v, shared.NumberOfPoints());
-  Vec3 p = shared.Point(v);
+  const Index v = InteriorNode(shared.Mesh);
+  ASSERT_LT(v, shared.Mesh.NumberOfPoints());
+  Vec3 p = shared.Mesh.Point(v);
   // a move small enough to leave every tet positive, large enough to matter
   for (double& x : p)
     x += 0.02;
-  shared.SetPoint(v, p);
-  fresh.SetPoint(v, p);
+  shared.Mesh.SetPoint(v, p);
+  fresh.Mesh.SetPoint(v, p);
   options.ThresholdSweep = withCache.ThresholdSweep = { 0.1, 0.2, 0.3, 0.4 };
-  const ReconnectionReport a = Reconnect(shared, regions, originShared, withCache);
-  const ReconnectionReport b = Reconnect(fresh, regions, originFresh, options);
-  ExpectSameTets(shared, fresh);
+  const ReconnectionReport a = Reconnect(shared, withCache);
+  const ReconnectionReport b = Reconnect(fresh, options);
+  ExpectSameTets(shared.Mesh, fresh.Mesh);
   EXPECT_EQ(a.MinBefore, b.MinBefore);
   EXPECT_EQ(a.MinAfter, b.MinAfter);
   EXPECT_GT(a.Changes(), 0);

@@ -26,7 +26,7 @@ ReconnectRun Reconnected(const ReconnectionOptions& options, std::vector<std::in
   run.Origin.resize(run.After.NumberOfSlots());
   for (Index t = 0; t < run.After.NumberOfSlots(); ++t)
     run.Origin[t] = t;
-  run.Report = Reconnect(run.After, regions, run.Origin, options);
+  run.Report = fixtures::ReconnectLoose(run.After, regions, run.Origin, options);
   return run;
 }
 
@@ -118,7 +118,7 @@ TEST(Reconnection, SecondRunOnlyImproves)
   ReconnectRun run = Reconnected(options);
   std::vector<std::int64_t> regions;
   const ReconnectionReport again =
-    Reconnect(run.After, regions, run.Origin, options);
+    fixtures::ReconnectLoose(run.After, regions, run.Origin, options);
   EXPECT_GE(again.MinAfter, again.MinBefore);
   EXPECT_DOUBLE_EQ(again.MinBefore, run.Report.MinAfter);
   EXPECT_EQ(run.After.CheckAdjacency(), "");
@@ -212,7 +212,7 @@ TEST(Reconnection, TangledInputIsNeverMadeWorse)
       origin[t] = t;
     std::vector<std::int64_t> regions;
     const ReconnectionReport report =
-      Reconnect(after, regions, origin, ReconnectionOptions());
+      fixtures::ReconnectLoose(after, regions, origin, ReconnectionOptions());
     const InvariantReport check = CheckInvariants({ &before, {}, {} }, { &after, {}, {} }, {}, {});
     for (const auto& v : check.Violations)
       ADD_FAILURE() << "seed " << seed << ": " << v;
@@ -246,9 +246,8 @@ TEST(Reconnection, TangledInputIsNeverMadeWorse)
 TEST(Reconnection, LookAtNewTetsOnlyFollowsItsOwnTets)
 {
   const auto changesAwayFromOwnTets = [](bool newTetsOnly) {
-    TetMesh mesh = fixtures::DeformedKuhnCube(6, 0.35, 5);
-    std::vector<Index> origin(mesh.NumberOfSlots(), 0);
-    std::vector<std::int64_t> regions;
+    TrackedMesh tracked = fixtures::Tracked(fixtures::DeformedKuhnCube(6, 0.35, 5));
+    const TetMesh& mesh = tracked.Mesh;
     Index worst = 0;
     std::vector<double> quality(mesh.NumberOfSlots());
     for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
@@ -260,6 +259,7 @@ TEST(Reconnection, LookAtNewTetsOnlyFollowsItsOwnTets)
     }
     std::vector<Tet> before(mesh.NumberOfSlots());
     std::vector<char> own(mesh.NumberOfSlots(), 0), madeNow;
+    std::size_t logged = 0; // tracked.Made read so far
     for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
       before[t] = mesh.Nodes(t);
     own[worst] = 1;
@@ -268,12 +268,14 @@ TEST(Reconnection, LookAtNewTetsOnlyFollowsItsOwnTets)
     options.ThresholdSweep = { 0.5 };
     options.LookAt = [worst](Index t) { return t == worst; };
     options.LookAtNewTetsOnly = newTetsOnly;
-    options.TetCreated = [&](Index s) {
-      madeNow.resize(std::max(madeNow.size(), std::size_t(s) + 1), 0);
-      madeNow[s] = 1;
-    };
     options.ChangeMade = [&](const ReconnectionChange&) {
       ++changes;
+      for (; logged < tracked.Made.size(); ++logged)
+      {
+        const Index s = tracked.Made[logged];
+        madeNow.resize(std::max(madeNow.size(), std::size_t(s) + 1), 0);
+        madeNow[s] = 1;
+      }
       bool fromOwn = false;
       for (Index t = 0; t < Index(before.size()); ++t)
       {
@@ -293,7 +295,7 @@ TEST(Reconnection, LookAtNewTetsOnlyFollowsItsOwnTets)
         madeNow[t] = 0;
       }
     };
-    Reconnect(mesh, regions, origin, options);
+    Reconnect(tracked, options);
     EXPECT_GT(changes, 1);
     EXPECT_EQ(mesh.CheckAdjacency(), "");
     return away;
@@ -331,7 +333,7 @@ ReconnectionReport ReconnectedQuad(TetMesh& mesh, bool planarBoundary)
   {
     options.PlanarBoundary = [](const FaceKeyType&) { return true; };
   }
-  return Reconnect(mesh, regions, origin, options);
+  return fixtures::ReconnectLoose(mesh, regions, origin, options);
 }
 
 InvariantReport CheckedQuad(const TetMesh& before, const TetMesh& after, bool planarPatches)

@@ -28,7 +28,7 @@ Swept SweptOnce(const ReconnectionOptions& options)
   std::iota(s.Origin.begin(), s.Origin.end(), 0);
   ReconnectionOptions remembering = options;
   remembering.Memory = &s.Memory;
-  s.Report = Reconnect(s.Mesh, s.Regions, s.Origin, remembering);
+  s.Report = fixtures::ReconnectLoose(s.Mesh, s.Regions, s.Origin, remembering);
   return s;
 }
 
@@ -69,7 +69,7 @@ TEST(SweepMemory, ASweepRemembersWhatItLookedAtAndTheNextHasNothingToDo)
   const std::vector<Tet> before = LiveTets(s.Mesh);
   ReconnectionOptions again = options;
   again.Memory = &s.Memory;
-  EXPECT_EQ(Reconnect(s.Mesh, s.Regions, s.Origin, again).Changes(), 0);
+  EXPECT_EQ(fixtures::ReconnectLoose(s.Mesh, s.Regions, s.Origin, again).Changes(), 0);
   EXPECT_EQ(LiveTets(s.Mesh), before);
 }
 
@@ -81,7 +81,7 @@ TEST(SweepMemory, RememberingDoesNotChangeTheFirstSweep)
   std::vector<std::int64_t> regions;
   std::vector<Index> origin(plain.NumberOfSlots());
   std::iota(origin.begin(), origin.end(), 0);
-  Reconnect(plain, regions, origin, options);
+  fixtures::ReconnectLoose(plain, regions, origin, options);
   EXPECT_EQ(LiveTets(plain), LiveTets(remembering.Mesh));
 }
 

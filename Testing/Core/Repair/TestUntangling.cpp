@@ -190,10 +190,11 @@ TEST(Untangling, ClusterMovesUntangleTwoPushedNodes)
     {
       EXPECT_FALSE(locked.IsLockedPoint(v));
     }
-    TetMesh moved = mesh;
+    TrackedMesh moved = fixtures::Tracked(mesh);
     ASSERT_FALSE(ApplyNodeMoves(moved, moves).empty());
-    EXPECT_EQ(moved.CheckAdjacency(), "");
-    EXPECT_EQ(CountInverted(moved), CountInverted(mesh) - moves.InvertedBefore + moves.InvertedAfter);
+    EXPECT_EQ(moved.Mesh.CheckAdjacency(), "");
+    EXPECT_EQ(CountInverted(moved.Mesh), CountInverted(mesh) - moves.InvertedBefore + moves.InvertedAfter);
+    EXPECT_EQ(moved.Events.size(), moves.Nodes.size());
   }
 }
 
@@ -225,9 +226,9 @@ TEST(Untangling, RefillReplacesATangledCavity)
       {
         continue;
       }
-      TetMesh refill = mesh;
-      Index centre = kNoIndex;
-      ASSERT_FALSE(ApplyRepair(refill, plan, plan.Cavity, outcome.NewTets, centre).empty());
+      TrackedMesh tracked = fixtures::Tracked(mesh);
+      ASSERT_FALSE(ApplyRepair(tracked, plan, outcome).empty());
+      const TetMesh& refill = tracked.Mesh;
       EXPECT_EQ(refill.CheckAdjacency(), "");
       int invertedInCavity = 0;
       for (Index s : plan.Cavity)
