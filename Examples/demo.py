@@ -15,12 +15,9 @@ The same loop at any size: Examples/sphere_duct.py (e.g. --size 0.165, ~20k tets
 The stages one by one on the bundled sheared cube: Examples/stages_demo.py.
 """
 import argparse
-import os
-import sys
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import sphere_duct  # noqa: E402
+import sphere_duct  # (beside this file)
 
 
 def main():

@@ -10,13 +10,17 @@ import argparse
 import math
 import os
 
+import sys
+
 import numpy as np
-from paraview import servermanager, simple
+from paraview import simple
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData, vtkCellArray
 from vtkmodules.vtkCommonCore import vtkPoints
 
-import meshes
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from localremesh_tools import meshes  # noqa: E402
+from localremesh_tools.pipeline import fetch, load_plugin, producer  # noqa: E402
 
 BASE = np.array([[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [1.0, math.sqrt(3.0), 0.0]])
 # (measure, isovalues): the paper's measures; EE and NE relative to the mean edge
@@ -53,18 +57,15 @@ def main():
     parser.add_argument("--resolution", type=int, default=48)
     args = parser.parse_args()
     os.makedirs(args.output, exist_ok=True)
-    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
+    load_plugin(args.plugin)
 
     n = (args.resolution, args.resolution, int(args.resolution * 0.65))
     origin, spacing, apexes = apex_grid(n)
     points = np.vstack([BASE, apexes])
     tets = np.column_stack([np.zeros(len(apexes)), np.ones(len(apexes)), np.full(len(apexes), 2),
                             3 + np.arange(len(apexes))]).astype(np.int64)
-    source = simple.TrivialProducer()
-    source.GetClientSideObject().SetOutput(meshes.to_unstructured_grid(points, tets))
-    quality = simple.ComputeEENEQuality(Input=source)
-    quality.UpdatePipeline()
-    data = servermanager.Fetch(quality)
+    quality = simple.ComputeEENEQuality(Input=producer(meshes.to_unstructured_grid(points, tets)))
+    data = fetch(quality)
 
     image = vtkImageData()
     image.SetDimensions(*n)
@@ -75,10 +76,8 @@ def main():
         array = numpy_to_vtk(values, deep=True)
         array.SetName(name)
         image.GetPointData().AddArray(array)
-    grid = simple.TrivialProducer()
-    grid.GetClientSideObject().SetOutput(image)
-    base = simple.TrivialProducer()
-    base.GetClientSideObject().SetOutput(base_triangle())
+    grid = producer(image)
+    base = producer(base_triangle())
 
     pngs = []
     for index, (name, levels) in enumerate(PANELS):

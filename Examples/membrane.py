@@ -48,8 +48,10 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import meshes  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from localremesh_tools import meshes  # noqa: E402
+from localremesh_tools.pipeline import (cell_array, fetch, field_array, has_filter, load_plugin,  # noqa: E402
+                                        points_of, producer, tets_of)
 
 GEO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "Data", "membrane_channels.geo")
 LENGTH, HEIGHT, WIDTH = 3.0, 1.0, 1.0  # the .geo's defaults L, H, W
@@ -104,54 +106,6 @@ def prescribed_displacement(points, membrane, walls, amplitude):
     return d
 
 
-# --- pipeline helpers ---------------------------------------------------------------------------
-
-def producer(grid):
-    from paraview import simple
-    source = simple.TrivialProducer()
-    source.GetClientSideObject().SetOutput(grid)
-    source.UpdatePipeline()
-    return source
-
-
-def fetch(proxy):
-    from paraview import servermanager
-    proxy.UpdatePipeline()
-    return servermanager.Fetch(proxy)
-
-
-def np_cells(data, name):
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    array = data.GetCellData().GetArray(name)
-    assert array is not None, "no cell array " + name
-    return vtk_to_numpy(array)
-
-
-def np_points(data):
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    return vtk_to_numpy(data.GetPoints().GetData()).astype(np.float64)
-
-
-def np_tets(data):
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    cells = data.GetCells()
-    offsets = vtk_to_numpy(cells.GetOffsetsArray())
-    assert np.all(np.diff(offsets) == 4), "tets only expected"
-    return vtk_to_numpy(cells.GetConnectivityArray()).reshape(-1, 4).astype(np.int64)
-
-
-def np_field(data, name):
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    array = data.GetFieldData().GetArray(name)
-    assert array is not None, "no field array " + name
-    return vtk_to_numpy(array)
-
-
-def has_filter(name):
-    from paraview import simple
-    return hasattr(simple, name)
-
-
 # --- the motion ---------------------------------------------------------------------------------
 
 RIGID_LAYERS = 2  # Pseudo-Elastic Deform's RigidLayers (--rigid-layers)
@@ -164,7 +118,7 @@ def deform(points, tets, region, displacement, rigid_layers=RIGID_LAYERS):
     moved = simple.PseudoElasticDeform(Input=source, DisplacementArray=["POINTS", "Displacement"],
                                        RegionArray="Region", RigidLayers=rigid_layers)
     data = fetch(moved)
-    return np_points(data), data
+    return points_of(data), data
 
 
 def quality(points, tets, region):
@@ -175,8 +129,8 @@ def quality(points, tets, region):
 
 
 def eas_of(data):
-    eas = np_cells(data, "EAS").copy()
-    eas[np_cells(data, "DegenerateType") == 5] = -1.0  # Inverted: as Reconnect counts it
+    eas = cell_array(data, "EAS").copy()
+    eas[cell_array(data, "DegenerateType") == 5] = -1.0  # Inverted: as Reconnect counts it
     return eas
 
 
@@ -219,14 +173,14 @@ def reconnect(points, tets, region, multi_face=True):
     flipped = fetch(flips)
     result = {
         "source": source, "proxy": flips, "data": flipped,
-        "before": below(eas_of(before_data), np_cells(before_data, "Region")),
-        "after": below(eas_of(after_data), np_cells(after_data, "Region")),
-        "total_before": np_field(flipped, "TetsBelowThresholdBefore").astype(int).ravel().tolist(),
-        "total_after": np_field(flipped, "TetsBelowThresholdAfter").astype(int).ravel().tolist(),
-        "changes": {name: np_field(flipped, name) for name in
+        "before": below(eas_of(before_data), cell_array(before_data, "Region")),
+        "after": below(eas_of(after_data), cell_array(after_data, "Region")),
+        "total_before": field_array(flipped, "TetsBelowThresholdBefore").astype(int).ravel().tolist(),
+        "total_after": field_array(flipped, "TetsBelowThresholdAfter").astype(int).ravel().tolist(),
+        "changes": {name: field_array(flipped, name) for name in
                     ("ChangeOperation", "ChangeSize", "ChangeQualityBefore", "ChangeQualityAfter")},
-        "edge_hist": np_field(flipped, "EdgeRemovalsByRingSize").astype(int).ravel(),
-        "face_hist": np_field(flipped, "FaceRemovalsByFaceCount").astype(int).ravel(),
+        "edge_hist": field_array(flipped, "EdgeRemovalsByRingSize").astype(int).ravel(),
+        "face_hist": field_array(flipped, "FaceRemovalsByFaceCount").astype(int).ravel(),
     }
     # Our per-channel counts and Reconnect's own must agree.
     for key, total in (("before", "total_before"), ("after", "total_after")):
@@ -338,17 +292,6 @@ def fig10_summary(run):
 
 # --- the invariants -----------------------------------------------------------------------------
 
-def interface_faces(tets, region):
-    """Sorted node triples of the faces between Region 1 and Region 2."""
-    faces = np.sort(tets[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
-    owner = np.repeat(region, 4)
-    order = np.lexsort(faces.T[::-1])
-    faces, owner = faces[order], owner[order]
-    same = np.all(faces[1:] == faces[:-1], axis=1)
-    pairs = np.nonzero(same & (owner[1:] != owner[:-1]))[0]
-    return faces[pairs]
-
-
 def check_regions(before_points, before_tets, before_region, after_points, after_tets, after_region,
                   original_id=None):
     """Every tet of the result in one channel (its kept nodes were all nodes of
@@ -364,12 +307,12 @@ def check_regions(before_points, before_tets, before_region, after_points, after
         kept = ids[after_tets[after_region == r]]
         if not np.all(allowed[kept[kept >= 0]]):
             problems.append("Region %d: a tet with a node only the other channel had" % r)
-        v0 = tet_volume(before_points, before_tets[before_region == r])
-        v1 = tet_volume(after_points, after_tets[after_region == r])
+        v0 = meshes.signed_volumes(before_points, before_tets[before_region == r]).sum()
+        v1 = meshes.signed_volumes(after_points, after_tets[after_region == r]).sum()
         if abs(v1 - v0) > 1e-12 * abs(v0):
             problems.append("Region %d: volume %r -> %r" % (r, v0, v1))
-    f0 = interface_faces(before_tets, before_region)
-    local = interface_faces(after_tets, after_region)
+    f0 = meshes.interface_faces(before_tets, before_region)
+    local = meshes.interface_faces(after_tets, after_region)
     f1 = np.sort(ids[local], axis=1)
     f1 = f1[np.lexsort(f1.T[::-1])]
     if f0.shape != f1.shape or not np.array_equal(f0, f1):
@@ -378,11 +321,6 @@ def check_regions(before_points, before_tets, before_region, after_points, after
     if np.any(ids[nodes] < 0) or not np.array_equal(after_points[nodes], before_points[ids[nodes]]):
         problems.append("a membrane node moved or is new")
     return problems
-
-
-def tet_volume(points, tets):
-    p = points[tets]
-    return np.sum(np.einsum("ij,ij->i", np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), p[:, 3] - p[:, 0])) / 6.0
 
 
 def check_invariants(before_proxy, after_proxy, **extra):
@@ -408,7 +346,7 @@ def main():
     parser.add_argument("--save", action="store_true", help="also write the original, failed and repaired .vtu")
     args = parser.parse_args()
     from paraview import simple
-    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
+    load_plugin(args.plugin)
     os.makedirs(args.output, exist_ok=True)
     report = open(os.path.join(args.output, "report.txt"), "w")
 
@@ -445,7 +383,7 @@ def main():
         for multi_face in (True, False):
             run = reconnect(moved, tets, region, multi_face)
             after = run["data"]
-            a_points, a_tets, a_region = np_points(after), np_tets(after), np_cells(after, "Region")
+            a_points, a_tets, a_region = points_of(after), tets_of(after), cell_array(after, "Region")
             found = check_regions(moved, tets, region, a_points, a_tets, a_region)
             passed, violations = check_invariants(run["source"], run["proxy"])
             if not passed:
@@ -479,7 +417,7 @@ def main():
         source = producer(grid_of(failed, tets, region))
         remeshed = simple.LocalRemesh(Input=source, RegionArray="Region")
         data = fetch(remeshed)
-        r_points, r_tets, r_region = np_points(data), np_tets(data), np_cells(data, "Region")
+        r_points, r_tets, r_region = points_of(data), tets_of(data), cell_array(data, "Region")
         ids_array = data.GetPointData().GetArray("OriginalPointId")
         from vtkmodules.util.numpy_support import vtk_to_numpy
         ids = vtk_to_numpy(ids_array).astype(np.int64) if ids_array is not None else None

@@ -32,9 +32,10 @@ import sys
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import meshes  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, "..", "tools"))
 import sphere_duct  # noqa: E402
+from localremesh_tools import meshes  # noqa: E402
+from localremesh_tools.pipeline import field, load_plugin  # noqa: E402
 
 CENTRE_X = 2.0  # the middle of the 4-long duct: as far from the inlet as from the outlet
 INLET_GAP = CENTRE_X - meshes.SPHERE_RADIUS  # sphere surface to inlet (and outlet) at rest
@@ -44,19 +45,11 @@ def position(step, steps_per_period, amplitude):
     return amplitude * np.sin(2.0 * np.pi * step / steps_per_period)
 
 
-def signed_volumes(grid):
-    """Six times the signed volume of every tet (VTK's order: positive when the
-    fourth node is on the side the first three's right-hand normal points to)."""
-    points, tets = meshes.grid_arrays(grid)
-    a, b, c, d = (points[tets[:, k]] for k in range(4))
-    return np.einsum("ij,ij->i", np.cross(b - a, c - a), d - a)
-
-
 def figures(grid):
     """sphere_duct.quality's figures of a grid, with the inverted tets recounted
     from numpy signed volumes (V <= 0, as the filter's exact test counts them)."""
     f = sphere_duct.quality(grid)[1]
-    f["inverted_volume"] = int(np.count_nonzero(signed_volumes(grid) <= 0.0))
+    f["inverted_volume"] = int(np.count_nonzero(meshes.signed_volumes(*meshes.grid_arrays(grid)) <= 0.0))
     return f
 
 
@@ -91,12 +84,12 @@ def oscillate(size, periods, steps_per_period, amplitude, cache_dir, compare=Tru
         shift = position(step, steps_per_period, a) - position(step - 1, steps_per_period, a)
         result = loop.advance([shift, 0.0, 0.0])
         if substeps is None:  # Deform's InvertedTets (before, after the motion): what Local Remesh was given
-            inverted_after_deform, parts = int(sphere_duct.field(result["deformed"], "InvertedTets", (0,))[-1]), 1
+            inverted_after_deform, parts = int(field(result["deformed"], "InvertedTets", (0,))[-1]), 1
             motion = result["deformed"]
         else:
-            parts, inverted_after_deform = (int(v) for v in sphere_duct.field(result["remeshed"], "Substeps"))
+            parts, inverted_after_deform = (int(v) for v in field(result["remeshed"], "Substeps"))
             motion = result["remeshed"]
-        relaxed = int(sphere_duct.field(motion, "RelaxedNodes", (0, 0))[1])
+        relaxed = int(field(motion, "RelaxedNodes", (0, 0))[1])
         rec = dict(step=step, period=(step - 1) // steps_per_period + 1, centre_x=float(loop.centre[0]),
                    remesh=dict(figures(result["remeshed"]), inverted_after_deform=inverted_after_deform, parts=parts,
                                relaxed=relaxed,
@@ -282,7 +275,7 @@ def plot(records, png, steps_per_period):
 
 def run(args):
     os.makedirs(args.output, exist_ok=True)
-    sphere_duct.load_plugin(args.plugin)
+    load_plugin(args.plugin, sphere_duct.NEEDS)
     records = []
     for rec in oscillate(args.size, args.periods, args.steps_per_period, args.amplitude,
                          os.path.join(args.output, "gmsh"), not args.no_remesh_compare, args.stiffening,

@@ -27,63 +27,18 @@ import time
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import meshes  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, "..", "tools"))
+from localremesh_tools import meshes  # noqa: E402
+from localremesh_tools.pipeline import (component_names, delete, field, load_plugin, producer,  # noqa: E402
+                                        run_filter, save_vtu, write_pvd)
 
 from paraview import simple  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid  # noqa: E402
 
 DIAMETER = 2.0 * meshes.SPHERE_RADIUS
+NEEDS = ("PseudoElasticDeform", "LocalRemesh", "ComputeEENEQuality")  # the filters of the loop
 BLUE, ORANGE, GREEN = "#1f77b4", "#ff7f0e", "#2ca02c"
-
-
-def load_plugin(path):
-    simple.LoadPlugin(path, remote=False, ns=vars(simple))
-    missing = [n for n in ("PseudoElasticDeform", "LocalRemesh", "ComputeEENEQuality")
-               if not hasattr(simple, n)]
-    if missing:
-        raise SystemExit("ERROR: the plugin %s has no %s" % (path, ", ".join(missing)))
-
-
-def producer(grid):
-    source = simple.TrivialProducer()
-    source.GetClientSideObject().SetOutput(grid)
-    return source
-
-
-def run_filter(proxy, repeat=1):
-    """Updates proxy; returns (a copy of its output, wall seconds of the update:
-    the least of `repeat` updates of the same input, which give the same output)."""
-    seconds = []
-    for _ in range(repeat):
-        proxy.GetClientSideObject().Modified()  # (runs again: the filter, and the proxy's update check)
-        proxy.SMProxy.MarkModified(proxy.SMProxy)
-        start = time.perf_counter()
-        proxy.UpdatePipeline()
-        seconds.append(time.perf_counter() - start)
-    seconds = min(seconds)
-    copy = vtkUnstructuredGrid()
-    copy.DeepCopy(proxy.GetClientSideObject().GetOutputDataObject(0))
-    return copy, seconds
-
-
-def component_names(grid, name):
-    array = grid.GetFieldData().GetArray(name)
-    return [array.GetComponentName(k) for k in range(array.GetNumberOfComponents())]
-
-
-def field(grid, name, default=None):
-    """The first tuple of a field array, as a tuple (default when absent)."""
-    array = grid.GetFieldData().GetArray(name)
-    if array is None or array.GetNumberOfTuples() == 0:
-        return default
-    return tuple(array.GetTuple(0))
-
-
-def delete(*proxies):
-    for proxy in proxies:
-        simple.Delete(proxy)
 
 
 def quality(grid):
@@ -263,22 +218,6 @@ def remesh_figures(loop, result, quality_figures):
         "sphere_nodes": int(np.count_nonzero(result["sphere"])), "band": list(loop.band)})
     figures["touched"] = figures["moved"] + figures["created"] + figures["deleted"]
     return figures
-
-
-def save_vtu(grid, path):
-    source = producer(grid)
-    simple.SaveData(path, proxy=source, DataMode="Binary")
-    delete(source)
-
-
-def write_pvd(path, entries):
-    """A ParaView collection (.pvd) of (time, relative .vtu path)."""
-    with open(path, "w") as f:
-        f.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1" byte_order="LittleEndian">\n'
-                '  <Collection>\n')
-        for t, name in entries:
-            f.write('    <DataSet timestep="%r" group="" part="0" file="%s"/>\n' % (t, name))
-        f.write("  </Collection>\n</VTKFile>\n")
 
 
 def format_report(args, records):
@@ -493,7 +432,7 @@ def pictures(noremesh, remeshed, centre_x, folder):
 
 def run(args):
     os.makedirs(args.output, exist_ok=True)
-    load_plugin(args.plugin)
+    load_plugin(args.plugin, NEEDS)
     cache = os.path.join(args.output, "gmsh")
     os.makedirs(cache, exist_ok=True)
     start_time = time.perf_counter()

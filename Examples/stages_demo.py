@@ -10,11 +10,14 @@ also a template for scripts:
 """
 import argparse
 import os
+import sys
 
 from paraview import servermanager
 from paraview import simple
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "tools"))
+from localremesh_tools.pipeline import load_plugin  # noqa: E402
 TYPES = ["Not a tet", "Fine", "Type I", "Type II", "Type III", "Type IV", "Inverted"]
 MEASURES = ["SF", "NSR", "QSNormalized", "EAS", "MinDihedralAngle", "MaxDihedralAngle",
             "EE", "NE", "SE", "NF"]
@@ -132,7 +135,7 @@ def main():
     args = parser.parse_args()
     os.makedirs(args.output, exist_ok=True)
 
-    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
+    load_plugin(args.plugin)
     mesh = simple.XMLUnstructuredGridReader(FileName=[args.mesh])
     before = simple.ComputeEENEQuality(Input=mesh)
     reconnected = simple.ReconnectDPFlips(Input=mesh)

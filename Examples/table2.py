@@ -18,25 +18,17 @@ paper prints z' = 1.5y, which flattens the whole mesh).
 """
 import argparse
 import os
+import sys
 
 import numpy as np
 
-import meshes
-from paraview import servermanager, simple
-from vtkmodules.util.numpy_support import vtk_to_numpy
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from localremesh_tools import meshes  # noqa: E402
+from localremesh_tools.pipeline import cell_array as cells, load_plugin, producer, tets_of  # noqa: E402
+from paraview import servermanager, simple  # noqa: E402
 
 PAPER_TABLE2 = {"compress": (75, 1, 0), "stretch": (72, 1, 33), "shear": (96, 10, 44)}
 PAPER_THRESHOLDS = {"EE": 0.18, "NE": 0.21, "SE": 0.2}
-
-
-def cells(data, name):
-    return vtk_to_numpy(data.GetCellData().GetArray(name))
-
-
-def producer(points, tets):
-    src = simple.TrivialProducer()
-    src.GetClientSideObject().SetOutput(meshes.to_unstructured_grid(points, tets))
-    return src
 
 
 def comparison(src):
@@ -96,11 +88,8 @@ def repaired(src, points):
     q_rec = servermanager.Fetch(simple.ComputeEENEQuality(Input=reconnected))
     q_out = servermanager.Fetch(simple.ComputeEENEQuality(Input=removed))
     types = cells(q_out, "DegenerateType")
-    conn = vtk_to_numpy(out.GetCells().GetConnectivityArray()).reshape(-1, 4)
-    faces = np.sort(conn[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
-    unique, count = np.unique(faces, axis=0, return_counts=True)
-    on_boundary = np.zeros(out.GetNumberOfPoints(), bool)
-    on_boundary[np.unique(unique[count == 1])] = True
+    conn = tets_of(out)
+    on_boundary = meshes.boundary_node_mask(conn, out.GetNumberOfPoints())
     degenerate = (types >= 1) & (types <= 4)
     interior = degenerate & ~np.all(on_boundary[conn], axis=1)
     moved, created, deleted = out.GetFieldData().GetArray("NodeChanges").GetTuple(0)
@@ -120,7 +109,7 @@ def main():
     parser.add_argument("--step", type=float, default=0.01, help="threshold grid step")
     args = parser.parse_args()
     os.makedirs(args.output, exist_ok=True)
-    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
+    load_plugin(args.plugin)
     lines = ["# The paper's §3.2 on TetGen unit cubes (6,815 tets, 1,631 nodes), EAS < 0.2", "",
              "## Table 2: the method giving the best local quality, where it improves", "",
              "| mesh | tets with EAS < 0.2 | Type I | Type II | Type IV | paper: I | II | IV | none improves |",
@@ -128,14 +117,14 @@ def main():
     tables, claims, totals, paper_totals = [], {}, np.zeros(3, int), np.zeros(3, int)
     for kind in ["compress", "stretch", "shear"]:
         points, tets = meshes.tetgen_cube(deformation=kind, cache_dir=args.output)
-        t = comparison(producer(points, tets))
+        t = comparison(producer(meshes.to_unstructured_grid(points, tets)))
         tables.append(t)
         counts = table2(t)
         totals += counts
         paper_totals += PAPER_TABLE2[kind]
         lines.append("| %s | %d | %d | %d | %d | %d | %d | %d | %d |" % (
             (kind, len(t["EAS"])) + counts + PAPER_TABLE2[kind] + (len(t["EAS"]) - sum(counts),)))
-        claims[kind] = repaired(producer(points, tets), points)
+        claims[kind] = repaired(producer(meshes.to_unstructured_grid(points, tets)), points)
     lines.append("| all | %d | %d | %d | %d | %d | %d | %d | |" % (
         (sum(len(t["EAS"]) for t in tables),) + tuple(totals) + tuple(paper_totals)))
     best = optimise(tables, args.step)

@@ -1,5 +1,7 @@
-"""Shared helpers of the pvpython tests: load the built plugin, make meshes,
-read arrays as numpy."""
+"""What the pvpython tests share beyond the helper package (tools/localremesh_tools):
+the built plugin loaded, the output folder, child pvpython runs. The package's
+pipeline helpers (producer, fetch, point_array, ...) and meshes are re-exported
+here, so that a test reads lrtest.producer(grid), lrtest.meshes.cube_mesh(...)."""
 import os
 import subprocess
 import sys
@@ -8,58 +10,24 @@ SOURCE_DIR = os.environ["LOCALREMESH_SOURCE_DIR"]
 PLUGIN = os.environ["LOCALREMESH_PLUGIN"]
 OUTPUT = os.environ.get("LOCALREMESH_TEST_OUTPUT", "/tmp/localremesh-tests")
 os.makedirs(OUTPUT, exist_ok=True)
-sys.path.insert(0, os.path.join(SOURCE_DIR, "Examples"))
+sys.path.insert(0, os.path.join(SOURCE_DIR, "tools"))
+sys.path.insert(1, os.path.join(SOURCE_DIR, "Examples"))  # the examples some tests test
 
-import meshes  # noqa: E402
 import numpy as np  # noqa: E402
+from localremesh_tools import meshes, pipeline  # noqa: E402,F401
+from localremesh_tools.pipeline import (cell_array, fetch, field_tuple, point_array, producer,  # noqa: E402,F401
+                                        tets_of)
 from paraview import servermanager  # noqa: E402
 from paraview import simple  # noqa: E402
-from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402,F401
 
-simple.LoadPlugin(PLUGIN, remote=False, ns=vars(simple))
+pipeline.load_plugin(PLUGIN)
 
 
 def cube_source(size, deformation):
     """A TrivialProducer proxy holding the deformed gmsh cube."""
     points, tets = meshes.cube_mesh(size, deformation, OUTPUT)
     return producer(meshes.to_unstructured_grid(points, tets))
-
-
-def producer(grid):
-    source = simple.TrivialProducer()
-    source.GetClientSideObject().SetOutput(grid)
-    source.UpdatePipeline()
-    return source
-
-
-def meshes_boundary_faces(tets):
-    """Faces (node triples) that belong to one tet only."""
-    faces = np.sort(tets[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
-    unique, count = np.unique(faces, axis=0, return_counts=True)
-    return unique[count == 1]
-
-
-def fetch(proxy):
-    proxy.UpdatePipeline()
-    return servermanager.Fetch(proxy)
-
-
-def point_array(data, name):
-    array = data.GetPointData().GetArray(name)
-    assert array is not None, "no point array " + name
-    return vtk_to_numpy(array)
-
-
-def cell_array(data, name):
-    array = data.GetCellData().GetArray(name)
-    assert array is not None, "no cell array " + name
-    return vtk_to_numpy(array)
-
-
-def field_tuple(data, name):
-    array = data.GetFieldData().GetArray(name)
-    assert array is not None, "no field array " + name
-    return np.array(array.GetTuple(0))
 
 
 def progress_shown(proxy):

@@ -347,12 +347,7 @@ def interface(path):
         starts = np.cumsum([0] + [len(b.data) for b in mesh.cells[first:]])
         for b, ids in enumerate(mesh.cell_sets["lower"][first:]):
             tag[starts[b] + np.asarray(ids, dtype=int)] = 1
-    faces = np.sort(tet[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
-    owner = np.repeat(tag, 4)
-    order = np.lexsort(faces.T[::-1])
-    faces, owner = faces[order], owner[order]
-    pairs = np.nonzero(np.all(faces[1:] == faces[:-1], axis=1) & (owner[1:] != owner[:-1]))[0]
-    return sorted(tuple(sorted(map(tuple, mesh.points[faces[i]]))) for i in pairs)
+    return sorted(tuple(sorted(map(tuple, mesh.points[face]))) for face in lrtest.meshes.interface_faces(tet, tag))
 
 
 class Regions(unittest.TestCase):

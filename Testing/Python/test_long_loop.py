@@ -7,15 +7,12 @@ inverted tet (by the filter and by signed volumes), no Type I-IV tet with an
 interior node, and the node count within 15% of the start (this coarse mesh
 gains about 1% a period, a drift issue 21 names; the 20k-tet bench stays
 within 4%: bench/RESULTS-long.md). Nothing here is timed."""
-import os
-import sys
 import unittest
 
 import lrtest
 import numpy as np
 
-sys.path.insert(0, os.path.join(lrtest.SOURCE_DIR, "Examples"))
-import oscillating  # noqa: E402
+import oscillating  # (Examples/: lrtest puts it on sys.path)
 
 meshes = lrtest.meshes
 SIZE, PERIODS, STEPS, AMPLITUDE = 0.3, 10, 20, 4.0  # amplitude 1.2 (4 edges), 0.5 clear of inlet and outlet

@@ -8,7 +8,7 @@ import lrtest
 import numpy as np
 from lrtest import simple  # noqa: F401 (loads the plugin)
 
-import membrane
+import membrane  # (Examples/: lrtest puts it on sys.path)
 
 
 class MembraneCase(unittest.TestCase):
@@ -23,13 +23,13 @@ class MembraneCase(unittest.TestCase):
         self.assertTrue(np.all(centroid_y[self.region == 2] > membrane.HEIGHT))
         np.testing.assert_array_equal(self.points[self.membrane, 1], membrane.HEIGHT)
         # the membrane's triangles are exactly the faces between the two regions
-        faces = membrane.interface_faces(self.tets, self.region)
+        faces = lrtest.meshes.interface_faces(self.tets, self.region)
         self.assertEqual(len(np.unique(faces)), len(self.membrane))
         np.testing.assert_array_equal(np.unique(faces), self.membrane)
         self.assertTrue(np.all(np.isin(np.unique(self.tets), np.arange(len(self.points)))))
 
     def test_motion_lands_bit_for_bit(self):
-        if not membrane.has_filter("PseudoElasticDeform"):
+        if not lrtest.pipeline.has_filter("PseudoElasticDeform"):
             self.skipTest("no PseudoElasticDeform in the plugin")
         d = membrane.prescribed_displacement(self.points, self.membrane, self.walls, 0.2)
         self.assertGreater(d[:, 1].max(), 0.15)
@@ -38,8 +38,8 @@ class MembraneCase(unittest.TestCase):
         fixed = np.union1d(self.membrane, self.walls)
         np.testing.assert_array_equal(moved[fixed], self.points[fixed] + d[fixed])
         # the lower channel grows, the upper one shrinks
-        v = [membrane.tet_volume(moved, self.tets[self.region == r]) for r in (1, 2)]
-        v0 = [membrane.tet_volume(self.points, self.tets[self.region == r]) for r in (1, 2)]
+        v = [lrtest.meshes.signed_volumes(moved, self.tets[self.region == r]).sum() for r in (1, 2)]
+        v0 = [lrtest.meshes.signed_volumes(self.points, self.tets[self.region == r]).sum() for r in (1, 2)]
         self.assertGreater(v[0], v0[0])
         self.assertLess(v[1], v0[1])
 

@@ -17,7 +17,7 @@ def duct():
     sphere and on the boundary."""
     points, tets = lrtest.meshes.sphere_in_duct(SIZE, 0.0, lrtest.OUTPUT)
     boundary = np.zeros(len(points), bool)
-    boundary[np.unique(lrtest.meshes_boundary_faces(tets))] = True
+    boundary[np.unique(lrtest.meshes.boundary_faces(tets))] = True
     distance = np.linalg.norm(points - lrtest.meshes.SPHERE_CENTRE, axis=1)
     sphere = boundary & (distance < lrtest.meshes.SPHERE_RADIUS * 1.01)
     return points, tets, boundary, sphere
@@ -256,7 +256,7 @@ class DeformTheDuct(unittest.TestCase):
         d[:, :] = [0.0, 0.0, -0.01] * (xyz[:, 2:3] <= 0.0) + 55.0 * (xyz[:, 2:3] > 0.0)
         d[len(points):] = [0.0, 0.0, -0.01]  # the wedge's own nodes
         boundary = np.zeros(n, bool)
-        boundary[np.unique(lrtest.meshes_boundary_faces(tets))] = True
+        boundary[np.unique(lrtest.meshes.boundary_faces(tets))] = True
         d[boundary & (xyz[:, 2] > 0.0)] = 0.0
         array = numpy_to_vtk(d, deep=True)
         array.SetName("Displacement")

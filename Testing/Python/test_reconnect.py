@@ -46,7 +46,7 @@ def with_wedge(points, tets):
     """with_arrays' mesh and a wedge glued under its bottom face z = 0."""
     from vtkmodules.vtkCommonDataModel import VTK_WEDGE
     grid = with_arrays(points, tets)
-    bottom = [f for f in lrtest.meshes_boundary_faces(tets) if np.all(points[f][:, 2] == 0.0)][0]
+    bottom = [f for f in lrtest.meshes.boundary_faces(tets) if np.all(points[f][:, 2] == 0.0)][0]
     base = grid.GetNumberOfPoints()
     for corner in bottom:
         grid.GetPoints().InsertNextPoint(points[corner] - [0, 0, 0.05])

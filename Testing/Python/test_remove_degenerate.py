@@ -14,11 +14,8 @@ def degenerate_count(proxy, interior_only=False):
     types = lrtest.cell_array(quality, "DegenerateType")
     degenerate = (types >= 1) & (types <= 4)
     if interior_only:
-        conn = lrtest.vtk_to_numpy(quality.GetCells().GetConnectivityArray()).reshape(-1, 4)
-        faces = np.sort(conn[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
-        unique, count = np.unique(faces, axis=0, return_counts=True)
-        on_boundary = np.zeros(quality.GetNumberOfPoints(), bool)
-        on_boundary[np.unique(unique[count == 1])] = True
+        conn = lrtest.tets_of(quality)
+        on_boundary = lrtest.meshes.boundary_node_mask(conn, quality.GetNumberOfPoints())
         degenerate &= ~np.all(on_boundary[conn], axis=1)
     return int(np.count_nonzero(degenerate))
 
@@ -193,10 +190,7 @@ print("CELLS", out.GetNumberOfCells())
 def pushed_through(points, tets, pushes):
     """The mesh with `pushes` interior nodes each pushed through the face opposite it
     in one of its tets (1.4 times its distance to the face's centroid): inverted tets."""
-    on_boundary = np.zeros(len(points), bool)
-    faces = np.sort(tets[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
-    unique, count = np.unique(faces, axis=0, return_counts=True)
-    on_boundary[np.unique(unique[count == 1])] = True
+    on_boundary = lrtest.meshes.boundary_node_mask(tets, len(points))
     moved = points.copy()
     interior = np.flatnonzero(~on_boundary)
     for v in interior[np.linspace(0, len(interior) - 1, pushes).astype(int)]:

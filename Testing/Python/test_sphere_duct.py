@@ -3,16 +3,13 @@ a sphere in a duct moved in several steps, each by Pseudo-Elastic Deform then
 Local Remesh. After every step: no inverted tet, no degenerate tet with an
 interior node, every boundary node exactly where it was prescribed (bit for bit),
 node count within 10% of the start, Check Mesh Invariants on the Local Remesh step."""
-import os
-import sys
 import unittest
 
 import lrtest
 import numpy as np
 from lrtest import simple
 
-sys.path.insert(0, os.path.join(lrtest.SOURCE_DIR, "Examples"))
-import sphere_duct  # noqa: E402
+import sphere_duct  # (Examples/: lrtest puts it on sys.path)
 
 meshes = lrtest.meshes
 SIZE, STEPS, TRAVEL = 0.3, 8, 2.4  # the demo: 0.18 per step = 0.3 diameters = 0.6 edge lengths
@@ -165,7 +162,7 @@ class WarmStart(unittest.TestCase):
             else:
                 self.assertFalse(np.any(given))
             deformed, _ = loop.deform(start)
-            runs[warm] = (sphere_duct.field(deformed, "DeformIterations")[0],
+            runs[warm] = (lrtest.pipeline.field(deformed, "DeformIterations")[0],
                           lrtest.point_array(deformed, "MeshDisplacement"))
         self.assertLess(runs[1][0], runs[0][0])
         scale = np.abs(runs[0][1]).max()
