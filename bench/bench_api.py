@@ -13,7 +13,6 @@ bench_api.json to --output.
     python3 bench/bench_api.py --output build/bench
 (the package from `pip install .`, or the build tree's build/python)
 """
-import argparse
 import json
 import os
 import subprocess
@@ -22,12 +21,9 @@ import time
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
-sys.path.append(os.path.join(HERE, "..", "build", "python"))  # (an installed package first)
-import benchlib  # noqa: E402
+import benchlib  # (first: it puts tools/, Examples/ and build/python on sys.path)
+from localremesh_tools import meshes  # noqa: E402
 import localremesh  # noqa: E402
-import meshes  # noqa: E402
 
 DIAMETER = 2 * meshes.SPHERE_RADIUS
 
@@ -47,13 +43,10 @@ def help_seconds(repeat=5):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--output", default="bench-output")
-    parser.add_argument("--size", type=float, default=0.157, help="gmsh edge (0.157: ~20k tets)")
+    parser = benchlib.arguments(__doc__, plugin=False, size=(0.157, "gmsh edge (0.157: ~20k tets)"))
     parser.add_argument("--steps", type=int, default=8)
     parser.add_argument("--travel", type=float, default=2.4, help="sphere travel in diameters")
-    args = parser.parse_args()
-    os.makedirs(args.output, exist_ok=True)
+    args, _ = benchlib.start(parser)
     points, tets = meshes.sphere_duct_mesh(args.size, cache_dir=os.path.join(args.output, "gmsh"))
     mmg = benchlib.find_mmg()
     shift = np.array([args.travel * DIAMETER / args.steps, 0.0, 0.0])

@@ -12,17 +12,13 @@ bench_long.json to --output; exit status 1 when the claim fails.
 
     pvpython bench/bench_long.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output build/bench
 """
-import argparse
 import datetime
 import json
 import os
 import sys
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
-sys.path.insert(0, HERE)
-import benchlib  # noqa: E402
+import benchlib  # (first: it puts tools/, Examples/ and build/python on sys.path)
 import oscillating  # noqa: E402
 
 
@@ -42,19 +38,14 @@ def row(steps_per_period, substeps, records, d, seconds):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--plugin", required=True)
-    parser.add_argument("--output", default="bench-output")
-    parser.add_argument("--size", type=float, default=0.157, help="gmsh edge (0.157: ~20k tets)")
+    parser = benchlib.arguments(__doc__, size=(0.157, "gmsh edge (0.157: ~20k tets)"), backend="vtkSMPTools backend")
     parser.add_argument("--periods", type=int, default=10)
     parser.add_argument("--steps-per-period", default="20,40", help="one run for each, comma separated")
     parser.add_argument("--amplitude", type=float, default=5.0, help="in element sizes")
     parser.add_argument("--substeps", default="off,auto",
                         help="Examples/oscillating.py's --substeps, one run for each, comma separated")
-    parser.add_argument("--backend", default="STDThread")
-    args = parser.parse_args()
+    args, _ = benchlib.start(parser, load_plugin=False)  # (the backend set; the loop loads the plugin)
     from vtkmodules.vtkCommonCore import vtkSMPTools
-    vtkSMPTools.SetBackend(args.backend)
     runs, rows = {}, []
     for steps in [int(s) for s in args.steps_per_period.split(",")]:
         for substeps in args.substeps.split(","):
@@ -93,7 +84,6 @@ def main():
              "recounted by numpy (signed volume <= 0). No remeshing: Pseudo-Elastic Deform of the original mesh by "
              "the total displacement at that step. Run s: the whole run, quality and the no-remeshing branch "
              "included. Per-step tables: long_<steps>/report.txt, plots long_<steps>/long.png."]
-    os.makedirs(args.output, exist_ok=True)
     benchlib.write_report(args.output, "bench_long.md", lines)
     with open(os.path.join(args.output, "bench_long.json"), "w") as f:
         json.dump(runs, f, indent=1, default=float)

@@ -24,8 +24,7 @@ import os
 import sys
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
+import benchlib  # (first: it puts tools/, Examples/ and build/python on sys.path)
 import sphere_duct  # noqa: E402
 
 
@@ -163,13 +162,9 @@ def plot_scale(runs, png):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--plugin", required=True)
-    parser.add_argument("--output", default="bench-output")
-    parser.add_argument("--size", type=float, default=0.157, help="gmsh edge (0.157: ~20k tets)")
+    parser = benchlib.arguments(__doc__, size=(0.157, "gmsh edge (0.157: ~20k tets)"), backend="vtkSMPTools backend")
     parser.add_argument("--steps", type=int, default=8)
     parser.add_argument("--travel", type=float, default=2.4, help="sphere travel in diameters")
-    parser.add_argument("--backend", default="STDThread")
     parser.add_argument("--split-above", type=float, default=0.0, help="Local Remesh's SplitAbove (0: its default)")
     parser.add_argument("--collapse-below", type=float, default=0.0,
                         help="Local Remesh's CollapseBelow (0: its default)")
@@ -178,9 +173,8 @@ def main():
                         help="seconds of each step, for ours and gmsh alike: the least of this many runs")
     parser.add_argument("--sizes", default="",
                         help="one run per size[:steps[:repeat]], comma-separated (default: --size --steps --repeat)")
-    args = parser.parse_args()
+    args, _ = benchlib.start(parser, load_plugin=False)  # (the backend set; the loop loads the plugin)
     from vtkmodules.vtkCommonCore import vtkSMPTools
-    vtkSMPTools.SetBackend(args.backend)
     runs_asked = []
     for spec in filter(None, args.sizes.split(",")):
         parts = spec.split(":")
@@ -205,7 +199,6 @@ def main():
         lines += run_lines + [""]
         runs.append((size, records, ok))
         all_ok = all_ok and ok
-    os.makedirs(args.output, exist_ok=True)
     lines += scale_summary(runs)
     if len(runs) > 1:
         plot_scale(runs, os.path.join(args.output, "bench_loop_scale.png"))

@@ -10,18 +10,13 @@ Every run uses the Sequential SMP backend (two ranks already fill two cores).
 
     pvpython bench/bench_mpi.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output build/bench
 """
-import argparse
 import datetime
 import json
 import os
 import subprocess
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
-sys.path.insert(0, HERE)
-import benchlib  # noqa: E402
-import meshes  # noqa: E402
+import benchlib  # (first: it puts tools/, Examples/ and build/python on sys.path)
+from localremesh_tools import meshes  # noqa: E402
 from paraview import servermanager, simple  # noqa: E402
 
 # What every rank runs: its piece through both stages; rank 0 writes the figures.
@@ -72,16 +67,11 @@ def run_ranks(folder, plugin, rings, ranks):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--plugin", required=True)
-    parser.add_argument("--output", default="bench-output")
-    parser.add_argument("--size", type=float, default=0.03, help="gmsh size of the cube (0.03: ~180k tets)")
+    parser = benchlib.arguments(__doc__, size=(0.03, "gmsh size of the cube (0.03: ~180k tets)"))
     parser.add_argument("--deformation", default="shear", choices=["shear", "compress", "stretch"])
     parser.add_argument("--rings", type=int, nargs="+", default=[0, 1, 2, 3], help="SeamRings values to run")
-    args = parser.parse_args()
-    folder = os.path.abspath(os.path.join(args.output, "mpi"))
-    os.makedirs(folder, exist_ok=True)
-    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
+    args, folder = benchlib.start(parser, "mpi")
+    folder = os.path.abspath(folder)
     points, tets = meshes.cube_mesh(args.size, args.deformation, folder)
     meshes.write_pieces(folder, points, tets)
     grid = meshes.to_unstructured_grid(points, tets)

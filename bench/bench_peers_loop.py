@@ -13,21 +13,16 @@ ParaView); writes bench_peers_loop.md and .json to --output.
 
     PYTHONPATH=build/python python3 bench/bench_peers_loop.py --output build/bench
 """
-import argparse
 import ast
 import json
 import os
-import sys
 import time
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
-sys.path.append(os.path.join(HERE, "..", "build", "python"))  # (an installed package first)
-import benchlib  # noqa: E402
+import benchlib  # (first: it puts tools/, Examples/ and build/python on sys.path)
+from localremesh_tools import meshes  # noqa: E402
 import localremesh  # noqa: E402
-import meshes  # noqa: E402
 
 
 def angles(points, tets):
@@ -43,9 +38,7 @@ def new_positions(before, after):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--output", default="bench-output")
-    parser.add_argument("--size", type=float, default=0.08, help="gmsh edge (0.08: ~140k tets)")
+    parser = benchlib.arguments(__doc__, plugin=False, size=(0.08, "gmsh edge (0.08: ~140k tets)"))
     parser.add_argument("--steps", type=int, default=8)
     parser.add_argument("--travel", type=float, default=2.4, help="sphere travel in diameters")
     parser.add_argument("--option", action="append", default=[], metavar="NAME=VALUE",
@@ -53,12 +46,11 @@ def main():
                              "e.g. place_new_nodes=True; repeatable")
     parser.add_argument("--mmg-timeout", type=float, default=300.0,
                         help="seconds after which mmg3d is stopped (it can cycle forever on a deformed mesh)")
-    args = parser.parse_args()
+    args, _ = benchlib.start(parser)
     ours_options = {}
     for item in args.option:
         name, _, value = item.partition("=")
         ours_options[name] = ast.literal_eval(value)
-    os.makedirs(args.output, exist_ok=True)
     mmg = benchlib.find_mmg()
     if not mmg:
         raise SystemExit("mmg3d_O3 not found: `make peers` fetches it (or set MMG3D)")

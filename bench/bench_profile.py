@@ -11,20 +11,15 @@ counted as "other" (for extending the patterns).
 
     pvpython bench/bench_profile.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output build/bench
 """
-import argparse
 import collections
 import datetime
 import os
 import re
 import shutil
 import subprocess
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
-sys.path.insert(0, HERE)
-import benchlib  # noqa: E402
-import meshes  # noqa: E402
+import benchlib  # (first: it puts tools/, Examples/ and build/python on sys.path)
+from localremesh_tools import meshes  # noqa: E402
 
 # What each process runs: read the input, run one stage, print its seconds.
 STAGE_SCRIPT = """
@@ -112,19 +107,15 @@ def profile(plugin, mesh_path, stage, backend, folder):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--plugin", required=True)
-    parser.add_argument("--output", default="bench-output")
-    parser.add_argument("--size", type=float, default=0.0165, help="gmsh edge of the sheared cube (0.0165: ~1M tets)")
-    parser.add_argument("--backend", default="STDThread")
-    args = parser.parse_args()
+    parser = benchlib.arguments(__doc__, size=(0.0165, "gmsh edge of the sheared cube (0.0165: ~1M tets)"),
+                                backend="vtkSMPTools backend of each stage's process")
     if not shutil.which("perf"):
+        parser.parse_args()
         print("bench_profile: perf is not installed (Debian linux-perf); nothing measured")
         return
-    folder = os.path.abspath(os.path.join(args.output, "profile"))
-    os.makedirs(folder, exist_ok=True)
+    args, folder = benchlib.start(parser, "profile", set_backend=False)  # (each stage's process sets it)
+    folder = os.path.abspath(folder)
     from paraview import simple
-    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
     points, tets = meshes.cube_mesh(args.size, "shear", os.path.join(args.output, "cache"))
     deformed = os.path.join(folder, "deformed.vtu")
     meshes.write_vtu(meshes.to_unstructured_grid(points, tets), deformed)

@@ -11,14 +11,10 @@ import argparse
 import json
 import os
 import subprocess
-import sys
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
-sys.path.insert(0, HERE)
-import meshes  # noqa: E402
-import benchlib  # noqa: E402
+import benchlib  # (first: it puts tools/, Examples/ and build/python on sys.path)
+from localremesh_tools import meshes  # noqa: E402
 from paraview import simple  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkSMPTools  # noqa: E402
 
@@ -31,9 +27,7 @@ PEERS = {
 
 def source_for(args):
     points, tets = meshes.cube_mesh(args.size, args.deform, args.output)
-    src = simple.TrivialProducer()
-    src.GetClientSideObject().SetOutput(meshes.to_unstructured_grid(points, tets))
-    src.UpdatePipeline()
+    src = benchlib.pipeline.producer(meshes.to_unstructured_grid(points, tets))
     return src, len(points), len(tets)
 
 
@@ -53,16 +47,11 @@ def peak_extra_mib(args):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--plugin", required=True)
-    parser.add_argument("--output", default="bench-output")
-    parser.add_argument("--size", type=float, default=0.0165, help="gmsh edge length (0.0165: ~1M tets)")
+    parser = benchlib.arguments(__doc__, size=(0.0165, "gmsh edge length (0.0165: ~1M tets)"))
     parser.add_argument("--deform", default="compress")
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--child", help=argparse.SUPPRESS)
-    args = parser.parse_args()
-    os.makedirs(args.output, exist_ok=True)
-    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
+    args, _ = benchlib.start(parser)
     if args.child:
         return peak_extra_mib(args)
     src, npoints, ntets = source_for(args)

@@ -19,23 +19,18 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 import time
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
-sys.path.insert(0, HERE)
-import meshes  # noqa: E402
-import benchlib  # noqa: E402
+import benchlib  # (first: it puts tools/, Examples/ and build/python on sys.path)
+from localremesh_tools import meshes  # noqa: E402
 from paraview import servermanager, simple  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 def quality(points, tets):
     """Min/max dihedral, min SF, counts below EAS 0.1-0.4, inverted and of Type I-IV, by our quality filter."""
-    src = simple.TrivialProducer()
-    src.GetClientSideObject().SetOutput(meshes.to_unstructured_grid(points, tets))
+    src = benchlib.pipeline.producer(meshes.to_unstructured_grid(points, tets))
     q = simple.ComputeEENEQuality(Input=src)
     data = servermanager.Fetch(q)
     cd = data.GetCellData()
@@ -55,15 +50,13 @@ def quality(points, tets):
 
 
 def run_ours(points, tets):
-    src = simple.TrivialProducer()
-    src.GetClientSideObject().SetOutput(meshes.to_unstructured_grid(points, tets))
-    src.UpdatePipeline()
+    src = benchlib.pipeline.producer(meshes.to_unstructured_grid(points, tets))
     r = simple.ReconnectDPFlips(Input=src)
     start = time.perf_counter()
     r.UpdatePipeline()
     seconds = time.perf_counter() - start
     out = servermanager.Fetch(r)
-    conn = vtk_to_numpy(out.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    conn = benchlib.pipeline.tets_of(out)
     simple.Delete(r)
     simple.Delete(src)
     return conn, seconds
@@ -78,7 +71,7 @@ def write_tetgen(points, tets, base):
         f.write("%d 4 0\n" % len(tets))
         for i, t in enumerate(tets + 1):
             f.write("%d %d %d %d %d\n" % (i + 1, t[0], t[1], t[2], t[3]))
-    faces = benchlib.boundary_faces(tets) + 1
+    faces = meshes.boundary_faces(tets) + 1
     with open(base + ".face", "w") as f:
         f.write("%d 1\n" % len(faces))
         for i, t in enumerate(faces):
@@ -122,18 +115,11 @@ def child(args, stage):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--plugin", required=True)
-    parser.add_argument("--output", default="bench-output")
-    parser.add_argument("--size", type=float, default=0.035, help="gmsh edge (0.035: ~107k tets)")
+    parser = benchlib.arguments(__doc__, size=(0.035, "gmsh edge (0.035: ~107k tets)"),
+                                backend="vtkSMPTools backend for ours")
     parser.add_argument("--deformations", default="compress,stretch,shear")
-    parser.add_argument("--backend", default="STDThread", help="vtkSMPTools backend for ours")
     parser.add_argument("--child", help=argparse.SUPPRESS)
-    args = parser.parse_args()
-    os.makedirs(args.output, exist_ok=True)
-    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
-    from vtkmodules.vtkCommonCore import vtkSMPTools
-    vtkSMPTools.SetBackend(args.backend)
+    args, _ = benchlib.start(parser)
     if args.child:
         return child(args, lambda src: simple.ReconnectDPFlips(Input=src))
     have_tetgen = shutil.which("tetgen") is not None

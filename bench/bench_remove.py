@@ -8,25 +8,16 @@ Every result is measured by our Compute EE/NE Quality.
 import argparse
 import json
 import os
-import sys
 import time
 
-import numpy as np
-
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
-sys.path.insert(0, HERE)
+import benchlib  # (first: it puts tools/, Examples/ and build/python on sys.path)
+from localremesh_tools import meshes  # noqa: E402
 import bench_reconnect as common  # noqa: E402
-import benchlib  # noqa: E402
-import meshes  # noqa: E402
 from paraview import servermanager, simple  # noqa: E402
-from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 
 def run_ours(points, tets):
-    src = simple.TrivialProducer()
-    src.GetClientSideObject().SetOutput(meshes.to_unstructured_grid(points, tets))
-    src.UpdatePipeline()
+    src = benchlib.pipeline.producer(meshes.to_unstructured_grid(points, tets))
     reconnect = simple.ReconnectDPFlips(Input=src)
     remove = simple.RemoveDegenerateTets(Input=reconnect)
     start = time.perf_counter()
@@ -35,8 +26,7 @@ def run_ours(points, tets):
     remove.UpdatePipeline()
     end = time.perf_counter()
     out = servermanager.Fetch(remove)
-    out_points = vtk_to_numpy(out.GetPoints().GetData()).astype(np.float64)
-    out_tets = vtk_to_numpy(out.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    out_points, out_tets = benchlib.pipeline.points_of(out), benchlib.pipeline.tets_of(out)
     changes = out.GetFieldData().GetArray("NodeChanges").GetTuple(0)
     return out_points, out_tets, end - start, middle - start, changes
 
@@ -49,18 +39,10 @@ def reconnected_then_remove(src):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--plugin", required=True)
-    parser.add_argument("--output", default="bench-output")
-    parser.add_argument("--size", type=float, default=0.0165, help="gmsh edge (0.0165: ~1M tets)")
+    parser = benchlib.arguments(__doc__, size=(0.0165, "gmsh edge (0.0165: ~1M tets)"), backend="vtkSMPTools backend")
     parser.add_argument("--deformations", default="shear")
-    parser.add_argument("--backend", default="STDThread")
     parser.add_argument("--child", help=argparse.SUPPRESS)
-    args = parser.parse_args()
-    os.makedirs(args.output, exist_ok=True)
-    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
-    from vtkmodules.vtkCommonCore import vtkSMPTools
-    vtkSMPTools.SetBackend(args.backend)
+    args, _ = benchlib.start(parser)
     if args.child:
         return common.child(args, reconnected_then_remove)
     mmg = benchlib.find_mmg()

@@ -16,16 +16,12 @@ import datetime
 import json
 import os
 import subprocess
-import sys
 import time
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
-sys.path.insert(0, HERE)
-import benchlib  # noqa: E402
-import meshes  # noqa: E402
+import benchlib  # (first: it puts tools/, Examples/ and build/python on sys.path)
+from localremesh_tools import meshes  # noqa: E402
 
 # gmsh edge lengths of the unit cube: tets grow as edge^-3 (0.0165: 1.01M tets)
 SIZES = {"100k": 0.0355, "300k": 0.0247, "1M": 0.0165, "2M": 0.0131, "5M": 0.00965}
@@ -50,12 +46,10 @@ def child(args):
     """One size, one backend: every stage, as JSON on the last line of stdout."""
     from paraview import simple
     from vtkmodules.vtkCommonCore import vtkSMPTools
-    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
+    benchlib.pipeline.load_plugin(args.plugin)
     vtkSMPTools.SetBackend(args.backend)
     points, tets = meshes.cube_mesh(args.size, "shear", os.path.join(args.output, "cache"))
-    source = simple.TrivialProducer()
-    source.GetClientSideObject().SetOutput(meshes.to_unstructured_grid(points, tets))
-    source.UpdatePipeline()
+    source = benchlib.pipeline.producer(meshes.to_unstructured_grid(points, tets))
     quality = simple.ComputeEENEQuality(Input=source)
     reconnect = simple.ReconnectDPFlips(Input=source)
     remove = simple.RemoveDegenerateTets(Input=reconnect)
@@ -100,9 +94,7 @@ def plot(results, png):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--plugin", required=True)
-    parser.add_argument("--output", default="bench-output")
+    parser = benchlib.arguments(__doc__)
     parser.add_argument("--sizes", default=",".join(SIZES), help="of " + ", ".join(SIZES))
     parser.add_argument("--threads-at", default="1M", help="the size of the 1 against 2 threads run (none: no such run)")
     parser.add_argument("--remesh-property", action="append", default=[], metavar="NAME=NUMBER",
@@ -110,8 +102,7 @@ def main():
     parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     parser.add_argument("--size", type=float, help=argparse.SUPPRESS)
     parser.add_argument("--backend", default="STDThread", help=argparse.SUPPRESS)
-    args = parser.parse_args()
-    os.makedirs(args.output, exist_ok=True)
+    args, _ = benchlib.start(parser, load_plugin=False, set_backend=False)  # (each size runs in a child)
     if args.child:
         child(args)
         return

@@ -10,21 +10,16 @@ bench_sheared_curved.md and .json to --output.
 
     PYTHONPATH=build/python python3 bench/bench_sheared_curved.py --output build/bench
 """
-import argparse
 import json
 import os
 import subprocess
-import sys
 import time
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
-sys.path.append(os.path.join(HERE, "..", "build", "python"))  # (an installed package first)
-import benchlib  # noqa: E402
+import benchlib  # (first: it puts tools/, Examples/ and build/python on sys.path)
+from localremesh_tools import meshes  # noqa: E402
 import localremesh  # noqa: E402
-import meshes  # noqa: E402
 
 # OpenCASCADE solids, unit-ish size; {size} is gmsh's element size
 SHAPES = {
@@ -59,7 +54,7 @@ def quality_of(mesh):
 
 def tetgen(points, tets, folder, name):
     """TetGen -pq1.2 on the mesh's boundary triangles: (points, tets, seconds)."""
-    faces = benchlib.boundary_faces(tets)
+    faces = meshes.boundary_faces(tets)
     used = np.unique(faces)
     index = -np.ones(len(points), dtype=np.int64)
     index[used] = np.arange(len(used))
@@ -80,12 +75,9 @@ def tetgen(points, tets, folder, name):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--output", default="bench-output")
+    parser = benchlib.arguments(__doc__, plugin=False, size=(0.1, "gmsh element size"))
     parser.add_argument("--shapes", default=",".join(SHAPES), help="of " + ", ".join(SHAPES))
-    parser.add_argument("--size", type=float, default=0.1, help="gmsh element size")
-    args = parser.parse_args()
-    os.makedirs(args.output, exist_ok=True)
+    args, _ = benchlib.start(parser)
     rows = []
     for name in args.shapes.split(","):
         points, tets = mesh_shape(name, args.size, os.path.join(args.output, "gmsh"))

@@ -11,18 +11,14 @@ node, inverted) by Compute EE/NE Quality.
 
     pvpython bench/bench_slivers.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so --output build/bench
 """
-import argparse
 import datetime
 import os
 import statistics
 import subprocess
-import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
-sys.path.insert(0, HERE)
-import benchlib  # noqa: E402
-import meshes  # noqa: E402
+import benchlib  # (first: it puts tools/, Examples/ and build/python on sys.path)
+from localremesh_tools import meshes  # noqa: E402
 from paraview import simple  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkSMPTools  # noqa: E402
 
@@ -73,20 +69,13 @@ def tetgen(switches, stl, folder):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--plugin", required=True)
-    parser.add_argument("--output", default="bench-output")
-    parser.add_argument("--backend", default="STDThread")
+    parser = benchlib.arguments(__doc__, backend="vtkSMPTools backend")
     parser.add_argument("--parts", default="cad_part," + ",".join(PARTS), help="of cad_part, " + ", ".join(PARTS))
     parser.add_argument("--repeat", type=int, default=3,
                         help="runs of each, taken in turn (the seconds reported are the medians)")
     parser.add_argument("--flip-planar-boundary", action="store_true",
                         help="Remove Degenerate Tets with Flip Planar Boundary (off by default)")
-    args = parser.parse_args()
-    folder = os.path.join(args.output, "slivers")
-    os.makedirs(folder, exist_ok=True)
-    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
-    vtkSMPTools.SetBackend(args.backend)
+    args, folder = benchlib.start(parser, "slivers")
     lines = ["# Raw tetrahedralisations of CAD surfaces: repaired, or meshed anew", "",
              "Command: `pvpython bench/bench_slivers.py --plugin ... --output %s%s` (%s UTC, vtkSMPTools backend %s, "
              "%d cores)" % (args.output, " --flip-planar-boundary" if args.flip_planar_boundary else "", datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"),

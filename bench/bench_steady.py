@@ -7,30 +7,18 @@ this pvpython process; the first repair is timed too.
 
     pvpython bench/bench_steady.py --plugin build/lib/paraview-5.11/plugins/LocalRemesh/LocalRemesh.so
 """
-import argparse
 import datetime
 import os
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Examples"))
-sys.path.insert(0, HERE)
-import benchlib  # noqa: E402
-import meshes  # noqa: E402
+import benchlib  # (first: it puts tools/, Examples/ and build/python on sys.path)
+from localremesh_tools import meshes  # noqa: E402
 from paraview import simple  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkSMPTools  # noqa: E402
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--plugin", required=True)
-    parser.add_argument("--output", default="bench-output")
-    parser.add_argument("--size", type=float, default=0.0165, help="gmsh edge (0.0165: ~1M tets)")
-    parser.add_argument("--backend", default="STDThread")
-    args = parser.parse_args()
-    os.makedirs(args.output, exist_ok=True)
-    simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
-    vtkSMPTools.SetBackend(args.backend)
+    parser = benchlib.arguments(__doc__, size=(0.0165, "gmsh edge (0.0165: ~1M tets)"), backend="vtkSMPTools backend")
+    args, _ = benchlib.start(parser)
     points, tets = meshes.cube_mesh(args.size, "shear", os.path.join(args.output, "cache"))
     deformed = meshes.to_unstructured_grid(points, tets)
 

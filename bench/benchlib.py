@@ -1,12 +1,62 @@
-"""What the benchmarks do the same way: peak memory of a filter in this
-process, wall time and peak memory of a peer's process, and the report."""
+"""What the benchmarks do the same way: the start of their command line, peak
+memory of a filter in this process, wall time and peak memory of a peer's
+process, the peers (mmg3d), and the report.
+
+Importing it also makes the rest importable, for every bench script (they run
+from any folder, as `pvpython bench/bench_X.py` or `python3 bench/bench_X.py`):
+the helper package tools/localremesh_tools (meshes, pvpython helpers), the
+examples whose loops two benchmarks time (Examples/sphere_duct.py,
+Examples/oscillating.py), and the package localremesh of the build
+(build/python; an installed one first).
+"""
+import argparse
 import json
 import os
 import shutil
 import subprocess
+import sys
 import time
 
 import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+sys.path.insert(1, os.path.join(ROOT, "Examples"))
+sys.path.append(os.path.join(ROOT, "build", "python"))  # (an installed package first)
+
+from localremesh_tools import meshes, pipeline  # noqa: E402
+
+
+def arguments(doc, plugin=True, size=None, backend=None):
+    """The start of a benchmark's command line: --plugin SO (required; plugin=False for
+    the benchmarks without ParaView), --output (default bench-output), --size X (size:
+    (default, help)), --backend NAME (the vtkSMPTools backend, default STDThread;
+    backend: its help text)."""
+    parser = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    if plugin:
+        parser.add_argument("--plugin", required=True, help="the LocalRemesh plugin (LocalRemesh.so)")
+    parser.add_argument("--output", default="bench-output", help="folder for the report, caches and meshes")
+    if size:
+        parser.add_argument("--size", type=float, default=size[0], help=size[1])
+    if backend:
+        parser.add_argument("--backend", default="STDThread", help=backend)
+    return parser
+
+
+def start(parser, subfolder=None, load_plugin=True, set_backend=True):
+    """Parses the command line and makes --output (and output/subfolder); loads --plugin
+    into paraview.simple and sets the --backend of vtkSMPTools (each when the parser has
+    it and not told otherwise: a loop of Examples/ loads the plugin itself). Returns
+    (args, the folder made)."""
+    args = parser.parse_args()
+    folder = os.path.join(args.output, subfolder) if subfolder else args.output
+    os.makedirs(folder, exist_ok=True)
+    if load_plugin and getattr(args, "plugin", None):
+        pipeline.load_plugin(args.plugin)
+    if set_backend and getattr(args, "backend", None):
+        from vtkmodules.vtkCommonCore import vtkSMPTools
+        vtkSMPTools.SetBackend(args.backend)
+    return args, folder
 
 
 def status_kib(field):
@@ -64,9 +114,7 @@ def timed(make, grid, **properties):
     """(a copy of the output, wall seconds of the filter's update) of
     make(a producer of grid, **properties), e.g. make = simple.ReconnectDPFlips."""
     from paraview import servermanager, simple
-    source = simple.TrivialProducer()
-    source.GetClientSideObject().SetOutput(grid)
-    source.UpdatePipeline()
+    source = pipeline.producer(grid)
     proxy = make(source, **properties)
     start = time.perf_counter()
     proxy.UpdatePipeline()
@@ -80,40 +128,27 @@ def timed(make, grid, **properties):
 def quality_counts(grid):
     """Counts of a grid by Compute EE/NE Quality: tets, typed I-IV, those with a
     free (interior) node, inverted or flat, min dihedral."""
-    import numpy as np
-    from paraview import servermanager, simple
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    import meshes
-    src = simple.TrivialProducer()
-    src.GetClientSideObject().SetOutput(grid)
+    from paraview import simple
+    src = pipeline.producer(grid)
     q = simple.ComputeEENEQuality(Input=src)
-    data = servermanager.Fetch(q)
-    types = vtk_to_numpy(data.GetCellData().GetArray("DegenerateType"))
-    tets = vtk_to_numpy(data.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    data = pipeline.fetch(q)
+    types = pipeline.cell_array(data, "DegenerateType")
+    tets = pipeline.tets_of(data)
     boundary = meshes.boundary_node_mask(tets, data.GetNumberOfPoints())
     interior = ~np.all(boundary[tets], axis=1)
     typed = (types >= 1) & (types <= 4)
     result = dict(tets=int(len(tets)), typed=int(np.count_nonzero(typed)),
                   typed_interior=int(np.count_nonzero(typed & interior)),
                   inverted=int(np.count_nonzero(types == 5)), interior_nodes=int(np.count_nonzero(~boundary)),
-                  min_dihedral=float(vtk_to_numpy(data.GetCellData().GetArray("MinDihedralAngle")).min()))
+                  min_dihedral=float(pipeline.cell_array(data, "MinDihedralAngle").min()))
     simple.Delete(q)
     simple.Delete(src)
     return result
 
 
-FACES = [(1, 2, 3), (0, 3, 2), (0, 1, 3), (0, 2, 1)]
-
-
-def boundary_faces(tets):
-    faces = np.sort(tets[:, FACES].reshape(-1, 3), axis=1)
-    unique, counts = np.unique(faces, axis=0, return_counts=True)
-    return unique[counts == 1]
-
-
 def find_mmg():
     candidates = [os.environ.get("MMG3D", ""), shutil.which("mmg3d_O3") or "",
-                  os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "peers", "mmg3d", "mmg3d_O3")]
+                  os.path.join(ROOT, "build", "peers", "mmg3d", "mmg3d_O3")]
     return next((c for c in candidates if c and os.access(c, os.X_OK)), None)
 
 
@@ -121,7 +156,7 @@ def run_mmg(mmg, points, tets, work, options=("-nomove", "-noinsert"), timeout=N
     """mmg3d -optim on the mesh (its boundary triangles Required): (points, tets,
     seconds, peak MiB) of its process; with `timeout` (seconds) a TimeoutError when
     it runs longer (mmg3d can cycle forever on a deformed mesh)."""
-    faces = boundary_faces(tets) + 1
+    faces = meshes.boundary_faces(tets) + 1
     path_in, path_out = os.path.join(work, "mmg_in.mesh"), os.path.join(work, "mmg_out.mesh")
     with open(path_in, "w") as f:
         f.write("MeshVersionFormatted 2\nDimension 3\nVertices\n%d\n" % len(points))

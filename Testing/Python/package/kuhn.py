@@ -7,9 +7,10 @@ import sys
 
 import numpy as np
 
-# Examples/meshes.py: the §3.2 deformations, the gmsh cube, boundary masks (numpy only at import)
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "Examples"))
-import meshes  # noqa: E402
+# The repository's helper package (tools/localremesh_tools, pure Python, numpy only at import):
+# the §3.2 deformations, the gmsh cube, faces and boundary masks
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "tools"))
+from localremesh_tools import meshes  # noqa: E402
 
 # the six Kuhn tets of a cube: the axes stepped along, in order
 _AXES = [(0, 1, 2), (0, 2, 1), (1, 0, 2), (1, 2, 0), (2, 0, 1), (2, 1, 0)]
@@ -55,16 +56,8 @@ def jittered_block(n, squash=3.0, jitter=0.4):
     return np.array(points, dtype=np.float64), np.array(tets, dtype=np.int64)
 
 
-def signed_volumes(points, tets):
-    p = points[tets]
-    return np.einsum("ij,ij->i", np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), p[:, 3] - p[:, 0]) / 6.0
-
-
-def boundary_faces(tets):
-    """Faces (sorted node triples) of one tet only."""
-    faces = np.sort(tets[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
-    unique, count = np.unique(faces, axis=0, return_counts=True)
-    return unique[count == 1]
+signed_volumes = meshes.signed_volumes
+boundary_faces = meshes.boundary_faces  # faces (sorted node triples) of one tet only
 
 
 def boundary_nodes(tets, count):
@@ -87,3 +80,10 @@ def knife_prism(degrees=6.0, layers=4):
     negative = signed_volumes(points, tets) < 0
     tets[negative, :2] = tets[negative, 1::-1]
     return points, tets
+
+
+def shear(points, amount=0.3):
+    """A displacement that shears the block in x with height (prescribed on the boundary)."""
+    d = np.zeros_like(points)
+    d[:, 0] = amount * points[:, 2] / points[:, 2].max()
+    return d

@@ -29,8 +29,8 @@ def test_readme_shows_the_loop():
 @pytest.mark.skipif(not __import__("shutil").which("gmsh"), reason="gmsh meshes the duct")
 def test_the_loop_runs(tmp_path):
     meshio = pytest.importorskip("meshio")
-    sys.path.insert(0, os.path.join(SOURCE_DIR, "Examples"))
-    import meshes
+    sys.path.insert(0, os.path.join(SOURCE_DIR, "tools"))
+    from localremesh_tools import meshes
     points, tets = meshes.sphere_duct_mesh(0.25, cache_dir=str(tmp_path))
     msh = next(p for p in os.listdir(tmp_path) if p.endswith(".msh"))
     out = str(tmp_path / "out.vtu")

@@ -2,18 +2,13 @@
 (no ParaView): each stage on small numpy meshes with the invariants the filters'
 tests check (volume kept, boundary and interfaces unchanged and their nodes bit
 for bit, no inverted tet, every array carried, the summary), bad input, the
-options and their defaults (against the plugin XML), meshio and pyvista, the GIL
-and the command. Run by CTest as Python.package (PYTHONPATH=<build>/python), or
-after `pip install .` as `python3 -m pytest Testing/Python/package`.
-The comparison with the filters, bit for bit, is Testing/Python/test_package_filters.py (pvpython).
-LOCALREMESH_TEST_PVPYTHON_COMMAND (<build>/bin/localremesh, set by CTest) runs the command's
-hand-over of ParaView's formats to the real pvpython command; without it a fake one is used."""
+options and their defaults (against the plugin XML), the GIL. meshio and pyvista:
+test_interop.py; the package's command: test_command.py. Run by CTest as Python.package
+(PYTHONPATH=<build>/python), or after `pip install .` as `python3 -m pytest Testing/Python/package`.
+The comparison with the filters, bit for bit, is Testing/Python/test_package_filters.py (pvpython)."""
 import os
 import re
-import resource
 import shutil
-import subprocess
-import sys
 import threading
 import time
 import xml.etree.ElementTree as ET
@@ -23,105 +18,10 @@ import pytest
 
 import kuhn
 import localremesh as lr
+from stagetest import STAGE_FUNCTIONS, STAGES, check_invariants, interface_set, with_arrays
 
 SOURCE_DIR = os.environ.get("LOCALREMESH_SOURCE_DIR",
                             os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", ".."))
-STAGES = {  # stage -> the ParaView filter (Plugin/*.xml)
-    "quality": "ComputeEENEQuality", "reconnect": "ReconnectDPFlips", "remove_degenerate": "RemoveDegenerateTets",
-    "pseudo_elastic_deform": "PseudoElasticDeform", "local_remesh": "LocalRemesh"}
-STAGE_FUNCTIONS = {"quality": lr.quality, "reconnect": lr.reconnect, "remove_degenerate": lr.remove_degenerate,
-                   "pseudo_elastic_deform": lr.pseudo_elastic_deform, "local_remesh": lr.local_remesh}
-
-
-def with_arrays(points, tets, regions=None):
-    """A Mesh with a linear field, integer, bool, float32 and vector arrays."""
-    n, m = len(points), len(tets)
-    point_data = {"x": points[:, 0].copy(), "ids": np.arange(n, dtype=np.int32), "flag": points[:, 0] > 2.5,
-                  "single": points[:, 1].astype(np.float32), "vector": points * 2.0}
-    cell_data = {"cell": np.arange(m, dtype=np.int64), "weight": np.linspace(0.0, 1.0, m)}
-    return lr.Mesh(points, tets, point_data, cell_data, regions)
-
-
-@pytest.fixture(scope="module")
-def block():
-    return with_arrays(*kuhn.jittered_block(6))
-
-
-@pytest.fixture(scope="module")
-def remeshed(block):
-    return lr.local_remesh(block)
-
-
-@pytest.fixture(scope="module")
-def repaired(block):
-    return lr.remove_degenerate(block)
-
-
-@pytest.fixture(scope="module")
-def reconnected(block):
-    return lr.reconnect(block)
-
-
-def faces_of(tets):
-    return np.sort(tets[:, [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]]].reshape(-1, 3), axis=1)
-
-
-def interface_faces(tets, regions):
-    """The faces between tets of different regions (sorted node triples, unique)."""
-    faces = faces_of(tets)
-    owner = np.repeat(regions, 4)
-    order = np.lexsort(faces.T[::-1])
-    faces, owner = faces[order], owner[order]
-    same = np.all(faces[1:] == faces[:-1], axis=1)
-    pairs = np.nonzero(same & (owner[1:] != owner[:-1]))[0]
-    return {tuple(f) for f in faces[pairs]}
-
-
-def check_invariants(before, after, moved_boundary=None):
-    """What every stage keeps: the shared checker's verdict (localremesh.check_invariants,
-    the core's MeshInvariants as the Check Mesh Invariants filter runs it; a motion moves
-    the boundary), and again here, by other means: no inverted tet, the volume, the
-    boundary faces and their nodes bit for bit, every array carried, the summary."""
-    # (a repair may move an interior node where it needs to, as the loop's check allows)
-    check = lr.check_invariants(before, after, allow_moved_nodes=True)
-    if moved_boundary is None:
-        assert check["passed"], check["violations"]
-    else:  # (a motion changes the volume and the boundary: those are the two it may break)
-        assert all("volume" in v.lower() or "surface" in v.lower() or "boundary" in v.lower()
-                   for v in check["violations"]), check["violations"]
-    assert check["inverted"][1] == 0
-    assert len(after.tets) and after.tets.min() >= 0 and after.tets.max() < len(after.points)
-    assert np.all(kuhn.signed_volumes(after.points, after.tets) > 0), "an inverted or flat tet"
-    if moved_boundary is None:
-        assert kuhn.signed_volumes(after.points, after.tets).sum() == pytest.approx(
-            kuhn.signed_volumes(before.points, before.tets).sum(), rel=1e-12)
-    original = after.point_data.get("OriginalPointId", np.arange(len(after.points)))
-    assert original.dtype == np.int64
-    kept = original >= 0
-    target = before.points if moved_boundary is None else moved_boundary
-    boundary_in = kuhn.boundary_nodes(before.tets, len(before.points))
-    # every boundary node is kept, bit for bit
-    assert np.all(np.isin(np.nonzero(boundary_in)[0], original[kept]))
-    boundary_out = kuhn.boundary_nodes(after.tets, len(after.points))
-    assert np.all(kept[boundary_out])
-    np.testing.assert_array_equal(after.points[boundary_out], target[original[boundary_out]])
-    # the boundary's faces are the input's
-    mapped = {tuple(sorted(f)) for f in original[kuhn.boundary_faces(after.tets)]}
-    assert mapped == {tuple(f) for f in kuhn.boundary_faces(before.tets)}
-    # every array carried, float as float64, integral as int64
-    for name, values in before.point_data.items():
-        out = after.point_data[name]
-        assert out.shape[0] == len(after.points) and out.shape[1:] == values.shape[1:], name
-        assert out.dtype == (np.float64 if values.dtype.kind == "f" else np.int64), name
-    for name, values in before.cell_data.items():
-        out = after.cell_data[name]
-        assert out.shape[0] == len(after.tets) and out.dtype == (np.float64 if values.dtype.kind == "f" else np.int64)
-        assert set(np.unique(out)) <= set(np.unique(values)), name  # a new tet takes an input tet's data
-    assert isinstance(after.summary, dict) and after.summary
-    for name, entry in after.summary.items():
-        assert isinstance(entry, dict) and entry, name
-
-
 def test_the_shared_checker_finds_what_is_broken(block):
     """check_invariants is no rubber stamp: a moved boundary node, a lost array, a
     flipped tet are each reported."""
@@ -276,23 +176,16 @@ def test_regions_keep_their_interfaces():
     for out, values in ((by_regions, by_regions.regions), (by_array, by_array.cell_data["Material"])):
         assert values is not None and len(values) == len(out.tets)
         original = out.point_data["OriginalPointId"]
-        mapped = {tuple(sorted(original[list(f)])) for f in interface_faces(out.tets, values)}
-        assert mapped == interface_faces(tets, regions)
-        assert np.all(original[np.unique(list(interface_faces(out.tets, values)))] >= 0)
+        mapped = {tuple(sorted(original[list(f)])) for f in interface_set(out.tets, values)}
+        assert mapped == interface_set(tets, regions)
+        assert np.all(original[np.unique(list(interface_set(out.tets, values)))] >= 0)
     np.testing.assert_array_equal(by_regions.points, by_array.points)
     np.testing.assert_array_equal(by_regions.tets, by_array.tets)
 
 
-def shear(points, amount=0.3):
-    """A displacement that shears the block in x with height (prescribed on the boundary)."""
-    d = np.zeros_like(points)
-    d[:, 0] = amount * points[:, 2] / points[:, 2].max()
-    return d
-
-
 def test_pseudo_elastic_deform_moves_the_boundary_exactly():
     points, tets = kuhn.jittered_block(5)
-    d = shear(points)
+    d = kuhn.shear(points)
     mesh = lr.Mesh(points, tets, point_data={"Displacement": d, "x": points[:, 0].copy()})
     out = lr.pseudo_elastic_deform(mesh)
     np.testing.assert_array_equal(out.tets, tets)
@@ -318,7 +211,7 @@ def test_pseudo_elastic_deform_moves_the_boundary_exactly():
 
 def test_local_remesh_with_the_motion_inside():
     points, tets = kuhn.jittered_block(5)
-    d = shear(points, 0.8)
+    d = kuhn.shear(points, 0.8)
     mesh = lr.Mesh(points, tets, point_data={"D": d})
     out = lr.local_remesh(mesh, displacement_array="D", substeps=2)
     check_invariants(mesh, out, moved_boundary=points + d)
@@ -573,250 +466,3 @@ def test_the_gil_is_released_while_a_stage_runs():
     # this thread ran all along: no gap anywhere near the stage's time
     gaps = np.diff([start] + ticks)
     assert len(ticks) > 20 and gaps.max() < 0.5 * seconds, (len(ticks), gaps.max(), seconds)
-
-
-# ----------------------------------------------------------------------------- meshio, pyvista
-def test_meshio_round_trip(tmp_path, remeshed):
-    meshio = pytest.importorskip("meshio")
-    path = str(tmp_path / "remeshed.vtu")
-    meshio.write(path, lr.to_meshio(remeshed))
-    back = lr.from_meshio(meshio.read(path))
-    np.testing.assert_array_equal(back.points, remeshed.points)
-    np.testing.assert_array_equal(back.tets, remeshed.tets)
-    for data, other in ((back.point_data, remeshed.point_data), (back.cell_data, remeshed.cell_data)):
-        assert data.keys() == other.keys()
-        for name in data:
-            np.testing.assert_array_equal(data[name], other[name], err_msg=name)
-    again = lr.local_remesh(back)  # the carried TargetSize back in
-    check_invariants(back, again)
-
-
-def test_meshio_regions_and_other_cells():
-    meshio = pytest.importorskip("meshio")
-    points, tets = kuhn.jittered_block(3)
-    material = (points[tets].mean(axis=1)[:, 0] >= 1.5).astype(np.int64)
-    triangles = kuhn.boundary_faces(tets)
-    m = meshio.Mesh(points, [("triangle", triangles), ("tetra", tets)],
-                    cell_data={"gmsh:physical": [np.full(len(triangles), 7), material + 1]})
-    with pytest.raises(lr.InputError, match="has %d triangle cells: a localremesh.Mesh holds tetra cells only"
-                       % len(triangles)):
-        lr.from_meshio(m)
-    mesh = lr.from_meshio(m, regions="gmsh:physical", drop_other_cells=True)
-    np.testing.assert_array_equal(mesh.tets, tets)
-    np.testing.assert_array_equal(mesh.regions, material + 1)
-    np.testing.assert_array_equal(mesh.cell_data["gmsh:physical"], material + 1)
-    empty = meshio.Mesh(points, [("triangle", np.zeros((0, 3), int)), ("tetra", tets)])
-    assert len(lr.from_meshio(empty).tets) == len(tets)  # an empty block is no other cell
-    written = lr.to_meshio(lr.local_remesh(mesh))
-    assert [b.type for b in written.cells] == ["tetra"] and "Region" in written.cell_data
-
-
-def test_pyvista_round_trip(remeshed):
-    pyvista = pytest.importorskip("pyvista")
-    with pytest.raises(lr.InputError, match="8 cells that are not tetrahedra"):
-        lr.from_pyvista(pyvista.ImageData(dimensions=(3, 3, 3)) if hasattr(pyvista, "ImageData")
-                        else pyvista.UniformGrid(dimensions=(3, 3, 3)))
-    grid = lr.to_pyvista(remeshed)
-    assert grid.n_cells == len(remeshed.tets)
-    assert list(grid.field_data["NodeChanges"]) == list(remeshed.summary["NodeChanges"].values())
-    back = lr.from_pyvista(grid)
-    np.testing.assert_array_equal(back.points, remeshed.points)
-    np.testing.assert_array_equal(back.tets, remeshed.tets)
-    for name in remeshed.point_data:
-        np.testing.assert_array_equal(back.point_data[name], remeshed.point_data[name])
-
-
-# ----------------------------------------------------------------------------- the command
-def command(*args, env=None, timeout=600, **kwargs):
-    """Runs the command; env: variables to set, None values to unset."""
-    environment = dict(os.environ)
-    for name, value in (env or {}).items():
-        if value is None:
-            environment.pop(name, None)
-        else:
-            environment[name] = str(value)
-    return subprocess.run([sys.executable, "-m", "localremesh.cli"] + [str(a) for a in args],
-                          capture_output=True, text=True, env=environment, timeout=timeout, **kwargs)
-
-
-def test_help_starts_without_numpy_and_quickly():
-    code = ("import sys\nimport localremesh.cli as c\ntry:\n    c.main(['--help'])\nexcept SystemExit:\n    pass\n"
-            "print('IMPORTED', 'numpy' in sys.modules, 'meshio' in sys.modules)")
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
-    assert result.returncode == 0, result.stderr
-    assert "IMPORTED False False" in result.stdout
-    assert "--split-above X" in result.stdout and "--deform-rigid-layers N" in result.stdout
-    assert "Default: 1.7." in result.stdout  # the core's default
-    cpu = []
-    for _ in range(3):
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        assert command("--help").returncode == 0
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-        cpu.append(after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime)
-    assert min(cpu) < 0.3, cpu
-
-
-def test_command_deforms_and_remeshes(tmp_path):
-    meshio = pytest.importorskip("meshio")
-    points, tets = kuhn.jittered_block(5)
-    d = shear(points, 0.8)
-    path_in, path_out = tmp_path / "in.vtu", tmp_path / "out.vtu"
-    meshio.write(str(path_in), meshio.Mesh(points, [("tetra", tets)], point_data={"D": d}))
-    result = command(path_in, path_out, "--deform", "D", "--max-iterations", "3", "--deform-rigid-layers", "1")
-    assert result.returncode == 0, result.stderr
-    assert re.search(r"in\.vtu -> .*out\.vtu \(vtu\): nodes \d+ -> \d+, tets \d+ -> \d+\. Pseudo-Elastic Deform:",
-                     result.stdout), result.stdout
-    out = lr.from_meshio(meshio.read(str(path_out)))
-    expected = lr.local_remesh(lr.pseudo_elastic_deform(lr.Mesh(points, tets, point_data={"D": d}), "D",
-                                                        rigid_layers=1), max_iterations=3)
-    np.testing.assert_array_equal(out.points, expected.points)
-    np.testing.assert_array_equal(out.tets, expected.tets)
-    # the loop goes on with the output
-    again = command(path_out, path_out, "-q")
-    assert again.returncode == 0 and again.stdout == "", again.stderr
-
-
-def test_command_errors(tmp_path):
-    meshio = pytest.importorskip("meshio")
-    result = command(tmp_path / "missing.vtu", tmp_path / "out.vtu")
-    assert result.returncode == 1 and "no such file" in result.stderr
-    points, tets = kuhn.jittered_block(2)
-    path = tmp_path / "with_triangles.vtu"
-    meshio.write(str(path), meshio.Mesh(points, [("tetra", tets), ("triangle", kuhn.boundary_faces(tets))]))
-    result = command(path, tmp_path / "out.vtu")
-    assert result.returncode == 1 and "--drop-other-cells" in result.stderr, result.stderr
-    assert command(path, tmp_path / "out.vtu", "--drop-other-cells", "-q").returncode == 0
-    result = command(path, tmp_path / "out.vtu", "--drop-other-cells", "--split-above", "1")
-    assert result.returncode == 1 and "SplitAbove (1) must be at least twice" in result.stderr
-    result = command(path, tmp_path / "out.vtu", "--drop-other-cells", "--deform", "D")
-    assert result.returncode == 1 and "has no point array D" in result.stderr
-    assert command(path, tmp_path / "out.vtu", "--no-such-option").returncode == 2
-    assert command(path, tmp_path / "out.vtu", "--objective", "best").returncode == 2
-
-
-def test_command_gmsh_41_with_physical_groups(tmp_path):
-    meshio = pytest.importorskip("meshio")
-    if shutil.which("gmsh") is None:
-        pytest.skip("no gmsh")
-    geo = tmp_path / "cube.geo"
-    geo.write_text(kuhn.meshes.CUBE_GEO.format(size=0.25))
-    msh = tmp_path / "cube.msh"
-    subprocess.run(["gmsh", "-3", "-nt", "1", "-v", "1", "-format", "msh41", "-o", str(msh), str(geo)], check=True,
-                   stdout=subprocess.DEVNULL)
-    source = meshio.read(str(msh))
-    sheared = source.points.copy()
-    sheared[:, 2] += 1.5 * sheared[:, 1]
-    source.points = sheared
-    meshio.write(str(msh), source, file_format="gmsh")
-    result = command(msh, tmp_path / "out.msh", "--drop-other-cells")
-    assert result.returncode == 0, result.stderr
-    assert "(gmsh)" in result.stdout
-    out = meshio.read(str(tmp_path / "out.msh"))
-    assert [b.type for b in out.cells] == ["tetra"]
-    assert set(np.unique(out.cell_data["gmsh:physical"][0])) == {1}
-
-
-# ----------------------------------------------------------------------------- ParaView's formats
-FAKE_PVPYTHON_COMMAND = """#!{python}
-import json, os, sys
-with open({record!r}, "w") as f:
-    json.dump({{"argv": sys.argv, "threads": os.environ.get("VTK_SMP_MAX_THREADS"),
-               "pid": os.getpid()}}, f)
-print("the fake pvpython command")
-sys.exit(7)
-"""
-
-
-def fake_pvpython_command(directory, name="fake-localremesh"):
-    """A program that records its argv (and VTK's thread count) in directory/record.json."""
-    path, record = directory / name, directory / "record.json"
-    path.write_text(FAKE_PVPYTHON_COMMAND.format(python=sys.executable, record=str(record)))
-    path.chmod(0o755)
-    return path, record
-
-
-def read_record(record):
-    import json
-    return json.loads(record.read_text())
-
-
-def test_paraview_formats_go_to_the_pvpython_command_with_the_same_arguments(tmp_path):
-    fake, record = fake_pvpython_command(tmp_path)
-    args = ["in.pvtu", "out.pvtu", "--max-iterations", "3", "--deform", "D", "--plugin", "other.so", "--progress",
-            "-q"]
-    result = command(*args, env={"LOCALREMESH_PVPYTHON_COMMAND": fake})
-    assert result.returncode == 7, result.stderr  # its exit status, its output: the process is the pvpython command's
-    assert result.stdout == "the fake pvpython command\n" and result.stderr == ""
-    done = read_record(record)
-    assert done["argv"] == [str(fake)] + args and done["threads"] is None
-    # OUT or --output-format in ParaView's format, any case; this command's own options translated
-    for args, expected, threads in (
-            (["in.vtu", "out.PVD"], ["in.vtu", "out.PVD"], None),
-            (["in.vtm", "out.msh", "--threads", "1", "--drop-other-cells"], ["in.vtm", "out.msh"], "1"),
-            (["in.vtu", "out.vtu", "--output-format=pvtu", "--threads=0"], ["in.vtu", "out.vtu", "--output-format=pvtu"],
-             None),
-            (["--split-above", "2", "a.pvti", "b.vtu"], ["--split-above", "2", "a.pvti", "b.vtu"], None)):
-        record.unlink()
-        result = command(*args, env={"LOCALREMESH_PVPYTHON_COMMAND": fake})
-        assert result.returncode == 7, (args, result.stderr)
-        done = read_record(record)
-        assert (done["argv"][1:], done["threads"]) == (expected, threads)
-    # found on PATH under its name when the variable is not set
-    on_path = tmp_path / "bin"
-    on_path.mkdir()
-    fake, record = fake_pvpython_command(on_path, "localremesh-pvpython")
-    result = command("in.pvd", "out.vtu", "--region-array", "none",
-                     env={"LOCALREMESH_PVPYTHON_COMMAND": None, "PATH": "%s:%s" % (on_path, os.environ.get("PATH", ""))})
-    assert result.returncode == 7, result.stderr
-    assert read_record(record)["argv"] == [str(on_path / "localremesh-pvpython"), "in.pvd", "out.vtu", "--region-array",
-                                           "none"]
-
-
-def test_meshio_formats_stay_here(tmp_path):
-    fake, record = fake_pvpython_command(tmp_path)
-    result = command(tmp_path / "missing.vtu", tmp_path / "out.msh", env={"LOCALREMESH_PVPYTHON_COMMAND": fake})
-    assert result.returncode == 1 and "missing.vtu: no such file" in result.stderr
-    assert not record.exists()
-    assert command("--help", env={"LOCALREMESH_PVPYTHON_COMMAND": fake}).returncode == 0 and not record.exists()
-
-
-def test_no_pvpython_command_is_a_clear_error(tmp_path):
-    empty = tmp_path / "empty"
-    empty.mkdir()
-    result = command("in.pvtu", "out.vtu", env={"LOCALREMESH_PVPYTHON_COMMAND": None, "PATH": empty})
-    assert result.returncode == 1 and result.stdout == ""
-    assert result.stderr == (
-        "localremesh: error: in.pvtu: ParaView's format .pvtu (not meshio's) needs the pvpython command, and none "
-        "is found: set LOCALREMESH_PVPYTHON_COMMAND to it (<build>/bin/localremesh) or put localremesh-pvpython on "
-        "PATH\n")
-    result = command("in.vtu", "out.vtu", "--output-format", "pvtu",
-                     env={"LOCALREMESH_PVPYTHON_COMMAND": None, "PATH": empty})
-    assert result.returncode == 1 and result.stderr.startswith("localremesh: error: --output-format pvtu: ParaView's")
-    result = command("in.pvtu", "out.vtu", env={"LOCALREMESH_PVPYTHON_COMMAND": tmp_path / "nothing"})
-    assert result.returncode == 1 and result.stderr == (
-        "localremesh: error: LOCALREMESH_PVPYTHON_COMMAND=%s: no such executable file (the pvpython command "
-        "<build>/bin/localremesh)\n" % (tmp_path / "nothing"))
-    # a command that hands it back (this one, by mistake) is an error, not a loop
-    loop = tmp_path / "loop"
-    loop.write_text("#!%s\nimport sys\nfrom localremesh.cli import main\nsys.exit(main())\n" % sys.executable)
-    loop.chmod(0o755)
-    result = command("in.pvtu", "out.vtu", env={"LOCALREMESH_PVPYTHON_COMMAND": loop}, timeout=60)
-    assert result.returncode == 1 and "handed the command back" in result.stderr, result.stderr
-
-
-def test_a_pvtu_through_the_real_pvpython_command(tmp_path):
-    meshio = pytest.importorskip("meshio")
-    real = os.environ.get("LOCALREMESH_TEST_PVPYTHON_COMMAND")
-    if not real:
-        pytest.skip("no pvpython command (LOCALREMESH_TEST_PVPYTHON_COMMAND)")
-    points, tets = kuhn.jittered_block(4)
-    meshio.write(str(tmp_path / "in.vtu"), meshio.Mesh(points, [("tetra", tets)]))
-    result = command(tmp_path / "in.vtu", tmp_path / "out.pvtu", "--max-iterations", "2",
-                     env={"LOCALREMESH_PVPYTHON_COMMAND": real})
-    assert result.returncode == 0, result.stderr
-    assert re.search(r"out\.pvtu \(pvtu\): nodes \d+ -> \d+, tets %d -> \d+\." % len(tets), result.stdout), result.stdout
-    assert "<PUnstructuredGrid" in (tmp_path / "out.pvtu").read_text()
-    # and back: a .pvtu input goes there too
-    result = command(tmp_path / "out.pvtu", tmp_path / "again.vtu", "-q", env={"LOCALREMESH_PVPYTHON_COMMAND": real})
-    assert result.returncode == 0 and result.stdout == "", result.stderr
-    assert len(meshio.read(str(tmp_path / "again.vtu")).points) > 0
