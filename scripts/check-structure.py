@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """The repository's shape, checked: every include in Filters/Core points to the
-file's own tier folder or a lower one, and no file refers outside the
-repository (to the reference folder beside it, which a clone does not have).
+file's own tier folder or a lower one, no file refers outside the
+repository (to the reference folder beside it, which a clone does not have),
+and the Python keeps one helper package: no Python file over 600 lines, the
+shared helpers (producer, fetch, ...) defined in tools/localremesh_tools only,
+and no script using Examples/meshes.py (a command) as a library.
 
     python3 scripts/check-structure.py      (exit status 1 and one line per violation)
 """
@@ -16,6 +19,12 @@ RANK = {"Base": 0, "Quality": 1, "Mesh": 2, "Motion": 3, "Reconnect": 3, "Repair
 # (written in two parts, so that this file does not match the search itself)
 OUTSIDE = ".." + "/shared"
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
+# The Python: the longest file, the helpers only the helper package defines.
+PYTHON_LINES = 600
+HELPERS = "tools/localremesh_tools/"
+SHARED_HELPERS = re.compile(r"^\s*def (producer|fetch|point_array|cell_array|field_tuple|load_plugin|boundary_faces|"
+                            r"boundary_node_mask|interface_faces|signed_volumes|to_unstructured_grid)\(", re.M)
+MESHES_AS_LIBRARY = re.compile(r"^\s*import meshes\b", re.M)
 
 
 def tier_violations():
@@ -69,8 +78,26 @@ def outside_references():
     return found
 
 
+def python_violations():
+    found = []
+    for rel in sorted(repository_files()):
+        if not (rel.endswith(".py") or rel == os.path.join("scripts", "localremesh.in")):
+            continue
+        with open(os.path.join(ROOT, rel), encoding="utf-8") as f:
+            text = f.read()
+        lines = text.count("\n")
+        if lines > PYTHON_LINES:
+            found.append("%s: %d lines (at most %d)" % (rel, lines, PYTHON_LINES))
+        if not rel.startswith(HELPERS):
+            found += ["%s defines %s(): the helper package's (%s)" % (rel, name, HELPERS)
+                      for name in SHARED_HELPERS.findall(text)]
+            if MESHES_AS_LIBRARY.search(text):
+                found.append("%s imports Examples/meshes.py: use localremesh_tools.meshes" % rel)
+    return found
+
+
 def main():
-    found = tier_violations() + outside_references()
+    found = tier_violations() + outside_references() + python_violations()
     for line in found:
         print(line)
     print("structure: %d violation(s)" % len(found))
