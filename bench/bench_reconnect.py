@@ -104,9 +104,7 @@ def child(args, stage):
     """In the child: prints the peak memory of stage(source).UpdatePipeline()."""
     points, tets = meshes.cube_mesh(args.size, args.child, args.output)
     grid = meshes.to_unstructured_grid(points, tets)
-    src = simple.TrivialProducer()
-    src.GetClientSideObject().SetOutput(grid)
-    src.UpdatePipeline()
+    src = benchlib.pipeline.producer(grid)
     del points, tets
     input_mib = grid.GetActualMemorySize() / 1024.0
     result = benchlib.peak_extra_mib(stage(src).UpdatePipeline)

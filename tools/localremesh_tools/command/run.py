@@ -11,6 +11,7 @@ from .messages import Messages, Progress
 from .meshio_io import read_meshio
 from .options import build_parser, stage_options
 from .summary import field_values, summary
+from ..pipeline import producer
 
 
 def run(argv, default_plugin):
@@ -82,13 +83,6 @@ def read_input(args, messages):
     return source, grid, result, ext
 
 
-def trivial_producer(grid):
-    from paraview import simple
-    source = simple.TrivialProducer()
-    source.GetClientSideObject().SetOutput(grid)
-    return source
-
-
 def read_with_meshio(args, result):
     formats = [args.input_format] if args.input_format else meshio_formats(args.input)
     version, binary = gmsh_header(args.input)
@@ -97,7 +91,7 @@ def read_with_meshio(args, result):
     grid = read_meshio(args.input, formats, result, args.quiet)
     if result.format == "gmsh":  # written back in the version read
         result.format, result.binary = ("gmsh22" if version.startswith("2") else "gmsh"), binary
-    return trivial_producer(grid), grid
+    return producer(grid), grid
 
 
 def read_with_paraview(args, result, ext, messages):
@@ -121,7 +115,7 @@ def read_with_paraview(args, result, ext, messages):
         result.mesh, result.block_of_cell = None, None  # written back as VTK
         for name in INTERNAL:
             grid.GetCellData().RemoveArray(name)
-        source = trivial_producer(grid)
+        source = producer(grid)
     elif errors:
         raise Failure("cannot read %s: %s" % (args.input, errors[0]))
     if grid is not None and grid.IsA("vtkCompositeDataSet"):
