@@ -56,8 +56,8 @@ void WriteComparison(vtkUnstructuredGrid* input, const vtkLocalRemeshConversion:
     {
       continue;
     }
-    const localremesh::RepairComparison c = localremesh::CompareRepairs(
-      mesh, t, q, locked, in.Regions, options.Quality, options.TypeIBreakPoint);
+    const localremesh::RepairComparison c =
+      localremesh::CompareRepairs(in, { t, q }, locked, options.Quality, options.TypeIBreakPoint);
     arrays[0]->SetValue(in.CellOfTet[t], c.Before);
     for (int k = localremesh::TypeI; k <= localremesh::TypeIV; ++k)
     {

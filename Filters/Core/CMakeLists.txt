@@ -13,6 +13,7 @@ add_library(LocalRemeshCore STATIC
   Mesh/LockedSurface.cpp
   Mesh/MeshInvariants.cpp
   Mesh/MeshLocks.cpp
+  Mesh/MeshStatistics.cpp
   Mesh/PointSource.cpp
   Mesh/TetLocation.cpp
   Mesh/TetMesh.cpp

@@ -75,6 +75,38 @@ constexpr RecordInfo kStageRecords[] = {
 };
 /// <measure>Statistics (one a quality measure): by component.
 constexpr RecordInfo kStatistics = { "Statistics", Merge::ByComponent };
+// What a removal did (a DegenerateRemovalReport's or LocalRemeshReport's
+// counts): DegenerateFound, DegenerateRepaired, DegenerateLeft (Type I-IV),
+// the reasons Left*, RepairsByMethod.
+template <class RemovalReport>
+void AddRemovalCounts(Summary& s, const RemovalReport& report)
+{
+  const RefusalCounts& leftBecause = report.LeftBecause;
+  const RepairCounts& made = report.RepairsMade;
+  auto byType = [](const TypeCounts& counts) {
+    return std::vector<std::int64_t>(counts.begin() + TypeI, counts.begin() + TypeIV + 1);
+  };
+  AddCounts(s, "DegenerateFound", byType(report.Found));
+  AddCounts(s, "DegenerateRepaired", byType(report.Repaired));
+  AddCounts(s, "DegenerateLeft", byType(report.Left));
+  // in the order of RepairRefusal
+  const char* reasons[] = { "LeftNotTried", "LeftNoRepairApplies", "LeftLocked", "LeftNotConforming",
+    "LeftWouldInvert", "LeftWouldLowerQuality", "LeftBoundedBySurface" };
+  static_assert(std::size(reasons) == std::tuple_size<RefusalCounts::value_type>::value);
+  for (std::size_t why = 0; why < std::size(reasons); ++why)
+  {
+    TypeCounts counts{};
+    for (int type = TypeI; type <= TypeIV; ++type)
+    {
+      counts[type] = leftBecause[type][why];
+    }
+    AddCounts(s, reasons[why], byType(counts));
+  }
+  // Type I-IV's repairs, then moves, then insertions
+  AddCounts(s, "RepairsByMethod",
+    std::vector<std::int64_t>(made.begin() + int(EditKind::TypeI), made.begin() + int(EditKind::Insertion) + 1));
+}
+
 } // namespace
 
 const RecordInfo* FindStageRecord(const std::string& name)
@@ -163,33 +195,6 @@ Summary ReconnectionRecords(const ReconnectionReport& report, const std::vector<
   return s;
 }
 
-void AddRemovalCounts(Summary& s, const TypeCounts& found, const TypeCounts& repaired, const TypeCounts& left,
-  const RefusalCounts& leftBecause, const RepairCounts& made)
-{
-  auto byType = [](const TypeCounts& counts) {
-    return std::vector<std::int64_t>(counts.begin() + TypeI, counts.begin() + TypeIV + 1);
-  };
-  AddCounts(s, "DegenerateFound", byType(found));
-  AddCounts(s, "DegenerateRepaired", byType(repaired));
-  AddCounts(s, "DegenerateLeft", byType(left));
-  // in the order of RepairRefusal
-  const char* reasons[] = { "LeftNotTried", "LeftNoRepairApplies", "LeftLocked", "LeftNotConforming",
-    "LeftWouldInvert", "LeftWouldLowerQuality", "LeftBoundedBySurface" };
-  static_assert(std::size(reasons) == std::tuple_size<RefusalCounts::value_type>::value);
-  for (std::size_t why = 0; why < std::size(reasons); ++why)
-  {
-    TypeCounts counts{};
-    for (int type = TypeI; type <= TypeIV; ++type)
-    {
-      counts[type] = leftBecause[type][why];
-    }
-    AddCounts(s, reasons[why], byType(counts));
-  }
-  // Type I-IV's repairs, then moves, then insertions
-  AddCounts(s, "RepairsByMethod",
-    std::vector<std::int64_t>(made.begin() + int(EditKind::TypeI), made.begin() + int(EditKind::Insertion) + 1));
-}
-
 void AddUntangling(Summary& s, std::int64_t untangled, const TangledCounts& left, std::int64_t polished)
 {
   AddTuple(s, "Untangled", { "Tets" }, { double(untangled) });
@@ -208,7 +213,7 @@ static void AddNodeCounts(Summary& s, const NodeCounts& nodes)
 Summary RemovalRecords(const DegenerateRemovalReport& report, const NodeCounts& nodes, double seconds)
 {
   Summary s;
-  AddRemovalCounts(s, report.Found, report.Repaired, report.Left, report.LeftBecause, report.RepairsMade);
+  AddRemovalCounts(s, report);
   AddNodeCounts(s, nodes);
   AddTuple(s, "ObjectiveMinimum", { "Before", "After" }, { report.MinBefore, report.MinAfter });
   AddTuple(s, "InvertedTets", { "Before", "After" }, { double(report.InvertedBefore), double(report.InvertedAfter) });
@@ -252,7 +257,7 @@ Summary RemeshRecords(const LocalRemeshReport& report, const NodeCounts& nodes, 
     { double(report.Before.LowQualityInterior), double(report.After.LowQualityInterior) });
   AddTuple(s, "DegenerateInterior", { "Before", "After" },
     { double(report.Before.DegenerateInterior), double(report.After.DegenerateInterior) });
-  AddRemovalCounts(s, report.Found, report.Repaired, report.Left, report.LeftBecause, report.RepairsMade);
+  AddRemovalCounts(s, report);
   AddUntangling(s, report.Untangled, report.TangledLeft, report.Polished);
   const int inverted = Inverted + 1; // (Types' index)
   AddTuple(s, "InvertedTets", { "Before", "After" },

@@ -70,10 +70,6 @@ Summary QualityRecords(const QualitySummary& whole, const ClassificationThreshol
 /// Reconnect's: the changes by size, the paper's Fig. 9 counts per threshold of
 /// `sweep`, the objective and inverted tets before and after, the seconds.
 Summary ReconnectionRecords(const ReconnectionReport& report, const std::vector<double>& sweep, double seconds);
-/// What a removal did: DegenerateFound, DegenerateRepaired, DegenerateLeft (Type
-/// I-IV), the reasons Left*, RepairsByMethod.
-void AddRemovalCounts(Summary& s, const TypeCounts& found, const TypeCounts& repaired, const TypeCounts& left,
-  const RefusalCounts& leftBecause, const RepairCounts& made);
 /// Untangled, InvertedLeft (AllNodesLocked, NoMoveFound) and Polished (the
 /// tets lifted below PolishBelow: the removal's work beyond its types).
 void AddUntangling(Summary& s, std::int64_t untangled, const TangledCounts& left, std::int64_t polished);

@@ -153,7 +153,8 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& gra
   // A itself only for what factors it
   const bool full = direct || report.Preconditioner != CGPreconditioner::Diagonal;
   StiffnessSystem system =
-    AssembleStiffness(mesh, graph, std::move(freeNodes), displacement, options, full, !direct, report.FlatTets);
+    AssembleStiffness({ mesh, graph, displacement, options }, std::move(freeNodes), { full, !direct });
+  report.FlatTets = system.FlatTets;
   report.AssemblySeconds = clock.Lap();
   if (!system.Error.empty())
   {

@@ -25,13 +25,25 @@ double Rate(const TetMesh& mesh, const std::vector<Vec3>& position, Index t, Ind
   return TetObjective(Objective::EAS, p[0], p[1], p[2], p[3]);
 }
 
+// A sweep's state: the nodes at `Position`, and `Rated`, the EAS of tets
+// there where known (kNotRated elsewhere).
+struct Positions
+{
+  const TetMesh& Mesh;
+  const NodeGraph& Graph;
+  const std::vector<Vec3>& Position;
+  std::vector<double>& Rated;
+};
+
 // Whether node v goes to its neighbours' mean (`to`): every tet at it stays
 // positive and, unless one was not, their mean EAS rises and their least
-// does not fall. `rated` holds the EAS of tets at `position` where known;
-// `after` gets those of v's tets at `to`.
-bool Relaxed(const TetMesh& mesh, const NodeGraph& graph, const std::vector<Vec3>& position,
-  const std::vector<double>& rated, Index v, Vec3& to, std::vector<double>& after)
+// does not fall. `after` gets the EAS of v's tets at `to`.
+bool Relaxed(const Positions& at, Index v, Vec3& to, std::vector<double>& after)
 {
+  const TetMesh& mesh = at.Mesh;
+  const NodeGraph& graph = at.Graph;
+  const std::vector<Vec3>& position = at.Position;
+  const std::vector<double>& rated = at.Rated;
   to = { 0, 0, 0 };
   for (const Index* u = graph.Neighbours.begin(v); u != graph.Neighbours.end(v); ++u)
   {
@@ -59,12 +71,14 @@ bool Relaxed(const TetMesh& mesh, const NodeGraph& graph, const std::vector<Vec3
   return !valid || (sumAfter > sumBefore && leastAfter >= leastBefore);
 }
 
-// The free nodes at a tet the motion left poor (EAS below `below` at
-// `position`, and lower than before the motion), in node order, with a node;
-// `rated` gets each moved tet's EAS at `position`.
-std::vector<Index> PoorNodes(const TetMesh& mesh, const NodeGraph& graph, const std::vector<char>& fixed,
-  const std::vector<Vec3>& position, const RelaxationOptions& options, std::vector<double>& rated)
+// The free nodes at a tet the motion left poor (EAS below options.Below at
+// the positions, and lower than before the motion), in node order, with a
+// node; at.Rated gets each moved tet's EAS at the positions.
+std::vector<Index> PoorNodes(const Positions& at, const std::vector<char>& fixed, const RelaxationOptions& options)
 {
+  const TetMesh& mesh = at.Mesh;
+  const std::vector<Vec3>& position = at.Position;
+  std::vector<double>& rated = at.Rated;
   std::vector<char> poor(mesh.NumberOfSlots(), 0);
   RunParallel(options.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t first, std::int64_t last) {
     for (Index t = Index(first); t < Index(last); ++t)
@@ -97,7 +111,7 @@ std::vector<Index> PoorNodes(const TetMesh& mesh, const NodeGraph& graph, const 
   std::vector<Index> nodes;
   for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
   {
-    if (candidate[v] && graph.Neighbours.Size(v) > 0)
+    if (candidate[v] && at.Graph.Neighbours.Size(v) > 0)
     {
       nodes.push_back(v);
     }
@@ -160,7 +174,8 @@ RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeGraph& graph, con
     // each tet's EAS at `position` once, kept up to date as nodes move: a
     // node's tets then cost one rating each, at its new place only
     std::vector<double> rated(mesh.NumberOfSlots(), kNotRated);
-    const std::vector<Index> nodes = PoorNodes(mesh, graph, fixed, position, options, rated);
+    const Positions at{ mesh, graph, position, rated };
+    const std::vector<Index> nodes = PoorNodes(at, fixed, options);
     report.Candidates += static_cast<Index>(nodes.size());
     std::vector<Index> byWave;
     const std::vector<std::int64_t> start = Waves(mesh, graph.Neighbours, nodes, byWave);
@@ -174,7 +189,7 @@ RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeGraph& graph, con
         {
           const Index v = byWave[k];
           Vec3 to;
-          if (Relaxed(mesh, graph, position, rated, v, to, after))
+          if (Relaxed(at, v, to, after))
           {
             position[v] = to;
             relaxed[k] = 1;

@@ -98,9 +98,20 @@ namespace
 // boundary's shape; copying one boundary node's displacement each (the first
 // version) sheared the tets between layer nodes that copied different nodes:
 // a bent membrane inverted tets at a sixth of the amplitude RigidLayers 0 took.
-Vec3 Blend(const TetMesh& mesh, const NodeLists& neighbours, const std::vector<Index>& patch,
-  const std::vector<char>& reached, const std::vector<Vec3>& displacement, Index w)
+struct LayerFront
 {
+  const TetMesh& Mesh;
+  const NodeLists& Neighbours;
+  const std::vector<Index>& Patch; ///< per node: its patch (kNoIndex: none yet)
+  const std::vector<char>& Reached; ///< per node: 1 an earlier layer, 2 this one
+};
+
+Vec3 Blend(const LayerFront& front, const std::vector<Vec3>& displacement, Index w)
+{
+  const TetMesh& mesh = front.Mesh;
+  const NodeLists& neighbours = front.Neighbours;
+  const std::vector<Index>& patch = front.Patch;
+  const std::vector<char>& reached = front.Reached;
   Vec3 sum = { 0, 0, 0 };
   double weights = 0.0;
   for (const Index* u = neighbours.begin(w); u != neighbours.end(w); ++u)
@@ -288,7 +299,7 @@ RigidLayersReport AddRigidLayers(const TetMesh& mesh, const NodeLists& neighbour
     for (Index w : next)
     {
       const Index p = patch[w];
-      displacement[w] = rigid[p] ? motions[p].Displacement(mesh.Point(w)) : Blend(mesh, neighbours, patch, reached, displacement, w);
+      displacement[w] = rigid[p] ? motions[p].Displacement(mesh.Point(w)) : Blend({ mesh, neighbours, patch, reached }, displacement, w);
       ++report.LayerNodes;
     }
     for (Index w : next)

@@ -100,20 +100,19 @@ namespace
 class Assembler
 {
 public:
-  Assembler(const TetMesh& mesh, const NodeGraph& graph, const std::vector<Vec3>& displacement,
-    const PseudoElasticOptions& options, StiffnessSystem& system, Index& flatTets)
-    : Mesh(mesh)
-    , Graph(graph)
-    , Displacement(displacement)
+  Assembler(const ElasticProblem& problem, StiffnessSystem& system)
+    : Mesh(problem.Mesh)
+    , Graph(problem.Graph)
+    , Displacement(problem.Displacement)
     , System(system)
     , Free(static_cast<Index>(system.FreeNodes.size()))
-    , FreeIndex(mesh.NumberOfPoints(), kNoIndex)
+    , FreeIndex(problem.Mesh.NumberOfPoints(), kNoIndex)
   {
     for (Index k = 0; k < this->Free; ++k)
     {
       this->FreeIndex[system.FreeNodes[k]] = k;
     }
-    this->Elements = ElementWeights(mesh, options, flatTets);
+    this->Elements = ElementWeights(problem.Mesh, problem.Options, system.FlatTets);
   }
 
   // Row k's columns: its free neighbours and itself, by free index (the order
@@ -325,18 +324,16 @@ private:
 };
 } // namespace
 
-StiffnessSystem AssembleStiffness(const TetMesh& mesh, const NodeGraph& graph, std::vector<Index> freeNodes,
-  const std::vector<Vec3>& displacement, const PseudoElasticOptions& options, bool full, bool compact,
-  Index& flatTets)
+StiffnessSystem AssembleStiffness(const ElasticProblem& problem, std::vector<Index> freeNodes, StiffnessStorage storage)
 {
   StiffnessSystem system;
   system.FreeNodes = std::move(freeNodes);
-  Assembler assembler(mesh, graph, displacement, options, system, flatTets);
-  if (!assembler.Allocate(full, compact))
+  Assembler assembler(problem, system);
+  if (!assembler.Allocate(storage.Matrix, storage.Compact))
   {
     return system;
   }
-  RunParallel(options.ParallelFor, static_cast<std::int64_t>(system.FreeNodes.size()),
+  RunParallel(problem.Options.ParallelFor, static_cast<std::int64_t>(system.FreeNodes.size()),
     [&](std::int64_t first, std::int64_t last) { assembler.Rows(static_cast<Index>(first), static_cast<Index>(last)); });
   assembler.EveryNodeStiff();
   return system;

@@ -25,18 +25,33 @@ struct StiffnessSystem
   std::vector<double> Diagonal;  ///< A's (Jacobi, and the check for nodes without stiffness)
   Eigen::VectorXd b;
   std::vector<Index> FreeNodes; ///< node of free index k
+  Index FlatTets = 0;           ///< zero-volume tets left out
   std::string Error;
+};
+
+/// What the stiffness is assembled from: the mesh, its node graph, the
+/// displacement (the prescribed nodes' values) and the options.
+struct ElasticProblem
+{
+  const TetMesh& Mesh;
+  const NodeGraph& Graph;
+  const std::vector<Vec3>& Displacement;
+  const PseudoElasticOptions& Options;
+};
+
+/// Which forms of the operator to store: A itself, and/or CG's compact one.
+struct StiffnessStorage
+{
+  bool Matrix = false;
+  bool Compact = false;
 };
 
 /// The free nodes (not prescribed, with a tet), in the order of the unknowns
 /// (Motion/NodeOrdering.h).
 std::vector<Index> FindFreeNodes(const NodeGraph& graph, const std::vector<char>& prescribed);
 
-/// The system of `freeNodes`, into A (`full`) and/or CG's compact operator
-/// (`compact`); the zero-volume tets left out are counted in `flatTets`.
-/// Error set (and the system unusable) for a node without stiffness or a
-/// system too large for 32-bit indices.
-StiffnessSystem AssembleStiffness(const TetMesh& mesh, const NodeGraph& graph, std::vector<Index> freeNodes,
-  const std::vector<Vec3>& displacement, const PseudoElasticOptions& options, bool full, bool compact,
-  Index& flatTets);
+/// The system of `freeNodes`, into the forms `storage` names. Error set (and
+/// the system unusable) for a node without stiffness or a system too large for
+/// 32-bit indices.
+StiffnessSystem AssembleStiffness(const ElasticProblem& problem, std::vector<Index> freeNodes, StiffnessStorage storage);
 } // namespace localremesh

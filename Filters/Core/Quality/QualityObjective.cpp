@@ -71,9 +71,10 @@ double TetObjective(Objective objective, const Vec3& a, const Vec3& b, const Vec
   }
 }
 
-double TetObjectiveWithin(Objective objective, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
-  double low, double high)
+double TetObjectiveWithin(const ObjectiveWindow& window, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 {
+  const Objective objective = window.Of;
+  const double low = window.Low, high = window.High;
   assert(low < high);
   if (objective != Objective::EAS)
   {

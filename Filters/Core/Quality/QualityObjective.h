@@ -30,10 +30,16 @@ constexpr double kAboveEveryObjective = 2.0;
 /// Objective value of tet (a, b, c, d); kInvalidTetQuality unless Orient3D > 0.
 double TetObjective(Objective objective, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
-/// TetObjective clamped to [low, high] (low < high): where a search only asks
-/// whether a tet beats `low` or falls under `high`, the value outside the
-/// window does not matter. For EAS, a tet clearly outside it is told by a
-/// polynomial arctangent and costs no exact one; inside, the value is exact.
-double TetObjectiveWithin(Objective objective, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
-  double low, double high);
+/// An objective and the window [Low, High] (Low < High) a search asks about.
+struct ObjectiveWindow
+{
+  Objective Of;
+  double Low, High;
+};
+
+/// TetObjective clamped to the window: where a search only asks whether a tet
+/// beats Low or falls under High, the value outside it does not matter. For
+/// EAS, a tet clearly outside it is told by a polynomial arctangent and costs
+/// no exact one; inside, the value is exact.
+double TetObjectiveWithin(const ObjectiveWindow& window, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 } // namespace localremesh

@@ -7,16 +7,10 @@
 
 namespace localremesh
 {
-double EdgeRemovalTriangleQuality(const Vec3& a, const Vec3& b, const Vec3& li, const Vec3& lj,
-  const Vec3& lk, Objective objective)
+EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3>& link, Objective objective,
+  RemovalBounds bounds)
 {
-  return std::min(
-    TetObjective(objective, li, lk, lj, a), TetObjective(objective, li, lj, lk, b));
-}
-
-EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3>& link,
-  Objective objective, double floor, double bar)
-{
+  const double floor = bounds.Floor, bar = bounds.Bar;
   const int m = static_cast<int>(link.size());
   EdgeRemoval result;
   if (m < 3)
@@ -56,9 +50,9 @@ EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3
         // sides: below, the split loses or cannot rise above the bar; above,
         // the sides decide)
         const double low = std::max(bestValue, bar);
-        const double first = TetObjectiveWithin(objective, link[i], link[k], link[j], a, low, sides);
+        const double first = TetObjectiveWithin({ objective, low, sides }, link[i], link[k], link[j], a);
         const double value =
-          first <= low ? low : TetObjectiveWithin(objective, link[i], link[j], link[k], b, low, first);
+          first <= low ? low : TetObjectiveWithin({ objective, low, first }, link[i], link[j], link[k], b);
         if (value > bestValue)
         {
           bestValue = value;

@@ -18,22 +18,25 @@ struct EdgeRemoval
   std::vector<std::array<int, 3>> Triangles; ///< link indices i < j < k, m - 2 of them
 };
 
+/// What a caller needs of a removal's Quality. Only results above Floor
+/// matter: triangles that cannot lift a sub-polygon above it are not
+/// evaluated, and a Quality <= Floor is only known to be <= Floor. The default
+/// Floor makes the result exact. Tets at or below Bar (at most Floor) are not
+/// rated exactly: whether the Quality is above Bar is still told right.
+struct RemovalBounds
+{
+  double Floor = -2.0;
+  double Bar = -2.0;
+};
+
 /// `link` is the ring of nodes around ab, ordered so that the ring tets are
 /// (a, b, link[i], link[i+1]) positively oriented (TetMesh::GetEdgeRing's order).
-/// Only results above `floor` matter to the caller: triangles that cannot lift
-/// a sub-polygon above it are not evaluated, and a Quality <= floor is only
-/// known to be <= floor. The default floor makes the result exact. Tets at or
-/// below `bar` (at most floor) are not rated exactly: whether the Quality is
-/// above bar is still told right.
-EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3>& link,
-  Objective objective, double floor = -2.0, double bar = -2.0);
+EdgeRemoval BestEdgeRemoval(const Vec3& a, const Vec3& b, const std::vector<Vec3>& link, Objective objective,
+  RemovalBounds bounds = {});
 
 /// The tets replacing the ring: for triangle (i, j, k), (L_i, L_k, L_j, a) and
 /// (L_i, L_j, L_k, b).
 std::vector<Tet> EdgeRemovalTets(
   Index a, Index b, const std::vector<Index>& link, const EdgeRemoval& removal);
 
-/// Quality of the worse of the two tets over triangle (i, j, k) of the link.
-double EdgeRemovalTriangleQuality(const Vec3& a, const Vec3& b, const Vec3& li, const Vec3& lj,
-  const Vec3& lk, Objective objective);
 } // namespace localremesh

@@ -42,11 +42,20 @@ struct Scratch
   std::vector<Index> Vertices;
 };
 
-// The tree of faces sandwiched between u and w, grown breadth first from
-// `first` (at most maxFaces), into scratch.Nodes.
-void GrowSandwich(const TetMesh& mesh, const Node& first, Index u, Index w, int maxFaces,
-  const std::function<bool(Index, int)>& removable, Scratch& scratch)
+// The two nodes the faces are sandwiched between.
+struct Apexes
 {
+  Index U, W;
+};
+
+// The tree of faces sandwiched between u and w, grown breadth first from
+// `first` (at most search.MaxFaces), into scratch.Nodes.
+void GrowSandwich(const TetMesh& mesh, const Node& first, Apexes apexes, const FaceRemovalSearch& search,
+  Scratch& scratch)
+{
+  const Index u = apexes.U, w = apexes.W;
+  const int maxFaces = search.MaxFaces;
+  const std::function<bool(Index, int)>& removable = search.Removable;
   std::vector<Node>& nodes = scratch.Nodes;
   std::vector<std::array<Index, 3>>& seen = scratch.Seen;
   nodes.assign(1, first);
@@ -182,12 +191,11 @@ std::vector<Tet> ChosenDisk(const std::vector<Node>& nodes, Index u, Index w, Sc
 }
 } // namespace
 
-FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective objective,
-  int maxFaces, const std::function<bool(Index, int)>& removable)
+FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, const FaceRemovalSearch& search)
 {
   FaceRemoval result;
   const Index tw = mesh.Neighbour(t, f);
-  if (tw == kNoIndex || !removable(t, f))
+  if (tw == kNoIndex || !search.Removable(t, f))
   {
     return result;
   }
@@ -202,8 +210,8 @@ FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective 
   // Scratch space kept per thread: this runs for every face of every bad tet.
   static const ScratchSlot<Scratch> slot;
   Scratch& scratch = slot.Get();
-  GrowSandwich(mesh, first, u, w, maxFaces, removable, scratch);
-  RateSandwich(mesh, u, w, objective, scratch.Nodes);
+  GrowSandwich(mesh, first, { u, w }, search, scratch);
+  RateSandwich(mesh, u, w, search.Quality, scratch.Nodes);
   std::vector<Tet> newTets = ChosenDisk(scratch.Nodes, u, w, scratch);
   if (newTets.empty())
   {

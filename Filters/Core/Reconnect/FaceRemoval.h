@@ -23,10 +23,17 @@ struct FaceRemoval
   int Faces = 0;                       ///< how many faces were removed
 };
 
-/// Starts from face f of tet t. `removable(t, f)` says whether face f of tet t
-/// may disappear (not locked, same region behind it). At most `maxFaces`
-/// sandwiched faces are considered. Quality stays kInvalidTetQuality when
-/// nothing valid is found.
-FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, Objective objective,
-  int maxFaces, const std::function<bool(Index, int)>& removable);
+/// What a search rates and may take: `Removable(t, f)` says whether face f of
+/// tet t may disappear (not locked, same region behind it); at most MaxFaces
+/// sandwiched faces are considered.
+struct FaceRemovalSearch
+{
+  Objective Quality = Objective::EAS;
+  int MaxFaces = 12;
+  std::function<bool(Index, int)> Removable;
+};
+
+/// Starts from face f of tet t. Quality stays kInvalidTetQuality when nothing
+/// valid is found.
+FaceRemoval BestMultiFaceRemoval(const TetMesh& mesh, Index t, int f, const FaceRemovalSearch& search);
 } // namespace localremesh

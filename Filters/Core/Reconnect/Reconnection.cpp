@@ -1,6 +1,7 @@
 #include "Reconnect/Reconnection.h"
 
 #include "Base/ThreadScratch.h"
+#include "Mesh/MeshStatistics.h"
 #include "Mesh/TetLocation.h"
 #include "Mesh/TetScoreCache.h"
 #include "Quality/Predicates.h"
@@ -32,34 +33,6 @@ struct Change
 };
 
 } // namespace
-
-void SummariseObjective(const TetMesh& mesh, const std::vector<double>& quality, const std::vector<double>& thresholds,
-  double& minimum, double& mean, std::int64_t& inverted, std::vector<std::int64_t>& below)
-{
-  below.assign(thresholds.size(), 0);
-  minimum = kAboveEveryObjective;
-  double sum = 0.0;
-  std::int64_t count = 0;
-  inverted = 0;
-  for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
-  {
-    if (!mesh.IsAlive(t))
-    {
-      continue;
-    }
-    const double q = quality[t];
-    minimum = std::min(minimum, q);
-    sum += q;
-    ++count;
-    inverted += q == kInvalidTetQuality;
-    for (std::size_t i = 0; i < below.size(); ++i)
-    {
-      below[i] += q < thresholds[i];
-    }
-  }
-  mean = count ? sum / count : 0.0;
-  minimum = count ? minimum : 0.0;
-}
 
 namespace
 {
@@ -416,7 +389,7 @@ private:
     const double old = this->MinQuality(ring.Ring);
     const double bar = old + this->Options.MinimumImprovement;
     const EdgeRemoval removal = BestEdgeRemoval(
-      this->Mesh.Point(a), this->Mesh.Point(b), link, this->Options.Quality, std::max(bar, best.Edit.NewQuality), bar);
+      this->Mesh.Point(a), this->Mesh.Point(b), link, this->Options.Quality, { std::max(bar, best.Edit.NewQuality), bar });
     if (removal.Quality <= old + this->Options.MinimumImprovement)
     {
       for (Index r : ring.Ring)
@@ -448,7 +421,7 @@ private:
       const Index n = this->Mesh.Neighbour(s, g);
       return n != kNoIndex && this->RegionOf(n) == this->RegionOf(s);
     };
-    FaceRemoval removal = BestMultiFaceRemoval(this->Mesh, t, f, this->Options.Quality, this->Options.MaxFaces, removable);
+    FaceRemoval removal = BestMultiFaceRemoval(this->Mesh, t, f, { this->Options.Quality, this->Options.MaxFaces, removable });
     const double old = removal.Quality == kInvalidTetQuality ? kAboveEveryObjective : this->MinQuality(removal.Cavity);
     if (removal.Quality <= old + this->Options.MinimumImprovement || !this->Better(removal.Quality, old, best))
     {
@@ -588,7 +561,11 @@ private:
 
   void Summarise(double& minimum, double& mean, std::int64_t& inverted, std::vector<std::int64_t>& below) const
   {
-    SummariseObjective(this->Mesh, this->Quality, this->Options.ThresholdSweep, minimum, mean, inverted, below);
+    ObjectiveSummary summary = SummariseObjective(this->Mesh, this->Quality, this->Options.ThresholdSweep);
+    minimum = summary.Minimum;
+    mean = summary.Mean;
+    inverted = summary.Inverted;
+    below = std::move(summary.Below);
   }
 
   TrackedMesh& Tracked;

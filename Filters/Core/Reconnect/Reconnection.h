@@ -96,11 +96,6 @@ struct ReconnectionReport
   }
 };
 
-/// The summaries of a report from the objective of every slot: minimum and
-/// mean over the live tets, how many are inverted or flat, how many below each threshold.
-void SummariseObjective(const TetMesh& mesh, const std::vector<double>& quality, const std::vector<double>& thresholds,
-  double& minimum, double& mean, std::int64_t& inverted, std::vector<std::int64_t>& below);
-
 /// The faces ComputeLocks locks never change, nor their edges: the sweep
 /// reads them from the adjacency (a face with no tet behind it) and `region`
 /// (a face between two regions).

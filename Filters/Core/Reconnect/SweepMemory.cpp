@@ -1,5 +1,7 @@
 #include "Reconnect/SweepMemory.h"
 
+#include "Mesh/MeshStatistics.h"
+
 #include "Reconnect/Reconnection.h"
 
 #include <algorithm>
@@ -129,8 +131,11 @@ bool NothingToGain(const TetMesh& mesh, const std::vector<std::int64_t>& region,
   {
     return false;
   }
-  SummariseObjective(mesh, quality, options.ThresholdSweep, report.MinBefore, report.MeanBefore,
-    report.InvertedBefore, report.BelowBefore);
+  ObjectiveSummary before = SummariseObjective(mesh, quality, options.ThresholdSweep);
+  report.MinBefore = before.Minimum;
+  report.MeanBefore = before.Mean;
+  report.InvertedBefore = before.Inverted;
+  report.BelowBefore = std::move(before.Below);
   if (report.InvertedBefore > 0)
   {
     return false; // (a tangled mesh is swept whatever it remembers)

@@ -4,6 +4,7 @@
 // one adjacency and one set of locks.
 #pragma once
 
+#include "Mesh/MeshStatistics.h"
 #include "Mesh/TetScoreCache.h"
 #include "Repair/DegenerateRemoval.h"
 #include "Size/EdgeSizing.h"
@@ -38,19 +39,6 @@ struct LocalRemeshOptions
   std::function<bool(double)> Progress; ///< fraction done; false aborts (the mesh stays valid)
 };
 
-/// Counts over the live tets of a mesh.
-struct MeshSummary
-{
-  /// (NotATet unused)
-  CountsByType Types{};
-  double MinObjective = 0, MinDihedral = 0;
-  /// Tets with EAS below the classification's EAS threshold and a node not on
-  /// a locked face (typed or not): what a local change might still lift.
-  std::int64_t LowQualityInterior = 0;
-  /// Of those, the degenerate ones (Type I-IV).
-  std::int64_t DegenerateInterior = 0;
-};
-
 struct LocalRemeshReport
 {
   MeshSummary Before, After;
@@ -69,11 +57,6 @@ struct LocalRemeshReport
   double ReconnectSeconds = 0, RemoveSeconds = 0, SizeSeconds = 0;
   bool Aborted = false;
 };
-
-/// `scores` (optional) gets the objective and types it computes, where it
-/// serves them.
-MeshSummary SummariseMesh(const TetMesh& mesh, const LockedFaceSet& locked, Objective objective,
-  const ClassificationThresholds& thresholds, const ParallelForFunction& parallelFor, TetScoreCache* scores = nullptr);
 
 /// What a removal's report, or the report of a part of a step, adds to the
 /// report of the Local Remesh (or the step) that ran it: Found from the first,

@@ -23,9 +23,11 @@ std::vector<CavityFace> CavityBoundary(const TetMesh& mesh, const std::vector<In
   return boundary;
 }
 
-void StarTets(const TetMesh& mesh, const std::vector<CavityFace>& boundary, Index centre,
-  std::vector<Tet>& tets, std::vector<Index>& parents, std::vector<CavityFace>& dropped)
+void StarTets(const TetMesh& mesh, const std::vector<CavityFace>& boundary, Index centre, CavityEdit& edit,
+  std::vector<CavityFace>& dropped)
 {
+  std::vector<Tet>& tets = edit.Added;
+  std::vector<Index>& parents = edit.Parents;
   tets.clear();
   parents.clear();
   dropped.clear();

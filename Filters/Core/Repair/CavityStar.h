@@ -5,7 +5,7 @@
 // a repair be checked before anything is changed.
 #pragma once
 
-#include "Mesh/TetMesh.h"
+#include "Mesh/CavityEdit.h"
 
 #include <vector>
 
@@ -21,10 +21,11 @@ struct CavityFace
 /// The faces of the cavity's tets (sorted slots) that no other cavity tet shares.
 std::vector<CavityFace> CavityBoundary(const TetMesh& mesh, const std::vector<Index>& cavity);
 
-/// For each boundary face not containing `centre`: the owner tet with its node
-/// opposite the face replaced by `centre` (so orientation carries over when the
-/// centre lies on the side of the face the replaced node was on); `parents` gets
-/// the owner of each. Faces that contain the centre go to `dropped`.
-void StarTets(const TetMesh& mesh, const std::vector<CavityFace>& boundary, Index centre,
-  std::vector<Tet>& tets, std::vector<Index>& parents, std::vector<CavityFace>& dropped);
+/// Into edit.Added, for each boundary face not containing `centre`: the owner
+/// tet with its node opposite the face replaced by `centre` (so orientation
+/// carries over when the centre lies on the side of the face the replaced node
+/// was on); into edit.Parents the owner of each. Faces that contain the centre
+/// go to `dropped`.
+void StarTets(const TetMesh& mesh, const std::vector<CavityFace>& boundary, Index centre, CavityEdit& edit,
+  std::vector<CavityFace>& dropped);
 } // namespace localremesh

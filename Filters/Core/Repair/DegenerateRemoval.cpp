@@ -1,5 +1,6 @@
 #include "Repair/DegenerateRemoval.h"
 
+#include "Mesh/MeshStatistics.h"
 #include "Mesh/TetOrientation.h"
 #include "Mesh/TetScoreCache.h"
 #include "Quality/Predicates.h"
@@ -58,27 +59,6 @@ std::vector<EditKind> RepairOrder(int type)
     }
   }
   return order;
-}
-
-/// The least objective over the live tets (kAboveEveryObjective for none), and
-/// how many are not positive (inverted or flat: kInvalidTetQuality).
-std::pair<double, std::int64_t> MinimumObjective(
-  const TetMesh& mesh, Objective objective, const ParallelForFunction& parallelFor)
-{
-  std::vector<double> quality(mesh.NumberOfSlots(), kAboveEveryObjective);
-  RunParallel(parallelFor, mesh.NumberOfSlots(), [&](std::int64_t begin, std::int64_t end) {
-    for (Index t = Index(begin); t < Index(end); ++t)
-    {
-      if (mesh.IsAlive(t))
-      {
-        Vec3 p[4];
-        mesh.GetTetPoints(t, p);
-        quality[t] = TetObjective(objective, p[0], p[1], p[2], p[3]);
-      }
-    }
-  });
-  return { quality.empty() ? kAboveEveryObjective : *std::min_element(quality.begin(), quality.end()),
-    std::count(quality.begin(), quality.end(), kInvalidTetQuality) };
 }
 
 class Remover
@@ -531,7 +511,7 @@ private:
   // An untangling plan that checks becomes `best` when its tets are better.
   void ConsiderUntangling(const RepairPlan& plan, const LockedFaceSet& locked, Candidate& best) const
   {
-    const RepairOutcome o = EvaluateRepair(this->Mesh, plan, locked, this->Region, this->Options.Quality);
+    const RepairOutcome o = EvaluateRepair(this->Tracked, plan, locked, this->Options.Quality);
     if (o.Refusal == RepairRefusal::None && o.NewQuality > best.Change.NewQuality)
     {
       best = { plan, o };
@@ -559,8 +539,8 @@ private:
   // Checks the plan on the mesh as it is: a candidate, or one to reconnect.
   RepairRefusal Evaluate(Search& search, const RepairPlan& plan) const
   {
-    RepairOutcome outcome = EvaluateRepair(
-      this->Mesh, plan, search.Locked, this->Region, this->Options.Quality, search.Polish ? kPolishGain : 0.0);
+    RepairOutcome outcome =
+      EvaluateRepair(this->Tracked, plan, search.Locked, this->Options.Quality, search.Polish ? kPolishGain : 0.0);
     const RepairRefusal refusal = outcome.Refusal;
     if (refusal == RepairRefusal::None)
     {
@@ -588,7 +568,7 @@ private:
     {
       RepairRefusal refusal = RepairRefusal::NotApplicable; // the furthest any plan got
       for (const RepairPlan& plan :
-        PlanRepairs(this->Mesh, search.Tet, q, kind, this->Options.TypeIBreakPoint, search.Locked))
+        PlanRepairs(this->Mesh, { search.Tet, q }, kind, this->Options.TypeIBreakPoint, search.Locked))
       {
         const RepairRefusal r = this->Evaluate(search, plan);
         refusal = std::max(refusal, r == RepairRefusal::None ? refusal : r);
@@ -632,7 +612,7 @@ private:
           {
             const auto& [plan, outcome] = lowering[first + i];
             tries[i] = RepairWithReconnection(
-              this->Tracked, plan, outcome, this->Options.Quality, reconnection, CopyReach::Neighbourhood);
+              this->Tracked, plan, outcome, reconnection, { this->Options.Quality, CopyReach::Neighbourhood });
           }
         });
       for (std::size_t i = 0; i < tries.size() && (!search.Found() || this->Options.TryAllRepairs); ++i)

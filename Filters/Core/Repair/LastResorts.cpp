@@ -62,10 +62,10 @@ std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const Locked
 
 bool PlaceCentre(const TetMesh& mesh, RepairPlan& plan, Objective objective)
 {
-  std::vector<Tet> tets;
-  std::vector<Index> parents;
+  CavityEdit star;
   std::vector<CavityFace> dropped;
-  StarTets(mesh, CavityBoundary(mesh, plan.Cavity), plan.Centre, tets, parents, dropped);
+  StarTets(mesh, CavityBoundary(mesh, plan.Cavity), plan.Centre, star, dropped);
+  const std::vector<Tet>& tets = star.Added;
   if (!dropped.empty() || BestPosition(mesh, tets, plan.Centre, objective, plan.Position) == kInvalidTetQuality)
   {
     return false;
@@ -90,7 +90,7 @@ std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFac
     for (int e = int(begin); e < int(end); ++e)
     {
       placed[e] = !locked.IsLockedEdge(EdgeKey(n, e)) &&
-        PlanEdgeSplit(mesh, EditKind::Insertion, n[kTetEdges[e][0]], n[kTetEdges[e][1]], t, edges[e]) &&
+        PlanEdgeSplit(mesh, EditKind::Insertion, { n[kTetEdges[e][0]], n[kTetEdges[e][1]] }, t, edges[e]) &&
         PlaceCentre(mesh, edges[e], objective);
     }
   });

@@ -225,10 +225,11 @@ private:
 } // namespace
 
 CavityEdit RepairWithReconnection(const TrackedMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome,
-  Objective objective, const ReconnectionOptions& reconnection, CopyReach reach)
+  const ReconnectionOptions& reconnection, CopyGoal goal)
 {
+  const CopyReach reach = goal.Reach;
   CavityEdit result;
-  LocalTry attempt(mesh.Mesh, plan, outcome, objective);
+  LocalTry attempt(mesh.Mesh, plan, outcome, goal.Quality);
   attempt.CopyNeighbourhood(mesh.Regions, reach, bool(reconnection.PlanarBoundary));
   if (!attempt.ApplyPlan())
   {

@@ -25,11 +25,19 @@ enum class CopyReach
   TetsToLift
 };
 
+/// What a try must raise (the objective of §2.3's rule, which may differ from
+/// the sweep's) and how far its reconnection reaches.
+struct CopyGoal
+{
+  Objective Quality;
+  CopyReach Reach;
+};
+
 /// `outcome` is EvaluateRepair's for `plan` (its tets fit and are positive).
 /// The edit of the mesh (in its ids; kNewNode for the plan's new node; each
 /// new tet's parent the removed slot with its centroid; ReshapesBoundary when
 /// the sweep flipped a planar boundary patch), or an empty one when the try
-/// does not raise the minimum objective (`objective`) of the tets it replaces.
+/// does not raise the minimum objective of the tets it replaces.
 CavityEdit RepairWithReconnection(const TrackedMesh& mesh, const RepairPlan& plan, const RepairOutcome& outcome,
-  Objective objective, const ReconnectionOptions& reconnection, CopyReach reach);
+  const ReconnectionOptions& reconnection, CopyGoal goal);
 } // namespace localremesh

@@ -36,7 +36,7 @@ struct StarFunction
       p[this->Centre[i]] = x;
       // (a tet at or above the minimum so far, or at or below floor, is not
       // needed exactly)
-      const double q = TetObjectiveWithin(this->Objective, p[0], p[1], p[2], p[3], floor, minimum);
+      const double q = TetObjectiveWithin({ this->Objective, floor, minimum }, p[0], p[1], p[2], p[3]);
       if (q < minimum)
       {
         minimum = q;

@@ -95,9 +95,11 @@ bool BreaksLinkCondition(const TetMesh& mesh, const RepairPlan& plan, const std:
 }
 } // namespace
 
-RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const LockedFaceSet& locked,
-  const std::vector<std::int64_t>& region, Objective objective, double minimumImprovement)
+RepairOutcome EvaluateRepair(const TrackedMesh& tracked, const RepairPlan& plan, const LockedFaceSet& locked,
+  Objective objective, double minimumImprovement)
 {
+  const TetMesh& mesh = tracked.Mesh;
+  const std::vector<std::int64_t>& region = tracked.Regions;
   RepairOutcome out;
   out.Removed = plan.Cavity;
   for (Index t : plan.Cavity)
@@ -109,7 +111,7 @@ RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const 
     }
   }
   std::vector<CavityFace> dropped;
-  StarTets(mesh, CavityBoundary(mesh, plan.Cavity), plan.Centre, out.Added, out.Parents, dropped);
+  StarTets(mesh, CavityBoundary(mesh, plan.Cavity), plan.Centre, out, dropped);
   for (const CavityFace& face : dropped)
   {
     // faces at a kept node vanish with the collapsed edge: never a locked one

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "Mesh/MeshLocks.h"
+#include "Mesh/TrackedMesh.h"
 #include "Quality/DegenerateClassification.h"
 #include "Quality/QualityObjective.h"
 #include "Repair/RepairPlan.h"
@@ -42,8 +43,8 @@ struct RepairOutcome : CavityEdit
 /// Checks a plan on the unchanged mesh: regions, locked faces, exact
 /// orientation of every new tet, fit, and quality (objective; the minimum must
 /// rise by more than minimumImprovement).
-RepairOutcome EvaluateRepair(const TetMesh& mesh, const RepairPlan& plan, const LockedFaceSet& locked,
-  const std::vector<std::int64_t>& region, Objective objective, double minimumImprovement = 0.0);
+RepairOutcome EvaluateRepair(const TrackedMesh& mesh, const RepairPlan& plan, const LockedFaceSet& locked,
+  Objective objective, double minimumImprovement = 0.0);
 
 /// How many of `tets` are degenerate (Type I-IV) by `thresholds`; with a plan
 /// whose centre moves, at the centre's planned position (for new tets, kNewNode

@@ -6,9 +6,11 @@
 
 namespace localremesh
 {
-RepairComparison CompareRepairs(const TetMesh& mesh, Index t, const TetQuality& q, const LockedFaceSet& locked,
-  const std::vector<std::int64_t>& region, Objective objective, BreakPoint breakPoint)
+RepairComparison CompareRepairs(const TrackedMesh& tracked, const RatedTet& tet, const LockedFaceSet& locked,
+  Objective objective, BreakPoint breakPoint)
 {
+  const TetMesh& mesh = tracked.Mesh;
+  const Index t = tet.Slot;
   auto quality = [&](Index s) {
     const Tet& n = mesh.Nodes(s);
     return TetObjective(objective, mesh.Point(n[0]), mesh.Point(n[1]), mesh.Point(n[2]), mesh.Point(n[3]));
@@ -17,9 +19,9 @@ RepairComparison CompareRepairs(const TetMesh& mesh, Index t, const TetQuality& 
   std::vector<Index> all;
   for (int kind = 1; kind <= 4; ++kind)
   {
-    for (RepairPlan& plan : PlanRepairs(mesh, t, q, EditKind(kind), breakPoint, locked))
+    for (RepairPlan& plan : PlanRepairs(mesh, tet, EditKind(kind), breakPoint, locked))
     {
-      RepairOutcome outcome = EvaluateRepair(mesh, plan, locked, region, objective);
+      RepairOutcome outcome = EvaluateRepair(tracked, plan, locked, objective);
       if (outcome.Refusal == RepairRefusal::None || outcome.Refusal == RepairRefusal::LowersQuality)
       {
         all.insert(all.end(), plan.Cavity.begin(), plan.Cavity.end());

@@ -19,7 +19,7 @@ struct RepairComparison
   double Before = 0.0;
   std::array<double, TypeIV + 1> After{}; ///< index: the DegenerateType repaired (Type I-IV)
 };
-RepairComparison CompareRepairs(const TetMesh& mesh, Index t, const TetQuality& q, const LockedFaceSet& locked,
-  const std::vector<std::int64_t>& region, Objective objective, BreakPoint breakPoint);
+RepairComparison CompareRepairs(const TrackedMesh& mesh, const RatedTet& tet, const LockedFaceSet& locked,
+  Objective objective, BreakPoint breakPoint);
 
 } // namespace localremesh

@@ -26,8 +26,9 @@ void AddNodeStar(const TetMesh& mesh, Index v, std::vector<Index>& cavity)
   cavity.insert(cavity.end(), star.begin(), star.end());
 }
 
-bool PlanEdgeSplit(const TetMesh& mesh, EditKind kind, Index a, Index b, Index seed, RepairPlan& plan)
+bool PlanEdgeSplit(const TetMesh& mesh, EditKind kind, std::array<Index, 2> ends, Index seed, RepairPlan& plan)
 {
+  const auto [a, b] = ends;
   plan = RepairPlan();
   plan.Kind = kind;
   plan.Moves = true;

@@ -38,10 +38,10 @@ struct RepairPlan
 };
 
 /// The paper's building blocks (§2.2, Figs. 4 and 5), as plans of `kind`.
-/// Edge split: a new node at the midpoint of (a, b), joined to the faces of the
-/// tets around the edge (seed: a live tet with both); false when those tets do
-/// not close around the edge (an edge on the mesh boundary).
-bool PlanEdgeSplit(const TetMesh& mesh, EditKind kind, Index a, Index b, Index seed, RepairPlan& plan);
+/// Edge split: a new node at the midpoint of edge (a, b) = `ends`, joined to the
+/// faces of the tets around it (seed: a live tet with both); false when those
+/// tets do not close around the edge (an edge on the mesh boundary).
+bool PlanEdgeSplit(const TetMesh& mesh, EditKind kind, std::array<Index, 2> ends, Index seed, RepairPlan& plan);
 /// Edge collapse: node `remove` merges into `keep`, which stays where it is
 /// (toMidpoint: which moves to the edge's midpoint).
 RepairPlan PlanEdgeCollapse(const TetMesh& mesh, EditKind kind, Index keep, Index remove, bool toMidpoint);

@@ -111,9 +111,11 @@ std::vector<RepairPlan> PlanTypeIV(const TetMesh& mesh, Index t, const TetQualit
 }
 } // namespace
 
-std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuality& q,
-  EditKind kind, BreakPoint breakPoint, const LockedFaceSet& locked)
+std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, const RatedTet& tet, EditKind kind, BreakPoint breakPoint,
+  const LockedFaceSet& locked)
 {
+  const Index t = tet.Slot;
+  const TetQuality& q = tet.Quality;
   std::vector<RepairPlan> plans;
   switch (kind)
   {

@@ -9,11 +9,18 @@
 
 namespace localremesh
 {
-/// The plans of `kind` for tet t (q: its quality): two for Type I (the node
-/// ends on either diagonal), one otherwise; none where the kind does not apply
-/// (Type I without crossing diagonals), where a node it would move or delete is
+/// A tet slot and its quality (what its type is told by).
+struct RatedTet
+{
+  Index Slot;
+  TetQuality Quality;
+};
+
+/// The plans of `kind` for the tet: two for Type I (the node ends on either
+/// diagonal), one otherwise; none where the kind does not apply (Type I
+/// without crossing diagonals), where a node it would move or delete is
 /// locked, or where it would split an edge of a locked face.
-std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, Index t, const TetQuality& q,
-  EditKind kind, BreakPoint breakPoint, const LockedFaceSet& locked);
+std::vector<RepairPlan> PlanRepairs(const TetMesh& mesh, const RatedTet& tet, EditKind kind, BreakPoint breakPoint,
+  const LockedFaceSet& locked);
 
 } // namespace localremesh

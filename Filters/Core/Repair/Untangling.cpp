@@ -158,10 +158,10 @@ bool PlanRefill(const TetMesh& mesh, const std::vector<Index>& nodes, const Lock
   {
     return false;
   }
-  std::vector<Tet> tets;
-  std::vector<Index> parents;
+  CavityEdit refill;
   std::vector<CavityFace> dropped;
-  StarTets(mesh, CavityBoundary(mesh, plan.Cavity), kNewNode, tets, parents, dropped);
+  StarTets(mesh, CavityBoundary(mesh, plan.Cavity), kNewNode, refill, dropped);
+  const std::vector<Tet>& tets = refill.Added;
   StarCorners star;
   star.Gather(mesh, tets, kNewNode);
   Vec3 from = { 0, 0, 0 };

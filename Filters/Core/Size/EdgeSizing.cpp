@@ -33,9 +33,13 @@ struct Candidate
 // changes; a collapse needs a free end. The tets are scanned in parallel, in
 // fixed chunks whose finds are joined in order (the same on any number of
 // threads).
-void FindOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::vector<double>& size,
-  const SizeOptions& options, const std::function<bool(Index)>& lookAt, std::vector<SizedEdge>& longEdges,
-  std::vector<SizedEdge>& shortEdges)
+struct OutOfBand
+{
+  std::vector<SizedEdge> Long, Short;
+};
+
+OutOfBand FindOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::vector<double>& size,
+  const SizeOptions& options, const std::function<bool(Index)>& lookAt)
 {
   const std::vector<std::vector<SizedEdge>> found = ParallelChunks<std::vector<SizedEdge>>(
     options.Reconnection.ParallelFor, mesh.NumberOfSlots(), 16384, [&](std::int64_t first, std::int64_t last) {
@@ -76,10 +80,12 @@ void FindOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::
   all.erase(std::unique(all.begin(), all.end(),
               [](const SizedEdge& x, const SizedEdge& y) { return x.A == y.A && x.B == y.B; }),
     all.end());
+  OutOfBand edges;
   for (const SizedEdge& e : all)
   {
-    (e.Ratio > 1.0 ? longEdges : shortEdges).push_back(e);
+    (e.Ratio > 1.0 ? edges.Long : edges.Short).push_back(e);
   }
+  return edges;
 }
 
 class Sizer
@@ -98,8 +104,9 @@ public:
     for (int sweep = 0; sweep < this->Options.MaxSweeps; ++sweep)
     {
       CheckMeshInDebug(this->Mesh, "a size sweep");
-      std::vector<SizedEdge> longEdges, shortEdges;
-      FindOutOfBand(this->Mesh, this->Locked, this->Size, this->Options, lookAt, longEdges, shortEdges);
+      const OutOfBand edges = FindOutOfBand(this->Mesh, this->Locked, this->Size, this->Options, lookAt);
+      const std::vector<SizedEdge>& longEdges = edges.Long;
+      const std::vector<SizedEdge>& shortEdges = edges.Short;
       // longest first, then shortest first: the worst size errors get the first choice
       std::deque<Candidate> pending;
       for (auto e = longEdges.rbegin(); e != longEdges.rend(); ++e)
@@ -361,10 +368,9 @@ private:
 void CountOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::vector<double>& size,
   const SizeOptions& options, SizeReport& report)
 {
-  std::vector<SizedEdge> longLeft, shortLeft;
-  FindOutOfBand(mesh, locked, size, options, nullptr, longLeft, shortLeft);
-  report.LongLeft = std::int64_t(longLeft.size());
-  report.ShortLeft = std::int64_t(shortLeft.size());
+  const OutOfBand left = FindOutOfBand(mesh, locked, size, options, nullptr);
+  report.LongLeft = std::int64_t(left.Long.size());
+  report.ShortLeft = std::int64_t(left.Short.size());
 }
 
 SizeReport AdaptSize(TrackedMesh& mesh, const LockedFaceSet& locked, std::vector<double>& size, const SizeOptions& options)

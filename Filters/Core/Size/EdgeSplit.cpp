@@ -35,7 +35,7 @@ void Place(const SizeRule& rule, RepairPlan& plan, RepairOutcome& outcome)
 SizeChange SplitLongEdge(const SizeRule& rule, const SizedEdge& e, Index seed)
 {
   SizeChange change;
-  if (!PlanEdgeSplit(rule.Mesh, EditKind::SplitLong, e.A, e.B, seed, change.Plan))
+  if (!PlanEdgeSplit(rule.Mesh, EditKind::SplitLong, { e.A, e.B }, seed, change.Plan))
   {
     return change;
   }

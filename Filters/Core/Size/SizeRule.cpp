@@ -21,7 +21,7 @@ constexpr double kNoDrop = -1e-12;
 RepairOutcome SizeRule::Evaluate(const RepairPlan& plan) const
 {
   RepairOutcome outcome =
-    EvaluateRepair(this->Mesh, plan, this->Locked, this->Tracked.Regions, this->Options.Quality, kNoDrop);
+    EvaluateRepair(this->Tracked, plan, this->Locked, this->Options.Quality, kNoDrop);
   if (outcome.Refusal == RepairRefusal::LowersQuality && this->AllEdgesInBand(plan, outcome.Added) &&
     this->AboveAround(plan, outcome.NewQuality))
   {
@@ -128,7 +128,7 @@ void SizeRule::WithReconnection(const SizedEdge& e, SizeChange& change, const Re
   ReconnectionOptions reconnection = this->Options.Reconnection;
   reconnection.Quality = this->Options.Quality;
   CavityEdit local =
-    RepairWithReconnection(this->Tracked, change.Plan, outcome, this->Options.Quality, reconnection, CopyReach::TetsToLift);
+    RepairWithReconnection(this->Tracked, change.Plan, outcome, reconnection, { this->Options.Quality, CopyReach::TetsToLift });
   if (!local.Empty() && (keep == kNewNode || this->NoLongEdges(keep, local.Added)) &&
     this->NoMoreDegenerate(change.Plan, local))
   {

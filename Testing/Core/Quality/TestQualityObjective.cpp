@@ -34,7 +34,7 @@ TEST(QualityObjective, WithinIsTheClampedObjective)
       {
         high = low + 1e-6;
       }
-      const double within = TetObjectiveWithin(objective, p[0], p[1], p[2], p[3], low, high);
+      const double within = TetObjectiveWithin({ objective, low, high }, p[0], p[1], p[2], p[3]);
       ASSERT_EQ(within, std::clamp(exact, low, high)) << "trial " << trial;
       (exact > low && exact < high ? inside : outside) += 1;
     }

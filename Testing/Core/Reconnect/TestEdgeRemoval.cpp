@@ -12,6 +12,13 @@ using namespace localremesh;
 namespace
 {
 // Best worst-quality over every triangulation of link[i..k], by enumeration.
+// The worse of the two tets over triangle (i, j, k) of the link.
+double TriangleQuality(const Vec3& a, const Vec3& b, const Vec3& li, const Vec3& lj, const Vec3& lk,
+  Objective objective)
+{
+  return std::min(TetObjective(objective, li, lk, lj, a), TetObjective(objective, li, lj, lk, b));
+}
+
 double BruteForce(const Vec3& a, const Vec3& b, const std::vector<Vec3>& link, int i, int k,
   Objective objective)
 {
@@ -24,7 +31,7 @@ double BruteForce(const Vec3& a, const Vec3& b, const std::vector<Vec3>& link, i
   {
     best = std::max(best,
       std::min({ BruteForce(a, b, link, i, j, objective), BruteForce(a, b, link, j, k, objective),
-        EdgeRemovalTriangleQuality(a, b, link[i], link[j], link[k], objective) }));
+        TriangleQuality(a, b, link[i], link[j], link[k], objective) }));
   }
   return best;
 }
@@ -134,7 +141,7 @@ TEST(EdgeRemoval, DynamicProgrammeEqualsBruteForce)
         for (const double bar : { removal.Quality - 1e-3, removal.Quality - 1e-9, removal.Quality,
                removal.Quality + 1e-9, 0.5 * removal.Quality })
         {
-          const EdgeRemoval barred = BestEdgeRemoval(a, b, link, objective, bar, bar);
+          const EdgeRemoval barred = BestEdgeRemoval(a, b, link, objective, { bar, bar });
           ASSERT_EQ(barred.Quality > bar, removal.Quality > bar) << "m " << m << " bar " << bar;
           if (removal.Quality > bar)
           {

@@ -53,7 +53,7 @@ TEST(FaceRemoval, SingleFaceIsATwoThreeFlip)
   TetMesh mesh = SandwichedPolygon(3, 1.0, 0.2);
   const Index u = 3, w = 4;
   const FaceRemoval removal =
-    BestMultiFaceRemoval(mesh, 0, FaceOpposite(mesh, 0, u), Objective::EAS, 12, kAnyFace);
+    BestMultiFaceRemoval(mesh, 0, FaceOpposite(mesh, 0, u), { Objective::EAS, 12, kAnyFace });
   ASSERT_EQ(removal.Faces, 1);
   EXPECT_EQ(removal.U, u);
   EXPECT_EQ(removal.W, w);
@@ -84,7 +84,7 @@ TEST(FaceRemoval, RemovesEverySandwichedFaceWhenThatIsBest)
   TetMesh mesh = SandwichedPolygon(6, 1.0, 0.35);
   const Index u = 6;
   const FaceRemoval removal =
-    BestMultiFaceRemoval(mesh, 0, FaceOpposite(mesh, 0, u), Objective::EAS, 12, kAnyFace);
+    BestMultiFaceRemoval(mesh, 0, FaceOpposite(mesh, 0, u), { Objective::EAS, 12, kAnyFace });
   ASSERT_EQ(removal.Faces, 4);
   EXPECT_EQ(removal.NewTets.size(), 6u);
   EXPECT_EQ(removal.Cavity.size(), 8u);
@@ -104,9 +104,9 @@ TEST(FaceRemoval, RespectsFacesThatMayNotGo)
     return FaceKey(mesh.Nodes(t), f) == startFace;
   };
   const FaceRemoval removal =
-    BestMultiFaceRemoval(mesh, 0, FaceOpposite(mesh, 0, u), Objective::EAS, 12, onlyStart);
+    BestMultiFaceRemoval(mesh, 0, FaceOpposite(mesh, 0, u), { Objective::EAS, 12, onlyStart });
   EXPECT_LE(removal.Faces, 1);
   const auto none = [](Index, int) { return false; };
-  EXPECT_EQ(BestMultiFaceRemoval(mesh, 0, FaceOpposite(mesh, 0, u), Objective::EAS, 12, none).Quality,
+  EXPECT_EQ(BestMultiFaceRemoval(mesh, 0, FaceOpposite(mesh, 0, u), { Objective::EAS, 12, none }).Quality,
     kInvalidTetQuality);
 }

@@ -322,7 +322,7 @@ TEST(LocalRemesh, DeformedCubeLeavesNoDegenerateTetWithAnInteriorNode)
   EXPECT_TRUE(invariants.Passed()) << invariants.Violations.front();
   // what the summary counts is what the mesh has
   const LockedFaceSet locked(mesh, ComputeLocks(mesh, region, {}));
-  const MeshSummary s = SummariseMesh(mesh, locked, Objective::EAS, {}, nullptr);
+  const MeshSummary s = SummariseMesh(mesh, locked, { Objective::EAS, {} }, nullptr);
   EXPECT_EQ(s.Types, report.After.Types);
   EXPECT_EQ(std::accumulate(s.Types.begin(), s.Types.end(), std::int64_t(0)), mesh.NumberOfTets());
 }

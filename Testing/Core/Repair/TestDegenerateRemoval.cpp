@@ -373,12 +373,12 @@ TEST(DegenerateRemoval, ARepairThatLowersQualityIsRefused)
   Vec3 p[4];
   flat->Mesh.GetTetPoints(flat->Tet, p);
   const auto plans =
-    PlanRepairs(flat->Mesh, flat->Tet, ComputeTetQuality(p), EditKind::TypeIV, BreakPoint::Midpoint, locked);
+    PlanRepairs(flat->Mesh, { flat->Tet, ComputeTetQuality(p) }, EditKind::TypeIV, BreakPoint::Midpoint, locked);
   ASSERT_EQ(plans.size(), 1u);
-  const RepairOutcome fine = EvaluateRepair(flat->Mesh, plans[0], locked, {}, Objective::EAS);
+  const RepairOutcome fine = EvaluateRepair(fixtures::Tracked(flat->Mesh), plans[0], locked, Objective::EAS);
   EXPECT_EQ(fine.Refusal, RepairRefusal::None);
   const RepairOutcome refused =
-    EvaluateRepair(flat->Mesh, plans[0], locked, {}, Objective::EAS, fine.NewQuality - fine.OldQuality);
+    EvaluateRepair(fixtures::Tracked(flat->Mesh), plans[0], locked, Objective::EAS, fine.NewQuality - fine.OldQuality);
   EXPECT_EQ(refused.Refusal, RepairRefusal::LowersQuality);
 }
 

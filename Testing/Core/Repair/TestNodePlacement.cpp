@@ -87,7 +87,7 @@ TEST(NodePlacement, PlacedNodesComeWithTheirPointDataSource)
       EXPECT_NEAR(sum, 1.0, 1e-12);
       const Vec3 x = FromSource(mesh, plan.Source);
       EXPECT_NEAR(Norm(x - plan.Position), 0.0, 1e-12);
-      const RepairOutcome outcome = EvaluateRepair(mesh, plan, locked, {}, Objective::EAS);
+      const RepairOutcome outcome = EvaluateRepair(fixtures::Tracked(mesh), plan, locked, Objective::EAS);
       EXPECT_TRUE(outcome.Refusal == RepairRefusal::None || outcome.Refusal == RepairRefusal::LowersQuality);
     }
   }

@@ -221,7 +221,7 @@ TEST(Untangling, RefillReplacesATangledCavity)
       {
         EXPECT_FALSE(locked.IsLockedPoint(v));
       }
-      const RepairOutcome outcome = EvaluateRepair(mesh, plan, locked, {}, Objective::EAS);
+      const RepairOutcome outcome = EvaluateRepair(fixtures::Tracked(mesh), plan, locked, Objective::EAS);
       if (outcome.Refusal != RepairRefusal::None)
       {
         continue;
