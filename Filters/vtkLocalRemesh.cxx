@@ -125,8 +125,8 @@ void WriteTargetSizes(
 /// The motion of the point array `name` in parts, Local Remesh after each;
 /// false with `error` for a bad array or a solve that fails.
 bool MoveAndRemesh(vtkUnstructuredGrid* input, const std::string& name, vtkLocalRemeshConversion::TetMeshInput& in,
-  std::vector<double>& size, localremesh::MoveAndRemeshOptions options, localremesh::MoveAndRemeshReport& step,
-  std::string& error)
+  std::vector<double>& size, const localremesh::MoveAndRemeshOptions& options,
+  const localremesh::StageContext& context, localremesh::MoveAndRemeshReport& step, std::string& error)
 {
   vtkDataArray* array = input->GetPointData()->GetArray(name.c_str());
   std::vector<char> prescribed;
@@ -141,8 +141,7 @@ bool MoveAndRemesh(vtkUnstructuredGrid* input, const std::string& name, vtkLocal
   {
     return false;
   }
-  options.Motion.Solve.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
-  step = localremesh::MoveAndRemesh(in, size, prescribed, displacement, options);
+  step = localremesh::MoveAndRemesh(in, size, { prescribed, displacement }, options, context);
   if (!step.Motion.Solve.Converged && !step.Motion.Solve.Aborted)
   {
     error = "The pseudo-elastic solve of part " + std::to_string(step.Substeps + 1) + " failed: " + step.Motion.Solve.Error;
@@ -218,7 +217,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   options.Size.CollapseBelow = this->CollapseBelow;
   options.Size.PlaceNewNodes = this->PlaceNewNodes;
   options.MaxIterations = this->MaxIterations;
-  options.Progress = vtkLocalRemeshConversion::ProgressCallback(this);
+  const localremesh::StageContext context = vtkLocalRemeshOptions::Context(this);
   const bool moving = !IsNone(this->DisplacementArray) && !seam;
   localremesh::MoveAndRemeshReport step; // (without the motion, only its Remesh)
   if (moving)
@@ -229,7 +228,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
     motion.Motion.RigidLayers = this->RigidLayers;
     motion.Motion.Relaxation.Below = this->RelaxBelow;
     motion.Motion.Reach = this->MotionReach;
-    if (!MoveAndRemesh(input, this->DisplacementArray, in, size, motion, step, error))
+    if (!MoveAndRemesh(input, this->DisplacementArray, in, size, motion, context, step, error))
     {
       vtkErrorMacro(<< error);
       return false;
@@ -237,7 +236,7 @@ bool vtkLocalRemesh::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* o
   }
   else
   {
-    step.Remesh = localremesh::RunLocalRemesh(in, size, options);
+    step.Remesh = localremesh::RunLocalRemesh(in, size, options, context);
   }
   const localremesh::LocalRemeshReport& report = step.Remesh;
 

@@ -14,8 +14,18 @@
 
 namespace vtkLocalRemeshOptions
 {
-/// Objective, ThresholdSweep, MaxRingSize, MultiFaceRemoval, MinimumImprovement,
-/// and the SMP backend's loop and width, and the filter's progress.
+/// How a filter's stage runs: the SMP backend's loop and width, and the
+/// filter's progress.
+inline localremesh::StageContext Context(vtkAlgorithm* f)
+{
+  localremesh::StageContext context;
+  context.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
+  context.ParallelWidth = vtkLocalRemeshConversion::SMPParallelWidth();
+  context.Progress = vtkLocalRemeshConversion::ProgressCallback(f);
+  return context;
+}
+
+/// Objective, ThresholdSweep, MaxRingSize, MultiFaceRemoval, MinimumImprovement.
 template <typename Filter>
 localremesh::ReconnectionOptions Reconnection(Filter* f)
 {
@@ -29,9 +39,6 @@ localremesh::ReconnectionOptions Reconnection(Filter* f)
     o.ThresholdSweep.push_back(f->GetSweepThreshold(i));
   }
   o.MinimumImprovement = f->GetMinimumImprovement();
-  o.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
-  o.ParallelWidth = vtkLocalRemeshConversion::SMPParallelWidth();
-  o.Progress = vtkLocalRemeshConversion::ProgressCallback(f);
   return o;
 }
 
@@ -52,7 +59,7 @@ void SetReconnectionProperties(Filter* f, const localremesh::ReconnectionOptions
 
 /// The four thresholds, Objective, TypeIBreakPoint, TryAllRepairs, MaxPasses,
 /// PolishBelow, FlipPlanarBoundary, ReconnectBetweenPasses, ReconnectEachRepair; the reconnection between
-/// passes: the SMP backend's, with `reconnection`'s settings when given.
+/// passes: `reconnection`'s settings when given.
 template <typename Filter>
 localremesh::DegenerateRemovalOptions Removal(
   Filter* f, const localremesh::ReconnectionOptions* reconnection = nullptr)
@@ -71,9 +78,6 @@ localremesh::DegenerateRemovalOptions Removal(
   {
     o.Reconnection = *reconnection;
   }
-  o.Reconnection.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
-  o.Reconnection.ParallelWidth = vtkLocalRemeshConversion::SMPParallelWidth();
-  o.Progress = vtkLocalRemeshConversion::ProgressCallback(f);
   return o;
 }
 

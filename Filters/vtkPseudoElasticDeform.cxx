@@ -1,6 +1,7 @@
 #include "vtkPseudoElasticDeform.h"
 
 #include "vtkLocalRemeshConversion.h"
+#include "vtkLocalRemeshOptions.h"
 
 #include "Api/InputProblems.h"
 #include "vtkLocalRemeshFieldData.h"
@@ -136,9 +137,7 @@ bool vtkPseudoElasticDeform::RunPiece(vtkUnstructuredGrid* input, vtkUnstructure
   solve.WarmStart = this->WarmStart;
   solve.StiffeningExponent = this->StiffeningExponent;
   solve.Preconditioner = static_cast<CGPreconditioner>(this->Preconditioner);
-  solve.ParallelFor = vtkLocalRemeshConversion::SMPParallelFor();
-  solve.Progress = vtkLocalRemeshConversion::ProgressCallback(this);
-  const MeshMotionReport report = MoveMesh(mesh, prescribed, displacement, options);
+  const MeshMotionReport report = MoveMesh(mesh, prescribed, displacement, options, vtkLocalRemeshOptions::Context(this));
   if (report.Solve.Aborted)
   {
     vtkWarningMacro("Pseudo-Elastic Deform aborted; the input is passed through unchanged");

@@ -94,9 +94,10 @@ bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGr
     options.ChangeMade = [&changes](const localremesh::ReconnectionChange& change) { changes.Add(change); };
   }
   std::vector<std::uint64_t> memory = vtkLocalRemeshConversion::ReadSweepMemory(input, in);
-  options.Memory = &memory;
+  localremesh::StageContext context = vtkLocalRemeshOptions::Context(this);
+  context.SweepMemory = &memory;
   localremesh::ReconnectionReport report;
-  if (localremesh::NothingToGain(in.Mesh, in.Regions, memory, options, report))
+  if (localremesh::NothingToGain(in, options, context, report))
   {
     // every tet that could gain was looked at by an earlier run, and nothing
     // near it changed since: the input is the output (no adjacency built)
@@ -111,7 +112,7 @@ bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGr
     }
     // (the boundary, the faces at non-tet cells and those between regions stay:
     // the sweep reads them from the adjacency and the regions)
-    report = localremesh::Reconnect(in, options);
+    report = localremesh::Reconnect(in, options, context);
     in.Mesh.KeepTetsOnly(); // less memory while the output is written
 
     // Same points, same point data: not one node moves.

@@ -86,7 +86,8 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
   // the reconnection passes keep the sweep's memory (SweepMemory.h) up to
   // date around the repairs, for the Reconnect that follows
   std::vector<std::uint64_t> memory = vtkLocalRemeshConversion::ReadSweepMemory(input, in);
-  options.Reconnection.Memory = &memory;
+  localremesh::StageContext context = vtkLocalRemeshOptions::Context(this);
+  context.SweepMemory = &memory;
   if (this->CompareRepairs)
   {
     WriteComparison(input, in, options, output);
@@ -95,9 +96,9 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
   localremesh::DegenerateRemovalReport report;
   vtkLocalRemeshConversion::NodeChanges nodes;
   std::vector<localremesh::Index> coreNodes;
-  if (localremesh::HasTetsToRepair(in.Mesh, options, report))
+  if (localremesh::HasTetsToRepair(in.Mesh, options, context, report))
   {
-    report = localremesh::RemoveDegenerateTets(in, options);
+    report = localremesh::RemoveDegenerateTets(in, options, context);
     nodes = vtkLocalRemeshConversion::WriteEditedMesh(
       input, in, output, &coreNodes, &memory);
   }

@@ -7,6 +7,8 @@
 #include "Reconnect/Reconnection.h"
 
 #include <algorithm>
+#include <functional>
+#include <thread>
 #include <numeric>
 
 namespace localremesh::fixtures
@@ -114,18 +116,26 @@ inline TrackedMesh Tracked(TetMesh mesh, std::vector<std::int64_t> region = {})
   return tracked;
 }
 
+/// Runs body(begin, end) on two threads, each a part of [0, n).
+inline void TwoThreads(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)
+{
+  std::thread other(body, n / 2, n);
+  body(0, n / 2);
+  other.join();
+}
+
 /// Reconnect on a mesh with loose companions (a test's own), through a tracked
 /// mesh; `regions` and `origin` come back updated. (Options' callbacks must
 /// not read `mesh`: it is in the tracked mesh meanwhile.)
 inline ReconnectionReport ReconnectLoose(TetMesh& mesh, std::vector<std::int64_t>& regions,
-  std::vector<Index>& origin, const ReconnectionOptions& options)
+  std::vector<Index>& origin, const ReconnectionOptions& options, const StageContext& context = {})
 {
   TrackedMesh tracked;
   tracked.Mesh = std::move(mesh);
   tracked.Regions = std::move(regions);
   tracked.Origin = std::move(origin);
   tracked.CoverSlots();
-  const ReconnectionReport report = Reconnect(tracked, options);
+  const ReconnectionReport report = Reconnect(tracked, options, context);
   mesh = std::move(tracked.Mesh);
   regions = std::move(tracked.Regions);
   origin = std::move(tracked.Origin);

@@ -34,10 +34,13 @@ bool IsNone(const std::string& name)
   return name.empty() || name == "(none)";
 }
 
-void WithThreads(ReconnectionOptions& o, const Threads& threads)
+/// A stage's context on `threads`.
+StageContext OnThreads(const Threads& threads)
 {
-  o.ParallelFor = ThreadLoop(threads.Count);
-  o.ParallelWidth = ThreadCount(threads.Count);
+  StageContext context;
+  context.ParallelFor = ThreadLoop(threads.Count);
+  context.ParallelWidth = ThreadCount(threads.Count);
+  return context;
 }
 
 /// The input's sweep memory per slot (empty without one).
@@ -171,19 +174,19 @@ ArrayMesh Reconnect(const ArrayMesh& mesh, const ReconnectOptions& options)
   }
   TrackedMesh in = ToCore(mesh, options.RegionArray, false);
   ReconnectionOptions o = options.Reconnection;
-  WithThreads(o, options.Parallel);
+  StageContext context = OnThreads(options.Parallel);
   std::vector<std::uint64_t> memory = SweepMemoryOf(mesh);
-  o.Memory = &memory;
+  context.SweepMemory = &memory;
   ReconnectionReport report;
   ArrayMesh out;
-  if (NothingToGain(in.Mesh, in.Regions, memory, o, report))
+  if (NothingToGain(in, o, context, report))
   {
     out = mesh; // every tet that could gain was looked at before, and nothing near it changed since
   }
   else
   {
     BuildAdjacency(in);
-    report = localremesh::Reconnect(in, o);
+    report = localremesh::Reconnect(in, o, context);
     out.Points = mesh.Points; // not one node moves
     out.PointData = mesh.PointData;
     WriteSweepMemory(memory, WriteTets(mesh, in, nullptr, out), out);
@@ -202,17 +205,17 @@ ArrayMesh RemoveDegenerateTets(const ArrayMesh& mesh, const RemoveOptions& optio
   }
   TrackedMesh in = ToCore(mesh, options.RegionArray);
   DegenerateRemovalOptions o = options.Removal;
-  WithThreads(o.Reconnection, options.Parallel);
+  StageContext context = OnThreads(options.Parallel);
   // the reconnection passes keep the sweep's memory up to date around the repairs
   std::vector<std::uint64_t> memory = SweepMemoryOf(mesh);
-  o.Reconnection.Memory = &memory;
+  context.SweepMemory = &memory;
   DegenerateRemovalReport report;
   NodeCounts nodes;
   ArrayMesh out;
   std::vector<Index> coreNodes;
-  if (HasTetsToRepair(in.Mesh, o, report))
+  if (HasTetsToRepair(in.Mesh, o, context, report))
   {
-    report = localremesh::RemoveDegenerateTets(in, o);
+    report = localremesh::RemoveDegenerateTets(in, o, context);
     out = WriteEdited(mesh, in, nodes, &coreNodes, &memory);
   }
   else
@@ -240,9 +243,7 @@ ArrayMesh PseudoElasticDeform(const ArrayMesh& mesh, const DeformOptions& option
   std::vector<char> prescribed;
   std::vector<Vec3> displacement;
   ReadPrescribedMotion(mesh, in, options.Displacement, prescribed, displacement);
-  MeshMotionOptions o = options.Motion;
-  o.Solve.ParallelFor = ThreadLoop(options.Parallel.Count);
-  const MeshMotionReport report = MoveMesh(in.Mesh, prescribed, displacement, o);
+  const MeshMotionReport report = MoveMesh(in.Mesh, prescribed, displacement, options.Motion, OnThreads(options.Parallel));
   if (!report.Solve.Converged)
   {
     throw std::runtime_error("The pseudo-elastic solve failed: " + report.Solve.Error);
@@ -282,8 +283,8 @@ ArrayMesh LocalRemesh(const ArrayMesh& mesh, const RemeshOptions& options)
   std::vector<double> size = TargetSizes(mesh, useCarried ? kTargetSizeArray : options.SizeArray, in.Mesh);
 
   LocalRemeshOptions o = remesh;
-  WithThreads(o.Reconnection, options.Parallel);
   o.Removal.Reconnection = o.Reconnection; // between passes: the same reconnection
+  const StageContext context = OnThreads(options.Parallel);
   const bool moving = !IsNone(options.DisplacementArray);
   MoveAndRemeshReport step; // (without the motion, only its Remesh)
   if (moving)
@@ -293,8 +294,7 @@ ArrayMesh LocalRemesh(const ArrayMesh& mesh, const RemeshOptions& options)
     ReadPrescribedMotion(mesh, in, options.DisplacementArray, prescribed, displacement);
     MoveAndRemeshOptions motion = options.Motion;
     motion.Remesh = o;
-    motion.Motion.Solve.ParallelFor = ThreadLoop(options.Parallel.Count);
-    step = MoveAndRemesh(in, size, prescribed, displacement, motion);
+    step = MoveAndRemesh(in, size, { prescribed, displacement }, motion, context);
     if (!step.Motion.Solve.Converged && !step.Motion.Solve.Aborted)
     {
       throw std::runtime_error(
@@ -303,7 +303,7 @@ ArrayMesh LocalRemesh(const ArrayMesh& mesh, const RemeshOptions& options)
   }
   else
   {
-    step.Remesh = RunLocalRemesh(in, size, o);
+    step.Remesh = RunLocalRemesh(in, size, o, context);
   }
   const LocalRemeshReport& report = step.Remesh;
   std::vector<Index> coreNodes;

@@ -110,13 +110,14 @@ private:
 
 // Progress every ChunkIterations: the share of the residual's decades to go
 // that are done (`start`, `now`: relative residuals); false once aborted.
-bool ShowProgress(const PseudoElasticOptions& options, double start, double now, double& shown)
+bool ShowProgress(const StageRun<PseudoElasticOptions>& run, double start, double now, double& shown)
 {
+  const PseudoElasticOptions& options = run.Options;
   if (start > options.Tolerance && now > 0.0)
   {
     shown = std::max(shown, std::min(1.0, std::log(start / now) / std::log(start / options.Tolerance)));
   }
-  return options.Progress(0.2 + 0.8 * shown);
+  return run.Context.Continue(0.2 + 0.8 * shown);
 }
 } // namespace
 
@@ -128,9 +129,10 @@ bool ShowProgress(const PseudoElasticOptions& options, double start, double now,
 // threads. `precondition` empty: Jacobi. (Calling Eigen's solver in chunks
 // instead restarts the recurrence each time, which costs iterations.)
 void SolveCG(const StiffnessSystem& system, const Precondition& precondition, Eigen::VectorXd& x,
-  const PseudoElasticOptions& options, PseudoElasticReport& report)
+  const StageRun<PseudoElasticOptions>& run, PseudoElasticReport& report)
 {
-  CGState cg(system, precondition, x, options.ParallelFor);
+  const PseudoElasticOptions& options = run.Options;
+  CGState cg(system, precondition, x, run.Context.ParallelFor);
   const double rhsNorm2 = cg.Dot(system.b, system.b);
   if (rhsNorm2 == 0.0)
   {
@@ -169,8 +171,8 @@ void SolveCG(const StiffnessSystem& system, const Precondition& precondition, Ei
     const double beta = sums[1] / rz;
     rz = sums[1];
     cg.NextDirection(beta);
-    if (report.Iterations % chunk == 0 && options.Progress &&
-      !ShowProgress(options, start, std::sqrt(sums[0] / rhsNorm2), shown))
+    if (report.Iterations % chunk == 0 && run.Context.Progress &&
+      !ShowProgress(run, start, std::sqrt(sums[0] / rhsNorm2), shown))
     {
       report.Aborted = true;
       return;

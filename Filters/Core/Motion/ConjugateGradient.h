@@ -17,7 +17,7 @@ using Precondition = std::function<void(const Eigen::VectorXd& r, Eigen::VectorX
 /// MaxIterations, Progress and ParallelFor; `precondition` empty: Jacobi.
 /// Sets the report's Iterations, Converged, Aborted and Error.
 void SolveCG(const StiffnessSystem& system, const Precondition& precondition, Eigen::VectorXd& x,
-  const PseudoElasticOptions& options, PseudoElasticReport& report);
+  const StageRun<PseudoElasticOptions>& run, PseudoElasticReport& report);
 
 /// |b - Ax| / |b| of `x`, with A the operator the system holds (compact or full).
 double RelativeResidual(const StiffnessSystem& system, const Eigen::VectorXd& x, const ParallelForFunction& parallelFor);

@@ -69,14 +69,14 @@ Index CountInvertedTets(const TetMesh& mesh, const std::vector<Vec3>* displaceme
   return inverted;
 }
 
-MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed,
-  std::vector<Vec3>& displacement, const MeshMotionOptions& options)
+MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed, std::vector<Vec3>& displacement,
+  const MeshMotionOptions& options, const StageContext& context)
 {
   MeshMotionReport report;
   Stopwatch clock;
-  report.InvertedBefore = CountInvertedTets(mesh, nullptr, options.Solve.ParallelFor);
+  report.InvertedBefore = CountInvertedTets(mesh, nullptr, context.ParallelFor);
   report.CheckSeconds = clock.Lap();
-  const NodeGraph graph(mesh, options.Solve.ParallelFor);
+  const NodeGraph graph(mesh, context.ParallelFor);
   report.GraphSeconds = clock.Lap();
   // the reach from the moving boundary itself (its rigid layers would widen its extent)
   report.Reach = HoldBeyondReach(mesh, graph.Neighbours, options.Reach, prescribed, displacement);
@@ -85,7 +85,7 @@ MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed,
     report.Layers = AddRigidLayers(mesh, graph.Neighbours, options.RigidLayers, prescribed, displacement);
   }
   report.LayersSeconds = clock.Lap();
-  report.Solve = SolvePseudoElastic(mesh, graph, prescribed, displacement, options.Solve);
+  report.Solve = SolvePseudoElastic(mesh, graph, prescribed, displacement, { options.Solve, context });
   clock.Lap();
   if (report.Solve.Converged && options.Relaxation.Below > 0.0)
   {
@@ -94,9 +94,7 @@ MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed,
     {
       position[v] = MovedPoint(mesh, displacement, v);
     }
-    RelaxationOptions relaxation = options.Relaxation;
-    relaxation.ParallelFor = options.Solve.ParallelFor;
-    report.Relaxation = RelaxPoorNodes(mesh, graph, prescribed, position, relaxation);
+    report.Relaxation = RelaxPoorNodes(mesh, graph, prescribed, position, { options.Relaxation, context });
     for (Index v = 0; v < mesh.NumberOfPoints(); ++v)
     {
       if (position[v] != MovedPoint(mesh, displacement, v))
@@ -108,7 +106,7 @@ MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed,
   report.RelaxationSeconds = clock.Lap();
   if (report.Solve.Converged)
   {
-    report.InvertedAfter = CountInvertedTets(mesh, &displacement, options.Solve.ParallelFor);
+    report.InvertedAfter = CountInvertedTets(mesh, &displacement, context.ParallelFor);
   }
   report.CheckSeconds += clock.Lap();
   return report;

@@ -38,8 +38,8 @@ std::vector<char> PrescribedNodes(const TetMesh& mesh, const MeshLocks& locks);
 /// `displacement` (one per node) holds the prescribed nodes' motion (and, with
 /// WarmStart, a start for the others); on return, every node's. The mesh is
 /// not changed: the moved node v is at Point(v) + displacement[v].
-MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed,
-  std::vector<Vec3>& displacement, const MeshMotionOptions& options);
+MeshMotionReport MoveMesh(const TetMesh& mesh, std::vector<char> prescribed, std::vector<Vec3>& displacement,
+  const MeshMotionOptions& options, const StageContext& context = {});
 
 /// Adds a later motion's report to `sum` (a step's motion in parts): the
 /// first part's layers and InvertedBefore stay, the later part's solve

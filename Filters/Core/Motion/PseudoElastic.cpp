@@ -26,7 +26,7 @@ std::string Text(double value)
 
 // The preconditioner P's set-up from A, then CG with it.
 template <typename P>
-void SolveCGWith(const StiffnessSystem& system, Eigen::VectorXd& x, const PseudoElasticOptions& options,
+void SolveCGWith(const StiffnessSystem& system, Eigen::VectorXd& x, const StageRun<PseudoElasticOptions>& run,
   PseudoElasticReport& report)
 {
   const Stopwatch clock;
@@ -38,15 +38,9 @@ void SolveCGWith(const StiffnessSystem& system, Eigen::VectorXd& x, const Pseudo
     report.Error = "the CG preconditioner could not be computed";
     return;
   }
-  SolveCG(system, [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z = preconditioner.solve(r); }, x, options, report);
+  SolveCG(system, [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z = preconditioner.solve(r); }, x, run, report);
 }
 } // namespace
-
-PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const std::vector<char>& prescribed,
-  std::vector<Vec3>& displacement, const PseudoElasticOptions& options)
-{
-  return SolvePseudoElastic(mesh, NodeGraph(mesh), prescribed, displacement, options);
-}
 
 namespace
 {
@@ -87,9 +81,10 @@ Eigen::VectorXd StartingGuess(const StiffnessSystem& system, const std::vector<V
 
 // The direct solve (LDL^T), checked by its residual; false when the
 // factorisation fails (x as it was).
-bool SolveDirect(const StiffnessSystem& system, Eigen::VectorXd& x, const PseudoElasticOptions& options,
+bool SolveDirect(const StiffnessSystem& system, Eigen::VectorXd& x, const StageRun<PseudoElasticOptions>& run,
   Stopwatch& clock, PseudoElasticReport& report)
 {
+  const PseudoElasticOptions& options = run.Options;
   const Eigen::SimplicialLDLT<SparseMatrix> ldlt(system.A);
   report.SetupSeconds = clock.Lap();
   if (ldlt.info() != Eigen::Success)
@@ -100,7 +95,7 @@ bool SolveDirect(const StiffnessSystem& system, Eigen::VectorXd& x, const Pseudo
   x = ldlt.solve(system.b);
   report.SolveSeconds = clock.Lap();
   report.Residual =
-    x.allFinite() ? RelativeResidual(system, x, options.ParallelFor) : std::numeric_limits<double>::quiet_NaN();
+    x.allFinite() ? RelativeResidual(system, x, run.Context.ParallelFor) : std::numeric_limits<double>::quiet_NaN();
   // a numerically singular system gives a finite but wrong answer
   report.Converged = report.Residual <= std::max(options.Tolerance, 1e-6);
   if (!report.Converged)
@@ -111,23 +106,24 @@ bool SolveDirect(const StiffnessSystem& system, Eigen::VectorXd& x, const Pseudo
 }
 
 // CG with the chosen preconditioner, and why it stopped when it did not converge.
-void SolveIteratively(const StiffnessSystem& system, Eigen::VectorXd& x, const PseudoElasticOptions& options,
+void SolveIteratively(const StiffnessSystem& system, Eigen::VectorXd& x, const StageRun<PseudoElasticOptions>& run,
   Stopwatch& clock, PseudoElasticReport& report)
 {
+  const PseudoElasticOptions& options = run.Options;
   switch (report.Preconditioner)
   {
     case CGPreconditioner::Multigrid:
-      SolveCGWith<AlgebraicMultigrid>(system, x, options, report);
+      SolveCGWith<AlgebraicMultigrid>(system, x, run, report);
       break;
     case CGPreconditioner::IncompleteCholesky:
-      SolveCGWith<Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>(system, x, options, report);
+      SolveCGWith<Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>(system, x, run, report);
       break;
     default:
-      SolveCG(system, nullptr, x, options, report);
+      SolveCG(system, nullptr, x, run, report);
   }
   report.SolveSeconds = clock.Lap() - report.SetupSeconds;
   report.Residual =
-    x.allFinite() ? RelativeResidual(system, x, options.ParallelFor) : std::numeric_limits<double>::quiet_NaN();
+    x.allFinite() ? RelativeResidual(system, x, run.Context.ParallelFor) : std::numeric_limits<double>::quiet_NaN();
   if (report.Aborted)
   {
     report.Error = "aborted";
@@ -141,9 +137,10 @@ void SolveIteratively(const StiffnessSystem& system, Eigen::VectorXd& x, const P
 }
 } // namespace
 
-PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& graph,
-  const std::vector<char>& prescribed, std::vector<Vec3>& displacement, const PseudoElasticOptions& options)
+PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& graph, const std::vector<char>& prescribed,
+  std::vector<Vec3>& displacement, const StageRun<PseudoElasticOptions>& run)
 {
+  const PseudoElasticOptions& options = run.Options;
   PseudoElasticReport report;
   Stopwatch clock;
   std::vector<Index> freeNodes = FindFreeNodes(graph, prescribed);
@@ -153,7 +150,7 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& gra
   // A itself only for what factors it
   const bool full = direct || report.Preconditioner != CGPreconditioner::Diagonal;
   StiffnessSystem system =
-    AssembleStiffness({ mesh, graph, displacement, options }, std::move(freeNodes), { full, !direct });
+    AssembleStiffness({ mesh, graph, displacement, options, run.Context }, std::move(freeNodes), { full, !direct });
   report.FlatTets = system.FlatTets;
   report.AssemblySeconds = clock.Lap();
   if (!system.Error.empty())
@@ -168,20 +165,20 @@ PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& gra
     report.Preconditioner = CGPreconditioner::Automatic;
     return report;
   }
-  if (options.Progress && !options.Progress(0.2))
+  if (!run.Context.Continue(0.2))
   {
     report.Aborted = true;
     report.Error = "aborted";
     return report;
   }
   Eigen::VectorXd x = StartingGuess(system, displacement, options.WarmStart);
-  if (direct && !SolveDirect(system, x, options, clock, report))
+  if (direct && !SolveDirect(system, x, run, clock, report))
   {
     return report; // (the displacement as it was)
   }
   if (!direct)
   {
-    SolveIteratively(system, x, options, clock, report);
+    SolveIteratively(system, x, run, clock, report);
   }
   for (Index k = 0; k < report.FreeNodes; ++k)
   {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "Base/ParallelFor.h"
+#include "Mesh/StageContext.h"
 #include "Mesh/TetMesh.h"
 #include "Motion/NodeGraph.h"
 
@@ -61,9 +62,6 @@ struct PseudoElasticOptions
   double StiffeningExponent = 0.0;
   /// CG reports progress and checks for abort every this many iterations.
   int ChunkIterations = 10;
-  ParallelForFunction ParallelFor;
-  /// Fraction done; returns false to abort.
-  std::function<bool(double)> Progress;
 };
 
 struct PseudoElasticReport
@@ -83,12 +81,11 @@ struct PseudoElasticReport
 };
 
 /// Solves for the displacement of every node that is not `prescribed` and has
-/// a tet; `displacement` holds the prescribed values (and, with WarmStart, the
-/// start of the others) and gets the solution. The nodes without a tet keep
-/// their values. On failure `displacement` may hold a partial result.
-PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const std::vector<char>& prescribed,
-  std::vector<Vec3>& displacement, const PseudoElasticOptions& options);
-/// The same with the mesh's node graph built already.
-PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& graph,
-  const std::vector<char>& prescribed, std::vector<Vec3>& displacement, const PseudoElasticOptions& options);
+/// a tet (`graph`: the mesh's node graph); `displacement` holds the prescribed
+/// values (and, with WarmStart, the start of the others) and gets the
+/// solution. The nodes without a tet keep their values. On failure
+/// `displacement` may hold a partial result. The context's ParallelFor runs
+/// the assembly and CG's loops, its Progress reports the solve.
+PseudoElasticReport SolvePseudoElastic(const TetMesh& mesh, const NodeGraph& graph, const std::vector<char>& prescribed,
+  std::vector<Vec3>& displacement, const StageRun<PseudoElasticOptions>& run);
 } // namespace localremesh

@@ -74,13 +74,14 @@ bool Relaxed(const Positions& at, Index v, Vec3& to, std::vector<double>& after)
 // The free nodes at a tet the motion left poor (EAS below options.Below at
 // the positions, and lower than before the motion), in node order, with a
 // node; at.Rated gets each moved tet's EAS at the positions.
-std::vector<Index> PoorNodes(const Positions& at, const std::vector<char>& fixed, const RelaxationOptions& options)
+std::vector<Index> PoorNodes(const Positions& at, const std::vector<char>& fixed, const StageRun<RelaxationOptions>& run)
 {
+  const RelaxationOptions& options = run.Options;
   const TetMesh& mesh = at.Mesh;
   const std::vector<Vec3>& position = at.Position;
   std::vector<double>& rated = at.Rated;
   std::vector<char> poor(mesh.NumberOfSlots(), 0);
-  RunParallel(options.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t first, std::int64_t last) {
+  RunParallel(run.Context.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t first, std::int64_t last) {
     for (Index t = Index(first); t < Index(last); ++t)
     {
       const Tet& n = mesh.Nodes(t);
@@ -162,8 +163,9 @@ std::vector<std::int64_t> Waves(const TetMesh& mesh, const NodeLists& neighbours
 } // namespace
 
 RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeGraph& graph, const std::vector<char>& fixed,
-  std::vector<Vec3>& position, const RelaxationOptions& options)
+  std::vector<Vec3>& position, const StageRun<RelaxationOptions>& run)
 {
+  const RelaxationOptions& options = run.Options;
   RelaxationReport report;
   if (options.Below <= 0.0)
   {
@@ -175,14 +177,14 @@ RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeGraph& graph, con
     // node's tets then cost one rating each, at its new place only
     std::vector<double> rated(mesh.NumberOfSlots(), kNotRated);
     const Positions at{ mesh, graph, position, rated };
-    const std::vector<Index> nodes = PoorNodes(at, fixed, options);
+    const std::vector<Index> nodes = PoorNodes(at, fixed, run);
     report.Candidates += static_cast<Index>(nodes.size());
     std::vector<Index> byWave;
     const std::vector<std::int64_t> start = Waves(mesh, graph.Neighbours, nodes, byWave);
     std::vector<char> relaxed(nodes.size(), 0);
     for (std::size_t w = 0; w + 1 < start.size(); ++w)
     {
-      RunParallel(options.ParallelFor, start[w + 1] - start[w], [&](std::int64_t first, std::int64_t last) {
+      RunParallel(run.Context.ParallelFor, start[w + 1] - start[w], [&](std::int64_t first, std::int64_t last) {
         static const ScratchSlot<std::vector<double>> scratch;
         std::vector<double>& after = scratch.Get();
         for (std::int64_t k = start[w] + first; k < start[w] + last; ++k)

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "Base/ParallelFor.h"
+#include "Mesh/StageContext.h"
 #include "Mesh/TetMesh.h"
 #include "Motion/NodeGraph.h"
 
@@ -22,7 +23,6 @@ struct RelaxationOptions
   /// (docs/figures.md: 0.5 kept less of the quality, 0.9 no more).
   double Below = 0.7;
   int Sweeps = 1; ///< passes over the nodes (2 and 3 measured: no better)
-  ParallelForFunction ParallelFor;
 };
 
 struct RelaxationReport
@@ -37,5 +37,5 @@ struct RelaxationReport
 /// neighbours (`graph`) when there every tet at it is positive (exact test) and, unless
 /// it was tangled, their mean EAS rises and their least EAS does not fall.
 RelaxationReport RelaxPoorNodes(const TetMesh& mesh, const NodeGraph& graph, const std::vector<char>& fixed,
-  std::vector<Vec3>& position, const RelaxationOptions& options);
+  std::vector<Vec3>& position, const StageRun<RelaxationOptions>& run);
 } // namespace localremesh

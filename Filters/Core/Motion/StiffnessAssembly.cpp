@@ -39,10 +39,12 @@ struct ElementGradients
 // Each live tet's shape-function gradients and weight, once (a row would
 // otherwise compute those of each of its tets, every tet four times); the
 // flat ones (no weight) counted.
-std::vector<ElementGradients> ElementWeights(const TetMesh& mesh, const PseudoElasticOptions& options, Index& flatTets)
+std::vector<ElementGradients> ElementWeights(const ElasticProblem& problem, Index& flatTets)
 {
+  const TetMesh& mesh = problem.Mesh;
+  const PseudoElasticOptions& options = problem.Options;
   std::vector<ElementGradients> elements(static_cast<std::size_t>(mesh.NumberOfSlots()));
-  RunParallel(options.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t first, std::int64_t last) {
+  RunParallel(problem.Context.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t first, std::int64_t last) {
     for (Index t = static_cast<Index>(first); t < static_cast<Index>(last); ++t)
     {
       Vec3 g[4];
@@ -112,7 +114,7 @@ public:
     {
       this->FreeIndex[system.FreeNodes[k]] = k;
     }
-    this->Elements = ElementWeights(problem.Mesh, problem.Options, system.FlatTets);
+    this->Elements = ElementWeights(problem, system.FlatTets);
   }
 
   // Row k's columns: its free neighbours and itself, by free index (the order
@@ -333,7 +335,7 @@ StiffnessSystem AssembleStiffness(const ElasticProblem& problem, std::vector<Ind
   {
     return system;
   }
-  RunParallel(problem.Options.ParallelFor, static_cast<std::int64_t>(system.FreeNodes.size()),
+  RunParallel(problem.Context.ParallelFor, static_cast<std::int64_t>(system.FreeNodes.size()),
     [&](std::int64_t first, std::int64_t last) { assembler.Rows(static_cast<Index>(first), static_cast<Index>(last)); });
   assembler.EveryNodeStiff();
   return system;

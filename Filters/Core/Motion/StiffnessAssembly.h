@@ -30,13 +30,15 @@ struct StiffnessSystem
 };
 
 /// What the stiffness is assembled from: the mesh, its node graph, the
-/// displacement (the prescribed nodes' values) and the options.
+/// displacement (the prescribed nodes' values), the options, and the context
+/// (its ParallelFor).
 struct ElasticProblem
 {
   const TetMesh& Mesh;
   const NodeGraph& Graph;
   const std::vector<Vec3>& Displacement;
   const PseudoElasticOptions& Options;
+  const StageContext& Context;
 };
 
 /// Which forms of the operator to store: A itself, and/or CG's compact one.

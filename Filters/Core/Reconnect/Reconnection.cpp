@@ -39,12 +39,13 @@ namespace
 class Reconnector
 {
 public:
-  Reconnector(TrackedMesh& tracked, const ReconnectionOptions& options)
+  Reconnector(TrackedMesh& tracked, const ReconnectionOptions& options, const StageContext& context)
     : Tracked(tracked)
     , Mesh(tracked.Mesh)
     , Options(options)
+    , Context(context)
     , Own(tracked.Mesh, options.Quality, {}, false)
-    , Scores(options.Scores && options.Scores->Serves(tracked.Mesh, options.Quality) ? *options.Scores : Own)
+    , Scores(context.Scores && context.Scores->Serves(tracked.Mesh, options.Quality) ? *context.Scores : Own)
     , Quality(Scores.Quality)
   {
     const TetMesh& mesh = tracked.Mesh;
@@ -62,16 +63,16 @@ public:
     this->NoGainBits.assign(mesh.NumberOfSlots(), 0);
     this->NodeStamp.assign(mesh.NumberOfPoints(), 0);
     this->Looked.assign(mesh.NumberOfSlots(), 0);
-    if (options.Memory && !options.Memory->empty())
+    if (context.SweepMemory && !context.SweepMemory->empty())
     {
       // an earlier run's tets with nothing to gain, where nothing changed since
       // (slots made after it remember nothing)
       const std::vector<std::uint64_t> keys =
-        NeighbourhoodKeys(mesh, tracked.Regions, SweepOptionsKey(options), options.ParallelFor);
-      const Index known = std::min(mesh.NumberOfSlots(), static_cast<Index>(options.Memory->size()));
+        NeighbourhoodKeys(mesh, tracked.Regions, SweepOptionsKey(options), context.ParallelFor);
+      const Index known = std::min(mesh.NumberOfSlots(), static_cast<Index>(context.SweepMemory->size()));
       for (Index t = 0; t < known; ++t)
       {
-        if (mesh.IsAlive(t) && (*options.Memory)[t] == keys[t] && this->CleanSince[t] != kForever)
+        if (mesh.IsAlive(t) && (*context.SweepMemory)[t] == keys[t] && this->CleanSince[t] != kForever)
         {
           this->CleanSince[t] = 0;
           this->Looked[t] = 1;
@@ -82,7 +83,7 @@ public:
     // (in parallel), which the summaries need anyway. Without them, a
     // sequential sweep rates a tet when it first reads it: a sweep of a few
     // tets in a small copy (LocalCopy.h) then pays for those only.
-    this->Lazy = !options.MeasureMesh && !options.ParallelFor;
+    this->Lazy = !options.MeasureMesh && !context.ParallelFor;
     if (this->Lazy)
     {
       return;
@@ -96,7 +97,7 @@ public:
         }
       }
     };
-    RunParallel(options.ParallelFor, mesh.NumberOfSlots(), setUp);
+    RunParallel(context.ParallelFor, mesh.NumberOfSlots(), setUp);
     for (Index t = 0; t < mesh.NumberOfSlots(); ++t)
     {
       this->InvalidTets += mesh.IsAlive(t) && this->Quality[t] == kInvalidTetQuality;
@@ -128,7 +129,7 @@ public:
     {
       this->Summarise(report.MinAfter, report.MeanAfter, report.InvertedAfter, report.BelowAfter);
     }
-    if (this->Options.Memory)
+    if (this->Context.SweepMemory)
     {
       this->Remember(report.Aborted);
     }
@@ -164,7 +165,7 @@ private:
     std::vector<Index> todo;
     for (std::size_t first = 0; first < bad.size() && !report.Aborted; first += kBatch)
     {
-      if (this->Options.Progress && !this->Options.Progress((level + double(first) / bad.size()) / sweep.size()))
+      if (!this->Context.Continue((level + double(first) / bad.size()) / sweep.size()))
       {
         report.Aborted = true;
         break;
@@ -192,7 +193,7 @@ private:
         found[k] = this->BestChange(todo[k]);
       }
     };
-    RunParallel(this->Options.ParallelFor, static_cast<std::int64_t>(todo.size()), evaluate, kParallelMinimum);
+    RunParallel(this->Context.ParallelFor, static_cast<std::int64_t>(todo.size()), evaluate, kParallelMinimum);
     for (std::size_t k = 0; k < todo.size(); ++k)
     {
       for (const auto& [slot, e] : found[k].NoGain)
@@ -233,14 +234,14 @@ private:
   /// the tets not looked at yet are not known to be so).
   void Remember(bool aborted)
   {
-    std::vector<std::uint64_t>& memory = *this->Options.Memory;
+    std::vector<std::uint64_t>& memory = *this->Context.SweepMemory;
     memory.assign(this->Mesh.NumberOfSlots(), 0);
     if (aborted)
     {
       return;
     }
     const std::vector<std::uint64_t> keys =
-      NeighbourhoodKeys(this->Mesh, this->Tracked.Regions, SweepOptionsKey(this->Options), this->Options.ParallelFor);
+      NeighbourhoodKeys(this->Mesh, this->Tracked.Regions, SweepOptionsKey(this->Options), this->Context.ParallelFor);
     for (Index t = 0; t < this->Mesh.NumberOfSlots(); ++t)
     {
       // (not the tets LookAt passed over: a clean mark there is the caller's
@@ -571,6 +572,7 @@ private:
   TrackedMesh& Tracked;
   TetMesh& Mesh; ///< Tracked's
   const ReconnectionOptions& Options;
+  const StageContext& Context;
   TetScoreCache Own; ///< when the options bring none for this mesh
   TetScoreCache& Scores;
   std::vector<double>& Quality; ///< per slot: the objective
@@ -596,8 +598,8 @@ private:
 };
 } // namespace
 
-ReconnectionReport Reconnect(TrackedMesh& mesh, const ReconnectionOptions& options)
+ReconnectionReport Reconnect(TrackedMesh& mesh, const ReconnectionOptions& options, const StageContext& context)
 {
-  return Reconnector(mesh, options).Run();
+  return Reconnector(mesh, options, context).Run();
 }
 } // namespace localremesh

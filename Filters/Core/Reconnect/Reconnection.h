@@ -5,6 +5,7 @@
 #pragma once
 
 #include "Base/ParallelFor.h"
+#include "Mesh/StageContext.h"
 #include "Mesh/TrackedMesh.h"
 #include "Quality/QualityObjective.h"
 
@@ -34,15 +35,6 @@ struct ReconnectionOptions
   std::vector<double> ThresholdSweep = { 0.1, 0.2, 0.3, 0.4 }; ///< §3.1
   double MinimumImprovement = 0.0; ///< a change must raise the local minimum by more than this
   int MaxPassesPerThreshold = 20;
-  /// Called now and then with the fraction done; returning false aborts (the
-  /// mesh stays valid, with the changes made so far).
-  std::function<bool(double)> Progress;
-  /// Runs body(begin, end) over [0, n), possibly in parallel (the VTK filters
-  /// pass vtkSMPTools::For); unset: one call. The result does not depend on it.
-  ParallelForFunction ParallelFor;
-  /// How many bodies ParallelFor runs at once (the VTK filters: vtkSMPTools'
-  /// threads): the repairs' last resorts try that many at a time.
-  int ParallelWidth = 1;
   /// When set, only the tets it accepts are looked at first; the others count
   /// as looked at with nothing to gain, until a change reaches one of their
   /// nodes (for a sweep after local edits of an already reconnected mesh).
@@ -51,20 +43,10 @@ struct ReconnectionOptions
   /// reaches their nodes; only those it accepts and the tets the sweep makes
   /// are (for lifting the tets of one edit, LocalCopy.h).
   bool LookAtNewTetsOnly = false;
-  /// The tets' objective as far as known from an earlier sweep over the same
-  /// mesh, kept up to date (optional; ignored when it is for another mesh or
-  /// objective).
-  TetScoreCache* Scores = nullptr;
   /// Fill the report's minimum, mean, inverted and below-threshold counts (a
-  /// pass over every tet). Without them and without ParallelFor, tets are
-  /// rated only where the sweep reads them.
+  /// pass over every tet). Without them and without the context's
+  /// ParallelFor, tets are rated only where the sweep reads them.
   bool MeasureMesh = true;
-  /// The sweep's memory between runs (SweepMemory.h; optional). In: per slot,
-  /// the key an earlier run stored for a tet it left with nothing to gain (0:
-  /// none); such a tet whose neighbourhood still has that key is not looked at
-  /// until a change reaches it. Out, unless aborted: the same for the slots of
-  /// the mesh after this run.
-  std::vector<std::uint64_t>* Memory = nullptr;
   /// Beyond the paper (issue 24), unset by default: the boundary faces (no tet
   /// behind them) that may be retriangulated, e.g. all but those of non-tet
   /// cells. An edge between two of them that lie exactly in one plane, in a
@@ -103,5 +85,10 @@ struct ReconnectionReport
 /// inherits the origin of the tet of its cavity that contains its centroid
 /// (so, along a chain of changes, an input tet within about one edge length
 /// of it; tested), and the cavity's region.
-ReconnectionReport Reconnect(TrackedMesh& mesh, const ReconnectionOptions& options);
+/// The context: its Scores for the objective of the tets; its SweepMemory
+/// (SweepMemory.h), in, per slot, the key an earlier run stored for a tet it
+/// left with nothing to gain (0: none), such a tet whose neighbourhood still
+/// has that key not being looked at until a change reaches it; out, unless
+/// aborted, the same for the slots of the mesh after this run.
+ReconnectionReport Reconnect(TrackedMesh& mesh, const ReconnectionOptions& options, const StageContext& context = {});
 } // namespace localremesh

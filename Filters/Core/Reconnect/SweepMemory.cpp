@@ -97,22 +97,25 @@ std::vector<std::uint64_t> NeighbourhoodKeys(const TetMesh& mesh, const std::vec
   return keys;
 }
 
-bool NothingToGain(const TetMesh& mesh, const std::vector<std::int64_t>& region,
-  const std::vector<std::uint64_t>& memory, const ReconnectionOptions& options, ReconnectionReport& report)
+bool NothingToGain(const TrackedMesh& tracked, const ReconnectionOptions& options, const StageContext& context,
+  ReconnectionReport& report)
 {
+  const TetMesh& mesh = tracked.Mesh;
   const Index slots = mesh.NumberOfSlots();
-  if (memory.size() != static_cast<std::size_t>(slots) || options.ThresholdSweep.empty())
+  if (!context.SweepMemory || context.SweepMemory->size() != static_cast<std::size_t>(slots) ||
+    options.ThresholdSweep.empty())
   {
     return false;
   }
+  const std::vector<std::uint64_t>& memory = *context.SweepMemory;
   // One pass rates every tet for the summaries, and stops early (a run whose
   // mesh moved, every key changed) at a tet below the top threshold whose key
   // does not hold.
   const double top = *std::max_element(options.ThresholdSweep.begin(), options.ThresholdSweep.end());
-  const std::vector<std::uint64_t> keys = NeighbourhoodKeys(mesh, region, SweepOptionsKey(options), options.ParallelFor);
+  const std::vector<std::uint64_t> keys = NeighbourhoodKeys(mesh, tracked.Regions, SweepOptionsKey(options), context.ParallelFor);
   std::vector<double> quality(slots, kInvalidTetQuality);
   std::atomic<bool> lookAgain{ false };
-  RunParallel(options.ParallelFor, slots, [&](std::int64_t begin, std::int64_t end) {
+  RunParallel(context.ParallelFor, slots, [&](std::int64_t begin, std::int64_t end) {
     for (Index t = static_cast<Index>(begin); t < static_cast<Index>(end) && !lookAgain.load(std::memory_order_relaxed); ++t)
     {
       if (mesh.IsAlive(t))

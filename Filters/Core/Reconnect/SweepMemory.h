@@ -9,7 +9,8 @@
 #pragma once
 
 #include "Base/ParallelFor.h"
-#include "Mesh/TetMesh.h"
+#include "Mesh/StageContext.h"
+#include "Mesh/TrackedMesh.h"
 
 #include <cstdint>
 #include <vector>
@@ -33,11 +34,11 @@ std::vector<std::uint64_t> NeighbourhoodKeys(const TetMesh& mesh, const std::vec
   std::uint64_t optionsKey, const ParallelForFunction& parallelFor);
 
 /// Whether a sweep with `options` would change nothing: no tet inverted or
-/// flat, and every tet below the top threshold remembered (`memory`, per
-/// slot) with the key it has now. Then fills the report as that sweep would
-/// (the same before and after, no change); false as soon as one tet is not
-/// so (the report then unfilled). For skipping the adjacency and the rest of
-/// a run; `mesh` needs none.
-bool NothingToGain(const TetMesh& mesh, const std::vector<std::int64_t>& region,
-  const std::vector<std::uint64_t>& memory, const ReconnectionOptions& options, ReconnectionReport& report);
+/// flat, and every tet below the top threshold remembered (the context's
+/// SweepMemory, per slot) with the key it has now. Then fills the report as
+/// that sweep would (the same before and after, no change); false as soon as
+/// one tet is not so (the report then unfilled), or without a memory. For
+/// skipping the adjacency and the rest of a run; `mesh` needs none.
+bool NothingToGain(const TrackedMesh& mesh, const ReconnectionOptions& options, const StageContext& context,
+  ReconnectionReport& report);
 } // namespace localremesh

@@ -58,11 +58,13 @@ constexpr int kPolishPasses = 2;
 class LocalRemeshDriver
 {
 public:
-  LocalRemeshDriver(TrackedMesh& tracked, std::vector<double>& size, const LocalRemeshOptions& options)
+  LocalRemeshDriver(
+    TrackedMesh& tracked, std::vector<double>& size, const LocalRemeshOptions& options, const StageContext& context)
     : Tracked(tracked)
     , Mesh(tracked.Mesh)
     , Size(size)
     , Options(options)
+    , Context(context)
     , Locked(tracked.Mesh, ComputeLocks(tracked.Mesh, tracked.Regions, tracked.NonTetFaces))
     , Scores(tracked.Mesh, options.Reconnection.Quality, options.Removal.Thresholds)
     , Sweep(options.Reconnection)
@@ -111,7 +113,10 @@ public:
     }
     if (this->Options.KeepSize)
     {
-      CountOutOfBand(this->Mesh, this->Locked, this->Size, this->Options.Size, this->Report.Size);
+      const SizeReport left =
+        CountOutOfBand(this->Mesh, this->Locked, this->Size, this->Options.Size, this->Context.ParallelFor);
+      this->Report.Size.LongLeft = left.LongLeft;
+      this->Report.Size.ShortLeft = left.ShortLeft;
     }
     this->Report.After = this->Summary();
     return this->Report;
@@ -121,16 +126,26 @@ private:
   MeshSummary Summary()
   {
     return SummariseMesh(this->Mesh, this->Locked, { this->Options.Removal.Quality, this->Options.Removal.Thresholds },
-      this->Options.Reconnection.ParallelFor, &this->Scores);
+      this->Context.ParallelFor, &this->Scores);
   }
 
   bool Progress(double fraction)
   {
-    if (this->Options.Progress && !this->Options.Progress(fraction))
+    if (!this->Context.Continue(fraction))
     {
       this->Report.Aborted = true;
     }
     return !this->Report.Aborted;
+  }
+
+  // The context of a step: the caller's hooks, the driver's scores, and
+  // progress from `from` over `span` of the driver's.
+  StageContext Step(double from, double span)
+  {
+    StageContext step = this->Context;
+    step.Scores = &this->Scores;
+    step.Progress = [this, from, span](double f) { return this->Progress(from + span * f); };
+    return step;
   }
 
   // A reconnection sweep over the tets `lookAt` accepts (all: none); progress
@@ -140,9 +155,7 @@ private:
     const Stopwatch clock;
     ReconnectionOptions r = this->Sweep;
     r.LookAt = std::move(lookAt);
-    r.Scores = &this->Scores;
-    r.Progress = [this, from, to](double f) { return this->Progress(from + f * (to - from)); };
-    const ReconnectionReport rr = localremesh::Reconnect(this->Tracked, r);
+    const ReconnectionReport rr = localremesh::Reconnect(this->Tracked, r, this->Step(from, to - from));
     this->Report.ReconnectSeconds += clock.Seconds();
     this->Report.Aborted = this->Report.Aborted || rr.Aborted;
     this->Report.Reconnections += rr.Changes();
@@ -174,17 +187,15 @@ private:
   {
     const Stopwatch clock;
     DegenerateRemovalOptions removal = this->Options.Removal;
-    removal.Reconnection.ParallelFor = this->Options.Reconnection.ParallelFor;
-    removal.Reconnection.ParallelWidth = this->Options.Reconnection.ParallelWidth;
-    removal.Reconnection.Scores = &this->Scores;
     removal.Locked = &this->Locked;
     removal.MeasureMinimum = false;   // (the summaries before and after are the driver's)
     removal.FlipTangledFirst = false; // (the sweep before did)
     removal.PolishBelow = polishBelow;
     removal.MaxPasses = polishBelow > 0.0 ? std::min(removal.MaxPasses, kPolishPasses) : removal.MaxPasses;
-    removal.Progress = [this, from, span](double f) { return this->Progress(from + span * f); };
+    StageContext step = this->Step(from, span);
+    step.SweepMemory = nullptr; // (the whole-mesh sweeps')
     const std::size_t firstEvent = this->Tracked.Events.size();
-    const DegenerateRemovalReport rem = RemoveDegenerateTets(this->Tracked, removal);
+    const DegenerateRemovalReport rem = RemoveDegenerateTets(this->Tracked, removal, step);
     this->Report.RemoveSeconds += clock.Seconds();
     AddRemovalCounts(this->Report, rem, round == 0);
     ReplayEvents(this->Size, this->Mesh.NumberOfPoints(), this->Tracked.Events, firstEvent);
@@ -208,9 +219,11 @@ private:
       sizing.LookAt = [this, &changed](Index s) { return HasNodeIn(this->Mesh, s, changed); };
       this->Memory.Changed(changed);
     }
-    sizing.Memory = &this->Memory;
     sizing.CountLeft = false; // (once, after the loop)
-    const SizeReport s = AdaptSize(this->Tracked, this->Locked, this->Size, sizing);
+    StageContext step = this->Context.Quiet();
+    step.SweepMemory = nullptr;
+    step.Sizing = &this->Memory;
+    const SizeReport s = AdaptSize(this->Tracked, this->Locked, this->Size, sizing, step);
     this->Report.SizeSeconds += clock.Seconds();
     this->Report.Size.Splits += s.Splits;
     this->Report.Size.Collapses += s.Collapses;
@@ -222,6 +235,7 @@ private:
   TetMesh& Mesh; ///< Tracked's
   std::vector<double>& Size;
   const LocalRemeshOptions& Options;
+  const StageContext& Context;
   const LockedFaceSet Locked;
   TetScoreCache Scores;     ///< what every sweep and removal pass knows of the tets, handed on between them
   ReconnectionOptions Sweep; ///< every sweep's
@@ -231,8 +245,9 @@ private:
 };
 } // namespace
 
-LocalRemeshReport RunLocalRemesh(TrackedMesh& mesh, std::vector<double>& size, const LocalRemeshOptions& options)
+LocalRemeshReport RunLocalRemesh(
+  TrackedMesh& mesh, std::vector<double>& size, const LocalRemeshOptions& options, const StageContext& context)
 {
-  return LocalRemeshDriver(mesh, size, options).Run();
+  return LocalRemeshDriver(mesh, size, options, context).Run();
 }
 } // namespace localremesh

@@ -36,7 +36,6 @@ struct LocalRemeshOptions
   bool KeepSize = true;               ///< split long and collapse short edges against the target size
   SizeOptions Size;
   int MaxIterations = 5;              ///< rounds of remove, size, reconnect
-  std::function<bool(double)> Progress; ///< fraction done; false aborts (the mesh stays valid)
 };
 
 struct LocalRemeshReport
@@ -86,6 +85,9 @@ void AddRemovalCounts(LocalRemeshReport& sum, const Part& part, bool first)
 }
 
 /// The tracked mesh as for RemoveDegenerateTets; `size` the target edge length
-/// per node (grown for new nodes: their edge's, interpolated).
-LocalRemeshReport RunLocalRemesh(TrackedMesh& mesh, std::vector<double>& size, const LocalRemeshOptions& options);
+/// per node (grown for new nodes: their edge's, interpolated). The context's
+/// hooks run every step (its SweepMemory the whole-mesh sweeps'); the driver
+/// keeps its own scores and size memory between its steps.
+LocalRemeshReport RunLocalRemesh(
+  TrackedMesh& mesh, std::vector<double>& size, const LocalRemeshOptions& options, const StageContext& context = {});
 } // namespace localremesh

@@ -95,9 +95,11 @@ void Add(LocalRemeshReport& sum, LocalRemeshReport&& part, bool first)
 }
 } // namespace
 
-MoveAndRemeshReport MoveAndRemesh(TrackedMesh& tracked, std::vector<double>& size, const std::vector<char>& prescribed,
-  const std::vector<Vec3>& displacement, const MoveAndRemeshOptions& options)
+MoveAndRemeshReport MoveAndRemesh(TrackedMesh& tracked, std::vector<double>& size, const StepMotion& step,
+  const MoveAndRemeshOptions& options, const StageContext& context)
 {
+  const std::vector<char>& prescribed = step.Prescribed;
+  const std::vector<Vec3>& displacement = step.Displacement;
   MoveAndRemeshReport report;
   TetMesh& mesh = tracked.Mesh;
   const std::size_t firstEvent = tracked.Events.size();
@@ -105,7 +107,7 @@ MoveAndRemeshReport MoveAndRemesh(TrackedMesh& tracked, std::vector<double>& siz
   const std::vector<Vec3> start = mesh.GetPoints();
   const bool automatic = options.Substeps == kAutomaticSubsteps;
   const int total = automatic ? kMostSubsteps : std::clamp(options.Substeps, 1, kMostSubsteps);
-  const ParallelForFunction& parallelFor = options.Motion.Solve.ParallelFor;
+  const ParallelForFunction& parallelFor = context.ParallelFor;
   const StepParts parts{ mesh, prescribed, start, displacement, total };
   for (int done = 0; done < total && !report.Remesh.Aborted;)
   {
@@ -118,7 +120,7 @@ MoveAndRemeshReport MoveAndRemesh(TrackedMesh& tracked, std::vector<double>& siz
       fixed[v] = parts.IsFixed(v);
     }
     std::vector<Vec3> rest = parts.Motion({}, 0.0, done, done + part);
-    const MeshMotionReport motion = MoveMesh(mesh, fixed, rest, options.Motion);
+    const MeshMotionReport motion = MoveMesh(mesh, fixed, rest, options.Motion, context.ParallelOnly());
     if (report.Substeps == 0)
     {
       report.Motion = motion;
@@ -150,13 +152,13 @@ MoveAndRemeshReport MoveAndRemesh(TrackedMesh& tracked, std::vector<double>& siz
     report.InvertedByMotion += std::max<Index>(inverted - motion.InvertedBefore, 0);
     report.MotionSeconds += motionClock.Seconds();
 
-    LocalRemeshOptions remesh = options.Remesh;
     const double from = double(done) / total, span = double(part) / total;
-    if (options.Remesh.Progress)
+    StageContext remesh = context;
+    if (context.Progress)
     {
-      remesh.Progress = [&](double f) { return options.Remesh.Progress(from + span * f); };
+      remesh.Progress = [&](double f) { return context.Progress(from + span * f); };
     }
-    Add(report.Remesh, RunLocalRemesh(tracked, size, remesh), report.Substeps == 0);
+    Add(report.Remesh, RunLocalRemesh(tracked, size, options.Remesh, remesh), report.Substeps == 0);
     done += part;
     ++report.Substeps;
   }

@@ -28,6 +28,15 @@ struct MoveAndRemeshOptions
   int Substeps = kAutomaticSubsteps;
 };
 
+/// A step's motion: which nodes it prescribes (per node) and their
+/// displacement (per node, the step's whole motion; the free nodes' values
+/// are ignored).
+struct StepMotion
+{
+  const std::vector<char>& Prescribed;
+  const std::vector<Vec3>& Displacement;
+};
+
 struct MoveAndRemeshReport
 {
   LocalRemeshReport Remesh; ///< summed over the parts; Before: after the first move, After: the end
@@ -40,15 +49,15 @@ struct MoveAndRemeshReport
   double MotionSeconds = 0;
 };
 
-/// Moves every `prescribed` node (per node; nodes the remeshing creates are
-/// free) by `displacement` (per node, the step's whole motion; the free
-/// nodes' values are ignored) and remeshes after each part. The prescribed
+/// Moves every prescribed node (nodes the remeshing creates are free) by its
+/// displacement and remeshes after each part (the context's progress over
+/// the whole step). The prescribed
 /// nodes are locked (boundaries and interfaces), so they are never deleted
 /// and end exactly at Point + displacement. `mesh` and `size` as for
 /// RunLocalRemesh; the step's events in mesh.Events start with an identity
 /// event (a node's own data) for every input node the motion moved, so that
 /// they count as moved. A solve that fails stops the step: Solve says why and
 /// the mesh is as the last part left it.
-MoveAndRemeshReport MoveAndRemesh(TrackedMesh& mesh, std::vector<double>& size, const std::vector<char>& prescribed,
-  const std::vector<Vec3>& displacement, const MoveAndRemeshOptions& options);
+MoveAndRemeshReport MoveAndRemesh(TrackedMesh& mesh, std::vector<double>& size, const StepMotion& motion,
+  const MoveAndRemeshOptions& options, const StageContext& context = {});
 } // namespace localremesh

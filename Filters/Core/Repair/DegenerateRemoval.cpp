@@ -64,11 +64,12 @@ std::vector<EditKind> RepairOrder(int type)
 class Remover
 {
 public:
-  Remover(TrackedMesh& tracked, const DegenerateRemovalOptions& options)
+  Remover(TrackedMesh& tracked, const DegenerateRemovalOptions& options, const StageContext& context)
     : Tracked(tracked)
     , Mesh(tracked.Mesh)
     , Region(tracked.Regions)
     , Options(options)
+    , Context(context)
   {
     tracked.CoverSlots();
     if (options.FlipPlanarBoundary)
@@ -185,8 +186,8 @@ private:
     std::int64_t changes = this->Untangle(locked, report);
     for (std::size_t i = 0; i < bad.size(); ++i)
     {
-      if (i % kTetsPerProgressReport == 0 && this->Options.Progress &&
-        !this->Options.Progress((pass + double(i) / bad.size()) / this->Options.MaxPasses))
+      if (i % kTetsPerProgressReport == 0 &&
+        !this->Context.Continue((pass + double(i) / bad.size()) / this->Options.MaxPasses))
       {
         report.Aborted = true;
         break;
@@ -244,7 +245,7 @@ private:
     const Index n = this->Mesh.NumberOfSlots();
     this->Types.assign(n, Fine);
     std::vector<double> eas(n, 0.0);
-    TetScoreCache* scores = this->Options.Reconnection.Scores;
+    TetScoreCache* scores = this->Context.Scores;
     scores = scores && scores->Serves(this->Mesh, this->Options.Thresholds) ? scores : nullptr;
     if (scores)
     {
@@ -273,7 +274,7 @@ private:
         }
       }
     };
-    RunParallel(this->Options.Reconnection.ParallelFor, n, classify);
+    RunParallel(this->Context.ParallelFor, n, classify);
     std::vector<std::pair<double, Index>> bad;
     this->Tangled.clear();
     for (Index t = 0; t < n; ++t)
@@ -306,7 +307,7 @@ private:
 
   std::pair<double, std::int64_t> MinimumQuality() const
   {
-    return MinimumObjective(this->Mesh, this->Options.Quality, this->Options.Reconnection.ParallelFor);
+    return MinimumObjective(this->Mesh, this->Options.Quality, this->Context.ParallelFor);
   }
 
   // A repair ready to be made: the plan and its edit.
@@ -388,7 +389,7 @@ private:
     if (!search.Found() && !polish) // (a polish makes no node: PolishBelow)
     {
       this->TryPlans(search,
-        SplitPlans(this->Mesh, t, locked, this->Options.Quality, this->Options.Reconnection.ParallelFor));
+        SplitPlans(this->Mesh, t, locked, this->Options.Quality, this->Context.ParallelFor));
     }
     if (!search.Found())
     {
@@ -427,11 +428,10 @@ private:
   std::int64_t ReconnectWhere(std::function<bool(Index)> lookAt)
   {
     ReconnectionOptions reconnection = this->Options.Reconnection;
-    reconnection.Progress = nullptr;
     reconnection.LookAt = std::move(lookAt);
     ++this->Stamp;
     this->Tracked.Made.clear();
-    const std::int64_t changes = Reconnect(this->Tracked, reconnection).Changes();
+    const std::int64_t changes = Reconnect(this->Tracked, reconnection, this->Context.Quiet()).Changes();
     for (Index s : this->Tracked.Made)
     {
       this->SetRefusal(s, RepairRefusal::None); // a new tet, not tried yet
@@ -601,12 +601,12 @@ private:
     // As many at a time as run at once (each on its own copy), taken in
     // order: the same repair as one by one.
     const ReconnectionOptions& reconnection = this->Options.Reconnection;
-    const std::size_t width = std::max(1, reconnection.ParallelWidth);
+    const std::size_t width = std::max(1, this->Context.ParallelWidth);
     std::vector<CavityEdit> tries;
     for (std::size_t first = 0; first < lowering.size(); first += width)
     {
       tries.assign(std::min(width, lowering.size() - first), CavityEdit());
-      RunParallel(width > 1 ? reconnection.ParallelFor : nullptr, std::int64_t(tries.size()),
+      RunParallel(width > 1 ? this->Context.ParallelFor : nullptr, std::int64_t(tries.size()),
         [&](std::int64_t begin, std::int64_t end) {
           for (std::int64_t i = begin; i < end; ++i)
           {
@@ -727,6 +727,7 @@ private:
   TetMesh& Mesh;                      ///< Tracked's
   std::vector<std::int64_t>& Region;  ///< Tracked's
   DegenerateRemovalOptions Options; // (a copy: FlipPlanarBoundary sets its reconnection's PlanarBoundary)
+  const StageContext& Context;
   std::vector<std::int8_t> Types;     ///< per slot, from the last classification
   std::vector<Index> Tangled;         ///< inverted or flat slots, from it (and those left untangled)
   std::vector<std::uint8_t> Refusal;  ///< per slot: why its last repair failed
@@ -737,16 +738,18 @@ private:
 };
 } // namespace
 
-DegenerateRemovalReport RemoveDegenerateTets(TrackedMesh& mesh, const DegenerateRemovalOptions& options)
+DegenerateRemovalReport RemoveDegenerateTets(
+  TrackedMesh& mesh, const DegenerateRemovalOptions& options, const StageContext& context)
 {
-  return Remover(mesh, options).Run();
+  return Remover(mesh, options, context).Run();
 }
 
-bool HasTetsToRepair(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report)
+bool HasTetsToRepair(const TetMesh& mesh, const DegenerateRemovalOptions& options, const StageContext& context,
+  DegenerateRemovalReport& report)
 {
   // (stops at the first: the removal classifies every tet again anyway)
   std::atomic<bool> found{ false };
-  RunParallel(options.Reconnection.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t begin, std::int64_t end) {
+  RunParallel(context.ParallelFor, mesh.NumberOfSlots(), [&](std::int64_t begin, std::int64_t end) {
     for (Index t = Index(begin); t < Index(end) && !found.load(std::memory_order_relaxed); ++t)
     {
       if (mesh.IsAlive(t))
@@ -770,7 +773,7 @@ bool HasTetsToRepair(const TetMesh& mesh, const DegenerateRemovalOptions& option
   if (options.MeasureMinimum)
   {
     std::tie(report.MinBefore, report.InvertedBefore) =
-      MinimumObjective(mesh, options.Quality, options.Reconnection.ParallelFor);
+      MinimumObjective(mesh, options.Quality, context.ParallelFor);
   }
   report.MinAfter = report.MinBefore;
   report.InvertedAfter = report.InvertedBefore;

@@ -52,9 +52,7 @@ struct DegenerateRemovalOptions
   /// FlipPlanarBoundary around the degenerate ones too. Off where the caller
   /// has just reconnected the mesh (Local Remesh).
   bool FlipTangledFirst = true;
-  /// For the passes between (its Progress is not used); its ParallelFor for
-  /// every pass over all tets, its Scores (when for this mesh and thresholds)
-  /// for the types of the tets.
+  /// For the passes between.
   ReconnectionOptions Reconnection;
   /// The locked faces, when the caller has them already (Local Remesh's
   /// driver); otherwise computed from the region and non-tet faces.
@@ -62,7 +60,6 @@ struct DegenerateRemovalOptions
   /// Measure the mesh's minimum objective before and after (MinBefore,
   /// MinAfter: two passes over every tet; Local Remesh's driver has its own).
   bool MeasureMinimum = true;
-  std::function<bool(double)> Progress; ///< fraction done; false aborts (the mesh stays valid)
 };
 
 /// Why an inverted or flat tet is left (Untangling.h).
@@ -96,10 +93,15 @@ struct DegenerateRemovalReport
 /// companions (TrackedMesh: origin, region, Kind the EditKind that made it,
 /// Reconnected for a reconnection pass), and every node created, moved or
 /// deleted is logged in its Events and Deleted.
-DegenerateRemovalReport RemoveDegenerateTets(TrackedMesh& mesh, const DegenerateRemovalOptions& options);
+/// The context: its ParallelFor for every pass over all tets, its Scores (when
+/// for this mesh and thresholds) for the types of the tets, its SweepMemory
+/// for the reconnection passes (not their progress).
+DegenerateRemovalReport RemoveDegenerateTets(
+  TrackedMesh& mesh, const DegenerateRemovalOptions& options, const StageContext& context = {});
 
 /// Whether the mesh has a degenerate tet (Type I-IV) by the options'
 /// thresholds, an inverted or flat one, or one to polish (PolishBelow). Without one removal has nothing to
 /// do (no locks, no passes), and `report` is what RemoveDegenerateTets would give.
-bool HasTetsToRepair(const TetMesh& mesh, const DegenerateRemovalOptions& options, DegenerateRemovalReport& report);
+bool HasTetsToRepair(const TetMesh& mesh, const DegenerateRemovalOptions& options, const StageContext& context,
+  DegenerateRemovalReport& report);
 } // namespace localremesh

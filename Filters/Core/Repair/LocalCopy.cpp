@@ -115,11 +115,10 @@ public:
   // The copy's reconnection sweep; whether it flipped a planar boundary patch.
   bool Sweep(const ReconnectionOptions& reconnection, CopyReach reach)
   {
+    // (with no context: serial, no progress, and no scores or memory, which
+    // are the mesh's, not the copy's)
     ReconnectionOptions options = reconnection;
-    options.Progress = nullptr;
-    options.ParallelFor = nullptr;
     options.MeasureMesh = false; // (rates only the tets the sweep reads)
-    options.Memory = nullptr;     // (the mesh's memory, not the copy's)
     // TetsToLift: only the tets to lift are looked at, and those the sweep
     // makes from them (the rest of the copy is as reconnected as the mesh),
     // only up to the minimum to beat: the reconnection that follows (after a

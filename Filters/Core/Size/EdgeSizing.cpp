@@ -38,11 +38,22 @@ struct OutOfBand
   std::vector<SizedEdge> Long, Short;
 };
 
-OutOfBand FindOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::vector<double>& size,
-  const SizeOptions& options, const std::function<bool(Index)>& lookAt)
+// The mesh, its locks and its nodes' target sizes.
+struct SizeField
 {
+  const TetMesh& Mesh;
+  const LockedFaceSet& Locked;
+  const std::vector<double>& Size;
+};
+
+OutOfBand FindOutOfBand(const SizeField& field, const SizeOptions& options, const ParallelForFunction& parallelFor,
+  const std::function<bool(Index)>& lookAt)
+{
+  const TetMesh& mesh = field.Mesh;
+  const LockedFaceSet& locked = field.Locked;
+  const std::vector<double>& size = field.Size;
   const std::vector<std::vector<SizedEdge>> found = ParallelChunks<std::vector<SizedEdge>>(
-    options.Reconnection.ParallelFor, mesh.NumberOfSlots(), 16384, [&](std::int64_t first, std::int64_t last) {
+    parallelFor, mesh.NumberOfSlots(), 16384, [&](std::int64_t first, std::int64_t last) {
       std::vector<SizedEdge> part;
       for (Index t = static_cast<Index>(first); t < static_cast<Index>(last); ++t)
       {
@@ -91,9 +102,10 @@ OutOfBand FindOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const 
 class Sizer
 {
 public:
-  Sizer(TrackedMesh& tracked, const LockedFaceSet& locked, std::vector<double>& size, const SizeOptions& options)
-    : Tracked(tracked), Mesh(tracked.Mesh), Locked(locked), Size(size), Options(options),
-      Rule(tracked, locked, size, options), Memory(options.Memory)
+  Sizer(TrackedMesh& tracked, const LockedFaceSet& locked, std::vector<double>& size, const SizeOptions& options,
+    const StageContext& context)
+    : Tracked(tracked), Mesh(tracked.Mesh), Locked(locked), Size(size), Options(options), Context(context),
+      Rule(tracked, locked, size, options, context.Sizing), Memory(context.Sizing)
   {
   }
 
@@ -104,7 +116,8 @@ public:
     for (int sweep = 0; sweep < this->Options.MaxSweeps; ++sweep)
     {
       CheckMeshInDebug(this->Mesh, "a size sweep");
-      const OutOfBand edges = FindOutOfBand(this->Mesh, this->Locked, this->Size, this->Options, lookAt);
+      const OutOfBand edges =
+        FindOutOfBand({ this->Mesh, this->Locked, this->Size }, this->Options, this->Context.ParallelFor, lookAt);
       const std::vector<SizedEdge>& longEdges = edges.Long;
       const std::vector<SizedEdge>& shortEdges = edges.Short;
       // longest first, then shortest first: the worst size errors get the first choice
@@ -139,7 +152,9 @@ public:
     }
     if (this->Options.CountLeft)
     {
-      CountOutOfBand(this->Mesh, this->Locked, this->Size, this->Options, report);
+      const SizeReport left = CountOutOfBand(this->Mesh, this->Locked, this->Size, this->Options, this->Context.ParallelFor);
+      report.LongLeft = left.LongLeft;
+      report.ShortLeft = left.ShortLeft;
     }
     return report;
   }
@@ -179,7 +194,7 @@ private:
                                   : CollapseShortEdge(this->Rule, *todo[k].Edge);
       }
     };
-    RunParallel(this->Options.Reconnection.ParallelFor, static_cast<std::int64_t>(todo.size()), evaluate, 2);
+    RunParallel(this->Context.ParallelFor, static_cast<std::int64_t>(todo.size()), evaluate, 2);
     // a failure is remembered as of the mesh it was found on
     const std::uint32_t seen = this->Memory ? this->Memory->Stamp : 0;
     std::int64_t made = 0;
@@ -344,6 +359,7 @@ private:
   const LockedFaceSet& Locked;
   std::vector<double>& Size;
   const SizeOptions& Options;
+  const StageContext& Context;
   const SizeRule Rule;
   void Changed(Index v)
   {
@@ -365,16 +381,19 @@ private:
 };
 } // namespace
 
-void CountOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::vector<double>& size,
-  const SizeOptions& options, SizeReport& report)
+SizeReport CountOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::vector<double>& size,
+  const SizeOptions& options, const ParallelForFunction& parallelFor)
 {
-  const OutOfBand left = FindOutOfBand(mesh, locked, size, options, nullptr);
+  const OutOfBand left = FindOutOfBand({ mesh, locked, size }, options, parallelFor, nullptr);
+  SizeReport report;
   report.LongLeft = std::int64_t(left.Long.size());
   report.ShortLeft = std::int64_t(left.Short.size());
+  return report;
 }
 
-SizeReport AdaptSize(TrackedMesh& mesh, const LockedFaceSet& locked, std::vector<double>& size, const SizeOptions& options)
+SizeReport AdaptSize(TrackedMesh& mesh, const LockedFaceSet& locked, std::vector<double>& size,
+  const SizeOptions& options, const StageContext& context)
 {
-  return Sizer(mesh, locked, size, options).Run();
+  return Sizer(mesh, locked, size, options, context).Run();
 }
 } // namespace localremesh

@@ -78,13 +78,12 @@ struct SizeOptions
   /// sphere (bench/RESULTS-peers-loop.md run 2): 1.2-1.7x the step's time and
   /// 2% more nodes after 8 steps, for worst angles as often lower as higher.
   bool PlaceNewNodes = false;
-  ReconnectionOptions Reconnection; ///< for those tries; its ParallelFor also runs the tries of a batch
+  ReconnectionOptions Reconnection; ///< for those tries
   /// Sweeps; the first looks at every edge (of the tets LookAt accepts, when
   /// set), the next ones at the edges of tets the sweep before changed. Each
   /// edits only edges whose nodes no other edit of the sweep touched.
   int MaxSweeps = 4;
   std::function<bool(Index slot)> LookAt;
-  SizeMemory* Memory = nullptr; ///< optional
   /// Count the edges left out of the band at the end (a pass over every tet;
   /// Local Remesh's driver counts once, after its last pass).
   bool CountLeft = true;
@@ -96,12 +95,16 @@ struct SizeReport
   std::int64_t LongLeft = 0, ShortLeft = 0; ///< free edges still out of the band after the last sweep
 };
 
-/// LongLeft and ShortLeft of `report` for the mesh as it is.
-void CountOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::vector<double>& size,
-  const SizeOptions& options, SizeReport& report);
+/// The free edges out of the band for the mesh as it is: a report with
+/// LongLeft and ShortLeft (and nothing else).
+SizeReport CountOutOfBand(const TetMesh& mesh, const LockedFaceSet& locked, const std::vector<double>& size,
+  const SizeOptions& options, const ParallelForFunction& parallelFor);
 
 /// `size` holds the target length of every node (new nodes get the mean of
 /// their edge's ends); the new tets' companions and the nodes created and
-/// removed are tracked in `mesh` (Kind SplitLong or CollapseShort).
-SizeReport AdaptSize(TrackedMesh& mesh, const LockedFaceSet& locked, std::vector<double>& size, const SizeOptions& options);
+/// removed are tracked in `mesh` (Kind SplitLong or CollapseShort). The
+/// context: its ParallelFor runs the scans and the tries of a batch; its
+/// Sizing (optional) remembers the failed tries between sweeps and runs.
+SizeReport AdaptSize(TrackedMesh& mesh, const LockedFaceSet& locked, std::vector<double>& size,
+  const SizeOptions& options, const StageContext& context = {});
 } // namespace localremesh

@@ -120,7 +120,7 @@ bool SizeRule::AllEdgesInBand(const RepairPlan& plan, const std::vector<Tet>& te
 void SizeRule::WithReconnection(const SizedEdge& e, SizeChange& change, const RepairOutcome& outcome, Index keep) const
 {
   if (!this->Options.ReconnectChanges ||
-    (this->Options.Memory && this->Options.Memory->ReconnectionFailed.count({ e.A, e.B })))
+    (this->Memory && this->Memory->ReconnectionFailed.count({ e.A, e.B })))
   {
     return;
   }

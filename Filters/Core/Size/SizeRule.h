@@ -40,8 +40,8 @@ class SizeRule
 {
 public:
   SizeRule(const TrackedMesh& tracked, const LockedFaceSet& locked, const std::vector<double>& size,
-    const SizeOptions& options)
-    : Tracked(tracked), Mesh(tracked.Mesh), Locked(locked), Size(size), Options(options)
+    const SizeOptions& options, const SizeMemory* memory)
+    : Tracked(tracked), Mesh(tracked.Mesh), Locked(locked), Size(size), Options(options), Memory(memory)
   {
   }
   /// EvaluateRepair under the size rule: the local minimum must not drop. A
@@ -68,6 +68,7 @@ public:
   const LockedFaceSet& Locked;
   const std::vector<double>& Size;
   const SizeOptions& Options;
+  const SizeMemory* Memory; ///< optional: the tries with reconnection that failed
 
 private:
   bool AboveAround(const RepairPlan& plan, double quality) const;

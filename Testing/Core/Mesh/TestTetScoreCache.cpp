@@ -80,10 +80,10 @@ TEST(TetScoreCache, SweepsSharingItGiveWhatFreshSweepsGive)
   TrackedMesh shared = fixtures::Tracked(fixtures::DeformedKuhnCube(6, 0.35, 5));
   TrackedMesh fresh = shared;
   TetScoreCache cache(shared.Mesh, options.Quality, {});
-  ReconnectionOptions withCache = options;
+  StageContext withCache;
   withCache.Scores = &cache;
-  options.ThresholdSweep = withCache.ThresholdSweep = { 0.1, 0.2 };
-  Reconnect(shared, withCache);
+  options.ThresholdSweep = { 0.1, 0.2 };
+  Reconnect(shared, options, withCache);
   Reconnect(fresh, options);
   ExpectSameTets(shared.Mesh, fresh.Mesh);
 
@@ -95,8 +95,8 @@ TEST(TetScoreCache, SweepsSharingItGiveWhatFreshSweepsGive)
     x += 0.02;
   shared.Mesh.SetPoint(v, p);
   fresh.Mesh.SetPoint(v, p);
-  options.ThresholdSweep = withCache.ThresholdSweep = { 0.1, 0.2, 0.3, 0.4 };
-  const ReconnectionReport a = Reconnect(shared, withCache);
+  options.ThresholdSweep = { 0.1, 0.2, 0.3, 0.4 };
+  const ReconnectionReport a = Reconnect(shared, options, withCache);
   const ReconnectionReport b = Reconnect(fresh, options);
   ExpectSameTets(shared.Mesh, fresh.Mesh);
   EXPECT_EQ(a.MinBefore, b.MinBefore);

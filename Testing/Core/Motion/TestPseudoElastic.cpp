@@ -468,12 +468,13 @@ TEST(PseudoElastic, ParallelAssemblyGivesTheSameResultBitForBit)
   std::vector<Vec3> serial = Prescribe(mesh, prescribed, kBump), parallel = serial;
   MeshMotionOptions options = Options(2);
   ASSERT_TRUE(MoveMesh(mesh, prescribed, serial, options).Solve.Converged);
-  options.Solve.ParallelFor = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
+  StageContext context;
+  context.ParallelFor = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
     std::thread other(body, n / 3, n);
     body(0, n / 3);
     other.join();
   };
-  ASSERT_TRUE(MoveMesh(mesh, prescribed, parallel, options).Solve.Converged);
+  ASSERT_TRUE(MoveMesh(mesh, prescribed, parallel, options, context).Solve.Converged);
   EXPECT_EQ(serial, parallel);
 }
 
@@ -491,8 +492,9 @@ TEST(PseudoElastic, FailuresAreReportedNotHidden)
   // abort between chunks
   options.Solve.MaxIterations = 1000;
   options.Solve.ChunkIterations = 1;
-  options.Solve.Progress = [](double fraction) { return fraction < 0.2 + 1e-12; };
-  report = MoveMesh(mesh, prescribed, d, options);
+  StageContext aborting;
+  aborting.Progress = [](double fraction) { return fraction < 0.2 + 1e-12; };
+  report = MoveMesh(mesh, prescribed, d, options, aborting);
   EXPECT_TRUE(report.Solve.Aborted);
   EXPECT_FALSE(report.Solve.Converged);
   // nothing to solve: every node prescribed
@@ -540,10 +542,11 @@ TEST(PseudoElastic, DISABLED_SolverTimings)
         MeshMotionOptions options = Options(0, solver);
         options.Solve.Tolerance = 1e-8;
         options.Solve.Preconditioner = preconditioner;
+        StageContext context;
         if (threads)
-          options.Solve.ParallelFor = twoThreads;
+          context.ParallelFor = twoThreads;
         const auto start = std::chrono::steady_clock::now();
-        const MeshMotionReport report = MoveMesh(mesh, prescribed, d, options);
+        const MeshMotionReport report = MoveMesh(mesh, prescribed, d, options, context);
         EXPECT_TRUE(report.Solve.Converged);
         iterations = report.Solve.Iterations;
         best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

@@ -44,7 +44,7 @@ TEST(Relaxation, ANodePushedOffItsPlaceComesBackAndNothingElseMoves)
   const Index centre = 2 + 5 * (2 + 5 * 2); // (0.5, 0.5, 0.5)
   std::vector<Vec3> position = cube.GetPoints();
   position[centre] = position[centre] + Vec3{ 0.1, 0.05, 0.0 }; // the motion's doing
-  const RelaxationReport report = RelaxPoorNodes(cube, graph, BoundaryNodes(cube), position, {});
+  const RelaxationReport report = RelaxPoorNodes(cube, graph, BoundaryNodes(cube), position, { RelaxationOptions(), {} });
   EXPECT_EQ(report.Moved, 1);
   EXPECT_LT(Norm(position[centre] - cube.Point(centre)), 1e-12); // the mean of its neighbours: where it was
   for (Index v = 0; v < cube.NumberOfPoints(); ++v)
@@ -60,7 +60,7 @@ TEST(Relaxation, TetsTheMotionDidNotDegradeStay)
   const TetMesh mesh = fixtures::DeformedKuhnCube(5, 0.3, 11, 1.0);
   const NodeGraph graph(mesh);
   std::vector<Vec3> position = mesh.GetPoints();
-  const RelaxationReport report = RelaxPoorNodes(mesh, graph, BoundaryNodes(mesh), position, {});
+  const RelaxationReport report = RelaxPoorNodes(mesh, graph, BoundaryNodes(mesh), position, { RelaxationOptions(), {} });
   EXPECT_EQ(report.Candidates, 0);
   EXPECT_EQ(position, mesh.GetPoints());
 }
@@ -76,7 +76,7 @@ TEST(Relaxation, EveryTetStaysPositiveAndTheLeastQualityDoesNotFall)
   const double before = LeastEAS(cube, position);
   RelaxationOptions options;
   options.Sweeps = 3;
-  const RelaxationReport report = RelaxPoorNodes(cube, graph, fixed, position, options);
+  const RelaxationReport report = RelaxPoorNodes(cube, graph, fixed, position, { options, {} });
   EXPECT_GT(report.Moved, 0);
   EXPECT_GE(LeastEAS(cube, position), before);
   EXPECT_EQ(CountInvertedTets(TetMesh(position, fixtures::TetsOf(cube)), nullptr), 0);
@@ -96,7 +96,7 @@ TEST(Relaxation, OffLeavesTheMotionAsItIs)
   const std::vector<Vec3> moved = position;
   RelaxationOptions off;
   off.Below = 0.0;
-  EXPECT_EQ(RelaxPoorNodes(cube, graph, BoundaryNodes(cube), position, off).Moved, 0);
+  EXPECT_EQ(RelaxPoorNodes(cube, graph, BoundaryNodes(cube), position, { off, {} }).Moved, 0);
   EXPECT_EQ(position, moved);
 }
 
@@ -156,14 +156,10 @@ TEST(Relaxation, InParallelWavesItIsTheNodeOrderPassExactly)
   for (int threads : { 1, 2 })
   {
     std::vector<Vec3> position = jittered.GetPoints();
-    RelaxationOptions parallel = options;
+    StageContext parallel;
     if (threads == 2)
-      parallel.ParallelFor = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
-        std::thread other(body, n / 2, n);
-        body(0, n / 2);
-        other.join();
-      };
-    const RelaxationReport report = RelaxPoorNodes(cube, graph, fixed, position, parallel);
+      parallel.ParallelFor = fixtures::TwoThreads;
+    const RelaxationReport report = RelaxPoorNodes(cube, graph, fixed, position, { options, parallel });
     EXPECT_EQ(report.Moved, moved);
     EXPECT_EQ(position, reference) << threads << " thread(s)";
   }

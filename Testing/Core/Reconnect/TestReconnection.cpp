@@ -19,14 +19,15 @@ struct ReconnectRun
   std::vector<Index> Origin;
 };
 
-ReconnectRun Reconnected(const ReconnectionOptions& options, std::vector<std::int64_t> regions = {})
+ReconnectRun Reconnected(
+  const ReconnectionOptions& options, std::vector<std::int64_t> regions = {}, const StageContext& context = {})
 {
   ReconnectRun run{ fixtures::DeformedKuhnCube(6, 0.35, 5), {}, {}, {} };
   run.After = run.Before;
   run.Origin.resize(run.After.NumberOfSlots());
   for (Index t = 0; t < run.After.NumberOfSlots(); ++t)
     run.Origin[t] = t;
-  run.Report = fixtures::ReconnectLoose(run.After, regions, run.Origin, options);
+  run.Report = fixtures::ReconnectLoose(run.After, regions, run.Origin, options, context);
   return run;
 }
 
@@ -80,12 +81,9 @@ TEST(Reconnection, ChangeMadeSeesEveryChangeOfTheReport)
   // the same records, in the same order, when the search runs on two threads
   std::vector<ReconnectionChange> parallel;
   options.ChangeMade = [&parallel](const ReconnectionChange& change) { parallel.push_back(change); };
-  options.ParallelFor = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
-    std::thread other(body, n / 2, n);
-    body(0, n / 2);
-    other.join();
-  };
-  Reconnected(options);
+  StageContext twoThreads;
+  twoThreads.ParallelFor = fixtures::TwoThreads;
+  Reconnected(options, {}, twoThreads);
   ASSERT_EQ(parallel.size(), changes.size());
   for (std::size_t i = 0; i < changes.size(); ++i)
   {
@@ -156,10 +154,10 @@ TEST(Reconnection, MinimumImprovementMeansFewerChanges)
 
 TEST(Reconnection, AbortLeavesAValidMesh)
 {
-  ReconnectionOptions options;
+  StageContext aborting;
   int calls = 0;
-  options.Progress = [&calls](double) { return ++calls < 2; };
-  const ReconnectRun run = Reconnected(options);
+  aborting.Progress = [&calls](double) { return ++calls < 2; };
+  const ReconnectRun run = Reconnected({}, {}, aborting);
   EXPECT_TRUE(run.Report.Aborted);
   EXPECT_EQ(run.After.CheckAdjacency(), "");
 }
@@ -169,12 +167,9 @@ TEST(Reconnection, ParallelSearchGivesTheSequentialResult)
   ReconnectionOptions options;
   const ReconnectRun sequential = Reconnected(options);
   // two threads, each a half of every batch
-  options.ParallelFor = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
-    std::thread other(body, n / 2, n);
-    body(0, n / 2);
-    other.join();
-  };
-  const ReconnectRun parallel = Reconnected(options);
+  StageContext twoThreads;
+  twoThreads.ParallelFor = fixtures::TwoThreads;
+  const ReconnectRun parallel = Reconnected(options, {}, twoThreads);
   ASSERT_EQ(parallel.After.NumberOfSlots(), sequential.After.NumberOfSlots());
   for (Index t = 0; t < parallel.After.NumberOfSlots(); ++t)
   {

@@ -21,15 +21,22 @@ struct Swept
 };
 
 /// A jittered, squashed cube reconnected once, remembering.
-Swept SweptOnce(const ReconnectionOptions& options)
+Swept SweptOnce(const ReconnectionOptions& options, StageContext context = {})
 {
   Swept s{ fixtures::DeformedKuhnCube(6, 0.35, 5), {}, {}, {}, {} };
   s.Origin.resize(s.Mesh.NumberOfSlots());
   std::iota(s.Origin.begin(), s.Origin.end(), 0);
-  ReconnectionOptions remembering = options;
-  remembering.Memory = &s.Memory;
-  s.Report = fixtures::ReconnectLoose(s.Mesh, s.Regions, s.Origin, remembering);
+  context.SweepMemory = &s.Memory;
+  s.Report = fixtures::ReconnectLoose(s.Mesh, s.Regions, s.Origin, options, context);
   return s;
+}
+
+// NothingToGain on the swept mesh with its memory.
+bool NothingLeft(Swept& s, const ReconnectionOptions& options, ReconnectionReport& report)
+{
+  StageContext remembering;
+  remembering.SweepMemory = &s.Memory;
+  return NothingToGain(fixtures::Tracked(s.Mesh, s.Regions), options, remembering, report);
 }
 
 std::vector<Tet> LiveTets(const TetMesh& mesh)
@@ -60,16 +67,16 @@ TEST(SweepMemory, ASweepRemembersWhatItLookedAtAndTheNextHasNothingToDo)
   }
   EXPECT_GE(remembered, s.Report.BelowAfter.back()); // every tet still below the top threshold
   ReconnectionReport unchanged;
-  EXPECT_TRUE(NothingToGain(s.Mesh, s.Regions, s.Memory, options, unchanged));
+  EXPECT_TRUE(NothingLeft(s, options, unchanged));
   EXPECT_EQ(unchanged.BelowBefore, s.Report.BelowAfter);
   EXPECT_EQ(unchanged.BelowAfter, s.Report.BelowAfter);
   EXPECT_DOUBLE_EQ(unchanged.MinBefore, s.Report.MinAfter);
   EXPECT_EQ(unchanged.Changes(), 0);
   // and a sweep given the memory looks at nothing, so changes nothing
   const std::vector<Tet> before = LiveTets(s.Mesh);
-  ReconnectionOptions again = options;
-  again.Memory = &s.Memory;
-  EXPECT_EQ(fixtures::ReconnectLoose(s.Mesh, s.Regions, s.Origin, again).Changes(), 0);
+  StageContext again;
+  again.SweepMemory = &s.Memory;
+  EXPECT_EQ(fixtures::ReconnectLoose(s.Mesh, s.Regions, s.Origin, options, again).Changes(), 0);
   EXPECT_EQ(LiveTets(s.Mesh), before);
 }
 
@@ -121,7 +128,7 @@ TEST(SweepMemory, AMovedNodeChangesTheKeysAroundItAndNoOthers)
   }
   EXPECT_GT(changed, 0);
   ReconnectionReport report;
-  EXPECT_FALSE(NothingToGain(s.Mesh, s.Regions, s.Memory, options, report));
+  EXPECT_FALSE(NothingLeft(s, options, report));
 }
 
 TEST(SweepMemory, TheKeysTellTheOptionsThatDecideAChangeApart)
@@ -147,9 +154,9 @@ TEST(SweepMemory, TheKeysTellTheOptionsThatDecideAChangeApart)
 
 TEST(SweepMemory, AnAbortedSweepRemembersNothing)
 {
-  ReconnectionOptions options;
-  options.Progress = [](double) { return false; };
-  Swept s = SweptOnce(options);
+  StageContext aborting;
+  aborting.Progress = [](double) { return false; };
+  Swept s = SweptOnce({}, aborting);
   ASSERT_TRUE(s.Report.Aborted);
   for (std::uint64_t k : s.Memory)
   {

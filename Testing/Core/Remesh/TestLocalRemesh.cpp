@@ -101,12 +101,12 @@ struct Sized
 };
 
 Sized Adapt(const TetMesh& input, std::vector<double> size, std::vector<std::int64_t> region = {},
-  SizeOptions options = {})
+  SizeOptions options = {}, const StageContext& context = {})
 {
   Sized r;
   TrackedMesh mesh = fixtures::Tracked(input, region);
   const LockedFaceSet locked(mesh.Mesh, ComputeLocks(mesh.Mesh, region, {}));
-  r.Report = AdaptSize(mesh, locked, size, options);
+  r.Report = AdaptSize(mesh, locked, size, options, context);
   EXPECT_EQ(mesh.Mesh.CheckAdjacency(), "");
   r.Invariants = fixtures::CheckEdited(input, region, mesh.Mesh, mesh.Regions, r.After);
   r.Mesh = std::move(mesh.Mesh);
@@ -227,16 +227,12 @@ TEST(EdgeSizing, TheSameChangesOnOneThreadOrTwo)
   // order: the result does not depend on the threads
   const TetMesh cube = fixtures::KuhnCube(6);
   const std::vector<double> target = MeshSizes(cube);
-  SizeOptions twoThreads;
-  twoThreads.Reconnection.ParallelFor = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body) {
-    std::thread other(body, n / 2, n);
-    body(0, n / 2);
-    other.join();
-  };
+  StageContext twoThreads;
+  twoThreads.ParallelFor = fixtures::TwoThreads;
   for (const TetMesh& deformed : { Pinched(cube, 6), Scaled(cube, 2.5), fixtures::DeformedKuhnCube(6, 0.3, 7) })
   {
     const Sized one = Adapt(deformed, target);
-    const Sized two = Adapt(deformed, target, {}, twoThreads);
+    const Sized two = Adapt(deformed, target, {}, {}, twoThreads);
     EXPECT_GT(one.Report.Splits + one.Report.Collapses, 0);
     EXPECT_EQ(one.Report.Splits, two.Report.Splits);
     EXPECT_EQ(one.Report.Collapses, two.Report.Collapses);

@@ -57,7 +57,7 @@ Stepped Step(const HoleMotion& m, int substeps)
   std::vector<double> size = MeshSizes(mesh.Mesh);
   MoveAndRemeshOptions options;
   options.Substeps = substeps;
-  s.Report = MoveAndRemesh(mesh, size, m.Prescribed, m.Displacement, options);
+  s.Report = MoveAndRemesh(mesh, size, { m.Prescribed, m.Displacement }, options);
   s.Mesh = std::move(mesh.Mesh);
   s.Events = std::move(mesh.Events);
   return s;
