@@ -186,9 +186,6 @@ bool vtkComputeEENEQuality::RunPiece(vtkUnstructuredGrid* input, vtkUnstructured
 void vtkComputeEENEQuality::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SEThreshold: " << this->SEThreshold << "\n";
-  os << indent << "NEThreshold: " << this->NEThreshold << "\n";
-  os << indent << "EASThreshold: " << this->EASThreshold << "\n";
-  os << indent << "EEThreshold: " << this->EEThreshold << "\n";
+  vtkLocalRemeshProperties::PrintThresholds(os, indent, this);
   os << indent << "CheckConformity: " << this->CheckConformity << "\n";
 }

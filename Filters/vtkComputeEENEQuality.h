@@ -15,6 +15,7 @@
 #define vtkComputeEENEQuality_h
 
 #include "LocalRemeshFiltersModule.h"
+#include "vtkLocalRemeshProperties.h"
 #include "vtkUnstructuredGridAlgorithm.h"
 
 class LOCALREMESHFILTERS_EXPORT vtkComputeEENEQuality : public vtkUnstructuredGridAlgorithm
@@ -27,14 +28,7 @@ public:
   ///@{
   /// Classification thresholds, as fractions of the mean edge length (EAS is
   /// dimensionless). Defaults: the optimised values of §3.2.
-  vtkSetClampMacro(SEThreshold, double, 0.0, 1.0);
-  vtkGetMacro(SEThreshold, double);
-  vtkSetClampMacro(NEThreshold, double, 0.0, 1.0);
-  vtkGetMacro(NEThreshold, double);
-  vtkSetClampMacro(EASThreshold, double, 0.0, 1.0);
-  vtkGetMacro(EASThreshold, double);
-  vtkSetClampMacro(EEThreshold, double, 0.0, 1.0);
-  vtkGetMacro(EEThreshold, double);
+  vtkLocalRemeshThresholdProperties;
   /// Warn when the tets do not form a conforming mesh (a face of three or more
   /// tets), as the other stages refuse such input. On by default; off saves
   /// matching every face (about a third of the pass) where the input is known
@@ -52,7 +46,7 @@ protected:
   bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output);
 
   // (defaults: the core's, set in the constructor)
-  double SEThreshold, NEThreshold, EASThreshold, EEThreshold;
+  vtkLocalRemeshThresholdMembers;
   bool CheckConformity = true;
 
 private:

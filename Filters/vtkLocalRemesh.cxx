@@ -51,21 +51,6 @@ vtkLocalRemesh::vtkLocalRemesh()
   this->MotionReach = step.Motion.Reach;
 }
 
-void vtkLocalRemesh::AddSweepThreshold(double value)
-{
-  this->Sweep.push_back(value);
-  this->Modified();
-}
-
-void vtkLocalRemesh::ClearSweepThresholds()
-{
-  if (!this->Sweep.empty())
-  {
-    this->Sweep.clear();
-    this->Modified();
-  }
-}
-
 namespace
 {
 using localremesh::kTargetSizeArray;
@@ -270,21 +255,9 @@ void vtkLocalRemesh::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Objective: " << this->Objective << "\n";
-  os << indent << "SweepThresholds:";
-  for (double t : this->Sweep)
-  {
-    os << " " << t;
-  }
-  os << "\n" << indent << "MaxRingSize: " << this->MaxRingSize << "\n";
-  os << indent << "MultiFaceRemoval: " << this->MultiFaceRemoval << "\n";
-  os << indent << "MinimumImprovement: " << this->MinimumImprovement << "\n";
-  os << indent << "Thresholds SE/NE/EAS/EE: " << this->SEThreshold << " " << this->NEThreshold << " "
-     << this->EASThreshold << " " << this->EEThreshold << "\n";
-  os << indent << "TypeIBreakPoint: " << this->TypeIBreakPoint << "\n";
-  os << indent << "TryAllRepairs: " << this->TryAllRepairs << "\n";
-  os << indent << "MaxPasses: " << this->MaxPasses << "\n";
-  os << indent << "ReconnectBetweenPasses: " << this->ReconnectBetweenPasses << "\n";
-  os << indent << "ReconnectEachRepair: " << this->ReconnectEachRepair << "\n";
+  vtkLocalRemeshProperties::PrintReconnection(os, indent, this);
+  vtkLocalRemeshProperties::PrintThresholds(os, indent, this);
+  vtkLocalRemeshProperties::PrintRemoval(os, indent, this);
   os << indent << "KeepSize: " << this->KeepSize << "\n";
   os << indent << "SizeArray: " << this->SizeArray << "\n";
   os << indent << "SizeFromMesh: " << this->SizeFromMesh << "\n";
@@ -294,7 +267,5 @@ void vtkLocalRemesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
   os << indent << "DisplacementArray: " << this->DisplacementArray << "\n";
   os << indent << "Substeps: " << this->Substeps << "\n";
-  os << indent << "RigidLayers: " << this->RigidLayers << "\n";
-  os << indent << "RelaxBelow: " << this->RelaxBelow << "\n";
-  os << indent << "MotionReach: " << this->MotionReach << "\n";
+  vtkLocalRemeshProperties::PrintMotion(os, indent, this);
 }

@@ -26,6 +26,7 @@
 #define vtkLocalRemesh_h
 
 #include "LocalRemeshFiltersModule.h"
+#include "vtkLocalRemeshProperties.h"
 #include "vtkLocalRemeshStage.h"
 
 #include <string>
@@ -41,47 +42,14 @@ public:
   ///@{
   /// Reconnection (vtkReconnectDPFlips' properties). Objective is also what
   /// the repairs and size changes must not lower.
-  vtkSetClampMacro(Objective, int, 0, 3);
-  vtkGetMacro(Objective, int);
-  void AddSweepThreshold(double value);
-  void ClearSweepThresholds();
-  int GetNumberOfSweepThresholds() const { return static_cast<int>(this->Sweep.size()); }
-  double GetSweepThreshold(int i) const { return this->Sweep[i]; }
-  vtkSetClampMacro(MaxRingSize, int, 3, 20);
-  vtkGetMacro(MaxRingSize, int);
-  vtkSetMacro(MultiFaceRemoval, bool);
-  vtkGetMacro(MultiFaceRemoval, bool);
-  vtkSetClampMacro(MinimumImprovement, double, 0.0, 1.0);
-  vtkGetMacro(MinimumImprovement, double);
+  vtkLocalRemeshObjectiveProperty;
+  vtkLocalRemeshReconnectionProperties;
   ///@}
 
   ///@{
   /// Degenerate removal (vtkRemoveDegenerateTets' properties).
-  vtkSetClampMacro(SEThreshold, double, 0.0, 1.0);
-  vtkGetMacro(SEThreshold, double);
-  vtkSetClampMacro(NEThreshold, double, 0.0, 1.0);
-  vtkGetMacro(NEThreshold, double);
-  vtkSetClampMacro(EASThreshold, double, 0.0, 1.0);
-  vtkGetMacro(EASThreshold, double);
-  vtkSetClampMacro(EEThreshold, double, 0.0, 1.0);
-  vtkGetMacro(EEThreshold, double);
-  vtkSetClampMacro(TypeIBreakPoint, int, 0, 1);
-  vtkGetMacro(TypeIBreakPoint, int);
-  vtkSetMacro(TryAllRepairs, bool);
-  vtkGetMacro(TryAllRepairs, bool);
-  vtkSetClampMacro(MaxPasses, int, 1, 100);
-  vtkGetMacro(MaxPasses, int);
-  /// Beyond the paper: tets that are not degenerate but have EAS below this
-  /// are lifted by the repairs that need no type (0: off).
-  vtkSetClampMacro(PolishBelow, double, 0.0, 1.0);
-  vtkGetMacro(PolishBelow, double);
-  /// Beyond the paper: the reconnections may flip edges of planar boundary patches (0: off).
-  vtkSetMacro(FlipPlanarBoundary, bool);
-  vtkGetMacro(FlipPlanarBoundary, bool);
-  vtkSetMacro(ReconnectBetweenPasses, bool);
-  vtkGetMacro(ReconnectBetweenPasses, bool);
-  vtkSetMacro(ReconnectEachRepair, bool);
-  vtkGetMacro(ReconnectEachRepair, bool);
+  vtkLocalRemeshThresholdProperties;
+  vtkLocalRemeshRemovalProperties;
   ///@}
 
   ///@{
@@ -120,12 +88,7 @@ public:
   vtkGetCharFromStdStringMacro(DisplacementArray);
   vtkSetClampMacro(Substeps, int, 0, 16); // (kAutomaticSubsteps, kMostSubsteps: asserted)
   vtkGetMacro(Substeps, int);
-  vtkSetClampMacro(RigidLayers, int, 0, 20);
-  vtkGetMacro(RigidLayers, int);
-  vtkSetClampMacro(RelaxBelow, double, 0.0, 1.0);
-  vtkGetMacro(RelaxBelow, double);
-  vtkSetClampMacro(MotionReach, double, 0.0, 10.0);
-  vtkGetMacro(MotionReach, double);
+  vtkLocalRemeshMotionProperties;
   ///@}
 
   /// Most rounds of remove, size, reconnect.
@@ -143,19 +106,10 @@ protected:
   std::string SizeArrayFor(vtkUnstructuredGrid* input) const;
 
   // (defaults: the core's, set in the constructor; zero until then)
-  int Objective{};
-  std::vector<double> Sweep;
-  int MaxRingSize{};
-  bool MultiFaceRemoval{};
-  double MinimumImprovement{};
-  double SEThreshold{}, NEThreshold{}, EASThreshold{}, EEThreshold{};
-  int TypeIBreakPoint{};
-  bool TryAllRepairs{};
-  int MaxPasses{};
-  double PolishBelow{};
-  bool FlipPlanarBoundary{};
-  bool ReconnectBetweenPasses{};
-  bool ReconnectEachRepair{};
+  vtkLocalRemeshObjectiveMember;
+  vtkLocalRemeshReconnectionMembers;
+  vtkLocalRemeshThresholdMembers;
+  vtkLocalRemeshRemovalMembers;
   bool KeepSize;
   bool SizeFromMesh = false;
   std::string SizeArray;
@@ -163,8 +117,8 @@ protected:
   bool PlaceNewNodes;
   int MaxIterations;
   std::string DisplacementArray;
-  int Substeps, RigidLayers;
-  double RelaxBelow, MotionReach;
+  int Substeps;
+  vtkLocalRemeshMotionMembers;
 
 private:
   vtkLocalRemesh(const vtkLocalRemesh&) = delete;

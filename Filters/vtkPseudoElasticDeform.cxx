@@ -173,11 +173,9 @@ void vtkPseudoElasticDeform::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Solver: " << this->Solver << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
-  os << indent << "MotionReach: " << this->MotionReach << "\n";
   os << indent << "Preconditioner: " << this->Preconditioner << "\n";
   os << indent << "WarmStart: " << this->WarmStart << "\n";
   os << indent << "StiffeningExponent: " << this->StiffeningExponent << "\n";
-  os << indent << "RigidLayers: " << this->RigidLayers << "\n";
-  os << indent << "RelaxBelow: " << this->RelaxBelow << "\n";
+  vtkLocalRemeshProperties::PrintMotion(os, indent, this);
   os << indent << "RegionArray: " << this->RegionArray << "\n";
 }

@@ -21,6 +21,7 @@
 #define vtkPseudoElasticDeform_h
 
 #include "LocalRemeshFiltersModule.h"
+#include "vtkLocalRemeshProperties.h"
 #include "vtkUnstructuredGridAlgorithm.h"
 
 #include <string>
@@ -58,22 +59,8 @@ public:
   vtkSetClampMacro(StiffeningExponent, double, 0.0, 3.0);
   vtkGetMacro(StiffeningExponent, double);
 
-  /// Element layers that move with each moving boundary (0: none).
-  vtkSetClampMacro(RigidLayers, int, 0, 20);
-  vtkGetMacro(RigidLayers, int);
-
-  /// Beyond the paper: after the solve, each free node (outside the rigid
-  /// layers) at a tet the motion lowered below this EAS moves to the mean of
-  /// its neighbours where that raises the tets' mean EAS and keeps their least
-  /// (0: off).
-  vtkSetClampMacro(RelaxBelow, double, 0.0, 1.0);
-  vtkGetMacro(RelaxBelow, double);
-
-  /// Beyond the paper: the solve covers the nodes within this many times the
-  /// moving boundary's extent of it and holds the rest still (0: the whole
-  /// domain, as §2.4). Motion/MotionReach.h.
-  vtkSetClampMacro(MotionReach, double, 0.0, 10.0);
-  vtkGetMacro(MotionReach, double);
+  /// The motion's rigid layers, relaxation and reach.
+  vtkLocalRemeshMotionProperties;
 
   /// CG's preconditioner: localremesh::CGPreconditioner (3: automatic).
   vtkSetClampMacro(Preconditioner, int, 0, 3);
@@ -98,9 +85,7 @@ protected:
   int MaxIterations;
   bool WarmStart;
   double StiffeningExponent;
-  int RigidLayers;
-  double RelaxBelow;
-  double MotionReach;
+  vtkLocalRemeshMotionMembers;
   int Preconditioner;
   std::string RegionArray;
 

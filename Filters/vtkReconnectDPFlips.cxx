@@ -59,21 +59,6 @@ vtkReconnectDPFlips::vtkReconnectDPFlips()
   vtkLocalRemeshOptions::SetReconnectionProperties(this, localremesh::ReconnectionOptions());
 }
 
-void vtkReconnectDPFlips::AddSweepThreshold(double value)
-{
-  this->Sweep.push_back(value);
-  this->Modified();
-}
-
-void vtkReconnectDPFlips::ClearSweepThresholds()
-{
-  if (!this->Sweep.empty())
-  {
-    this->Sweep.clear();
-    this->Modified();
-  }
-}
-
 bool vtkReconnectDPFlips::RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -142,13 +127,6 @@ void vtkReconnectDPFlips::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Objective: " << this->Objective << "\n";
-  os << indent << "MaxRingSize: " << this->MaxRingSize << "\n";
-  os << indent << "MultiFaceRemoval: " << this->MultiFaceRemoval << "\n";
-  os << indent << "SweepThresholds:";
-  for (double t : this->Sweep)
-  {
-    os << " " << t;
-  }
-  os << "\n" << indent << "MinimumImprovement: " << this->MinimumImprovement << "\n";
+  vtkLocalRemeshProperties::PrintReconnection(os, indent, this);
   os << indent << "RecordChanges: " << this->RecordChanges << "\n";
 }

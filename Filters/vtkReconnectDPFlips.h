@@ -18,6 +18,7 @@
 #define vtkReconnectDPFlips_h
 
 #include "LocalRemeshFiltersModule.h"
+#include "vtkLocalRemeshProperties.h"
 #include "vtkLocalRemeshStage.h"
 
 #include <string>
@@ -30,27 +31,9 @@ public:
   vtkTypeMacro(vtkReconnectDPFlips, vtkLocalRemeshStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// The quality the sweep raises (0 EAS, 1 SF, 2 NSR, 3 min sine).
-  vtkSetClampMacro(Objective, int, 0, 3);
-  vtkGetMacro(Objective, int);
-
-  vtkSetClampMacro(MaxRingSize, int, 3, 20);
-  vtkGetMacro(MaxRingSize, int);
-
-  vtkSetMacro(MultiFaceRemoval, bool);
-  vtkGetMacro(MultiFaceRemoval, bool);
-  vtkBooleanMacro(MultiFaceRemoval, bool);
-
-  ///@{
-  /// The rising thresholds of the sweep (§3.1); default 0.1 0.2 0.3 0.4.
-  void AddSweepThreshold(double value);
-  void ClearSweepThresholds();
-  int GetNumberOfSweepThresholds() const { return static_cast<int>(this->Sweep.size()); }
-  double GetSweepThreshold(int i) const { return this->Sweep[i]; }
-  ///@}
-
-  vtkSetClampMacro(MinimumImprovement, double, 0.0, 1.0);
-  vtkGetMacro(MinimumImprovement, double);
+  /// The quality the sweep raises, and the sweep (default thresholds 0.1 0.2 0.3 0.4).
+  vtkLocalRemeshObjectiveProperty;
+  vtkLocalRemeshReconnectionProperties;
 
   /// Also record every change made, in order, as field data arrays
   /// ChangeOperation (0 edge removal, 1 multi-face removal), ChangeSize (ring
@@ -67,11 +50,8 @@ protected:
   bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam) override;
 
   // (defaults: the core's, set in the constructor; zero until then)
-  int Objective{};
-  int MaxRingSize{};
-  bool MultiFaceRemoval{};
-  std::vector<double> Sweep;
-  double MinimumImprovement{};
+  vtkLocalRemeshObjectiveMember;
+  vtkLocalRemeshReconnectionMembers;
   bool RecordChanges = false;
 
 private:

@@ -122,13 +122,8 @@ bool vtkRemoveDegenerateTets::RunPiece(vtkUnstructuredGrid* input, vtkUnstructur
 void vtkRemoveDegenerateTets::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Thresholds SE/NE/EAS/EE: " << this->SEThreshold << " " << this->NEThreshold << " "
-     << this->EASThreshold << " " << this->EEThreshold << "\n";
+  vtkLocalRemeshProperties::PrintThresholds(os, indent, this);
   os << indent << "Objective: " << this->Objective << "\n";
-  os << indent << "TypeIBreakPoint: " << this->TypeIBreakPoint << "\n";
-  os << indent << "TryAllRepairs: " << this->TryAllRepairs << "\n";
-  os << indent << "MaxPasses: " << this->MaxPasses << "\n";
-  os << indent << "ReconnectBetweenPasses: " << this->ReconnectBetweenPasses << "\n";
-  os << indent << "ReconnectEachRepair: " << this->ReconnectEachRepair << "\n";
+  vtkLocalRemeshProperties::PrintRemoval(os, indent, this);
   os << indent << "CompareRepairs: " << this->CompareRepairs << "\n";
 }

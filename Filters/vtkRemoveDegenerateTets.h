@@ -34,6 +34,7 @@
 #define vtkRemoveDegenerateTets_h
 
 #include "LocalRemeshFiltersModule.h"
+#include "vtkLocalRemeshProperties.h"
 #include "vtkLocalRemeshStage.h"
 
 #include <string>
@@ -47,52 +48,19 @@ public:
 
   ///@{
   /// Classification thresholds, as in Compute EE/NE Quality (§3.2 defaults).
-  vtkSetClampMacro(SEThreshold, double, 0.0, 1.0);
-  vtkGetMacro(SEThreshold, double);
-  vtkSetClampMacro(NEThreshold, double, 0.0, 1.0);
-  vtkGetMacro(NEThreshold, double);
-  vtkSetClampMacro(EASThreshold, double, 0.0, 1.0);
-  vtkGetMacro(EASThreshold, double);
-  vtkSetClampMacro(EEThreshold, double, 0.0, 1.0);
-  vtkGetMacro(EEThreshold, double);
+  vtkLocalRemeshThresholdProperties;
   ///@}
 
-  /// The quality a repair must raise (0 EAS, 1 SF, 2 NSR, 3 min sine).
-  vtkSetClampMacro(Objective, int, 0, 3);
-  vtkGetMacro(Objective, int);
+  /// The quality a repair must raise.
+  vtkLocalRemeshObjectiveProperty;
 
+  /// Type I's break point.
   enum BreakPointType
   {
     MIDPOINT = 0,
     NEAREST = 1
   };
-  vtkSetClampMacro(TypeIBreakPoint, int, MIDPOINT, NEAREST);
-  vtkGetMacro(TypeIBreakPoint, int);
-
-  vtkSetMacro(TryAllRepairs, bool);
-  vtkGetMacro(TryAllRepairs, bool);
-  vtkBooleanMacro(TryAllRepairs, bool);
-
-  vtkSetClampMacro(MaxPasses, int, 1, 100);
-  vtkGetMacro(MaxPasses, int);
-  /// Beyond the paper: tets that are not degenerate but have EAS below this
-  /// are lifted by the repairs that need no type (0: off).
-  vtkSetClampMacro(PolishBelow, double, 0.0, 1.0);
-  vtkGetMacro(PolishBelow, double);
-  /// Beyond the paper: the reconnections may flip edges of planar boundary patches (0: off).
-  vtkSetMacro(FlipPlanarBoundary, bool);
-  vtkGetMacro(FlipPlanarBoundary, bool);
-
-  /// When no repair of a tet raises its cavity's minimum quality alone, try
-  /// the repairs together with the reconnection of their neighbourhood (on a
-  /// copy) and make the best that raises the minimum then.
-  vtkSetMacro(ReconnectEachRepair, bool);
-  vtkGetMacro(ReconnectEachRepair, bool);
-  vtkBooleanMacro(ReconnectEachRepair, bool);
-
-  vtkSetMacro(ReconnectBetweenPasses, bool);
-  vtkGetMacro(ReconnectBetweenPasses, bool);
-  vtkBooleanMacro(ReconnectBetweenPasses, bool);
+  vtkLocalRemeshRemovalProperties;
 
   /// Leave the mesh as it is and add, for every tet with EAS below
   /// EASThreshold, what each repair would give it (the experiment of §3.2,
@@ -109,15 +77,9 @@ protected:
   bool RunPiece(vtkUnstructuredGrid* input, vtkUnstructuredGrid* output, bool seam) override;
 
   // (defaults: the core's, set in the constructor; zero until then)
-  double SEThreshold{}, NEThreshold{}, EASThreshold{}, EEThreshold{};
-  int Objective{};
-  int TypeIBreakPoint{};
-  bool TryAllRepairs{};
-  int MaxPasses{};
-  double PolishBelow{};
-  bool FlipPlanarBoundary{};
-  bool ReconnectBetweenPasses{};
-  bool ReconnectEachRepair{};
+  vtkLocalRemeshThresholdMembers;
+  vtkLocalRemeshObjectiveMember;
+  vtkLocalRemeshRemovalMembers;
   bool CompareRepairs = false;
 
 private:
