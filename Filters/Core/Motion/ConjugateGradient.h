@@ -13,8 +13,9 @@ namespace localremesh
 /// z = M^-1 r
 using Precondition = std::function<void(const Eigen::VectorXd& r, Eigen::VectorXd& z)>;
 
-/// CG from `x` (its start; the solution on return) with `options`' Tolerance,
-/// MaxIterations, Progress and ParallelFor; `precondition` empty: Jacobi.
+/// CG from `x` (its start; the solution on return) with the options'
+/// Tolerance, MaxIterations and ChunkIterations and the context's Progress and
+/// ParallelFor; `precondition` empty: Jacobi.
 /// Sets the report's Iterations, Converged, Aborted and Error.
 void SolveCG(const StiffnessSystem& system, const Precondition& precondition, Eigen::VectorXd& x,
   const StageRun<PseudoElasticOptions>& run, PseudoElasticReport& report);

@@ -4,12 +4,10 @@
 // calls its solid model hyper-elastic; linear is what is implemented here.)
 #pragma once
 
-#include "Base/ParallelFor.h"
 #include "Mesh/StageContext.h"
 #include "Mesh/TetMesh.h"
 #include "Motion/NodeGraph.h"
 
-#include <functional>
 #include <string>
 #include <vector>
 

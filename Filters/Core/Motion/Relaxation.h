@@ -7,7 +7,6 @@
 // repairs leave (issue 21's drift; measured in docs/figures.md).
 #pragma once
 
-#include "Base/ParallelFor.h"
 #include "Mesh/StageContext.h"
 #include "Mesh/TetMesh.h"
 #include "Motion/NodeGraph.h"

@@ -4,7 +4,6 @@
 // where the local minimum quality rises.
 #pragma once
 
-#include "Base/ParallelFor.h"
 #include "Mesh/StageContext.h"
 #include "Mesh/TrackedMesh.h"
 #include "Quality/QualityObjective.h"
