@@ -9,5 +9,5 @@ target_link_libraries(LocalRemeshFilterTests PRIVATE LocalRemeshCore)
 # TestPropertyDefaults reads the server-manager XML files
 target_link_libraries(LocalRemeshFilterTests PRIVATE VTK::IOXMLParser)
 target_compile_definitions(LocalRemeshFilterTests PRIVATE
-  LOCALREMESH_PLUGIN_XML_DIR="${PROJECT_SOURCE_DIR}/Plugin"
+  LOCALREMESH_PLUGIN_XML_DIR="${PROJECT_BINARY_DIR}/Plugin"
   LOCALREMESH_USER_GUIDE="${PROJECT_SOURCE_DIR}/docs/user-guide.md")

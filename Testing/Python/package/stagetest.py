@@ -7,7 +7,7 @@ import pytest
 import kuhn
 import localremesh as lr
 
-STAGES = {  # stage -> the ParaView filter (Plugin/*.xml)
+STAGES = {  # stage -> the ParaView filter (Plugin/*.xml.in)
     "quality": "ComputeEENEQuality", "reconnect": "ReconnectDPFlips", "remove_degenerate": "RemoveDegenerateTets",
     "pseudo_elastic_deform": "PseudoElasticDeform", "local_remesh": "LocalRemesh"}
 STAGE_FUNCTIONS = {"quality": lr.quality, "reconnect": lr.reconnect, "remove_degenerate": lr.remove_degenerate,

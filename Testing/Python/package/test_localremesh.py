@@ -364,10 +364,22 @@ def test_keywords_are_the_properties_in_snake_case(stage):
             assert keyword == "threads"  # the API's, not a property
 
 
+def plugin_xml(path):
+    """A filter's server-manager XML as the build makes it (Plugin/CMakeLists.txt):
+    each @LOCALREMESH_<GROUP>_PROPERTIES@ replaced by Plugin/Properties/<Group>.xml."""
+    groups = os.path.join(SOURCE_DIR, "Plugin", "Properties")
+    with open(os.path.join(SOURCE_DIR, "Plugin", path)) as f:
+        text = f.read()
+    for name in os.listdir(groups):
+        with open(os.path.join(groups, name)) as f:
+            text = text.replace("@LOCALREMESH_%s_PROPERTIES@" % name[:-4].upper(), f.read().rstrip("\n"))
+    return text
+
+
 def xml_properties(proxy):
     for path in sorted(os.listdir(os.path.join(SOURCE_DIR, "Plugin"))):
-        if path.endswith(".xml"):
-            root = ET.parse(os.path.join(SOURCE_DIR, "Plugin", path)).getroot()
+        if path.endswith((".xml", ".xml.in")):
+            root = ET.fromstring(plugin_xml(path))
             for element in root.iter("SourceProxy"):
                 if element.get("name") == proxy:
                     return {p.get("name"): p for p in element if p.get("name")}
