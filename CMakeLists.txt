@@ -20,7 +20,7 @@ if (LOCALREMESH_PARAVIEW)
   # ParaView first: it brings its own VTK 9.2 (never find_package(VTK) before it).
   find_package(ParaView 5.11 REQUIRED)
 endif ()
-# ---- (the package's other line: after add_subdirectory(Filters/Core)) ----
+# ---- (the package's other line: after add_subdirectory(Core)) ----
 find_package(OpenMesh REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -47,7 +47,7 @@ set(BUILD_SHARED_LIBS ON)
 include(CTest)
 
 # The algorithms: plain C++17, no VTK.
-add_subdirectory(Filters/Core)
+add_subdirectory(Core)
 # ---- The Python package (the block above): the module; without ParaView, nothing else.
 add_subdirectory(python)
 if (NOT LOCALREMESH_PARAVIEW)

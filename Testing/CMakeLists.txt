@@ -6,7 +6,7 @@ add_subdirectory(Cxx)
 add_subdirectory(Fuzz)
 add_subdirectory(Api)  # the installed C++ library, built against as a solver's project does
 
-# The repository's shape: Filters/Core's includes point down its tiers, and
+# The repository's shape: Core's includes point down its tiers, and
 # nothing refers outside the repository.
 add_test(NAME Structure.TiersAndReferences
   COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check-structure.py")

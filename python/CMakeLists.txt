@@ -1,5 +1,5 @@
 # The Python package localremesh (pyproject.toml at the top; docs: python/README.md):
-# the module localremesh._core, the core's API (Filters/Core/Api) for numpy, and
+# the module localremesh._core, the core's API (Core/Api) for numpy, and
 # the pure-Python package python/localremesh. In the normal build both land in
 # <build>/python/localremesh (the .py files as symbolic links to the sources),
 # so that PYTHONPATH=<build>/python imports it (the tests do); under

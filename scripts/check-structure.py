@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The repository's shape, checked: every include in Filters/Core points to the
+"""The repository's shape, checked: every include in Core points to the
 file's own tier folder or a lower one, no file refers outside the
 repository (to the reference folder beside it, which a clone does not have),
 and the Python keeps one helper package: no Python file over 600 lines, the
@@ -13,7 +13,7 @@ import re
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-CORE = os.path.join(ROOT, "Filters", "Core")
+CORE = os.path.join(ROOT, "Core")
 # Lowest first. Tiers of equal rank (Motion, Reconnect) do not include each other.
 RANK = {"Base": 0, "Quality": 1, "Mesh": 2, "Motion": 3, "Reconnect": 3, "Repair": 4, "Size": 5, "Remesh": 6, "Api": 7}
 # (written in two parts, so that this file does not match the search itself)
@@ -34,7 +34,7 @@ def tier_violations():
         if not os.path.isdir(folder):
             continue
         if tier not in RANK:
-            found.append("Filters/Core/%s: a folder that is not a tier (add it to RANK)" % tier)
+            found.append("Core/%s: a folder that is not a tier (add it to RANK)" % tier)
             continue
         for name in sorted(os.listdir(folder)):
             path = os.path.join(folder, name)
@@ -42,7 +42,7 @@ def tier_violations():
                 text = f.read()
             for include in INCLUDE.findall(text):
                 other = include.split("/")[0] if "/" in include else None
-                where = "Filters/Core/%s/%s includes \"%s\"" % (tier, name, include)
+                where = "Core/%s/%s includes \"%s\"" % (tier, name, include)
                 if other is None:
                     found.append(where + ": not by its tier folder")
                 elif other not in RANK:
@@ -52,7 +52,7 @@ def tier_violations():
                 elif not os.path.exists(os.path.join(CORE, include)):
                     found.append(where + ": no such file")
     loose = [n for n in os.listdir(CORE) if os.path.isfile(os.path.join(CORE, n)) and n != "CMakeLists.txt"]
-    found += ["Filters/Core/%s: outside every tier folder" % n for n in sorted(loose)]
+    found += ["Core/%s: outside every tier folder" % n for n in sorted(loose)]
     return found
 
 

@@ -6,7 +6,7 @@
 add_test(NAME Api.cpp_loop_installed
   COMMAND "${CMAKE_COMMAND}"
     "-DBUILD_DIR=${PROJECT_BINARY_DIR}"
-    -DCOMPONENT=LocalRemeshLibrary  # (Filters/Core/CMakeLists.txt)
+    -DCOMPONENT=LocalRemeshLibrary  # (Core/CMakeLists.txt)
     "-DLIBDIR=${CMAKE_INSTALL_LIBDIR}" "-DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}"
     "-DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/Examples/cpp_loop"
     "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cpp_loop_installed"

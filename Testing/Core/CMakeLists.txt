@@ -1,4 +1,4 @@
-# One folder per tier of Filters/Core, as there.
+# One folder per tier of Core, as there.
 add_executable(LocalRemeshCoreTests
   Api/TestStages.cpp
   Base/TestThreadScratch.cpp

@@ -92,7 +92,7 @@ target_compile_options(LocalRemeshCore PRIVATE -Wall -Wextra)
 set(LOCALREMESH_LIBRARY_COMPONENT LocalRemeshLibrary)
 # (a shared library needs a source of its own; the code is the core's)
 file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/LocalRemeshLibrary.cpp"
-  CONTENT "// liblocalremesh.so: LocalRemeshCore linked whole (Filters/Core/CMakeLists.txt)\n")
+  CONTENT "// liblocalremesh.so: LocalRemeshCore linked whole (Core/CMakeLists.txt)\n")
 add_library(LocalRemeshApi SHARED "${CMAKE_CURRENT_BINARY_DIR}/LocalRemeshLibrary.cpp")
 add_library(LocalRemesh::Core ALIAS LocalRemeshApi)
 if (CMAKE_VERSION VERSION_LESS 3.24)

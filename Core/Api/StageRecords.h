@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-/// The core is built with hidden symbols (Filters/Core/CMakeLists.txt); what a
+/// The core is built with hidden symbols (Core/CMakeLists.txt); what a
 /// caller of the installed library links to is marked with this.
 #define LOCALREMESH_API __attribute__((visibility("default")))
 
