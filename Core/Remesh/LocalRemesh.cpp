@@ -221,7 +221,6 @@ private:
     }
     sizing.CountLeft = false; // (once, after the loop)
     StageContext step = this->Context.Quiet();
-    step.SweepMemory = nullptr;
     step.Sizing = &this->Memory;
     const SizeReport s = AdaptSize(this->Tracked, this->Locked, this->Size, sizing, step);
     this->Report.SizeSeconds += clock.Seconds();

@@ -152,12 +152,7 @@ MoveAndRemeshReport MoveAndRemesh(TrackedMesh& tracked, std::vector<double>& siz
     report.InvertedByMotion += std::max<Index>(inverted - motion.InvertedBefore, 0);
     report.MotionSeconds += motionClock.Seconds();
 
-    const double from = double(done) / total, span = double(part) / total;
-    StageContext remesh = context;
-    if (context.Progress)
-    {
-      remesh.Progress = [&](double f) { return context.Progress(from + span * f); };
-    }
+    const StageContext remesh = context.Part(double(done) / total, double(done + part) / total);
     Add(report.Remesh, RunLocalRemesh(tracked, size, options.Remesh, remesh), report.Substeps == 0);
     done += part;
     ++report.Substeps;
