@@ -45,6 +45,7 @@ add_library(LocalRemeshCore STATIC
   Remesh/MoveAndRemesh.cpp
   Repair/CavityStar.cpp
   Repair/DegenerateRemoval.cpp
+  Repair/CavityMemory.cpp
   Repair/LastResorts.cpp
   Repair/RepairApply.cpp
   Repair/RepairCheck.cpp

@@ -4,6 +4,7 @@
 #include "Mesh/TetOrientation.h"
 #include "Mesh/TetScoreCache.h"
 #include "Quality/Predicates.h"
+#include "Repair/CavityMemory.h"
 #include "Repair/LocalCopy.h"
 #include "Repair/LastResorts.h"
 #include "Repair/RepairApply.h"
@@ -115,7 +116,7 @@ public:
         break;
       }
       report.Passes = pass + 1;
-      const std::uint32_t passStart = this->Stamp;
+      const std::uint32_t passStart = this->Stamps.Stamp;
       const std::int64_t changes = this->RepairPass(pass, bad, locked, report);
       edited = edited || changes > 0;
       CheckMeshInDebug(this->Mesh, "a removal pass");
@@ -204,7 +205,7 @@ private:
     return this->ReconnectWhere([this, since](Index s) {
       const Tet& n = this->Mesh.Nodes(s);
       return std::any_of(n.begin(), n.end(),
-        [&](Index v) { return v < Index(this->NodeStamp.size()) && this->NodeStamp[v] > since; });
+        [&](Index v) { return v < Index(this->Stamps.Node.size()) && this->Stamps.Node[v] > since; });
     });
   }
 
@@ -389,13 +390,13 @@ private:
     if (!search.Found() && !polish) // (a polish makes no node: PolishBelow)
     {
       this->TryPlans(search,
-        SplitPlans(this->Mesh, t, locked, this->Options.Quality, this->Context.ParallelFor));
+        SplitPlans(this->Mesh, t, locked, this->Placer));
     }
     if (!search.Found())
     {
       // (a polish: the best point alone, 1.5x faster on the sheared 0.06 cube
       // for the same worst angle there and in the sphere loop)
-      this->TryPlans(search, RelocationPlans(this->Mesh, t, locked, this->Options.Quality, !polish));
+      this->TryPlans(search, RelocationPlans(this->Mesh, t, locked, this->Placer, !polish));
     }
     this->TryReconnected(search);
     if (!search.Found())
@@ -421,7 +422,7 @@ private:
   void MarkFailed(Index t)
   {
     this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), t + 1), 0);
-    this->FailedAt[t] = this->Stamp;
+    this->FailedAt[t] = this->Stamps.Stamp;
   }
 
   // A reconnection sweep over the tets lookAt accepts; its changes.
@@ -429,7 +430,7 @@ private:
   {
     ReconnectionOptions reconnection = this->Options.Reconnection;
     reconnection.LookAt = std::move(lookAt);
-    ++this->Stamp;
+    ++this->Stamps.Stamp;
     this->Tracked.Made.clear();
     const std::int64_t changes = Reconnect(this->Tracked, reconnection, this->Context.Quiet()).Changes();
     for (Index s : this->Tracked.Made)
@@ -587,7 +588,7 @@ private:
   // The plans that lower quality alone, each on a copy with its neighbourhood
   // reconnected (LocalCopy.h): the most promising first, and only a few (each
   // costs a reconnection sweep).
-  void TryReconnected(Search& search) const
+  void TryReconnected(Search& search)
   {
     auto& lowering = search.Lowering;
     if (search.Found() || !this->Options.ReconnectEachRepair || search.Polish)
@@ -598,6 +599,10 @@ private:
     std::sort(lowering.begin(), lowering.end(),
       [](const auto& x, const auto& y) { return x.second.NewQuality > y.second.NewQuality; });
     lowering.resize(std::min<std::size_t>(lowering.size(), kMostReconnectedTries));
+    // (one known to fail would fail again: the same tries, fewer made)
+    lowering.erase(std::remove_if(lowering.begin(), lowering.end(),
+                     [&](const auto& entry) { return this->Failed.Find(this->Mesh, entry.first, this->Stamps) != nullptr; }),
+      lowering.end());
     // As many at a time as run at once (each on its own copy), taken in
     // order: the same repair as one by one.
     const ReconnectionOptions& reconnection = this->Options.Reconnection;
@@ -615,6 +620,13 @@ private:
               this->Tracked, plan, outcome, reconnection, { this->Options.Quality, CopyReach::Neighbourhood });
           }
         });
+      for (std::size_t i = 0; i < tries.size(); ++i)
+      {
+        if (tries[i].Empty())
+        {
+          this->Failed.Remember(lowering[first + i].first, this->Stamps, true);
+        }
+      }
       for (std::size_t i = 0; i < tries.size() && (!search.Found() || this->Options.TryAllRepairs); ++i)
       {
         if (!tries[i].Empty())
@@ -640,20 +652,20 @@ private:
     return strictly ? after < before : after <= before;
   }
 
-  // Stamps: Stamp counts the edits, NodeStamp is the Stamp of the last edit at
-  // a node, FailedAt the Stamp when every repair of a slot's tet failed. While
+  // Stamps (CavityMemory.h), and FailedAt: the Stamp when every repair of a
+  // slot's tet failed. While
   // no node of the tets around its nodes changed, it is not tried again (the
   // reconnection retries reach one ring further, so this may skip a repair that
   // would now work; on the §3.2 cubes and the 110k-tet sheared cube the result
   // was the same, in less time).
   void MarkChanged(Index slot)
   {
-    this->NodeStamp.resize(this->Mesh.NumberOfPoints(), 0);
+    this->Stamps.Node.resize(this->Mesh.NumberOfPoints(), 0);
     this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), slot + 1), 0);
     this->FailedAt[slot] = 0;
     for (Index v : this->Mesh.Nodes(slot))
     {
-      this->NodeStamp[v] = this->Stamp;
+      this->Stamps.Node[v] = this->Stamps.Stamp;
     }
   }
 
@@ -663,7 +675,7 @@ private:
     {
       return false;
     }
-    this->NodeStamp.resize(this->Mesh.NumberOfPoints(), 0);
+    this->Stamps.Node.resize(this->Mesh.NumberOfPoints(), 0);
     this->Mark.resize(this->Mesh.NumberOfSlots(), 0);
     for (Index v : this->Mesh.Nodes(t))
     {
@@ -672,7 +684,7 @@ private:
       {
         for (Index w : this->Mesh.Nodes(s))
         {
-          if (this->NodeStamp[w] > this->FailedAt[t])
+          if (this->Stamps.Node[w] > this->FailedAt[t])
           {
             return false;
           }
@@ -709,7 +721,7 @@ private:
   // The bookkeeping of an edit made: a new stamp for its tets' nodes.
   void Made(const std::vector<Index>& slots)
   {
-    ++this->Stamp;
+    ++this->Stamps.Stamp;
     for (Index slot : slots)
     {
       this->MarkChanged(slot);
@@ -731,8 +743,10 @@ private:
   std::vector<std::int8_t> Types;     ///< per slot, from the last classification
   std::vector<Index> Tangled;         ///< inverted or flat slots, from it (and those left untangled)
   std::vector<std::uint8_t> Refusal;  ///< per slot: why its last repair failed
-  std::uint32_t Stamp = 1;            ///< see MarkChanged
-  std::vector<std::uint32_t> NodeStamp, FailedAt;
+  EditStamps Stamps;                  ///< see MarkChanged
+  std::vector<std::uint32_t> FailedAt;
+  CavityMemory<bool> Failed; ///< reconnected tries known to fail (their plan as planned)
+  CentrePlacer Placer{ this->Options.Quality, this->Context.ParallelFor, &this->Stamps };
   std::vector<Index> Star;            ///< scratch space of VertexStar
   std::vector<char> Mark;
 };

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <utility>
 
 namespace localremesh
 {
@@ -79,57 +81,104 @@ bool PlaceCentre(const TetMesh& mesh, RepairPlan& plan, Objective objective)
   return true;
 }
 
-std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective,
-  const ParallelForFunction& parallelFor)
+CentrePlacer::CentrePlacer(Objective objective, ParallelForFunction parallelFor, const EditStamps* stamps)
+  : Quality(objective)
+  , ParallelFor(std::move(parallelFor))
+  , Stamps(stamps)
 {
-  std::array<RepairPlan, 6> edges; // from the midpoint to the best point
-  std::array<bool, 6> placed{};
-  const Tet& n = mesh.Nodes(t);
-  // (one search per edge, each on its own: in parallel, kept in edge order)
-  RunParallel(parallelFor, 6, [&](std::int64_t begin, std::int64_t end) {
-    for (int e = int(begin); e < int(end); ++e)
+}
+
+std::vector<char> CentrePlacer::Place(const TetMesh& mesh, std::vector<RepairPlan>& plans)
+{
+  std::vector<char> placed(plans.size(), 0), known(plans.size(), 0);
+  for (std::size_t i = 0; i < plans.size() && this->Stamps; ++i)
+  {
+    if (const Placement* p = this->Memory.Find(mesh, plans[i], *this->Stamps))
     {
-      placed[e] = !locked.IsLockedEdge(EdgeKey(n, e)) &&
-        PlanEdgeSplit(mesh, EditKind::Insertion, { n[kTetEdges[e][0]], n[kTetEdges[e][1]] }, t, edges[e]) &&
-        PlaceCentre(mesh, edges[e], objective);
+      known[i] = 1;
+      placed[i] = p->Placed;
+      plans[i].Position = p->Position;
+      plans[i].Source = p->Source;
+    }
+  }
+  std::vector<RepairPlan> unplaced = plans; // (the plans as asked: the memory's keys)
+  // (one search per plan, each on its own: in parallel, kept in order)
+  RunParallel(this->ParallelFor, std::int64_t(plans.size()), [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      placed[i] = known[i] ? placed[i] : PlaceCentre(mesh, plans[i], this->Quality);
     }
   });
-  std::vector<RepairPlan> plans;
+  for (std::size_t i = 0; i < plans.size() && this->Stamps; ++i)
+  {
+    if (!known[i])
+    {
+      this->Memory.Remember(unplaced[i], *this->Stamps, { placed[i] != 0, plans[i].Position, plans[i].Source });
+    }
+  }
+  return placed;
+}
+
+std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, CentrePlacer& placer)
+{
+  std::vector<RepairPlan> edges; // from the midpoint to the best point
+  const Tet& n = mesh.Nodes(t);
   for (int e = 0; e < 6; ++e)
   {
-    if (placed[e])
+    RepairPlan plan;
+    if (!locked.IsLockedEdge(EdgeKey(n, e)) &&
+      PlanEdgeSplit(mesh, EditKind::Insertion, { n[kTetEdges[e][0]], n[kTetEdges[e][1]] }, t, plan))
     {
-      plans.push_back(std::move(edges[e]));
+      edges.push_back(std::move(plan));
+    }
+  }
+  const std::vector<char> placed = placer.Place(mesh, edges);
+  std::vector<RepairPlan> plans;
+  for (std::size_t i = 0; i < edges.size(); ++i)
+  {
+    if (placed[i])
+    {
+      plans.push_back(std::move(edges[i]));
     }
   }
   return plans;
 }
 
 std::vector<RepairPlan> RelocationPlans(
-  const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective, bool alongEdges)
+  const TetMesh& mesh, Index t, const LockedFaceSet& locked, CentrePlacer& placer, bool alongEdges)
 {
-  std::vector<RepairPlan> plans;
+  std::vector<std::vector<RepairPlan>> steps; // of each free node
+  std::vector<RepairPlan> best;               // to each free node's best point
   ForEachFreeNode(mesh, t, locked, [&](Index v, const auto& star, const auto& neighbours) {
     RepairPlan plan;
     plan.Kind = EditKind::Relocation;
     plan.Cavity = star;
     plan.Centre = v;
     plan.Moves = true;
+    steps.emplace_back();
     for (std::size_t i = 0; alongEdges && i < neighbours.size(); ++i)
     {
       for (double step : kRelocationSteps)
       {
         plan.Source = PointSource::OnEdge(v, neighbours[i], step);
         plan.Position = Lerp(mesh.Point(v), mesh.Point(neighbours[i]), step);
-        plans.push_back(plan);
+        steps.back().push_back(plan);
       }
     }
+    plan.Source = PointSource();
     plan.Position = mesh.Point(v);
-    if (PlaceCentre(mesh, plan, objective))
-    {
-      plans.push_back(std::move(plan));
-    }
+    best.push_back(std::move(plan));
   });
+  const std::vector<char> placed = placer.Place(mesh, best);
+  std::vector<RepairPlan> plans;
+  for (std::size_t i = 0; i < best.size(); ++i)
+  {
+    std::move(steps[i].begin(), steps[i].end(), std::back_inserter(plans));
+    if (placed[i])
+    {
+      plans.push_back(std::move(best[i]));
+    }
+  }
   return plans;
 }
 } // namespace localremesh

@@ -5,6 +5,7 @@
 #include "Base/ParallelFor.h"
 #include "Mesh/MeshLocks.h"
 #include "Quality/QualityObjective.h"
+#include "Repair/CavityMemory.h"
 #include "Repair/RepairPlan.h"
 
 #include <vector>
@@ -23,14 +24,35 @@ std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const Locked
 /// was found (the plan then as it was, but Position).
 bool PlaceCentre(const TetMesh& mesh, RepairPlan& plan, Objective objective);
 
+/// Places the centres of plans (PlaceCentre), in parallel, each placement
+/// remembered while its cavity is unchanged (CavityMemory.h; with `stamps`:
+/// the caller's edits, else nothing is remembered).
+class CentrePlacer
+{
+public:
+  explicit CentrePlacer(Objective objective, ParallelForFunction parallelFor = {}, const EditStamps* stamps = nullptr);
+  /// Places each plan's centre; which were placed (the others as they were, but Position).
+  std::vector<char> Place(const TetMesh& mesh, std::vector<RepairPlan>& plans);
+
+private:
+  struct Placement
+  {
+    bool Placed = false;
+    Vec3 Position{};
+    PointSource Source;
+  };
+  Objective Quality;
+  ParallelForFunction ParallelFor;
+  const EditStamps* Stamps;
+  CavityMemory<Placement> Memory;
+};
+
 /// The last resorts after the collapses, for a flat tet whose free node is held
 /// by locked faces around it (every collapse would remove one).
 /// Splits: each edge of the tet not on a locked face gets a new node, joined to
 /// the faces around the edge, at the point that maximises their minimum
-/// `objective` (NodePlacement.h; from the edge's midpoint); the edges' searches
-/// through `parallelFor` (optional; the same plans either way).
-std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective,
-  const ParallelForFunction& parallelFor = {});
+/// objective (NodePlacement.h; from the edge's midpoint).
+std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFaceSet& locked, CentrePlacer& placer);
 /// Moves: each free node of the tet goes part of the way along one of its edges
 /// (kRelocationSteps), or to the point that maximises the minimum `objective` of
 /// its tets, its connectivity kept (Kind Relocation). The steps are kept beside
@@ -41,6 +63,6 @@ std::vector<RepairPlan> SplitPlans(const TetMesh& mesh, Index t, const LockedFac
 /// where there is no degenerate tet to avoid).
 inline constexpr double kRelocationSteps[] = { 0.1, 0.2, 0.3, 0.4, 0.5 };
 std::vector<RepairPlan> RelocationPlans(
-  const TetMesh& mesh, Index t, const LockedFaceSet& locked, Objective objective, bool alongEdges = true);
+  const TetMesh& mesh, Index t, const LockedFaceSet& locked, CentrePlacer& placer, bool alongEdges = true);
 
 } // namespace localremesh

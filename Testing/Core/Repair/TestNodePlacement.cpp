@@ -70,8 +70,9 @@ TEST(NodePlacement, PlacedNodesComeWithTheirPointDataSource)
   mesh.SetPoint(kCentre, { 0.9, 0.62, 0.55 });
   const LockedFaceSet locked(mesh, ComputeLocks(mesh, {}, {}));
   const Index t = mesh.VertexStar(kCentre).front();
-  const std::vector<RepairPlan> splits = SplitPlans(mesh, t, locked, Objective::EAS);
-  const std::vector<RepairPlan> moves = RelocationPlans(mesh, t, locked, Objective::EAS);
+  CentrePlacer placer(Objective::EAS);
+  const std::vector<RepairPlan> splits = SplitPlans(mesh, t, locked, placer);
+  const std::vector<RepairPlan> moves = RelocationPlans(mesh, t, locked, placer);
   EXPECT_FALSE(splits.empty());
   EXPECT_FALSE(moves.empty());
   for (const std::vector<RepairPlan>* plans : { &splits, &moves })

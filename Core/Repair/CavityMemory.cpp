@@ -1,0 +1,36 @@
+#include "Repair/CavityMemory.h"
+
+#include <cstring>
+
+namespace localremesh
+{
+bool EditStamps::UnchangedSince(const TetMesh& mesh, const std::vector<Index>& slots, std::uint32_t stamp) const
+{
+  for (Index t : slots)
+  {
+    for (Index v : mesh.Nodes(t))
+    {
+      if (v < Index(this->Node.size()) && this->Node[v] > stamp)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+std::vector<std::int64_t> PlanKey(const RepairPlan& plan)
+{
+  std::vector<std::int64_t> key = { std::int64_t(plan.Kind), plan.Centre, plan.Moves };
+  for (double x : plan.Position)
+  {
+    std::int64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    key.push_back(bits);
+  }
+  key.insert(key.end(), plan.Deleted.begin(), plan.Deleted.end());
+  key.push_back(kNoIndex); // (between the deleted nodes and the cavity)
+  key.insert(key.end(), plan.Cavity.begin(), plan.Cavity.end());
+  return key;
+}
+} // namespace localremesh
