@@ -51,6 +51,7 @@ bench: deps build peers
 	PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 bench/bench_api.py --output $(BUILD_DIR)/bench
 	PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 bench/bench_peers_loop.py --output $(BUILD_DIR)/bench
 	PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 bench/bench_sheared_curved.py --output $(BUILD_DIR)/bench
+	PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 bench/bench_squashed.py --output $(BUILD_DIR)/bench
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -10,6 +10,7 @@ add_library(LocalRemeshCore STATIC
   Api/ThreadLoop.cpp
   Base/ThreadScratch.cpp
   Mesh/Conformity.cpp
+  Mesh/EditStamps.cpp
   Mesh/LockedSurface.cpp
   Mesh/MeshInvariants.cpp
   Mesh/MeshLocks.cpp

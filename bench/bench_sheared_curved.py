@@ -12,7 +12,6 @@ bench_sheared_curved.md and .json to --output.
 """
 import json
 import os
-import subprocess
 import time
 
 import numpy as np
@@ -52,28 +51,6 @@ def quality_of(mesh):
     return float(q["MinDihedralAngle"].min()), int(np.count_nonzero(typed & ~np.all(boundary[mesh.tets], axis=1)))
 
 
-def tetgen(points, tets, folder, name):
-    """TetGen -pq1.2 on the mesh's boundary triangles: (points, tets, seconds)."""
-    faces = meshes.boundary_faces(tets)
-    used = np.unique(faces)
-    index = -np.ones(len(points), dtype=np.int64)
-    index[used] = np.arange(len(used))
-    base = os.path.join(folder, name)
-    with open(base + ".smesh", "w") as f:
-        f.write("%d 3 0 0\n" % len(used))
-        for i, v in enumerate(used):
-            f.write("%d %.17g %.17g %.17g\n" % (i, *points[v]))
-        f.write("%d 0\n" % len(faces))
-        for a, b, c in index[faces]:
-            f.write("3 %d %d %d\n" % (a, b, c))
-        f.write("0\n0\n")
-    start = time.perf_counter()
-    subprocess.run(["tetgen", "-pq1.2zQ", base + ".smesh"], check=True, capture_output=True)
-    seconds = time.perf_counter() - start
-    p, t = meshes.read_tetgen(base + ".1")
-    return p, t, seconds
-
-
 def main():
     parser = benchlib.arguments(__doc__, plugin=False, size=(0.1, "gmsh element size"))
     parser.add_argument("--shapes", default=",".join(SHAPES), help="of " + ", ".join(SHAPES))
@@ -85,7 +62,7 @@ def main():
         start = time.perf_counter()
         ours = localremesh.local_remesh(sheared)
         seconds = time.perf_counter() - start
-        t_points, t_tets, t_seconds = tetgen(sheared.points, tets, args.output, name)
+        t_points, t_tets, t_seconds = benchlib.tetgen_on_boundary(sheared.points, tets, args.output, name)
         row = dict(shape=name, tets=len(tets), nodes=len(points), ours_seconds=seconds, ours_nodes=len(ours.points),
                    polished=ours.summary["Polished"]["Tets"], tetgen_seconds=t_seconds, tetgen_nodes=len(t_points))
         row["sheared_min"], row["degenerate_before"] = quality_of(sheared)

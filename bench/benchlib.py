@@ -1,6 +1,6 @@
 """What the benchmarks do the same way: the start of their command line, peak
 memory of a filter in this process, wall time and peak memory of a peer's
-process, the peers (mmg3d), and the report.
+process, the peers (mmg3d, TetGen), and the report.
 
 Importing it also makes the rest importable, for every bench script (they run
 from any folder, as `pvpython bench/bench_X.py` or `python3 bench/bench_X.py`):
@@ -100,6 +100,29 @@ def run_measured(command):
         error.returncode = result["returncode"]
         raise error
     return result["seconds"], result["peak_mib"], result["stdout"]
+
+
+def tetgen_on_boundary(points, tets, folder, name):
+    """TetGen -pq1.2 (a peer meshing anew) on the boundary triangles of a tet
+    mesh: (points, tets, seconds of its process)."""
+    faces = meshes.boundary_faces(tets)
+    used = np.unique(faces)
+    index = -np.ones(len(points), dtype=np.int64)
+    index[used] = np.arange(len(used))
+    base = os.path.join(folder, name)
+    with open(base + ".smesh", "w") as f:
+        f.write("%d 3 0 0\n" % len(used))
+        for i, v in enumerate(used):
+            f.write("%d %.17g %.17g %.17g\n" % (i, *points[v]))
+        f.write("%d 0\n" % len(faces))
+        for a, b, c in index[faces]:
+            f.write("3 %d %d %d\n" % (a, b, c))
+        f.write("0\n0\n")
+    start = time.perf_counter()
+    subprocess.run(["tetgen", "-pq1.2zQ", base + ".smesh"], check=True, capture_output=True)
+    seconds = time.perf_counter() - start
+    p, t = meshes.read_tetgen(base + ".1")
+    return p, t, seconds
 
 
 def write_report(folder, name, lines):

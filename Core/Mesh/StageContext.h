@@ -12,7 +12,8 @@
 
 namespace localremesh
 {
-struct SizeMemory; // Size/EdgeSizing.h
+struct SizeMemory;   // Size/EdgeSizing.h
+struct RepairMemory; // Repair/CavityMemory.h
 
 struct StageContext
 {
@@ -34,6 +35,9 @@ struct StageContext
   std::vector<std::uint64_t>* SweepMemory = nullptr;
   /// The size control's memory between sweeps and runs (optional).
   SizeMemory* Sizing = nullptr;
+  /// The removal's memory of its plans between runs on one tracked mesh
+  /// (optional; only while every change goes through TrackedMesh::Apply).
+  RepairMemory* Repairs = nullptr;
 
   /// Reports `fraction`; false when the caller aborts.
   bool Continue(double fraction) const { return !this->Progress || this->Progress(fraction); }

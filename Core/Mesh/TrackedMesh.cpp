@@ -48,6 +48,7 @@ std::vector<Index> TrackedMesh::Apply(const CavityEdit& edit, EditKind kind, boo
     }
   }
   this->Made.insert(this->Made.end(), slots.begin(), slots.end());
+  this->Stamps.Edited(this->Mesh, slots);
   return slots;
 }
 } // namespace localremesh

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "Mesh/CavityEdit.h"
+#include "Mesh/EditStamps.h"
 #include "Mesh/EditKind.h"
 #include "Mesh/MeshLocks.h"
 #include "Mesh/PointSource.h"
@@ -25,6 +26,7 @@ struct TrackedMesh
   FaceSet NonTetFaces;               ///< the triangles of the non-tet cells (locked)
   std::vector<PointEvent> Events;    ///< nodes created or moved, in order
   std::vector<Index> Deleted;        ///< nodes removed
+  EditStamps Stamps;                 ///< every Apply's, at the nodes of the tets it made
 
   /// Every slot of Mesh as its own origin, untouched, with no events: the
   /// state of an input before a stage edits it.
@@ -35,7 +37,7 @@ struct TrackedMesh
   /// Makes an edit whose Added has no kNewNode: its tets replace Removed
   /// (TetMesh::ReplaceTets; `untangled` as there), each new slot gets its
   /// parent's origin, the cavity's region (an edit never joins two) and
-  /// `kind`, and is logged in Made. Returns the new slots (slot i for Added[i]),
+  /// `kind`, and is logged in Made and Stamps. Returns the new slots (slot i for Added[i]),
   /// or nothing, the mesh as it was, when the mesh refuses the edit.
   std::vector<Index> Apply(const CavityEdit& edit, EditKind kind, bool untangled = false);
 

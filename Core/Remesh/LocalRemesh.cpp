@@ -4,6 +4,7 @@
 #include "Mesh/TetScoreCache.h"
 #include "Quality/Predicates.h"
 #include "Quality/QualityObjective.h"
+#include "Repair/CavityMemory.h"
 #include "Size/TargetSize.h"
 
 #include <algorithm>
@@ -194,6 +195,7 @@ private:
     removal.MaxPasses = polishBelow > 0.0 ? std::min(removal.MaxPasses, kPolishPasses) : removal.MaxPasses;
     StageContext step = this->Step(from, span);
     step.SweepMemory = nullptr; // (the whole-mesh sweeps')
+    step.Repairs = &this->Repairs;
     const std::size_t firstEvent = this->Tracked.Events.size();
     const DegenerateRemovalReport rem = RemoveDegenerateTets(this->Tracked, removal, step);
     this->Report.RemoveSeconds += clock.Seconds();
@@ -240,6 +242,7 @@ private:
   ReconnectionOptions Sweep; ///< every sweep's
   Snapshot Sized;           ///< the mesh after the last size pass (empty: none yet)
   SizeMemory Memory;        ///< the size passes'
+  RepairMemory Repairs;     ///< the removals' (every edit between them goes through Tracked.Apply)
   LocalRemeshReport Report;
 };
 } // namespace

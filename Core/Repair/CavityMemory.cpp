@@ -4,21 +4,6 @@
 
 namespace localremesh
 {
-bool EditStamps::UnchangedSince(const TetMesh& mesh, const std::vector<Index>& slots, std::uint32_t stamp) const
-{
-  for (Index t : slots)
-  {
-    for (Index v : mesh.Nodes(t))
-    {
-      if (v < Index(this->Node.size()) && this->Node[v] > stamp)
-      {
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
 std::vector<std::int64_t> PlanKey(const RepairPlan& plan)
 {
   std::vector<std::int64_t> key = { std::int64_t(plan.Kind), plan.Centre, plan.Moves };

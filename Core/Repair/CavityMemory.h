@@ -2,12 +2,14 @@
 // nothing it read changed. A plan's searches read only its cavity and the tets
 // at the cavity's nodes (the best point of its centre: the cavity's boundary;
 // a reconnected try, LocalCopy.h: those tets); every edit stamps the nodes of
-// the tets it makes, so a plan whose cavity nodes carry no stamp after a
-// search would repeat it to the bit. Neighbouring flat tets propose the same
+// the tets it makes (TrackedMesh::Stamps), so a plan whose cavity nodes carry
+// no stamp after a search would repeat it to the bit. Neighbouring flat tets propose the same
 // splits, collapses and moves: on the 8x squashed cube the 5,170 reconnected
 // tries were 806 distinct plans.
 #pragma once
 
+#include "Mesh/EditStamps.h"
+#include "Mesh/PointSource.h"
 #include "Mesh/TetMesh.h"
 #include "Repair/RepairPlan.h"
 
@@ -18,17 +20,6 @@
 
 namespace localremesh
 {
-/// Stamps of a removal's edits: Stamp counts them, Node[v] is the Stamp of the
-/// last edit that made a tet at node v.
-struct EditStamps
-{
-  std::uint32_t Stamp = 1;
-  std::vector<std::uint32_t> Node;
-
-  /// Whether no edit made a tet at a node of `slots` after `stamp`.
-  bool UnchangedSince(const TetMesh& mesh, const std::vector<Index>& slots, std::uint32_t stamp) const;
-};
-
 /// What a plan is, for a search on it: kind, centre, position (bits),
 /// deleted nodes and cavity slots.
 std::vector<std::int64_t> PlanKey(const RepairPlan& plan);
@@ -53,5 +44,22 @@ public:
 
 private:
   std::map<std::vector<std::int64_t>, std::pair<std::uint32_t, Value>> Values;
+};
+
+/// Where a plan's centre goes (CentrePlacer, LastResorts.h), as asked from its
+/// start.
+struct Placement
+{
+  bool Placed = false;
+  Vec3 Position{};
+  PointSource Source;
+};
+
+/// What the removals of one run know of their plans (StageContext::Repairs:
+/// Local Remesh's rounds share it), by the stamps of the mesh they edit.
+struct RepairMemory
+{
+  CavityMemory<bool> FailedTries; ///< reconnected tries that raised nothing (their plans as planned)
+  CavityMemory<Placement> Placements;
 };
 } // namespace localremesh

@@ -116,7 +116,7 @@ public:
         break;
       }
       report.Passes = pass + 1;
-      const std::uint32_t passStart = this->Stamps.Stamp;
+      const std::uint32_t passStart = this->Tracked.Stamps.Stamp;
       const std::int64_t changes = this->RepairPass(pass, bad, locked, report);
       edited = edited || changes > 0;
       CheckMeshInDebug(this->Mesh, "a removal pass");
@@ -205,7 +205,7 @@ private:
     return this->ReconnectWhere([this, since](Index s) {
       const Tet& n = this->Mesh.Nodes(s);
       return std::any_of(n.begin(), n.end(),
-        [&](Index v) { return v < Index(this->Stamps.Node.size()) && this->Stamps.Node[v] > since; });
+        [&](Index v) { return this->Tracked.Stamps.ChangedSince(v, since); });
     });
   }
 
@@ -422,7 +422,7 @@ private:
   void MarkFailed(Index t)
   {
     this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), t + 1), 0);
-    this->FailedAt[t] = this->Stamps.Stamp;
+    this->FailedAt[t] = this->Tracked.Stamps.Stamp;
   }
 
   // A reconnection sweep over the tets lookAt accepts; its changes.
@@ -430,18 +430,12 @@ private:
   {
     ReconnectionOptions reconnection = this->Options.Reconnection;
     reconnection.LookAt = std::move(lookAt);
-    ++this->Stamps.Stamp;
     this->Tracked.Made.clear();
     const std::int64_t changes = Reconnect(this->Tracked, reconnection, this->Context.Quiet()).Changes();
     for (Index s : this->Tracked.Made)
     {
       this->SetRefusal(s, RepairRefusal::None); // a new tet, not tried yet
-      this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), s + 1), 0);
-      this->FailedAt[s] = 0;
-      if (this->Mesh.IsAlive(s)) // (a tet a later flip took: its nodes are in the flip's tets)
-      {
-        this->MarkChanged(s);
-      }
+      this->MarkNew(s);
     }
     return changes;
   }
@@ -601,7 +595,7 @@ private:
     lowering.resize(std::min<std::size_t>(lowering.size(), kMostReconnectedTries));
     // (one known to fail would fail again: the same tries, fewer made)
     lowering.erase(std::remove_if(lowering.begin(), lowering.end(),
-                     [&](const auto& entry) { return this->Failed.Find(this->Mesh, entry.first, this->Stamps) != nullptr; }),
+                     [&](const auto& entry) { return this->Memory.FailedTries.Find(this->Mesh, entry.first, this->Tracked.Stamps) != nullptr; }),
       lowering.end());
     // As many at a time as run at once (each on its own copy), taken in
     // order: the same repair as one by one.
@@ -624,7 +618,7 @@ private:
       {
         if (tries[i].Empty())
         {
-          this->Failed.Remember(lowering[first + i].first, this->Stamps, true);
+          this->Memory.FailedTries.Remember(lowering[first + i].first, this->Tracked.Stamps, true);
         }
       }
       for (std::size_t i = 0; i < tries.size() && (!search.Found() || this->Options.TryAllRepairs); ++i)
@@ -652,21 +646,15 @@ private:
     return strictly ? after < before : after <= before;
   }
 
-  // Stamps (CavityMemory.h), and FailedAt: the Stamp when every repair of a
-  // slot's tet failed. While
-  // no node of the tets around its nodes changed, it is not tried again (the
-  // reconnection retries reach one ring further, so this may skip a repair that
-  // would now work; on the §3.2 cubes and the 110k-tet sheared cube the result
-  // was the same, in less time).
-  void MarkChanged(Index slot)
+  // FailedAt: the mesh's Stamp (TrackedMesh::Stamps) when every repair of a
+  // slot's tet failed. While no node of the tets around its nodes changed, it
+  // is not tried again (the reconnection retries reach one ring further, so
+  // this may skip a repair that would now work; on the §3.2 cubes and the
+  // 110k-tet sheared cube the result was the same, in less time).
+  void MarkNew(Index slot)
   {
-    this->Stamps.Node.resize(this->Mesh.NumberOfPoints(), 0);
     this->FailedAt.resize(std::max<std::size_t>(this->FailedAt.size(), slot + 1), 0);
     this->FailedAt[slot] = 0;
-    for (Index v : this->Mesh.Nodes(slot))
-    {
-      this->Stamps.Node[v] = this->Stamps.Stamp;
-    }
   }
 
   bool NothingChangedSinceItFailed(Index t)
@@ -675,7 +663,6 @@ private:
     {
       return false;
     }
-    this->Stamps.Node.resize(this->Mesh.NumberOfPoints(), 0);
     this->Mark.resize(this->Mesh.NumberOfSlots(), 0);
     for (Index v : this->Mesh.Nodes(t))
     {
@@ -684,7 +671,7 @@ private:
       {
         for (Index w : this->Mesh.Nodes(s))
         {
-          if (this->Stamps.Node[w] > this->FailedAt[t])
+          if (this->Tracked.Stamps.ChangedSince(w, this->FailedAt[t]))
           {
             return false;
           }
@@ -718,13 +705,12 @@ private:
     return true;
   }
 
-  // The bookkeeping of an edit made: a new stamp for its tets' nodes.
+  // The bookkeeping of an edit made (its stamps are the mesh's): new tets, not tried yet.
   void Made(const std::vector<Index>& slots)
   {
-    ++this->Stamps.Stamp;
     for (Index slot : slots)
     {
-      this->MarkChanged(slot);
+      this->MarkNew(slot);
       this->SetRefusal(slot, RepairRefusal::None);
     }
   }
@@ -743,10 +729,11 @@ private:
   std::vector<std::int8_t> Types;     ///< per slot, from the last classification
   std::vector<Index> Tangled;         ///< inverted or flat slots, from it (and those left untangled)
   std::vector<std::uint8_t> Refusal;  ///< per slot: why its last repair failed
-  EditStamps Stamps;                  ///< see MarkChanged
-  std::vector<std::uint32_t> FailedAt;
-  CavityMemory<bool> Failed; ///< reconnected tries known to fail (their plan as planned)
-  CentrePlacer Placer{ this->Options.Quality, this->Context.ParallelFor, &this->Stamps };
+  std::vector<std::uint32_t> FailedAt; ///< see MarkNew
+  RepairMemory OwnMemory;               ///< without the context's
+  RepairMemory& Memory = this->Context.Repairs ? *this->Context.Repairs : this->OwnMemory;
+  CentrePlacer Placer{ this->Options.Quality, this->Context.ParallelFor, &this->Memory.Placements,
+    &this->Tracked.Stamps };
   std::vector<Index> Star;            ///< scratch space of VertexStar
   std::vector<char> Mark;
 };

@@ -81,9 +81,11 @@ bool PlaceCentre(const TetMesh& mesh, RepairPlan& plan, Objective objective)
   return true;
 }
 
-CentrePlacer::CentrePlacer(Objective objective, ParallelForFunction parallelFor, const EditStamps* stamps)
+CentrePlacer::CentrePlacer(
+  Objective objective, ParallelForFunction parallelFor, CavityMemory<Placement>* memory, const EditStamps* stamps)
   : Quality(objective)
   , ParallelFor(std::move(parallelFor))
+  , Memory(stamps ? memory : nullptr)
   , Stamps(stamps)
 {
 }
@@ -91,9 +93,9 @@ CentrePlacer::CentrePlacer(Objective objective, ParallelForFunction parallelFor,
 std::vector<char> CentrePlacer::Place(const TetMesh& mesh, std::vector<RepairPlan>& plans)
 {
   std::vector<char> placed(plans.size(), 0), known(plans.size(), 0);
-  for (std::size_t i = 0; i < plans.size() && this->Stamps; ++i)
+  for (std::size_t i = 0; i < plans.size() && this->Memory; ++i)
   {
-    if (const Placement* p = this->Memory.Find(mesh, plans[i], *this->Stamps))
+    if (const Placement* p = this->Memory->Find(mesh, plans[i], *this->Stamps))
     {
       known[i] = 1;
       placed[i] = p->Placed;
@@ -109,11 +111,11 @@ std::vector<char> CentrePlacer::Place(const TetMesh& mesh, std::vector<RepairPla
       placed[i] = known[i] ? placed[i] : PlaceCentre(mesh, plans[i], this->Quality);
     }
   });
-  for (std::size_t i = 0; i < plans.size() && this->Stamps; ++i)
+  for (std::size_t i = 0; i < plans.size() && this->Memory; ++i)
   {
     if (!known[i])
     {
-      this->Memory.Remember(unplaced[i], *this->Stamps, { placed[i] != 0, plans[i].Position, plans[i].Source });
+      this->Memory->Remember(unplaced[i], *this->Stamps, { placed[i] != 0, plans[i].Position, plans[i].Source });
     }
   }
   return placed;

@@ -25,26 +25,21 @@ std::vector<RepairPlan> CollapsePlans(const TetMesh& mesh, Index t, const Locked
 bool PlaceCentre(const TetMesh& mesh, RepairPlan& plan, Objective objective);
 
 /// Places the centres of plans (PlaceCentre), in parallel, each placement
-/// remembered while its cavity is unchanged (CavityMemory.h; with `stamps`:
-/// the caller's edits, else nothing is remembered).
+/// remembered in `memory` while its cavity is unchanged by `stamps` (both
+/// optional: nothing remembered).
 class CentrePlacer
 {
 public:
-  explicit CentrePlacer(Objective objective, ParallelForFunction parallelFor = {}, const EditStamps* stamps = nullptr);
+  explicit CentrePlacer(Objective objective, ParallelForFunction parallelFor = {},
+    CavityMemory<Placement>* memory = nullptr, const EditStamps* stamps = nullptr);
   /// Places each plan's centre; which were placed (the others as they were, but Position).
   std::vector<char> Place(const TetMesh& mesh, std::vector<RepairPlan>& plans);
 
 private:
-  struct Placement
-  {
-    bool Placed = false;
-    Vec3 Position{};
-    PointSource Source;
-  };
   Objective Quality;
   ParallelForFunction ParallelFor;
+  CavityMemory<Placement>* Memory;
   const EditStamps* Stamps;
-  CavityMemory<Placement> Memory;
 };
 
 /// The last resorts after the collapses, for a flat tet whose free node is held

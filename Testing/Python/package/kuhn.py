@@ -8,54 +8,11 @@ import sys
 import numpy as np
 
 # The repository's helper package (tools/localremesh_tools, pure Python, numpy only at import):
-# the §3.2 deformations, the gmsh cube, faces and boundary masks
+# the jittered Kuhn block, the §3.2 deformations, the gmsh cube, faces and boundary masks
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "tools"))
 from localremesh_tools import meshes  # noqa: E402
 
-# the six Kuhn tets of a cube: the axes stepped along, in order
-_AXES = [(0, 1, 2), (0, 2, 1), (1, 0, 2), (1, 2, 0), (2, 0, 1), (2, 1, 0)]
-
-
-def jittered_block(n, squash=3.0, jitter=0.4):
-    """n^3 cubes of six Kuhn tets each, interior nodes jittered (JitteredBlock's
-    linear congruential generator), z divided by `squash`: poor tets for the
-    stages. Returns (points (n+1)^3 x 3 float64, tets 6 n^3 x 4 int64)."""
-    state = 12345
-
-    def rand():
-        nonlocal state
-        state = (state * 1103515245 + 12345) & 0xFFFFFFFF
-        return ((state >> 8) % 1000) / 1000.0 - 0.5
-
-    def pid(i, j, k):
-        return i + (n + 1) * (j + (n + 1) * k)
-
-    points = []
-    for k in range(n + 1):
-        for j in range(n + 1):
-            for i in range(n + 1):
-                inside = 0 < i < n and 0 < j < n and 0 < k < n
-                d = jitter if inside else 0.0
-                x = i + d * rand()
-                y = j + d * rand()
-                z = (k + d * rand()) / squash
-                points.append((x, y, z))
-    tets = []
-    for k in range(n):
-        for j in range(n):
-            for i in range(n):
-                for a in _AXES:
-                    c = [i, j, k]
-                    ids = [pid(*c)]
-                    for s in range(3):
-                        c[a[s]] += 1
-                        ids.append(pid(*c))
-                    if (a[0] + 1) % 3 != a[1]:  # odd permutation: swap for positive orientation
-                        ids[1], ids[2] = ids[2], ids[1]
-                    tets.append(ids)
-    return np.array(points, dtype=np.float64), np.array(tets, dtype=np.int64)
-
-
+jittered_block = meshes.jittered_block  # (TestHelpers.h's JitteredBlock, bit for bit)
 signed_volumes = meshes.signed_volumes
 boundary_faces = meshes.boundary_faces  # faces (sorted node triples) of one tet only
 
