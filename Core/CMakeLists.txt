@@ -44,6 +44,7 @@ add_library(LocalRemeshCore STATIC
   Reconnect/SweepMemory.cpp
   Remesh/LocalRemesh.cpp
   Remesh/MoveAndRemesh.cpp
+  Repair/BoundarySplit.cpp
   Repair/CavityStar.cpp
   Repair/DegenerateRemoval.cpp
   Repair/CavityMemory.cpp

@@ -41,6 +41,8 @@ def least_time(stage, mesh, repeat):
 def main():
     parser = benchlib.arguments(__doc__, plugin=False)
     parser.add_argument("--repeat", type=int, default=3, help="runs of each stage (the least time is kept)")
+    parser.add_argument("--flip-planar-boundary", action="store_true",
+                        help="the stages' FlipPlanarBoundary (planar walls flipped and split; off by default)")
     args, _ = benchlib.start(parser)
     rows = []
     for squash, jitter in CUBES:
@@ -49,7 +51,8 @@ def main():
         row = dict(squash=squash, jitter=jitter, tets=len(tets), nodes=len(points))
         row["degenerate"], row["min"] = rated(cube)
         for name, stage in (("remove", localremesh.remove_degenerate), ("remesh", localremesh.local_remesh)):
-            out, row[name + "_seconds"] = least_time(stage, cube, args.repeat)
+            out, row[name + "_seconds"] = least_time(
+                lambda m: stage(m, flip_planar_boundary=args.flip_planar_boundary), cube, args.repeat)
             row[name + "_left"], row[name + "_min"] = rated(out)
             row[name + "_nodes"] = len(out.points)
         t_points, t_tets, row["tetgen_seconds"] = benchlib.tetgen_on_boundary(
@@ -59,7 +62,8 @@ def main():
         rows.append(row)
         print(row, flush=True)
     lines = ["# Squashed cubes: Remove Degenerate Tets and Local Remesh against TetGen -pq1.2 on the same boundary",
-             "", "(least of %d runs; Type I-IV by Compute EE/NE Quality)" % args.repeat, "",
+             "", "(least of %d runs; Type I-IV by Compute EE/NE Quality%s)" % (
+                 args.repeat, "; FlipPlanarBoundary on" if args.flip_planar_boundary else ""), "",
              "| squash | jitter | tets | Type I-IV | min dihedral | Remove s | left | min | nodes | Local Remesh s | left "
              "| min | nodes | TetGen s | Type I-IV | min | nodes |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]

@@ -4,6 +4,7 @@
 
 #include "Mesh/TetMesh.h"
 
+#include <algorithm>
 #include <functional>
 #include <set>
 
@@ -35,11 +36,17 @@ struct MeshLocks
 /// for the planar boundary patches that a flip may retriangulate when asked:
 /// ReconnectionOptions::PlanarBoundary; their nodes stay locked, and their new
 /// edges, not in Edges, have open rings, which no split or collapse takes).
-/// Nodes added later are never locked.
+/// Nodes added later are locked only by LockPoint (a planar boundary split's).
 class LockedFaceSet
 {
 public:
   LockedFaceSet(const TetMesh& mesh, const MeshLocks& locks);
+  /// Node v (made on the boundary) stays where it is.
+  void LockPoint(Index v)
+  {
+    this->Points.resize(std::max<std::size_t>(this->Points.size(), v + 1), 0);
+    this->Points[v] = 1;
+  }
   bool IsLockedPoint(Index v) const { return v < Index(this->Points.size()) && this->Points[v]; }
   bool IsLockedFace(const FaceKeyType& key) const
   {

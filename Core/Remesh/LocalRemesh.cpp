@@ -237,7 +237,7 @@ private:
   std::vector<double>& Size;
   const LocalRemeshOptions& Options;
   const StageContext& Context;
-  const LockedFaceSet Locked;
+  LockedFaceSet Locked; ///< (a planar boundary split locks its node)
   TetScoreCache Scores;     ///< what every sweep and removal pass knows of the tets, handed on between them
   ReconnectionOptions Sweep; ///< every sweep's
   Snapshot Sized;           ///< the mesh after the last size pass (empty: none yet)

@@ -4,6 +4,7 @@
 #include "Mesh/TetOrientation.h"
 #include "Mesh/TetScoreCache.h"
 #include "Quality/Predicates.h"
+#include "Repair/BoundarySplit.h"
 #include "Repair/CavityMemory.h"
 #include "Repair/LocalCopy.h"
 #include "Repair/LastResorts.h"
@@ -86,11 +87,12 @@ public:
     {
       std::tie(report.MinBefore, report.InvertedBefore) = this->MinimumQuality();
     }
-    // By node ids, so right through every edit: the locked faces never change.
+    // By node ids, so right through every edit: the locked faces never change
+    // (a planar boundary split locks its new node).
     const std::unique_ptr<LockedFaceSet> own = this->Options.Locked
       ? nullptr
       : std::make_unique<LockedFaceSet>(this->Mesh, ComputeLocks(this->Mesh, this->Region, this->Tracked.NonTetFaces));
-    const LockedFaceSet& locked = this->Options.Locked ? *this->Options.Locked : *own;
+    LockedFaceSet& locked = this->Options.Locked ? *this->Options.Locked : *own;
     // The degenerate tets of the mesh as it is, when a pass found them and
     // changed nothing after (no second pass over every tet for the counts).
     std::vector<std::pair<double, Index>> left;
@@ -181,7 +183,7 @@ private:
   // One pass: the tangled tets untangled first (a repair's cavity must be
   // positive to be made), then every tet of `bad` repaired in order. The
   // changes made.
-  std::int64_t RepairPass(int pass, const std::vector<std::pair<double, Index>>& bad, const LockedFaceSet& locked,
+  std::int64_t RepairPass(int pass, const std::vector<std::pair<double, Index>>& bad, LockedFaceSet& locked,
     DegenerateRemovalReport& report)
   {
     std::int64_t changes = this->Untangle(locked, report);
@@ -347,7 +349,7 @@ private:
   // then, beyond the paper, any collapse of a free node and the plans that
   // lower quality with their neighbourhood reconnected; then a new node on an
   // edge or a free node moved, alone and reconnected.
-  int RepairTet(Index t, const LockedFaceSet& locked, DegenerateRemovalReport& report)
+  int RepairTet(Index t, LockedFaceSet& locked, DegenerateRemovalReport& report)
   {
     if (!this->Mesh.IsAlive(t))
     {
@@ -389,8 +391,8 @@ private:
     search.StrictlyFewer = false;
     if (!search.Found() && !polish) // (a polish makes no node: PolishBelow)
     {
-      this->TryPlans(search,
-        SplitPlans(this->Mesh, t, locked, this->Placer));
+      this->TryPlans(search, SplitPlans(this->Mesh, t, locked, this->Placer));
+      this->TryPlans(search, BoundarySplitPlans(this->Mesh, t, this->Options.Reconnection.PlanarBoundary));
     }
     if (!search.Found())
     {
@@ -408,6 +410,10 @@ private:
     if (!this->Apply(search.Best))
     {
       return 0;
+    }
+    if (search.Best.Plan.SplitsBoundary())
+    {
+      locked.LockPoint(this->Mesh.NumberOfPoints() - 1); // (its new node, on the boundary)
     }
     if (polish)
     {

@@ -40,7 +40,8 @@ struct DegenerateRemovalOptions
   /// Beyond the paper, off by default: the reconnections (between passes and
   /// with each repair) may also flip edges of planar boundary patches
   /// (ReconnectionOptions::PlanarBoundary, all boundary faces but those of
-  /// non-tet cells), for the tets that the locked triangulation holds.
+  /// non-tet cells), and the last resorts split their edges (BoundarySplit.h),
+  /// for the tets that the locked triangulation holds.
   bool FlipPlanarBoundary = false;
   bool ReconnectBetweenPasses = true; ///< around each pass's repairs (ReconnectionOptions::LookAt)
   /// When no repair of a tet raises its cavity's minimum quality, try those
@@ -56,7 +57,7 @@ struct DegenerateRemovalOptions
   ReconnectionOptions Reconnection;
   /// The locked faces, when the caller has them already (Local Remesh's
   /// driver); otherwise computed from the region and non-tet faces.
-  const LockedFaceSet* Locked = nullptr;
+  LockedFaceSet* Locked = nullptr;
   /// Measure the mesh's minimum objective before and after (MinBefore,
   /// MinAfter: two passes over every tet; Local Remesh's driver has its own).
   bool MeasureMinimum = true;

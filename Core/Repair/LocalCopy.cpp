@@ -107,6 +107,7 @@ public:
       std::transform(n.begin(), n.end(), n.begin(), [this](Index v) { return this->LocalId(v); });
     }
     edit.Parents.assign(edit.Added.size(), edit.Removed.front()); // (unread)
+    edit.ReshapesBoundary = this->Outcome.ReshapesBoundary;
     this->Created = ApplyRepair(this->Copy, local, edit);
     this->Centre = local.Centre == kNewNode ? this->Copy.Mesh.NumberOfPoints() - 1 : local.Centre;
     return !this->Created.empty();
@@ -140,7 +141,7 @@ public:
     {
       options.PlanarBoundary = [&](const FaceKeyType& face) {
         return !std::binary_search(this->Cut.begin(), this->Cut.end(), face) &&
-          reconnection.PlanarBoundary(FaceKey(this->Global[face[0]], this->Global[face[1]], this->Global[face[2]]));
+          reconnection.PlanarBoundary(FaceKey(this->GlobalId(face[0]), this->GlobalId(face[1]), this->GlobalId(face[2])));
       };
     }
     // (its hull is locked but for planar patches: no tet behind it)
@@ -203,6 +204,8 @@ public:
   }
 
 private:
+  /// The mesh's node of a node of the copy (kNewNode: the plan's new node).
+  Index GlobalId(Index v) const { return v < Index(this->Global.size()) ? this->Global[v] : kNewNode; }
   Index LocalId(Index v) const
   {
     return v == kNewNode ? kNewNode
@@ -234,7 +237,7 @@ CavityEdit RepairWithReconnection(const TrackedMesh& mesh, const RepairPlan& pla
   {
     return result;
   }
-  result.ReshapesBoundary = attempt.Sweep(reconnection, reach);
+  result.ReshapesBoundary = attempt.Sweep(reconnection, reach) || outcome.ReshapesBoundary;
   attempt.ReadBack(result);
   return result;
 }

@@ -110,8 +110,21 @@ RepairOutcome EvaluateRepair(const TrackedMesh& tracked, const RepairPlan& plan,
       return out;
     }
   }
-  std::vector<CavityFace> dropped;
-  StarTets(mesh, CavityBoundary(mesh, plan.Cavity), plan.Centre, out, dropped);
+  std::vector<CavityFace> boundary = CavityBoundary(mesh, plan.Cavity), dropped;
+  if (plan.SplitsBoundary())
+  {
+    // the two boundary faces at the edge split with it (BoundarySplit.h): the
+    // new tets' faces there become the boundary
+    const auto [a, b] = plan.BoundaryEdge;
+    boundary.erase(std::remove_if(boundary.begin(), boundary.end(),
+                     [&](const CavityFace& f) {
+                       const Tet& n = mesh.Nodes(f.Owner);
+                       return n[f.Face] != a && n[f.Face] != b;
+                     }),
+      boundary.end());
+    out.ReshapesBoundary = true;
+  }
+  StarTets(mesh, boundary, plan.Centre, out, dropped);
   for (const CavityFace& face : dropped)
   {
     // faces at a kept node vanish with the collapsed edge: never a locked one

@@ -35,6 +35,10 @@ struct RepairPlan
   Vec3 Position = { 0, 0, 0 }; ///< of the centre afterwards
   PointSource Source; ///< of a new or moved centre's point data
   std::vector<Index> Deleted; ///< nodes the repair removes
+  /// A planar boundary split's edge (BoundarySplit.h; kNoIndex: none): the
+  /// cavity is its open ring, and its two boundary faces split with it.
+  std::array<Index, 2> BoundaryEdge{ kNoIndex, kNoIndex };
+  bool SplitsBoundary() const { return this->BoundaryEdge[0] != kNoIndex; }
 };
 
 /// The paper's building blocks (§2.2, Figs. 4 and 5), as plans of `kind`.

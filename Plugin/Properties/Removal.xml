@@ -20,10 +20,11 @@
         <BooleanDomain name="bool" />
         <Documentation>Beyond the paper, off by default: the reconnections (between passes and with each repair) may also
           flip edges of planar boundary patches, where the two boundary faces at the edge lie exactly in one
-          plane, belong to no non-tet cell, have tets of one region behind them and make a convex quad: the
-          boundary then covers the same surface with other triangles (its nodes stay, and Check Mesh
-          Invariants accepts it with Planar Patches May Change). For the degenerate tets that the locked
-          triangulation holds.</Documentation>
+          plane, belong to no non-tet cell, have tets of one region behind them and make a convex quad; and
+          the last resorts may split such an edge at its midpoint when that lies exactly on it, the new node
+          staying on the wall: the boundary then covers the same surface with other triangles (its nodes
+          stay, and Check Mesh Invariants accepts it with Planar Patches May Change). For the degenerate
+          tets that the locked triangulation holds.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ReconnectBetweenPasses" label="Reconnect Between Passes" command="SetReconnectBetweenPasses" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />

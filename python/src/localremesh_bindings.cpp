@@ -351,7 +351,8 @@ std::vector<Field<O>> RemovalFields(Removal removal)
       "beyond the paper: tets not degenerate but with EAS below this get the repairs that need no type (0: off)",
       [removal](O& o) -> auto& { return removal(o).PolishBelow; }),
     Bool<O>("flip_planar_boundary", "FlipPlanarBoundary",
-      "beyond the paper: the reconnections may also flip edges of planar boundary patches (the same surface)",
+      "beyond the paper: the reconnections may also flip, and the last resorts split, edges of planar boundary "
+      "patches (the same surface)",
       [removal](O& o) -> auto& { return removal(o).FlipPlanarBoundary; }),
     Bool<O>("reconnect_between_passes", "ReconnectBetweenPasses", kDocBetween,
       [removal](O& o) -> auto& { return removal(o).ReconnectBetweenPasses; }),

@@ -419,6 +419,28 @@ TEST(DegenerateRemoval, FlippingPlanarBoundaryLeavesFewerOnASquashedCube)
   EXPECT_FALSE(fixtures::CheckEdited(mesh, {}, flipped.Edited, {}, after).Passed());
 }
 
+// Beyond the paper (issue 24): on a cube squashed eightfold, flat tets whose
+// nodes are all on its walls are lifted by nodes split into the walls' edges;
+// each such node lies exactly on its wall and stays there, and the surface
+// covers the same planes (the checker's planar rule).
+TEST(DegenerateRemoval, SplittingPlanarBoundaryPutsNewNodesOnTheWalls)
+{
+  const double squash = 8.0;
+  const TetMesh mesh = fixtures::DeformedKuhnCube(4, 0.3, 1, squash);
+  DegenerateRemovalOptions options;
+  options.FlipPlanarBoundary = true;
+  const Result split = Remove(mesh, options);
+  EXPECT_TRUE(split.Invariants.Passed()) << split.Invariants.Violations.front();
+  int onWalls = 0;
+  for (Index v = mesh.NumberOfPoints(); v < split.Edited.NumberOfPoints(); ++v)
+  {
+    const Vec3& p = split.Edited.Point(v);
+    onWalls += p[0] == 0.0 || p[0] == 1.0 || p[1] == 0.0 || p[1] == 1.0 || p[2] == 0.0 || p[2] == 1.0 / squash;
+  }
+  EXPECT_GT(onWalls, 0);
+  EXPECT_LT(CountDegenerate(split.After), CountDegenerate(Remove(mesh).After) / 2);
+}
+
 TEST(DegenerateRemoval, PolishingLiftsPoorTetsThatAreNotDegenerate)
 {
   const TetMesh mesh = fixtures::DeformedKuhnCube(6, 0.3, 7);
