@@ -3,9 +3,9 @@
 // at the cavity's nodes (the best point of its centre: the cavity's boundary;
 // a reconnected try, LocalCopy.h: those tets); every edit stamps the nodes of
 // the tets it makes (TrackedMesh::Stamps), so a plan whose cavity nodes carry
-// no stamp after a search would repeat it to the bit. Neighbouring flat tets propose the same
-// splits, collapses and moves: on the 8x squashed cube the 5,170 reconnected
-// tries were 806 distinct plans.
+// no stamp after a search would repeat it to the bit. Neighbouring flat tets
+// propose the same splits, collapses and moves: on the 8x squashed cube the
+// 5,170 reconnected tries were 806 distinct plans.
 #pragma once
 
 #include "Mesh/EditStamps.h"

@@ -600,9 +600,10 @@ private:
       [](const auto& x, const auto& y) { return x.second.NewQuality > y.second.NewQuality; });
     lowering.resize(std::min<std::size_t>(lowering.size(), kMostReconnectedTries));
     // (one known to fail would fail again: the same tries, fewer made)
-    lowering.erase(std::remove_if(lowering.begin(), lowering.end(),
-                     [&](const auto& entry) { return this->Memory.FailedTries.Find(this->Mesh, entry.first, this->Tracked.Stamps) != nullptr; }),
-      lowering.end());
+    const auto knownToFail = [this](const auto& entry) {
+      return this->Memory.FailedTries.Find(this->Mesh, entry.first, this->Tracked.Stamps) != nullptr;
+    };
+    lowering.erase(std::remove_if(lowering.begin(), lowering.end(), knownToFail), lowering.end());
     // As many at a time as run at once (each on its own copy), taken in
     // order: the same repair as one by one.
     const ReconnectionOptions& reconnection = this->Options.Reconnection;

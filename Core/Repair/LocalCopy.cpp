@@ -141,7 +141,8 @@ public:
     {
       options.PlanarBoundary = [&](const FaceKeyType& face) {
         return !std::binary_search(this->Cut.begin(), this->Cut.end(), face) &&
-          reconnection.PlanarBoundary(FaceKey(this->GlobalId(face[0]), this->GlobalId(face[1]), this->GlobalId(face[2])));
+          reconnection.PlanarBoundary(
+            FaceKey(this->GlobalId(face[0]), this->GlobalId(face[1]), this->GlobalId(face[2])));
       };
     }
     // (its hull is locked but for planar patches: no tet behind it)
