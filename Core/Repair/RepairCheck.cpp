@@ -115,7 +115,7 @@ RepairOutcome EvaluateRepair(const TrackedMesh& tracked, const RepairPlan& plan,
   {
     // the two boundary faces at the edge split with it (BoundarySplit.h): the
     // new tets' faces there become the boundary
-    const auto [a, b] = plan.BoundaryEdge;
+    const Index a = plan.BoundaryEdge[0], b = plan.BoundaryEdge[1]; // (no binding: a lambda takes them)
     boundary.erase(std::remove_if(boundary.begin(), boundary.end(),
                      [&](const CavityFace& f) {
                        const Tet& n = mesh.Nodes(f.Owner);
